@@ -1,0 +1,123 @@
+"""Tests of the world step: dynamics, sub-stepping, limits, reproducibility."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from uavgent.disturbance import ConstantWind, RandomGusts, Sum
+from uavgent.references import AnchoredReferences
+from uavgent.targets import TargetScript, WaypointPath
+from uavgent.world import DroneLimits, InnerLoop, InnerLoopConfig, WorldState
+
+
+def grid(n_side: int, spacing: float = 2.0, z: float = 10.0) -> np.ndarray:
+    xs = np.arange(n_side) * spacing
+    x, y = np.meshgrid(xs, xs[: max(1, 24 // n_side)])
+    return np.column_stack([x.ravel(), y.ravel(), np.full(x.size, z)])
+
+
+def run(loop, state, refs, steps):
+    for _ in range(steps):
+        state = loop.step(state, refs)
+    return state
+
+
+@pytest.mark.parametrize("dt", [0.01, 0.5, 3.0, 25.0])
+def test_dense_grid_all_see_all_is_stable_at_any_dt(dt):
+    rng = np.random.default_rng(0)
+    ref = grid(6)  # 24 drones
+    p0 = ref + rng.normal(0, 3.0, ref.shape)
+    refs = AnchoredReferences.world(ref)
+    loop = InnerLoop(InnerLoopConfig(radius=1e3, dt=dt, backend="numpy"))
+    state = run(loop, WorldState(0.0, p0, np.zeros((0, 3))), refs, max(5, int(20 / dt)))
+    assert loop.last_info.max_degree == 24  # 23 drones + the GPS anchor
+    assert loop.last_info.substeps >= int(np.ceil(dt * 47))
+    err = np.abs(state.drone_positions - ref).max()
+    assert err < 1e-6, err
+
+
+def test_unsubstepped_euler_would_diverge():
+    """The same dense case with one plain Euler step per dt blows up: sub-stepping matters."""
+    ref = grid(6)
+    p = ref + np.random.default_rng(1).normal(0, 1.0, ref.shape)  # excites the fast modes
+    loop = InnerLoop(InnerLoopConfig(radius=1e3, dt=0.5, backend="numpy"))
+    refs = AnchoredReferences.world(ref)
+    state = WorldState(0.0, p, np.zeros((0, 3)))
+    g = loop.graph(state, refs)
+    from uavgent.controller import swarm_control
+
+    for _ in range(20):
+        p = p + 0.5 * swarm_control(p, ref, g)
+    assert np.abs(p - ref).max() > 1e3
+    assert np.abs(run(loop, state, refs, 20).drone_positions - ref).max() < 1e-3
+
+
+def test_isolated_world_anchored_drone_reaches_waypoint():
+    loop = InnerLoop(InnerLoopConfig(radius=1.0, dt=0.1))
+    refs = AnchoredReferences.world(np.array([[30.0, -20.0, 12.0]]))
+    state = run(loop, WorldState(0.0, np.zeros((1, 3)), np.zeros((0, 3))), refs, 200)
+    assert np.allclose(state.drone_positions, [[30, -20, 12]], atol=1e-6)
+
+
+def test_track_reference_follows_target_only_when_observed():
+    path = WaypointPath.create([[0, 0, 0], [200, 0, 0]], speed=2.0)
+    script = TargetScript((path,))
+    offsets = np.array([[0.0, 0, 10], [0.0, 200, 10]])  # drone 1 never sees the target
+    refs = AnchoredReferences.tracking(offsets, np.array([0, 0]), ((0,),))
+    p0 = np.array([[5.0, 0, 10], [0.0, 200, 10]])
+    loop = InnerLoop(InnerLoopConfig(radius=15.0, dt=0.05, feedforward=True), targets=script)
+    state = run(loop, WorldState(0.0, p0, script.positions(0.0)), refs, 400)
+    assert np.allclose(state.target_positions, [[40, 0, 0]])
+    assert np.allclose(state.drone_positions[0], [40, 0, 10], atol=1e-3)
+    # Paper law: no neighbour -> no input; the feedforward alone carries it along.
+    assert np.allclose(state.drone_positions[1], [40, 200, 10], atol=1e-6)
+    loop_pure = InnerLoop(InnerLoopConfig(radius=15.0, dt=0.05), targets=script)
+    s2 = run(loop_pure, WorldState(0.0, p0, script.positions(0.0)), refs, 400)
+    assert np.allclose(s2.drone_positions[1], p0[1])
+    # Without feedforward the follower lags by v / (k * degree) = 2 m behind the car.
+    assert s2.drone_positions[0, 0] == pytest.approx(38.0, abs=0.05)
+
+
+def test_limits_are_respected():
+    cfg = InnerLoopConfig(
+        radius=50.0, dt=0.1, limits=DroneLimits(max_speed=3.0, altitude_band=(5.0, 20.0))
+    )
+    loop = InnerLoop(cfg)
+    refs = AnchoredReferences.world(np.array([[100.0, 0, 50.0], [0.0, 0, -10.0]]))
+    state = WorldState(0.0, np.array([[0.0, 0, 10], [0.0, 5, 10]]), np.zeros((0, 3)))
+    for _ in range(100):
+        new = loop.step(state, refs)
+        speed = np.linalg.norm(new.drone_positions - state.drone_positions, axis=1) / 0.1
+        assert np.all(speed <= 3.0 + 1e-9)
+        assert np.all((new.drone_positions[:, 2] >= 5.0) & (new.drone_positions[:, 2] <= 20.0))
+        state = new
+    assert state.drone_positions[1, 2] == pytest.approx(5.0)
+    assert state.drone_positions[0, 2] == pytest.approx(20.0)
+
+
+def test_runs_are_reproducible_from_seed():
+    rng = np.random.default_rng(5)
+    p0 = rng.uniform(0, 20, (30, 3))
+    refs = AnchoredReferences.world(rng.uniform(0, 20, (30, 3)))
+
+    def go(seed):
+        dist = Sum((ConstantWind((0.3, 0.0, 0.0)), RandomGusts(0.5, 1.0, seed=seed)))
+        loop = InnerLoop(InnerLoopConfig(radius=5.0, dt=0.05), disturbance=dist)
+        return run(loop, WorldState(0.0, p0, np.zeros((0, 3))), refs, 100).drone_positions
+
+    assert np.array_equal(go(1), go(1))
+    assert not np.allclose(go(1), go(2))
+
+
+def test_bad_state_is_a_clear_error():
+    with pytest.raises(ValueError, match="NaN"):
+        WorldState(0.0, np.array([[0.0, np.nan, 1.0]]), np.zeros((0, 3)))
+    loop = InnerLoop(InnerLoopConfig())
+    state = WorldState(0.0, np.zeros((2, 3)), np.zeros((0, 3)))
+    with pytest.raises(ValueError, match="references"):
+        loop.step(state, AnchoredReferences.world(np.zeros((3, 3))))
+    with pytest.raises(ValueError, match="dt"):
+        InnerLoopConfig(dt=0.0)
+    with pytest.raises(ValueError, match="max_speed"):
+        DroneLimits(max_speed=-1.0)

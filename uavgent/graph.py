@@ -1,0 +1,235 @@
+"""Radius-induced interaction graph (paper §4.1) and its matrices.
+
+Nodes are ordered drones ``0..Na-1``, then targets ``Na..Na+Nb-1``, then one *virtual anchor*
+node per world-anchored drone (a world-frame reference point the drone always observes by
+GPS).  An edge ``{i, j}`` joins a drone ``i`` to a drone or target ``j`` with
+``||p_i - p_j|| <= r``; every world-anchored drone also has an edge to its own virtual node.
+
+Edges are oriented from the drone ``i`` (``+1``) to ``j`` (``-1``), so that
+``z = (E^T ⊗ I_d) p`` stacks ``p_i - p_j``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.csgraph import connected_components as _cc
+from scipy.spatial import cKDTree
+
+__all__ = [
+    "RadiusGraph",
+    "actuated_edge_laplacian",
+    "anchored_laplacian",
+    "connected_components",
+    "drone_incidence",
+    "gershgorin_bound",
+    "incidence_matrix",
+    "is_anchored",
+    "node_laplacian",
+    "radius_graph",
+    "target_incidence",
+]
+
+
+@dataclass(frozen=True)
+class RadiusGraph:
+    """Edge set of the radius-induced graph at one instant.
+
+    Attributes
+    ----------
+    n_drones, n_targets : int
+        Node counts ``Na`` and ``Nb`` (virtual anchor nodes not included).
+    edges : (m, 2) int
+        Sensed edges ``(i, j)``: ``i`` a drone, ``j`` a node index (drone ``j > i`` or target
+        ``Na + b``).  Drone-drone pairs appear once.
+    anchored : (Na,) bool
+        Drones with a virtual GPS edge to a world-frame anchor.
+    radius : float
+        Observation radius ``r`` in metres.
+    """
+
+    n_drones: int
+    n_targets: int
+    edges: np.ndarray
+    anchored: np.ndarray
+    radius: float
+
+    @property
+    def n_virtual(self) -> int:
+        """Number of virtual anchor nodes (one per anchored drone)."""
+        return int(np.count_nonzero(self.anchored))
+
+    @property
+    def n_nodes(self) -> int:
+        """All nodes: drones, targets and virtual anchors."""
+        return self.n_drones + self.n_targets + self.n_virtual
+
+    @property
+    def n_edges(self) -> int:
+        """Sensed edges plus virtual anchor edges."""
+        return int(self.edges.shape[0]) + self.n_virtual
+
+    def all_edges(self) -> np.ndarray:
+        """(m_total, 2) int: sensed edges followed by the virtual anchor edges."""
+        drones = np.flatnonzero(self.anchored)
+        virtual = self.n_drones + self.n_targets + np.arange(drones.size)
+        return np.vstack([self.edges, np.column_stack([drones, virtual])]).astype(np.int64)
+
+    def degrees(self) -> tuple[np.ndarray, np.ndarray]:
+        """Per-drone degree counts.
+
+        Returns
+        -------
+        degree : (Na,) int
+            All neighbours: drones, targets and the virtual anchor.
+        drone_degree : (Na,) int
+            Drone neighbours only.
+        """
+        na = self.n_drones
+        i, j = self.edges[:, 0], self.edges[:, 1]
+        dd = j < na
+        drone_degree = np.bincount(i[dd], minlength=na) + np.bincount(j[dd], minlength=na)
+        degree = drone_degree + np.bincount(i[~dd], minlength=na) + self.anchored.astype(int)
+        return degree, drone_degree
+
+
+def _as_points(x: np.ndarray, name: str) -> np.ndarray:
+    x = np.asarray(x, dtype=float)
+    if x.ndim != 2:
+        raise ValueError(f"{name} must be a 2-D (N, d) array, got shape {x.shape}")
+    if not np.all(np.isfinite(x)):
+        bad = np.flatnonzero(~np.isfinite(x).all(axis=1))
+        raise ValueError(f"{name} contains NaN/inf at rows {bad[:10].tolist()}")
+    return x
+
+
+def radius_graph(
+    drone_positions: np.ndarray,
+    target_positions: np.ndarray | None,
+    radius: float,
+    anchored: np.ndarray | None = None,
+) -> RadiusGraph:
+    """Build the radius-induced graph with a KD-tree, O(N log N).
+
+    Parameters
+    ----------
+    drone_positions : (Na, d) float, metres
+    target_positions : (Nb, d) float, metres, or None
+    radius : float
+        Observation radius ``r`` in metres; pairs at distance ``<= r`` are joined.
+    anchored : (Na,) bool, optional
+        Drones that also observe a world-frame anchor (virtual edge).
+    """
+    p = _as_points(drone_positions, "drone_positions")
+    d = p.shape[1]
+    q = (
+        np.zeros((0, d))
+        if target_positions is None
+        else _as_points(target_positions, "target_positions")
+    )
+    if q.shape[1] != d:
+        raise ValueError(f"targets are {q.shape[1]}-D but drones are {d}-D")
+    if not (np.isfinite(radius) and radius > 0):
+        raise ValueError(f"radius must be a positive finite number of metres, got {radius}")
+    na, nb = p.shape[0], q.shape[0]
+    anchored = (
+        np.zeros(na, dtype=bool) if anchored is None else np.asarray(anchored, dtype=bool)
+    )
+    if anchored.shape != (na,):
+        raise ValueError(f"anchored must have shape ({na},), got {anchored.shape}")
+    parts = []
+    if na >= 2:
+        tree = cKDTree(p)
+        parts.append(tree.query_pairs(radius, output_type="ndarray").astype(np.int64))
+    if na and nb:
+        dt = cKDTree(p).sparse_distance_matrix(cKDTree(q), radius, output_type="ndarray")
+        parts.append(np.column_stack([dt["i"], na + dt["j"]]).astype(np.int64))
+    edges = np.vstack(parts) if parts else np.zeros((0, 2), dtype=np.int64)
+    edges = edges.reshape(-1, 2)
+    if edges.size:
+        # query_pairs gives i < j already; order rows for determinism.
+        edges = edges[np.lexsort((edges[:, 1], edges[:, 0]))]
+    return RadiusGraph(na, nb, edges, anchored, float(radius))
+
+
+def incidence_matrix(graph: RadiusGraph) -> sp.csc_matrix:
+    """Oriented incidence matrix ``E`` (n_nodes, m_total), sparse.
+
+    Column ``k`` of edge ``(i, j)`` has ``+1`` at row ``i`` (a drone) and ``-1`` at row ``j``.
+    """
+    e = graph.all_edges()
+    m = e.shape[0]
+    cols = np.repeat(np.arange(m), 2)
+    rows = e.reshape(-1)
+    vals = np.tile([1.0, -1.0], m)
+    return sp.csc_matrix((vals, (rows, cols)), shape=(graph.n_nodes, m))
+
+
+def drone_incidence(graph: RadiusGraph) -> sp.csr_matrix:
+    """Drone-row incidence ``E_a = R_a E`` (Na, m_total)."""
+    return incidence_matrix(graph).tocsr()[: graph.n_drones]
+
+
+def target_incidence(graph: RadiusGraph) -> sp.csr_matrix:
+    """Target-row incidence ``E_b = R_b E`` (Nb + n_virtual, m_total); virtual anchors last."""
+    return incidence_matrix(graph).tocsr()[graph.n_drones :]
+
+
+def node_laplacian(graph: RadiusGraph) -> sp.csr_matrix:
+    """Node Laplacian ``L_n = E E^T`` (n_nodes, n_nodes)."""
+    e = incidence_matrix(graph)
+    return (e @ e.T).tocsr()
+
+
+def actuated_edge_laplacian(graph: RadiusGraph) -> sp.csr_matrix:
+    """Actuated edge Laplacian ``L_e^a = E_a^T E_a`` (m_total, m_total)."""
+    ea = drone_incidence(graph)
+    return (ea.T @ ea).tocsr()
+
+
+def anchored_laplacian(graph: RadiusGraph) -> sp.csr_matrix:
+    """Grounded drone Laplacian ``E_a E_a^T`` (Na, Na).
+
+    Equals the drone-drone Laplacian plus a diagonal counting each drone's target and
+    virtual-anchor edges; the closed loop of eq. 5 is ``d(p^r - p)/dt = -k E_a E_a^T (p^r - p)``.
+    """
+    ea = drone_incidence(graph)
+    return (ea @ ea.T).tocsr()
+
+
+def connected_components(graph: RadiusGraph) -> tuple[int, np.ndarray]:
+    """Connected components over all nodes.
+
+    Returns
+    -------
+    n_components : int
+    labels : (n_nodes,) int
+    """
+    e = graph.all_edges()
+    n = graph.n_nodes
+    adj = sp.coo_matrix((np.ones(e.shape[0]), (e[:, 0], e[:, 1])), shape=(n, n))
+    return _cc(adj, directed=False)
+
+
+def is_anchored(graph: RadiusGraph) -> np.ndarray:
+    """(Na,) bool: drones whose component contains a target or a virtual anchor.
+
+    ``E_a E_a^T`` is positive definite exactly when every drone is anchored.
+    """
+    _, labels = connected_components(graph)
+    na = graph.n_drones
+    anchor_labels = np.unique(labels[na:])
+    return np.isin(labels[:na], anchor_labels)
+
+
+def gershgorin_bound(graph: RadiusGraph) -> float:
+    """Upper bound on ``λ_max(E_a E_a^T)`` from Gershgorin's theorem.
+
+    Row ``i`` has diagonal ``deg_i`` and ``drone_deg_i`` off-diagonal entries equal to -1.
+    """
+    if graph.n_drones == 0:
+        return 0.0
+    degree, drone_degree = graph.degrees()
+    return float(np.max(degree + drone_degree))

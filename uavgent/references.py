@@ -1,0 +1,133 @@
+"""Anchored drone references.
+
+Each drone's enforced reference is an offset from an *anchor*:
+
+- a world point (stationary formation, search waypoint), observed by GPS; or
+- the centroid of a set of targets (track mode; a single target is a set of one).
+
+A track reference therefore moves with its targets while the formation holds, so the
+edge-relative reference ``z^r`` stays constant between supervision checks (assumption A1).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+__all__ = ["AnchoredReferences"]
+
+WORLD = -1
+"""Anchor index of a world-frame (GPS) anchor."""
+
+
+@dataclass(frozen=True)
+class AnchoredReferences:
+    """References ``p^r_i = anchor_i(t) + offset_i`` for ``Na`` drones.
+
+    Attributes
+    ----------
+    offsets : (Na, d) float, metres
+        Offset of each drone from its anchor.
+    anchor_index : (Na,) int
+        Index into ``anchor_sets``, or ``-1`` for a world anchor.
+    world_points : (Na, d) float, metres
+        Anchor point of world-anchored drones (ignored for the others).
+    anchor_sets : tuple of tuple of int
+        Target index sets; the anchor of set ``s`` is the centroid of its targets.
+    """
+
+    offsets: np.ndarray
+    anchor_index: np.ndarray
+    world_points: np.ndarray
+    anchor_sets: tuple[tuple[int, ...], ...] = field(default=())
+
+    def __post_init__(self) -> None:
+        n, d = np.shape(self.offsets)
+        if np.shape(self.anchor_index) != (n,) or np.shape(self.world_points) != (n, d):
+            raise ValueError("offsets, anchor_index and world_points disagree on the drone count")
+        idx = np.asarray(self.anchor_index)
+        if idx.size and (idx.min() < WORLD or idx.max() >= len(self.anchor_sets)):
+            raise ValueError(
+                f"anchor_index must be -1 or in [0, {len(self.anchor_sets)}), got "
+                f"[{idx.min()}, {idx.max()}]"
+            )
+        for s in self.anchor_sets:
+            if len(s) == 0:
+                raise ValueError("an anchor set must name at least one target")
+        if not (np.all(np.isfinite(self.offsets)) and np.all(np.isfinite(self.world_points))):
+            raise ValueError("references contain NaN/inf")
+
+    @classmethod
+    def world(cls, points: np.ndarray) -> AnchoredReferences:
+        """All drones anchored at world points ``points`` (Na, d), zero offsets."""
+        p = np.asarray(points, dtype=float)
+        return cls(np.zeros_like(p), np.full(p.shape[0], WORLD, dtype=np.int64), p.copy())
+
+    @classmethod
+    def tracking(
+        cls,
+        offsets: np.ndarray,
+        anchor_index: np.ndarray,
+        anchor_sets: tuple[tuple[int, ...], ...],
+    ) -> AnchoredReferences:
+        """Drones anchored at target-set centroids with the given offsets (Na, d)."""
+        o = np.asarray(offsets, dtype=float)
+        return cls(
+            o, np.asarray(anchor_index, dtype=np.int64), np.zeros_like(o), tuple(anchor_sets)
+        )
+
+    @property
+    def n_drones(self) -> int:
+        return int(self.offsets.shape[0])
+
+    @property
+    def world_anchored(self) -> np.ndarray:
+        """(Na,) bool: drones whose anchor is a world point (virtual GPS edge)."""
+        return np.asarray(self.anchor_index) == WORLD
+
+    def anchor_positions(self, target_positions: np.ndarray) -> np.ndarray:
+        """(Na, d) anchor of every drone given target positions (Nb, d), metres."""
+        q = np.asarray(target_positions, dtype=float)
+        out = np.array(self.world_points, dtype=float, copy=True)
+        if self.anchor_sets:
+            nb = q.shape[0]
+            for s in self.anchor_sets:
+                if max(s) >= nb or min(s) < 0:
+                    raise ValueError(f"anchor set {s} names a target that does not exist")
+            centroids = np.stack([q[list(s)].mean(axis=0) for s in self.anchor_sets])
+            tracked = ~self.world_anchored
+            out[tracked] = centroids[self.anchor_index[tracked]]
+        return out
+
+    def velocities(self, target_velocities: np.ndarray) -> np.ndarray:
+        """(Na, d) reference velocities ``dp^r/dt`` in m/s given target velocities (Nb, d).
+
+        Offsets and world points are held constant, so a reference moves with its anchor.
+        """
+        v = self.anchor_positions(target_velocities)
+        v[self.world_anchored] = 0.0
+        return v
+
+    def positions(self, target_positions: np.ndarray) -> np.ndarray:
+        """(Na, d) reference positions ``p^r`` in metres at the given target positions."""
+        return self.anchor_positions(target_positions) + self.offsets
+
+    def replace_rows(self, rows: np.ndarray, other: AnchoredReferences) -> AnchoredReferences:
+        """New references with ``rows`` taken from ``other`` (same drone count)."""
+        rows = np.asarray(rows)
+        sets = list(self.anchor_sets)
+        remap = []
+        for s in other.anchor_sets:
+            if s not in sets:
+                sets.append(s)
+            remap.append(sets.index(s))
+        remap_arr = np.asarray(remap, dtype=np.int64)
+        idx = np.array(self.anchor_index, copy=True)
+        src = other.anchor_index[rows]
+        idx[rows] = np.where(src == WORLD, WORLD, remap_arr[np.maximum(src, 0)] if remap else -1)
+        off = np.array(self.offsets, copy=True)
+        off[rows] = other.offsets[rows]
+        wp = np.array(self.world_points, copy=True)
+        wp[rows] = other.world_points[rows]
+        return AnchoredReferences(off, idx, wp, tuple(sets))

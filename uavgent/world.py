@@ -1,0 +1,308 @@
+"""World state and the inner-loop step (paper eqs. 5-7).
+
+Drones are disturbed single integrators ``dp_i/dt = sat(u_i) + d_i`` (eq. 6) driven by the
+edge-error law on the radius graph (eq. 5); targets follow their scripts (eq. 7).
+
+Explicit Euler on ``dp~/dt = -k E_a E_a^T p~`` is stable only for ``k h λ_max < 2``, and
+``λ_max`` grows with node degree.  Each step therefore bounds ``λ_max`` by Gershgorin's theorem
+on the current graph and splits ``dt`` into ``ceil(k dt λ̄ / stability)`` sub-steps
+(``stability = 1`` keeps every sub-step monotone), so any user ``dt`` is stable.  The radius
+graph is recomputed exactly at every sub-step.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+from typing import Literal
+
+import numpy as np
+
+from uavgent.controller import saturate, swarm_control
+from uavgent.disturbance import Disturbance, NoDisturbance
+from uavgent.graph import RadiusGraph, radius_graph
+from uavgent.references import AnchoredReferences
+from uavgent.targets import TargetScript
+
+__all__ = ["DroneLimits", "InnerLoop", "InnerLoopConfig", "StepInfo", "WorldState"]
+
+Backend = Literal["auto", "numpy", "numba"]
+_AUTO_NUMBA_MIN_DRONES = 400
+
+
+@dataclass(frozen=True)
+class DroneLimits:
+    """Physical limits of a drone; both off by default (the theory assumes none).
+
+    Attributes
+    ----------
+    max_speed : float or None
+        Saturation of ``||u_i||`` in m/s.
+    altitude_band : (float, float) or None
+        Allowed ``(z_min, z_max)`` in metres; positions are clamped into it.
+    """
+
+    max_speed: float | None = None
+    altitude_band: tuple[float, float] | None = None
+
+    def __post_init__(self) -> None:
+        if self.max_speed is not None and not (
+            math.isfinite(self.max_speed) and self.max_speed > 0
+        ):
+            raise ValueError(f"max_speed must be a positive number of m/s, got {self.max_speed}")
+        if self.altitude_band is not None:
+            lo, hi = self.altitude_band
+            if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+                raise ValueError(f"altitude_band must be (z_min, z_max) with z_min < z_max, got "
+                                 f"{self.altitude_band}")
+
+
+@dataclass(frozen=True)
+class InnerLoopConfig:
+    """Settings of the inner loop.
+
+    Attributes
+    ----------
+    radius : float
+        Observation radius ``r`` (m).
+    gain : float
+        Controller gain ``k`` (1/s).
+    dt : float
+        Step of the simulation (s); sub-stepped automatically for stability.
+    limits : DroneLimits
+    backend : {"auto", "numpy", "numba"}
+        ``numpy``: KD-tree graph each sub-step; ``numba``: compiled Verlet-list kernel;
+        ``auto``: numba from a few hundred drones up.
+    skin : float or None
+        Verlet skin (m) of the numba backend; None picks ``0.3 r``.
+    stability : float
+        Largest ``k h λ̄`` allowed per sub-step (explicit Euler is stable below 2).
+    track_gps : bool
+        Also give target-anchored drones a virtual GPS edge to their reference (the
+        supervisor broadcasts target estimates).  Off: only targets within ``r`` anchor them,
+        as in the paper.
+    feedforward : bool
+        Add the reference velocity ``dp^r_i/dt`` (known on board from the broadcast target
+        estimates) to ``u_i``, removing the tracking lag ``~ v / k`` of eq. 5 behind moving
+        targets.  Off by default: eq. 5 as written in the paper.
+    max_substeps : int
+        Refuse (with an error) a step needing more sub-steps than this.
+    """
+
+    radius: float = 10.0
+    gain: float = 1.0
+    dt: float = 0.05
+    limits: DroneLimits = field(default_factory=DroneLimits)
+    backend: Backend = "auto"
+    skin: float | None = None
+    stability: float = 1.0
+    track_gps: bool = False
+    feedforward: bool = False
+    max_substeps: int = 100_000
+
+    def __post_init__(self) -> None:
+        for name in ("radius", "gain", "dt"):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v > 0):
+                raise ValueError(f"{name} must be a positive finite number, got {v}")
+        if not (0 < self.stability < 2):
+            raise ValueError(f"stability must be in (0, 2), got {self.stability}")
+        if self.backend not in ("auto", "numpy", "numba"):
+            raise ValueError(f"backend must be auto, numpy or numba, got {self.backend!r}")
+
+
+def _finite_points(x: np.ndarray, name: str) -> np.ndarray:
+    a = np.array(x, dtype=float, copy=True)
+    if a.ndim != 2:
+        raise ValueError(f"{name} must be (N, d), got shape {a.shape}")
+    if not np.all(np.isfinite(a)):
+        rows = np.flatnonzero(~np.isfinite(a).all(axis=1))
+        raise ValueError(f"{name} has NaN/inf at rows {rows[:10].tolist()}")
+    a.setflags(write=False)
+    return a
+
+
+@dataclass(frozen=True)
+class WorldState:
+    """Immutable snapshot of the world.
+
+    Attributes
+    ----------
+    t : float
+        Simulation time (s).
+    drone_positions : (Na, d) float, metres
+    target_positions : (Nb, d) float, metres
+    step_count : int
+    """
+
+    t: float
+    drone_positions: np.ndarray
+    target_positions: np.ndarray
+    step_count: int = 0
+
+    def __post_init__(self) -> None:
+        p = _finite_points(self.drone_positions, "drone_positions")
+        q = _finite_points(
+            np.zeros((0, p.shape[1])) if np.size(self.target_positions) == 0
+            else self.target_positions,
+            "target_positions",
+        )
+        if q.shape[1] != p.shape[1]:
+            raise ValueError(f"targets are {q.shape[1]}-D but drones {p.shape[1]}-D")
+        object.__setattr__(self, "drone_positions", p)
+        object.__setattr__(self, "target_positions", q)
+
+    @property
+    def n_drones(self) -> int:
+        return int(self.drone_positions.shape[0])
+
+    @property
+    def n_targets(self) -> int:
+        return int(self.target_positions.shape[0])
+
+
+@dataclass(frozen=True)
+class StepInfo:
+    """Diagnostics of the last step: sub-steps used and the Gershgorin bound ``λ̄`` (-)."""
+
+    substeps: int
+    lambda_bound: float
+    max_degree: int
+    isolated: int
+
+
+class InnerLoop:
+    """Steps a :class:`WorldState` under the distributed controller.
+
+    Holds only caches (the Verlet list of the numba backend) and the target script and
+    disturbance model; the state itself is immutable and returned anew.
+
+    Parameters
+    ----------
+    config : InnerLoopConfig
+    targets : TargetScript or None
+        Target motion; None keeps targets where the state has them.
+    disturbance : Disturbance or None
+    """
+
+    def __init__(
+        self,
+        config: InnerLoopConfig,
+        targets: TargetScript | None = None,
+        disturbance: Disturbance | None = None,
+    ) -> None:
+        self.config = config
+        self.targets = targets
+        self.disturbance = disturbance or NoDisturbance()
+        self.last_info = StepInfo(0, 0.0, 0, 0)
+        self._verlet = None
+
+    # -- neighbour structure -------------------------------------------------------------
+    def _use_numba(self, n_drones: int) -> bool:
+        b = self.config.backend
+        return b == "numba" or (b == "auto" and n_drones >= _AUTO_NUMBA_MIN_DRONES)
+
+    def anchor_weights(self, references: AnchoredReferences) -> np.ndarray:
+        """(Na,) float: 1 for drones with a virtual GPS edge, else 0."""
+        if self.config.track_gps:
+            return np.ones(references.n_drones)
+        return references.world_anchored.astype(float)
+
+    def graph(self, state: WorldState, references: AnchoredReferences) -> RadiusGraph:
+        """The radius graph (with virtual anchor edges) of ``state``."""
+        return radius_graph(
+            state.drone_positions,
+            state.target_positions,
+            self.config.radius,
+            anchored=self.anchor_weights(references) > 0,
+        )
+
+    def _control(
+        self, p: np.ndarray, pr: np.ndarray, q: np.ndarray, anchor: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Control ``u`` (Na, d), degree and drone degree (Na,) at positions ``p``, ``q``."""
+        cfg = self.config
+        if self._use_numba(p.shape[0]):
+            from uavgent.kernels import edge_error_control_csr
+            from uavgent.neighbours import VerletList
+
+            if self._verlet is None:
+                self._verlet = VerletList(cfg.radius, cfg.skin)
+            indptr, indices = self._verlet.candidates(p, q)
+            u, degree, drone_degree = edge_error_control_csr(
+                np.ascontiguousarray(p), np.ascontiguousarray(pr), np.ascontiguousarray(q),
+                indptr, indices, cfg.radius, cfg.gain, anchor,
+            )
+            return u, degree + (anchor > 0), drone_degree
+        g = radius_graph(p, q, cfg.radius, anchored=anchor > 0)
+        degree, drone_degree = g.degrees()
+        return swarm_control(p, pr, g, gain=cfg.gain), degree, drone_degree
+
+    # -- stepping ------------------------------------------------------------------------
+    def target_positions(self, t: float, state: WorldState) -> np.ndarray:
+        """Target positions (Nb, d) at time ``t`` (s)."""
+        if self.targets is None:
+            return state.target_positions
+        return self.targets.positions(t)
+
+    def target_velocities(self, t: float, state: WorldState) -> np.ndarray:
+        """Target velocities (Nb, d) at time ``t`` (s), m/s."""
+        if self.targets is None:
+            return np.zeros_like(state.target_positions)
+        return self.targets.velocities(t)
+
+    def step(self, state: WorldState, references: AnchoredReferences) -> WorldState:
+        """Advance ``state`` by ``config.dt`` seconds under ``references``.
+
+        Raises
+        ------
+        ValueError
+            If ``references`` do not match the drones, or the dynamics produced NaN.
+        """
+        cfg = self.config
+        if references.n_drones != state.n_drones:
+            raise ValueError(
+                f"{references.n_drones} references for {state.n_drones} drones"
+            )
+        anchor = self.anchor_weights(references)
+        p = np.array(state.drone_positions, dtype=float, copy=True)
+        dim = p.shape[1]
+        t0 = state.t
+        q = state.target_positions
+        pr = references.positions(q)
+        u, degree, drone_degree = self._control(p, pr, q, anchor)
+        lam = float(np.max(degree + drone_degree)) if degree.size else 0.0
+        n_sub = max(1, math.ceil(cfg.gain * cfg.dt * lam / cfg.stability - 1e-12))
+        if n_sub > cfg.max_substeps:
+            raise ValueError(
+                f"dt = {cfg.dt} s needs {n_sub} sub-steps (λ̄ = {lam:.0f}); "
+                f"lower dt or raise max_substeps"
+            )
+        h = cfg.dt / n_sub
+        band = cfg.limits.altitude_band
+        for s in range(n_sub):
+            ts = t0 + s * h
+            if s > 0:
+                q = self.target_positions(ts, state)
+                pr = references.positions(q)
+                u, _, _ = self._control(p, pr, q, anchor)
+            if cfg.feedforward:
+                u = u + references.velocities(self.target_velocities(ts, state))
+            v = saturate(u, cfg.limits.max_speed) + self.disturbance.value(ts, p.shape[0], dim)
+            p += h * v
+            if band is not None:
+                np.clip(p[:, 2], band[0], band[1], out=p[:, 2])
+        if not np.all(np.isfinite(p)):
+            raise ValueError("drone positions became NaN/inf during the step")
+        self.last_info = StepInfo(
+            n_sub, lam, int(degree.max()) if degree.size else 0,
+            int(np.count_nonzero(degree == 0)),
+        )
+        t1 = t0 + cfg.dt
+        return replace(
+            state,
+            t=t1,
+            drone_positions=p,
+            target_positions=self.target_positions(t1, state),
+            step_count=state.step_count + 1,
+        )
