@@ -11,7 +11,7 @@ edge-relative reference ``z^r`` stays constant between supervision checks (assum
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -35,12 +35,17 @@ class AnchoredReferences:
         Anchor point of world-anchored drones (ignored for the others).
     anchor_sets : tuple of tuple of int
         Target index sets; the anchor of set ``s`` is the centroid of its targets.
+    gps : (Na,) bool or None
+        Target-anchored drones that also get a virtual GPS edge to their reference: the
+        supervisor broadcasts the target estimate to drones that observe no target, directly
+        or through neighbours, so they can rendezvous.  World-anchored drones always have it.
     """
 
     offsets: np.ndarray
     anchor_index: np.ndarray
     world_points: np.ndarray
     anchor_sets: tuple[tuple[int, ...], ...] = field(default=())
+    gps: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         n, d = np.shape(self.offsets)
@@ -83,8 +88,19 @@ class AnchoredReferences:
 
     @property
     def world_anchored(self) -> np.ndarray:
-        """(Na,) bool: drones whose anchor is a world point (virtual GPS edge)."""
+        """(Na,) bool: drones whose anchor is a world point."""
         return np.asarray(self.anchor_index) == WORLD
+
+    @property
+    def gps_edges(self) -> np.ndarray:
+        """(Na,) bool: drones with a virtual GPS edge (world anchors and ``gps`` drones)."""
+        if self.gps is None:
+            return self.world_anchored
+        return self.world_anchored | np.asarray(self.gps, dtype=bool)
+
+    def with_gps(self, mask: np.ndarray | None) -> AnchoredReferences:
+        """Same references with the GPS-rendezvous mask (Na,) bool replaced."""
+        return replace(self, gps=None if mask is None else np.asarray(mask, dtype=bool))
 
     def anchor_positions(self, target_positions: np.ndarray) -> np.ndarray:
         """(Na, d) anchor of every drone given target positions (Nb, d), metres."""

@@ -206,7 +206,7 @@ class InnerLoop:
         """(Na,) float: 1 for drones with a virtual GPS edge, else 0."""
         if self.config.track_gps:
             return np.ones(references.n_drones)
-        return references.world_anchored.astype(float)
+        return references.gps_edges.astype(float)
 
     def graph(self, state: WorldState, references: AnchoredReferences) -> RadiusGraph:
         """The radius graph (with virtual anchor edges) of ``state``."""

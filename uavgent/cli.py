@@ -1,0 +1,143 @@
+"""Command line: ``uavgent scenarios | run | parse``."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated
+
+import numpy as np
+import typer
+from rich.console import Console
+from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.table import Table
+
+app = typer.Typer(add_completion=False, no_args_is_help=True,
+                  help="Language-guided distributed control of drone swarms (UAVgent).")
+console = Console()
+err_console = Console(stderr=True)
+
+
+@app.command()
+def scenarios() -> None:
+    """List the built-in scenarios."""
+    from uavgent.scenario import builtin_scenarios, load_scenario
+
+    table = Table(title="Built-in scenarios")
+    table.add_column("name")
+    table.add_column("drones", justify="right")
+    table.add_column("targets", justify="right")
+    table.add_column("duration (s)", justify="right")
+    table.add_column("commands")
+    for name in sorted(builtin_scenarios()):
+        sc = load_scenario(name)
+        table.add_row(name, str(sc.n_drones), str(sc.targets.n_targets), f"{sc.duration:g}",
+                      " | ".join(c.text for c in sc.commands))
+    console.print(table)
+
+
+def _region_outline(scenario, result) -> np.ndarray | None:
+    for ev in result.events.of_kind("interpretation"):
+        region = ev.data["intent"].get("search_region")
+        if region:
+            if region.get("kind") == "polygon":
+                return np.asarray(region["vertices"], dtype=float)
+            x0, y0, x1, y1 = region["xmin"], region["ymin"], region["xmax"], region["ymax"]
+            return np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], dtype=float)
+    return None
+
+
+@app.command()
+def run(
+    scenario: Annotated[str, typer.Argument(help="built-in name or path to a TOML file")],
+    out: Annotated[Path | None, typer.Option(help="output directory")] = None,
+    seed: Annotated[int | None, typer.Option(help="override the scenario's seed")] = None,
+    snapshots: Annotated[bool, typer.Option(help="write PNG snapshots")] = True,
+) -> None:
+    """Run a scenario and write metrics.json, events.jsonl, trajectory.npz and snapshots."""
+    from uavgent.events import EventLog
+    from uavgent.mission import Mission
+    from uavgent.scenario import ScenarioError, load_scenario
+
+    try:
+        sc = load_scenario(scenario, seed=seed)
+    except ScenarioError as exc:
+        err_console.print(f"[red]error:[/red] {exc}")
+        raise typer.Exit(2) from exc
+    out = out or Path("runs") / sc.name
+    out.mkdir(parents=True, exist_ok=True)
+    events = EventLog(out / "events.jsonl")
+    mission = Mission(sc, events=events)
+    with Progress(TextColumn(f"[bold]{sc.name}[/bold]"), BarColumn(),
+                  TextColumn("{task.percentage:>3.0f}%"), TimeElapsedColumn(),
+                  console=console, transient=True) as bar:
+        task = bar.add_task("run", total=1.0)
+        result = mission.run(progress=lambda f: bar.update(task, completed=f))
+    events.close()
+    (out / "metrics.json").write_text(json.dumps(result.metrics, indent=2))
+    np.savez_compressed(out / "trajectory.npz", times=result.times,
+                        drone_positions=result.drone_positions,
+                        target_positions=result.target_positions, labels=result.labels,
+                        target_names=np.asarray(sc.targets.names))
+    pngs = []
+    if snapshots:
+        from uavgent.plotting import save_snapshots
+
+        pngs = save_snapshots(result, out, sc.targets.names, _region_outline(sc, result))
+    _print_summary(result.metrics)
+    for ev in result.events.of_kind("command_rejected"):
+        err_console.print(f"[yellow]rejected command[/yellow] at t={ev.t:.1f} s: "
+                          f"{ev.data['reason']}")
+    console.print(f"results in [bold]{out}[/bold]: metrics.json, events.jsonl, trajectory.npz"
+                  + (f", {len(pngs)} snapshots" if pngs else ""))
+
+
+def _print_summary(m: dict) -> None:
+    console.print(f"[bold]{m['scenario']}[/bold] seed {m['seed']}: {m['drones']} drones, "
+                  f"{m['sim_duration_s']:.0f} s simulated in {m['wall_time_s']:.1f} s; "
+                  f"{m['checks']} checks, {m['corrections']} corrections")
+    if m["final"]:
+        t = Table()
+        for col in ("targets", "formation", "size", "RMSE (m)", "centroid err (m)"):
+            t.add_column(col)
+        for g in m["final"]:
+            t.add_row(",".join(g["targets"]) or "-", g["formation"], str(g["size"]),
+                      f"{g['formation_rmse_m']:.3f}", f"{g['centroid_error_m']:.3f}")
+        console.print(t)
+    if "search" in m:
+        s = m["search"]
+        console.print(f"search: detected={s['detected']} at {s['time_to_detection_s']} s, "
+                      f"{s['waypoint_reassignments']} waypoint reassignments, "
+                      f"{s['expansions']} expansions")
+
+
+@app.command()
+def parse(
+    text: Annotated[str, typer.Argument(help="the operator's command")],
+    scenario: Annotated[str | None, typer.Option(help="ground names on this scenario")] = None,
+) -> None:
+    """Interpret a command and print the intent as JSON."""
+    from uavgent.intent import IntentError, InterpretContext
+    from uavgent.interpreter import RuleInterpreter
+    from uavgent.scenario import ScenarioError, load_scenario
+
+    if scenario is not None:
+        try:
+            sc = load_scenario(scenario)
+        except ScenarioError as exc:
+            err_console.print(f"[red]error:[/red] {exc}")
+            raise typer.Exit(2) from exc
+        ctx = InterpretContext(target_names=sc.targets.names, target_labels=sc.target_labels,
+                               n_drones=sc.n_drones, regions=dict(sc.regions))
+    else:
+        ctx = InterpretContext(target_names=("car1", "car2", "car3"), n_drones=24)
+    try:
+        intent = RuleInterpreter().interpret(text, ctx)
+    except IntentError as exc:
+        err_console.print(f"[red]cannot interpret:[/red] {exc}")
+        raise typer.Exit(1) from exc
+    console.print_json(intent.model_dump_json())
+
+
+if __name__ == "__main__":  # pragma: no cover
+    app()

@@ -1,0 +1,83 @@
+"""Event log: every command, interpretation, check, decision and reason, with its sim time.
+
+Nothing the operator said is lost: the log is append-only and written as JSON lines.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = ["Event", "EventLog"]
+
+
+def _jsonable(value: Any) -> Any:
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, dict):
+        return {str(k): _jsonable(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_jsonable(v) for v in value]
+    if isinstance(value, float) and not np.isfinite(value):
+        return None
+    return value
+
+
+@dataclass(frozen=True)
+class Event:
+    """One log entry: sim time ``t`` (s), wall-clock time (s since epoch), kind and data."""
+
+    t: float
+    kind: str
+    data: dict[str, Any]
+    wall_time: float = field(default_factory=time.time)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"t": round(self.t, 6), "wall_time": self.wall_time, "kind": self.kind,
+                **_jsonable(self.data)}
+
+
+class EventLog:
+    """Append-only list of :class:`Event`, optionally mirrored to a JSONL file as it grows."""
+
+    def __init__(self, path: str | Path | None = None) -> None:
+        self.events: list[Event] = []
+        self._file = open(path, "w", encoding="utf-8") if path is not None else None  # noqa: SIM115
+
+    def record(self, t: float, kind: str, **data: Any) -> Event:
+        """Append an event of ``kind`` at sim time ``t`` (s)."""
+        ev = Event(float(t), kind, data)
+        self.events.append(ev)
+        if self._file is not None:
+            self._file.write(json.dumps(ev.to_dict()) + "\n")
+            self._file.flush()
+        return ev
+
+    def of_kind(self, *kinds: str) -> list[Event]:
+        """Events whose kind is one of ``kinds``."""
+        return [e for e in self.events if e.kind in kinds]
+
+    def __iter__(self) -> Iterator[Event]:
+        return iter(self.events)
+
+    def __len__(self) -> int:
+        return len(self.events)
+
+    def write(self, path: str | Path) -> None:
+        """Write all events to ``path`` as JSON lines."""
+        with open(path, "w", encoding="utf-8") as f:
+            for e in self.events:
+                f.write(json.dumps(e.to_dict()) + "\n")
+
+    def close(self) -> None:
+        if self._file is not None:
+            self._file.close()
+            self._file = None

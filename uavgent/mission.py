@@ -1,0 +1,463 @@
+"""A mission run: the three layers on their time scales over one scenario.
+
+Outer layer: operator commands from the scenario timeline are interpreted into an
+:class:`~uavgent.intent.Intent` when they are due.  Middle layer: the supervisor checks the
+swarm every Δt and corrects it.  Inner layer: the distributed controller runs every step,
+with local re-anchoring between checks.  Everything is logged with its sim time.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from uavgent.events import EventLog
+from uavgent.graph import is_anchored
+from uavgent.intent import Intent, IntentError, InterpretContext
+from uavgent.interpreter import Interpreter, RuleInterpreter
+from uavgent.metrics import (
+    centroid_error,
+    circle_radius_error,
+    formation_error,
+    min_separation,
+    spacing_cv,
+)
+from uavgent.references import AnchoredReferences
+from uavgent.scenario import Scenario
+from uavgent.search import SearchPlanner
+from uavgent.supervisor import (
+    Decision,
+    Observation,
+    Plan,
+    RuleVerifier,
+    Verifier,
+    build_plan,
+    cluster_targets,
+    hold_plan,
+    local_reassignment,
+    rally_plan,
+    tracked_targets,
+    world_plan,
+)
+from uavgent.world import InnerLoop, WorldState
+
+__all__ = ["Mission", "RunResult"]
+
+FORMED_TOLERANCE = 0.25
+"""A group is *formed* when its formation RMSE is under this many spacings."""
+
+
+@dataclass
+class RunResult:
+    """Everything a run produced (arrays in metres and seconds)."""
+
+    scenario: str
+    seed: int
+    times: np.ndarray
+    drone_positions: np.ndarray
+    target_positions: np.ndarray
+    labels: np.ndarray
+    events: EventLog
+    metrics: dict
+    moments: list[tuple[str, float]] = field(default_factory=list)
+
+
+class Mission:
+    """Runs one scenario end to end.
+
+    Parameters
+    ----------
+    scenario : Scenario
+    interpreter : Interpreter, optional
+        Outer layer; the embedded :class:`RuleInterpreter` by default.
+    verifier : Verifier, optional
+        Middle-layer check; the embedded :class:`RuleVerifier` by default.
+    events : EventLog, optional
+    """
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        interpreter: Interpreter | None = None,
+        verifier: Verifier | None = None,
+        events: EventLog | None = None,
+    ) -> None:
+        self.scenario = scenario
+        self.interpreter = interpreter or RuleInterpreter()
+        self.verifier = verifier or RuleVerifier(scenario.supervisor)
+        self.events = events if events is not None else EventLog()
+        self.rng = np.random.default_rng([scenario.seed, 11])
+        self.loop = InnerLoop(scenario.inner, scenario.targets, scenario.disturbance)
+        self.names = scenario.targets.names
+        self.intent: Intent | None = None
+        self.plan: Plan | None = None
+        p0 = scenario.drone_start
+        self.refs = AnchoredReferences.world(p0)
+        self.clusters: tuple[tuple[int, ...], ...] = ()
+        self.last_structure_change = -np.inf
+        self.planner: SearchPlanner | None = None
+        self.detected: dict | None = None
+        self.checks = 0
+        self.corrections = 0
+        self.coverage: list[list[float]] = []
+        self.moments: list[tuple[str, float]] = [("start", 0.0)]
+        self._awaiting: str | None = None
+        self._split_seen = False
+        self._next_scan = 0.0
+
+    # -- outer layer ---------------------------------------------------------------------
+    def context(self) -> InterpretContext:
+        """What the interpreter may ground words on."""
+        sc = self.scenario
+        band = sc.inner.limits.altitude_band or (2.0, 120.0)
+        groups = tuple(tuple(self.names[t] for t in c) for c in self.clusters)
+        return InterpretContext(
+            target_names=self.names,
+            target_labels=dict(sc.target_labels),
+            n_drones=sc.n_drones,
+            regions=dict(sc.regions),
+            current_groups=groups,
+            altitude_band=tuple(band),
+        )
+
+    def command(self, state: WorldState, text: str) -> bool:
+        """Interpret and apply an operator command; False when it was rejected."""
+        t = state.t
+        self.events.record(t, "command", text=text)
+        try:
+            intent = self.interpreter.interpret(text, self.context(), self.intent)
+        except IntentError as exc:
+            self.events.record(t, "command_rejected", text=text, reason=str(exc),
+                               words=list(getattr(exc, "words", [])))
+            return False
+        self.events.record(t, "interpretation", source=getattr(self.interpreter, "name", "?"),
+                           intent=intent.model_dump(mode="json"))
+        fresh = self.intent is None or intent.mode != self.intent.mode
+        self.intent = intent
+        if fresh:
+            self.clusters = ()
+        self._replan(state, reason=f"command: {text}")
+        self._awaiting = "formed" if len(self.moments) == 1 else "reformed"
+        return True
+
+    # -- middle layer --------------------------------------------------------------------
+    def _replan(self, state: WorldState, reason: str, clusters=None) -> None:
+        intent = self.intent
+        assert intent is not None
+        p, q = state.drone_positions, state.target_positions
+        sup = self.scenario.supervisor
+        if intent.mode == "track":
+            if clusters is None:
+                clusters = cluster_targets(q, self.clusters, tracked_targets(intent, self.names),
+                                           sup.split_distance, sup.merge_distance)
+            if clusters != self.clusters:
+                if self.clusters:
+                    kind = "split" if len(clusters) > len(self.clusters) else "merge"
+                    self.events.record(state.t, kind, before=self._named(self.clusters),
+                                       after=self._named(clusters))
+                self.last_structure_change = state.t
+                self.clusters = clusters
+            self.plan = build_plan(intent, self.clusters, p, q, self.names, sup)
+        elif intent.mode == "stationary":
+            if intent.hold_position and self.plan is not None:
+                self.plan = hold_plan(self.plan, q)
+            else:
+                centre = p.mean(axis=0)
+                shape = (intent.groups[0].formation if intent.groups else None) or \
+                    intent.formation
+                self.plan = world_plan(intent, centre, shape, p, sup)
+            self.clusters = ()
+        else:
+            if self.detected is not None:
+                self.plan = rally_plan(intent, self.detected["location"], p, sup)
+            else:
+                self._start_search(state)
+                return
+        self.refs = self.plan.references
+        self._rendezvous(state)
+        self.events.record(state.t, "plan", reason=reason, groups=self._group_summary())
+
+    def _rendezvous(self, state: WorldState) -> None:
+        """GPS edge for tracking drones that observe no target, directly or via neighbours.
+
+        The supervisor broadcasts target estimates; a drone whose component of the radius
+        graph holds no target would otherwise have no anchor (``E_a E_a^T`` singular) and
+        never reach its group.  Re-evaluated at every check.
+        """
+        if self.intent is None or self.intent.mode != "track":
+            return
+        base = self.refs.with_gps(None)
+        lost = ~is_anchored(self.loop.graph(state, base))
+        before = self.refs.gps
+        self.refs = base.with_gps(lost if lost.any() else None)
+        was = np.flatnonzero(before) if before is not None else np.zeros(0, dtype=int)
+        now = np.flatnonzero(lost)
+        if not np.array_equal(was, now):
+            self.events.record(state.t, "rendezvous", drones=now.tolist(),
+                               reason="observe no target: guided by broadcast target estimate")
+
+    def _start_search(self, state: WorldState) -> None:
+        intent = self.intent
+        alt = intent.altitude if intent.altitude is not None else \
+            self.scenario.supervisor.default_altitude
+        self.planner = SearchPlanner(intent.search_region, self.scenario.n_drones, alt,
+                                     self.scenario.search, self.rng)
+        wps = self.planner.assign(np.arange(self.scenario.n_drones), state.drone_positions)
+        self._set_waypoint_refs(np.arange(self.scenario.n_drones))
+        self.plan = None
+        self.events.record(state.t, "search_started", cells=len(self.planner.cells),
+                           footprint_m=round(self.planner.footprint, 2),
+                           waypoints=np.round(wps, 2))
+
+    def _set_waypoint_refs(self, drones: np.ndarray) -> None:
+        wp = self.planner.waypoints
+        pts = np.array(self.refs.world_points, copy=True)
+        if not np.all(self.refs.world_anchored):
+            pts = self.refs.positions(np.zeros((len(self.names), 3)))
+        pts[drones, :2] = wp[drones]
+        pts[drones, 2] = self.planner.altitude
+        self.refs = AnchoredReferences.world(pts)
+
+    def _named(self, clusters) -> list[list[str]]:
+        return [[self.names[t] for t in c] for c in clusters]
+
+    def _group_summary(self) -> list[dict]:
+        if self.plan is None:
+            return []
+        return [
+            {"targets": [self.names[t] for t in g.targets], "formation": g.formation,
+             "size": int(g.drones.size)}
+            for g in self.plan.groups
+        ]
+
+    def check(self, state: WorldState) -> Decision | None:
+        """One supervision check at ``state.t`` (paper eq. 3)."""
+        if self.intent is None:
+            return None
+        self.checks += 1
+        t = state.t
+        intent = self.intent
+        sup = self.scenario.supervisor
+        if intent.mode == "search" and self.detected is None:
+            return self._check_search(state)
+        clusters = self.clusters
+        if intent.mode == "track":
+            clusters = cluster_targets(state.target_positions, self.clusters,
+                                       tracked_targets(intent, self.names),
+                                       sup.split_distance, sup.merge_distance)
+            wait = sup.cooldown - (t - self.last_structure_change)
+            if clusters != self.clusters and wait > 0:
+                d = Decision(False, f"regrouping {self._named(self.clusters)} -> "
+                             f"{self._named(clusters)} deferred: cooldown {wait:.1f} s left",
+                             {"clusters": self._named(clusters)})
+                self.events.record(t, "check", decision="consistent", reason=d.reason,
+                                   source="rules", findings=d.findings)
+                return d
+        obs = Observation(t, state.drone_positions, state.target_positions, self.names,
+                          self.refs)
+        decision = self.verifier.verify(intent, self.plan, obs, clusters)
+        self.events.record(t, "check", decision="correct" if decision.correct else
+                           "consistent", reason=decision.reason, source=decision.source,
+                           findings=decision.findings)
+        if decision.correct:
+            self.corrections += 1
+            if self._split_seen and not any(m[0] == "after-split" for m in self.moments):
+                self.moments.append(("after-split", t))
+            self._replan(state, reason=f"correction: {decision.reason}", clusters=clusters
+                         if intent.mode == "track" else None)
+            self.events.record(t, "correction", reason=decision.reason,
+                               groups=self._group_summary())
+            if self._awaiting is None:
+                self._awaiting = "corrected"
+        else:
+            self._rendezvous(state)
+            rmse = decision.findings.get("formation_rmse_m", [])
+            if self._awaiting and rmse and max(rmse) < FORMED_TOLERANCE * intent.spacing:
+                self.moments.append((self._awaiting, t))
+                self.events.record(t, "formed", moment=self._awaiting, rmse_m=rmse)
+                self._awaiting = None
+        return decision
+
+    def _check_search(self, state: WorldState) -> Decision:
+        pl = self.planner
+        t = state.t
+        self.coverage.append([round(t, 3), round(pl.fraction_cleared, 4)])
+        if pl.region_cleared:
+            if pl.expand():
+                self._set_waypoint_refs_all(state)
+                reason = (f"region cleared without detection: expanded x"
+                          f"{self.scenario.search.expansion_factor} to "
+                          f"{[round(v, 1) for v in pl.region.bounds()]}")
+                self.corrections += 1
+                self.moments.append(("expanded", t))
+                self.events.record(t, "region_expanded", reason=reason,
+                                   bounds=list(pl.region.bounds()), cells=len(pl.cells))
+                d = Decision(True, reason, {"fraction_cleared": pl.fraction_cleared})
+            else:
+                d = Decision(False, "region cleared, no expansion left: holding",
+                             {"fraction_cleared": 1.0})
+        else:
+            d = Decision(False, f"search progressing: {100 * pl.fraction_cleared:.0f}% cleared",
+                         {"fraction_cleared": pl.fraction_cleared})
+        self.events.record(t, "check", decision="correct" if d.correct else "consistent",
+                           reason=d.reason, source="rules", findings=d.findings)
+        return d
+
+    def _set_waypoint_refs_all(self, state: WorldState) -> None:
+        drones = np.arange(self.scenario.n_drones)
+        self.planner.assign(drones, state.drone_positions)
+        self._set_waypoint_refs(drones)
+
+    # -- between checks --------------------------------------------------------------------
+    def _between_checks(self, state: WorldState) -> None:
+        intent = self.intent
+        if intent is None:
+            return
+        if intent.mode == "track":
+            sup = self.scenario.supervisor
+            max_off = 3.0 * intent.spacing
+            refs, moves = local_reassignment(self.refs, state.drone_positions,
+                                             state.target_positions, self.scenario.inner.radius,
+                                             sup.split_distance, max_off)
+            if moves:
+                self.refs = refs
+                self._split_seen = True
+                self.events.record(state.t, "local_reassignment", moves=[
+                    {"drone": d, "from": [self.names[t] for t in s], "to": self.names[g]}
+                    for d, s, g in moves])
+        elif intent.mode == "search" and self.detected is None and self.planner is not None:
+            self._search_step(state)
+
+    def _search_step(self, state: WorldState) -> None:
+        pl = self.planner
+        p = state.drone_positions
+        pl.update_coverage(p)
+        done = np.flatnonzero(pl.arrived(p))
+        if done.size:
+            for i in done:
+                self.events.record(state.t, "clear", drone=int(i),
+                                   waypoint=np.round(pl.waypoints[i], 2))
+            pl.assign(done, p)
+            pl.reassignments += int(done.size)
+            self._set_waypoint_refs(done)
+        if state.t + 1e-9 >= self._next_scan:
+            self._next_scan = state.t + self.scenario.search.scan_period
+            for k, _ in enumerate(self.names):
+                hits = pl.scan(p, state.target_positions[k])
+                if hits.size:
+                    loc = state.target_positions[k].copy()
+                    self.detected = {"t": state.t, "drone": int(hits[0]), "target": self.names[k],
+                                     "location": loc}
+                    self.events.record(state.t, "detection", drone=int(hits[0]),
+                                       target=self.names[k], location=np.round(loc, 2))
+                    self.moments.append(("detection", state.t))
+                    self._replan(state, reason=f"detection of {self.names[k]}: rally")
+                    self._awaiting = "encircled"
+                    break
+
+    # -- the run -----------------------------------------------------------------------------
+    def run(self, progress: Callable[[float], None] | None = None) -> RunResult:
+        """Run the scenario to its end; ``progress(fraction)`` is called as it goes."""
+        sc = self.scenario
+        wall0 = time.perf_counter()
+        state = WorldState(0.0, sc.drone_start, sc.targets.positions(0.0))
+        dt = sc.inner.dt
+        n_steps = int(round(sc.duration / dt))
+        check_every = max(1, int(round(sc.supervisor.check_period / dt)))
+        record_every = max(1, int(round(sc.record_period / dt)))
+        cmds = list(sc.commands)
+        times, ps, qs, labels = [], [], [], []
+        self.events.record(0.0, "start", scenario=sc.name, seed=sc.seed, drones=sc.n_drones,
+                           targets=list(self.names))
+        for k in range(n_steps + 1):
+            while cmds and cmds[0].t <= state.t + 1e-9:
+                self.command(state, cmds.pop(0).text)
+            if k > 0:
+                self._between_checks(state)
+                if k % check_every == 0:
+                    self.check(state)
+            if k % record_every == 0 or k == n_steps:
+                times.append(state.t)
+                ps.append(state.drone_positions.copy())
+                qs.append(state.target_positions.copy())
+                labels.append(self.labels())
+            if k == n_steps:
+                break
+            state = self.loop.step(state, self.refs)
+            if progress is not None and k % 50 == 0:
+                progress(k / n_steps)
+        self.moments.append(("end", state.t))
+        wall = time.perf_counter() - wall0
+        metrics = self.final_metrics(state, wall, np.asarray(ps))
+        self.events.record(state.t, "end", metrics=metrics)
+        return RunResult(sc.name, sc.seed, np.asarray(times), np.asarray(ps), np.asarray(qs),
+                         np.asarray(labels), self.events, metrics, self.moments)
+
+    def labels(self) -> np.ndarray:
+        """(Na,) colour label of each drone: the first target of its anchor, else its group."""
+        idx = np.asarray(self.refs.anchor_index)
+        out = np.full(idx.size, -1, dtype=np.int64)
+        for s, members in enumerate(self.refs.anchor_sets):
+            out[idx == s] = members[0] if len(members) == 1 else 100 + s
+        if self.plan is not None and np.all(idx < 0):
+            out = self.plan.group_of_drone()
+        return out
+
+    def final_metrics(self, state: WorldState, wall: float, traj: np.ndarray) -> dict:
+        """The run's reported outputs (see README)."""
+        sc = self.scenario
+        p, q = state.drone_positions, state.target_positions
+        groups = []
+        if self.plan is not None:
+            pr = self.refs.positions(q)
+            for g in self.plan.groups:
+                if g.drones.size == 0:
+                    continue
+                fe = formation_error(p[g.drones], g.template, shape_only=True)
+                anchor = (pr[g.drones] - g.template).mean(axis=0)
+                slots_centre = anchor + g.template.mean(axis=0)
+                groups.append({
+                    "targets": [self.names[t] for t in g.targets],
+                    "formation": g.formation,
+                    "size": int(g.drones.size),
+                    "formation_rmse_m": round(fe.rms, 4),
+                    "formation_max_m": round(fe.max, 4),
+                    "centroid_error_m": round(centroid_error(p[g.drones], slots_centre), 4),
+                })
+        min_sep = min(float(min_separation(f)) for f in traj) if len(traj) else float("inf")
+        out = {
+            "scenario": sc.name,
+            "seed": sc.seed,
+            "drones": sc.n_drones,
+            "sim_duration_s": round(state.t, 3),
+            "wall_time_s": round(wall, 3),
+            "checks": self.checks,
+            "corrections": self.corrections,
+            "commands": len(sc.commands),
+            "rejected_commands": len(self.events.of_kind("command_rejected")),
+            "mode": self.intent.mode if self.intent else None,
+            "final": groups,
+            "min_separation_m": round(min_sep, 4),
+            "final_min_separation_m": round(float(min_separation(p)), 4),
+            "moments": [[name, round(t, 3)] for name, t in self.moments],
+        }
+        if self.planner is not None:
+            search = {
+                "detected": self.detected is not None,
+                "time_to_detection_s": round(self.detected["t"], 3) if self.detected else None,
+                "waypoint_reassignments": self.planner.reassignments,
+                "expansions": self.planner.expansions,
+                "coverage": self.coverage,
+            }
+            if self.detected is not None and self.plan is not None:
+                g = self.plan.groups[0]
+                if g.formation == "circle":
+                    radius = float(np.linalg.norm(g.template[:, :2], axis=1).mean())
+                    rms, mx = circle_radius_error(p, self.detected["location"], radius)
+                    search.update(radius_error_m=round(rms, 4), radius_error_max_m=round(mx, 4))
+                search["spacing_cv"] = round(spacing_cv(p), 4)
+            out["search"] = search
+        return out

@@ -1,0 +1,109 @@
+"""Paper-style 3-D snapshots of a run (matplotlib, headless)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+__all__ = ["save_snapshot", "save_snapshots"]
+
+_COLOURS = plt.get_cmap("tab10").colors
+
+
+def _colour(label: int):
+    if label < 0:
+        return (0.2, 0.4, 0.9)
+    return _COLOURS[int(label) % len(_COLOURS)]
+
+
+def save_snapshot(
+    path: str | Path,
+    drone_positions: np.ndarray,
+    target_positions: np.ndarray,
+    labels: np.ndarray,
+    title: str,
+    *,
+    target_names: tuple[str, ...] = (),
+    region_outline: np.ndarray | None = None,
+    focus: np.ndarray | None = None,
+    half_width: float | None = None,
+) -> Path:
+    """Write one 3-D snapshot PNG.
+
+    Parameters
+    ----------
+    drone_positions : (Na, 3) float, metres
+    target_positions : (Nb, 3) float, metres
+    labels : (Na,) int
+        Colour label per drone (the target a drone follows).
+    region_outline : (K, 2) float, metres, optional
+        Closed outline of the search region to draw on the ground.
+    focus : (3,) float, optional
+        Centre of the view; the swarm centroid by default.
+    half_width : float, optional
+        Half width of the view (m); fitted to drones and targets by default.
+    """
+    fig = plt.figure(figsize=(6.4, 5.2), dpi=110)
+    ax = fig.add_subplot(projection="3d")
+    p = np.asarray(drone_positions)
+    q = np.asarray(target_positions)
+    cols = [_colour(int(lab)) for lab in labels]
+    ax.scatter(p[:, 0], p[:, 1], p[:, 2], c=cols, s=22, depthshade=False, label="drones")
+    for k in range(q.shape[0]):
+        name = target_names[k] if k < len(target_names) else f"target{k + 1}"
+        person = "person" in name
+        ax.scatter(q[k, 0], q[k, 1], q[k, 2], marker="o" if person else "s", s=60,
+                   c=[(0.1, 0.7, 0.2)] if person else [_colour(k)], edgecolors="k")
+        ax.text(q[k, 0], q[k, 1], q[k, 2] - 1.5, name, fontsize=7)
+    if region_outline is not None:
+        o = np.vstack([region_outline, region_outline[:1]])
+        ax.plot(o[:, 0], o[:, 1], np.zeros(len(o)), color=(0.1, 0.5, 0.1), lw=1.0)
+    pts = np.vstack([p, q]) if q.size else p
+    centre = pts.mean(axis=0) if focus is None else np.asarray(focus)
+    hw = half_width or max(8.0, 0.55 * float(np.ptp(pts[:, :2], axis=0).max()) + 3.0)
+    ax.set_xlim(centre[0] - hw, centre[0] + hw)
+    ax.set_ylim(centre[1] - hw, centre[1] + hw)
+    ax.set_zlim(0.0, max(15.0, float(p[:, 2].max()) + 3.0))
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_zlabel("z (m)")
+    ax.set_title(title, fontsize=9)
+    ax.view_init(elev=28, azim=-60)
+    fig.tight_layout()
+    path = Path(path)
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+
+
+def save_snapshots(result, out_dir: str | Path, target_names: tuple[str, ...],
+                   region_outline: np.ndarray | None = None) -> list[Path]:
+    """One PNG per key moment of a :class:`~uavgent.mission.RunResult`, plus per-target views.
+
+    Per-target close-ups are drawn for moments after the swarm split into several groups.
+    """
+    out = Path(out_dir)
+    written = []
+    times = result.times
+    for n, (name, t) in enumerate(result.moments):
+        k = int(np.argmin(np.abs(times - t)))
+        p, q, lab = result.drone_positions[k], result.target_positions[k], result.labels[k]
+        title = f"{result.scenario}: {name} (t = {times[k]:.1f} s)"
+        written.append(save_snapshot(out / f"{n:02d}_{name}.png", p, q, lab, title,
+                                     target_names=target_names, region_outline=region_outline))
+        groups = sorted({int(v) for v in lab if 0 <= v < q.shape[0]})
+        if len(groups) > 1 and name not in ("start",):
+            for g in groups:
+                tn = target_names[g] if g < len(target_names) else str(g)
+                written.append(save_snapshot(
+                    out / f"{n:02d}_{name}_{tn}.png", p, q, lab,
+                    f"{result.scenario}: {name}, {tn} (t = {times[k]:.1f} s)",
+                    target_names=target_names, focus=q[g] + np.array([0, 0, 5.0]),
+                    half_width=12.0,
+                ))
+    return written

@@ -1,0 +1,211 @@
+"""Range-limited target search (paper §3.2): waypoints, coverage, detection, expansion.
+
+The region is covered by square cells inscribed in a drone's sensing footprint (the disc on
+the ground within the sensing radius at the search altitude), so a drone passing over a cell
+centre clears the whole cell.  The *coverage* strategy gives each drone a strip of the region
+and sends it to the nearest uncleared cell of its strip (then of anywhere), unvisited cells
+first; the *random* strategy draws uniform waypoints in the region, the paper's baseline.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+from scipy.spatial import cKDTree
+
+__all__ = ["SearchConfig", "SearchPlanner", "footprint_radius"]
+
+Strategy = Literal["coverage", "random"]
+
+
+@dataclass(frozen=True)
+class SearchConfig:
+    """Search settings.
+
+    Attributes
+    ----------
+    sensing_radius : float
+        3-D detection range of a drone's sensor (m).
+    detect_probability : float
+        Probability that one scan of a person within range detects them (canopy).
+    scan_period : float
+        Time between scans (s).
+    arrival_tolerance : float
+        Distance to its waypoint at which a drone has arrived (m).
+    strategy : {"coverage", "random"}
+    expansion_factor : float
+        Linear scale applied to the region, about its centroid, when it is cleared.
+    max_expansions : int
+    """
+
+    sensing_radius: float = 15.0
+    detect_probability: float = 1.0
+    scan_period: float = 0.5
+    arrival_tolerance: float = 1.5
+    strategy: Strategy = "coverage"
+    expansion_factor: float = 1.8
+    max_expansions: int = 3
+
+    def __post_init__(self) -> None:
+        if not (self.sensing_radius > 0 and math.isfinite(self.sensing_radius)):
+            raise ValueError(f"sensing_radius must be > 0 m, got {self.sensing_radius}")
+        if not (0 < self.detect_probability <= 1):
+            raise ValueError(f"detect_probability must be in (0, 1], got {self.detect_probability}")
+        if self.strategy not in ("coverage", "random"):
+            raise ValueError(f"search strategy must be coverage or random, got {self.strategy!r}")
+        if not self.expansion_factor > 1:
+            raise ValueError(f"expansion_factor must be > 1, got {self.expansion_factor}")
+
+
+def footprint_radius(sensing_radius: float, height: float) -> float:
+    """Ground radius (m) seen from ``height`` m with a 3-D ``sensing_radius`` (m)."""
+    if height >= sensing_radius:
+        raise ValueError(
+            f"search altitude {height:.1f} m is at or above the sensing radius "
+            f"{sensing_radius:.1f} m: nothing on the ground can be detected"
+        )
+    return math.sqrt(sensing_radius**2 - height**2)
+
+
+class SearchPlanner:
+    """Waypoints and coverage bookkeeping over a search region.
+
+    Parameters
+    ----------
+    region : object with ``contains(points (N, 2)) -> (N,) bool`` and ``bounds()``
+        ``(xmin, ymin, xmax, ymax)`` in metres, and ``expanded(factor)``.
+    n_drones : int
+    altitude : float
+        Search altitude above the ground (m).
+    config : SearchConfig
+    rng : numpy.random.Generator
+        Used by the random strategy and for detections.
+    """
+
+    def __init__(self, region, n_drones: int, altitude: float, config: SearchConfig,
+                 rng: np.random.Generator) -> None:
+        self.config = config
+        self.altitude = float(altitude)
+        self.footprint = footprint_radius(config.sensing_radius, self.altitude)
+        self.rng = rng
+        self.n_drones = n_drones
+        self.waypoints = np.full((n_drones, 2), np.nan)
+        self.reassignments = 0
+        self.expansions = 0
+        self._set_region(region, previous=None)
+
+    # -- region and cells ----------------------------------------------------------------
+    def _set_region(self, region, previous) -> None:
+        self.region = region
+        cell = self.footprint * math.sqrt(2.0)
+        xmin, ymin, xmax, ymax = region.bounds()
+        xs = np.arange(xmin + cell / 2, xmax, cell)
+        ys = np.arange(ymin + cell / 2, ymax, cell)
+        if xs.size == 0:
+            xs = np.array([(xmin + xmax) / 2])
+        if ys.size == 0:
+            ys = np.array([(ymin + ymax) / 2])
+        gx, gy = np.meshgrid(xs, ys, indexing="ij")
+        centres = np.column_stack([gx.ravel(), gy.ravel()])
+        inside = np.asarray(region.contains(centres), dtype=bool)
+        if not inside.any():
+            centres = np.array([[(xmin + xmax) / 2, (ymin + ymax) / 2]])
+            inside = np.array([True])
+        self.cells = centres[inside]
+        self._tree = cKDTree(self.cells)
+        self.cleared = np.zeros(len(self.cells), dtype=bool)
+        if previous is not None:
+            self.cleared |= np.asarray(previous.contains(self.cells), dtype=bool)
+        self.strip = self._strips()
+        self.waypoints[:] = np.nan
+
+    def _strips(self) -> np.ndarray:
+        """(C,) strip index of each cell: equal-count strips along the longer axis."""
+        xmin, ymin, xmax, ymax = self.region.bounds()
+        axis = 0 if (xmax - xmin) >= (ymax - ymin) else 1
+        order = np.argsort(self.cells[:, axis], kind="stable")
+        strip = np.empty(len(self.cells), dtype=np.int64)
+        strip[order] = np.arange(len(self.cells)) * self.n_drones // max(len(self.cells), 1)
+        return strip
+
+    def expand(self) -> bool:
+        """Grow the region by ``expansion_factor``; False when no expansion is left."""
+        if self.expansions >= self.config.max_expansions:
+            return False
+        old = self.region
+        self.expansions += 1
+        self._set_region(old.expanded(self.config.expansion_factor), previous=old)
+        return True
+
+    @property
+    def fraction_cleared(self) -> float:
+        return float(self.cleared.mean()) if self.cleared.size else 1.0
+
+    @property
+    def region_cleared(self) -> bool:
+        return bool(self.cleared.all())
+
+    # -- per-step updates ----------------------------------------------------------------
+    def update_coverage(self, drone_positions: np.ndarray) -> None:
+        """Mark cells within the footprint of any drone (positions (Na, 3) m) as cleared."""
+        hits = self._tree.query_ball_point(drone_positions[:, :2], self.footprint)
+        for h in hits:
+            if h:
+                self.cleared[h] = True
+
+    def arrived(self, drone_positions: np.ndarray) -> np.ndarray:
+        """(Na,) bool: drones within the arrival tolerance of their waypoint (or without one)."""
+        d = np.linalg.norm(drone_positions[:, :2] - self.waypoints, axis=1)
+        return np.isnan(d) | (d <= self.config.arrival_tolerance)
+
+    def assign(self, drones: np.ndarray, drone_positions: np.ndarray) -> np.ndarray:
+        """Give each drone in ``drones`` a new waypoint; returns their waypoints (k, 2) m."""
+        drones = np.asarray(drones, dtype=np.int64)
+        if drones.size == 0:
+            return np.zeros((0, 2))
+        if self.config.strategy == "random":
+            self.waypoints[drones] = self._random_points(drones.size)
+            return self.waypoints[drones]
+        taken = self._tree.query(self.waypoints[~np.isnan(self.waypoints[:, 0])])[1] \
+            if np.any(~np.isnan(self.waypoints[:, 0])) else np.zeros(0, dtype=np.int64)
+        free = ~self.cleared
+        free[np.asarray(taken, dtype=np.int64)] = False
+        if not free.any():
+            free = ~self.cleared
+        if not free.any():
+            self.waypoints[drones] = drone_positions[drones, :2]
+            return self.waypoints[drones]
+        cand = np.flatnonzero(free)
+        # Prefer a drone's own strip; pay a large penalty for cells of other strips.
+        cost = np.linalg.norm(
+            drone_positions[drones, None, :2] - self.cells[None, cand], axis=2
+        )
+        own = self.strip[cand][None, :] == (drones[:, None] % self.n_drones)
+        cost = cost + np.where(own, 0.0, 1e6)
+        if cand.size >= drones.size:
+            rows, cols = linear_sum_assignment(cost)
+            self.waypoints[drones[rows]] = self.cells[cand[cols]]
+        else:
+            self.waypoints[drones] = self.cells[cand[np.argmin(cost, axis=1)]]
+        return self.waypoints[drones]
+
+    def _random_points(self, k: int) -> np.ndarray:
+        xmin, ymin, xmax, ymax = self.region.bounds()
+        out = np.empty((0, 2))
+        while out.shape[0] < k:
+            pts = self.rng.uniform([xmin, ymin], [xmax, ymax], size=(4 * k, 2))
+            out = np.vstack([out, pts[np.asarray(self.region.contains(pts), dtype=bool)]])
+        return out[:k]
+
+    def scan(self, drone_positions: np.ndarray, person: np.ndarray) -> np.ndarray:
+        """Drones (indices) that detect the person (3,) m in this scan."""
+        d = np.linalg.norm(drone_positions - person[None, :], axis=1)
+        in_range = np.flatnonzero(d <= self.config.sensing_radius)
+        if in_range.size == 0:
+            return in_range
+        hit = self.rng.random(in_range.size) < self.config.detect_probability
+        return in_range[hit]

@@ -1,0 +1,816 @@
+"""Closed-form guarantees of the paper (§5 and the appendix), as pure functions.
+
+Conventions
+-----------
+* Positions are stacked as ``(N, d)`` arrays in metres (rows: drones, targets, virtual
+  anchors, in the order of :mod:`uavgent.graph`); edge quantities are ``(m, d)`` arrays whose
+  row ``e`` belongs to incidence column ``e``.  Norms of stacked vectors are Euclidean, i.e. the
+  Frobenius norm of the ``(rows, d)`` array.
+* ``lam`` is the graph eigenvalue ``λ_k`` (dimensionless, eq. lambda_k_def).  The controller
+  ``u_i = k Σ_j ((p_j - p_i) - (p^r_j - p^r_i))`` has gain ``k`` in 1/s (the paper uses
+  ``k = 1``), and every contraction rate in the bounds is ``gain * lam`` in 1/s.  Disturbance
+  levels ``w_bar``, ``nu_bar``, ``d_bar`` are speeds (m/s); errors and tolerances are metres;
+  times and periods are seconds.
+* Every function validates its inputs and raises :class:`ValueError` with a readable message.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+from scipy.sparse.csgraph import connected_components as _cc
+
+from uavgent.graph import RadiusGraph, drone_incidence, incidence_matrix
+
+__all__ = [
+    "HorizonBound",
+    "edge_error",
+    "eta_infinity",
+    "eta_max",
+    "eta_sequence_bound",
+    "horizon_bound",
+    "is_feasible",
+    "iss_bound",
+    "iss_bound_integral",
+    "jump",
+    "lambda_k",
+    "lambda_node",
+    "long_run_bound",
+    "max_checking_period",
+    "mean_wrong_probability",
+    "node_error",
+    "node_iss_bound",
+    "post_jump_bound",
+    "spectral_norm",
+    "stationary_wrong_probability",
+    "w_bar_from_disturbance",
+    "wrong_probability",
+]
+
+#: Default number of rows up to which eigenvalues are computed with dense ``eigvalsh``.
+DENSE_MAX = 500
+
+
+# --------------------------------------------------------------------------------------------
+# validation helpers
+# --------------------------------------------------------------------------------------------
+
+
+def _scalar_or_array(x: np.ndarray) -> float | np.ndarray:
+    x = np.asarray(x, dtype=float)
+    return float(x) if x.ndim == 0 else x
+
+
+def _finite(name: str, x) -> np.ndarray:
+    a = np.asarray(x, dtype=float)
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{name} must be finite, got {x!r}")
+    return a
+
+
+def _positive(name: str, x) -> np.ndarray:
+    a = _finite(name, x)
+    if not np.all(a > 0):
+        raise ValueError(f"{name} must be > 0, got {x!r}")
+    return a
+
+
+def _nonneg(name: str, x) -> np.ndarray:
+    a = np.asarray(x, dtype=float)
+    if not np.all(np.isfinite(a)) or np.any(a < 0):
+        raise ValueError(f"{name} must be a finite number >= 0, got {x!r}")
+    return a
+
+
+def _int_array(name: str, x, minimum: int) -> np.ndarray:
+    a = np.asarray(x, dtype=float)
+    if not np.all(np.isfinite(a)) or np.any(a != np.round(a)) or np.any(a < minimum):
+        raise ValueError(f"{name} must be an integer >= {minimum}, got {x!r}")
+    return a
+
+
+def _prob(name: str, x) -> np.ndarray:
+    a = _finite(name, x)
+    if np.any(a < 0) or np.any(a > 1):
+        raise ValueError(f"{name} must be a probability in [0, 1], got {x!r}")
+    return a
+
+
+def _rate(lam, gain) -> np.ndarray:
+    """Contraction rate ``gain * lam`` in 1/s, validated."""
+    return _positive("lam", lam) * _positive("gain", gain)
+
+
+def _as_matrix(m) -> sp.csc_matrix | np.ndarray:
+    if sp.issparse(m):
+        return sp.csc_matrix(m, dtype=float)
+    a = np.asarray(m, dtype=float)
+    if a.ndim != 2:
+        raise ValueError(f"expected a 2-D matrix, got shape {a.shape}")
+    if not np.all(np.isfinite(a)):
+        raise ValueError("matrix contains NaN/inf")
+    return a
+
+
+def _points(name: str, x, rows: int | None = None) -> np.ndarray:
+    a = np.asarray(x, dtype=float)
+    if a.ndim == 1:
+        a = a[:, None]
+    if a.ndim != 2:
+        raise ValueError(f"{name} must be an (N, d) array, got shape {a.shape}")
+    if rows is not None and a.shape[0] != rows:
+        raise ValueError(f"{name} has {a.shape[0]} rows, the incidence matrix has {rows}")
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{name} contains NaN/inf")
+    return a
+
+
+def _fro(x) -> float:
+    """Euclidean norm of a stacked vector given as an array of any shape (a scalar: abs)."""
+    return float(np.linalg.norm(np.asarray(x, dtype=float).ravel()))
+
+
+# --------------------------------------------------------------------------------------------
+# λ_k (eq. lambda_k_def)
+# --------------------------------------------------------------------------------------------
+
+
+def _incidence_structure(ea: sp.csc_matrix) -> tuple[np.ndarray, np.ndarray] | None:
+    """Drone components of an incidence-like ``E_a`` and whether each is grounded.
+
+    ``E_a`` is *incidence-like* when every column has at most two nonzeros and two-nonzero
+    columns have opposite entries (``+w, -w``).  Then ``ker(E_a^T)`` is spanned by the
+    indicator vectors of the *floating* components (drone components with no single-entry
+    column, i.e. no target or virtual-anchor edge; isolated drones included), so the zero
+    eigenvalues of ``E_a E_a^T`` are known combinatorially and no threshold is needed.
+
+    Returns ``(labels, grounded)`` with ``labels`` (Na,) and ``grounded`` (n_components,)
+    bool, or ``None`` when the matrix is not incidence-like.
+    """
+    na = ea.shape[0]
+    ea = ea.copy()
+    ea.eliminate_zeros()
+    ea.sort_indices()
+    nnz = np.diff(ea.indptr)
+    if np.any(nnz > 2):
+        return None
+    starts = ea.indptr[:-1]
+    two = np.flatnonzero(nnz == 2)
+    one = np.flatnonzero(nnz == 1)
+    r0, r1 = ea.indices[starts[two]], ea.indices[starts[two] + 1]
+    v0, v1 = ea.data[starts[two]], ea.data[starts[two] + 1]
+    if not np.allclose(v0, -v1, rtol=1e-12, atol=0.0):
+        return None
+    adj = sp.coo_matrix((np.ones(two.size), (r0, r1)), shape=(na, na))
+    ncomp, labels = _cc(adj, directed=False)
+    grounded = np.zeros(ncomp, dtype=bool)
+    grounded[labels[ea.indices[starts[one]]]] = True
+    return labels, grounded
+
+
+def _min_eig_sparse(g: sp.csr_matrix, floating: bool) -> float:
+    """Smallest eigenvalue of a PD ``g`` (``floating=False``) or ``λ_2`` of a connected
+    weighted Laplacian ``g`` with kernel ``span(1)`` (``floating=True``).
+
+    Uses ARPACK on the exact inverse (``g^{-1}``, resp. the pseudo-inverse ``g^+`` restricted
+    to ``1^⊥``, applied by grounding node 0 and projecting), so the wanted eigenvalue is the
+    best-separated largest one and no shift has to be guessed.
+    """
+    n = g.shape[0]
+    rng = np.random.default_rng(0)
+    v0 = rng.standard_normal(n)
+    if floating:
+        lu = spla.splu(sp.csc_matrix(g[1:, 1:]))
+
+        def apply(b: np.ndarray) -> np.ndarray:
+            b = np.asarray(b, dtype=float).ravel()
+            b = b - b.mean()
+            x = np.empty(n)
+            x[0] = 0.0
+            x[1:] = lu.solve(b[1:])
+            return x - x.mean()
+
+        v0 -= v0.mean()
+    else:
+        lu = spla.splu(sp.csc_matrix(g))
+
+        def apply(b: np.ndarray) -> np.ndarray:
+            return lu.solve(np.asarray(b, dtype=float).ravel())
+
+    op = spla.LinearOperator((n, n), matvec=apply, dtype=float)
+    mu = spla.eigsh(op, k=1, which="LA", v0=v0, return_eigenvectors=False)
+    return float(1.0 / mu[0])
+
+
+def lambda_k(
+    e_a: RadiusGraph | np.ndarray | sp.spmatrix,
+    *,
+    dense_max: int = DENSE_MAX,
+    tol: float = 1e-9,
+) -> float:
+    """Smallest strictly positive eigenvalue ``λ_k = λ_min^+(E_a^T E_a)`` (eq. lambda_k_def).
+
+    ``E_a^T E_a`` (m, m) and ``E_a E_a^T`` (Na, Na) share their nonzero eigenvalues (squared
+    singular values of ``E_a``), so the smaller Gram matrix is used.
+
+    Parameters
+    ----------
+    e_a : RadiusGraph or (Na, m) array / sparse matrix
+        Drone-row incidence ``E_a`` (a graph is converted with
+        :func:`uavgent.graph.drone_incidence`).  Dimensionless.
+    dense_max : int
+        Matrices (or, on the sparse path, connected components) with at most this many
+        rows use dense ``numpy.linalg.eigvalsh``; larger components use ARPACK
+        (``eigsh``) on the exact inverse of the grounded block — a sparse LU of the positive
+        definite ``E_a,c E_a,c^T`` for anchored components, the grounded pseudo-inverse on
+        ``1^⊥`` for floating ones.
+    tol : float
+        Only for matrices that are *not* incidence-like (a column with more than two
+        nonzeros, or two that do not cancel): eigenvalues ``<= tol * λ_max`` count as zero,
+        and the dense solver is used whatever the size.  For incidence-like ``E_a`` the
+        number of zero eigenvalues equals the number of floating drone components (no target
+        or virtual-anchor edge; isolated drones included) and no threshold is applied.
+
+    Returns
+    -------
+    float
+        ``λ_k`` (dimensionless; the contraction rate is ``gain * λ_k`` in 1/s).  On a
+        disconnected graph it is the minimum over components, so the bounds hold for all.
+
+    Raises
+    ------
+    ValueError
+        If ``E_a`` has no nonzero entry (no edges, so no positive eigenvalue).
+    """
+    if isinstance(e_a, RadiusGraph):
+        e_a = drone_incidence(e_a)
+    m = _as_matrix(e_a)
+    na, ne = m.shape
+    csc = sp.csc_matrix(m)
+    if csc.count_nonzero() == 0:
+        raise ValueError("E_a has no nonzero entry: no edges, λ_min^+ is undefined")
+    structure = _incidence_structure(csc)
+
+    if structure is None:  # generic matrix: dense with a relative threshold
+        gram = (csc @ csc.T) if na <= ne else (csc.T @ csc)
+        ev = np.linalg.eigvalsh(gram.toarray())
+        pos = ev[ev > tol * max(ev[-1], np.finfo(float).tiny)]
+        if pos.size == 0:
+            raise ValueError("no eigenvalue above the zero threshold")
+        return float(pos[0])
+
+    labels, grounded = structure
+    n_floating = int(np.count_nonzero(~grounded))
+    if min(na, ne) <= dense_max:
+        if na <= ne:
+            ev = np.linalg.eigvalsh((csc @ csc.T).toarray())
+            return float(ev[n_floating])
+        ev = np.linalg.eigvalsh((csc.T @ csc).toarray())
+        return float(ev[ne - (na - n_floating)])
+
+    gram = (csc @ csc.T).tocsr()
+    order = np.argsort(labels, kind="stable")
+    bounds = np.searchsorted(labels[order], np.arange(grounded.size + 1))
+    diag = gram.diagonal()
+    best = np.inf
+    for c in range(grounded.size):
+        idx = order[bounds[c] : bounds[c + 1]]
+        if not np.any(diag[idx] > 0):  # isolated drone(s): no edge, no eigenvalue
+            continue
+        block = gram[idx][:, idx]
+        if idx.size <= max(dense_max, 3):  # ARPACK needs n > k + 1
+            ev = np.linalg.eigvalsh(block.toarray())
+            val = ev[0] if grounded[c] else ev[1]
+        else:
+            val = _min_eig_sparse(block, floating=not grounded[c])
+        best = min(best, float(val))
+    return best
+
+
+def lambda_node(
+    e_a: RadiusGraph | np.ndarray | sp.spmatrix, *, dense_max: int = DENSE_MAX
+) -> float:
+    """Node-level rate ``λ_min(E_a E_a^T)`` used by eq. node_ISS_uniform (dimensionless).
+
+    Equals :func:`lambda_k` when every drone is anchored (each drone component has a target
+    or virtual-anchor edge, so ``E_a E_a^T ≻ 0``) and ``0.0`` otherwise, in which case the
+    node-level bound does not hold (the mean error of a floating component drifts with ``ν``).
+    ``E_a`` must be incidence-like (see :func:`lambda_k`).
+    """
+    if isinstance(e_a, RadiusGraph):
+        e_a = drone_incidence(e_a)
+    csc = sp.csc_matrix(_as_matrix(e_a))
+    structure = _incidence_structure(csc)
+    if structure is None:
+        raise ValueError("lambda_node needs an incidence-like E_a")
+    _, grounded = structure
+    if not np.all(grounded):
+        return 0.0
+    return lambda_k(csc, dense_max=dense_max)
+
+
+def spectral_norm(
+    m: RadiusGraph | np.ndarray | sp.spmatrix, *, dense_max: int = DENSE_MAX
+) -> float:
+    """Spectral norm ``||M||_2 = ||M ⊗ I_d||_2 = sqrt(λ_max(M M^T))`` (dimensionless).
+
+    A :class:`RadiusGraph` is converted with :func:`uavgent.graph.incidence_matrix` (full
+    ``E``).  Dense SVD up to ``dense_max`` rows/columns, else ARPACK on the smaller Gram matrix.
+    """
+    if isinstance(m, RadiusGraph):
+        m = incidence_matrix(m)
+    a = _as_matrix(m)
+    if 0 in a.shape:
+        return 0.0
+    if min(a.shape) <= dense_max:
+        dense = a.toarray() if sp.issparse(a) else a
+        return float(np.linalg.norm(dense, 2))
+    a = sp.csc_matrix(a)
+    gram = (a @ a.T) if a.shape[0] <= a.shape[1] else (a.T @ a)
+    v0 = np.random.default_rng(0).standard_normal(gram.shape[0])
+    top = spla.eigsh(gram, k=1, which="LA", v0=v0, return_eigenvectors=False)
+    return float(np.sqrt(max(top[0], 0.0)))
+
+
+# --------------------------------------------------------------------------------------------
+# errors and jumps (eqs. edge_error, e_range, jump)
+# --------------------------------------------------------------------------------------------
+
+
+def _incidence_and_drones(e, n_drones):
+    if isinstance(e, RadiusGraph):
+        return incidence_matrix(e), e.n_drones
+    return _as_matrix(e), n_drones
+
+
+def edge_error(
+    e: RadiusGraph | np.ndarray | sp.spmatrix,
+    p: np.ndarray,
+    p_ref: np.ndarray,
+    n_drones: int | None = None,
+) -> np.ndarray:
+    """Edge-formation error ``e = z^r - z = (E^T ⊗ I_d)(p^r - p)`` (eq. edge_error).
+
+    Parameters
+    ----------
+    e : RadiusGraph or (N, m) incidence matrix ``E``
+    p : (N, d) float, metres
+        Node positions (drones, targets, virtual anchors).
+    p_ref : (N, d) float, metres
+        Node references.  The paper sets ``p^r_b = p_b`` for targets/virtual anchors; when
+        ``n_drones`` is known (given, or taken from a graph) rows ``>= n_drones`` of ``p_ref``
+        are replaced by those of ``p``, so only drone rows matter (eq. e_range).
+
+    Returns
+    -------
+    (m, d) float, metres
+        Row ``j`` is the error of edge (incidence column) ``j``.
+    """
+    inc, na = _incidence_and_drones(e, n_drones)
+    n = inc.shape[0]
+    p = _points("p", p, n)
+    diff = _points("p_ref", p_ref, n) - p
+    if p.shape != diff.shape:
+        raise ValueError(f"p {p.shape} and p_ref {diff.shape} differ in shape")
+    if na is not None:
+        diff[int(na) :] = 0.0
+    return np.asarray(inc.T @ diff)
+
+
+def node_error(p: np.ndarray, p_ref: np.ndarray, n_drones: int | None = None) -> np.ndarray:
+    """Drone reference-tracking error ``p~_a = p^r_a - p_a`` (§5.1), (Na, d) metres.
+
+    ``p``, ``p_ref`` are (N, d) node arrays; the first ``n_drones`` rows are returned (all
+    rows when ``n_drones`` is None).
+    """
+    p = _points("p", p)
+    pr = _points("p_ref", p_ref, p.shape[0])
+    na = p.shape[0] if n_drones is None else int(n_drones)
+    return pr[:na] - p[:na]
+
+
+def jump(
+    e: RadiusGraph | np.ndarray | sp.spmatrix,
+    p_ref_before: np.ndarray,
+    p_ref_after: np.ndarray,
+    n_drones: int | None = None,
+) -> np.ndarray:
+    """Reference jump ``Δz^r_k = z^r(t_k^+) - z^r(t_k^-) = (E^T ⊗ I_d)Δp^r`` (eq. jump).
+
+    With the graph unchanged across ``t_k``, ``e(t_k^+) = e(t_k^-) + Δz^r_k``.  Target and
+    virtual-anchor references are continuous (``p^r_b = p_b``), so when ``n_drones`` is known
+    their rows of the difference are ignored.
+
+    Returns
+    -------
+    (m, d) float, metres
+    """
+    inc, na = _incidence_and_drones(e, n_drones)
+    n = inc.shape[0]
+    diff = _points("p_ref_after", p_ref_after, n) - _points("p_ref_before", p_ref_before, n)
+    if na is not None:
+        diff[int(na) :] = 0.0
+    return np.asarray(inc.T @ diff)
+
+
+def post_jump_bound(e_minus, dz) -> float:
+    """``||e(t_k^+)|| <= ||e(t_k^-)|| + ||Δz^r_k||`` (eq. jump), metres.
+
+    ``e_minus`` and ``dz`` are edge arrays (any shape; their Euclidean norms are used) or
+    already norms (scalars).
+    """
+    return _fro(_finite("e_minus", e_minus)) + _fro(_finite("dz", dz))
+
+
+# --------------------------------------------------------------------------------------------
+# ISS bounds (Theorem ISS, eqs. ISS_bound, ISS_uniform, node_ISS_bound, node_ISS_uniform)
+# --------------------------------------------------------------------------------------------
+
+
+def iss_bound(t, e0: float, w_bar: float, lam: float, gain: float = 1.0, t0: float = 0.0):
+    """Uniform ISS bound ``e^{-kλ(t-t0)} ||e(t0^+)|| + w̄/(kλ) (1 - e^{-kλ(t-t0)})``.
+
+    Eq. ISS_uniform (with gain ``k``: the rate is ``kλ``).
+
+    Parameters
+    ----------
+    t : float or (n,) array, seconds, ``>= t0``
+    e0 : float, metres — ``||e(t_k^+)||``
+    w_bar : float, m/s — ``sup ||w(t)||`` on the interval
+    lam : float — ``λ_k`` (see :func:`lambda_k`)
+    gain : float, 1/s — controller gain ``k``
+    t0 : float, seconds — interval start ``t_k``
+
+    Returns
+    -------
+    float or (n,) array, metres
+    """
+    r = _rate(lam, gain)
+    e0 = _nonneg("e0", e0)
+    w_bar = _nonneg("w_bar", w_bar)
+    tau = _finite("t", t) - float(t0)
+    if np.any(tau < 0):
+        raise ValueError("t must be >= t0")
+    decay = np.exp(-r * tau)
+    return _scalar_or_array(decay * e0 + (w_bar / r) * (-np.expm1(-r * tau)))
+
+
+def node_iss_bound(t, p0: float, nu_bar: float, lam: float, gain: float = 1.0, t0: float = 0.0):
+    """Node-level bound ``||p~_a(t)|| <= e^{-kλ(t-t0)}||p~_a(t0^+)|| + ν̄/(kλ)(1-e^{-kλ(t-t0)})``.
+
+    Eq. node_ISS_uniform.  Valid only when ``E_a E_a^T ≻ 0`` (every drone anchored); pass
+    ``lam = lambda_node(E_a)``, which then equals ``λ_k``.  ``p0`` in metres, ``nu_bar`` (m/s)
+    bounds ``||ν(t)|| = ||ṗ^r_a - d_a||``, ``t`` in seconds.  Returns metres.
+    """
+    return iss_bound(t, p0, nu_bar, lam, gain=gain, t0=t0)
+
+
+def _phi1(x: np.ndarray) -> np.ndarray:
+    """``(1 - e^{-x}) / x`` with the limit 1 at 0."""
+    small = x < 1e-8
+    xs = np.where(small, 1.0, x)
+    return np.where(small, 1.0 - x / 2.0, -np.expm1(-xs) / xs)
+
+
+def _phi2(x: np.ndarray) -> np.ndarray:
+    """``(x - 1 + e^{-x}) / x^2`` with the limit 1/2 at 0."""
+    small = x < 1e-3
+    xs = np.where(small, 1.0, x)
+    series = 0.5 - x / 6.0 + x * x / 24.0 - x**3 / 120.0
+    return np.where(small, series, (xs + np.expm1(-xs)) / (xs * xs))
+
+
+def iss_bound_integral(
+    t, w_norm, e0: float, lam: float, gain: float = 1.0, hold: str = "linear"
+) -> np.ndarray:
+    """Convolution ISS bound ``e^{-kλ(t-t0)}||e(t0^+)|| + ∫_{t0}^t e^{-kλ(t-s)}||w(s)|| ds``.
+
+    Eq. ISS_bound, evaluated cumulatively on the sample grid (``t0 = t[0]``) by the stable
+    recursion ``I_{i+1} = e^{-kλh_i} I_i + (integral over one step)``, integrated *exactly*
+    for the interpolant of ``||w||`` chosen by ``hold``:
+
+    * ``"linear"``: piecewise-linear ``||w||`` between samples (the trapezoid rule with the
+      exponential weight integrated exactly; second order for smooth ``||w||``);
+    * ``"zoh"``: ``||w(s)|| = w_norm[i]`` on ``[t_i, t_{i+1})`` (exact for a sampled,
+      piecewise-constant disturbance).
+
+    Parameters
+    ----------
+    t : (n,) float, seconds, strictly increasing
+    w_norm : (n,) float, m/s — samples of ``||w(t)||``
+    e0 : float, metres — ``||e(t0^+)||``
+    lam, gain : see :func:`iss_bound`
+
+    Returns
+    -------
+    (n,) float, metres
+    """
+    r = float(_rate(lam, gain))
+    t = _finite("t", t).ravel()
+    w = _nonneg("w_norm", w_norm).ravel()
+    e0 = float(_nonneg("e0", e0))
+    if t.shape != w.shape or t.size == 0:
+        raise ValueError("t and w_norm must be 1-D arrays of the same nonzero length")
+    h = np.diff(t)
+    if np.any(h <= 0):
+        raise ValueError("t must be strictly increasing")
+    x = r * h
+    alpha = np.exp(-x)
+    if hold == "zoh":
+        inc = w[:-1] * h * _phi1(x)
+    elif hold == "linear":
+        # ∫_0^h e^{-r(h-s)} (w_i + (w_{i+1} - w_i) s/h) ds
+        c0 = h * _phi1(x)
+        c1 = h * _phi2(x)
+        inc = w[:-1] * c0 + (w[1:] - w[:-1]) * c1
+    else:
+        raise ValueError(f"hold must be 'linear' or 'zoh', got {hold!r}")
+    out = np.empty_like(t)
+    acc = 0.0
+    out[0] = 0.0
+    for i in range(h.size):
+        acc = alpha[i] * acc + inc[i]
+        out[i + 1] = acc
+    return np.exp(-r * (t - t[0])) * e0 + out
+
+
+def w_bar_from_disturbance(
+    e: RadiusGraph | np.ndarray | sp.spmatrix, d_bar: float, *, actuated: bool = False
+) -> float:
+    """Bound ``w̄ = ||M^T ⊗ I_d||_2 · bound`` on ``||w(t)||`` (Corollary LLM_accuracy), m/s.
+
+    * Corollary form: ``M = E`` (full incidence) and ``d_bar = d̄ = d̄_a + v̄_b`` bounding the
+      stacked ``||[d_a; v_b]||`` (w = -(E^T ⊗ I_d) d under A1).
+    * Node-input form (eq. w_simplified): ``M = E_a`` and ``d_bar = ν̄ = v̄_r + d̄_a``
+      bounding ``||ṗ^r_a - d_a||``.  For a :class:`RadiusGraph` pass ``actuated=True`` to use
+      ``E_a``.  Tighter when targets are (nearly) still; when the references follow moving
+      targets ``ν`` contains ``ṗ^r_a`` for every drone and the corollary form is usually
+      smaller.  Both are valid; take the minimum.
+
+    ``||M||_2 = sqrt(λ_max(M M^T))`` is computed by :func:`spectral_norm`.
+    """
+    d_bar = float(_nonneg("d_bar", d_bar))
+    if isinstance(e, RadiusGraph):
+        e = drone_incidence(e) if actuated else incidence_matrix(e)
+    return spectral_norm(e) * d_bar
+
+
+# --------------------------------------------------------------------------------------------
+# checking period (Corollary LLM_accuracy, Remark feasibility)
+# --------------------------------------------------------------------------------------------
+
+
+def eta_max(delta_z, delta_t, eps_z, lam, w_bar, gain: float = 1.0):
+    """Admissible post-check error ``η_max = e^{kλΔt}(δ_z - ε_z) - w̄/(kλ)(e^{kλΔt} - 1)``.
+
+    Corollary LLM_accuracy: ``||e(t_k^+)|| <= η_max`` guarantees
+    ``||z(t_{k+1}^-) - z*(t_{k+1}^-)|| <= δ_z``.  A *negative* value means the tolerance is
+    infeasible for this period (Remark feasibility); it is returned as is.
+
+    Parameters
+    ----------
+    delta_z : m — edge tolerance ``δ_z`` (> 0)
+    delta_t : s — checking period ``Δt`` (>= 0)
+    eps_z : m — LLM grounding error ``ε_z`` (>= 0)
+    lam, gain : see :func:`iss_bound`
+    w_bar : m/s — input level ``w̄``
+
+    Returns
+    -------
+    float or array, metres (broadcast over the inputs)
+    """
+    r = _rate(lam, gain)
+    dz = _positive("delta_z", delta_z)
+    dt = _nonneg("delta_t", delta_t)
+    ez = _nonneg("eps_z", eps_z)
+    w = _nonneg("w_bar", w_bar)
+    growth = np.exp(r * dt)
+    return _scalar_or_array(growth * (dz - ez) - (w / r) * np.expm1(r * dt))
+
+
+def is_feasible(delta_z, delta_t, eps_z, lam, w_bar, gain: float = 1.0):
+    """Remark feasibility: ``ε_z + w̄/(kλ)(1 - e^{-kλΔt}) <= δ_z`` (same units as eta_max).
+
+    Equivalent to ``eta_max(...) >= 0``; returns bool (or a bool array when broadcasting).
+    """
+    r = _rate(lam, gain)
+    dz = _positive("delta_z", delta_z)
+    dt = _nonneg("delta_t", delta_t)
+    ez = _nonneg("eps_z", eps_z)
+    w = _nonneg("w_bar", w_bar)
+    ok = ez + (w / r) * (-np.expm1(-r * dt)) <= dz
+    return bool(ok) if np.ndim(ok) == 0 else ok
+
+
+def max_checking_period(
+    delta_z: float, eps_z: float, lam: float, w_bar: float, eta: float, gain: float = 1.0
+) -> float:
+    """Largest period ``Δt`` (s) with ``eta_max(δ_z, Δt, ε_z, λ, w̄) >= η`` (closed form).
+
+    With ``r = kλ`` and ``A = δ_z - ε_z - w̄/r``, ``eta_max(Δt) = A e^{rΔt} + w̄/r`` is
+    monotone in ``Δt`` and equals ``δ_z - ε_z`` at ``Δt = 0``:
+
+    * ``A >= 0`` (the steady-state level ``ε_z + w̄/r`` is within ``δ_z``): longer periods
+      never hurt, returns ``inf`` whenever some period works (``η <= w̄/r`` when ``A = 0``);
+    * ``A < 0`` and ``η <= δ_z - ε_z``: returns ``ln((w̄/r - η)/(w̄/r - δ_z + ε_z)) / r``;
+    * otherwise no ``Δt >= 0`` works and :class:`ValueError` is raised.
+
+    ``eta`` is the post-check error level ``||e(t_k^+)||`` in metres (>= 0).
+    """
+    r = float(_rate(lam, gain))
+    dz = float(_positive("delta_z", delta_z))
+    ez = float(_nonneg("eps_z", eps_z))
+    w = float(_nonneg("w_bar", w_bar))
+    eta = float(_nonneg("eta", eta))
+    ss = w / r
+    a = dz - ez - ss
+    if a > 0:
+        return np.inf
+    if a == 0:
+        if eta <= ss:
+            return np.inf
+    elif eta <= dz - ez:
+        return max(0.0, float(np.log((ss - eta) / (ss - dz + ez)) / r))
+    raise ValueError(
+        f"infeasible: no checking period reaches ||e(t_k^+)|| = {eta:g} m with δ_z = {dz:g} m, "
+        f"ε_z = {ez:g} m, w̄/(kλ) = {ss:g} m (need η <= δ_z - ε_z = {dz - ez:g} m)"
+    )
+
+
+# --------------------------------------------------------------------------------------------
+# horizon-wide bounds (appendix: eta_recursion_edge ... asymptotic_bound_relative)
+# --------------------------------------------------------------------------------------------
+
+
+def eta_infinity(lam: float, delta_t: float, w_bar: float, j_bar: float, gain: float = 1.0):
+    """Fixed point ``η_∞ = w̄/(kλ) + J̄/(1 - e^{-kλΔt})`` of eq. eta_recursion_edge, metres."""
+    r = _rate(lam, gain)
+    dt = _positive("delta_t", delta_t)
+    w = _nonneg("w_bar", w_bar)
+    j = _nonneg("j_bar", j_bar)
+    return _scalar_or_array(w / r + j / (-np.expm1(-r * dt)))
+
+
+def eta_sequence_bound(k, eta0, lam, delta_t, w_bar, j_bar, gain: float = 1.0):
+    """Closed form ``η_k <= α^k η_0 + (1 - α^k)(w̄/(kλ) + J̄/(1 - α))``, ``α = e^{-kλΔt}``.
+
+    Eq. eta_closed_form_edge: the exact solution of the recursion eq. eta_recursion_edge
+    taken with equality.  ``k`` (int >= 0, vectorised) counts checks, ``eta0`` (m) is
+    ``||e(t_0^+)||``, ``delta_t`` (s) > 0, ``j_bar`` (m) bounds ``||Δz^r_k||``.  Returns metres.
+    """
+    k = _int_array("k", k, 0)
+    r = _rate(lam, gain)
+    dt = _positive("delta_t", delta_t)
+    e0 = _nonneg("eta0", eta0)
+    inf = eta_infinity(lam, delta_t, w_bar, j_bar, gain)
+    ak = np.exp(-r * dt * k)
+    return _scalar_or_array(ak * e0 + (1.0 - ak) * inf)
+
+
+def _chain(a, b) -> tuple[np.ndarray, np.ndarray]:
+    return _prob("a", a), _prob("b", b)
+
+
+def stationary_wrong_probability(a, b):
+    """``π_W = a / (a + b)`` of the chain ``p_{k+1} = a + (1 - a - b) p_k``.
+
+    ``a = P(C→W)``, ``b = P(W→C)``; requires ``a + b > 0``.  ``p_k → π_W`` iff
+    ``|1 - a - b| < 1``; the Cesàro mean converges to ``π_W`` whenever ``a + b > 0``.
+    """
+    a, b = _chain(a, b)
+    if np.any(a + b <= 0):
+        raise ValueError("a + b must be > 0 for a unique stationary distribution")
+    return _scalar_or_array(a / (a + b))
+
+
+def wrong_probability(k, p0, a, b):
+    """``p_k = π_W + (p_0 - π_W)(1 - a - b)^k`` (two-state chain, appendix; vectorised in k).
+
+    ``p_k = P(S_k = W)``; for ``a = b = 0`` the chain is frozen and ``p_k = p_0``.
+    """
+    k = _int_array("k", k, 0)
+    p0 = _prob("p0", p0)
+    a, b = _chain(a, b)
+    s = a + b
+    pi = np.where(s > 0, a / np.where(s > 0, s, 1.0), p0)
+    out = pi + (p0 - pi) * (1.0 - s) ** k
+    return _scalar_or_array(np.clip(out, 0.0, 1.0))
+
+
+def mean_wrong_probability(K, p0, a, b):
+    """``(1/K) Σ_{k<K} p_k = π_W + (p_0 - π_W)(1 - (1 - a - b)^K)/(K(a + b))`` (K >= 1)."""
+    kk = _int_array("K", K, 1)
+    p0 = _prob("p0", p0)
+    a, b = _chain(a, b)
+    s = a + b
+    pos = s > 0
+    ss = np.where(pos, s, 1.0)
+    pi = np.where(pos, a / ss, p0)
+    # 1 - (1 - s)^K, accurate for small s via expm1/log1p (1 - s in [-1, 1]).
+    base = np.clip(1.0 - ss, -1.0, 1.0)
+    small = ss < 1.0
+    one_minus_pow = np.where(
+        small,
+        -np.expm1(kk * np.log1p(-np.where(small, ss, 0.0))),
+        1.0 - base**kk,
+    )
+    frac = np.where(pos, one_minus_pow / (kk * ss), 1.0)
+    return _scalar_or_array(np.clip(pi + (p0 - pi) * frac, 0.0, 1.0))
+
+
+@dataclass(frozen=True)
+class HorizonBound:
+    """Terms of eq. finite_horizon_bound_relative / asymptotic_bound_relative (metres).
+
+    Attributes
+    ----------
+    tracking : float
+        ``w̄/(kλ) + J̄/(kλΔt)`` — tracking to the LLM (enforced) reference.
+    specification : float
+        ``ε_C + (ε_W - ε_C) (1/K) Σ p_k`` (``π_W`` in the long run) — LLM specification gap.
+    transient : float
+        ``max(0, η_0 - η_∞) / (K kλ Δt)`` (0 in the long run).
+    total : float
+        Sum of the three: a bound on ``(1/T_f) ∫_0^{T_f} E||z(t) - z*(t)|| dt``.
+    """
+
+    tracking: float
+    specification: float
+    transient: float
+    total: float
+
+
+def _spec_gaps(eps_c, eps_w) -> tuple[float, float]:
+    ec = float(_nonneg("eps_c", eps_c))
+    ew = float(_nonneg("eps_w", eps_w))
+    if ec > ew:
+        raise ValueError(f"assumption B3 needs eps_c <= eps_w, got {ec} > {ew}")
+    return ec, ew
+
+
+def horizon_bound(
+    K: int,
+    delta_t: float,
+    lam: float,
+    w_bar: float,
+    j_bar: float,
+    eps_c: float,
+    eps_w: float,
+    p0: float,
+    a: float,
+    b: float,
+    eta0: float,
+    gain: float = 1.0,
+) -> HorizonBound:
+    """Finite-horizon bound on the average expected ground-truth error (eq.
+    finite_horizon_bound_relative), horizon ``T_f = K Δt``.
+
+    Parameters
+    ----------
+    K : int >= 1 — number of checking intervals
+    delta_t : s > 0 — checking period
+    lam, gain : see :func:`iss_bound`
+    w_bar : m/s — ``sup ||w||``;  j_bar : m — ``sup_k ||Δz^r_k||``
+    eps_c, eps_w : m — specification gaps in the correct / wrong state, ``eps_c <= eps_w``
+    p0, a, b : chain ``P(S_0 = W)``, ``P(C→W)``, ``P(W→C)``
+    eta0 : m — ``||e(t_0^+)||``
+    """
+    K = int(_int_array("K", K, 1))
+    r = float(_rate(lam, gain))
+    dt = float(_positive("delta_t", delta_t))
+    w = float(_nonneg("w_bar", w_bar))
+    j = float(_nonneg("j_bar", j_bar))
+    e0 = float(_nonneg("eta0", eta0))
+    ec, ew = _spec_gaps(eps_c, eps_w)
+    tracking = w / r + j / (r * dt)
+    spec = ec + (ew - ec) * float(mean_wrong_probability(K, p0, a, b))
+    inf = float(eta_infinity(lam, dt, w, j, gain))
+    transient = max(0.0, e0 - inf) / (K * r * dt)
+    return HorizonBound(tracking, spec, transient, tracking + spec + transient)
+
+
+def long_run_bound(
+    delta_t: float,
+    lam: float,
+    w_bar: float,
+    j_bar: float,
+    eps_c: float,
+    eps_w: float,
+    a: float,
+    b: float,
+    gain: float = 1.0,
+) -> HorizonBound:
+    """Long-run average bound ``w̄/(kλ) + J̄/(kλΔt) + ε_C + π_W(ε_W - ε_C)`` (eq.
+    asymptotic_bound_relative); ``transient`` is 0.  Requires ``a + b > 0``.
+    """
+    r = float(_rate(lam, gain))
+    dt = float(_positive("delta_t", delta_t))
+    w = float(_nonneg("w_bar", w_bar))
+    j = float(_nonneg("j_bar", j_bar))
+    ec, ew = _spec_gaps(eps_c, eps_w)
+    tracking = w / r + j / (r * dt)
+    spec = ec + (ew - ec) * float(stationary_wrong_probability(a, b))
+    return HorizonBound(tracking, spec, 0.0, tracking + spec)
