@@ -105,7 +105,7 @@ class Mission:
         self.coverage: list[list[float]] = []
         self.moments: list[tuple[str, float]] = [("start", 0.0)]
         self._awaiting: str | None = None
-        self._split_seen = False
+        self._split_time = np.inf
         self._next_scan = 0.0
 
     # -- outer layer ---------------------------------------------------------------------
@@ -264,8 +264,12 @@ class Mission:
                            findings=decision.findings)
         if decision.correct:
             self.corrections += 1
-            if self._split_seen and not any(m[0] == "after-split" for m in self.moments):
-                self.moments.append(("after-split", t))
+            since = t - self._split_time
+            if since >= 0.5 * sup.check_period and not any(
+                m[0] == "after-split" for m in self.moments
+            ):
+                # the degraded formation just before the supervisor corrects it
+                self.moments.append(("after-split", t - self.scenario.record_period))
             self._replan(state, reason=f"correction: {decision.reason}", clusters=clusters
                          if intent.mode == "track" else None)
             self.events.record(t, "correction", reason=decision.reason,
@@ -324,7 +328,7 @@ class Mission:
                                              sup.split_distance, max_off)
             if moves:
                 self.refs = refs
-                self._split_seen = True
+                self._split_time = min(self._split_time, state.t)
                 self.events.record(state.t, "local_reassignment", moves=[
                     {"drone": d, "from": [self.names[t] for t in s], "to": self.names[g]}
                     for d, s, g in moves])
@@ -334,8 +338,15 @@ class Mission:
     def _search_step(self, state: WorldState) -> None:
         pl = self.planner
         p = state.drone_positions
-        pl.update_coverage(p)
         done = np.flatnonzero(pl.arrived(p))
+        scanning = done
+        if state.t + 1e-9 >= self._next_scan:
+            self._next_scan = state.t + self.scenario.search.scan_period
+            scanning = np.arange(p.shape[0])
+        if scanning.size:
+            if self._scan(state, scanning):
+                return
+            pl.update_coverage(p[scanning])
         if done.size:
             for i in done:
                 self.events.record(state.t, "clear", drone=int(i),
@@ -343,20 +354,24 @@ class Mission:
             pl.assign(done, p)
             pl.reassignments += int(done.size)
             self._set_waypoint_refs(done)
-        if state.t + 1e-9 >= self._next_scan:
-            self._next_scan = state.t + self.scenario.search.scan_period
-            for k, _ in enumerate(self.names):
-                hits = pl.scan(p, state.target_positions[k])
-                if hits.size:
-                    loc = state.target_positions[k].copy()
-                    self.detected = {"t": state.t, "drone": int(hits[0]), "target": self.names[k],
-                                     "location": loc}
-                    self.events.record(state.t, "detection", drone=int(hits[0]),
-                                       target=self.names[k], location=np.round(loc, 2))
-                    self.moments.append(("detection", state.t))
-                    self._replan(state, reason=f"detection of {self.names[k]}: rally")
-                    self._awaiting = "encircled"
-                    break
+
+    def _scan(self, state: WorldState, drones: np.ndarray) -> bool:
+        """Scan with ``drones``; on a detection rally the swarm and return True."""
+        pl = self.planner
+        p = state.drone_positions
+        for k, _ in enumerate(self.names):
+            hits = drones[pl.scan(p[drones], state.target_positions[k])]
+            if hits.size:
+                loc = state.target_positions[k].copy()
+                self.detected = {"t": state.t, "drone": int(hits[0]), "target": self.names[k],
+                                 "location": loc}
+                self.events.record(state.t, "detection", drone=int(hits[0]),
+                                   target=self.names[k], location=np.round(loc, 2))
+                self.moments.append(("detection", state.t))
+                self._replan(state, reason=f"detection of {self.names[k]}: rally")
+                self._awaiting = "encircled"
+                return True
+        return False
 
     # -- the run -----------------------------------------------------------------------------
     def run(self, progress: Callable[[float], None] | None = None) -> RunResult:

@@ -1,8 +1,9 @@
 """Range-limited target search (paper §3.2): waypoints, coverage, detection, expansion.
 
-The region is covered by square cells inscribed in a drone's sensing footprint (the disc on
-the ground within the sensing radius at the search altitude), so a drone passing over a cell
-centre clears the whole cell.  The *coverage* strategy gives each drone a strip of the region
+The region is tiled with square cells smaller than a drone's sensing footprint (the disc on
+the ground within the sensing radius at the search altitude); a scan clears the cells that lie
+wholly inside the footprint, so a cleared cell really was seen.  Drones scan periodically
+along their paths and on reaching their waypoint.  The *coverage* strategy gives each drone a strip of the region
 and sends it to the nearest uncleared cell of its strip (then of anywhere), unvisited cells
 first; the *random* strategy draws uniform waypoints in the region, the paper's baseline.
 """
@@ -20,6 +21,9 @@ from scipy.spatial import cKDTree
 __all__ = ["SearchConfig", "SearchPlanner", "footprint_radius"]
 
 Strategy = Literal["coverage", "random"]
+
+CELL_FACTOR = 1.2
+"""Cell side in units of the footprint radius (a cell is cleared from ``0.15`` of it)."""
 
 
 @dataclass(frozen=True)
@@ -44,7 +48,7 @@ class SearchConfig:
 
     sensing_radius: float = 15.0
     detect_probability: float = 1.0
-    scan_period: float = 0.5
+    scan_period: float = 0.1
     arrival_tolerance: float = 1.5
     strategy: Strategy = "coverage"
     expansion_factor: float = 1.8
@@ -101,7 +105,10 @@ class SearchPlanner:
     # -- region and cells ----------------------------------------------------------------
     def _set_region(self, region, previous) -> None:
         self.region = region
-        cell = self.footprint * math.sqrt(2.0)
+        cell = CELL_FACTOR * self.footprint
+        # a cell is cleared when it lies wholly inside the footprint at a scan
+        self.clear_radius = self.footprint - cell / math.sqrt(2.0)
+        self.arrival_tolerance = min(self.config.arrival_tolerance, 0.9 * self.clear_radius)
         xmin, ymin, xmax, ymax = region.bounds()
         xs = np.arange(xmin + cell / 2, xmax, cell)
         ys = np.arange(ymin + cell / 2, ymax, cell)
@@ -110,15 +117,24 @@ class SearchPlanner:
         if ys.size == 0:
             ys = np.array([(ymin + ymax) / 2])
         gx, gy = np.meshgrid(xs, ys, indexing="ij")
+        gi, gj = np.meshgrid(np.arange(xs.size), np.arange(ys.size), indexing="ij")
         centres = np.column_stack([gx.ravel(), gy.ravel()])
+        ij = np.column_stack([gi.ravel(), gj.ravel()])
         inside = np.asarray(region.contains(centres), dtype=bool)
         if not inside.any():
             centres = np.array([[(xmin + xmax) / 2, (ymin + ymax) / 2]])
+            ij = np.zeros((1, 2), dtype=np.int64)
             inside = np.array([True])
         self.cells = centres[inside]
+        self.cell_ij = ij[inside]
+        self._grid = np.full((xs.size, ys.size), -1, dtype=np.int64)
+        self._grid[self.cell_ij[:, 0], self.cell_ij[:, 1]] = np.arange(len(self.cells))
+        self.cell_size = cell
         self._tree = cKDTree(self.cells)
         self.cleared = np.zeros(len(self.cells), dtype=bool)
-        if previous is not None:
+        if previous is not None and self.config.detect_probability >= 1.0:
+            # a perfect sensor has really cleared the old region; an imperfect one (canopy)
+            # may have missed the person there, so the whole new region is searched again
             self.cleared |= np.asarray(previous.contains(self.cells), dtype=bool)
         self.strip = self._strips()
         self.waypoints[:] = np.nan
@@ -127,6 +143,7 @@ class SearchPlanner:
         """(C,) strip index of each cell: equal-count strips along the longer axis."""
         xmin, ymin, xmax, ymax = self.region.bounds()
         axis = 0 if (xmax - xmin) >= (ymax - ymin) else 1
+        self.leg_axis = 1 - axis
         order = np.argsort(self.cells[:, axis], kind="stable")
         strip = np.empty(len(self.cells), dtype=np.int64)
         strip[order] = np.arange(len(self.cells)) * self.n_drones // max(len(self.cells), 1)
@@ -151,8 +168,8 @@ class SearchPlanner:
 
     # -- per-step updates ----------------------------------------------------------------
     def update_coverage(self, drone_positions: np.ndarray) -> None:
-        """Mark cells within the footprint of any drone (positions (Na, 3) m) as cleared."""
-        hits = self._tree.query_ball_point(drone_positions[:, :2], self.footprint)
+        """Clear the cells wholly inside the footprint of the scanning drones (k, 3) m."""
+        hits = self._tree.query_ball_point(drone_positions[:, :2], self.clear_radius)
         for h in hits:
             if h:
                 self.cleared[h] = True
@@ -160,7 +177,7 @@ class SearchPlanner:
     def arrived(self, drone_positions: np.ndarray) -> np.ndarray:
         """(Na,) bool: drones within the arrival tolerance of their waypoint (or without one)."""
         d = np.linalg.norm(drone_positions[:, :2] - self.waypoints, axis=1)
-        return np.isnan(d) | (d <= self.config.arrival_tolerance)
+        return np.isnan(d) | (d <= self.arrival_tolerance)
 
     def assign(self, drones: np.ndarray, drone_positions: np.ndarray) -> np.ndarray:
         """Give each drone in ``drones`` a new waypoint; returns their waypoints (k, 2) m."""
@@ -188,10 +205,45 @@ class SearchPlanner:
         cost = cost + np.where(own, 0.0, 1e6)
         if cand.size >= drones.size:
             rows, cols = linear_sum_assignment(cost)
-            self.waypoints[drones[rows]] = self.cells[cand[cols]]
+            chosen = dict(zip(drones[rows].tolist(), cand[cols].tolist(), strict=True))
         else:
-            self.waypoints[drones] = self.cells[cand[np.argmin(cost, axis=1)]]
+            chosen = dict(zip(drones.tolist(), cand[np.argmin(cost, axis=1)].tolist(),
+                              strict=True))
+        claimed = set(chosen.values())
+        for i, c in chosen.items():
+            end = self._leg_end(c, drone_positions[i, :2], claimed)
+            claimed.add(end)
+            self.waypoints[i] = self.cells[end]
         return self.waypoints[drones]
+
+    def _leg_end(self, cell: int, drone_xy: np.ndarray, claimed: set[int]) -> int:
+        """Far end of the run of uncleared cells from ``cell`` along the leg axis.
+
+        A drone already at ``cell`` flies the whole run in one straight leg at full speed,
+        its periodic scans clearing the cells it passes; a drone far from ``cell`` goes
+        there first.
+        """
+        if np.linalg.norm(self.cells[cell] - drone_xy) > 1.5 * self.cell_size:
+            return cell
+        a = self.leg_axis
+        ij = self.cell_ij[cell].copy()
+        here = drone_xy[a] - self.cells[cell, a]
+        best = cell
+        for step in ((-1, 1) if here > 0 else (1, -1)):
+            k, end = ij.copy(), cell
+            while True:
+                k[a] += step
+                if not (0 <= k[a] < self._grid.shape[a]):
+                    break
+                nxt = int(self._grid[k[0], k[1]])
+                if nxt < 0 or self.cleared[nxt] or nxt in claimed or \
+                        self.strip[nxt] != self.strip[cell]:
+                    break
+                end = nxt
+            if end != cell:
+                best = end
+                break
+        return best
 
     def _random_points(self, k: int) -> np.ndarray:
         xmin, ymin, xmax, ymax = self.region.bounds()

@@ -1,0 +1,136 @@
+"""End-to-end scenario tests: each asserts what the paper shows for that scenario."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from uavgent.intent import parse_region
+from uavgent.mission import Mission
+from uavgent.scenario import builtin_scenarios, load_scenario
+
+
+@pytest.fixture(scope="module")
+def runs():
+    cache = {}
+
+    def get(name, seed=None):
+        key = (name, seed)
+        if key not in cache:
+            cache[key] = Mission(load_scenario(name, seed=seed)).run()
+        return cache[key]
+
+    return get
+
+
+def kinds(result, *k):
+    return [e for e in result.events if e.kind in k]
+
+
+def test_six_paper_scenarios_ship():
+    assert {"police-chase-1", "police-chase-2", "police-chase-3", "sar-1", "sar-2",
+            "sar-3"} <= set(builtin_scenarios())
+
+
+def test_police_chase_1(runs):
+    r = runs("police-chase-1")
+    m = r.metrics
+    final = {tuple(g["targets"]): g for g in m["final"]}
+    assert set(final) == {("car1",), ("car2",), ("car3",)}
+    assert [final[(c,)]["formation"] for c in ("car1", "car2", "car3")] == [
+        "circle", "square", "cross"]
+    for g in final.values():
+        assert abs(g["size"] - 8) <= 1
+        assert g["formation_rmse_m"] < 0.25 * 2.0  # well under the 2 m spacing
+        assert g["centroid_error_m"] < 1.0
+    # Phase II: the inner layer re-anchored drones locally and the groups became unbalanced...
+    assert kinds(r, "local_reassignment")
+    t_local = kinds(r, "local_reassignment")[0].t
+    unbalanced = [e for e in kinds(r, "check") if e.data["decision"] == "correct"
+                  and e.t >= t_local and (
+                      "unbalanced" in e.data["reason"] or "diverged" in e.data["reason"])]
+    assert unbalanced, "no supervisor check corrected the split-induced imbalance"
+    # ... and a later check found three balanced groups.
+    later = [e for e in kinds(r, "check") if e.t > unbalanced[-1].t
+             and e.data["findings"].get("sizes")]
+    assert later and all(abs(s - 8) <= 1 for s in later[-1].data["findings"]["sizes"])
+    assert kinds(r, "split")
+    # Each group is over its own car at the end.
+    q = r.target_positions[-1]
+    p = r.drone_positions[-1]
+    for k in range(3):
+        near = np.linalg.norm(p[:, :2] - q[k, :2], axis=1) < 8.0
+        assert abs(int(near.sum()) - 8) <= 1
+    assert m["final_min_separation_m"] > 1.0
+
+
+def test_police_chase_2_holds_station_after_stop(runs):
+    r = runs("police-chase-2")
+    m = r.metrics
+    assert m["mode"] == "stationary"
+    stop = [e for e in kinds(r, "command") if "Stop tracking" in e.data["text"]][0]
+    # Before the stop: three encirclements of 8 over the three cars.
+    formed = [e for e in kinds(r, "check") if e.t < stop.t and e.data["decision"] ==
+              "consistent" and len(e.data["findings"].get("sizes", [])) == 3]
+    assert formed and all(abs(s - 8) <= 1 for s in formed[-1].data["findings"]["sizes"])
+    assert {g["formation"] for g in m["final"]} == {"circle"}
+    # After it: the drones hold where they were while the cars drive away.
+    t = r.times
+    a, b = np.searchsorted(t, stop.t + 10.0), len(t) - 1
+    drift = np.linalg.norm(r.drone_positions[b] - r.drone_positions[a], axis=1).max()
+    cars = np.linalg.norm(r.target_positions[b] - r.target_positions[a], axis=1).min()
+    assert drift < 0.5 and cars > 50.0
+    for g in m["final"]:
+        assert g["formation_rmse_m"] < 0.5
+
+
+def test_police_chase_3_splits_and_merges_into_one_encirclement(runs):
+    r = runs("police-chase-3")
+    m = r.metrics
+    assert kinds(r, "split") and kinds(r, "merge")
+    assert kinds(r, "split")[0].t < kinds(r, "merge")[-1].t
+    three = [e for e in kinds(r, "check") if len(e.data["findings"].get("sizes", [])) == 3]
+    assert three, "never tracked the three cars separately"
+    assert len(m["final"]) == 1
+    g = m["final"][0]
+    assert g["size"] == 24 and g["formation"] == "circle"
+    assert set(g["targets"]) == {"car1", "car2", "car3"}
+    assert g["formation_rmse_m"] < 0.5
+
+
+@pytest.mark.parametrize("name,shape", [("sar-1", "circle"), ("sar-2", "cube"),
+                                        ("sar-3", "circle")])
+def test_sar_detects_and_forms_around_the_person(runs, name, shape):
+    r = runs(name)
+    s = r.metrics["search"]
+    assert s["detected"] and s["time_to_detection_s"] is not None
+    assert s["waypoint_reassignments"] > 0
+    assert kinds(r, "clear") and kinds(r, "detection")
+    cov = np.asarray(s["coverage"])
+    assert np.all(np.diff(cov[:, 1]) >= -1e-9) or s["expansions"] > 0
+    g = r.metrics["final"][0]
+    assert g["formation"] == shape and g["size"] == 8
+    assert g["formation_rmse_m"] < 0.5
+    person = r.target_positions[-1, 0]
+    centre = r.drone_positions[-1].mean(axis=0)
+    assert np.linalg.norm(centre[:2] - person[:2]) < 1.0
+    if shape == "circle":
+        assert s["radius_error_m"] < 0.3 and s["spacing_cv"] < 0.1
+
+
+def test_sar_3_finds_the_person_only_after_expanding(runs):
+    r = runs("sar-3")
+    s = r.metrics["search"]
+    sc = load_scenario("sar-3")
+    person = sc.targets.positions(0.0)[0, :2]
+    assert not parse_region(sc.regions["forest"].model_dump()).contains(person[None])[0]
+    assert s["expansions"] >= 1
+    expanded = kinds(r, "region_expanded")[0].t
+    assert s["time_to_detection_s"] > expanded
+
+
+def test_runs_are_reproducible(runs):
+    a = runs("sar-2")
+    b = Mission(load_scenario("sar-2")).run()
+    assert np.array_equal(a.drone_positions, b.drone_positions)
+    assert a.metrics["search"] == b.metrics["search"]
