@@ -1,0 +1,2120 @@
+"""Outer layer: ground a natural-language command into an :class:`~uavgent.intent.Intent`.
+
+:class:`Interpreter` is the backend protocol. :class:`RuleInterpreter` (the default) is a
+deterministic, dependency-free implementation of the paper's "Motion Descriptor" prompt
+(appendix), applied literally:
+
+1. ``mode`` is ``"track"`` if the command mentions tracking, following, escorting or
+   keeping a formation around (moving) targets -- verbs *track, follow, chase, pursue,
+   escort, shadow, dragnet* or a grounded target mention; ``"search"`` if it mentions
+   searching, scanning, exploring or patrolling (*search, scan, explore, patrol, sweep,
+   comb, survey, locate, find, look for*); ``"stationary"`` otherwise. Search wins over
+   track (a search command's "encircle the person" is what happens on detection).
+2. ``tracking`` is ``mode == "track"``.
+3. each group corresponds to one target mentioned ("car 1", "car1", "car one", "the
+   first car", "the red car" via ``context.target_labels``). Collective mentions ("the
+   cars", "all three", "the suspects", "the group of cars", "all the targets") give ONE
+   group with ``all_targets=True``; "each car"/"every target" gives one group per target.
+4. ``formation`` is the shape mentioned (aliases: ring/encircle/encirclement/surround/
+   dragnet -> circle, wedge/vee/chevron -> v, plus -> cross, box -> cube, lattice ->
+   grid, column/row -> line), ``"grid"`` if none.
+5. ``even_split`` is true only for the words *evenly*, *equally*, *balanced*.
+6. ``spacing``: the number given ("3 m", "three metres", "1.5m apart", "spacing of 4"),
+   default 2 m. Units m / metre(s) / meter(s) / cm / ft / foot / feet / km.
+
+Beyond the prompt: altitude ("at 15 m altitude", "fly at twenty metres", "height 12",
+"fly higher"), search regions (named, boxes, polygons, "within R m of (x, y)"), the
+formation taken on detection, multi-group shape lists, drone counts per group, and edits
+of the current intent.
+
+Fresh command vs edit (decided in this order)
+---------------------------------------------
+* A *stop* phrase ("stop", "stop tracking ...", "hold position", "halt", "freeze",
+  "don't follow ...") with no new mode verb edits the current intent (or an empty one):
+  mode ``stationary``, ``tracking`` false, ``hold_position`` true, groups kept.
+  "stop tracking car 2" drops only car 2 (stationary when no group is left).
+* A *resume* phrase ("resume", "resume tracking", "continue following", "track ...
+  again") with a current intent and no other mode verb restores track (or search) mode
+  on the current groups (or region).
+* A command with a mode verb (track/search words above) is FRESH: built from defaults,
+  nothing is carried over from ``current``.
+* Otherwise, with a current intent, it is an EDIT: the new intent is ``current`` with
+  only the mentioned things changed (formations, groups, spacing, altitude, even split,
+  region) and ``raw_text`` replaced. An edit that changes nothing is an error.
+* Otherwise (no current intent): edit words ("now", "change", "switch", "instead",
+  "set", "increase", "make it/them/group ...", "group 2", relative changes) are an
+  :class:`IntentError` (nothing to edit); a command that mentions targets is a fresh
+  track command; one with only a shape/parameters is a fresh stationary command; a
+  command with nothing recognisable is an :class:`IntentError`.
+
+Grounding failures always raise :class:`IntentError` naming the words at fault: unknown
+targets ("car 7"), ambiguous ones ("the car" with three cars), unsupported shapes
+(hexagon, star, ...), regions without area, search without a region, altitude/spacing
+outside the context limits, "group 4" with three groups, shape/group count mismatches.
+
+Typos: only shape words are corrected, and only for words of >= 5 letters that are not
+otherwise known, when their optimal-string-alignment (Damerau-Levenshtein) distance to a
+shape word is 1 ("circel", "sqaure", "triangel"). ``difflib``'s ratio with cutoff 0.85
+rejects exactly these single transpositions of six-letter words (ratio 0.83), so the
+edit distance is used instead; a few real words at distance 1 ("across", "gross",
+"spinal", ...) are excluded.
+
+Deterministic and pure; typically 0.1-0.5 ms per command.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import re
+import unicodedata
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from typing import Protocol, runtime_checkable
+
+from pydantic import ValidationError
+
+from uavgent.formations import FORMATION_ALIASES, FORMATIONS
+from uavgent.intent import (
+    BoxRegion,
+    Intent,
+    IntentError,
+    InterpretContext,
+    PolygonRegion,
+    SearchRegion,
+    check_intent,
+    circle_region,
+)
+
+__all__ = [
+    "EVEN_SPLIT_WORDS",
+    "MAX_COMMAND_CHARS",
+    "SHAPE_WORDS",
+    "UNSUPPORTED_SHAPES",
+    "Interpreter",
+    "RuleInterpreter",
+    "interpret",
+]
+
+MAX_COMMAND_CHARS = 2000
+
+
+@runtime_checkable
+class Interpreter(Protocol):
+    """An outer-layer backend: command text (+ context, + current intent) -> Intent."""
+
+    name: str
+
+    def interpret(
+        self, text: str, context: InterpretContext, current: Intent | None = None
+    ) -> Intent:
+        """Ground ``text``; raise :class:`IntentError` when it cannot be grounded."""
+        ...
+
+
+# ----------------------------------------------------------------------- vocabulary
+
+#: Shape words (lower case) -> canonical formation name.
+SHAPE_WORDS: dict[str, str] = {
+    **{f: f for f in FORMATIONS if f != "v"},
+    **{a: c for a, c in FORMATION_ALIASES.items() if a.isalpha() and a != "plus"},
+    "grids": "grid",
+    "matrix": "grid",
+    "circles": "circle",
+    "circular": "circle",
+    "circling": "circle",
+    "rings": "circle",
+    "encircle": "circle",
+    "encircles": "circle",
+    "encircled": "circle",
+    "encircling": "circle",
+    "encirclements": "circle",
+    "surround": "circle",
+    "surrounds": "circle",
+    "squares": "square",
+    "lines": "line",
+    "columns": "line",
+    "rows": "line",
+    "wedges": "v",
+    "chevron": "v",
+    "crosses": "cross",
+    "spirals": "spiral",
+    "triangles": "triangle",
+    "triangular": "triangle",
+    "cubes": "cube",
+    "cubic": "cube",
+    "boxes": "cube",
+    "spheres": "sphere",
+    "spherical": "sphere",
+}
+
+#: Shape nouns that are recognised but not supported (an IntentError lists the valid ones).
+UNSUPPORTED_SHAPES: frozenset[str] = frozenset(
+    """hexagon hexagons hexagonal pentagon pentagons pentagonal octagon octagons octagonal
+    heptagon heptagonal polygon polygons star stars heart hearts diamond diamonds crescent
+    crescents helix helices helical oval ovals ellipse ellipses elliptical rectangle
+    rectangles rectangular rhombus trapezoid parallelogram pyramid pyramids cone cones
+    cylinder torus donut doughnut zigzag arrow arrowhead semicircle arc wave cluster
+    clusters blob infinity swirl checkerboard honeycomb tetrahedron octahedron dome
+    echelon""".split()
+)
+
+#: The only words that set ``even_split`` (Motion Descriptor rule 5).
+EVEN_SPLIT_WORDS: frozenset[str] = frozenset({"evenly", "equally", "balanced"})
+
+_TYPO_TARGETS = (
+    "circle",
+    "square",
+    "cross",
+    "spiral",
+    "triangle",
+    "sphere",
+    "lattice",
+    "column",
+    "dragnet",
+    "encircle",
+    "hexagon",
+    "pentagon",
+    "octagon",
+    "diamond",
+    "crescent",
+)
+_TYPO_EXCLUDE = frozenset(
+    "across gross crass cress crows dross spinal squire circlet sphered triangles".split()
+)
+
+_TRACK_VERBS = frozenset(
+    """track tracks tracking tracked follow follows following followed chase chases chasing
+    chased pursue pursues pursuing pursued pursuit escort escorts escorting escorted shadow
+    shadows shadowing shadowed dragnet""".split()
+)
+_SEARCH_VERBS = frozenset(
+    """search searches searching searched scan scans scanning scanned explore explores
+    exploring explored exploration patrol patrols patrolling patrolled sweep sweeps
+    sweeping comb combing survey surveying locate locating find finding seek seeking
+    hunt hunting""".split()
+)
+_VERB_ALT = "|".join(sorted(_TRACK_VERBS | _SEARCH_VERBS, key=len, reverse=True))
+
+_UNIT_WORDS = {
+    "m": "m",
+    "metre": "m",
+    "metres": "m",
+    "meter": "m",
+    "meters": "m",
+    "mtr": "m",
+    "mtrs": "m",
+    "ft": "ft",
+    "foot": "ft",
+    "feet": "ft",
+    "km": "km",
+    "kilometre": "km",
+    "kilometres": "km",
+    "kilometer": "km",
+    "kilometers": "km",
+    "cm": "cm",
+    "centimetre": "cm",
+    "centimetres": "cm",
+    "centimeter": "cm",
+    "centimeters": "cm",
+}
+_UNIT_FACTOR = {"m": 1.0, "ft": 0.3048, "km": 1000.0, "cm": 0.01}
+
+_SMALL = {
+    w: i
+    for i, w in enumerate(
+        "zero one two three four five six seven eight nine ten eleven twelve thirteen "
+        "fourteen fifteen sixteen seventeen eighteen nineteen".split()
+    )
+}
+_TENS = {
+    w: 10 * (i + 2)
+    for i, w in enumerate("twenty thirty forty fifty sixty seventy eighty ninety".split())
+}
+_ORDINALS = {
+    w: i + 1
+    for i, w in enumerate(
+        "first second third fourth fifth sixth seventh eighth ninth tenth".split()
+    )
+}
+
+_VEHICLE_NOUNS = frozenset(
+    """car truck van bus vehicle suv sedan motorcycle motorbike bike bicycle lorry jeep
+    taxi boat ship""".split()
+)
+_PERSON_NOUNS = frozenset(
+    """person man woman child kid hiker victim human individual pedestrian runner climber
+    survivor casualty""".split()
+)
+_GENERIC_NOUNS = frozenset({"target", "suspect", "subject"})
+_TARGET_NOUNS = _VEHICLE_NOUNS | _PERSON_NOUNS | _GENERIC_NOUNS
+_IRREGULAR_PLURAL = {
+    "person": "people",
+    "man": "men",
+    "woman": "women",
+    "child": "children",
+    "bus": "buses",
+}
+_IRREGULAR_SINGULAR = {v: k for k, v in _IRREGULAR_PLURAL.items()} | {"persons": "person"}
+_COLORS = frozenset(
+    """red blue green white black silver grey gray yellow orange brown purple pink gold
+    golden dark light""".split()
+)
+_DRONE_WORDS = frozenset(
+    """drone drones uav uavs quadcopter quadcopters quadrotor quadrotors agent agents robot
+    robots copter copters you""".split()
+)
+_GROUP_NOUNS = frozenset({"group", "team", "squad", "subgroup", "subswarm"})
+_GROUP_PLURALS = frozenset({"groups", "teams", "squads", "subgroups", "subswarms"})
+_ENUM_MARKERS = frozenset({"another", "other", "others", "last", "rest", "remaining"})
+_EDIT_WORDS = frozenset(
+    """now change changes switch instead set adjust update modify increase decrease reduce
+    raise lower higher widen expand enlarge shrink tighten split rebalance also reform
+    rearrange reshape convert""".split()
+)
+_CLAUSE_WORDS = frozenset({"and", "while", "whereas", "but", "then", "whilst", "also"})
+_CLAUSE_PUNCT = frozenset({",", ";", ".", "!", "?", ":"})
+_ARTICLES = frozenset({"the", "a", "an", "this", "that", "these", "those", "our", "my"})
+_GUARD_WORDS = frozenset(
+    """radius diameter wide width side sides long length behind ahead away far front back
+    left right north south east west below beneath under deep from within around of across
+    size big large circumference perimeter tall over beyond range inside outside""".split()
+)
+_SEARCH_TARGET_STOP = frozenset(
+    """and when once in within inside at on near around then if with using before after by
+    from to until while across throughout over under through""".split()
+)
+
+# ------------------------------------------------------------------------- tokens
+
+_TRANS = str.maketrans(
+    {
+        "\u2018": "'",
+        "\u2019": "'",
+        "\u201c": '"',
+        "\u201d": '"',
+        "\u2212": "-",
+        "\u2013": "-",
+        "\u2014": "-",
+        "\u00d7": "x",
+    }
+)
+_RAW = re.compile(r"(?:(?<![\w)\].])-)?[0-9]+(?:\.[0-9]+)?|[a-z]+(?:'[a-z]+)?|[^\s\w]")
+_NUMERIC = re.compile(r"-?[0-9]+(?:\.[0-9]+)?")
+
+
+@dataclass(slots=True)
+class _Tok:
+    text: str  # normalised text (numbers as digits, units as m/ft/km/cm, ordinals "ordN")
+    start: int  # span in the prepared (lower-case) command
+    end: int
+    num: float | None = None
+    ordinal: int | None = None
+    src: str = ""  # first original word ("one" for a "1" written as a word)
+
+
+def _numtext(v: float) -> str:
+    if math.isfinite(v) and v == int(v) and abs(v) < 1e15:
+        return str(int(v))
+    return repr(float(v))
+
+
+def _as_int(v: float | None) -> int | None:
+    if v is None or not math.isfinite(v) or v != int(v) or abs(v) > 1e6:
+        return None
+    return int(v)
+
+
+def _raw_tokens(s: str) -> list[_Tok]:
+    out: list[_Tok] = []
+    for m in _RAW.finditer(s):
+        t = m.group()
+        if _NUMERIC.fullmatch(t):
+            out.append(_Tok(t, m.start(), m.end(), num=float(t), src=t))
+        else:
+            out.append(_Tok(t, m.start(), m.end(), src=t))
+    # "1st", "2nd", "3rd", "4th": an integer directly followed by an ordinal suffix
+    merged: list[_Tok] = []
+    i = 0
+    while i < len(out):
+        t = out[i]
+        if (
+            t.num is not None
+            and i + 1 < len(out)
+            and out[i + 1].start == t.end
+            and out[i + 1].text in ("st", "nd", "rd", "th")
+            and _as_int(t.num) is not None
+            and t.num > 0
+        ):
+            k = int(t.num)
+            merged.append(_Tok(f"ord{k}", t.start, out[i + 1].end, ordinal=k, src=t.text))
+            i += 2
+            continue
+        merged.append(t)
+        i += 1
+    return merged
+
+
+def _read_number(toks: list[_Tok], i: int) -> tuple[float | None, int]:
+    """Parse a number written with words/digits starting at ``toks[i]``."""
+    n = len(toks)
+    w = toks[i].text
+    if w == "half" and i + 1 < n and toks[i + 1].text in ("a", "an"):
+        return 0.5, i + 2
+    j = i
+    total, current = 0.0, 0.0
+    last: str | None = None
+    if w in ("a", "an") and i + 1 < n and toks[i + 1].text in ("dozen", "hundred", "thousand"):
+        current, last, j = 1.0, "a", i + 1
+    consumed = False
+    while j < n:
+        t = toks[j]
+        w = t.text
+        if t.num is not None and last is None:
+            current, last = t.num, "unit"
+        elif w in _SMALL and (last is None or (last == "tens" and _SMALL[w] < 10)):
+            current += _SMALL[w]
+            last = "unit"
+        elif w in _SMALL and last in ("scale", "thousand"):
+            current += _SMALL[w]
+            last = "unit"
+        elif w in _TENS and last in (None, "scale", "thousand"):
+            current += _TENS[w]
+            last = "tens"
+        elif w == "hundred" and last in ("unit", "a") and current < 100:
+            current = max(current, 1.0) * 100.0
+            last = "scale"
+        elif w == "thousand" and last in ("unit", "tens", "scale", "a"):
+            total += max(current, 1.0) * 1000.0
+            current, last = 0.0, "thousand"
+        elif w == "dozen" and last in ("unit", "a"):
+            current = max(current, 1.0) * 12.0
+            last = "dozen"
+        elif (
+            w == "and"
+            and last in ("unit", "tens", "dozen")
+            and j + 2 < n
+            and toks[j + 1].text in ("a", "an")
+            and toks[j + 2].text == "half"
+        ):
+            current += 0.5
+            j += 3
+            consumed = True
+            break
+        elif (
+            w == "and"
+            and last in ("scale", "thousand")
+            and j + 1 < n
+            and (toks[j + 1].text in _SMALL or toks[j + 1].text in _TENS)
+        ):
+            j += 1
+            continue
+        elif w == "-" and last == "tens" and j + 1 < n and _SMALL.get(toks[j + 1].text, 99) < 10:
+            j += 1
+            continue
+        else:
+            break
+        consumed = True
+        j += 1
+    if not consumed or last == "a":
+        return None, i
+    return total + current, j
+
+
+def _tokens(s: str) -> list[_Tok]:
+    raw = _raw_tokens(s)
+    out: list[_Tok] = []
+    i = 0
+    while i < len(raw):
+        t = raw[i]
+        val, j = _read_number(raw, i)
+        if val is not None and j > i:
+            out.append(_Tok(_numtext(val), t.start, raw[j - 1].end, num=val, src=t.src))
+            i = j
+            continue
+        if t.text in _ORDINALS:
+            k = _ORDINALS[t.text]
+            out.append(_Tok(f"ord{k}", t.start, t.end, ordinal=k, src=t.text))
+        elif t.text in _UNIT_WORDS:
+            out.append(_Tok(_UNIT_WORDS[t.text], t.start, t.end, src=t.text))
+        else:
+            out.append(t)
+        i += 1
+    return out
+
+
+def _prepare(text: str) -> str:
+    return unicodedata.normalize("NFKC", text).translate(_TRANS).lower()
+
+
+def _name_tokens(name: str) -> tuple[str, ...]:
+    """Word/number tokens of a target, label or region name ("car_1" -> ("car", "1"))."""
+    return tuple(t.text for t in _tokens(_prepare(name)) if t.num is not None or t.text.isalpha())
+
+
+def _singular(w: str) -> str:
+    if w in _IRREGULAR_SINGULAR:
+        return _IRREGULAR_SINGULAR[w]
+    if len(w) > 4 and w.endswith(("ches", "shes", "sses", "xes")):
+        return w[:-2]
+    if len(w) > 3 and w.endswith("s") and not w.endswith("ss"):
+        return w[:-1]
+    return w
+
+
+def _is_plural(w: str) -> bool:
+    return _singular(w) != w
+
+
+def _osa(a: str, b: str) -> int:
+    """Optimal-string-alignment distance (edits incl. adjacent transpositions)."""
+    if abs(len(a) - len(b)) > 1:
+        return 2
+    prev2: list[int] = []
+    prev = list(range(len(b) + 1))
+    for i in range(1, len(a) + 1):
+        cur = [i] + [0] * len(b)
+        for j in range(1, len(b) + 1):
+            cost = 0 if a[i - 1] == b[j - 1] else 1
+            cur[j] = min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost)
+            if i > 1 and j > 1 and a[i - 1] == b[j - 2] and a[i - 2] == b[j - 1]:
+                cur[j] = min(cur[j], prev2[j - 2] + 1)
+        prev2, prev = prev, cur
+    return prev[-1]
+
+
+# --------------------------------------------------------------------- patterns
+
+_N = r"-?[0-9]+(?:\.[0-9]+)?"
+_U = r"(?:m|ft|km|cm)"
+_PTG = rf"\( {_N} , {_N} \)"
+_PT = rf"\( (?P<px>{_N}) , (?P<py>{_N}) \)"
+_APPROX = r"(?:(?:about|approximately|roughly|around|exactly|~) )?"
+
+
+def _rx(p: str) -> re.Pattern[str]:
+    return re.compile(rf"(?<!\S)(?:{p})(?!\S)")
+
+
+_PT_RX = re.compile(rf"\( ({_N}) , ({_N}) \)")
+_SEP = r"(?:, and|,|and|to|-|then)"
+_RX_POLYGON = _rx(
+    rf"(?:(?:a|the) )?polygon(?: (?:with|of|at|through))?(?: the)?"
+    rf"(?: (?:vertices|points|corners))?(?: (?:at|of))?(?: :)? {_PTG}(?: {_SEP} {_PTG}){{2,}}"
+    rf"(?: (?P<u>{_U}))?"
+)
+_RX_POINTLIST = _rx(
+    rf"(?:(?:the )?(?:area|region|zone) )?(?:(?:with )?(?:vertices|corners|points) )?"
+    rf"(?:at )?{_PTG}(?: (?:, and|,|and|-|then) {_PTG}){{2,}}(?: (?P<u>{_U}))?"
+)
+_BOXWORDS = r"(?:bounding box|box|rectangle|rect|square|area|region|zone)"
+_RX_CORNERS = _rx(
+    rf"(?:(?:(?:the|a) )?{_BOXWORDS}(?: (?:from|between|spanning|with corners at|with corners"
+    rf"|corners))? |(?:from|between) )?\( (?P<x0>{_N}) , (?P<y0>{_N}) \) (?:to|and|-|through)"
+    rf" \( (?P<x1>{_N}) , (?P<y1>{_N}) \)(?: (?P<u>{_U}))?"
+)
+
+
+def _axis(ax: str) -> str:
+    return (
+        rf"{ax}(?: (?:from|between|in|=|:|range|ranges|ranging|is|goes))* (?:\[ )?"
+        rf"(?P<{ax}0>{_N})(?: (?P<{ax}u0>{_U}))? (?:to|and|-|,|\. \.|until|through) "
+        rf"(?P<{ax}1>{_N})(?: (?P<{ax}u1>{_U}))?(?: \])?"
+    )
+
+
+_RX_AXES = [
+    _rx(rf"{_axis('x')}(?: ,)?(?: and)?(?: ,)? {_axis('y')}"),
+    _rx(rf"{_axis('y')}(?: ,)?(?: and)?(?: ,)? {_axis('x')}"),
+]
+_RX_BRACKETS = _rx(
+    rf"(?:(?:the )?(?:area|region|box|zone) )?\[ (?P<x0>{_N}) , (?P<x1>{_N}) \] (?:x|by|\*) "
+    rf"\[ (?P<y0>{_N}) , (?P<y1>{_N}) \](?: (?P<u>{_U}))?"
+)
+_RX_CIRCLES = [
+    _rx(
+        rf"(?:within|inside) (?:a )?(?:(?:radius|distance) of )?(?P<r>{_N}) (?P<u>{_U})"
+        rf"(?: radius)? (?:of|around|from|about) (?:the point )?{_PT}"
+    ),
+    _rx(
+        rf"(?:(?:a|the) )?(?:circle|circular area|circular region|disc|disk|radius)"
+        rf"(?: (?:of|with))?(?: (?:a )?radius)?(?: of)? (?P<r>{_N}) (?P<u>{_U})(?: radius)? "
+        rf"(?:around|centred at|centered at|centred on|centered on|about|at|of|from) "
+        rf"(?:the point )?{_PT}"
+    ),
+]
+_RX_WHOLE = _rx(
+    r"(?:the )?(?:whole|entire|full) (?:area|map|region|zone|field|geofence|operating area)"
+    r"|everywhere|anywhere"
+)
+_RX_EXPAND = _rx(
+    rf"(?P<verb>expand|enlarge|widen|grow|extend|increase|broaden|scale up|double|triple)"
+    rf"(?: the)?(?: size of the)? (?:search )?(?:area|region|zone|search)"
+    rf"(?: (?:by (?:a factor of )?(?P<v>{_N})(?P<pct> %| percent)?|to (?P<t>{_N}) times"
+    rf"(?: its size| the size)?))?"
+)
+_RX_SEARCH_NOUN = _rx(r"search (?:area|region|zone|pattern|grid|box|polygon)")
+_RX_UNKNOWN_REGION = _rx(
+    r"(?:search|searching|scan|scanning|explore|exploring|patrol|patrolling|sweep|sweeping"
+    r"|comb|combing|survey|surveying)(?: (?:through|across|over|around|in))? "
+    r"(?P<w>(?:the|this|that|a) [a-z]+)"
+)
+_DET_SUBJ = (
+    r"(?: (?:it|they|he|she|someone|anyone|you|we|one|a drone|any drone|the drones|drones"
+    r"|the (?:target|person|victim|hiker|suspect|car)))?"
+)
+_DET_VERB = (
+    r"(?:found|located|detected|spotted|seen|discovered|finding|locating|detecting|spotting"
+    r"|detection|discovery|sighting|find|finds|locate|locates|detect|detects|spot|spots|see"
+    r"|sees|discover|discovers)"
+)
+_RX_DETECT = _rx(
+    rf"(?:as soon as|when|once|if|after|upon|on|whenever){_DET_SUBJ}"
+    rf"(?: (?:is|are|has been|have been|gets|get|is being))? {_DET_VERB}"
+    r"(?: (?:it|them|him|her))?"
+)
+_STOP_VERBS = (
+    r"(?:tracking|track|following|follow|chasing|chase|pursuing|pursuit|pursue|escorting"
+    r"|escort|shadowing|shadow|searching|search|the search|scanning|scan|exploring|explore"
+    r"|patrolling|patrol|sweeping|sweep|looking|moving|everything|all|it|now|the mission)"
+)
+_RX_STOP = [
+    _rx(rf"(?:stop|halt|freeze|abort|cease)(?: (?P<v>{_STOP_VERBS}))?"),
+    _rx(
+        rf"(?:end|cancel|discontinue|terminate|quit|don't|dont|do not|no longer|never|cease)"
+        rf"(?: the)? (?P<v>{_STOP_VERBS}|mission)"
+    ),
+    _rx(
+        r"(?:hold|keep|maintain)(?: (?:your|the|current|our|this|their))*"
+        r" (?:position|positions|station|place)|hold still|hold here|hover in place|hover here"
+        r"|stay (?:here|put|in place|where you are|where they are|still)|remain in place"
+        r"|stand still|stand by|standby"
+    ),
+]
+_RESUME_VERBS = (
+    r"(?:tracking|track|following|follow|chasing|chase|pursuing|pursuit|pursue|escorting"
+    r"|escort|shadowing|shadow|searching|search|the search|scanning|scan|exploring|explore"
+    r"|patrolling|patrol|sweeping|sweep)"
+)
+_RX_RESUME = [
+    _rx(
+        rf"(?:resume|continue|restart|keep|go back to|return to)(?: the)?"
+        rf" (?P<v>{_RESUME_VERBS})(?: again)?"
+    ),
+    _rx(rf"(?:start )?(?P<v>{_RESUME_VERBS}) again"),
+    _rx(r"resume|continue"),
+]
+_RX_LOOKFOR = _rx(r"(?:look|looking|looks|hunt|hunting) for")
+
+_ALT_KW = r"(?:altitude|height|elevation|alt|agl)"
+_RX_ALT_ABS = [
+    _rx(
+        rf"(?:(?:an|the|a) )?{_ALT_KW}(?: (?:of|at|to|is|=|:|level|above ground|agl|be|set"
+        rf"|should be))* {_APPROX}(?P<v>{_N})(?: (?P<u>{_U}))?"
+    ),
+    _rx(
+        rf"(?P<v>{_N}) (?P<u>{_U})(?: (?:of|in))? (?:altitude|height|elevation|high|up|agl"
+        r"|aloft|above|overhead|in the air)"
+    ),
+]
+_NOT_SPACING = (
+    r"(?! (?:apart|spacing|separation|from|away|distance|between|spaced|gap|of spacing"
+    r"|radius|diameter|wide|behind|ahead|in front))"
+)
+_RX_ALT_VERB = _rx(
+    r"(?:fly|flying|flies|hover|hovering|climb|climbing|ascend|ascending|descend|descending"
+    r"|go|going|rise|drop|cruise|cruising|stay|staying|operate|operating|move|remain|hold"
+    rf"|holding|maintain)(?: (?:up|down))? (?:at|to) (?:(?:an|a) )?{_APPROX}(?P<v>{_N})"
+    rf"(?>(?: (?P<u>{_U}))?){_NOT_SPACING}"
+)
+_RX_ALT_AT = _rx(rf"(?:at|to) {_APPROX}(?P<v>{_N}) (?>(?P<u>{_U})){_NOT_SPACING}")
+_UP = r"higher|up|climb|ascend|rise|raise|increase|go up|move up|fly higher"
+_DOWN = r"lower|down|descend|drop|decrease|reduce|go down|move down|fly lower"
+_RX_ALT_REL = [
+    _rx(
+        rf"(?P<dir>climb|ascend|descend|rise|drop|go up|go down|move up|move down|fly higher"
+        rf"|fly lower|higher|lower|up|down)(?: by)? (?P<v>{_N}) (?P<u>{_U})"
+    ),
+    _rx(
+        rf"(?P<dir>raise|increase|lower|decrease|reduce|drop)(?: the)? {_ALT_KW}(?: by)?"
+        rf" (?P<v>{_N})(?: (?P<u>{_U}))?"
+    ),
+    _rx(rf"(?P<v>{_N}) (?P<u>{_U}) (?P<dir>higher|lower|up|down)"),
+]
+_RX_ALT_REL_STEP = [
+    _rx(
+        r"(?P<dir>(?:fly |go |move )?(?:higher|lower)|climb|ascend|descend)"
+        r"(?! (?:the )?(?:spacing|separation|gap))"
+    ),
+    _rx(rf"(?P<dir>raise|increase|lower|decrease|reduce)(?: the)? {_ALT_KW}"),
+]
+_SPACING_KW = (
+    r"(?:spacing|separation|spaced(?: out)?|gap|interval|distance between (?:the )?"
+    r"(?:drones|uavs|neighbours|neighbors|each drone|them|each other|agents))"
+)
+_RX_SPACING_REL = _rx(
+    rf"(?P<dir>increase|decrease|reduce|widen|raise|lower|tighten|expand|shrink)(?: the)?"
+    rf" (?:spacing|separation|gap|distance)(?: between (?:the )?(?:drones|uavs))? by"
+    rf" (?P<v>{_N})(?: (?P<u>{_U}))?"
+)
+_RX_SPACING = [
+    _rx(
+        rf"{_SPACING_KW}(?: (?:of|at|to|is|=|:|be|should be|set to))* {_APPROX}(?P<v>{_N})"
+        rf"(?: (?P<u>{_U}))?"
+    ),
+    _rx(
+        rf"(?P<v>{_N}) (?P<u>{_U})(?: -)?(?: of)? (?:apart|spacing|separation|gap|spaced"
+        r"|intervals?|between (?:each|the|drones|them|neighbours|neighbors|uavs|agents)"
+        r"|from each other|away from each other)"
+    ),
+]
+_RX_LENGTH = _rx(rf"(?P<v>{_N}) (?P<u>{_U})")
+_RX_DRONES = _rx(
+    rf"(?:(?P<all>all)(?: of)?(?: the)? )?(?P<v>{_N}) (?:drones?|uavs?|quadcopters?|quadrotors?"
+    r"|agents?|robots?|copters?)"
+)
+
+
+# ----------------------------------------------------------------------- parse doc
+
+
+class _Doc:
+    """Tokenised command with a claim mask and regex search on a masked view."""
+
+    def __init__(self, prepared: str) -> None:
+        self.s = prepared
+        self.toks = _tokens(prepared)
+        self.claimed = [False] * len(self.toks)
+        self.starts: dict[int, int] = {}
+        self.ends: dict[int, int] = {}
+        pos = 0
+        for k, t in enumerate(self.toks):
+            self.starts[pos] = k
+            pos += len(t.text)
+            self.ends[pos] = k
+            pos += 1
+        self._view: str | None = None
+        clause, self.clause = 0, []
+        for t in self.toks:
+            if t.text in _CLAUSE_PUNCT or t.text in _CLAUSE_WORDS:
+                clause += 1
+            self.clause.append(clause)
+
+    def __len__(self) -> int:
+        return len(self.toks)
+
+    @property
+    def view(self) -> str:
+        if self._view is None:
+            self._view = " ".join(
+                "\x00" * len(t.text) if c else t.text
+                for t, c in zip(self.toks, self.claimed, strict=True)
+            )
+        return self._view
+
+    def claim(self, a: int, b: int) -> None:
+        for k in range(a, b):
+            self.claimed[k] = True
+        self._view = None
+
+    def free(self, a: int, b: int) -> bool:
+        return not any(self.claimed[a:b])
+
+    def text(self, k: int) -> str | None:
+        """Token text if it exists and is unclaimed."""
+        if 0 <= k < len(self.toks) and not self.claimed[k]:
+            return self.toks[k].text
+        return None
+
+    def words(self, a: int, b: int) -> str:
+        if a >= b:
+            return ""
+        return " ".join(self.s[self.toks[a].start : self.toks[b - 1].end].split())
+
+    def span(self, m: re.Match[str], group: int | str = 0) -> tuple[int, int]:
+        return self.starts[m.start(group)], self.ends[m.end(group)] + 1
+
+    def find(self, rx: re.Pattern[str]) -> Iterator[tuple[re.Match[str], int, int]]:
+        for m in list(rx.finditer(self.view)):
+            a, b = self.starts.get(m.start()), self.ends.get(m.end())
+            if a is None or b is None or not self.free(a, b + 1):
+                continue
+            yield m, a, b + 1
+
+
+@dataclass
+class _Mention:
+    a: int
+    b: int
+    words: str
+    names: tuple[str, ...]
+    all_targets: bool = False
+    each: bool = False
+    collective: bool = False
+
+
+@dataclass
+class _GroupRef:
+    a: int
+    b: int
+    words: str
+    index: int | None  # 0-based; None = every group
+
+
+@dataclass
+class _Shape:
+    k: int
+    shape: str
+    words: str
+
+
+@dataclass
+class _Value:
+    value: float
+    words: str
+    k: int
+    relative: bool = False
+
+
+@dataclass
+class _Targets:
+    """Lookup tables built from the context's target names and labels."""
+
+    names: tuple[str, ...]
+    seqs: dict[tuple[str, ...], str] = field(default_factory=dict)
+    labels: dict[tuple[str, ...], str] = field(default_factory=dict)
+    classes: dict[str, list[str]] = field(default_factory=dict)
+    by_index: dict[tuple[str, int], str] = field(default_factory=dict)
+    labelled: set[str] = field(default_factory=set)
+
+    @classmethod
+    def build(cls, ctx: InterpretContext) -> _Targets:
+        t = cls(ctx.target_names)
+        for name in ctx.target_names:
+            toks = _name_tokens(name)
+            if not toks:
+                continue
+            t.seqs[toks] = name
+            alpha = [w for w in toks if w.isalpha()]
+            if alpha:
+                noun = _singular(alpha[-1])
+                t.classes.setdefault(noun, []).append(name)
+                idx = _as_int(float(toks[-1])) if _NUMERIC.fullmatch(toks[-1]) else None
+                if idx is not None:
+                    t.by_index[(noun, idx)] = name
+        for name, label in ctx.target_labels.items():
+            toks = tuple(w for w in _name_tokens(label) if w not in _ARTICLES)
+            if not toks:
+                continue
+            t.labels[toks] = name
+            t.labelled.add(name)
+            alpha = [w for w in toks if w.isalpha()]
+            if alpha:
+                members = t.classes.setdefault(_singular(alpha[-1]), [])
+                if name not in members:
+                    members.append(name)
+        return t
+
+    def members(self, noun: str) -> list[str] | None:
+        """Targets a singular noun refers to; None if the noun is not a target noun."""
+        if noun in self.classes:
+            return list(self.classes[noun])
+        if noun in _GENERIC_NOUNS:
+            return list(self.names)
+        if noun == "vehicle":
+            return [n for c, ms in self.classes.items() if c in _VEHICLE_NOUNS for n in ms]
+        if noun in _PERSON_NOUNS:
+            return [n for c, ms in self.classes.items() if c in _PERSON_NOUNS for n in ms]
+        if noun in _TARGET_NOUNS:
+            return []
+        return None
+
+    def ordered(self, noun: str, members: list[str]) -> list[str]:
+        idx = {n: i for (c, i), n in self.by_index.items() if c == noun}
+        if members and all(m in idx for m in members):
+            return sorted(members, key=idx.__getitem__)
+        return members
+
+
+# --------------------------------------------------------------------- the parser
+
+
+class _Parse:
+    """One command. Passes claim tokens so later passes cannot reuse them, in this order:
+    regions -> detection clauses / "search area" nouns -> stop/resume phrases -> mode verbs
+    -> drone counts -> keyword numbers (altitude, spacing) -> targets and group numbers ->
+    leftover lengths (spacing) -> shapes -> even-split / edit / enumeration words; then
+    :meth:`_build` decides stop / resume / fresh / edit (see the module docstring)."""
+
+    def __init__(self, text: str, ctx: InterpretContext, current: Intent | None) -> None:
+        self.raw = text
+        self.ctx = ctx
+        self.current = current
+        self.doc = _Doc(_prepare(text))
+        self.tg = _Targets.build(ctx)
+        self.regions: list[tuple[SearchRegion, str, int]] = []
+        self.expand: tuple[float, str] | None = None
+        self.stop: tuple[int, int, str | None] | None = None
+        self.resume: tuple[int, int, str | None] | None = None
+        self.track_k: list[int] = []
+        self.search_k: list[int] = []
+        self.mentions: list[_Mention] = []
+        self.group_refs: list[_GroupRef] = []
+        self.alt_abs: list[_Value] = []
+        self.alt_rel: list[_Value] = []
+        self.spacing_abs: list[_Value] = []
+        self.spacing_rel: list[_Value] = []
+        self.drones: list[tuple[int, str, int, bool]] = []
+        self.shapes: list[_Shape] = []
+        self.even = False
+        self.edit_words: list[str] = []
+        self.enum_markers: list[int] = []
+        self.unknown_region: str | None = None
+        self._structural: list[bool] = []
+
+    # ------------------------------------------------------------------ passes
+    def run(self) -> Intent:
+        self._regions()
+        self._detection_and_nouns()
+        self._stop_resume()
+        self._structural = list(self.doc.claimed)  # regions, detection, stop/resume words
+        self._mode_verbs()
+        self._drone_counts()
+        self._numbers()
+        self._targets()
+        self._lengths()
+        self._shapes()
+        self._misc_words()
+        return self._build()
+
+    def _unit(self, m: re.Match[str], group: str = "u") -> float:
+        u = m.groupdict().get(group)
+        return _UNIT_FACTOR[u] if u else 1.0
+
+    def _add_region(self, make, a: int, b: int) -> None:
+        words = self.doc.words(a, b)
+        try:
+            region = make()
+        except (ValidationError, ValueError) as exc:
+            msg = str(exc)
+            if "no area" in msg:
+                raise IntentError(f"region has no area: {words!r}", [words]) from None
+            if "intersect" in msg:
+                raise IntentError(
+                    f"polygon edges intersect each other: {words!r}", [words]
+                ) from None
+            raise IntentError(f"invalid region {words!r}: {msg.splitlines()[0]}", [words]) from None
+        self.regions.append((region, words, a))
+        self.doc.claim(a, b)
+
+    def _regions(self) -> None:
+        doc = self.doc
+        for rx in (_RX_POLYGON, _RX_POINTLIST):
+            for m, a, b in doc.find(rx):
+                f = self._unit(m)
+                pts = [(float(x) * f, float(y) * f) for x, y in _PT_RX.findall(m.group())]
+                self._add_region(lambda pts=pts: PolygonRegion(vertices=pts), a, b)
+        for m, a, b in doc.find(_RX_CIRCLES[0]):
+            self._circle(m, a, b)
+        for m, a, b in doc.find(_RX_CIRCLES[1]):
+            self._circle(m, a, b)
+        for m, a, b in doc.find(_RX_CORNERS):
+            f = self._unit(m)
+            x0, y0, x1, y1 = (float(m.group(g)) * f for g in ("x0", "y0", "x1", "y1"))
+            self._add_region(lambda c=(x0, y0, x1, y1): _box(*c), a, b)
+        for rx in _RX_AXES:
+            for m, a, b in doc.find(rx):
+                vals = []
+                for g in ("x0", "x1", "y0", "y1"):
+                    u = m.group(g[0] + "u" + g[1]) or m.group(g[0] + "u1")
+                    vals.append(float(m.group(g)) * (_UNIT_FACTOR[u] if u else 1.0))
+                x0, x1, y0, y1 = vals
+                self._add_region(lambda c=(x0, y0, x1, y1): _box(*c), a, b)
+        for m, a, b in doc.find(_RX_BRACKETS):
+            f = self._unit(m)
+            x0, x1, y0, y1 = (float(m.group(g)) * f for g in ("x0", "x1", "y0", "y1"))
+            self._add_region(lambda c=(x0, y0, x1, y1): _box(*c), a, b)
+        for _m, a, b in doc.find(_RX_WHOLE):
+            if self.ctx.geofence is None:
+                w = doc.words(a, b)
+                raise IntentError(f"{w!r}: this scenario defines no geofence", [w])
+            self.regions.append((self.ctx.geofence, doc.words(a, b), a))
+            doc.claim(a, b)
+        # named regions (longest names first)
+        named = sorted(((_name_tokens(k), k) for k in self.ctx.regions), key=lambda p: -len(p[0]))
+        for seq, key in named:
+            if not seq:
+                continue
+            L = len(seq)
+            for k in range(len(doc) - L + 1):
+                if doc.free(k, k + L) and tuple(t.text for t in doc.toks[k : k + L]) == seq:
+                    self.regions.append((self.ctx.regions[key], doc.words(k, k + L), k))
+                    doc.claim(k, k + L)
+        for m, a, b in doc.find(_RX_EXPAND):
+            verb = m.group("verb")
+            if m.group("v") is not None:
+                v = float(m.group("v"))
+                factor = 1.0 + v / 100.0 if m.group("pct") else v
+            elif m.group("t") is not None:
+                factor = float(m.group("t"))
+            elif verb == "double":
+                factor = 2.0
+            elif verb == "triple":
+                factor = 3.0
+            else:
+                w = doc.words(a, b)
+                raise IntentError(
+                    f"{w!r}: say by how much (e.g. 'by 50%' or 'by a factor of 2')", [w]
+                )
+            if not math.isfinite(factor) or factor <= 0.0 or factor > 100.0:
+                w = doc.words(a, b)
+                raise IntentError(f"{w!r}: expansion factor must be in (0, 100]", [w])
+            self.expand = (factor, doc.words(a, b))
+            doc.claim(a, b)
+
+    def _circle(self, m: re.Match[str], a: int, b: int) -> None:
+        f = self._unit(m)
+        r = float(m.group("r")) * f
+        cx, cy = float(m.group("px")), float(m.group("py"))
+        self._add_region(lambda: circle_region(cx, cy, r), a, b)
+
+    def _detection_and_nouns(self) -> None:
+        for rx in (_RX_SEARCH_NOUN, _RX_DETECT):
+            for _m, a, b in self.doc.find(rx):
+                self.doc.claim(a, b)
+
+    def _stop_resume(self) -> None:
+        doc = self.doc
+        for rx in _RX_STOP:
+            for m, a, b in doc.find(rx):
+                v = m.groupdict().get("v")
+                kind = None
+                if v:
+                    if any(w in v for w in ("track", "follow", "chas", "pursu", "escort", "shad")):
+                        kind = "track"
+                    elif any(w in v for w in ("search", "scan", "explor", "patrol", "sweep")):
+                        kind = "search"
+                if self.stop is None:
+                    self.stop = (a, b, kind)
+                doc.claim(a, b)
+        for rx in _RX_RESUME:
+            for m, a, b in doc.find(rx):
+                v = m.groupdict().get("v") or ""
+                kind = None
+                if any(w in v for w in ("track", "follow", "chas", "pursu", "escort", "shad")):
+                    kind = "track"
+                elif v:
+                    kind = "search"
+                if self.resume is None:
+                    self.resume = (a, b, kind)
+                doc.claim(a, b)
+
+    def _mode_verbs(self) -> None:
+        doc = self.doc
+        for _m, a, b in doc.find(_RX_LOOKFOR):
+            self.search_k.append(a)
+            doc.claim(a, b)
+        for k, t in enumerate(doc.toks):
+            if doc.claimed[k]:
+                continue
+            if t.text in _SEARCH_VERBS:
+                self.search_k.append(k)
+            elif t.text in _TRACK_VERBS:
+                self.track_k.append(k)
+        for m, _a, _b in doc.find(_RX_UNKNOWN_REGION):
+            self.unknown_region = m.group("w")
+
+    def _drone_counts(self) -> None:
+        doc = self.doc
+        for m, a, b in doc.find(_RX_DRONES):
+            w = doc.words(a, b)
+            n = _as_int(float(m.group("v")))
+            if n is None or n < 1:
+                raise IntentError(f"{w!r}: the number of drones must be a whole number >= 1", [w])
+            if n > self.ctx.n_drones:
+                raise IntentError(f"{w!r}: the swarm has only {self.ctx.n_drones} drones", [w])
+            self.drones.append((n, w, a, bool(m.group("all"))))
+            doc.claim(a, b)
+
+    # -------------------------------------------------------------- targets
+    def _fail(self, msg: str, words: str, lenient: bool) -> None:
+        if not lenient:
+            raise IntentError(msg, [words])
+
+    def _mention(self, a, b, names, lenient, *, each=False, collective=False, count=None):
+        doc = self.doc
+        words = doc.words(a, b)
+        doc.claim(a, b)
+        names = tuple(dict.fromkeys(names))
+        if not names:
+            known = ", ".join(self.ctx.target_names) or "none"
+            self._fail(f"unknown target {words!r}; known targets: {known}", words, lenient)
+            return
+        if count is not None and count != len(names):
+            self._fail(
+                f"{words!r} names {count} targets but {len(names)} match ({', '.join(names)})",
+                words,
+                lenient,
+            )
+            return
+        all_t = collective and set(names) == set(self.ctx.target_names) and not each
+        self.mentions.append(
+            _Mention(a, b, words, names, all_targets=all_t, each=each, collective=collective)
+        )
+
+    def _article_start(self, k: int) -> int:
+        return k - 1 if k > 0 and self.doc.text(k - 1) in _ARTICLES else k
+
+    def _targets(self) -> None:
+        doc, tg = self.doc, self.tg
+        lenient = bool(self.search_k) and not self.track_k
+        n = len(doc)
+        labels = sorted(tg.labels.items(), key=lambda p: -len(p[0]))
+        seqs = sorted(tg.seqs.items(), key=lambda p: -len(p[0]))
+        k = 0
+        while k < n:
+            w = doc.text(k)
+            if w is None:
+                k += 1
+                continue
+            nxt = doc.text(k + 1)
+            # -- group references: "group 2", "the second group", "all groups"
+            if w in _GROUP_NOUNS:
+                j = k + 1
+                if doc.text(j) in ("number", "no", "#"):
+                    j += 1
+                idx = _as_int(doc.toks[j].num) if doc.text(j) is not None else None
+                if idx is not None:
+                    self.group_refs.append(_GroupRef(k, j + 1, doc.words(k, j + 1), idx - 1))
+                    doc.claim(k, j + 1)
+                    k = j + 1
+                    continue
+            if w in _GROUP_PLURALS and nxt is not None and doc.toks[k + 1].num is not None:
+                j = k + 1
+                while j < n and doc.text(j) is not None:
+                    idx = _as_int(doc.toks[j].num)
+                    if idx is not None:
+                        self.group_refs.append(_GroupRef(j, j + 1, f"group {idx}", idx - 1))
+                    elif doc.text(j) not in (",", "and"):
+                        break
+                    j += 1
+                doc.claim(k, j)
+                k = j
+                continue
+            if (w.startswith("ord") or w == "last") and nxt in _GROUP_NOUNS:
+                idx = doc.toks[k].ordinal
+                a = self._article_start(k)
+                self.group_refs.append(
+                    _GroupRef(a, k + 2, doc.words(a, k + 2), (idx - 1) if idx else -1)
+                )
+                doc.claim(a, k + 2)
+                k += 2
+                continue
+            if w in ("all", "every", "each", "both") and (
+                nxt in _GROUP_NOUNS
+                or nxt in _GROUP_PLURALS
+                or (nxt in ("the", "of") and doc.text(k + 2) in _GROUP_PLURALS)
+            ):
+                j = k + 1
+                while doc.text(j) in ("the", "of"):
+                    j += 1
+                self.group_refs.append(_GroupRef(k, j + 1, doc.words(k, j + 1), None))
+                doc.claim(k, j + 1)
+                k = j + 1
+                continue
+            # -- labels and exact names
+            hit = self._match_seq(k, labels) or self._match_seq(k, seqs)
+            if hit is not None:
+                L, name = hit
+                self._mention(k, k + L, [name], lenient)
+                k += L
+                continue
+            sing = _singular(w) if w.isalpha() else w
+            members = tg.members(sing) if w.isalpha() else None
+            # -- noun + number(s): "car 7", "target 2", "cars 1 and 2"
+            if members is not None:
+                j = k + 1
+                if doc.text(j) in ("number", "no", "#"):
+                    j += 1
+                if (
+                    doc.text(j) is not None
+                    and doc.toks[j].num is not None
+                    and doc.text(j + 1) not in _UNIT_FACTOR
+                ):
+                    nums: list[tuple[int, int]] = []
+                    jj = j
+                    while jj < n and doc.text(jj) is not None:
+                        idx = _as_int(doc.toks[jj].num)
+                        if idx is not None:
+                            nums.append((idx, jj))
+                            if not _is_plural(w):
+                                break
+                        elif doc.text(jj) not in (",", "and") or not _is_plural(w):
+                            break
+                        jj += 1
+                    if nums:
+                        for idx, pos in nums:
+                            a0 = k if pos == nums[0][1] else pos
+                            name = self._resolve_index(sing, idx, members)
+                            words_a = k if len(nums) == 1 else a0
+                            self._mention(words_a, pos + 1, [name] if name else [], lenient)
+                        doc.claim(k, nums[-1][1] + 1)
+                        k = nums[-1][1] + 1
+                        continue
+            # -- ordinal + noun: "the first car", "the last target"
+            if (w.startswith("ord") or w == "last") and nxt is not None and nxt.isalpha():
+                nm = tg.members(_singular(nxt))
+                if nm is not None:
+                    ordered = tg.ordered(_singular(nxt), nm)
+                    i = (doc.toks[k].ordinal or 0) - 1 if w != "last" else len(ordered) - 1
+                    a = self._article_start(k)
+                    name = ordered[i] if 0 <= i < len(ordered) else None
+                    self._mention(a, k + 2, [name] if name else [], lenient)
+                    k += 2
+                    continue
+            # -- colour + noun without a matching label: "the blue car"
+            if w in _COLORS and nxt is not None and nxt.isalpha():
+                nm = tg.members(_singular(nxt))
+                if nm is not None:
+                    a = self._article_start(k)
+                    ok = len(nm) == 1 and nm[0] not in tg.labelled
+                    self._mention(a, k + 2, nm if ok else [], lenient)
+                    k += 2
+                    continue
+            # -- quantifiers
+            if w in ("all", "both", "each", "every"):
+                if self._quantifier(k, lenient):
+                    k += 1
+                    continue
+            if w in ("convoy", "everyone", "everybody"):
+                self._mention(
+                    self._article_start(k), k + 1, self.ctx.target_names, lenient, collective=True
+                )
+                k += 1
+                continue
+            # -- number + plural noun: "three suspects"
+            if (
+                doc.toks[k].num is not None
+                and nxt is not None
+                and nxt.isalpha()
+                and _is_plural(nxt)
+            ):
+                nm = tg.members(_singular(nxt))
+                cnt = _as_int(doc.toks[k].num)
+                if nm is not None and cnt is not None:
+                    nm = tg.ordered(_singular(nxt), nm)
+                    self._mention(k, k + 2, nm, lenient, collective=True, count=cnt)
+                    k += 2
+                    continue
+            # -- bare nouns
+            if members is not None:
+                a = self._article_start(k)
+                if _is_plural(w):
+                    self._mention(a, k + 1, tg.ordered(sing, members), lenient, collective=True)
+                elif len(members) == 1:
+                    self._mention(a, k + 1, members, lenient)
+                elif members:
+                    words = doc.words(a, k + 1)
+                    doc.claim(a, k + 1)
+                    self._fail(
+                        f"{words!r} is ambiguous: it could be {', '.join(members)}",
+                        words,
+                        lenient,
+                    )
+                else:
+                    self._mention(a, k + 1, [], lenient)
+                k += 1
+                continue
+            k += 1
+
+    def _match_seq(self, k: int, table) -> tuple[int, str] | None:
+        doc = self.doc
+        for seq, name in table:
+            L = len(seq)
+            if k + L <= len(doc) and doc.free(k, k + L):
+                if tuple(t.text for t in doc.toks[k : k + L]) == seq:
+                    return L, name
+        return None
+
+    def _resolve_index(self, noun: str, idx: int, members: list[str]) -> str | None:
+        if (noun, idx) in self.tg.by_index:
+            return self.tg.by_index[(noun, idx)]
+        if noun in _GENERIC_NOUNS or (noun == "vehicle" and members):
+            pool = list(self.ctx.target_names) if noun in _GENERIC_NOUNS else members
+            return pool[idx - 1] if 1 <= idx <= len(pool) else None
+        return None
+
+    def _quantifier(self, k: int, lenient: bool) -> bool:
+        """'all (the) (three) cars', 'all three', 'both', 'each car', 'all of them'."""
+        doc = self.doc
+        q = doc.text(k)
+        j = k + 1
+        while doc.text(j) in ("of", "the", "these", "those"):
+            j += 1
+        count = None
+        if doc.text(j) is not None and doc.toks[j].num is not None:
+            count = _as_int(doc.toks[j].num)
+            j += 1
+        nw = doc.text(j)
+        each = q in ("each", "every")
+        if nw is not None and nw.isalpha() and nw not in _DRONE_WORDS:
+            nm = self.tg.members(_singular(nw))
+            if nm is not None and (each or _is_plural(nw) or q == "both"):
+                nm = self.tg.ordered(_singular(nw), nm)
+                if q == "both" and count is None:
+                    count = 2
+                self._mention(k, j + 1, nm, lenient, each=each, collective=not each, count=count)
+                return True
+        if nw in ("them", "one") or (nw is None and count is None and j > k + 1):
+            if q == "both" and count is None:
+                count = 2
+            self._mention(
+                k,
+                j + 1 if nw else j,
+                self.ctx.target_names,
+                lenient,
+                each=each,
+                collective=not each,
+                count=count,
+            )
+            return True
+        if count is not None and (nw is None or nw not in _DRONE_WORDS):
+            self._mention(k, j, self.ctx.target_names, lenient, collective=True, count=count)
+            return True
+        if q == "both" and (nw is None or nw not in _DRONE_WORDS):
+            self._mention(k, k + 1, self.ctx.target_names, lenient, collective=True, count=2)
+            return True
+        if q == "all" and k > 0 and doc.toks[k - 1].text in _TRACK_VERBS:
+            self._mention(k, k + 1, self.ctx.target_names, lenient, collective=True)
+            return True
+        return False
+
+    # -------------------------------------------------------------- numbers
+    def _value(self, m: re.Match[str], a: int, b: int, *, rel_sign: float = 0.0) -> _Value:
+        doc = self.doc
+        v = float(m.group("v")) * self._unit(m)
+        va = doc.span(m, "v")[0]
+        vb = doc.span(m, "u")[1] if m.groupdict().get("u") else doc.span(m, "v")[1]
+        words = doc.words(va, vb)
+        if rel_sign:
+            return _Value(rel_sign * v, doc.words(a, b), a, relative=True)
+        return _Value(v, words, a)
+
+    def _numbers(self) -> None:
+        doc = self.doc
+        for rx in _RX_ALT_ABS:
+            for m, a, b in doc.find(rx):
+                self.alt_abs.append(self._value(m, a, b))
+                doc.claim(a, b)
+        for m, a, b in doc.find(_RX_SPACING_REL):
+            sign = (
+                -1.0
+                if m.group("dir") in ("decrease", "reduce", "lower", "tighten", "shrink")
+                else 1.0
+            )
+            self.spacing_rel.append(self._value(m, a, b, rel_sign=sign))
+            doc.claim(a, b)
+        for rx in _RX_SPACING:
+            for m, a, b in doc.find(rx):
+                self.spacing_abs.append(self._value(m, a, b))
+                doc.claim(a, b)
+        for rx in (_RX_ALT_VERB, _RX_ALT_AT):
+            for m, a, b in doc.find(rx):
+                self.alt_abs.append(self._value(m, a, b))
+                doc.claim(a, b)
+        for rx in _RX_ALT_REL:
+            for m, a, b in doc.find(rx):
+                d = m.group("dir")
+                sign = -1.0 if re.fullmatch(_DOWN, d) else 1.0
+                self.alt_rel.append(self._value(m, a, b, rel_sign=sign))
+                doc.claim(a, b)
+        for rx in _RX_ALT_REL_STEP:
+            for m, a, b in doc.find(rx):
+                d = m.group("dir").split()[-1]
+                sign = -1.0 if re.fullmatch(_DOWN, d) else 1.0
+                self.alt_rel.append(
+                    _Value(sign * self.ctx.altitude_step, doc.words(a, b), a, relative=True)
+                )
+                doc.claim(a, b)
+
+    def _lengths(self) -> None:
+        """Leftover 'N unit' lengths are the spacing (rule 6) unless a guard word is near."""
+        doc = self.doc
+        for m, a, b in doc.find(_RX_LENGTH):
+            near = {doc.toks[k].text for k in range(max(0, a - 2), min(len(doc), b + 2))}
+            guard = near & _GUARD_WORDS
+            if guard:
+                ks = [
+                    k
+                    for k in range(max(0, a - 2), min(len(doc), b + 2))
+                    if doc.toks[k].text in guard
+                ]
+                w = doc.words(min(a, *ks), max(b, max(ks) + 1))
+                raise IntentError(
+                    f"cannot ground the distance in {w!r}: only spacing ('3 m apart') and "
+                    "altitude ('at 15 m altitude') can be set",
+                    [w],
+                )
+            self.spacing_abs.append(self._value(m, a, b))
+            doc.claim(a, b)
+
+    # --------------------------------------------------------------- shapes
+    def _shapes(self) -> None:
+        doc = self.doc
+        n = len(doc)
+        for k in range(n):
+            w = doc.text(k)
+            if w is None or not w.isalpha():
+                continue
+            prev = doc.toks[k - 1].text if k > 0 else ""
+            nxt = doc.toks[k + 1].text if k + 1 < n else ""
+            shape_ctx_prev = prev in ("a", "an", "in", "into", "the")
+            shape_ctx_next = nxt in ("formation", "shape", "shaped", "-", "sign", "pattern")
+            if w == "figure" and nxt in ("8", "eight"):
+                self._unsupported("figure eight")
+            if w in ("v", "x", "plus"):
+                if shape_ctx_prev or shape_ctx_next:
+                    self._add_shape(k, "v" if w == "v" else "cross", w)
+                continue
+            if w == "single" and nxt == "file":
+                self._add_shape(k, "line", "single file")
+                continue
+            if w == "line" and nxt == "of" and k + 2 < n and doc.toks[k + 2].text == "sight":
+                continue
+            if w in SHAPE_WORDS:
+                self._add_shape(k, SHAPE_WORDS[w], w)
+                continue
+            if w in UNSUPPORTED_SHAPES:
+                self._unsupported(w)
+            if len(w) >= 5 and w not in _KNOWN_WORDS:
+                for cand in _TYPO_TARGETS:
+                    if _osa(w, cand) == 1:
+                        if cand in UNSUPPORTED_SHAPES:
+                            self._unsupported(w)
+                        self._add_shape(k, SHAPE_WORDS[cand], w)
+                        break
+
+    def _add_shape(self, k: int, shape: str, words: str) -> None:
+        self.shapes.append(_Shape(k, shape, words))
+        self.doc.claim(k, k + 1)
+
+    def _unsupported(self, w: str) -> None:
+        raise IntentError(
+            f"unsupported formation {w!r}; valid shapes: {', '.join(FORMATIONS)}", [w]
+        )
+
+    def _misc_words(self) -> None:
+        doc = self.doc
+        for k, t in enumerate(doc.toks):
+            if doc.claimed[k]:
+                continue
+            w = t.text
+            if w in EVEN_SPLIT_WORDS:
+                self.even = True
+            if w in _EDIT_WORDS:
+                self.edit_words.append(w)
+            if w == "make" and k + 1 < len(doc) and doc.toks[k + 1].text not in ("a", "an"):
+                self.edit_words.append(w)
+            if (t.num == 1 and t.src == "one") or w in _ENUM_MARKERS:
+                self.enum_markers.append(k)
+
+    # ---------------------------------------------------------------- build
+    def _build(self) -> Intent:
+        fresh = "search" if self.search_k else ("track" if self.track_k else None)
+        cur = self.current
+        if self.stop is not None and fresh is None:
+            intent = self._stopped()
+        elif self.resume is not None and fresh is None:
+            if cur is None:
+                if self.resume[2] is None:
+                    w = self.doc.words(self.resume[0], self.resume[1])
+                    raise IntentError(f"{w!r}: there is no current intent to resume", [w])
+                intent = self._fresh(self.resume[2])
+            else:
+                intent = self._resumed()
+        elif fresh is not None:
+            intent = self._fresh(fresh)
+        elif cur is not None:
+            intent = self._edit(cur)
+        else:
+            edit = (
+                self.edit_words
+                or self.group_refs
+                or self.expand
+                or self.alt_rel
+                or self.spacing_rel
+            )
+            if edit:
+                words = list(self.edit_words) or [
+                    x.words for x in (*self.group_refs, *self.alt_rel, *self.spacing_rel)
+                ]
+                if self.expand:
+                    words.append(self.expand[1])
+                raise IntentError("this command edits the current intent, but there is none", words)
+            if self.mentions or self._enumeration() is not None:
+                intent = self._fresh("track")
+            elif (
+                self.shapes
+                or self.alt_abs
+                or self.spacing_abs
+                or self.even
+                or self.regions
+                or self.drones
+            ):
+                intent = self._fresh("stationary")
+            else:
+                w = " ".join(self.raw.split())[:80]
+                raise IntentError(f"could not understand the command {w!r}", [w.lower()])
+        return check_intent(intent, self.ctx)
+
+    def _make(self, **data) -> Intent:
+        data.setdefault("raw_text", self.raw)
+        try:
+            return Intent.model_validate(data)
+        except ValidationError as exc:
+            errs = "; ".join(e["msg"] for e in exc.errors())
+            raise IntentError(f"the command does not give a valid intent: {errs}", []) from None
+
+    # ----------------------------------------------------------- parameters
+    def _single(self, values: list[_Value], what: str) -> _Value | None:
+        if not values:
+            return None
+        distinct = {round(v.value, 9) for v in values}
+        if len(distinct) > 1:
+            raise IntentError(f"conflicting {what} values", [v.words for v in values])
+        return values[0]
+
+    def _spacing(self, base: float) -> float:
+        ab = self._single(self.spacing_abs, "spacing")
+        rel = self._single(self.spacing_rel, "spacing change")
+        if ab and rel:
+            raise IntentError("give either a spacing or a spacing change", [ab.words, rel.words])
+        value, words = (ab.value, ab.words) if ab else (base, "")
+        if rel:
+            value, words = base + rel.value, rel.words
+        lo, hi = self.ctx.spacing_range
+        if (ab or rel) and not lo <= value <= hi:
+            raise IntentError(
+                f"spacing {value:.6g} m ({words!r}) is outside the allowed range "
+                f"[{lo:g}, {hi:g}] m",
+                [words],
+            )
+        return value
+
+    def _altitude(self, base: float | None) -> float | None:
+        ab = self._single(self.alt_abs, "altitude")
+        rel = self._single(self.alt_rel, "altitude change")
+        if ab and rel:
+            raise IntentError(
+                "give either an altitude or an altitude change", [ab.words, rel.words]
+            )
+        if not ab and not rel:
+            return base
+        if ab:
+            value, words = ab.value, ab.words
+        else:
+            start = base if base is not None else self.ctx.default_altitude
+            value, words = start + rel.value, rel.words
+        lo, hi = self.ctx.altitude_band
+        if not lo <= value <= hi:
+            raise IntentError(
+                f"altitude {value:.6g} m ({words!r}) is outside the allowed band "
+                f"[{lo:g}, {hi:g}] m",
+                [words],
+            )
+        return value
+
+    def _region(self, base: SearchRegion | None) -> SearchRegion | None:
+        region = base
+        if self.regions:
+            distinct = {r.model_dump_json() for r, _, _ in self.regions}
+            if len(distinct) > 1:
+                raise IntentError(
+                    "more than one search region given", [w for _, w, _ in self.regions]
+                )
+            region, words, _ = self.regions[0]
+        else:
+            words = ""
+        if self.expand is not None:
+            if region is None:
+                raise IntentError(
+                    f"{self.expand[1]!r}: there is no search region to expand", [self.expand[1]]
+                )
+            region = region.expanded(self.expand[0])
+            words = self.expand[1]
+        fence = self.ctx.geofence
+        if region is not None and fence is not None and region is not base:
+            if not region.within(fence):
+                raise IntentError(f"the search region {words!r} leaves the geofence", [words])
+        return region
+
+    def _search_target(self) -> str | None:
+        doc = self.doc
+        if not self.search_k:
+            return None
+        s = min(self.search_k)
+        toks = doc.toks
+        for k in range(s + 1, len(toks)):
+            w = toks[k].text
+            if w in _CLAUSE_PUNCT:
+                break
+            if w == "for" or (
+                k == s + 1
+                and toks[s].text
+                in ("find", "locate", "look", "hunt", "looking", "hunting", "locating", "finding")
+            ):
+                j = k + 1 if w == "for" else k
+                while j < len(toks) and toks[j].text in _ARTICLES | {"any", "some"}:
+                    j += 1
+                out = []
+                while j < len(toks) and len(out) < 6:
+                    t = toks[j].text
+                    if (
+                        not (t.isalpha() or (toks[j].num is not None and out))
+                        or t in _SEARCH_TARGET_STOP
+                        or self._structural[j]
+                    ):
+                        break
+                    out.append(t)
+                    j += 1
+                if out:
+                    return " ".join(out)
+                if w == "for":
+                    break
+        names = [n for m in self.mentions for n in m.names]
+        if len(set(names)) == 1:
+            return self.ctx.target_labels.get(names[0], names[0])
+        return None
+
+    # ---------------------------------------------------------------- groups
+    def _live_groups(self, cur: Intent | None) -> list[tuple[str, ...]]:
+        if self.ctx.current_groups:
+            return [tuple(g) for g in self.ctx.current_groups]
+        if cur is not None and cur.groups and not any(g.all_targets for g in cur.groups):
+            return [tuple(g.targets) for g in cur.groups]
+        return [(n,) for n in self.ctx.target_names]
+
+    def _enumeration(self) -> list[_Shape] | None:
+        """'one group forms a circle, one a square, and one a cross' -> shapes in order."""
+        if len(self.shapes) < 2 or not self.enum_markers or self.group_refs:
+            return None
+        if any(not m.collective for m in self.mentions):
+            return None
+        first = self.enum_markers[0]
+        if first > self.shapes[0].k or len(self.enum_markers) < 2:
+            return None
+        bounds = [*self.enum_markers, len(self.doc)]
+        out: list[_Shape] = []
+        for lo, hi in itertools.pairwise(bounds):
+            seg = [s for s in self.shapes if lo <= s.k < hi]
+            distinct = list(dict.fromkeys(s.shape for s in seg))
+            if len(distinct) > 1:
+                raise IntentError("one group is given several formations", [s.words for s in seg])
+            if seg:
+                out.append(seg[0])
+        return out
+
+    def _clause_assign(self, subjects: list) -> dict[int, _Shape]:
+        """Attach shapes to subjects (mentions / group refs) clause by clause."""
+        doc = self.doc
+        by_clause: dict[int, tuple[list[int], list[_Shape]]] = {}
+        for i, s in enumerate(subjects):
+            by_clause.setdefault(doc.clause[s.a], ([], []))[0].append(i)
+        for sh in self.shapes:
+            by_clause.setdefault(doc.clause[sh.k], ([], []))[1].append(sh)
+        assign: dict[int, _Shape] = {}
+        pending: list[int] = []
+        for c in sorted(by_clause):
+            subs, shs = by_clause[c]
+            distinct = list(dict.fromkeys(s.shape for s in shs))
+            if len(distinct) > 1:
+                raise IntentError(
+                    "several formations for the same group(s)", [s.words for s in shs]
+                )
+            pending += subs
+            if shs:
+                if not pending:
+                    raise IntentError(
+                        f"formation {shs[0].words!r} is not attached to any group or target",
+                        [shs[0].words],
+                    )
+                for i in pending:
+                    assign[i] = shs[0]
+                pending = []
+        if pending:
+            words = [subjects[i].words for i in pending]
+            raise IntentError(
+                f"no formation given for {', '.join(words)} (several formations were named)",
+                words,
+            )
+        return assign
+
+    def _resolve_ref(self, ref: _GroupRef, live: list[tuple[str, ...]]) -> list[int]:
+        if ref.index is None:
+            return list(range(len(live)))
+        idx = ref.index if ref.index >= 0 else len(live) - 1
+        if not live:
+            raise IntentError(f"{ref.words!r}: there are no groups", [ref.words])
+        if not 0 <= idx < len(live):
+            raise IntentError(
+                f"{ref.words!r}: there are only {len(live)} groups (group 1..{len(live)})",
+                [ref.words],
+            )
+        return [idx]
+
+    def _drone_attach(self, groups: list[dict], sources: list[list[int]]) -> None:
+        """Attach 'N drones' counts to the groups whose source tokens share its clause."""
+        for n, words, pos, is_all in self.drones:
+            if is_all:
+                continue
+            c = self.doc.clause[pos]
+            hits = [i for i, src in enumerate(sources) if any(self.doc.clause[s] == c for s in src)]
+            if not hits:
+                if len(groups) == 1:
+                    hits = [0]
+                else:
+                    raise IntentError(
+                        f"{words!r}: say which group gets these drones"
+                        if groups
+                        else f"{words!r}: drone counts need a target group",
+                        [words],
+                    )
+            for i in hits:
+                groups[i]["drones"] = n
+
+    def _groups_from_mentions(
+        self, mentions: list[_Mention], default: str | None
+    ) -> tuple[list[dict], list[list[int]]]:
+        """Fresh groups (one per target, or one collective) with formations."""
+        if not mentions:
+            return [], []
+        distinct = list(dict.fromkeys(s.shape for s in self.shapes))
+        if len(distinct) <= 1:
+            shape_of = {i: None for i in range(len(mentions))}
+        else:
+            shape_of = {i: s.shape for i, s in self._clause_assign(mentions).items()}
+        single = distinct[0] if len(distinct) == 1 else default
+        collective = [m for m in mentions if m.collective]
+        if collective and len(distinct) <= 1:
+            names = tuple(dict.fromkeys(n for m in mentions for n in m.names))
+            if set(names) == set(self.ctx.target_names):
+                return [{"all_targets": True, "formation": single}], [[m.a for m in mentions]]
+            return [{"targets": list(names), "formation": single}], [[m.a for m in mentions]]
+        groups: dict[str, dict] = {}
+        sources: dict[str, list[int]] = {}
+        for i, m in enumerate(mentions):
+            shape = shape_of.get(i) or single
+            for name in m.names:
+                g = groups.get(name)
+                if g is not None and g["formation"] != shape:
+                    raise IntentError(
+                        f"{name} is given two formations ({g['formation']}, {shape})", [m.words]
+                    )
+                groups[name] = {"targets": [name], "formation": shape}
+                sources.setdefault(name, []).append(m.a)
+        return list(groups.values()), list(sources.values())
+
+    def _track_groups(self, cur: Intent | None, mentions: list[_Mention]) -> list[dict]:
+        """Groups of a fresh command; ``cur`` only serves 'track them' (no target named)."""
+        enum = self._enumeration()
+        if enum is not None:
+            return self._enum_groups(enum, self._live_groups(None), None)
+        if self.group_refs:
+            return self._ref_groups(self._live_groups(cur), None, mentions, edit=False)
+        if mentions:
+            groups, sources = self._groups_from_mentions(mentions, None)
+            self._drone_attach(groups, sources)
+            return groups
+        names = self.ctx.target_names
+        if not names:
+            verb = self._track_words()
+            raise IntentError("there are no targets to track in this scenario", [verb])
+        shape = self._one_shape()
+        if len(names) == 1:
+            groups = [{"targets": [names[0]], "formation": shape}]
+        elif cur is not None and cur.groups:
+            groups = [{**g.model_dump(), "formation": shape or g.formation} for g in cur.groups]
+        else:
+            verb = self._track_words()
+            raise IntentError(
+                f"which target(s)? known targets: {', '.join(names)} (or say 'all the targets')",
+                [verb],
+            )
+        self._drone_attach(groups, [[0]] * len(groups))
+        return groups
+
+    def _track_words(self) -> str:
+        if self.track_k:
+            return self.doc.toks[self.track_k[0]].src
+        if self.resume is not None:
+            return self.doc.words(self.resume[0], self.resume[1])
+        return "track"
+
+    def _inherit(self, cur: Intent | None, names: tuple[str, ...]) -> tuple[str | None, int | None]:
+        if cur is None:
+            return None, None
+        alln = self.ctx.target_names
+        for g in cur.groups:
+            gn = g.target_names(alln)
+            if names and set(names) <= set(gn):
+                return g.formation, (g.drones if set(gn) == set(names) else None)
+        for g in cur.groups:
+            if names and names[0] in g.target_names(alln):
+                return g.formation, None
+        return cur.formation, None
+
+    def _enum_groups(self, enum: list[_Shape], live, cur: Intent | None) -> list[dict]:
+        if len(enum) != len(live):
+            raise IntentError(
+                f"{len(enum)} formations given for {len(live)} groups "
+                f"({'; '.join(','.join(g) for g in live) or 'none'})",
+                [s.words for s in enum],
+            )
+        groups = []
+        for s, names in zip(enum, live, strict=True):
+            _, drones = self._inherit(cur, names)
+            groups.append({"targets": list(names), "formation": s.shape, "drones": drones})
+        self._drone_attach(groups, [[s.k] for s in enum])
+        return groups
+
+    def _ref_groups(self, live, cur, mentions, *, edit: bool) -> list[dict]:
+        subjects = [*self.group_refs, *mentions]
+        subjects.sort(key=lambda s: s.a)
+        distinct = list(dict.fromkeys(s.shape for s in self.shapes))
+        if len(distinct) == 1:
+            assign = {i: self.shapes[0] for i in range(len(subjects))}
+        elif len(distinct) > 1:
+            assign = self._clause_assign(subjects)
+        else:
+            assign = {}
+        # start from the live groups with inherited formations (edits) or nothing (fresh)
+        slots: dict[int, dict] = {}
+        srcs: dict[int, list[int]] = {}
+        if edit:
+            for i, names in enumerate(live):
+                form, drones = self._inherit(cur, names)
+                slots[i] = {"targets": list(names), "formation": form, "drones": drones}
+                srcs[i] = []
+        extra: list[dict] = []
+        extra_src: list[list[int]] = []
+        for i, s in enumerate(subjects):
+            shape = assign[i].shape if i in assign else None
+            if isinstance(s, _GroupRef):
+                idxs = self._resolve_ref(s, live)
+            else:
+                idxs = []
+                for name in s.names:
+                    hit = [j for j, g in enumerate(live) if name in g]
+                    if hit:
+                        idxs += hit
+                    else:
+                        extra.append({"targets": [name], "formation": shape})
+                        extra_src.append([s.a])
+            for j in dict.fromkeys(idxs):
+                if j not in slots:
+                    form, drones = self._inherit(cur, live[j])
+                    slots[j] = {"targets": list(live[j]), "formation": form, "drones": drones}
+                    srcs[j] = []
+                if shape is not None:
+                    prev = slots[j].get("_set")
+                    if prev is not None and prev != shape:
+                        raise IntentError(
+                            f"group {j + 1} is given two formations ({prev}, {shape})",
+                            [s.words],
+                        )
+                    slots[j]["formation"] = shape
+                    slots[j]["_set"] = shape
+                srcs[j].append(s.a)
+        order = sorted(slots)
+        groups = [{k: v for k, v in slots[j].items() if k != "_set"} for j in order] + extra
+        sources = [srcs[j] for j in order] + extra_src
+        self._drone_attach(groups, sources)
+        return groups
+
+    # --------------------------------------------------------------- intents
+    def _fresh(self, mode: str) -> Intent:
+        stop_clause = self.doc.clause[self.stop[0]] if self.stop else None
+        mentions = [m for m in self.mentions if self.doc.clause[m.a] != stop_clause]
+        data: dict = {"mode": mode, "even_split": self.even}
+        data["spacing"] = self._spacing(2.0)
+        data["altitude"] = self._altitude(None)
+        if mode == "search":
+            region = self._region(None)
+            if region is None:
+                if self.unknown_region:
+                    w = self.unknown_region
+                    known = ", ".join(self.ctx.regions) or "none"
+                    raise IntentError(
+                        f"unknown search region {w!r}; named regions: {known} (or give "
+                        "coordinates, e.g. 'x from 0 to 200 and y from 0 to 100')",
+                        [w],
+                    )
+                if self.search_k:
+                    verb = self.doc.toks[self.search_k[0]].src
+                else:  # 'resume the search' without a current intent
+                    verb = self.doc.words(self.resume[0], self.resume[1]) if self.resume else ""
+                raise IntentError(
+                    "a search needs a region: name one "
+                    f"({', '.join(self.ctx.regions) or 'none defined'}) or give coordinates",
+                    [verb],
+                )
+            data["search_region"] = region
+            distinct = list(dict.fromkeys(s.shape for s in self.shapes))
+            if len(distinct) > 1:
+                raise IntentError(
+                    "several formations for when the target is found",
+                    [s.words for s in self.shapes],
+                )
+            data["on_detect"] = distinct[0] if distinct else "circle"
+            data["search_target"] = self._search_target()
+            if self.drones:
+                for _n, words, _pos, is_all in self.drones:
+                    if not is_all:
+                        raise IntentError(f"{words!r}: drone counts need a target group", [words])
+            return self._make(**data)
+        data["search_region"] = self._region(None)
+        if mode == "track" or mentions or self.group_refs:
+            data["groups"] = self._track_groups(self.current, mentions)
+        else:
+            self._drone_attach([], [])
+        first = self.shapes[0].shape if self.shapes else "grid"
+        data["formation"] = first if data.get("groups") else (self._one_shape() or "grid")
+        return self._make(**data)
+
+    def _one_shape(self) -> str | None:
+        """The single formation named (None if none); several distinct -> IntentError."""
+        distinct = list(dict.fromkeys(s.shape for s in self.shapes))
+        if len(distinct) > 1:
+            raise IntentError(
+                "several formations named; say which group gets which "
+                "(e.g. 'car 1 in a circle, car 2 in a square')",
+                [s.words for s in self.shapes],
+            )
+        return distinct[0] if distinct else None
+
+    def _base(self, cur: Intent) -> dict:
+        data = cur.model_dump()
+        data["raw_text"] = self.raw
+        return data
+
+    def _apply_params(self, data: dict, cur: Intent | None) -> bool:
+        changed = False
+        if self.spacing_abs or self.spacing_rel:
+            data["spacing"] = self._spacing(data.get("spacing", 2.0))
+            changed = True
+        if self.alt_abs or self.alt_rel:
+            data["altitude"] = self._altitude(data.get("altitude"))
+            changed = True
+        if self.even and not data.get("even_split"):
+            data["even_split"] = True
+            changed = True
+        elif self.even:
+            changed = True
+        if self.regions or self.expand:
+            base = cur.search_region if cur is not None else None
+            data["search_region"] = self._region(base)
+            changed = True
+        return changed
+
+    def _edit(self, cur: Intent) -> Intent:
+        data = self._base(cur)
+        changed = self._apply_params(data, cur)
+        mentions = self.mentions
+        if cur.mode == "search":
+            if self.shapes:
+                distinct = list(dict.fromkeys(s.shape for s in self.shapes))
+                if len(distinct) > 1:
+                    raise IntentError(
+                        "several formations for when the target is found",
+                        [s.words for s in self.shapes],
+                    )
+                data["on_detect"] = distinct[0]
+                changed = True
+        else:
+            enum = self._enumeration()
+            live = self._live_groups(cur)
+            if enum is not None:
+                data["groups"] = self._enum_groups(enum, live, cur)
+                data["formation"] = enum[0].shape
+                changed = True
+            elif self.group_refs or (mentions and self.shapes):
+                data["groups"] = self._ref_groups(live, cur, mentions, edit=True)
+                changed = True
+            elif mentions:  # retarget: the new targets, current formation
+                groups, sources = self._groups_from_mentions(mentions, cur.formation)
+                self._drone_attach(groups, sources)
+                data["groups"] = groups
+                changed = True
+            elif self.shapes:
+                distinct = list(dict.fromkeys(s.shape for s in self.shapes))
+                if len(distinct) > 1:
+                    raise IntentError(
+                        "several formations named; say which group gets which "
+                        "(e.g. 'group 1 circle, group 2 square')",
+                        [s.words for s in self.shapes],
+                    )
+                data["formation"] = distinct[0]
+                data["groups"] = [{**g, "formation": distinct[0]} for g in data["groups"]]
+                changed = True
+            if self.drones and not (mentions or self.group_refs or enum):
+                groups = [dict(g) for g in data["groups"]]
+                self._drone_attach(groups, [[]] * len(groups))
+                data["groups"] = groups
+                changed = True
+        if not changed:
+            w = " ".join(self.raw.split())[:80]
+            raise IntentError(f"nothing to change in {w!r}", [w.lower()])
+        if data["mode"] == "track" and not data["groups"]:
+            raise IntentError("the edit leaves no group to track", [])
+        return self._make(**data)
+
+    def _stopped(self) -> Intent:
+        cur = self.current
+        a, _b, _kind = self.stop
+        data = self._base(cur) if cur is not None else {"mode": "stationary", "raw_text": self.raw}
+        stop_clause = self.doc.clause[a]
+        in_stop = [m for m in self.mentions if self.doc.clause[m.a] == stop_clause]
+        partial = [m for m in in_stop if not m.collective]
+        if partial and cur is not None and cur.mode == "track":
+            alln = self.ctx.target_names
+            drop = {n for m in partial for n in m.names}
+            tracked = {n for g in cur.groups for n in g.target_names(alln)}
+            missing = [m.words for m in partial if not set(m.names) <= tracked]
+            if missing:
+                raise IntentError(f"{', '.join(missing)} is not being tracked", missing)
+            groups = []
+            for g in cur.groups:
+                names = [n for n in g.target_names(alln) if n not in drop]
+                if names:
+                    keep = g.drones if len(names) == len(g.target_names(alln)) else None
+                    groups.append({"targets": names, "formation": g.formation, "drones": keep})
+            data["groups"] = groups
+            if groups:
+                self.mentions = [m for m in self.mentions if m not in in_stop]
+                self._apply_shape_edit(data)
+                self._apply_params(data, cur)
+                return self._make(**data)
+        data["mode"] = "stationary"
+        data["tracking"] = False
+        data["hold_position"] = True
+        self.mentions = [m for m in self.mentions if m not in in_stop]
+        self._apply_shape_edit(data)
+        self._apply_params(data, cur)
+        return self._make(**data)
+
+    def _apply_shape_edit(self, data: dict) -> None:
+        if not self.shapes:
+            return
+        distinct = list(dict.fromkeys(s.shape for s in self.shapes))
+        if len(distinct) > 1:
+            raise IntentError(
+                "several formations named; say which group gets which",
+                [s.words for s in self.shapes],
+            )
+        data["formation"] = distinct[0]
+        data["groups"] = [{**dict(g), "formation": distinct[0]} for g in data.get("groups", [])]
+
+    def _resumed(self) -> Intent:
+        cur = self.current
+        assert cur is not None
+        data = self._base(cur)
+        mode = self.resume[2]
+        if mode is None:
+            if cur.groups:
+                mode = "track"
+            elif cur.search_region is not None:
+                mode = "search"
+            else:
+                w = self.doc.words(self.resume[0], self.resume[1])
+                raise IntentError(f"{w!r}: nothing to resume", [w])
+        data["mode"] = mode
+        data["tracking"] = mode == "track"
+        data["hold_position"] = False
+        self._apply_params(data, cur)
+        if mode == "track":
+            if self.mentions:
+                groups, sources = self._groups_from_mentions(self.mentions, cur.formation)
+                self._drone_attach(groups, sources)
+                data["groups"] = groups
+            else:
+                self._apply_shape_edit(data)
+            if not data["groups"]:
+                w = self.doc.words(self.resume[0], self.resume[1])
+                raise IntentError(f"{w!r}: no targets to resume tracking", [w])
+        else:
+            if data.get("search_region") is None:
+                w = self.doc.words(self.resume[0], self.resume[1])
+                raise IntentError(f"{w!r}: no search region to resume", [w])
+            if self.shapes:
+                data["on_detect"] = self.shapes[0].shape
+        return self._make(**data)
+
+
+def _box(x0: float, y0: float, x1: float, y1: float) -> BoxRegion:
+    return BoxRegion(xmin=min(x0, x1), ymin=min(y0, y1), xmax=max(x0, x1), ymax=max(y0, y1))
+
+
+_KNOWN_WORDS: frozenset[str] = frozenset(
+    set(SHAPE_WORDS)
+    | UNSUPPORTED_SHAPES
+    | _TYPO_EXCLUDE
+    | _TRACK_VERBS
+    | _SEARCH_VERBS
+    | set(_UNIT_WORDS)
+    | set(_SMALL)
+    | set(_TENS)
+    | set(_ORDINALS)
+    | _TARGET_NOUNS
+    | {_IRREGULAR_PLURAL.get(w, w + "s") for w in _TARGET_NOUNS}
+    | _COLORS
+    | _DRONE_WORDS
+    | _GROUP_NOUNS
+    | _GROUP_PLURALS
+    | _EDIT_WORDS
+    | _GUARD_WORDS
+    | _SEARCH_TARGET_STOP
+    | EVEN_SPLIT_WORDS
+    | {"formation", "formations", "shape", "shaped", "pattern", "forms", "altitude", "spacing"}
+)
+
+
+# ---------------------------------------------------------------------- backend
+
+
+class RuleInterpreter:
+    """Deterministic rule-based backend (the default); see the module docstring."""
+
+    name: str = "rules"
+
+    def interpret(
+        self, text: str, context: InterpretContext, current: Intent | None = None
+    ) -> Intent:
+        """Ground ``text`` in ``context``, editing ``current`` where the command is an edit.
+
+        Raises
+        ------
+        IntentError
+            The command cannot be grounded (its ``words`` name the words at fault).
+        TypeError
+            ``context`` is not an :class:`InterpretContext` or ``current`` not an
+            :class:`Intent`.
+        """
+        if not isinstance(context, InterpretContext):
+            raise TypeError(f"context must be an InterpretContext, got {type(context).__name__}")
+        if current is not None and not isinstance(current, Intent):
+            raise TypeError(f"current must be an Intent or None, got {type(current).__name__}")
+        if not isinstance(text, str):
+            raise IntentError(f"the command must be text, got {type(text).__name__}", [])
+        if not text.strip():
+            raise IntentError("empty command", [])
+        if len(text) > MAX_COMMAND_CHARS:
+            raise IntentError(f"command longer than {MAX_COMMAND_CHARS} characters", [])
+        return _Parse(text, context, current).run()
+
+
+_DEFAULT = RuleInterpreter()
+
+
+def interpret(text: str, context: InterpretContext, current: Intent | None = None) -> Intent:
+    """Shortcut for ``RuleInterpreter().interpret(text, context, current)``."""
+    return _DEFAULT.interpret(text, context, current)
