@@ -106,30 +106,30 @@ class SearchPlanner:
     def _set_region(self, region, previous) -> None:
         self.region = region
         cell = CELL_FACTOR * self.footprint
-        # a cell is cleared when it lies wholly inside the footprint at a scan
-        self.clear_radius = self.footprint - cell / math.sqrt(2.0)
-        self.arrival_tolerance = min(self.config.arrival_tolerance, 0.9 * self.clear_radius)
         xmin, ymin, xmax, ymax = region.bounds()
-        xs = np.arange(xmin + cell / 2, xmax, cell)
-        ys = np.arange(ymin + cell / 2, ymax, cell)
-        if xs.size == 0:
-            xs = np.array([(xmin + xmax) / 2])
-        if ys.size == 0:
-            ys = np.array([(ymin + ymax) / 2])
+        nx = max(1, math.ceil((xmax - xmin) / cell))
+        ny = max(1, math.ceil((ymax - ymin) / cell))
+        sx, sy = (xmax - xmin) / nx, (ymax - ymin) / ny
+        xs = xmin + (np.arange(nx) + 0.5) * sx
+        ys = ymin + (np.arange(ny) + 0.5) * sy
+        # a cell is cleared when it lies wholly inside the footprint at a scan
+        self.clear_radius = self.footprint - 0.5 * math.hypot(sx, sy)
+        self.arrival_tolerance = min(self.config.arrival_tolerance, 0.9 * self.clear_radius)
         gx, gy = np.meshgrid(xs, ys, indexing="ij")
-        gi, gj = np.meshgrid(np.arange(xs.size), np.arange(ys.size), indexing="ij")
+        gi, gj = np.meshgrid(np.arange(nx), np.arange(ny), indexing="ij")
         centres = np.column_stack([gx.ravel(), gy.ravel()])
         ij = np.column_stack([gi.ravel(), gj.ravel()])
+        # keep every cell that overlaps the region: centre or a corner inside it
         inside = np.asarray(region.contains(centres), dtype=bool)
-        if not inside.any():
-            centres = np.array([[(xmin + xmax) / 2, (ymin + ymax) / 2]])
-            ij = np.zeros((1, 2), dtype=np.int64)
-            inside = np.array([True])
+        for cx, cy in ((-0.5, -0.5), (-0.5, 0.5), (0.5, -0.5), (0.5, 0.5)):
+            inside |= np.asarray(region.contains(centres + [cx * sx, cy * sy]), dtype=bool)
+        if not inside.any():  # a sliver thinner than a cell: the cell nearest its centroid
+            inside[np.argmin(np.linalg.norm(centres - np.asarray(region.centroid()), axis=1))] = True
         self.cells = centres[inside]
         self.cell_ij = ij[inside]
         self._grid = np.full((xs.size, ys.size), -1, dtype=np.int64)
         self._grid[self.cell_ij[:, 0], self.cell_ij[:, 1]] = np.arange(len(self.cells))
-        self.cell_size = cell
+        self.cell_size = max(sx, sy)
         self._tree = cKDTree(self.cells)
         self.cleared = np.zeros(len(self.cells), dtype=bool)
         if previous is not None and self.config.detect_probability >= 1.0:
