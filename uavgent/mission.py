@@ -8,9 +8,12 @@ with local re-anchoring between checks.  Everything is logged with its sim time.
 
 from __future__ import annotations
 
+import queue
 import time
 from collections.abc import Callable
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass, field
+from typing import Literal
 
 import numpy as np
 
@@ -44,10 +47,50 @@ from uavgent.supervisor import (
 )
 from uavgent.world import InnerLoop, WorldState
 
-__all__ = ["Mission", "RunResult"]
+__all__ = ["Clock", "EventSink", "Mission", "RunResult"]
+
+Clock = Literal["lockstep", "realtime"]
 
 FORMED_TOLERANCE = 0.25
 """A group is *formed* when its formation RMSE is under this many spacings."""
+
+
+class EventSink:
+    """Thread-safe buffer for events raised inside LLM calls (drained by the run loop)."""
+
+    def __init__(self) -> None:
+        self._q: queue.SimpleQueue = queue.SimpleQueue()
+
+    def push(self, kind: str, **data) -> None:
+        self._q.put((kind, data))
+
+    def drain(self) -> list[tuple[str, dict]]:
+        out = []
+        while True:
+            try:
+                out.append(self._q.get_nowait())
+            except queue.Empty:
+                return out
+
+
+@dataclass
+class _Pending:
+    """An interpretation or verification call in flight."""
+
+    kind: str
+    t_submit: float
+    wall_submit: float
+    future: Future
+    data: dict
+    outcome: tuple | None = None
+
+
+def _timed(fn, *args):
+    """Run ``fn(*args)`` returning (result, exception, wall time at completion)."""
+    try:
+        return fn(*args), None, time.perf_counter()
+    except Exception as exc:  # surfaced to the run loop, which logs it
+        return None, exc, time.perf_counter()
 
 
 @dataclass
@@ -76,6 +119,16 @@ class Mission:
     verifier : Verifier, optional
         Middle-layer check; the embedded :class:`RuleVerifier` by default.
     events : EventLog, optional
+    clock : {"lockstep", "realtime"}
+        ``lockstep``: the simulation waits for every interpretation and check (the paper's
+        idealisation).  ``realtime``: LLM calls run in the background while the swarm keeps
+        flying on its last references; an answer is applied at ``t_submit + latency`` of sim
+        time, ``latency`` being the measured wall-clock latency (the simulation never runs
+        ahead of a call still in flight) or the fixed ``latency`` given here.
+    latency : float, optional
+        Latency model (s) for reproducible ``realtime`` runs.
+    sink : EventSink, optional
+        Where LLM backends push their own events (raw answers, rejections, fallbacks).
     """
 
     def __init__(
@@ -84,7 +137,22 @@ class Mission:
         interpreter: Interpreter | None = None,
         verifier: Verifier | None = None,
         events: EventLog | None = None,
+        *,
+        clock: Clock = "lockstep",
+        latency: float | None = None,
+        sink: EventSink | None = None,
     ) -> None:
+        if clock not in ("lockstep", "realtime"):
+            raise ValueError(f"clock must be lockstep or realtime, got {clock!r}")
+        if latency is not None and not latency >= 0:
+            raise ValueError(f"latency must be >= 0 s, got {latency}")
+        self.clock = clock
+        self.latency = latency
+        self.sink = sink if sink is not None else EventSink()
+        self._pending: list[_Pending] = []
+        self._executor: ThreadPoolExecutor | None = None
+        self._call_stats: dict[str, dict[str, list]] = {}
+        self.skipped_checks = 0
         self.scenario = scenario
         self.interpreter = interpreter or RuleInterpreter()
         self.verifier = verifier or RuleVerifier(scenario.supervisor)
@@ -123,13 +191,41 @@ class Mission:
             altitude_band=tuple(band),
         )
 
-    def command(self, state: WorldState, text: str) -> bool:
-        """Interpret and apply an operator command; False when it was rejected."""
+    def _is_async(self, backend) -> bool:
+        return self.clock == "realtime" and getattr(backend, "name", "rules") != "rules"
+
+    def _submit(self, kind: str, t: float, fn, *args, **data) -> None:
+        if self._executor is None:
+            self._executor = ThreadPoolExecutor(max_workers=2, thread_name_prefix="uavgent-llm")
+        fut = self._executor.submit(_timed, fn, *args)
+        self._pending.append(_Pending(kind, t, time.perf_counter(), fut, data))
+        self.events.record(t, "llm_request", role=kind, clock=self.clock,
+                           **{k: v for k, v in data.items() if k == "text"})
+
+    def command(self, state: WorldState, text: str) -> bool | None:
+        """Interpret and apply an operator command.
+
+        Returns False when it was rejected, True when applied, None when its interpretation
+        is in flight (``realtime`` clock with an LLM interpreter).
+        """
         t = state.t
         self.events.record(t, "command", text=text)
-        try:
-            intent = self.interpreter.interpret(text, self.context(), self.intent)
-        except IntentError as exc:
+        ctx, current = self.context(), self.intent
+        if self._is_async(self.interpreter):
+            self._submit("interpret", t, self.interpreter.interpret, text, ctx, current,
+                         text=text)
+            return None
+        wall0 = time.perf_counter()
+        result, exc, wall1 = _timed(self.interpreter.interpret, text, ctx, current)
+        self._stat("interpret", wall1 - wall0, 0.0)
+        self._drain_sink(t)
+        return self._apply_intent(state, text, result, exc)
+
+    def _apply_intent(self, state: WorldState, text: str, intent, exc) -> bool:
+        t = state.t
+        if exc is not None:
+            if not isinstance(exc, IntentError):
+                exc = IntentError(f"interpreter failed: {type(exc).__name__}: {exc}")
             self.events.record(t, "command_rejected", text=text, reason=str(exc),
                                words=list(getattr(exc, "words", [])))
             return False
@@ -143,7 +239,54 @@ class Mission:
         self._awaiting = "formed" if len(self.moments) == 1 else "reformed"
         return True
 
-    # -- middle layer --------------------------------------------------------------------
+    def _stat(self, kind: str, latency: float, delay: float) -> None:
+        st = self._call_stats.setdefault(kind, {"latency_s": [], "sim_delay_s": []})
+        st["latency_s"].append(latency)
+        st["sim_delay_s"].append(delay)
+
+    def _drain_sink(self, t: float) -> None:
+        for kind, data in self.sink.drain():
+            self.events.record(t, kind, **data)
+
+    def _resolve_pending(self, state: WorldState, final: bool = False) -> None:
+        """Apply answers that have arrived in sim time, in submission order."""
+        while self._pending:
+            p = self._pending[0]
+            if final:
+                p.future.cancel()
+                self.events.record(state.t, "llm_unapplied", role=p.kind,
+                                   reason="run ended before the answer was due")
+                self._pending.pop(0)
+                continue
+            if p.outcome is None:
+                if self.latency is not None:
+                    if state.t + 1e-9 < p.t_submit + self.latency:
+                        return
+                elif not p.future.done() and (
+                    state.t - p.t_submit < time.perf_counter() - p.wall_submit
+                ):
+                    return  # the sim is behind real time: keep flying on the last references
+                p.outcome = p.future.result()  # never run ahead of a call still in flight
+            result, exc, wall_done = p.outcome
+            wait = self.latency if self.latency is not None else wall_done - p.wall_submit
+            if state.t + 1e-9 < p.t_submit + wait:
+                return  # the answer exists but is not due yet in sim time
+            self._pending.pop(0)
+            latency = wall_done - p.wall_submit
+            self._stat(p.kind, latency, state.t - p.t_submit)
+            self._drain_sink(state.t)
+            self.events.record(state.t, "llm_response", role=p.kind,
+                               latency_s=round(latency, 4),
+                               sim_delay_s=round(state.t - p.t_submit, 4),
+                               error=None if exc is None else str(exc))
+            if p.kind == "interpret":
+                self._apply_intent(state, p.data["text"], result, exc)
+            else:
+                if exc is not None:
+                    result = self._rule_verify(p.data, state)
+                self._apply_decision(state, result, p.data)
+
+        # -- middle layer --------------------------------------------------------------------
     def _replan(self, state: WorldState, reason: str, clusters=None) -> None:
         intent = self.intent
         assert intent is not None
@@ -258,10 +401,42 @@ class Mission:
                 return d
         obs = Observation(t, state.drone_positions, state.target_positions, self.names,
                           self.refs)
-        decision = self.verifier.verify(intent, self.plan, obs, clusters)
+        ctx = {"intent": intent, "plan": self.plan, "obs": obs, "clusters": clusters}
+        if self._is_async(self.verifier):
+            if any(p.kind == "verify" for p in self._pending):
+                self.skipped_checks += 1
+                self.events.record(t, "check_skipped",
+                                   reason="the previous verification is still running")
+                return None
+            self._submit("verify", t, self.verifier.verify, intent, self.plan, obs, clusters,
+                         **ctx)
+            return None
+        wall0 = time.perf_counter()
+        decision, exc, wall1 = _timed(self.verifier.verify, intent, self.plan, obs, clusters)
+        self._stat("verify", wall1 - wall0, 0.0)
+        self._drain_sink(t)
+        if exc is not None:
+            self.events.record(t, "verifier_error", error=f"{type(exc).__name__}: {exc}")
+            decision = self._rule_verify(ctx, state)
+        return self._apply_decision(state, decision, ctx)
+
+    def _rule_verify(self, ctx: dict, state: WorldState) -> Decision:
+        """The embedded numeric verifier, used when another verifier failed outright."""
+        rv = RuleVerifier(self.scenario.supervisor)
+        return rv.verify(ctx["intent"], ctx["plan"], ctx["obs"], ctx["clusters"])
+
+    def _apply_decision(self, state: WorldState, decision: Decision, ctx: dict) -> Decision:
+        t = state.t
+        intent = self.intent
+        sup = self.scenario.supervisor
+        clusters = ctx["clusters"]
         self.events.record(t, "check", decision="correct" if decision.correct else
                            "consistent", reason=decision.reason, source=decision.source,
-                           findings=decision.findings)
+                           findings=decision.findings, checked_at=round(ctx["obs"].t, 4))
+        if ctx["intent"] is not intent or ctx["plan"] is not self.plan:
+            self.events.record(t, "check_stale", reason="the intent or plan changed while "
+                               "the check was running; decision not applied")
+            return decision
         if decision.correct:
             self.corrections += 1
             since = t - self._split_time
@@ -270,6 +445,8 @@ class Mission:
             ):
                 # the degraded formation just before the supervisor corrects it
                 self.moments.append(("after-split", t - self.scenario.record_period))
+            if intent.mode == "track" and ctx["obs"].t != t:
+                clusters = None  # answer arrived later: re-cluster on current estimates
             self._replan(state, reason=f"correction: {decision.reason}", clusters=clusters
                          if intent.mode == "track" else None)
             self.events.record(t, "correction", reason=decision.reason,
@@ -388,6 +565,8 @@ class Mission:
         self.events.record(0.0, "start", scenario=sc.name, seed=sc.seed, drones=sc.n_drones,
                            targets=list(self.names))
         for k in range(n_steps + 1):
+            if self._pending:
+                self._resolve_pending(state)
             while cmds and cmds[0].t <= state.t + 1e-9:
                 self.command(state, cmds.pop(0).text)
             if k > 0:
@@ -404,6 +583,10 @@ class Mission:
             state = self.loop.step(state, self.refs)
             if progress is not None and k % 50 == 0:
                 progress(k / n_steps)
+        self._resolve_pending(state, final=True)
+        if self._executor is not None:
+            self._executor.shutdown(wait=False, cancel_futures=True)
+        self._drain_sink(state.t)
         self.moments.append(("end", state.t))
         wall = time.perf_counter() - wall0
         metrics = self.final_metrics(state, wall, np.asarray(ps))
@@ -419,6 +602,29 @@ class Mission:
             out[idx == s] = members[0] if len(members) == 1 else 100 + s
         if self.plan is not None and np.all(idx < 0):
             out = self.plan.group_of_drone()
+        return out
+
+    def _supervision_summary(self) -> dict:
+        out: dict = {
+            "clock": self.clock,
+            "interpreter": getattr(self.interpreter, "name", "?"),
+            "verifier": getattr(self.verifier, "name", "?"),
+            "skipped_checks": self.skipped_checks,
+            "calls": {},
+        }
+        for kind, st in self._call_stats.items():
+            lat = np.asarray(st["latency_s"])
+            delay = np.asarray(st["sim_delay_s"])
+            out["calls"][kind] = {
+                "n": int(lat.size),
+                "latency_p50_s": round(float(np.percentile(lat, 50)), 5),
+                "latency_p95_s": round(float(np.percentile(lat, 95)), 5),
+                "sim_delay_max_s": round(float(delay.max()), 4),
+            }
+        for role, backend in (("interpreter", self.interpreter), ("verifier", self.verifier)):
+            summary = getattr(backend, "llm_summary", None)
+            if callable(summary):
+                out[f"{role}_llm"] = summary()
         return out
 
     def final_metrics(self, state: WorldState, wall: float, traj: np.ndarray) -> dict:
@@ -458,6 +664,7 @@ class Mission:
             "min_separation_m": round(min_sep, 4),
             "final_min_separation_m": round(float(min_separation(p)), 4),
             "moments": [[name, round(t, 3)] for name, t in self.moments],
+            "supervision": self._supervision_summary(),
         }
         if self.planner is not None:
             search = {
