@@ -134,3 +134,13 @@ def test_runs_are_reproducible(runs):
     b = Mission(load_scenario("sar-2")).run()
     assert np.array_equal(a.drone_positions, b.drone_positions)
     assert a.metrics["search"] == b.metrics["search"]
+
+
+@pytest.mark.parametrize("name", ["police-chase-1", "police-chase-3", "sar-1"])
+def test_iss_bound_holds_in_every_judged_interval(runs, name):
+    """Theorem 1 checked live: wherever its assumptions hold, ||e(t_{k+1}^-)|| <= bound."""
+    th = runs(name).metrics["theory"]
+    assert th["intervals_judged"] >= 5
+    assert th["bound_violations"] == 0
+    assert 0.0 < th["worst_ratio"] <= 1.0
+    assert th["lambda_k_min"] > 0

@@ -121,3 +121,30 @@ def test_bad_state_is_a_clear_error():
         InnerLoopConfig(dt=0.0)
     with pytest.raises(ValueError, match="max_speed"):
         DroneLimits(max_speed=-1.0)
+
+
+@pytest.mark.parametrize("track_gps", [False, True])
+def test_numba_and_numpy_backends_agree(track_gps):
+    """The compiled Verlet-list kernel and the KD-tree path compute the same trajectory."""
+    rng = np.random.default_rng(11)
+    n = 600
+    side = (n / (10 / (4 / 3 * np.pi))) ** (1 / 3)  # about 10 neighbours within r = 1
+    p0 = rng.uniform(0, side, (n, 3))
+    q = rng.uniform(0, side, (4, 3))
+    script = TargetScript(tuple(
+        WaypointPath.create([q[k], q[k] + [3.0, 0.0, 0.0]], speed=0.5) for k in range(4)))
+    half = n // 2
+    refs = AnchoredReferences(
+        rng.normal(0, 0.3, (n, 3)),
+        np.r_[np.full(half, -1), rng.integers(0, 2, n - half)],
+        rng.uniform(0, side, (n, 3)),
+        ((0, 1), (2,)),
+    )
+    states = []
+    for backend in ("numpy", "numba"):
+        cfg = InnerLoopConfig(radius=1.0, dt=0.05, backend=backend, track_gps=track_gps,
+                              feedforward=True, limits=DroneLimits(max_speed=2.0))
+        loop = InnerLoop(cfg, targets=script, disturbance=RandomGusts(0.2, 1.0, seed=3))
+        states.append(run(loop, WorldState(0.0, p0, script.positions(0.0)), refs, 30))
+        assert loop.last_info.substeps >= 1
+    assert np.allclose(states[0].drone_positions, states[1].drone_positions, atol=1e-9)

@@ -21,6 +21,7 @@ from uavgent.events import EventLog
 from uavgent.graph import is_anchored
 from uavgent.intent import Intent, IntentError, InterpretContext
 from uavgent.interpreter import Interpreter, RuleInterpreter
+from uavgent.monitor import BoundMonitor
 from uavgent.metrics import (
     centroid_error,
     circle_radius_error,
@@ -163,7 +164,15 @@ class Mission:
         self.intent: Intent | None = None
         self.plan: Plan | None = None
         p0 = scenario.drone_start
+        self._ref_version = 0
+        self._saturated = False
         self.refs = AnchoredReferences.world(p0)
+        na = scenario.n_drones
+        nu_bar = scenario.disturbance.bound * np.sqrt(na)
+        if not scenario.inner.feedforward:
+            nu_bar += scenario.targets.max_speed() * np.sqrt(na)
+        self.monitor = BoundMonitor(scenario.inner.gain, scenario.supervisor.check_period,
+                                    float(nu_bar), tolerance=0.5)
         self.clusters: tuple[tuple[int, ...], ...] = ()
         self.last_structure_change = -np.inf
         self.planner: SearchPlanner | None = None
@@ -175,6 +184,35 @@ class Mission:
         self._awaiting: str | None = None
         self._split_time = np.inf
         self._next_scan = 0.0
+
+    @property
+    def refs(self) -> AnchoredReferences:
+        """The references the inner loop tracks now."""
+        return self._refs
+
+    @refs.setter
+    def refs(self, value: AnchoredReferences) -> None:
+        self._refs = value
+        self._ref_version += 1
+
+    def _graph_nodes(self, state: WorldState):
+        """Radius graph with GPS edges, node positions and node references (N, d)."""
+        g = self.loop.graph(state, self.refs)
+        q = state.target_positions
+        pr = self.refs.positions(q)
+        gps = self.loop.anchor_weights(self.refs) > 0
+        nodes = np.vstack([state.drone_positions, q, pr[gps]])
+        return g, nodes, np.vstack([pr, q, pr[gps]])
+
+    def _theory(self, state: WorldState, stage: str) -> None:
+        g, nodes, refs = self._graph_nodes(state)
+        if stage == "close":
+            res = self.monitor.close(g, nodes, refs, self._ref_version, self._saturated)
+        else:
+            self._saturated = False
+            res = self.monitor.open(state.t, g, nodes, refs, self._ref_version)
+        if res is not None:
+            self.events.record(state.t, f"theory_{stage}", **res)
 
     # -- outer layer ---------------------------------------------------------------------
     def context(self) -> InterpretContext:
@@ -381,6 +419,12 @@ class Mission:
         if self.intent is None:
             return None
         self.checks += 1
+        self._theory(state, "close")
+        decision = self._check(state)
+        self._theory(state, "open")
+        return decision
+
+    def _check(self, state: WorldState) -> Decision | None:
         t = state.t
         intent = self.intent
         sup = self.scenario.supervisor
@@ -581,6 +625,7 @@ class Mission:
             if k == n_steps:
                 break
             state = self.loop.step(state, self.refs)
+            self._saturated |= self.loop.last_info.saturated > 0
             if progress is not None and k % 50 == 0:
                 progress(k / n_steps)
         self._resolve_pending(state, final=True)
@@ -665,6 +710,7 @@ class Mission:
             "final_min_separation_m": round(float(min_separation(p)), 4),
             "moments": [[name, round(t, 3)] for name, t in self.moments],
             "supervision": self._supervision_summary(),
+            "theory": self.monitor.summary(),
         }
         if self.planner is not None:
             search = {

@@ -163,12 +163,25 @@ class WorldState:
 
 @dataclass(frozen=True)
 class StepInfo:
-    """Diagnostics of the last step: sub-steps used and the Gershgorin bound ``λ̄`` (-)."""
+    """Diagnostics of the last step.
+
+    Attributes
+    ----------
+    substeps : int
+    lambda_bound : float
+        Gershgorin bound ``λ̄`` on ``λ_max(E_a E_a^T)`` (-).
+    max_degree, isolated : int
+        Largest degree; drones with no neighbour at all.
+    saturated : int
+        Most drones whose input hit ``max_speed`` in one sub-step (the linear theory does
+        not cover those).
+    """
 
     substeps: int
     lambda_bound: float
     max_degree: int
     isolated: int
+    saturated: int = 0
 
 
 class InnerLoop:
@@ -194,7 +207,7 @@ class InnerLoop:
         self.config = config
         self.targets = targets
         self.disturbance = disturbance or NoDisturbance()
-        self.last_info = StepInfo(0, 0.0, 0, 0)
+        self.last_info = StepInfo(0, 0.0, 0, 0, 0)
         self._verlet = None
 
     # -- neighbour structure -------------------------------------------------------------
@@ -280,6 +293,7 @@ class InnerLoop:
             )
         h = cfg.dt / n_sub
         band = cfg.limits.altitude_band
+        saturated = 0
         for s in range(n_sub):
             ts = t0 + s * h
             if s > 0:
@@ -288,6 +302,9 @@ class InnerLoop:
                 u, _, _ = self._control(p, pr, q, anchor)
             if cfg.feedforward:
                 u = u + references.velocities(self.target_velocities(ts, state))
+            if cfg.limits.max_speed is not None:
+                clipped = np.linalg.norm(u, axis=1) > cfg.limits.max_speed
+                saturated = max(saturated, int(np.count_nonzero(clipped)))
             v = saturate(u, cfg.limits.max_speed) + self.disturbance.value(ts, p.shape[0], dim)
             p += h * v
             if band is not None:
@@ -296,7 +313,7 @@ class InnerLoop:
             raise ValueError("drone positions became NaN/inf during the step")
         self.last_info = StepInfo(
             n_sub, lam, int(degree.max()) if degree.size else 0,
-            int(np.count_nonzero(degree == 0)),
+            int(np.count_nonzero(degree == 0)), saturated,
         )
         t1 = t0 + cfg.dt
         return replace(
