@@ -73,8 +73,9 @@ def test_realtime_measured_latency_sim_never_runs_ahead():
 
 
 def test_realtime_rejected_command_after_latency():
-    sc = replace(short(), commands=(*short().commands,
-                                     type(short().commands[0])(3.0, "form a hexagon")))
+    sc = replace(
+        short(), commands=(*short().commands, type(short().commands[0])(3.0, "form a hexagon"))
+    )
     r = Mission(sc, interpreter=SlowInterpreter(0.0), clock="realtime", latency=1.0).run()
     rej = r.events.of_kind("command_rejected")
     assert len(rej) == 1 and rej[0].t == pytest.approx(4.0)

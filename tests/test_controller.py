@@ -26,8 +26,12 @@ def test_local_and_swarm_forms_agree(seed, gain, na):
         nbrs = [j for (a, j) in g.edges.tolist() if a == i]
         nbrs += [a for (a, j) in g.edges.tolist() if j == i]
         ui = local_control(
-            p[i], pr[i], nodes[nbrs] - p[i], node_refs[nbrs],
-            gain=gain, anchor_weight=float(anchored[i]),
+            p[i],
+            pr[i],
+            nodes[nbrs] - p[i],
+            node_refs[nbrs],
+            gain=gain,
+            anchor_weight=float(anchored[i]),
         )
         assert np.allclose(ui, u[i], atol=1e-10)
 

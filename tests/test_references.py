@@ -11,7 +11,9 @@ from uavgent.references import AnchoredReferences
 def test_world_and_centroid_anchors():
     offsets = np.array([[1.0, 0, 10], [0, 1.0, 10], [0, 0, 5]])
     refs = AnchoredReferences(
-        offsets, np.array([0, 1, -1]), np.array([[0, 0, 0], [0, 0, 0], [7.0, 7, 0]]),
+        offsets,
+        np.array([0, 1, -1]),
+        np.array([[0, 0, 0], [0, 0, 0], [7.0, 7, 0]]),
         ((0, 1, 2), (2,)),
     )
     q = np.array([[0.0, 0, 0], [3.0, 0, 0], [6.0, 3, 0]])

@@ -28,8 +28,9 @@ def kinds(result, *k):
 
 
 def test_six_paper_scenarios_ship():
-    assert {"police-chase-1", "police-chase-2", "police-chase-3", "sar-1", "sar-2",
-            "sar-3"} <= set(builtin_scenarios())
+    assert {"police-chase-1", "police-chase-2", "police-chase-3", "sar-1", "sar-2", "sar-3"} <= set(
+        builtin_scenarios()
+    )
 
 
 def test_police_chase_1(runs):
@@ -38,7 +39,10 @@ def test_police_chase_1(runs):
     final = {tuple(g["targets"]): g for g in m["final"]}
     assert set(final) == {("car1",), ("car2",), ("car3",)}
     assert [final[(c,)]["formation"] for c in ("car1", "car2", "car3")] == [
-        "circle", "square", "cross"]
+        "circle",
+        "square",
+        "cross",
+    ]
     for g in final.values():
         assert abs(g["size"] - 8) <= 1
         assert g["formation_rmse_m"] < 0.25 * 2.0  # well under the 2 m spacing
@@ -46,13 +50,18 @@ def test_police_chase_1(runs):
     # Phase II: the inner layer re-anchored drones locally and the groups became unbalanced...
     assert kinds(r, "local_reassignment")
     t_local = kinds(r, "local_reassignment")[0].t
-    unbalanced = [e for e in kinds(r, "check") if e.data["decision"] == "correct"
-                  and e.t >= t_local and (
-                      "unbalanced" in e.data["reason"] or "diverged" in e.data["reason"])]
+    unbalanced = [
+        e
+        for e in kinds(r, "check")
+        if e.data["decision"] == "correct"
+        and e.t >= t_local
+        and ("unbalanced" in e.data["reason"] or "diverged" in e.data["reason"])
+    ]
     assert unbalanced, "no supervisor check corrected the split-induced imbalance"
     # ... and a later check found three balanced groups.
-    later = [e for e in kinds(r, "check") if e.t > unbalanced[-1].t
-             and e.data["findings"].get("sizes")]
+    later = [
+        e for e in kinds(r, "check") if e.t > unbalanced[-1].t and e.data["findings"].get("sizes")
+    ]
     assert later and all(abs(s - 8) <= 1 for s in later[-1].data["findings"]["sizes"])
     assert kinds(r, "split")
     # Each group is over its own car at the end.
@@ -68,10 +77,15 @@ def test_police_chase_2_holds_station_after_stop(runs):
     r = runs("police-chase-2")
     m = r.metrics
     assert m["mode"] == "stationary"
-    stop = [e for e in kinds(r, "command") if "Stop tracking" in e.data["text"]][0]
+    stop = next(e for e in kinds(r, "command") if "Stop tracking" in e.data["text"])
     # Before the stop: three encirclements of 8 over the three cars.
-    formed = [e for e in kinds(r, "check") if e.t < stop.t and e.data["decision"] ==
-              "consistent" and len(e.data["findings"].get("sizes", [])) == 3]
+    formed = [
+        e
+        for e in kinds(r, "check")
+        if e.t < stop.t
+        and e.data["decision"] == "consistent"
+        and len(e.data["findings"].get("sizes", [])) == 3
+    ]
     assert formed and all(abs(s - 8) <= 1 for s in formed[-1].data["findings"]["sizes"])
     assert {g["formation"] for g in m["final"]} == {"circle"}
     # After it: the drones hold where they were while the cars drive away.
@@ -98,8 +112,9 @@ def test_police_chase_3_splits_and_merges_into_one_encirclement(runs):
     assert g["formation_rmse_m"] < 0.5
 
 
-@pytest.mark.parametrize("name,shape", [("sar-1", "circle"), ("sar-2", "cube"),
-                                        ("sar-3", "circle")])
+@pytest.mark.parametrize(
+    "name,shape", [("sar-1", "circle"), ("sar-2", "cube"), ("sar-3", "circle")]
+)
 def test_sar_detects_and_forms_around_the_person(runs, name, shape):
     r = runs(name)
     s = r.metrics["search"]

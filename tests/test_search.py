@@ -11,9 +11,13 @@ from uavgent.search import SearchConfig, SearchPlanner, footprint_radius
 
 def planner(strategy="coverage", p=1.0, region=None, n=4):
     region = region or SearchRegion.box(0.0, 0.0, 100.0, 60.0)
-    return SearchPlanner(region, n, 10.0, SearchConfig(sensing_radius=15.0, strategy=strategy,
-                                                        detect_probability=p),
-                         np.random.default_rng(0))
+    return SearchPlanner(
+        region,
+        n,
+        10.0,
+        SearchConfig(sensing_radius=15.0, strategy=strategy, detect_probability=p),
+        np.random.default_rng(0),
+    )
 
 
 def test_footprint_and_cells_cover_region():

@@ -22,8 +22,12 @@ CFG = SupervisorConfig(split_distance=25.0, merge_distance=12.0)
 
 
 def track(formation="grid", **kw):
-    return Intent(mode="track", groups=[GroupSpec(all_targets=True, formation=formation)],
-                  raw_text="follow the cars", **kw)
+    return Intent(
+        mode="track",
+        groups=[GroupSpec(all_targets=True, formation=formation)],
+        raw_text="follow the cars",
+        **kw,
+    )
 
 
 def cars(*xy):
@@ -66,10 +70,15 @@ def test_build_plan_balances_and_anchors():
 
 
 def test_per_group_formations_and_requested_sizes():
-    intent = Intent(mode="track", groups=[
-        GroupSpec(targets=["car1"], formation="circle", drones=12),
-        GroupSpec(targets=["car2"], formation="square"),
-        GroupSpec(targets=["car3"], formation="cross")], raw_text="x")
+    intent = Intent(
+        mode="track",
+        groups=[
+            GroupSpec(targets=["car1"], formation="circle", drones=12),
+            GroupSpec(targets=["car2"], formation="square"),
+            GroupSpec(targets=["car3"], formation="cross"),
+        ],
+        raw_text="x",
+    )
     p = np.random.default_rng(1).uniform(-30, 30, (24, 3))
     q = cars((40, 0), (0, 40), (0, -40))
     plan = build_plan(intent, ((0,), (1,), (2,)), p, q, NAMES, CFG)
@@ -134,8 +143,12 @@ def test_verifier_flags_grouping_imbalance_and_distortion():
     skewed = type(refs)(refs.offsets, idx, refs.world_points, refs.anchor_sets)
     d = v.verify(track(), three, Observation(0.0, p, q, NAMES, skewed), ((0,), (1,), (2,)))
     assert d.correct and "unbalanced" in d.reason and "4/12/8" in d.reason
-    bent = type(refs)(refs.offsets * np.array([2.0, 1.0, 1.0]), refs.anchor_index,
-                      refs.world_points, refs.anchor_sets)
+    bent = type(refs)(
+        refs.offsets * np.array([2.0, 1.0, 1.0]),
+        refs.anchor_index,
+        refs.world_points,
+        refs.anchor_sets,
+    )
     d = v.verify(track(), three, Observation(0.0, p, q, NAMES, bent), ((0,), (1,), (2,)))
     assert d.correct and "distorted" in d.reason
 
@@ -148,9 +161,12 @@ def test_hold_and_rally_plans():
     assert np.all(held.references.world_anchored)
     q_later = q + [100.0, 0, 0]
     assert np.allclose(held.references.positions(q_later), plan.references.positions(q))
-    search = Intent(mode="search", search_region={"kind": "box", "xmin": 0, "ymin": 0,
-                                                  "xmax": 10, "ymax": 10},
-                    on_detect="cube", raw_text="search")
+    search = Intent(
+        mode="search",
+        search_region={"kind": "box", "xmin": 0, "ymin": 0, "xmax": 10, "ymax": 10},
+        on_detect="cube",
+        raw_text="search",
+    )
     rally = rally_plan(search, np.array([5.0, 5.0, 0.0]), p, CFG)
     pr = rally.references.positions(np.zeros((0, 3)))
     assert rally.groups[0].formation == "cube"

@@ -131,8 +131,9 @@ def test_numba_and_numpy_backends_agree(track_gps):
     side = (n / (10 / (4 / 3 * np.pi))) ** (1 / 3)  # about 10 neighbours within r = 1
     p0 = rng.uniform(0, side, (n, 3))
     q = rng.uniform(0, side, (4, 3))
-    script = TargetScript(tuple(
-        WaypointPath.create([q[k], q[k] + [3.0, 0.0, 0.0]], speed=0.5) for k in range(4)))
+    script = TargetScript(
+        tuple(WaypointPath.create([q[k], q[k] + [3.0, 0.0, 0.0]], speed=0.5) for k in range(4))
+    )
     half = n // 2
     refs = AnchoredReferences(
         rng.normal(0, 0.3, (n, 3)),
@@ -142,8 +143,14 @@ def test_numba_and_numpy_backends_agree(track_gps):
     )
     states = []
     for backend in ("numpy", "numba"):
-        cfg = InnerLoopConfig(radius=1.0, dt=0.05, backend=backend, track_gps=track_gps,
-                              feedforward=True, limits=DroneLimits(max_speed=2.0))
+        cfg = InnerLoopConfig(
+            radius=1.0,
+            dt=0.05,
+            backend=backend,
+            track_gps=track_gps,
+            feedforward=True,
+            limits=DroneLimits(max_speed=2.0),
+        )
         loop = InnerLoop(cfg, targets=script, disturbance=RandomGusts(0.2, 1.0, seed=3))
         states.append(run(loop, WorldState(0.0, p0, script.positions(0.0)), refs, 30))
         assert loop.last_info.substeps >= 1

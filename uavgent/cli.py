@@ -12,8 +12,11 @@ from rich.console import Console
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-app = typer.Typer(add_completion=False, no_args_is_help=True,
-                  help="Language-guided distributed control of drone swarms (UAVgent).")
+app = typer.Typer(
+    add_completion=False,
+    no_args_is_help=True,
+    help="Language-guided distributed control of drone swarms (UAVgent).",
+)
 console = Console()
 err_console = Console(stderr=True)
 
@@ -31,8 +34,13 @@ def scenarios() -> None:
     table.add_column("commands")
     for name in sorted(builtin_scenarios()):
         sc = load_scenario(name)
-        table.add_row(name, str(sc.n_drones), str(sc.targets.n_targets), f"{sc.duration:g}",
-                      " | ".join(c.text for c in sc.commands))
+        table.add_row(
+            name,
+            str(sc.n_drones),
+            str(sc.targets.n_targets),
+            f"{sc.duration:g}",
+            " | ".join(c.text for c in sc.commands),
+        )
     console.print(table)
 
 
@@ -68,17 +76,26 @@ def run(
     out.mkdir(parents=True, exist_ok=True)
     events = EventLog(out / "events.jsonl")
     mission = Mission(sc, events=events)
-    with Progress(TextColumn(f"[bold]{sc.name}[/bold]"), BarColumn(),
-                  TextColumn("{task.percentage:>3.0f}%"), TimeElapsedColumn(),
-                  console=console, transient=True) as bar:
+    with Progress(
+        TextColumn(f"[bold]{sc.name}[/bold]"),
+        BarColumn(),
+        TextColumn("{task.percentage:>3.0f}%"),
+        TimeElapsedColumn(),
+        console=console,
+        transient=True,
+    ) as bar:
         task = bar.add_task("run", total=1.0)
         result = mission.run(progress=lambda f: bar.update(task, completed=f))
     events.close()
     (out / "metrics.json").write_text(json.dumps(result.metrics, indent=2))
-    np.savez_compressed(out / "trajectory.npz", times=result.times,
-                        drone_positions=result.drone_positions,
-                        target_positions=result.target_positions, labels=result.labels,
-                        target_names=np.asarray(sc.targets.names))
+    np.savez_compressed(
+        out / "trajectory.npz",
+        times=result.times,
+        drone_positions=result.drone_positions,
+        target_positions=result.target_positions,
+        labels=result.labels,
+        target_names=np.asarray(sc.targets.names),
+    )
     pngs = []
     if snapshots:
         from uavgent.plotting import save_snapshots
@@ -86,29 +103,41 @@ def run(
         pngs = save_snapshots(result, out, sc.targets.names, _region_outline(sc, result))
     _print_summary(result.metrics)
     for ev in result.events.of_kind("command_rejected"):
-        err_console.print(f"[yellow]rejected command[/yellow] at t={ev.t:.1f} s: "
-                          f"{ev.data['reason']}")
-    console.print(f"results in [bold]{out}[/bold]: metrics.json, events.jsonl, trajectory.npz"
-                  + (f", {len(pngs)} snapshots" if pngs else ""))
+        err_console.print(
+            f"[yellow]rejected command[/yellow] at t={ev.t:.1f} s: {ev.data['reason']}"
+        )
+    console.print(
+        f"results in [bold]{out}[/bold]: metrics.json, events.jsonl, trajectory.npz"
+        + (f", {len(pngs)} snapshots" if pngs else "")
+    )
 
 
 def _print_summary(m: dict) -> None:
-    console.print(f"[bold]{m['scenario']}[/bold] seed {m['seed']}: {m['drones']} drones, "
-                  f"{m['sim_duration_s']:.0f} s simulated in {m['wall_time_s']:.1f} s; "
-                  f"{m['checks']} checks, {m['corrections']} corrections")
+    console.print(
+        f"[bold]{m['scenario']}[/bold] seed {m['seed']}: {m['drones']} drones, "
+        f"{m['sim_duration_s']:.0f} s simulated in {m['wall_time_s']:.1f} s; "
+        f"{m['checks']} checks, {m['corrections']} corrections"
+    )
     if m["final"]:
         t = Table()
         for col in ("targets", "formation", "size", "RMSE (m)", "centroid err (m)"):
             t.add_column(col)
         for g in m["final"]:
-            t.add_row(",".join(g["targets"]) or "-", g["formation"], str(g["size"]),
-                      f"{g['formation_rmse_m']:.3f}", f"{g['centroid_error_m']:.3f}")
+            t.add_row(
+                ",".join(g["targets"]) or "-",
+                g["formation"],
+                str(g["size"]),
+                f"{g['formation_rmse_m']:.3f}",
+                f"{g['centroid_error_m']:.3f}",
+            )
         console.print(t)
     if "search" in m:
         s = m["search"]
-        console.print(f"search: detected={s['detected']} at {s['time_to_detection_s']} s, "
-                      f"{s['waypoint_reassignments']} waypoint reassignments, "
-                      f"{s['expansions']} expansions")
+        console.print(
+            f"search: detected={s['detected']} at {s['time_to_detection_s']} s, "
+            f"{s['waypoint_reassignments']} waypoint reassignments, "
+            f"{s['expansions']} expansions"
+        )
 
 
 @app.command()
@@ -127,8 +156,12 @@ def parse(
         except ScenarioError as exc:
             err_console.print(f"[red]error:[/red] {exc}")
             raise typer.Exit(2) from exc
-        ctx = InterpretContext(target_names=sc.targets.names, target_labels=sc.target_labels,
-                               n_drones=sc.n_drones, regions=dict(sc.regions))
+        ctx = InterpretContext(
+            target_names=sc.targets.names,
+            target_labels=sc.target_labels,
+            n_drones=sc.n_drones,
+            regions=dict(sc.regions),
+        )
     else:
         ctx = InterpretContext(target_names=("car1", "car2", "car3"), n_drones=24)
     try:

@@ -41,8 +41,12 @@ class Event:
     wall_time: float = field(default_factory=time.time)
 
     def to_dict(self) -> dict[str, Any]:
-        return {"t": round(self.t, 6), "wall_time": self.wall_time, "kind": self.kind,
-                **_jsonable(self.data)}
+        return {
+            "t": round(self.t, 6),
+            "wall_time": self.wall_time,
+            "kind": self.kind,
+            **_jsonable(self.data),
+        }
 
 
 class EventLog:
@@ -50,7 +54,7 @@ class EventLog:
 
     def __init__(self, path: str | Path | None = None) -> None:
         self.events: list[Event] = []
-        self._file = open(path, "w", encoding="utf-8") if path is not None else None  # noqa: SIM115
+        self._file = open(path, "w", encoding="utf-8") if path is not None else None
 
     def record(self, t: float, kind: str, **data: Any) -> Event:
         """Append an event of ``kind`` at sim time ``t`` (s)."""

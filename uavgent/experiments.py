@@ -27,10 +27,16 @@ def detection_times(
     for seed in seeds:
         rng = np.random.default_rng([int(seed), 99])
         person = region.sample_uniform(1, rng)[0]
-        targets = TargetScript((WaypointPath.stationary([person[0], person[1], 0.0],
-                                                        name="person"),))
-        sc = replace(sc0, seed=int(seed), targets=targets, duration=duration,
-                     search=replace(sc0.search, strategy=strategy, max_expansions=0))
+        targets = TargetScript(
+            (WaypointPath.stationary([person[0], person[1], 0.0], name="person"),)
+        )
+        sc = replace(
+            sc0,
+            seed=int(seed),
+            targets=targets,
+            duration=duration,
+            search=replace(sc0.search, strategy=strategy, max_expansions=0),
+        )
         m = Mission(sc).run().metrics["search"]
         out.append(m["time_to_detection_s"] if m["detected"] else np.inf)
     return np.asarray(out, dtype=float)

@@ -134,9 +134,7 @@ def radius_graph(
     if not (np.isfinite(radius) and radius > 0):
         raise ValueError(f"radius must be a positive finite number of metres, got {radius}")
     na, nb = p.shape[0], q.shape[0]
-    anchored = (
-        np.zeros(na, dtype=bool) if anchored is None else np.asarray(anchored, dtype=bool)
-    )
+    anchored = np.zeros(na, dtype=bool) if anchored is None else np.asarray(anchored, dtype=bool)
     if anchored.shape != (na,):
         raise ValueError(f"anchored must have shape ({na},), got {anchored.shape}")
     parts = []

@@ -21,7 +21,6 @@ from uavgent.events import EventLog
 from uavgent.graph import is_anchored
 from uavgent.intent import Intent, IntentError, InterpretContext
 from uavgent.interpreter import Interpreter, RuleInterpreter
-from uavgent.monitor import BoundMonitor
 from uavgent.metrics import (
     centroid_error,
     circle_radius_error,
@@ -29,6 +28,7 @@ from uavgent.metrics import (
     min_separation,
     spacing_cv,
 )
+from uavgent.monitor import BoundMonitor
 from uavgent.references import AnchoredReferences
 from uavgent.scenario import Scenario
 from uavgent.search import SearchPlanner
@@ -171,8 +171,9 @@ class Mission:
         nu_bar = scenario.disturbance.bound * np.sqrt(na)
         if not scenario.inner.feedforward:
             nu_bar += scenario.targets.max_speed() * np.sqrt(na)
-        self.monitor = BoundMonitor(scenario.inner.gain, scenario.supervisor.check_period,
-                                    float(nu_bar), tolerance=0.5)
+        self.monitor = BoundMonitor(
+            scenario.inner.gain, scenario.supervisor.check_period, float(nu_bar), tolerance=0.5
+        )
         self.clusters: tuple[tuple[int, ...], ...] = ()
         self.last_structure_change = -np.inf
         self.planner: SearchPlanner | None = None
@@ -237,8 +238,13 @@ class Mission:
             self._executor = ThreadPoolExecutor(max_workers=2, thread_name_prefix="uavgent-llm")
         fut = self._executor.submit(_timed, fn, *args)
         self._pending.append(_Pending(kind, t, time.perf_counter(), fut, data))
-        self.events.record(t, "llm_request", role=kind, clock=self.clock,
-                           **{k: v for k, v in data.items() if k == "text"})
+        self.events.record(
+            t,
+            "llm_request",
+            role=kind,
+            clock=self.clock,
+            **{k: v for k, v in data.items() if k == "text"},
+        )
 
     def command(self, state: WorldState, text: str) -> bool | None:
         """Interpret and apply an operator command.
@@ -250,8 +256,7 @@ class Mission:
         self.events.record(t, "command", text=text)
         ctx, current = self.context(), self.intent
         if self._is_async(self.interpreter):
-            self._submit("interpret", t, self.interpreter.interpret, text, ctx, current,
-                         text=text)
+            self._submit("interpret", t, self.interpreter.interpret, text, ctx, current, text=text)
             return None
         wall0 = time.perf_counter()
         result, exc, wall1 = _timed(self.interpreter.interpret, text, ctx, current)
@@ -264,11 +269,20 @@ class Mission:
         if exc is not None:
             if not isinstance(exc, IntentError):
                 exc = IntentError(f"interpreter failed: {type(exc).__name__}: {exc}")
-            self.events.record(t, "command_rejected", text=text, reason=str(exc),
-                               words=list(getattr(exc, "words", [])))
+            self.events.record(
+                t,
+                "command_rejected",
+                text=text,
+                reason=str(exc),
+                words=list(getattr(exc, "words", [])),
+            )
             return False
-        self.events.record(t, "interpretation", source=getattr(self.interpreter, "name", "?"),
-                           intent=intent.model_dump(mode="json"))
+        self.events.record(
+            t,
+            "interpretation",
+            source=getattr(self.interpreter, "name", "?"),
+            intent=intent.model_dump(mode="json"),
+        )
         fresh = self.intent is None or intent.mode != self.intent.mode
         self.intent = intent
         if fresh:
@@ -292,8 +306,12 @@ class Mission:
             p = self._pending[0]
             if final:
                 p.future.cancel()
-                self.events.record(state.t, "llm_unapplied", role=p.kind,
-                                   reason="run ended before the answer was due")
+                self.events.record(
+                    state.t,
+                    "llm_unapplied",
+                    role=p.kind,
+                    reason="run ended before the answer was due",
+                )
                 self._pending.pop(0)
                 continue
             if p.outcome is None:
@@ -313,10 +331,14 @@ class Mission:
             latency = wall_done - p.wall_submit
             self._stat(p.kind, latency, state.t - p.t_submit)
             self._drain_sink(state.t)
-            self.events.record(state.t, "llm_response", role=p.kind,
-                               latency_s=round(latency, 4),
-                               sim_delay_s=round(state.t - p.t_submit, 4),
-                               error=None if exc is None else str(exc))
+            self.events.record(
+                state.t,
+                "llm_response",
+                role=p.kind,
+                latency_s=round(latency, 4),
+                sim_delay_s=round(state.t - p.t_submit, 4),
+                error=None if exc is None else str(exc),
+            )
             if p.kind == "interpret":
                 self._apply_intent(state, p.data["text"], result, exc)
             else:
@@ -325,6 +347,7 @@ class Mission:
                 self._apply_decision(state, result, p.data)
 
         # -- middle layer --------------------------------------------------------------------
+
     def _replan(self, state: WorldState, reason: str, clusters=None) -> None:
         intent = self.intent
         assert intent is not None
@@ -332,13 +355,22 @@ class Mission:
         sup = self.scenario.supervisor
         if intent.mode == "track":
             if clusters is None:
-                clusters = cluster_targets(q, self.clusters, tracked_targets(intent, self.names),
-                                           sup.split_distance, sup.merge_distance)
+                clusters = cluster_targets(
+                    q,
+                    self.clusters,
+                    tracked_targets(intent, self.names),
+                    sup.split_distance,
+                    sup.merge_distance,
+                )
             if clusters != self.clusters:
                 if self.clusters:
                     kind = "split" if len(clusters) > len(self.clusters) else "merge"
-                    self.events.record(state.t, kind, before=self._named(self.clusters),
-                                       after=self._named(clusters))
+                    self.events.record(
+                        state.t,
+                        kind,
+                        before=self._named(self.clusters),
+                        after=self._named(clusters),
+                    )
                 self.last_structure_change = state.t
                 self.clusters = clusters
             self.plan = build_plan(intent, self.clusters, p, q, self.names, sup)
@@ -347,8 +379,7 @@ class Mission:
                 self.plan = hold_plan(self.plan, q)
             else:
                 centre = p.mean(axis=0)
-                shape = (intent.groups[0].formation if intent.groups else None) or \
-                    intent.formation
+                shape = (intent.groups[0].formation if intent.groups else None) or intent.formation
                 self.plan = world_plan(intent, centre, shape, p, sup)
             self.clusters = ()
         else:
@@ -377,21 +408,33 @@ class Mission:
         was = np.flatnonzero(before) if before is not None else np.zeros(0, dtype=int)
         now = np.flatnonzero(lost)
         if not np.array_equal(was, now):
-            self.events.record(state.t, "rendezvous", drones=now.tolist(),
-                               reason="observe no target: guided by broadcast target estimate")
+            self.events.record(
+                state.t,
+                "rendezvous",
+                drones=now.tolist(),
+                reason="observe no target: guided by broadcast target estimate",
+            )
 
     def _start_search(self, state: WorldState) -> None:
         intent = self.intent
-        alt = intent.altitude if intent.altitude is not None else \
-            self.scenario.supervisor.default_altitude
-        self.planner = SearchPlanner(intent.search_region, self.scenario.n_drones, alt,
-                                     self.scenario.search, self.rng)
+        alt = (
+            intent.altitude
+            if intent.altitude is not None
+            else self.scenario.supervisor.default_altitude
+        )
+        self.planner = SearchPlanner(
+            intent.search_region, self.scenario.n_drones, alt, self.scenario.search, self.rng
+        )
         wps = self.planner.assign(np.arange(self.scenario.n_drones), state.drone_positions)
         self._set_waypoint_refs(np.arange(self.scenario.n_drones))
         self.plan = None
-        self.events.record(state.t, "search_started", cells=len(self.planner.cells),
-                           footprint_m=round(self.planner.footprint, 2),
-                           waypoints=np.round(wps, 2))
+        self.events.record(
+            state.t,
+            "search_started",
+            cells=len(self.planner.cells),
+            footprint_m=round(self.planner.footprint, 2),
+            waypoints=np.round(wps, 2),
+        )
 
     def _set_waypoint_refs(self, drones: np.ndarray) -> None:
         wp = self.planner.waypoints
@@ -409,8 +452,11 @@ class Mission:
         if self.plan is None:
             return []
         return [
-            {"targets": [self.names[t] for t in g.targets], "formation": g.formation,
-             "size": int(g.drones.size)}
+            {
+                "targets": [self.names[t] for t in g.targets],
+                "formation": g.formation,
+                "size": int(g.drones.size),
+            }
             for g in self.plan.groups
         ]
 
@@ -432,28 +478,40 @@ class Mission:
             return self._check_search(state)
         clusters = self.clusters
         if intent.mode == "track":
-            clusters = cluster_targets(state.target_positions, self.clusters,
-                                       tracked_targets(intent, self.names),
-                                       sup.split_distance, sup.merge_distance)
+            clusters = cluster_targets(
+                state.target_positions,
+                self.clusters,
+                tracked_targets(intent, self.names),
+                sup.split_distance,
+                sup.merge_distance,
+            )
             wait = sup.cooldown - (t - self.last_structure_change)
             if clusters != self.clusters and wait > 0:
-                d = Decision(False, f"regrouping {self._named(self.clusters)} -> "
-                             f"{self._named(clusters)} deferred: cooldown {wait:.1f} s left",
-                             {"clusters": self._named(clusters)})
-                self.events.record(t, "check", decision="consistent", reason=d.reason,
-                                   source="rules", findings=d.findings)
+                d = Decision(
+                    False,
+                    f"regrouping {self._named(self.clusters)} -> "
+                    f"{self._named(clusters)} deferred: cooldown {wait:.1f} s left",
+                    {"clusters": self._named(clusters)},
+                )
+                self.events.record(
+                    t,
+                    "check",
+                    decision="consistent",
+                    reason=d.reason,
+                    source="rules",
+                    findings=d.findings,
+                )
                 return d
-        obs = Observation(t, state.drone_positions, state.target_positions, self.names,
-                          self.refs)
+        obs = Observation(t, state.drone_positions, state.target_positions, self.names, self.refs)
         ctx = {"intent": intent, "plan": self.plan, "obs": obs, "clusters": clusters}
         if self._is_async(self.verifier):
             if any(p.kind == "verify" for p in self._pending):
                 self.skipped_checks += 1
-                self.events.record(t, "check_skipped",
-                                   reason="the previous verification is still running")
+                self.events.record(
+                    t, "check_skipped", reason="the previous verification is still running"
+                )
                 return None
-            self._submit("verify", t, self.verifier.verify, intent, self.plan, obs, clusters,
-                         **ctx)
+            self._submit("verify", t, self.verifier.verify, intent, self.plan, obs, clusters, **ctx)
             return None
         wall0 = time.perf_counter()
         decision, exc, wall1 = _timed(self.verifier.verify, intent, self.plan, obs, clusters)
@@ -474,12 +532,22 @@ class Mission:
         intent = self.intent
         sup = self.scenario.supervisor
         clusters = ctx["clusters"]
-        self.events.record(t, "check", decision="correct" if decision.correct else
-                           "consistent", reason=decision.reason, source=decision.source,
-                           findings=decision.findings, checked_at=round(ctx["obs"].t, 4))
+        self.events.record(
+            t,
+            "check",
+            decision="correct" if decision.correct else "consistent",
+            reason=decision.reason,
+            source=decision.source,
+            findings=decision.findings,
+            checked_at=round(ctx["obs"].t, 4),
+        )
         if ctx["intent"] is not intent or ctx["plan"] is not self.plan:
-            self.events.record(t, "check_stale", reason="the intent or plan changed while "
-                               "the check was running; decision not applied")
+            self.events.record(
+                t,
+                "check_stale",
+                reason="the intent or plan changed while "
+                "the check was running; decision not applied",
+            )
             return decision
         if decision.correct:
             self.corrections += 1
@@ -491,10 +559,14 @@ class Mission:
                 self.moments.append(("after-split", t - self.scenario.record_period))
             if intent.mode == "track" and ctx["obs"].t != t:
                 clusters = None  # answer arrived later: re-cluster on current estimates
-            self._replan(state, reason=f"correction: {decision.reason}", clusters=clusters
-                         if intent.mode == "track" else None)
-            self.events.record(t, "correction", reason=decision.reason,
-                               groups=self._group_summary())
+            self._replan(
+                state,
+                reason=f"correction: {decision.reason}",
+                clusters=clusters if intent.mode == "track" else None,
+            )
+            self.events.record(
+                t, "correction", reason=decision.reason, groups=self._group_summary()
+            )
             if self._awaiting is None:
                 self._awaiting = "corrected"
         else:
@@ -513,22 +585,39 @@ class Mission:
         if pl.region_cleared:
             if pl.expand():
                 self._set_waypoint_refs_all(state)
-                reason = (f"region cleared without detection: expanded x"
-                          f"{self.scenario.search.expansion_factor} to "
-                          f"{[round(v, 1) for v in pl.region.bounds()]}")
+                reason = (
+                    f"region cleared without detection: expanded x"
+                    f"{self.scenario.search.expansion_factor} to "
+                    f"{[round(v, 1) for v in pl.region.bounds()]}"
+                )
                 self.corrections += 1
                 self.moments.append(("expanded", t))
-                self.events.record(t, "region_expanded", reason=reason,
-                                   bounds=list(pl.region.bounds()), cells=len(pl.cells))
+                self.events.record(
+                    t,
+                    "region_expanded",
+                    reason=reason,
+                    bounds=list(pl.region.bounds()),
+                    cells=len(pl.cells),
+                )
                 d = Decision(True, reason, {"fraction_cleared": pl.fraction_cleared})
             else:
-                d = Decision(False, "region cleared, no expansion left: holding",
-                             {"fraction_cleared": 1.0})
+                d = Decision(
+                    False, "region cleared, no expansion left: holding", {"fraction_cleared": 1.0}
+                )
         else:
-            d = Decision(False, f"search progressing: {100 * pl.fraction_cleared:.0f}% cleared",
-                         {"fraction_cleared": pl.fraction_cleared})
-        self.events.record(t, "check", decision="correct" if d.correct else "consistent",
-                           reason=d.reason, source="rules", findings=d.findings)
+            d = Decision(
+                False,
+                f"search progressing: {100 * pl.fraction_cleared:.0f}% cleared",
+                {"fraction_cleared": pl.fraction_cleared},
+            )
+        self.events.record(
+            t,
+            "check",
+            decision="correct" if d.correct else "consistent",
+            reason=d.reason,
+            source="rules",
+            findings=d.findings,
+        )
         return d
 
     def _set_waypoint_refs_all(self, state: WorldState) -> None:
@@ -544,15 +633,25 @@ class Mission:
         if intent.mode == "track":
             sup = self.scenario.supervisor
             max_off = 3.0 * intent.spacing
-            refs, moves = local_reassignment(self.refs, state.drone_positions,
-                                             state.target_positions, self.scenario.inner.radius,
-                                             sup.split_distance, max_off)
+            refs, moves = local_reassignment(
+                self.refs,
+                state.drone_positions,
+                state.target_positions,
+                self.scenario.inner.radius,
+                sup.split_distance,
+                max_off,
+            )
             if moves:
                 self.refs = refs
                 self._split_time = min(self._split_time, state.t)
-                self.events.record(state.t, "local_reassignment", moves=[
-                    {"drone": d, "from": [self.names[t] for t in s], "to": self.names[g]}
-                    for d, s, g in moves])
+                self.events.record(
+                    state.t,
+                    "local_reassignment",
+                    moves=[
+                        {"drone": d, "from": [self.names[t] for t in s], "to": self.names[g]}
+                        for d, s, g in moves
+                    ],
+                )
         elif intent.mode == "search" and self.detected is None and self.planner is not None:
             self._search_step(state)
 
@@ -570,8 +669,9 @@ class Mission:
             pl.update_coverage(p[scanning])
         if done.size:
             for i in done:
-                self.events.record(state.t, "clear", drone=int(i),
-                                   waypoint=np.round(pl.waypoints[i], 2))
+                self.events.record(
+                    state.t, "clear", drone=int(i), waypoint=np.round(pl.waypoints[i], 2)
+                )
             pl.assign(done, p)
             pl.reassignments += int(done.size)
             self._set_waypoint_refs(done)
@@ -584,10 +684,19 @@ class Mission:
             hits = drones[pl.scan(p[drones], state.target_positions[k])]
             if hits.size:
                 loc = state.target_positions[k].copy()
-                self.detected = {"t": state.t, "drone": int(hits[0]), "target": self.names[k],
-                                 "location": loc}
-                self.events.record(state.t, "detection", drone=int(hits[0]),
-                                   target=self.names[k], location=np.round(loc, 2))
+                self.detected = {
+                    "t": state.t,
+                    "drone": int(hits[0]),
+                    "target": self.names[k],
+                    "location": loc,
+                }
+                self.events.record(
+                    state.t,
+                    "detection",
+                    drone=int(hits[0]),
+                    target=self.names[k],
+                    location=np.round(loc, 2),
+                )
                 self.moments.append(("detection", state.t))
                 self._replan(state, reason=f"detection of {self.names[k]}: rally")
                 self._awaiting = "encircled"
@@ -601,13 +710,19 @@ class Mission:
         wall0 = time.perf_counter()
         state = WorldState(0.0, sc.drone_start, sc.targets.positions(0.0))
         dt = sc.inner.dt
-        n_steps = int(round(sc.duration / dt))
-        check_every = max(1, int(round(sc.supervisor.check_period / dt)))
-        record_every = max(1, int(round(sc.record_period / dt)))
+        n_steps = round(sc.duration / dt)
+        check_every = max(1, round(sc.supervisor.check_period / dt))
+        record_every = max(1, round(sc.record_period / dt))
         cmds = list(sc.commands)
         times, ps, qs, labels = [], [], [], []
-        self.events.record(0.0, "start", scenario=sc.name, seed=sc.seed, drones=sc.n_drones,
-                           targets=list(self.names))
+        self.events.record(
+            0.0,
+            "start",
+            scenario=sc.name,
+            seed=sc.seed,
+            drones=sc.n_drones,
+            targets=list(self.names),
+        )
         for k in range(n_steps + 1):
             if self._pending:
                 self._resolve_pending(state)
@@ -636,8 +751,17 @@ class Mission:
         wall = time.perf_counter() - wall0
         metrics = self.final_metrics(state, wall, np.asarray(ps))
         self.events.record(state.t, "end", metrics=metrics)
-        return RunResult(sc.name, sc.seed, np.asarray(times), np.asarray(ps), np.asarray(qs),
-                         np.asarray(labels), self.events, metrics, self.moments)
+        return RunResult(
+            sc.name,
+            sc.seed,
+            np.asarray(times),
+            np.asarray(ps),
+            np.asarray(qs),
+            np.asarray(labels),
+            self.events,
+            metrics,
+            self.moments,
+        )
 
     def labels(self) -> np.ndarray:
         """(Na,) colour label of each drone: the first target of its anchor, else its group."""
@@ -685,14 +809,16 @@ class Mission:
                 fe = formation_error(p[g.drones], g.template, shape_only=True)
                 anchor = (pr[g.drones] - g.template).mean(axis=0)
                 slots_centre = anchor + g.template.mean(axis=0)
-                groups.append({
-                    "targets": [self.names[t] for t in g.targets],
-                    "formation": g.formation,
-                    "size": int(g.drones.size),
-                    "formation_rmse_m": round(fe.rms, 4),
-                    "formation_max_m": round(fe.max, 4),
-                    "centroid_error_m": round(centroid_error(p[g.drones], slots_centre), 4),
-                })
+                groups.append(
+                    {
+                        "targets": [self.names[t] for t in g.targets],
+                        "formation": g.formation,
+                        "size": int(g.drones.size),
+                        "formation_rmse_m": round(fe.rms, 4),
+                        "formation_max_m": round(fe.max, 4),
+                        "centroid_error_m": round(centroid_error(p[g.drones], slots_centre), 4),
+                    }
+                )
         min_sep = min(float(min_separation(f)) for f in traj) if len(traj) else float("inf")
         out = {
             "scenario": sc.name,

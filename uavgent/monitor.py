@@ -62,8 +62,14 @@ class BoundMonitor:
     def _edge_set(graph: RadiusGraph) -> frozenset:
         return frozenset(map(tuple, graph.all_edges().tolist()))
 
-    def close(self, graph: RadiusGraph, nodes: np.ndarray, node_refs: np.ndarray,
-              ref_version: int, saturated: bool = False) -> dict | None:
+    def close(
+        self,
+        graph: RadiusGraph,
+        nodes: np.ndarray,
+        node_refs: np.ndarray,
+        ref_version: int,
+        saturated: bool = False,
+    ) -> dict | None:
         """Measure ``||e(t_{k+1}^-)||`` against the prediction made at ``t_k``.
 
         ``saturated``: some drone's input hit its speed limit during the interval, outside
@@ -90,26 +96,34 @@ class BoundMonitor:
         held = actual <= iv.bound * (1 + 1e-6) + 1e-9
         self.violations += int(not held)
         self.worst_ratio = max(self.worst_ratio, ratio)
-        return {"judged": True, "e_minus_m": round(actual, 5), "bound_m": round(iv.bound, 5),
-                "held": held}
+        return {
+            "judged": True,
+            "e_minus_m": round(actual, 5),
+            "bound_m": round(iv.bound, 5),
+            "held": held,
+        }
 
-    def open(self, t: float, graph: RadiusGraph, nodes: np.ndarray, node_refs: np.ndarray,
-             ref_version: int) -> dict:
+    def open(
+        self,
+        t: float,
+        graph: RadiusGraph,
+        nodes: np.ndarray,
+        node_refs: np.ndarray,
+        ref_version: int,
+    ) -> dict:
         """Prediction for ``[t_k, t_k + Δt)`` from the post-check state."""
         if graph.n_edges == 0:
             self._open = None
             return {"lambda_k": None, "reason": "no edges"}
         inc = incidence_matrix(graph)
         lam = theory.lambda_k(graph)
-        e_plus = float(np.linalg.norm(theory.edge_error(inc, nodes, node_refs,
-                                                        graph.n_drones)))
+        e_plus = float(np.linalg.norm(theory.edge_error(inc, nodes, node_refs, graph.n_drones)))
         w_bar = theory.w_bar_from_disturbance(graph, self.nu_bar, actuated=True)
         bound = float(theory.iss_bound(self.check_period, e_plus, w_bar, lam, self.gain))
         delta_z = self.tolerance * math.sqrt(graph.n_edges)
         eta = float(theory.eta_max(delta_z, self.check_period, 0.0, lam, w_bar, self.gain))
         try:
-            period = float(theory.max_checking_period(delta_z, 0.0, lam, w_bar, e_plus,
-                                                      self.gain))
+            period = float(theory.max_checking_period(delta_z, 0.0, lam, w_bar, e_plus, self.gain))
         except ValueError:
             period = 0.0
         self._open = _Interval(t, self._edge_set(graph), inc, bound, ref_version)
@@ -121,8 +135,9 @@ class BoundMonitor:
             "predicted_e_minus_m": round(bound, 5),
             "delta_z_m": round(delta_z, 4),
             "eta_max_m": round(eta, 5),
-            "feasible": bool(theory.is_feasible(delta_z, self.check_period, 0.0, lam, w_bar,
-                                                self.gain)),
+            "feasible": bool(
+                theory.is_feasible(delta_z, self.check_period, 0.0, lam, w_bar, self.gain)
+            ),
             "max_checking_period_s": None if math.isinf(period) else round(period, 4),
         }
         return self.last

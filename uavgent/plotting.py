@@ -7,8 +7,8 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
 __all__ = ["save_snapshot", "save_snapshots"]
 
@@ -57,8 +57,15 @@ def save_snapshot(
     for k in range(q.shape[0]):
         name = target_names[k] if k < len(target_names) else f"target{k + 1}"
         person = "person" in name
-        ax.scatter(q[k, 0], q[k, 1], q[k, 2], marker="o" if person else "s", s=60,
-                   c=[(0.1, 0.7, 0.2)] if person else [_colour(k)], edgecolors="k")
+        ax.scatter(
+            q[k, 0],
+            q[k, 1],
+            q[k, 2],
+            marker="o" if person else "s",
+            s=60,
+            c=[(0.1, 0.7, 0.2)] if person else [_colour(k)],
+            edgecolors="k",
+        )
         ax.text(q[k, 0], q[k, 1], q[k, 2] - 1.5, name, fontsize=7)
     if region_outline is not None:
         o = np.vstack([region_outline, region_outline[:1]])
@@ -81,8 +88,12 @@ def save_snapshot(
     return path
 
 
-def save_snapshots(result, out_dir: str | Path, target_names: tuple[str, ...],
-                   region_outline: np.ndarray | None = None) -> list[Path]:
+def save_snapshots(
+    result,
+    out_dir: str | Path,
+    target_names: tuple[str, ...],
+    region_outline: np.ndarray | None = None,
+) -> list[Path]:
     """One PNG per key moment of a :class:`~uavgent.mission.RunResult`, plus per-target views.
 
     Per-target close-ups are drawn for moments after the swarm split into several groups.
@@ -94,16 +105,31 @@ def save_snapshots(result, out_dir: str | Path, target_names: tuple[str, ...],
         k = int(np.argmin(np.abs(times - t)))
         p, q, lab = result.drone_positions[k], result.target_positions[k], result.labels[k]
         title = f"{result.scenario}: {name} (t = {times[k]:.1f} s)"
-        written.append(save_snapshot(out / f"{n:02d}_{name}.png", p, q, lab, title,
-                                     target_names=target_names, region_outline=region_outline))
+        written.append(
+            save_snapshot(
+                out / f"{n:02d}_{name}.png",
+                p,
+                q,
+                lab,
+                title,
+                target_names=target_names,
+                region_outline=region_outline,
+            )
+        )
         groups = sorted({int(v) for v in lab if 0 <= v < q.shape[0]})
         if len(groups) > 1 and name not in ("start",):
             for g in groups:
                 tn = target_names[g] if g < len(target_names) else str(g)
-                written.append(save_snapshot(
-                    out / f"{n:02d}_{name}_{tn}.png", p, q, lab,
-                    f"{result.scenario}: {name}, {tn} (t = {times[k]:.1f} s)",
-                    target_names=target_names, focus=q[g] + np.array([0, 0, 5.0]),
-                    half_width=12.0,
-                ))
+                written.append(
+                    save_snapshot(
+                        out / f"{n:02d}_{name}_{tn}.png",
+                        p,
+                        q,
+                        lab,
+                        f"{result.scenario}: {name}, {tn} (t = {times[k]:.1f} s)",
+                        target_names=target_names,
+                        focus=q[g] + np.array([0, 0, 5.0]),
+                        half_width=12.0,
+                    )
+                )
     return written

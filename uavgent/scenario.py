@@ -125,7 +125,9 @@ def _section(data: dict, key: str, cls, src: str, rename: dict | None = None) ->
     allowed = {f.name for f in fields(cls)} | set(rename)
     unknown = sorted(set(raw) - allowed)
     if unknown:
-        raise ScenarioError(f"{src}: unknown key(s) {unknown} in [{key}]; allowed: {sorted(allowed)}")
+        raise ScenarioError(
+            f"{src}: unknown key(s) {unknown} in [{key}]; allowed: {sorted(allowed)}"
+        )
     kwargs = {rename.get(k, k): v for k, v in raw.items()}
     try:
         return cls(**kwargs)
@@ -191,7 +193,8 @@ def parse_scenario(data: dict, src: str = "<scenario>") -> Scenario:
     inner_raw = dict(data.get("inner", {}))
     limits = DroneLimits(
         max_speed=inner_raw.pop("max_speed", None),
-        altitude_band=tuple(inner_raw.pop("altitude_band")) if "altitude_band" in inner_raw
+        altitude_band=tuple(inner_raw.pop("altitude_band"))
+        if "altitude_band" in inner_raw
         else None,
     )
     inner = replace(_section({"inner": inner_raw}, "inner", InnerLoopConfig, src), limits=limits)
@@ -202,8 +205,12 @@ def parse_scenario(data: dict, src: str = "<scenario>") -> Scenario:
     for k, t in enumerate(data.get("targets", [])):
         try:
             p = WaypointPath.create(
-                t["waypoints"], t.get("speed", 1.0), t.get("dwell", 0.0),
-                t.get("start_time", 0.0), t.get("name", f"target{k + 1}"), t.get("label", ""),
+                t["waypoints"],
+                t.get("speed", 1.0),
+                t.get("dwell", 0.0),
+                t.get("start_time", 0.0),
+                t.get("name", f"target{k + 1}"),
+                t.get("label", ""),
             )
         except (KeyError, ValueError) as exc:
             raise ScenarioError(f"{src}: target {k + 1}: {exc}") from exc

@@ -3,9 +3,10 @@
 The region is tiled with square cells smaller than a drone's sensing footprint (the disc on
 the ground within the sensing radius at the search altitude); a scan clears the cells that lie
 wholly inside the footprint, so a cleared cell really was seen.  Drones scan periodically
-along their paths and on reaching their waypoint.  The *coverage* strategy gives each drone a strip of the region
-and sends it to the nearest uncleared cell of its strip (then of anywhere), unvisited cells
-first; the *random* strategy draws uniform waypoints in the region, the paper's baseline.
+along their paths and on reaching their waypoint.  The *coverage* strategy gives each drone
+a strip of the region and sends it to the nearest uncleared cell of its strip (then of
+anywhere), unvisited cells first, flying straight legs along the strip; the *random*
+strategy draws uniform waypoints in the region, the paper's baseline.
 """
 
 from __future__ import annotations
@@ -90,8 +91,9 @@ class SearchPlanner:
         Used by the random strategy and for detections.
     """
 
-    def __init__(self, region, n_drones: int, altitude: float, config: SearchConfig,
-                 rng: np.random.Generator) -> None:
+    def __init__(
+        self, region, n_drones: int, altitude: float, config: SearchConfig, rng: np.random.Generator
+    ) -> None:
         self.config = config
         self.altitude = float(altitude)
         self.footprint = footprint_radius(config.sensing_radius, self.altitude)
@@ -124,7 +126,9 @@ class SearchPlanner:
         for cx, cy in ((-0.5, -0.5), (-0.5, 0.5), (0.5, -0.5), (0.5, 0.5)):
             inside |= np.asarray(region.contains(centres + [cx * sx, cy * sy]), dtype=bool)
         if not inside.any():  # a sliver thinner than a cell: the cell nearest its centroid
-            inside[np.argmin(np.linalg.norm(centres - np.asarray(region.centroid()), axis=1))] = True
+            inside[np.argmin(np.linalg.norm(centres - np.asarray(region.centroid()), axis=1))] = (
+                True
+            )
         self.cells = centres[inside]
         self.cell_ij = ij[inside]
         self._grid = np.full((xs.size, ys.size), -1, dtype=np.int64)
@@ -187,8 +191,11 @@ class SearchPlanner:
         if self.config.strategy == "random":
             self.waypoints[drones] = self._random_points(drones.size)
             return self.waypoints[drones]
-        taken = self._tree.query(self.waypoints[~np.isnan(self.waypoints[:, 0])])[1] \
-            if np.any(~np.isnan(self.waypoints[:, 0])) else np.zeros(0, dtype=np.int64)
+        taken = (
+            self._tree.query(self.waypoints[~np.isnan(self.waypoints[:, 0])])[1]
+            if np.any(~np.isnan(self.waypoints[:, 0]))
+            else np.zeros(0, dtype=np.int64)
+        )
         free = ~self.cleared
         free[np.asarray(taken, dtype=np.int64)] = False
         if not free.any():
@@ -198,17 +205,14 @@ class SearchPlanner:
             return self.waypoints[drones]
         cand = np.flatnonzero(free)
         # Prefer a drone's own strip; pay a large penalty for cells of other strips.
-        cost = np.linalg.norm(
-            drone_positions[drones, None, :2] - self.cells[None, cand], axis=2
-        )
+        cost = np.linalg.norm(drone_positions[drones, None, :2] - self.cells[None, cand], axis=2)
         own = self.strip[cand][None, :] == (drones[:, None] % self.n_drones)
         cost = cost + np.where(own, 0.0, 1e6)
         if cand.size >= drones.size:
             rows, cols = linear_sum_assignment(cost)
             chosen = dict(zip(drones[rows].tolist(), cand[cols].tolist(), strict=True))
         else:
-            chosen = dict(zip(drones.tolist(), cand[np.argmin(cost, axis=1)].tolist(),
-                              strict=True))
+            chosen = dict(zip(drones.tolist(), cand[np.argmin(cost, axis=1)].tolist(), strict=True))
         claimed = set(chosen.values())
         for i, c in chosen.items():
             end = self._leg_end(c, drone_positions[i, :2], claimed)
@@ -229,15 +233,19 @@ class SearchPlanner:
         ij = self.cell_ij[cell].copy()
         here = drone_xy[a] - self.cells[cell, a]
         best = cell
-        for step in ((-1, 1) if here > 0 else (1, -1)):
+        for step in (-1, 1) if here > 0 else (1, -1):
             k, end = ij.copy(), cell
             while True:
                 k[a] += step
                 if not (0 <= k[a] < self._grid.shape[a]):
                     break
                 nxt = int(self._grid[k[0], k[1]])
-                if nxt < 0 or self.cleared[nxt] or nxt in claimed or \
-                        self.strip[nxt] != self.strip[cell]:
+                if (
+                    nxt < 0
+                    or self.cleared[nxt]
+                    or nxt in claimed
+                    or self.strip[nxt] != self.strip[cell]
+                ):
                     break
                 end = nxt
             if end != cell:

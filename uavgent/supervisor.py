@@ -231,9 +231,11 @@ def _formation_for(intent: Intent, targets: tuple[int, ...], names: tuple[str, .
 
 def _requested_size(intent: Intent, targets: tuple[int, ...], names: tuple[str, ...]):
     for spec in intent.groups:
-        if spec.drones is not None and not spec.all_targets and set(spec.targets) == {
-            names[t] for t in targets
-        }:
+        if (
+            spec.drones is not None
+            and not spec.all_targets
+            and set(spec.targets) == {names[t] for t in targets}
+        ):
             return spec.drones
     return None
 
@@ -291,8 +293,11 @@ def build_plan(
     for g, c in enumerate(clusters):
         members = np.flatnonzero(labels == g)
         shape = _formation_for(intent, c, target_names)
-        template = formation_offsets(shape, members.size, intent.spacing, alt) if members.size \
+        template = (
+            formation_offsets(shape, members.size, intent.spacing, alt)
+            if members.size
             else np.zeros((0, 3))
+        )
         perm = assign_slots(drone_positions[members], anchors[g] + template)
         offsets[members] = template[perm]
         anchor_index[members] = g
@@ -336,8 +341,13 @@ def hold_plan(plan: Plan, target_positions: np.ndarray) -> Plan:
         refs.offsets.copy(), np.full(refs.n_drones, WORLD, dtype=np.int64), anchors
     )
     groups = tuple(
-        Group(g.targets, g.formation, g.drones, g.template,
-              anchors[g.drones[0]] if g.drones.size else np.zeros(3))
+        Group(
+            g.targets,
+            g.formation,
+            g.drones,
+            g.template,
+            anchors[g.drones[0]] if g.drones.size else np.zeros(3),
+        )
         for g in plan.groups
     )
     return Plan(groups, held, plan.spacing)
@@ -430,8 +440,11 @@ class RuleVerifier:
         refs = obs.references
         findings: dict = {}
         if intent.mode == "track":
-            live = {tuple(s) for s in refs.anchor_sets if np.any(
-                np.asarray(refs.anchor_index) == refs.anchor_sets.index(s))}
+            live = {
+                tuple(s)
+                for s in refs.anchor_sets
+                if np.any(np.asarray(refs.anchor_index) == refs.anchor_sets.index(s))
+            }
             findings["clusters"] = [[names[t] for t in c] for c in clusters]
             findings["groups"] = [[names[t] for t in s] for s in sorted(live)]
             if set(map(tuple, clusters)) != live:
@@ -464,8 +477,10 @@ class RuleVerifier:
                     findings,
                 )
             last = self._last_rmse.get(g)
-            if e_pos > self.config.stuck_tolerance * plan.spacing and last is not None and (
-                e_pos > 0.9 * last
+            if (
+                e_pos > self.config.stuck_tolerance * plan.spacing
+                and last is not None
+                and (e_pos > 0.9 * last)
             ):
                 self._last_rmse.clear()
                 findings.update(formation_rmse_m=rmse_pos)

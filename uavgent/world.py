@@ -53,8 +53,10 @@ class DroneLimits:
         if self.altitude_band is not None:
             lo, hi = self.altitude_band
             if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
-                raise ValueError(f"altitude_band must be (z_min, z_max) with z_min < z_max, got "
-                                 f"{self.altitude_band}")
+                raise ValueError(
+                    f"altitude_band must be (z_min, z_max) with z_min < z_max, got "
+                    f"{self.altitude_band}"
+                )
 
 
 @dataclass(frozen=True)
@@ -143,7 +145,8 @@ class WorldState:
     def __post_init__(self) -> None:
         p = _finite_points(self.drone_positions, "drone_positions")
         q = _finite_points(
-            np.zeros((0, p.shape[1])) if np.size(self.target_positions) == 0
+            np.zeros((0, p.shape[1]))
+            if np.size(self.target_positions) == 0
             else self.target_positions,
             "target_positions",
         )
@@ -243,8 +246,14 @@ class InnerLoop:
                 self._verlet = VerletList(cfg.radius, cfg.skin)
             indptr, indices = self._verlet.candidates(p, q)
             u, degree, drone_degree = edge_error_control_csr(
-                np.ascontiguousarray(p), np.ascontiguousarray(pr), np.ascontiguousarray(q),
-                indptr, indices, cfg.radius, cfg.gain, anchor,
+                np.ascontiguousarray(p),
+                np.ascontiguousarray(pr),
+                np.ascontiguousarray(q),
+                indptr,
+                indices,
+                cfg.radius,
+                cfg.gain,
+                anchor,
             )
             return u, degree + (anchor > 0), drone_degree
         g = radius_graph(p, q, cfg.radius, anchored=anchor > 0)
@@ -274,9 +283,7 @@ class InnerLoop:
         """
         cfg = self.config
         if references.n_drones != state.n_drones:
-            raise ValueError(
-                f"{references.n_drones} references for {state.n_drones} drones"
-            )
+            raise ValueError(f"{references.n_drones} references for {state.n_drones} drones")
         anchor = self.anchor_weights(references)
         p = np.array(state.drone_positions, dtype=float, copy=True)
         dim = p.shape[1]
@@ -312,8 +319,11 @@ class InnerLoop:
         if not np.all(np.isfinite(p)):
             raise ValueError("drone positions became NaN/inf during the step")
         self.last_info = StepInfo(
-            n_sub, lam, int(degree.max()) if degree.size else 0,
-            int(np.count_nonzero(degree == 0)), saturated,
+            n_sub,
+            lam,
+            int(degree.max()) if degree.size else 0,
+            int(np.count_nonzero(degree == 0)),
+            saturated,
         )
         t1 = t0 + cfg.dt
         return replace(
