@@ -44,17 +44,6 @@ def scenarios() -> None:
     console.print(table)
 
 
-def _region_outline(scenario, result) -> np.ndarray | None:
-    for ev in result.events.of_kind("interpretation"):
-        region = ev.data["intent"].get("search_region")
-        if region:
-            if region.get("kind") == "polygon":
-                return np.asarray(region["vertices"], dtype=float)
-            x0, y0, x1, y1 = region["xmin"], region["ymin"], region["xmax"], region["ymax"]
-            return np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], dtype=float)
-    return None
-
-
 @app.command()
 def run(
     scenario: Annotated[str, typer.Argument(help="built-in name or path to a TOML file")],
@@ -100,7 +89,7 @@ def run(
     if snapshots:
         from uavgent.plotting import save_snapshots
 
-        pngs = save_snapshots(result, out, sc.targets.names, _region_outline(sc, result))
+        pngs = save_snapshots(result, out, sc.targets.names)
     _print_summary(result.metrics)
     for ev in result.events.of_kind("command_rejected"):
         err_console.print(

@@ -107,6 +107,7 @@ class RunResult:
     events: EventLog
     metrics: dict
     moments: list[tuple[str, float]] = field(default_factory=list)
+    regions: list[tuple[float, np.ndarray]] = field(default_factory=list)
 
 
 class Mission:
@@ -182,6 +183,7 @@ class Mission:
         self.corrections = 0
         self.coverage: list[list[float]] = []
         self.moments: list[tuple[str, float]] = [("start", 0.0)]
+        self.region_history: list[tuple[float, np.ndarray]] = []
         self._awaiting: str | None = None
         self._split_time = np.inf
         self._next_scan = 0.0
@@ -425,6 +427,7 @@ class Mission:
         self.planner = SearchPlanner(
             intent.search_region, self.scenario.n_drones, alt, self.scenario.search, self.rng
         )
+        self.region_history.append((state.t, self.planner.region.vertices_array()))
         wps = self.planner.assign(np.arange(self.scenario.n_drones), state.drone_positions)
         self._set_waypoint_refs(np.arange(self.scenario.n_drones))
         self.plan = None
@@ -592,6 +595,7 @@ class Mission:
                 )
                 self.corrections += 1
                 self.moments.append(("expanded", t))
+                self.region_history.append((t, pl.region.vertices_array()))
                 self.events.record(
                     t,
                     "region_expanded",
@@ -761,6 +765,7 @@ class Mission:
             self.events,
             metrics,
             self.moments,
+            self.region_history,
         )
 
     def labels(self) -> np.ndarray:

@@ -71,6 +71,9 @@ def save_snapshot(
         o = np.vstack([region_outline, region_outline[:1]])
         ax.plot(o[:, 0], o[:, 1], np.zeros(len(o)), color=(0.1, 0.5, 0.1), lw=1.0)
     pts = np.vstack([p, q]) if q.size else p
+    if region_outline is not None and focus is None:
+        ground = np.column_stack([region_outline, np.zeros(len(region_outline))])
+        pts = np.vstack([pts, ground])
     centre = pts.mean(axis=0) if focus is None else np.asarray(focus)
     hw = half_width or max(8.0, 0.55 * float(np.ptp(pts[:, :2], axis=0).max()) + 3.0)
     ax.set_xlim(centre[0] - hw, centre[0] + hw)
@@ -88,15 +91,11 @@ def save_snapshot(
     return path
 
 
-def save_snapshots(
-    result,
-    out_dir: str | Path,
-    target_names: tuple[str, ...],
-    region_outline: np.ndarray | None = None,
-) -> list[Path]:
+def save_snapshots(result, out_dir: str | Path, target_names: tuple[str, ...]) -> list[Path]:
     """One PNG per key moment of a :class:`~uavgent.mission.RunResult`, plus per-target views.
 
-    Per-target close-ups are drawn for moments after the swarm split into several groups.
+    Per-target close-ups are drawn for moments after the swarm split into several groups;
+    search runs show the search region in force at that moment.
     """
     out = Path(out_dir)
     written = []
@@ -105,6 +104,10 @@ def save_snapshots(
         k = int(np.argmin(np.abs(times - t)))
         p, q, lab = result.drone_positions[k], result.target_positions[k], result.labels[k]
         title = f"{result.scenario}: {name} (t = {times[k]:.1f} s)"
+        region_outline = None
+        for t_reg, outline in result.regions:
+            if t_reg <= t + 1e-9:
+                region_outline = outline
         written.append(
             save_snapshot(
                 out / f"{n:02d}_{name}.png",
