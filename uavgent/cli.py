@@ -44,18 +44,64 @@ def scenarios() -> None:
     console.print(table)
 
 
+LLM_HELP = "interpreter/verifier backend: rules (embedded, default), embedded (SmolLM2), openai"
+
+
+def _llm_backends(llm: str, base_url, model, timeout, supervisor, sink, formations: bool):
+    """(interpreter, verifier, formation generator) for ``--llm``; rules when unreachable."""
+    from uavgent.interpreter import RuleInterpreter
+    from uavgent.supervisor import RuleVerifier
+
+    if llm == "rules":
+        return RuleInterpreter(), RuleVerifier(supervisor), None
+    from uavgent.llm.backends import make_formation, make_interpreter, make_verifier
+    from uavgent.llm.client import LLMError, LLMUnavailable, probe
+
+    try:
+        if llm == "openai":
+            probe(base_url=base_url, model=model, timeout=timeout)
+        interp = make_interpreter(llm, base_url, model, timeout, sink.push)
+        verif = make_verifier(llm, supervisor, base_url, model, timeout, sink.push)
+        form = make_formation(llm, base_url, model, timeout, sink.push) if formations else None
+    except (LLMUnavailable, LLMError) as exc:
+        err_console.print(f"[yellow]warning:[/yellow] {exc}; continuing with the embedded rules")
+        return RuleInterpreter(), RuleVerifier(supervisor), None
+    return interp, verif, form
+
+
 @app.command()
 def run(
     scenario: Annotated[str, typer.Argument(help="built-in name or path to a TOML file")],
     out: Annotated[Path | None, typer.Option(help="output directory")] = None,
     seed: Annotated[int | None, typer.Option(help="override the scenario's seed")] = None,
     snapshots: Annotated[bool, typer.Option(help="write PNG snapshots")] = True,
+    llm: Annotated[str, typer.Option(help=LLM_HELP)] = "rules",
+    llm_base_url: Annotated[
+        str | None, typer.Option(help="OpenAI-compatible URL (env UAVGENT_LLM_BASE_URL)")
+    ] = None,
+    llm_model: Annotated[str | None, typer.Option(help="model (env UAVGENT_LLM_MODEL)")] = None,
+    llm_timeout: Annotated[float | None, typer.Option(help="seconds per LLM call")] = None,
+    llm_formations: Annotated[
+        bool, typer.Option(help="also ask the LLM for formation offsets (validated)")
+    ] = False,
+    clock: Annotated[str, typer.Option(help="lockstep (sim waits for the LLM) or realtime")] = (
+        "lockstep"
+    ),
+    llm_latency: Annotated[
+        float | None, typer.Option(help="realtime: fixed latency model in s (reproducible)")
+    ] = None,
 ) -> None:
     """Run a scenario and write metrics.json, events.jsonl, trajectory.npz and snapshots."""
     from uavgent.events import EventLog
-    from uavgent.mission import Mission
+    from uavgent.mission import EventSink, Mission
     from uavgent.scenario import ScenarioError, load_scenario
 
+    if llm not in ("rules", "embedded", "openai"):
+        err_console.print(f"[red]error:[/red] --llm must be rules, embedded or openai, not {llm!r}")
+        raise typer.Exit(2)
+    if clock not in ("lockstep", "realtime"):
+        err_console.print(f"[red]error:[/red] --clock must be lockstep or realtime, not {clock!r}")
+        raise typer.Exit(2)
     try:
         sc = load_scenario(scenario, seed=seed)
     except ScenarioError as exc:
@@ -64,7 +110,12 @@ def run(
     out = out or Path("runs") / sc.name
     out.mkdir(parents=True, exist_ok=True)
     events = EventLog(out / "events.jsonl")
-    mission = Mission(sc, events=events)
+    sink = EventSink()
+    interp, verif, form = _llm_backends(
+        llm, llm_base_url, llm_model, llm_timeout, sc.supervisor, sink, llm_formations
+    )
+    mission = Mission(sc, interp, verif, events, clock=clock, latency=llm_latency, sink=sink,
+                      formation=form)
     with Progress(
         TextColumn(f"[bold]{sc.name}[/bold]"),
         BarColumn(),
@@ -133,11 +184,16 @@ def _print_summary(m: dict) -> None:
 def parse(
     text: Annotated[str, typer.Argument(help="the operator's command")],
     scenario: Annotated[str | None, typer.Option(help="ground names on this scenario")] = None,
+    llm: Annotated[str, typer.Option(help=LLM_HELP)] = "rules",
+    llm_base_url: Annotated[str | None, typer.Option(help="OpenAI-compatible URL")] = None,
+    llm_model: Annotated[str | None, typer.Option(help="model name")] = None,
+    llm_timeout: Annotated[float | None, typer.Option(help="seconds per LLM call")] = None,
 ) -> None:
     """Interpret a command and print the intent as JSON."""
     from uavgent.intent import IntentError, InterpretContext
-    from uavgent.interpreter import RuleInterpreter
+    from uavgent.mission import EventSink
     from uavgent.scenario import ScenarioError, load_scenario
+    from uavgent.supervisor import SupervisorConfig
 
     if scenario is not None:
         try:
@@ -153,11 +209,18 @@ def parse(
         )
     else:
         ctx = InterpretContext(target_names=("car1", "car2", "car3"), n_drones=24)
+    sink = EventSink()
+    interp, _, _ = _llm_backends(
+        llm, llm_base_url, llm_model, llm_timeout, SupervisorConfig(), sink, False
+    )
     try:
-        intent = RuleInterpreter().interpret(text, ctx)
+        intent = interp.interpret(text, ctx)
     except IntentError as exc:
         err_console.print(f"[red]cannot interpret:[/red] {exc}")
         raise typer.Exit(1) from exc
+    for kind, data in sink.drain():
+        if kind == "llm_fallback":
+            err_console.print(f"[yellow]{kind}:[/yellow] {data.get('reason', '')}")
     console.print_json(intent.model_dump_json())
 
 

@@ -18,6 +18,7 @@ from typing import Literal
 import numpy as np
 
 from uavgent.events import EventLog
+from uavgent.formations import formation_offsets
 from uavgent.graph import is_anchored
 from uavgent.intent import Intent, IntentError, InterpretContext
 from uavgent.interpreter import Interpreter, RuleInterpreter
@@ -131,6 +132,10 @@ class Mission:
         Latency model (s) for reproducible ``realtime`` runs.
     sink : EventSink, optional
         Where LLM backends push their own events (raw answers, rejections, fallbacks).
+    formation : callable, optional
+        Formation generator ``offsets(shape, n, spacing, altitude)``; the embedded
+        :func:`~uavgent.formations.formation_offsets` by default.  It is called while
+        planning, so it must be fast in ``realtime`` runs.
     """
 
     def __init__(
@@ -143,12 +148,14 @@ class Mission:
         clock: Clock = "lockstep",
         latency: float | None = None,
         sink: EventSink | None = None,
+        formation: Callable[[str, int, float, float], np.ndarray] | None = None,
     ) -> None:
         if clock not in ("lockstep", "realtime"):
             raise ValueError(f"clock must be lockstep or realtime, got {clock!r}")
         if latency is not None and not latency >= 0:
             raise ValueError(f"latency must be >= 0 s, got {latency}")
         self.clock = clock
+        self.formation = formation or formation_offsets
         self.latency = latency
         self.sink = sink if sink is not None else EventSink()
         self._pending: list[_Pending] = []
@@ -375,18 +382,18 @@ class Mission:
                     )
                 self.last_structure_change = state.t
                 self.clusters = clusters
-            self.plan = build_plan(intent, self.clusters, p, q, self.names, sup)
+            self.plan = build_plan(intent, self.clusters, p, q, self.names, sup, self.formation)
         elif intent.mode == "stationary":
             if intent.hold_position and self.plan is not None:
                 self.plan = hold_plan(self.plan, q)
             else:
                 centre = p.mean(axis=0)
                 shape = (intent.groups[0].formation if intent.groups else None) or intent.formation
-                self.plan = world_plan(intent, centre, shape, p, sup)
+                self.plan = world_plan(intent, centre, shape, p, sup, self.formation)
             self.clusters = ()
         else:
             if self.detected is not None:
-                self.plan = rally_plan(intent, self.detected["location"], p, sup)
+                self.plan = rally_plan(intent, self.detected["location"], p, sup, self.formation)
             else:
                 self._start_search(state)
                 return

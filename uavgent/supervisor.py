@@ -14,6 +14,7 @@ target, which degrades the formation until the next check corrects it.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Protocol
 
@@ -26,6 +27,9 @@ from uavgent.formations import formation_offsets
 from uavgent.intent import Intent
 from uavgent.metrics import formation_error
 from uavgent.references import WORLD, AnchoredReferences
+
+OffsetsFn = Callable[[str, int, float, float], np.ndarray]
+"""``offsets(shape, n, spacing, altitude) -> (n, 3)`` formation generator, metres."""
 
 __all__ = [
     "Decision",
@@ -272,6 +276,7 @@ def build_plan(
     target_positions: np.ndarray,
     target_names: tuple[str, ...],
     config: SupervisorConfig,
+    offsets: OffsetsFn = formation_offsets,
 ) -> Plan:
     """Tracking plan: one group per target cluster, balanced, slots by least travel.
 
@@ -280,6 +285,9 @@ def build_plan(
     clusters : tuple of tuple of int
         Target clusters, one group each.
     drone_positions : (Na, 3), target_positions : (Nb, 3) float, metres
+    offsets : callable
+        ``offsets(shape, n, spacing, altitude) -> (n, 3)`` formation generator (the
+        embedded one, or a validated LLM one).
     """
     na = drone_positions.shape[0]
     alt = _altitude(intent, config)
@@ -312,12 +320,13 @@ def world_plan(
     formation: str,
     drone_positions: np.ndarray,
     config: SupervisorConfig,
+    offsets: OffsetsFn = formation_offsets,
 ) -> Plan:
     """One world-anchored group of all drones in ``formation`` about ``centre`` (3,) m."""
     na = drone_positions.shape[0]
     alt = _altitude(intent, config)
     c = np.array([centre[0], centre[1], 0.0])
-    template = formation_offsets(formation, na, intent.spacing, alt)
+    template = offsets(formation, na, intent.spacing, alt)
     perm = assign_slots(drone_positions, c + template)
     refs = AnchoredReferences(
         template[perm], np.full(na, WORLD, dtype=np.int64), np.tile(c, (na, 1))
@@ -327,10 +336,15 @@ def world_plan(
 
 
 def rally_plan(
-    intent: Intent, location: np.ndarray, drone_positions: np.ndarray, config: SupervisorConfig
+    intent: Intent,
+    location: np.ndarray,
+    drone_positions: np.ndarray,
+    config: SupervisorConfig,
+    offsets: OffsetsFn = formation_offsets,
 ) -> Plan:
     """All drones take the ``on_detect`` formation around a detected ``location`` (3,) m."""
-    return world_plan(intent, location, intent.on_detect or "circle", drone_positions, config)
+    shape = intent.on_detect or "circle"
+    return world_plan(intent, location, shape, drone_positions, config, offsets)
 
 
 def hold_plan(plan: Plan, target_positions: np.ndarray) -> Plan:
