@@ -159,3 +159,21 @@ def test_iss_bound_holds_in_every_judged_interval(runs, name):
     assert th["bound_violations"] == 0
     assert 0.0 < th["worst_ratio"] <= 1.0
     assert th["lambda_k_min"] > 0
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+@pytest.mark.parametrize("name", ["police-chase-1", "police-chase-3", "sar-3"])
+def test_end_state_holds_across_seeds(name, seed):
+    """Other scatter starts and gusts reach the same end state as seed 0."""
+    m = Mission(load_scenario(name, seed=seed)).run().metrics
+    sizes = sorted(g["size"] for g in m["final"])
+    if name == "police-chase-1":
+        assert [g["formation"] for g in m["final"]] == ["circle", "square", "cross"]
+        assert all(abs(s - 8) <= 1 for s in sizes)
+    elif name == "police-chase-3":
+        assert sizes == [24]
+    else:
+        assert m["search"]["detected"] and m["search"]["expansions"] >= 1
+    assert all(g["formation_rmse_m"] < 0.5 for g in m["final"])
+    assert m["final_min_separation_m"] > 0.9 * 2.0
+    assert m["theory"]["bound_violations"] == 0
