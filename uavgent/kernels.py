@@ -14,345 +14,529 @@ targets, :math:`p^r_j := p_j` for targets (so a target neighbour contributes
 :math:`w_i \\ge 0` is the weight of an optional virtual "GPS" edge to a world anchor
 (:math:`w_i = 0` recovers eq. 5 exactly).
 
-Three kernels are provided:
+Public functions
+----------------
+* :func:`build_cell_candidates` -- exact, O(M) cell-list construction of the full (both
+  directions) CSR list of node pairs within a cutoff distance, in the caller's node order.
+* :func:`edge_error_control_csr` -- the control law on a *candidate* CSR list (typically a
+  Verlet list with cutoff ``r + skin``, see :mod:`uavgent.neighbours`); the true radius graph is
+  recovered exactly by filtering every candidate with ``||p_i - p_j|| <= r``.
+* :func:`radius_edges_from_candidates` -- exact edge list of the radius graph (edges with a drone
+  end point), used to assemble sparse incidence matrices at large N.
+* :func:`build_sorted_candidates`, :func:`edge_error_control_sorted`,
+  :func:`build_and_control_sorted`, :func:`sorted_to_caller` -- the same on the internal
+  *cell-sorted half list* (each pair stored once, nodes renumbered by cell for memory locality).
+  This is what :class:`uavgent.neighbours.VerletList` keeps; its ``control`` method is the
+  fastest exact path (2-3x faster than candidates + :func:`edge_error_control_csr` at 10^5
+  drones in random order, whose caller-order list and neighbour gathers miss the caches).
 
-* :func:`build_cell_candidates` -- an exact, O(M) cell-list construction of the full (both
-  directions) CSR list of node pairs within a cutoff distance.
-* :func:`edge_error_control_csr` -- the control law evaluated on a *candidate* CSR list
-  (typically a Verlet list with cutoff ``r + skin``, see :mod:`uavgent.neighbours`); the true
-  radius graph is recovered exactly by filtering every candidate with ``||p_i - p_j|| <= r``.
-* :func:`radius_edges_from_candidates` -- the exact edge list of the radius graph (edges with at
-  least one drone end point), used to assemble sparse incidence matrices at large N.
+Node convention: candidate lists are indexed over ``M = Na + Nb`` nodes, drones first
+(``0 .. Na-1``) then targets (``Na .. Na+Nb-1``).  Positions are in metres (any consistent
+length unit) and must be finite; ``(n, d)`` arrays with ``d < 3`` are zero-padded.  ``u`` is in
+m/s when ``gain`` is in 1/s.
 
-Node convention: the candidate list is indexed over ``M = Na + Nb`` nodes, drones first
-(``0 .. Na-1``) then targets (``Na .. Na+Nb-1``).  Distances are in metres (or any consistent
-length unit); velocities (``u``) are in length units per second when ``gain`` is in 1/s.
-
-The public functions are thin Python wrappers (argument validation, dtype/contiguity
-normalisation, choice between a serial and a ``prange`` variant by problem size) around
-``@njit(cache=True, fastmath=False)`` kernels whose names start with an underscore; those can be
-called directly from other numba code.  All results are returned in the caller's node order.
+The public functions are thin Python wrappers (validation, dtype/contiguity normalisation, and
+the choice between a serial and a ``prange`` variant by problem size) around
+``@njit(cache=True, fastmath=False)`` kernels (leading underscore) that other numba code can
+call directly.  All results are deterministic and independent of the number of threads.
 """
 
 from __future__ import annotations
 
-import numba as nb
+import os
+from typing import NamedTuple
+
 import numpy as np
 from numba import njit, prange
 
 __all__ = [
     "PARALLEL_THRESHOLD",
+    "SortedCandidates",
+    "build_and_control_sorted",
     "build_cell_candidates",
+    "build_sorted_candidates",
     "edge_error_control_csr",
+    "edge_error_control_sorted",
     "radius_edges_from_candidates",
+    "sorted_to_caller",
 ]
 
-#: Problem sizes (number of rows) from which the ``prange`` variants are used.  Below this the
-#: thread-pool launch overhead (~10 us per parallel region) exceeds the gain on 2 cores.
-PARALLEL_THRESHOLD = 4096
+#: Problem size (nodes / rows) from which the ``prange`` variants are used.  Below it the
+#: serial kernels win on 2 cores: a parallel region costs a few microseconds to launch (tens
+#: with passive waiting, see below) and a step has ~5 of them.  Override with the environment
+#: variable ``UAVGENT_PARALLEL_THRESHOLD`` (a huge value keeps everything serial).
+PARALLEL_THRESHOLD = int(os.environ.get("UAVGENT_PARALLEL_THRESHOLD", "32768"))
+
+# numba's OpenMP worker threads spin while waiting by default.  On a small machine shared with
+# other jobs (2 cores here) a spinning or descheduled worker stalls every parallel region and
+# made parallel steps 2-5x *slower* than serial; passive waiting keeps the parallel kernels at
+# least as fast as the serial ones under load at the price of a few microseconds per region.
+# Only a default: an explicit OMP_WAIT_POLICY (or another threading layer) is respected.
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
 # Cell coordinates are clamped to [0, _MAX_CELLS_PER_DIM) per axis.  Clamping is monotone, so two
 # points whose cell coordinates differ by at most one still do after clamping: adjacency (and
-# hence exactness) is preserved, only far-apart cells may merge (more candidates, never fewer).
+# hence exactness) is preserved; only far-apart cells may merge (more candidates, never fewer).
 _MAX_CELLS_PER_DIM = 1 << 20
-_CHUNK = 512  # sorted nodes per work item in the candidate search (fixed => deterministic output)
+_MASK = (1 << 20) - 1
+_CHUNK = 512  # sorted nodes per work item of the search (fixed => deterministic output)
 _FIB = np.uint64(0x9E3779B97F4A7C15)  # Fibonacci hashing multiplier
+
+
+class SortedCandidates(NamedTuple):
+    """Cell-sorted half candidate list (every unordered pair once).
+
+    Attributes
+    ----------
+    order : (M,) int64
+        Sorted node ``s`` is caller node ``order[s]`` (row-major cell order, z fastest).
+    start, count : (M,) int64
+        Forward neighbours of sorted node ``s`` are ``buf[start[s] : start[s] + count[s]]``.
+    buf : (B,) int32
+        Sorted-space neighbour indices (with unused gaps between work chunks).
+    slabs : (S+1,) int64
+        Sorted-index boundaries of slabs of whole cell planes.  If ``local``, the forward
+        neighbours of slab ``k`` lie in slabs ``k`` and ``k+1``, so even slabs (then odd slabs)
+        can be processed concurrently without write conflicts.
+    local : bool
+        Whether the slab property holds (dense grid; False for the hashed grid).
+    n_pairs : int
+        Number of unordered candidate pairs.
+    """
+
+    order: np.ndarray
+    start: np.ndarray
+    count: np.ndarray
+    buf: np.ndarray
+    slabs: np.ndarray
+    local: bool
+    n_pairs: int
 
 
 # --------------------------------------------------------------------------------------------
 # Cell binning
 # --------------------------------------------------------------------------------------------
 @njit(cache=True, fastmath=False)
+def _cell_count(span):
+    """Number of cells covering ``span`` cell sides (clamped; NaN/inf-safe)."""
+    if not (span < _MAX_CELLS_PER_DIM - 1):
+        return np.int64(_MAX_CELLS_PER_DIM)
+    return np.int64(span) + 1
+
+
+@njit(cache=True, fastmath=False)
+def _cell_coord(d, inv_h, n):
+    c = d * inv_h
+    if not (c >= 0.0):
+        return np.int64(0)
+    if c >= n - 1:
+        return n - 1
+    return np.int64(c)
+
+
+@njit(cache=True, fastmath=False)
+def _hash_lin(lin, hbits):
+    return np.int64((np.uint64(lin) * _FIB) >> np.uint64(64 - hbits))
+
+
+@njit(cache=True, fastmath=False)
 def _bin_nodes(pos, cutoff):
     """Bin nodes into cubic cells of side >= cutoff and counting-sort them by cell.
 
-    Returns
-    -------
-    order : (M,) int64
-        ``order[s]`` is the caller index of the ``s``-th node in cell-sorted order.
-    start : (B+1,) int64
-        Nodes of bucket ``b`` are ``order[start[b]:start[b+1]]``.
-    scoord : (M, 3) int64
-        Cell coordinates of the sorted nodes.
-    nd : (3,) int64
-        Number of cells per axis (after clamping).
-    dense : bool
-        True: bucket = row-major cell id (dense grid with ``prod(nd)`` cells).  False: bucket =
-        Fibonacci hash of the cell id into ``B = 2**hbits`` buckets (sparse / huge extents).
-    hbits : int64
-        log2 of the hash-table size (only meaningful when ``dense`` is False).
+    Returns ``(order, start, slin, nd, dense, hbits, finite)``: ``order[s]`` = caller index of
+    sorted node ``s``; nodes of bucket ``b`` are sorted ``start[b] .. start[b+1]-1``;
+    ``slin[s]`` = packed cell coordinates ``a << 40 | b << 20 | c`` of sorted node ``s``;
+    ``nd`` = cells per axis.  ``dense``: bucket = row-major cell id; else bucket = Fibonacci
+    hash of the cell into ``2**hbits >= 2M`` buckets (sparse clouds / huge extents).
     """
     m = pos.shape[0]
-    lo = np.empty(3)
-    hi = np.empty(3)
-    for k in range(3):
-        lo[k] = np.inf
-        hi[k] = -np.inf
+    lx = np.inf
+    ly = np.inf
+    lz = np.inf
+    hx = -np.inf
+    hy = -np.inf
+    hz = -np.inf
+    finite = True
     for i in range(m):
-        for k in range(3):
-            x = pos[i, k]
-            if x < lo[k]:
-                lo[k] = x
-            if x > hi[k]:
-                hi[k] = x
+        x = pos[i, 0]
+        y = pos[i, 1]
+        z = pos[i, 2]
+        if not (np.isfinite(x) and np.isfinite(y) and np.isfinite(z)):
+            finite = False
+        lx = min(lx, x)
+        ly = min(ly, y)
+        lz = min(lz, z)
+        hx = max(hx, x)
+        hy = max(hy, y)
+        hz = max(hz, z)
     ext = 0.0
-    for k in range(3):
-        e = hi[k] - lo[k]
-        if not (e <= ext):  # also catches inf / NaN
-            ext = e
+    if m > 0:
+        ext = max(hx - lx, hy - ly, hz - lz)
     # Cell side: cutoff plus a margin that dominates the rounding error of (x - lo) / h
-    # (<= ~1e-15 * ext / h), so two points at distance <= cutoff never land two cells apart.
+    # (<= ~1e-15 ext / h), so two points at distance <= cutoff never land two cells apart.
     h = cutoff * (1.0 + 1e-12) + 1e-12 * ext
-    single = not np.isfinite(h)  # overflowed extent: one cell (still exact, O(M^2))
+    single = not np.isfinite(h)  # overflowed extent: a single cell (still exact)
     if not (h > 0.0):
-        h = 1.0  # M <= 1, or all points identical with cutoff 0
+        h = 1.0  # M <= 1, or identical points with cutoff 0
     inv_h = 0.0 if single else 1.0 / h
-
     nd = np.ones(3, dtype=np.int64)
-    ncell_f = 1.0
-    for k in range(3):
-        if m > 0 and not single:
-            span = (hi[k] - lo[k]) * inv_h
-            if not (span < _MAX_CELLS_PER_DIM - 1):
-                nd[k] = _MAX_CELLS_PER_DIM
-            else:
-                nd[k] = np.int64(span) + 1
-        ncell_f *= nd[k]
-
-    coord = np.empty((m, 3), dtype=np.int64)
-    for i in range(m):
-        for k in range(3):
-            c = (pos[i, k] - lo[k]) * inv_h
-            if not (c >= 0.0):  # NaN or -0 corner
-                c = 0.0
-            if c >= nd[k] - 1:
-                coord[i, k] = nd[k] - 1
-            else:
-                coord[i, k] = np.int64(c)
-
-    dense = ncell_f <= 4.0 * m + 64.0
+    if m > 0 and not single:
+        nd[0] = _cell_count((hx - lx) * inv_h)
+        nd[1] = _cell_count((hy - ly) * inv_h)
+        nd[2] = _cell_count((hz - lz) * inv_h)
+    n0 = nd[0]
+    n1 = nd[1]
+    n2 = nd[2]
+    dense = float(n0) * float(n1) * float(n2) <= 4.0 * m + 64.0
     hbits = np.int64(1)
-    if dense:
-        nbkt = nd[0] * nd[1] * nd[2]
-    else:
-        while (np.int64(1) << hbits) < 2 * m:
-            hbits += 1
-        nbkt = np.int64(1) << hbits
-    key = np.empty(m, dtype=np.int64)
-    for i in range(m):
-        if dense:
-            key[i] = (coord[i, 0] * nd[1] + coord[i, 1]) * nd[2] + coord[i, 2]
-        else:
-            key[i] = _hash_cell(coord[i, 0], coord[i, 1], coord[i, 2], hbits)
+    while (np.int64(1) << hbits) < 2 * m:
+        hbits += 1
+    nbkt = n0 * n1 * n2 if dense else np.int64(1) << hbits
 
-    start = np.zeros(nbkt + 1, dtype=np.int64)
+    lin = np.empty(m, dtype=np.int64)
+    key = np.empty(m, dtype=np.int64)
+    cnt = np.zeros(nbkt + 1, dtype=np.int64)
     for i in range(m):
-        start[key[i] + 1] += 1
+        a = _cell_coord(pos[i, 0] - lx, inv_h, n0)
+        b = _cell_coord(pos[i, 1] - ly, inv_h, n1)
+        c = _cell_coord(pos[i, 2] - lz, inv_h, n2)
+        li = (a << 40) | (b << 20) | c
+        lin[i] = li
+        k = (a * n1 + b) * n2 + c if dense else _hash_lin(li, hbits)
+        key[i] = k
+        cnt[k + 1] += 1
     for b in range(nbkt):
-        start[b + 1] += start[b]
-    fill = start[:-1].copy()
+        cnt[b + 1] += cnt[b]
+    start = cnt
+    cur = start[:-1].copy()
     order = np.empty(m, dtype=np.int64)
     for i in range(m):
-        b = key[i]
-        order[fill[b]] = i
-        fill[b] += 1
-    scoord = np.empty((m, 3), dtype=np.int64)
+        k = key[i]
+        order[cur[k]] = i
+        cur[k] += 1
+    slin = np.empty(m, dtype=np.int64)
     for s in range(m):
-        for k in range(3):
-            scoord[s, k] = coord[order[s], k]
-    return order, start, scoord, nd, dense, hbits
+        slin[s] = lin[order[s]]
+    return order, start, slin, nd, dense, hbits, finite
 
 
+# --------------------------------------------------------------------------------------------
+# Half-stencil search
+# --------------------------------------------------------------------------------------------
+# Half stencil: the 13 cells whose offset (da, db, dc) is lexicographically positive, plus the
+# node's own cell restricted to later sorted nodes.  Every unordered pair of nodes in adjacent
+# cells is examined exactly once, from the node whose cell comes first.
 @njit(cache=True, fastmath=False)
-def _hash_cell(a, b, c, hbits):
-    lin = np.uint64((a << 40) | (b << 20) | c)
-    return np.int64((lin * _FIB) >> np.uint64(64 - hbits))
+def _fwd_runs_dense(s, slin, start, nd, runs):
+    """Forward candidate ranges ``[runs[2q], runs[2q+1])`` of sorted node ``s`` (dense grid).
 
-
-@njit(cache=True, fastmath=False)
-def _stencil_buckets(s, scoord, nd, dense, hbits, out):
-    """Write the distinct buckets of the 27-cell stencil of sorted node ``s`` into ``out``.
-
-    In dense mode, the three cells along the fastest (z) axis are contiguous, so they are
-    returned as *runs*: ``out[2q], out[2q+1]`` = first and last cell id of run ``q``.  In hash
-    mode each run is a single (deduplicated) bucket.  Returns the number of runs.
+    Cells are numbered row-major with z fastest, so z-neighbouring cells are contiguous: the own
+    cell (after ``s``) plus its ``+z`` cell form one range, then the rows ``(a, b+1)``,
+    ``(a+1, b-1)``, ``(a+1, b)``, ``(a+1, b+1)`` over ``c-1 .. c+1``.  At most 5 ranges.
     """
-    a0 = scoord[s, 0]
-    b0 = scoord[s, 1]
-    c0 = scoord[s, 2]
-    nrun = 0
-    if dense:
-        clo = max(c0 - 1, 0)
-        chi = min(c0 + 1, nd[2] - 1)
-        for a in range(a0 - 1, a0 + 2):
-            if a < 0 or a >= nd[0]:
-                continue
-            for b in range(b0 - 1, b0 + 2):
-                if b < 0 or b >= nd[1]:
-                    continue
-                base = (a * nd[1] + b) * nd[2]
-                out[2 * nrun] = base + clo
-                out[2 * nrun + 1] = base + chi
-                nrun += 1
-    else:
-        for a in range(a0 - 1, a0 + 2):
-            if a < 0 or a >= nd[0]:
-                continue
-            for b in range(b0 - 1, b0 + 2):
-                if b < 0 or b >= nd[1]:
-                    continue
-                for c in range(c0 - 1, c0 + 2):
-                    if c < 0 or c >= nd[2]:
-                        continue
-                    bk = _hash_cell(a, b, c, hbits)
-                    dup = False
-                    for q in range(nrun):
-                        if out[2 * q] == bk:
-                            dup = True
-                            break
-                    if not dup:
-                        out[2 * nrun] = bk
-                        out[2 * nrun + 1] = bk
-                        nrun += 1
+    li = slin[s]
+    a0 = li >> 40
+    b0 = (li >> 20) & _MASK
+    c0 = li & _MASK
+    n1 = nd[1]
+    n2 = nd[2]
+    cid = (a0 * n1 + b0) * n2 + c0
+    runs[0] = s + 1
+    runs[1] = start[cid + 2] if c0 + 1 < n2 else start[cid + 1]
+    nrun = 1
+    clo = max(c0 - 1, 0)
+    chi = min(c0 + 1, n2 - 1) + 1
+    if b0 + 1 < n1:
+        base = (a0 * n1 + b0 + 1) * n2
+        runs[2] = start[base + clo]
+        runs[3] = start[base + chi]
+        nrun = 2
+    if a0 + 1 < nd[0]:
+        for b in range(max(b0 - 1, 0), min(b0 + 1, n1 - 1) + 1):
+            base = ((a0 + 1) * n1 + b) * n2
+            runs[2 * nrun] = start[base + clo]
+            runs[2 * nrun + 1] = start[base + chi]
+            nrun += 1
     return nrun
 
 
 @njit(cache=True, fastmath=False)
-def _chunk_upper_bound(cidx, m, scoord, start, nd, dense, hbits):
-    runs = np.empty(54, dtype=np.int64)
+def _fwd_cells_hash(s, slin, nd, hbits, cells):
+    """Own cell, then the (up to 13) forward cells of sorted node ``s``: rows (bucket, lin)."""
+    li = slin[s]
+    a0 = li >> 40
+    b0 = (li >> 20) & _MASK
+    c0 = li & _MASK
+    n = 0
+    for da in range(0, 2):
+        for db in range(-1, 2):
+            for dc in range(-1, 2):
+                if da == 0 and (db < 0 or (db == 0 and dc < 0)):
+                    continue
+                a = a0 + da
+                b = b0 + db
+                c = c0 + dc
+                if a >= nd[0] or b < 0 or b >= nd[1] or c < 0 or c >= nd[2]:
+                    continue
+                lc = (a << 40) | (b << 20) | c
+                cells[n, 0] = _hash_lin(lc, hbits)
+                cells[n, 1] = lc
+                n += 1
+    return n
+
+
+@njit(cache=True, fastmath=False)
+def _chunk_bound(cidx, m, slin, start, nd, dense, hbits):
+    """Number of distance tests of chunk ``cidx`` (upper bound of its forward hits)."""
+    runs = np.empty(10, dtype=np.int64)
+    cells = np.empty((14, 2), dtype=np.int64)
     tot = 0
-    s0 = cidx * _CHUNK
-    s1 = min(m, s0 + _CHUNK)
-    for s in range(s0, s1):
-        nrun = _stencil_buckets(s, scoord, nd, dense, hbits, runs)
-        for q in range(nrun):
-            tot += start[runs[2 * q + 1] + 1] - start[runs[2 * q]]
+    prev = -1
+    end0 = 0
+    rest = 0
+    for s in range(cidx * _CHUNK, min(m, (cidx + 1) * _CHUNK)):
+        if dense:
+            if slin[s] != prev:  # runs 1.. depend on the cell only: once per cell
+                prev = slin[s]
+                nrun = _fwd_runs_dense(s, slin, start, nd, runs)
+                end0 = runs[1]
+                rest = 0
+                for q in range(1, nrun):
+                    rest += runs[2 * q + 1] - runs[2 * q]
+            tot += end0 - s - 1 + rest
+        else:
+            ncell = _fwd_cells_hash(s, slin, nd, hbits, cells)
+            for q in range(ncell):
+                tot += start[cells[q, 0] + 1] - start[cells[q, 0]]
     return tot
 
 
-@njit(cache=True, fastmath=False)
-def _chunk_search(cidx, m, ps, scoord, start, nd, dense, hbits, cut2, w0, buf, rowstart, counts):
-    """Exact search of the stencil of every sorted node of chunk ``cidx``; writes into ``buf``."""
-    runs = np.empty(54, dtype=np.int64)
-    w = w0
-    s0 = cidx * _CHUNK
-    s1 = min(m, s0 + _CHUNK)
-    for s in range(s0, s1):
-        rowstart[s] = w
-        x = ps[s, 0]
-        y = ps[s, 1]
-        z = ps[s, 2]
-        nrun = _stencil_buckets(s, scoord, nd, dense, hbits, runs)
+@njit(cache=True, fastmath=False, inline="always")
+def _search_row(s, ps, slin, start, nd, dense, hbits, cut2, w, buf, runs, cells):
+    """Forward neighbours (``d2 <= cut2``) of sorted node ``s`` written to ``buf[w:]``.
+
+    Stores are branch-free (always store, advance on a hit), so the unpredictable distance test
+    costs no branch mispredictions; ``buf`` has room for one store per test.  Returns the new
+    write position (uint64).
+    """
+    x = ps[3 * s]
+    y = ps[3 * s + 1]
+    z = ps[3 * s + 2]
+    if dense:
+        nrun = _fwd_runs_dense(s, slin, start, nd, runs)
         for q in range(nrun):
-            t0 = start[runs[2 * q]]
-            t1 = start[runs[2 * q + 1] + 1]
-            for t in range(t0, t1):
-                dx = ps[t, 0] - x
-                dy = ps[t, 1] - y
-                dz = ps[t, 2] - z
-                d2 = dx * dx + dy * dy + dz * dz
-                # branch-free compaction: always write, advance only on a hit
+            # unsigned indices on a flat array: no negative-index wraparound code in the
+            # hottest loop of the module (~15 % faster)
+            for t in range(np.uint64(runs[2 * q]), np.uint64(runs[2 * q + 1])):
+                k = np.uint64(3) * t
+                dx = ps[k] - x
+                dy = ps[k + np.uint64(1)] - y
+                dz = ps[k + np.uint64(2)] - z
                 buf[w] = t
-                w += (d2 <= cut2) & (t != s)
-        counts[s] = w - rowstart[s]
+                w += np.uint64(dx * dx + dy * dy + dz * dz <= cut2)
+    else:
+        ncell = _fwd_cells_hash(s, slin, nd, hbits, cells)
+        for q in range(ncell):
+            lc = cells[q, 1]
+            for t in range(start[cells[q, 0]], start[cells[q, 0] + 1]):
+                # a bucket may hold nodes of other (colliding) cells: keep only this cell,
+                # and in the own cell (q == 0) only later nodes
+                if slin[t] != lc or (q == 0 and t <= s):
+                    continue
+                dx = ps[3 * t] - x
+                dy = ps[3 * t + 1] - y
+                dz = ps[3 * t + 2] - z
+                buf[w] = t
+                w += np.uint64(dx * dx + dy * dy + dz * dz <= cut2)
+    return w
 
 
 @njit(cache=True, fastmath=False)
-def _assemble(order, buf, rowstart, counts, indptr, indices, lo, hi):
+def _chunk_search(cidx, m, ps, slin, start, nd, dense, hbits, cut2, w0, buf, fstart, nf):
+    """Forward lists of the sorted nodes of chunk ``cidx``, written from ``buf[w0]`` on."""
+    runs = np.empty(10, dtype=np.int64)
+    cells = np.empty((14, 2), dtype=np.int64)
+    w = np.uint64(w0)
+    for s in range(cidx * _CHUNK, min(m, (cidx + 1) * _CHUNK)):
+        fstart[s] = np.int64(w)
+        w = _search_row(s, ps, slin, start, nd, dense, hbits, cut2, w, buf, runs, cells)
+        nf[s] = np.int64(w) - fstart[s]
+
+
+@njit(cache=True, fastmath=False)
+def _gather_rows(lo, hi, pos, order, ps):
+    """Flat sorted copy of the positions: ``ps[3 s : 3 s + 3] = pos[order[s]]``."""
     for s in range(lo, hi):
-        dst = indptr[order[s]]
-        src = rowstart[s]
-        for k in range(counts[s]):
-            indices[dst + k] = order[buf[src + k]]
-
-
-@njit(cache=True, fastmath=False)
-def _build_candidates_core(pos, cutoff):
-    m = pos.shape[0]
-    order, start, scoord, nd, dense, hbits = _bin_nodes(pos, cutoff)
-    ps = np.empty((m, 3))
-    for s in range(m):
         o = order[s]
-        ps[s, 0] = pos[o, 0]
-        ps[s, 1] = pos[o, 1]
-        ps[s, 2] = pos[o, 2]
-    return order, start, scoord, nd, dense, hbits, ps
+        ps[3 * s] = pos[o, 0]
+        ps[3 * s + 1] = pos[o, 1]
+        ps[3 * s + 2] = pos[o, 2]
 
 
 @njit(cache=True, fastmath=False)
-def _build_cell_candidates_serial(pos, cutoff):
+def _make_slabs(start, nd, dense, m):
+    """Slab boundaries: runs of whole x-planes with >= ~m/64 nodes each (see SortedCandidates)."""
+    if not dense or m == 0:
+        out = np.empty(2, dtype=np.int64)
+        out[0] = 0
+        out[1] = m
+        return out
+    plane = nd[1] * nd[2]
+    target = max(m // 64, 1)
+    tmp = np.empty(nd[0] + 1, dtype=np.int64)
+    tmp[0] = 0
+    ns = 0
+    for a in range(nd[0]):
+        e = start[(a + 1) * plane]
+        if e - tmp[ns] >= target or a == nd[0] - 1:
+            ns += 1
+            tmp[ns] = e
+    return tmp[: ns + 1].copy()
+
+
+@njit(cache=True, fastmath=False)
+def _sorted_candidates_serial(pos, cutoff):
     m = pos.shape[0]
-    order, start, scoord, nd, dense, hbits, ps = _build_candidates_core(pos, cutoff)
+    order, start, slin, nd, dense, hbits, finite = _bin_nodes(pos, cutoff)
+    ps = np.empty(3 * m)
+    _gather_rows(0, m, pos, order, ps)
     nchunk = (m + _CHUNK - 1) // _CHUNK
     ub = np.zeros(nchunk + 1, dtype=np.int64)
     for c in range(nchunk):
-        ub[c + 1] = ub[c] + _chunk_upper_bound(c, m, scoord, start, nd, dense, hbits)
-    buf = np.empty(ub[nchunk], dtype=np.int32)
-    rowstart = np.empty(m, dtype=np.int64)
-    counts = np.empty(m, dtype=np.int64)
+        ub[c + 1] = ub[c] + _chunk_bound(c, m, slin, start, nd, dense, hbits)
+    buf = np.empty(ub[nchunk] + 1, dtype=np.int32)
+    fstart = np.empty(m, dtype=np.int64)
+    nf = np.empty(m, dtype=np.int64)
     cut2 = cutoff * cutoff
     for c in range(nchunk):
-        _chunk_search(c, m, ps, scoord, start, nd, dense, hbits, cut2, ub[c], buf, rowstart, counts)
-    indptr = np.zeros(m + 1, dtype=np.int64)
-    for s in range(m):
-        indptr[order[s] + 1] = counts[s]
-    for i in range(m):
-        indptr[i + 1] += indptr[i]
-    indices = np.empty(indptr[m], dtype=np.int64)
-    _assemble(order, buf, rowstart, counts, indptr, indices, 0, m)
-    return indptr, indices
+        _chunk_search(c, m, ps, slin, start, nd, dense, hbits, cut2, ub[c], buf, fstart, nf)
+    slabs = _make_slabs(start, nd, dense, m)
+    return order, fstart, nf, buf, slabs, dense, finite
 
 
 @njit(cache=True, fastmath=False, parallel=True)
-def _build_cell_candidates_parallel(pos, cutoff):
+def _sorted_candidates_parallel(pos, cutoff):
     m = pos.shape[0]
-    order, start, scoord, nd, dense, hbits, ps = _build_candidates_core(pos, cutoff)
+    order, start, slin, nd, dense, hbits, finite = _bin_nodes(pos, cutoff)
+    ps = np.empty(3 * m)
     nchunk = (m + _CHUNK - 1) // _CHUNK
     ub = np.zeros(nchunk + 1, dtype=np.int64)
     for c in prange(nchunk):
-        ub[c + 1] = _chunk_upper_bound(c, m, scoord, start, nd, dense, hbits)
+        _gather_rows(c * _CHUNK, min(m, (c + 1) * _CHUNK), pos, order, ps)
+        ub[c + 1] = _chunk_bound(c, m, slin, start, nd, dense, hbits)
     for c in range(nchunk):
         ub[c + 1] += ub[c]
-    buf = np.empty(ub[nchunk], dtype=np.int32)
-    rowstart = np.empty(m, dtype=np.int64)
-    counts = np.empty(m, dtype=np.int64)
+    buf = np.empty(ub[nchunk] + 1, dtype=np.int32)
+    fstart = np.empty(m, dtype=np.int64)
+    nf = np.empty(m, dtype=np.int64)
     cut2 = cutoff * cutoff
     for c in prange(nchunk):
-        _chunk_search(c, m, ps, scoord, start, nd, dense, hbits, cut2, ub[c], buf, rowstart, counts)
+        _chunk_search(c, m, ps, slin, start, nd, dense, hbits, cut2, ub[c], buf, fstart, nf)
+    slabs = _make_slabs(start, nd, dense, m)
+    return order, fstart, nf, buf, slabs, dense, finite
+
+
+@njit(cache=True, fastmath=False)
+def _half_to_caller(order, fstart, nf, buf):
+    """Symmetric caller-order CSR ``(indptr, indices)`` of a sorted half list."""
+    m = order.shape[0]
     indptr = np.zeros(m + 1, dtype=np.int64)
     for s in range(m):
-        indptr[order[s] + 1] = counts[s]
+        indptr[order[s] + 1] += nf[s]
+        for k in range(fstart[s], fstart[s] + nf[s]):
+            indptr[order[buf[k]] + 1] += 1
     for i in range(m):
         indptr[i + 1] += indptr[i]
+    cur = indptr[:-1].copy()
     indices = np.empty(indptr[m], dtype=np.int64)
-    for c in prange(nchunk):
-        _assemble(order, buf, rowstart, counts, indptr, indices, c * _CHUNK, min(m, (c + 1) * _CHUNK))
+    for s in range(m):
+        os_ = order[s]
+        for k in range(fstart[s], fstart[s] + nf[s]):
+            ot = order[buf[k]]
+            indices[cur[os_]] = ot
+            cur[os_] += 1
+            indices[cur[ot]] = os_
+            cur[ot] += 1
     return indptr, indices
 
 
-def _as_points(x: np.ndarray, name: str) -> np.ndarray:
-    a = np.ascontiguousarray(x, dtype=np.float64)
-    if a.ndim != 2 or a.shape[1] != 3:
-        if a.ndim == 2 and a.shape[0] == 0:
-            return np.empty((0, 3))
-        raise ValueError(f"{name} must have shape (n, 3), got {a.shape}")
-    return a
+# --------------------------------------------------------------------------------------------
+# Python wrappers: candidate lists
+# --------------------------------------------------------------------------------------------
+def _pad3(x: np.ndarray, name: str) -> np.ndarray:
+    """``x`` as a C-contiguous (n, 3) float64 array; (n, d < 3) inputs are zero-padded."""
+    a = np.asarray(x, dtype=np.float64)
+    if a.ndim == 2 and a.shape[1] == 3:
+        return np.ascontiguousarray(a)
+    if a.ndim == 2 and a.shape[0] == 0:
+        return np.empty((0, 3))
+    if a.ndim == 2 and 1 <= a.shape[1] < 3:
+        out = np.zeros((a.shape[0], 3))
+        out[:, : a.shape[1]] = a
+        return out
+    raise ValueError(f"{name} must have shape (n, d) with 1 <= d <= 3, got {a.shape}")
+
+
+def _weights(w: np.ndarray | float, n: int) -> np.ndarray:
+    """Anchor weights as a contiguous (n,) float64 array (fast path for the common cases)."""
+    if type(w) is np.ndarray and w.dtype == np.float64 and w.shape == (n,) and w.flags.c_contiguous:
+        return w
+    if np.ndim(w) == 0:
+        return np.full(n, float(w))
+    return np.ascontiguousarray(np.broadcast_to(np.asarray(w, dtype=np.float64), (n,)))
+
+
+def build_sorted_candidates(positions: np.ndarray, cutoff: float) -> SortedCandidates:
+    """Cell-sorted half list of all node pairs with ``||p_i - p_j|| <= cutoff`` (exact).
+
+    O(M) cell list: nodes are binned into cubic cells of side slightly above ``cutoff`` (the
+    margin dominates the rounding of the binning, so no pair is missed), counting-sorted by cell
+    for memory locality, and every unordered pair in adjacent cells is tested once with
+    ``d2 <= cutoff**2`` (half of the 27-cell stencil, branch-free compaction).  The grid is
+    dense (row-major cell ids) when it has O(M) cells; otherwise (sparse clouds, huge extents)
+    cells are hashed into ``>= 2M`` buckets and bucket entries are filtered by their exact cell,
+    so memory stays O(M) for any extent.  M = 0 or 1, identical points and planar data are fine.
+
+    Parameters
+    ----------
+    positions : (M, d) float64, d <= 3
+        Node positions [m], finite.
+    cutoff : float
+        Distance threshold [m], ``>= 0``.
+
+    Returns
+    -------
+    SortedCandidates
+    """
+    pos = _pad3(positions, "positions")
+    cutoff = float(cutoff)
+    if not cutoff >= 0.0:
+        raise ValueError(f"cutoff must be >= 0, got {cutoff}")
+    if pos.shape[0] >= 2**31 - 1:
+        raise ValueError("at most 2**31 - 2 nodes are supported")
+    fn = _sorted_candidates_parallel if pos.shape[0] >= PARALLEL_THRESHOLD else None
+    order, fstart, nf, buf, slabs, dense, finite = (fn or _sorted_candidates_serial)(pos, cutoff)
+    if not finite:
+        raise ValueError("positions must be finite")
+    return SortedCandidates(order, fstart, nf, buf, slabs, bool(dense), int(nf.sum()))
+
+
+def sorted_to_caller(sc: SortedCandidates) -> tuple[np.ndarray, np.ndarray]:
+    """Symmetric caller-order CSR ``(indptr (M+1,) int64, indices (K,) int64)`` of ``sc``."""
+    return _half_to_caller(sc.order, sc.start, sc.count, sc.buf)
 
 
 def build_cell_candidates(positions: np.ndarray, cutoff: float) -> tuple[np.ndarray, np.ndarray]:
     """All ordered node pairs ``(i, j)``, ``i != j``, with ``||p_i - p_j|| <= cutoff`` (exact).
 
-    O(M) cell list: nodes are binned into cubic cells of side slightly above ``cutoff``,
-    counting-sorted by cell (for memory locality) and each node is compared with the nodes of its
-    27-cell stencil.  The grid is dense (row-major cell ids) when the number of cells is O(M);
-    otherwise (sparse clouds, huge extents) cells are hashed into a table of ``>= 2M`` buckets,
-    with stencil buckets deduplicated, so memory stays O(M) for any extent.  Every candidate is
-    tested with ``d2 <= cutoff**2``; the result is the exact ``<=`` neighbourhood.
+    See :func:`build_sorted_candidates` for the algorithm (O(M) cell list, 27-cell stencil
+    visited as a half stencil, dense or hashed grid); the half list is then mirrored into the
+    caller's node order.
 
     Parameters
     ----------
-    positions : (M, 3) float64
-        Node positions [m].  2-D data may simply use ``z = 0``.
+    positions : (M, d) float64, d <= 3
+        Node positions [m], finite; ``d < 3`` is zero-padded (2-D data may also use ``z = 0``).
     cutoff : float
         Distance threshold [m], ``>= 0``.
 
@@ -361,85 +545,90 @@ def build_cell_candidates(positions: np.ndarray, cutoff: float) -> tuple[np.ndar
     indptr : (M+1,) int64
         CSR row pointer in the caller's node order.
     indices : (K,) int64
-        Neighbour indices; row ``i`` is ``indices[indptr[i]:indptr[i+1]]`` (unsorted).  The list
-        is symmetric (``j`` in row ``i`` iff ``i`` in row ``j``) and has no self-pairs.
+        Neighbour indices; row ``i`` is ``indices[indptr[i]:indptr[i+1]]`` (unordered).  The
+        list is symmetric (``j`` in row ``i`` iff ``i`` in row ``j``), without self-pairs.
     """
-    pos = _as_points(positions, "positions")
-    cutoff = float(cutoff)
-    if not cutoff >= 0.0:
-        raise ValueError(f"cutoff must be >= 0, got {cutoff}")
-    if pos.shape[0] >= 2**31 - 1:
-        raise ValueError("at most 2**31 - 2 nodes are supported")
-    if pos.shape[0] >= PARALLEL_THRESHOLD:
-        return _build_cell_candidates_parallel(pos, cutoff)
-    return _build_cell_candidates_serial(pos, cutoff)
+    return sorted_to_caller(build_sorted_candidates(positions, cutoff))
 
 
 # --------------------------------------------------------------------------------------------
-# Control law on a candidate CSR list
+# Control law on a caller-order candidate CSR list
 # --------------------------------------------------------------------------------------------
 @njit(cache=True, fastmath=False)
-def _control_row(i, pa, pr, pb, indptr, indices, r2, gain, anchor_w, u, deg, ddeg):
+def _control_row(i, pa, pt, pb, indptr, indices, r2, gain, anchor_w, u, deg, ddeg):
+    """Row ``i`` of the law, using ``(p_j - p_i) - (p^r_j - p^r_i) = pt_j - pt_i``.
+
+    ``pt = p - p^r`` (drones).  A target neighbour contributes ``p^r_i - p_i = -pt_i`` and the
+    anchor edge ``w_i (p^r_i - p_i) = -w_i pt_i``, so ``u_i = k (S_i - (deg_i + w_i) pt_i)``
+    with ``S_i`` the sum of ``pt_j`` over drone neighbours.  The distance test is written
+    branch-free (mask multiply) because it is unpredictable (~45 % hits for skin 0.3 r).
+    """
     na = pa.shape[0]
     xi = pa[i, 0]
     yi = pa[i, 1]
     zi = pa[i, 2]
-    ex = pr[i, 0] - xi  # p^r_i - p_i
-    ey = pr[i, 1] - yi
-    ez = pr[i, 2] - zi
     sx = 0.0
     sy = 0.0
     sz = 0.0
-    nd_ = 0
-    nt = 0
+    cd = 0
+    ct = 0
     for k in range(indptr[i], indptr[i + 1]):
         j = indices[k]
         if j < na:
             dx = pa[j, 0] - xi
             dy = pa[j, 1] - yi
             dz = pa[j, 2] - zi
-            if dx * dx + dy * dy + dz * dz <= r2:
-                # (p_j - p_i) - (p^r_j - p^r_i)
-                sx += dx - (pr[j, 0] - pr[i, 0])
-                sy += dy - (pr[j, 1] - pr[i, 1])
-                sz += dz - (pr[j, 2] - pr[i, 2])
-                nd_ += 1
+            hit = dx * dx + dy * dy + dz * dz <= r2
+            f = 1.0 if hit else 0.0
+            sx += f * pt[j, 0]
+            sy += f * pt[j, 1]
+            sz += f * pt[j, 2]
+            cd += hit
         else:
             jb = j - na
             dx = pb[jb, 0] - xi
             dy = pb[jb, 1] - yi
             dz = pb[jb, 2] - zi
-            if dx * dx + dy * dy + dz * dz <= r2:
-                nt += 1  # target: (p_j - p_i) - (p_j - p^r_i) = p^r_i - p_i
-    c = nt + anchor_w[i]
-    u[i, 0] = gain * (sx + c * ex)
-    u[i, 1] = gain * (sy + c * ey)
-    u[i, 2] = gain * (sz + c * ez)
-    deg[i] = nd_ + nt
-    ddeg[i] = nd_
+            ct += dx * dx + dy * dy + dz * dz <= r2
+    c = cd + ct + anchor_w[i]
+    u[i, 0] = gain * (sx - c * pt[i, 0])
+    u[i, 1] = gain * (sy - c * pt[i, 1])
+    u[i, 2] = gain * (sz - c * pt[i, 2])
+    deg[i] = cd + ct
+    ddeg[i] = cd
 
 
 @njit(cache=True, fastmath=False)
 def _edge_error_control_serial(pa, pr, pb, indptr, indices, radius, gain, anchor_w):
     na = pa.shape[0]
+    pt = np.empty((na, 3))
+    for i in range(na):
+        pt[i, 0] = pa[i, 0] - pr[i, 0]
+        pt[i, 1] = pa[i, 1] - pr[i, 1]
+        pt[i, 2] = pa[i, 2] - pr[i, 2]
     u = np.empty((na, 3))
     deg = np.empty(na, dtype=np.int64)
     ddeg = np.empty(na, dtype=np.int64)
     r2 = radius * radius
     for i in range(na):
-        _control_row(i, pa, pr, pb, indptr, indices, r2, gain, anchor_w, u, deg, ddeg)
+        _control_row(i, pa, pt, pb, indptr, indices, r2, gain, anchor_w, u, deg, ddeg)
     return u, deg, ddeg
 
 
 @njit(cache=True, fastmath=False, parallel=True)
 def _edge_error_control_parallel(pa, pr, pb, indptr, indices, radius, gain, anchor_w):
     na = pa.shape[0]
+    pt = np.empty((na, 3))
+    for i in prange(na):
+        pt[i, 0] = pa[i, 0] - pr[i, 0]
+        pt[i, 1] = pa[i, 1] - pr[i, 1]
+        pt[i, 2] = pa[i, 2] - pr[i, 2]
     u = np.empty((na, 3))
     deg = np.empty(na, dtype=np.int64)
     ddeg = np.empty(na, dtype=np.int64)
     r2 = radius * radius
     for i in prange(na):
-        _control_row(i, pa, pr, pb, indptr, indices, r2, gain, anchor_w, u, deg, ddeg)
+        _control_row(i, pa, pt, pb, indptr, indices, r2, gain, anchor_w, u, deg, ddeg)
     return u, deg, ddeg
 
 
@@ -502,19 +691,338 @@ def edge_error_control_csr(
     drone_degree : (Na,) int64
         Number of true drone neighbours.
     """
-    pa = _as_points(drone_pos, "drone_pos")
+    pa = _pad3(drone_pos, "drone_pos")
     na = pa.shape[0]
-    pr = _as_points(drone_ref, "drone_ref")
-    pb = _as_points(target_pos, "target_pos")
+    pr = _pad3(drone_ref, "drone_ref")
+    pb = _pad3(target_pos, "target_pos")
     if pr.shape[0] != na:
         raise ValueError("drone_ref must have the same shape as drone_pos")
     ip, ix = _check_csr(indptr, indices, na, na + pb.shape[0])
-    w = np.ascontiguousarray(np.broadcast_to(np.asarray(anchor_weight, dtype=np.float64), (na,)))
+    w = _weights(anchor_weight, na)
     if na >= PARALLEL_THRESHOLD:
         fn = _edge_error_control_parallel
     else:
         fn = _edge_error_control_serial
-    return fn(pa, pr, pb, ip, ix, float(radius), float(gain), w)
+    u, deg, ddeg = fn(pa, pr, pb, ip, ix, float(radius), float(gain), w)
+    d = np.shape(drone_pos)[1] if np.ndim(drone_pos) == 2 else 3
+    if d != 3:
+        u = np.ascontiguousarray(u[:, :d])
+    return u, deg, ddeg
+
+
+# --------------------------------------------------------------------------------------------
+# Fused control on the sorted half list
+# --------------------------------------------------------------------------------------------
+@njit(cache=True, fastmath=False)
+def _gather_state(lo, hi, pa, pr, pb, order, P, T):
+    """Sorted copies: flat ``P[3s:3s+3] = p``; ``T[s] = (p - p^r, 1)`` (drone) / 0 (target)."""
+    na = pa.shape[0]
+    for s in range(lo, hi):
+        o = order[s]
+        if o < na:
+            for k in range(3):
+                P[3 * s + k] = pa[o, k]
+                T[s, k] = pa[o, k] - pr[o, k]
+            T[s, 3] = 1.0
+        else:
+            for k in range(3):
+                P[3 * s + k] = pb[o - na, k]
+                T[s, k] = 0.0  # targets: p^r_j = p_j, so pt_j = 0
+            T[s, 3] = 0.0
+
+
+@njit(cache=True, fastmath=False, inline="always")
+def _pair_row(s, P, T, k0, k1, buf, r2, A, D, hits):
+    """Both ends of every true edge among the forward candidates ``buf[k0:k1]`` of ``s``.
+
+    ``A[s, :3] += pt_t`` and ``A[t, :3] += pt_s`` (``pt = p - p^r``, 0 for targets), ``A[., 3]``
+    counts drone neighbours and ``D`` all neighbours.  Two passes: a branch-free compaction of
+    the hits (the distance test is unpredictable), then the updates.
+    """
+    x = P[3 * s]
+    y = P[3 * s + 1]
+    z = P[3 * s + 2]
+    nh = 0
+    for k in range(k0, k1):
+        t = buf[k]
+        dx = P[3 * t] - x
+        dy = P[3 * t + 1] - y
+        dz = P[3 * t + 2] - z
+        hits[nh] = t
+        nh += dx * dx + dy * dy + dz * dz <= r2
+    t0 = T[s, 0]
+    t1 = T[s, 1]
+    t2 = T[s, 2]
+    t3 = T[s, 3]
+    ax = 0.0
+    ay = 0.0
+    az = 0.0
+    ad = 0.0
+    for h in range(nh):
+        t = hits[h]
+        ax += T[t, 0]
+        ay += T[t, 1]
+        az += T[t, 2]
+        ad += T[t, 3]
+        A[t, 0] += t0
+        A[t, 1] += t1
+        A[t, 2] += t2
+        A[t, 3] += t3
+        D[t] += 1
+    A[s, 0] += ax
+    A[s, 1] += ay
+    A[s, 2] += az
+    A[s, 3] += ad
+    D[s] += nh
+
+
+@njit(cache=True, fastmath=False)
+def _half_pairs(lo, hi, P, T, fstart, nf, buf, r2, A, D):
+    """:func:`_pair_row` for the forward rows ``lo .. hi``."""
+    longest = 0
+    for s in range(lo, hi):
+        longest = max(longest, nf[s])
+    hits = np.empty(longest, dtype=np.int64)
+    for s in range(lo, hi):
+        _pair_row(s, P, T, fstart[s], fstart[s] + nf[s], buf, r2, A, D, hits)
+
+
+@njit(cache=True, fastmath=False)
+def _finish_rows(lo, hi, na, order, T, A, D, gain, aw, u, deg, ddeg):
+    """``u_i = k (sum_j pt_j - (deg_i + w_i) pt_i)`` (= eq. 5 + anchor term), caller order."""
+    for s in range(lo, hi):
+        o = order[s]
+        if o >= na:
+            continue
+        c = D[s] + aw[o]
+        u[o, 0] = gain * (A[s, 0] - c * T[s, 0])
+        u[o, 1] = gain * (A[s, 1] - c * T[s, 1])
+        u[o, 2] = gain * (A[s, 2] - c * T[s, 2])
+        deg[o] = D[s]
+        ddeg[o] = np.int64(A[s, 3])
+
+
+@njit(cache=True, fastmath=False)
+def _sorted_control_serial(pa, pr, pb, order, fstart, nf, buf, slabs, radius, gain, aw):
+    m = order.shape[0]
+    na = pa.shape[0]
+    P = np.empty(3 * m)
+    T = np.empty((m, 4))
+    _gather_state(0, m, pa, pr, pb, order, P, T)
+    A = np.zeros((m, 4))
+    D = np.zeros(m, dtype=np.int64)
+    r2 = radius * radius
+    ns = slabs.shape[0] - 1
+    for phase in range(2):  # same visiting order as the parallel variant => same rounding
+        for k in range(phase, ns, 2):
+            _half_pairs(slabs[k], slabs[k + 1], P, T, fstart, nf, buf, r2, A, D)
+    u = np.empty((na, 3))
+    deg = np.empty(na, dtype=np.int64)
+    ddeg = np.empty(na, dtype=np.int64)
+    _finish_rows(0, m, na, order, T, A, D, gain, aw, u, deg, ddeg)
+    return u, deg, ddeg
+
+
+@njit(cache=True, fastmath=False, parallel=True)
+def _sorted_control_parallel(pa, pr, pb, order, fstart, nf, buf, slabs, radius, gain, aw):
+    m = order.shape[0]
+    na = pa.shape[0]
+    P = np.empty(3 * m)
+    T = np.empty((m, 4))
+    A = np.empty((m, 4))
+    D = np.empty(m, dtype=np.int64)
+    nchunk = (m + _CHUNK - 1) // _CHUNK
+    for c in prange(nchunk):
+        lo = c * _CHUNK
+        hi = min(m, lo + _CHUNK)
+        _gather_state(lo, hi, pa, pr, pb, order, P, T)
+        A[lo:hi] = 0.0
+        D[lo:hi] = 0
+    r2 = radius * radius
+    ns = slabs.shape[0] - 1
+    for phase in range(2):  # even slabs, then odd slabs: no two threads write the same node
+        for q in prange((ns - phase + 1) // 2):
+            k = phase + 2 * q
+            _half_pairs(slabs[k], slabs[k + 1], P, T, fstart, nf, buf, r2, A, D)
+    u = np.empty((na, 3))
+    deg = np.empty(na, dtype=np.int64)
+    ddeg = np.empty(na, dtype=np.int64)
+    for c in prange(nchunk):
+        lo = c * _CHUNK
+        _finish_rows(lo, min(m, lo + _CHUNK), na, order, T, A, D, gain, aw, u, deg, ddeg)
+    return u, deg, ddeg
+
+
+@njit(cache=True, fastmath=False)
+def _search_rows(lo, hi, ps, slin, start, nd, dense, hbits, cut2, wcur, buf, fstart, nf):
+    """Forward lists of sorted rows ``lo .. hi``; row ``s`` is appended to its chunk's region."""
+    runs = np.empty(10, dtype=np.int64)
+    cells = np.empty((14, 2), dtype=np.int64)
+    for s in range(lo, hi):
+        c = s // _CHUNK
+        w0 = wcur[c]
+        w = _search_row(s, ps, slin, start, nd, dense, hbits, cut2, np.uint64(w0), buf, runs, cells)
+        fstart[s] = w0
+        nf[s] = np.int64(w) - w0
+        wcur[c] = np.int64(w)
+
+
+@njit(cache=True, fastmath=False)
+def _build_control_serial(pos, pr, na, cutoff, radius, gain, aw):
+    """Rebuild the sorted half list *and* evaluate the law on it in one pass (serial).
+
+    Used when a Verlet rebuild coincides with a control evaluation: every forward row is
+    searched and its edges accumulated right away, reusing the sorted positions and the fresh
+    row while they are in cache.  Rows are visited in the slab order of ``_sorted_control_*``
+    (each chunk keeps its own region of ``buf``), so the list has the same rows as
+    ``_sorted_candidates_*`` (possibly at other offsets) and ``(u, degree, drone_degree)`` are
+    bitwise equal to building and then calling the control kernels.  ``pos`` = drones, then
+    targets.
+    """
+    m = pos.shape[0]
+    order, start, slin, nd, dense, hbits, finite = _bin_nodes(pos, cutoff)
+    ps = np.empty(3 * m)
+    T = np.empty((m, 4))
+    for s in range(m):
+        o = order[s]
+        for k in range(3):
+            ps[3 * s + k] = pos[o, k]
+            T[s, k] = pos[o, k] - pr[o, k] if o < na else 0.0
+        T[s, 3] = 1.0 if o < na else 0.0
+    nchunk = (m + _CHUNK - 1) // _CHUNK
+    ub = np.zeros(nchunk + 1, dtype=np.int64)
+    for c in range(nchunk):
+        ub[c + 1] = ub[c] + _chunk_bound(c, m, slin, start, nd, dense, hbits)
+    buf = np.empty(ub[nchunk] + 1, dtype=np.int32)
+    fstart = np.empty(m, dtype=np.int64)
+    nf = np.empty(m, dtype=np.int64)
+    slabs = _make_slabs(start, nd, dense, m)
+    wcur = ub[:nchunk].copy()  # per-chunk write cursors (rows of a chunk stay in s order)
+    A = np.zeros((m, 4))
+    D = np.zeros(m, dtype=np.int64)
+    cut2 = cutoff * cutoff
+    r2 = radius * radius
+    ns = slabs.shape[0] - 1
+    for phase in range(2):
+        for q in range(phase, ns, 2):
+            # search a slab, then accumulate its edges while its rows are still in cache
+            # (two tight loops: interleaving them per row makes the compiled search slower)
+            lo = slabs[q]
+            hi = slabs[q + 1]
+            _search_rows(lo, hi, ps, slin, start, nd, dense, hbits, cut2, wcur, buf, fstart, nf)
+            _half_pairs(lo, hi, ps, T, fstart, nf, buf, r2, A, D)
+    u = np.empty((na, 3))
+    deg = np.empty(na, dtype=np.int64)
+    ddeg = np.empty(na, dtype=np.int64)
+    _finish_rows(0, m, na, order, T, A, D, gain, aw, u, deg, ddeg)
+    return order, fstart, nf, buf, slabs, dense, finite, u, deg, ddeg
+
+
+def build_and_control_sorted(
+    positions: np.ndarray,
+    drone_ref: np.ndarray,
+    n_drones: int,
+    cutoff: float,
+    radius: float,
+    gain: float,
+    anchor_weight: np.ndarray | float,
+) -> tuple[SortedCandidates, np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`build_sorted_candidates` followed by :func:`edge_error_control_sorted`, fused.
+
+    Parameters
+    ----------
+    positions : (M, d) float64
+        Drones (first ``n_drones`` rows) then targets [m].
+    drone_ref : (Na, d) float64
+        Drone references [m].
+    n_drones : int
+        ``Na``.
+    cutoff : float
+        Candidate cutoff [m] (``>= radius`` for the list to be useful later).
+    radius, gain, anchor_weight
+        As in :func:`edge_error_control_csr`.
+
+    Returns
+    -------
+    sc : SortedCandidates
+    u : (Na, 3) float64, degree : (Na,) int64, drone_degree : (Na,) int64
+        Bitwise equal to the unfused calls.  Above :data:`PARALLEL_THRESHOLD` nodes the two
+        parallel kernels are called instead (the fused pass is serial).
+    """
+    pos = _pad3(positions, "positions")
+    na = int(n_drones)
+    pr = _pad3(drone_ref, "drone_ref")
+    if pr.shape[0] != na or not 0 <= na <= pos.shape[0]:
+        raise ValueError("drone_ref must have n_drones rows and n_drones <= len(positions)")
+    w = _weights(anchor_weight, na)
+    if pos.shape[0] >= PARALLEL_THRESHOLD:
+        sc = build_sorted_candidates(pos, cutoff)
+        u, deg, ddeg = edge_error_control_sorted(pos[:na], pr, pos[na:], sc, radius, gain, w)
+        return sc, u, deg, ddeg
+    cutoff = float(cutoff)
+    if not cutoff >= 0.0:
+        raise ValueError(f"cutoff must be >= 0, got {cutoff}")
+    out = _build_control_serial(pos, pr, na, cutoff, float(radius), float(gain), w)
+    order, fstart, nf, buf, slabs, dense, finite, u, deg, ddeg = out
+    if not finite:
+        raise ValueError("positions must be finite")
+    sc = SortedCandidates(order, fstart, nf, buf, slabs, bool(dense), int(nf.sum()))
+    return sc, u, deg, ddeg
+
+
+def edge_error_control_sorted(
+    drone_pos: np.ndarray,
+    drone_ref: np.ndarray,
+    target_pos: np.ndarray,
+    sc: SortedCandidates,
+    radius: float,
+    gain: float,
+    anchor_weight: np.ndarray | float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`edge_error_control_csr` on a sorted half list (see :func:`build_sorted_candidates`).
+
+    Inputs and outputs are in the caller's order.  The state is gathered into cell order
+    (O(M) per call), each candidate pair is tested once and both end points are updated, so the
+    neighbour loop reads memory locally and does half the distance tests.  Equal to
+    :func:`edge_error_control_csr` up to the summation order (rounding, ~1e-15 relative).
+
+    Parameters
+    ----------
+    drone_pos, drone_ref : (Na, d) float64
+        Drone positions and references [m].
+    target_pos : (Nb, d) float64
+        Target positions [m].
+    sc : SortedCandidates
+        Half list over the ``M = Na + Nb`` nodes (drones first).
+    radius, gain, anchor_weight
+        As in :func:`edge_error_control_csr`.
+
+    Returns
+    -------
+    u : (Na, d) float64
+        Control velocities [m/s].
+    degree, drone_degree : (Na,) int64
+        True neighbour counts (drones + targets; drones only).
+    """
+    pa = _pad3(drone_pos, "drone_pos")
+    na = pa.shape[0]
+    pr = _pad3(drone_ref, "drone_ref")
+    pb = _pad3(target_pos, "target_pos")
+    if pr.shape[0] != na:
+        raise ValueError("drone_ref must have the same shape as drone_pos")
+    if sc.order.shape[0] != na + pb.shape[0]:
+        raise ValueError("sorted candidate list does not match Na + Nb nodes")
+    w = _weights(anchor_weight, na)
+    par = sc.local and sc.order.shape[0] >= PARALLEL_THRESHOLD
+    fn = _sorted_control_parallel if par else _sorted_control_serial
+    u, deg, ddeg = fn(
+        pa, pr, pb, sc.order, sc.start, sc.count, sc.buf, sc.slabs,
+        float(radius), float(gain), w,
+    )  # fmt: skip
+    d = np.shape(drone_pos)[1] if np.ndim(drone_pos) == 2 else 3
+    if d != 3:
+        u = np.ascontiguousarray(u[:, :d])
+    return u, deg, ddeg
 
 
 # --------------------------------------------------------------------------------------------
@@ -522,7 +1030,7 @@ def edge_error_control_csr(
 # --------------------------------------------------------------------------------------------
 @njit(cache=True, fastmath=False)
 def _edge_row(i, pa, pb, indptr, indices, r2, out, w):
-    """Count (``out`` is None-like size-0) or write the edges of drone row ``i``; sorted by j."""
+    """Count (``out`` of size 0) or write the edges of drone row ``i``; sorted by j."""
     na = pa.shape[0]
     n = 0
     for k in range(indptr[i], indptr[i + 1]):
@@ -596,11 +1104,7 @@ def radius_edges_from_candidates(
         with ``i < j``; drone-target edges have ``j >= Na``.  Target-target pairs are not
         included.  Sorted lexicographically by ``(i, j)``.
     """
-    pa = _as_points(drone_pos, "drone_pos")
-    pb = _as_points(target_pos, "target_pos")
+    pa = _pad3(drone_pos, "drone_pos")
+    pb = _pad3(target_pos, "target_pos")
     ip, ix = _check_csr(indptr, indices, pa.shape[0], pa.shape[0] + pb.shape[0])
     return _radius_edges(pa, pb, ip, ix, float(radius))
-
-
-def _num_threads() -> int:
-    return int(nb.get_num_threads())

@@ -76,7 +76,8 @@ class InnerLoopConfig:
         ``numpy``: KD-tree graph each sub-step; ``numba``: compiled Verlet-list kernel;
         ``auto``: numba from a few hundred drones up.
     skin : float or None
-        Verlet skin (m) of the numba backend; None picks ``0.3 r``.
+        Verlet skin (m) of the numba backend; None re-chooses it at every rebuild from a
+        cost model (``VerletList(adaptive=True)``).
     stability : float
         Largest ``k h λ̄`` allowed per sub-step (explicit Euler is stable below 2).
     track_gps : bool
@@ -239,19 +240,15 @@ class InnerLoop:
         """Control ``u`` (Na, d), degree and drone degree (Na,) at positions ``p``, ``q``."""
         cfg = self.config
         if self._use_numba(p.shape[0]):
-            from uavgent.kernels import edge_error_control_csr
             from uavgent.neighbours import VerletList
 
             if self._verlet is None:
-                self._verlet = VerletList(cfg.radius, cfg.skin)
-            indptr, indices = self._verlet.candidates(p, q)
-            u, degree, drone_degree = edge_error_control_csr(
+                # no skin given: the skin is re-chosen at each rebuild from a cost model
+                self._verlet = VerletList(cfg.radius, cfg.skin, adaptive=cfg.skin is None)
+            u, degree, drone_degree = self._verlet.control(
                 np.ascontiguousarray(p),
                 np.ascontiguousarray(pr),
                 np.ascontiguousarray(q),
-                indptr,
-                indices,
-                cfg.radius,
                 cfg.gain,
                 anchor,
             )

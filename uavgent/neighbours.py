@@ -1,0 +1,326 @@
+"""Verlet neighbour list with a rigid-motion-aware skin test.
+
+The inner loop needs the exact radius graph ``||p_i - p_j|| <= r`` at every step (paper §4.1).
+Building it costs a cell-list search; :class:`VerletList` amortises that cost by building a
+*candidate* list with the larger cutoff ``r + skin`` and reusing it for as long as it provably
+still contains every pair within ``r``.  The control kernel
+(:func:`uavgent.kernels.edge_error_control_csr`) filters candidates with the true distance, so
+the graph it uses is exact at every step.
+
+Why the reuse test is exact
+---------------------------
+Let ``Δp_k`` be the displacement of node ``k`` (drones *and* targets) since the last build and
+``c`` any vector (we use the mean displacement).  For every pair ``(i, j)``
+
+.. math::
+
+    p_i - p_j = (p_i^0 - p_j^0) + (Δp_i - c) - (Δp_j - c)
+    \\quad\\Rightarrow\\quad
+    \\|p_i^0 - p_j^0\\| \\le \\|p_i - p_j\\| + 2 \\max_k \\|Δp_k - c\\|.
+
+So while ``2 max_k ||Δp_k - c|| <= skin``, every pair now within ``r`` was within ``r + skin`` at
+the last build and is in the candidate list.  Subtracting the common motion ``c`` means that a
+formation flying as a block (all nodes translated by the same vector, however large) never
+triggers a rebuild, unlike the classic absolute-displacement test.  Floating-point rounding is
+covered by a tolerance of a few ulps of the coordinate magnitudes added to the left-hand side.
+A change in the number of drones or targets always triggers a rebuild.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from uavgent.kernels import (
+    SortedCandidates,
+    _pad3,
+    build_and_control_sorted,
+    build_sorted_candidates,
+    edge_error_control_sorted,
+    sorted_to_caller,
+)
+
+__all__ = ["VerletList"]
+
+_EPS = float(np.finfo(np.float64).eps)
+
+
+@njit(cache=True, fastmath=False)
+def _sum_displacement(p, last, off, acc):
+    amax = 0.0
+    for k in range(p.shape[0]):
+        for d in range(3):
+            x = p[k, d]
+            acc[d] += x - last[off + k, d]
+            amax = max(amax, abs(x))
+    return amax
+
+
+@njit(cache=True, fastmath=False)
+def _max_deviation2(p, last, off, c, dmax):
+    for k in range(p.shape[0]):
+        dx = p[k, 0] - last[off + k, 0] - c[0]
+        dy = p[k, 1] - last[off + k, 1] - c[1]
+        dz = p[k, 2] - last[off + k, 2] - c[2]
+        d2 = dx * dx + dy * dy + dz * dz
+        if not (d2 <= dmax):  # NaN propagates => rebuild
+            dmax = d2
+    return dmax
+
+
+@njit(cache=True, fastmath=False)
+def _max_relative_displacement(pa, pb, last):
+    """``(max_k ||Δp_k - mean(Δp)||, max |coordinate| now)`` over drones then targets."""
+    na = pa.shape[0]
+    m = na + pb.shape[0]
+    c = np.zeros(3)
+    amax = max(_sum_displacement(pa, last, 0, c), _sum_displacement(pb, last, na, c))
+    if m > 0:
+        c /= m
+    dmax = _max_deviation2(pb, last, na, c, _max_deviation2(pa, last, 0, c, 0.0))
+    return np.sqrt(dmax), amax
+
+
+class VerletList:
+    """Verlet (skin) candidate list over drones and targets, rebuilt only when needed.
+
+    Parameters
+    ----------
+    radius : float
+        Observation radius ``r`` [m] of the radius graph; ``> 0``.
+    skin : float or None
+        Verlet skin [m], ``>= 0``; candidates are all pairs within ``r + skin`` at the last
+        build.  ``None`` picks ``0.3 * radius``.  ``0`` rebuilds at every call.  With
+        ``adaptive=True`` this is the largest skin used.
+    adaptive : bool
+        Re-choose the skin in ``[0, skin]`` at every rebuild, from the measured growth ``v``
+        per call of ``2 max ||Δp - mean(Δp)||`` (smoothed over rebuilds), minimising the
+        modelled cost per step ``(B0 + B1 c^3) / n(s) + C0 + C1 c^3`` with
+        ``c = (r + s) / r`` and ``n(s) = 1 + floor(s / v)`` steps between rebuilds
+        (``n(0) = 1``).  In transient flight, where the default 0.3 r skin is used up within a
+        step, this drops to ``s = 0`` (no skin, fewer candidates); a slow swarm keeps a skin.
+        Exactness does not depend on the skin.  Deterministic (no timings are used).
+    cost_model : (4,) tuple of float
+        ``(B0, B1, C0, C1)`` above: fixed and ``c^3``-proportional costs of a rebuild and of a
+        control evaluation, in any common unit.  The default was fitted to
+        :meth:`control` on a 2-core x86 machine (nearly the same from 10^3 to 10^5 nodes).
+
+    Attributes
+    ----------
+    radius : float
+        Observation radius [m].
+    skin : float
+        Skin [m] of the current candidate list.
+    max_skin : float
+        The ``skin`` argument (upper bound of the adaptive skin).
+    rebuilds : int
+        Number of candidate-list builds so far.
+    last_build_positions : (M, 3) float64 or None
+        Positions [m] of all nodes (drones then targets) at the last build.
+    last_displacement : float
+        ``max_k ||Δp_k - mean(Δp)||`` [m] measured at the last call (0 after a build).
+    """
+
+    def __init__(
+        self,
+        radius: float,
+        skin: float | None = None,
+        *,
+        adaptive: bool = False,
+        cost_model: tuple[float, float, float, float] = (12.0, 3.5, 7.0, 1.0),
+    ) -> None:
+        radius = float(radius)
+        if not (np.isfinite(radius) and radius > 0.0):
+            raise ValueError(f"radius must be a positive finite number, got {radius}")
+        skin = 0.3 * radius if skin is None else float(skin)
+        if not (np.isfinite(skin) and skin >= 0.0):
+            raise ValueError(f"skin must be a finite number >= 0, got {skin}")
+        cost_model = tuple(float(c) for c in cost_model)
+        if len(cost_model) != 4 or not all(np.isfinite(c) and c >= 0.0 for c in cost_model):
+            raise ValueError(f"cost_model must be 4 finite numbers >= 0, got {cost_model}")
+        self.radius = radius
+        self.skin = skin
+        self.max_skin = skin
+        self.adaptive = bool(adaptive)
+        self.cost_model = cost_model
+        self.rebuilds = 0
+        self.last_build_positions: np.ndarray | None = None
+        self.last_displacement = 0.0
+        self._n_drones = -1
+        self._n_targets = -1
+        self._amax_build = 0.0
+        self._calls_since_build = 0
+        self._rate: float | None = None  # smoothed growth of 2 max|dp - mean| per call [m]
+        self._sorted: SortedCandidates | None = None
+        self._caller: tuple[np.ndarray, np.ndarray] | None = None
+
+    @property
+    def cutoff(self) -> float:
+        """Candidate cutoff ``radius + skin`` [m] of the current list."""
+        return self.radius + self.skin
+
+    def _choose_skin(self) -> float:
+        """Skin minimising the modelled cost per step (see ``adaptive``)."""
+        v = self._rate
+        if v is None or self.max_skin == 0.0:
+            return self.max_skin
+        b0, b1, c0, c1 = self.cost_model
+        best_s, best_cost = 0.0, b0 + b1 + c0 + c1  # s = 0: a rebuild at every call
+        for j in range(1, 17):
+            s = self.max_skin * j / 16.0
+            c3 = ((self.radius + s) / self.radius) ** 3
+            n = np.inf if v <= 0.0 else 1.0 + np.floor(s / v)
+            cost = (b0 + b1 * c3) / n + c0 + c1 * c3
+            if cost < best_cost:
+                best_s, best_cost = s, cost
+        return best_s
+
+    def needs_rebuild(self, drone_positions: np.ndarray, target_positions: np.ndarray) -> bool:
+        """Whether the current list may miss a pair within ``radius`` (see module docstring).
+
+        Parameters
+        ----------
+        drone_positions : (Na, d) float64, d <= 3
+            Drone positions [m].
+        target_positions : (Nb, d) float64
+            Target positions [m].
+        """
+        pa = _pad3(drone_positions, "drone_positions")
+        pb = _pad3(target_positions, "target_positions")
+        return self._needs_rebuild(pa, pb, count=False)
+
+    def _needs_rebuild(self, pa: np.ndarray, pb: np.ndarray, count: bool = True) -> bool:
+        if (
+            self.last_build_positions is None
+            or pa.shape[0] != self._n_drones
+            or pb.shape[0] != self._n_targets
+        ):
+            return True
+        dev, amax = _max_relative_displacement(pa, pb, self.last_build_positions)
+        self.last_displacement = float(dev)
+        self._calls_since_build += count
+        tol = 32.0 * _EPS * (amax + self._amax_build + self.cutoff)
+        return not (2.0 * dev + tol <= self.skin)
+
+    def _start_rebuild(self, pa: np.ndarray, pb: np.ndarray) -> np.ndarray | None:
+        """If a rebuild is needed: pick the skin and return the positions to build at."""
+        if not self._needs_rebuild(pa, pb):
+            return None
+        if self.adaptive and self._calls_since_build > 0 and np.isfinite(self.last_displacement):
+            rate = 2.0 * self.last_displacement / self._calls_since_build
+            self._rate = rate if self._rate is None else 0.5 * (self._rate + rate)
+            self.skin = self._choose_skin()
+        return np.concatenate([pa, pb], axis=0) if pb.shape[0] else pa.copy()
+
+    def _commit(self, allpos: np.ndarray, sc: SortedCandidates, na: int) -> None:
+        self._sorted = sc
+        self._caller = None
+        self.last_build_positions = allpos
+        self._amax_build = float(max(-allpos.min(), allpos.max())) if allpos.size else 0.0
+        self._calls_since_build = 0
+        self._n_drones = na
+        self._n_targets = allpos.shape[0] - na
+        self.last_displacement = 0.0
+        self.rebuilds += 1
+
+    def _update(self, pa: np.ndarray, pb: np.ndarray) -> bool:
+        """Rebuild the sorted list if needed; returns whether it was rebuilt."""
+        allpos = self._start_rebuild(pa, pb)
+        if allpos is None:
+            return False
+        self._commit(allpos, build_sorted_candidates(allpos, self.cutoff), pa.shape[0])
+        return True
+
+    def candidates(
+        self, drone_positions: np.ndarray, target_positions: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Candidate CSR list over all nodes (drones ``0..Na-1``, then targets ``Na..``).
+
+        Rebuilds (cell list, cutoff ``radius + skin``) only when :meth:`needs_rebuild` says
+        so; otherwise returns the cached arrays.  The list is a superset of the radius-``r``
+        graph of the given positions, which is all that
+        :func:`uavgent.kernels.edge_error_control_csr` needs to be exact.
+
+        Parameters
+        ----------
+        drone_positions : (Na, d) float64, d <= 3
+            Drone positions [m].
+        target_positions : (Nb, d) float64
+            Target positions [m] (``Nb`` may be 0).
+
+        Returns
+        -------
+        indptr : (Na+Nb+1,) int64
+            CSR row pointer (caller's node order).
+        indices : (K,) int64
+            Candidate neighbours, symmetric, no self-pairs.  Cached: do not modify.
+        """
+        pa = _pad3(drone_positions, "drone_positions")
+        pb = _pad3(target_positions, "target_positions")
+        self._update(pa, pb)
+        if self._caller is None:
+            self._caller = sorted_to_caller(self._sorted)
+        return self._caller
+
+    def control(
+        self,
+        drone_positions: np.ndarray,
+        drone_references: np.ndarray,
+        target_positions: np.ndarray,
+        gain: float = 1.0,
+        anchor_weight: np.ndarray | float = 0.0,
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Fused fast path: update the list and evaluate the control law on it.
+
+        Same result (up to summation order, ~1e-15 relative) as
+        ``edge_error_control_csr(p, p^r, q, *self.candidates(p, q), self.radius, gain, w)``,
+        but evaluated on the internal cell-sorted half list (state gathered into cell order at
+        each call, each pair tested once): no caller-order list is built and the neighbour loop
+        stays cache-local.  The faster path at every size, by far from ~10^4 nodes on.
+
+        Parameters
+        ----------
+        drone_positions, drone_references : (Na, d) float64
+            Drone positions and enforced references [m].
+        target_positions : (Nb, d) float64
+            Target positions [m].
+        gain : float
+            Scalar gain [1/s].
+        anchor_weight : (Na,) float64 or float
+            Weight of each drone's virtual anchor (GPS) edge.
+
+        Returns
+        -------
+        u : (Na, d) float64
+            Control velocities [m/s].
+        degree, drone_degree : (Na,) int64
+            True neighbour counts (drones + targets; drones only).
+        """
+        pa = _pad3(drone_positions, "drone_positions")
+        pb = _pad3(target_positions, "target_positions")
+        allpos = self._start_rebuild(pa, pb)
+        if allpos is None:
+            u, deg, ddeg = edge_error_control_sorted(
+                pa, drone_references, pb, self._sorted, self.radius, gain, anchor_weight
+            )
+        else:  # rebuild and evaluate in one pass (same result as the two calls)
+            sc, u, deg, ddeg = build_and_control_sorted(
+                allpos, drone_references, pa.shape[0], self.cutoff, self.radius, gain,
+                anchor_weight,
+            )  # fmt: skip
+            self._commit(allpos, sc, pa.shape[0])
+        d = np.shape(drone_positions)[1] if np.ndim(drone_positions) == 2 else 3
+        if d != 3:
+            u = np.ascontiguousarray(u[:, :d])
+        return u, deg, ddeg
+
+    @property
+    def sorted_candidates(self) -> SortedCandidates | None:
+        """Internal cell-sorted half list of the last build (``None`` before the first)."""
+        return self._sorted
+
+    def __repr__(self) -> str:
+        return (
+            f"VerletList(radius={self.radius}, skin={self.skin}, adaptive={self.adaptive}, "
+            f"rebuilds={self.rebuilds})"
+        )
