@@ -9,8 +9,10 @@ Gershgorin sub-stepping, immutable state), with the radius graph exact at every 
 columns time the bare kernels:
 
     csr:   VerletList.candidates  ->  edge_error_control_csr  ->  p += dt * (u + d)
-    fused: VerletList.control (cell-sorted list, build and control in one pass)  The dense baseline recomputes the (N, N) distance
-matrix every step and applies ``u = deg * pt - A @ pt + w * pt`` with ``pt = p^r - p``.
+    fused: VerletList.control (cell-sorted list, build and control in one pass)
+
+The dense baseline recomputes the (N, N) distance matrix every step and applies
+``u = deg * pt - A @ pt + w * pt`` with ``pt = p^r - p``.
 
 Each size runs in a fresh subprocess so that the reported peak memory (``ru_maxrss``; numba
 allocations are invisible to tracemalloc) belongs to that size only.  The fast path is timed
