@@ -129,3 +129,13 @@ def test_event_log_mirrors_to_file(tmp_path):
     row = json.loads((tmp_path / "e.jsonl").read_text())
     assert row["t"] == 1.5 and row["arr"] == [0, 1, 2] and row["x"] is None
     assert len(log) == 1 and log.of_kind("command")[0].data["text"] == "hello"
+
+
+def test_unreachable_server_warns_and_runs_on_rules(tmp_path):
+    res = CliRunner().invoke(app, ["run", "sar-2", "--out", str(tmp_path), "--no-snapshots",
+                                   "--llm", "openai", "--llm-base-url",
+                                   "http://127.0.0.1:9/v1", "--llm-timeout", "2"])
+    assert res.exit_code == 0, res.output
+    assert "cannot reach" in res.output and "rules" in res.output
+    m = json.loads((tmp_path / "metrics.json").read_text())
+    assert m["search"]["detected"] and m["supervision"]["interpreter"] == "rules"

@@ -1,0 +1,44 @@
+"""A full paper scenario with LLM supervision against a real llama.cpp server.
+
+Whatever the small model answers, validation, the numeric veto and the rules fallback must
+leave police-chase-1 in the same end state as the embedded rules backend.
+"""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from typer.testing import CliRunner
+
+from uavgent.cli import app
+
+pytestmark = pytest.mark.llm_server
+
+
+def _run(args, out):
+    res = CliRunner().invoke(app, ["run", "police-chase-1", "--out", str(out),
+                                   "--no-snapshots", *args])
+    assert res.exit_code == 0, res.output
+    m = json.loads((out / "metrics.json").read_text())
+    events = [json.loads(x) for x in (out / "events.jsonl").read_text().splitlines()]
+    return m, events
+
+
+def _end_state(m):
+    return sorted((tuple(g["targets"]), g["formation"], g["size"]) for g in m["final"])
+
+
+def test_police_chase_1_with_llm_matches_rules(llama_server, tmp_path):
+    rules, _ = _run([], tmp_path / "rules")
+    llm, events = _run(["--llm", "openai", "--llm-base-url", llama_server,
+                        "--llm-timeout", "60"], tmp_path / "llm")
+    assert _end_state(llm) == _end_state(rules)
+    assert all(g["formation_rmse_m"] < 0.5 for g in llm["final"])
+    kinds = {e["kind"] for e in events}
+    assert "llm_call" in kinds  # the model was really asked, answers and latencies logged
+    calls = [e for e in events if e["kind"] == "llm_call"]
+    assert all("latency_s" in e and "outcome" in e for e in calls)
+    sup = llm["supervision"]
+    assert sup["interpreter"] == "openai" and sup["verifier"] == "openai"
+    assert sup["calls"]["verify"]["n"] >= 10  # the LLM verifier ran at the checks
