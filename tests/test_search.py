@@ -89,3 +89,14 @@ def test_config_validation():
         SearchConfig(detect_probability=0.0)
     with pytest.raises(ValueError):
         SearchConfig(strategy="spiral")
+
+
+def test_drones_idle_when_nothing_is_left_to_search():
+    pl = planner(n=3)
+    pl.cleared[:] = True
+    p = np.array([[5.0, 5.0, 10.0], [50.0, 30.0, 10.0], [90.0, 50.0, 10.0]])
+    pl.assign(np.arange(3), p)
+    assert np.allclose(pl.waypoints, p[:, :2]) and pl.idle.all()
+    assert not pl.arrived(p).any()  # no endless clear/reassign loop while waiting
+    pl.expand()
+    assert not pl.idle.any() and pl.arrived(p).all()  # fresh waypoints are due

@@ -142,6 +142,7 @@ class SearchPlanner:
             self.cleared |= np.asarray(previous.contains(self.cells), dtype=bool)
         self.strip = self._strips()
         self.waypoints[:] = np.nan
+        self.idle = np.zeros(self.n_drones, dtype=bool)
 
     def _strips(self) -> np.ndarray:
         """(C,) strip index of each cell: equal-count strips along the longer axis."""
@@ -181,7 +182,7 @@ class SearchPlanner:
     def arrived(self, drone_positions: np.ndarray) -> np.ndarray:
         """(Na,) bool: drones within the arrival tolerance of their waypoint (or without one)."""
         d = np.linalg.norm(drone_positions[:, :2] - self.waypoints, axis=1)
-        return np.isnan(d) | (d <= self.arrival_tolerance)
+        return (np.isnan(d) | (d <= self.arrival_tolerance)) & ~self.idle
 
     def assign(self, drones: np.ndarray, drone_positions: np.ndarray) -> np.ndarray:
         """Give each drone in ``drones`` a new waypoint; returns their waypoints (k, 2) m."""
@@ -201,7 +202,9 @@ class SearchPlanner:
         if not free.any():
             free = ~self.cleared
         if not free.any():
+            # nothing left to search: hold here (idle) until the supervisor expands the region
             self.waypoints[drones] = drone_positions[drones, :2]
+            self.idle[drones] = True
             return self.waypoints[drones]
         cand = np.flatnonzero(free)
         # Prefer a drone's own strip; pay a large penalty for cells of other strips.
