@@ -132,9 +132,22 @@ def test_event_log_mirrors_to_file(tmp_path):
 
 
 def test_unreachable_server_warns_and_runs_on_rules(tmp_path):
-    res = CliRunner().invoke(app, ["run", "sar-2", "--out", str(tmp_path), "--no-snapshots",
-                                   "--llm", "openai", "--llm-base-url",
-                                   "http://127.0.0.1:9/v1", "--llm-timeout", "2"])
+    res = CliRunner().invoke(
+        app,
+        [
+            "run",
+            "sar-2",
+            "--out",
+            str(tmp_path),
+            "--no-snapshots",
+            "--llm",
+            "openai",
+            "--llm-base-url",
+            "http://127.0.0.1:9/v1",
+            "--llm-timeout",
+            "2",
+        ],
+    )
     assert res.exit_code == 0, res.output
     assert "cannot reach" in res.output and "rules" in res.output
     m = json.loads((tmp_path / "metrics.json").read_text())

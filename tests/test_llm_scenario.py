@@ -17,8 +17,9 @@ pytestmark = pytest.mark.llm_server
 
 
 def _run(args, out):
-    res = CliRunner().invoke(app, ["run", "police-chase-1", "--out", str(out),
-                                   "--no-snapshots", *args])
+    res = CliRunner().invoke(
+        app, ["run", "police-chase-1", "--out", str(out), "--no-snapshots", *args]
+    )
     assert res.exit_code == 0, res.output
     m = json.loads((out / "metrics.json").read_text())
     events = [json.loads(x) for x in (out / "events.jsonl").read_text().splitlines()]
@@ -31,8 +32,9 @@ def _end_state(m):
 
 def test_police_chase_1_with_llm_matches_rules(llama_server, tmp_path):
     rules, _ = _run([], tmp_path / "rules")
-    llm, events = _run(["--llm", "openai", "--llm-base-url", llama_server,
-                        "--llm-timeout", "60"], tmp_path / "llm")
+    llm, events = _run(
+        ["--llm", "openai", "--llm-base-url", llama_server, "--llm-timeout", "60"], tmp_path / "llm"
+    )
     assert _end_state(llm) == _end_state(rules)
     assert all(g["formation_rmse_m"] < 0.5 for g in llm["final"])
     kinds = {e["kind"] for e in events}

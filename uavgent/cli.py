@@ -114,8 +114,9 @@ def run(
     interp, verif, form = _llm_backends(
         llm, llm_base_url, llm_model, llm_timeout, sc.supervisor, sink, llm_formations
     )
-    mission = Mission(sc, interp, verif, events, clock=clock, latency=llm_latency, sink=sink,
-                      formation=form)
+    mission = Mission(
+        sc, interp, verif, events, clock=clock, latency=llm_latency, sink=sink, formation=form
+    )
     with Progress(
         TextColumn(f"[bold]{sc.name}[/bold]"),
         BarColumn(),

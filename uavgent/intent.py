@@ -26,6 +26,7 @@ Contents
 from __future__ import annotations
 
 import math
+from abc import abstractmethod
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Annotated, Any, Literal
@@ -238,9 +239,9 @@ class SearchRegion(BaseModel):
         return PolygonRegion(vertices=[tuple(p) for p in vertices])
 
     # -- geometry (overridden where a closed form is cheaper)
+    @abstractmethod
     def vertices_array(self) -> np.ndarray:
         """Boundary vertices, shape ``(M, 2)`` metres, in order."""
-        raise NotImplementedError
 
     def area(self) -> float:
         """Area in m^2 (> 0)."""
