@@ -2081,6 +2081,28 @@ _KNOWN_WORDS: frozenset[str] = frozenset(
 # ---------------------------------------------------------------------- backend
 
 
+def check_command_input(text: object, context: object, current: object) -> None:
+    """Validate the arguments of ``Interpreter.interpret`` (shared by every backend).
+
+    Raises
+    ------
+    IntentError
+        Not text, empty, or longer than :data:`MAX_COMMAND_CHARS`.
+    TypeError
+        ``context`` is not an :class:`InterpretContext` or ``current`` not an :class:`Intent`.
+    """
+    if not isinstance(context, InterpretContext):
+        raise TypeError(f"context must be an InterpretContext, got {type(context).__name__}")
+    if current is not None and not isinstance(current, Intent):
+        raise TypeError(f"current must be an Intent or None, got {type(current).__name__}")
+    if not isinstance(text, str):
+        raise IntentError(f"the command must be text, got {type(text).__name__}", [])
+    if not text.strip():
+        raise IntentError("empty command", [])
+    if len(text) > MAX_COMMAND_CHARS:
+        raise IntentError(f"command longer than {MAX_COMMAND_CHARS} characters", [])
+
+
 class RuleInterpreter:
     """Deterministic rule-based backend (the default); see the module docstring."""
 
@@ -2099,16 +2121,7 @@ class RuleInterpreter:
             ``context`` is not an :class:`InterpretContext` or ``current`` not an
             :class:`Intent`.
         """
-        if not isinstance(context, InterpretContext):
-            raise TypeError(f"context must be an InterpretContext, got {type(context).__name__}")
-        if current is not None and not isinstance(current, Intent):
-            raise TypeError(f"current must be an Intent or None, got {type(current).__name__}")
-        if not isinstance(text, str):
-            raise IntentError(f"the command must be text, got {type(text).__name__}", [])
-        if not text.strip():
-            raise IntentError("empty command", [])
-        if len(text) > MAX_COMMAND_CHARS:
-            raise IntentError(f"command longer than {MAX_COMMAND_CHARS} characters", [])
+        check_command_input(text, context, current)
         return _Parse(text, context, current).run()
 
 

@@ -49,7 +49,7 @@ from uavgent.formations import (
     validate_offsets,
 )
 from uavgent.intent import Intent, IntentError, InterpretContext, check_intent
-from uavgent.interpreter import MAX_COMMAND_CHARS, Interpreter, RuleInterpreter
+from uavgent.interpreter import Interpreter, RuleInterpreter, check_command_input
 from uavgent.llm.client import (
     ChatBackend,
     LLMConfig,
@@ -494,16 +494,7 @@ class LLMInterpreter(_LLMPart):
         self, text: str, context: InterpretContext, current: Intent | None = None
     ) -> Intent:
         """Ground ``text`` (see the class docstring); raises IntentError if rejected."""
-        if not isinstance(context, InterpretContext):
-            raise TypeError(f"context must be an InterpretContext, got {type(context).__name__}")
-        if current is not None and not isinstance(current, Intent):
-            raise TypeError(f"current must be an Intent or None, got {type(current).__name__}")
-        if not isinstance(text, str):
-            raise IntentError(f"the command must be text, got {type(text).__name__}", [])
-        if not text.strip():
-            raise IntentError("empty command", [])
-        if len(text) > MAX_COMMAND_CHARS:
-            raise IntentError(f"command longer than {MAX_COMMAND_CHARS} characters", [])
+        check_command_input(text, context, current)
         self.stats.count(self.role, "requests")
         skip = self._skip_reason()
         if skip:
