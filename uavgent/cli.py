@@ -110,6 +110,13 @@ def run(
     out = out or Path("runs") / sc.name
     out.mkdir(parents=True, exist_ok=True)
     events = EventLog(out / "events.jsonl")
+    if llm_formations and clock == "realtime":
+        # formation offsets are generated while planning; an LLM there would block the loop
+        err_console.print(
+            "[yellow]warning:[/yellow] --llm-formations needs --clock lockstep; "
+            "using the embedded formation generator"
+        )
+        llm_formations = False
     sink = EventSink()
     interp, verif, form = _llm_backends(
         llm, llm_base_url, llm_model, llm_timeout, sc.supervisor, sink, llm_formations
