@@ -152,3 +152,26 @@ def test_unreachable_server_warns_and_runs_on_rules(tmp_path):
     assert "cannot reach" in res.output and "rules" in res.output
     m = json.loads((tmp_path / "metrics.json").read_text())
     assert m["search"]["detected"] and m["supervision"]["interpreter"] == "rules"
+
+
+def test_unflyable_intent_is_rejected_and_previous_plan_kept():
+    """A valid intent the swarm cannot fly (search above the sensing range) is refused."""
+    from dataclasses import replace
+
+    from uavgent.mission import Mission
+    from uavgent.scenario import Command
+
+    sc = load_scenario("sar-1")
+    sc = replace(
+        sc,
+        duration=15.0,
+        commands=(
+            Command(0.0, "Search the forest for the missing person, then encircle them."),
+            Command(5.0, "Search the forest for the missing person at 40 m altitude."),
+        ),
+    )
+    r = Mission(sc).run()
+    rej = r.events.of_kind("command_rejected")
+    assert len(rej) == 1 and "sensing radius" in rej[0].data["reason"]
+    assert r.metrics["mode"] == "search" and r.metrics["search"]["waypoint_reassignments"] > 0
+    assert np.all(r.drone_positions[-1][:, 2] < 15.0)  # still searching at the old altitude

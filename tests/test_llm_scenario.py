@@ -44,3 +44,34 @@ def test_police_chase_1_with_llm_matches_rules(llama_server, tmp_path):
     sup = llm["supervision"]
     assert sup["interpreter"] == "openai" and sup["verifier"] == "openai"
     assert sup["calls"]["verify"]["n"] >= 10  # the LLM verifier ran at the checks
+
+
+def test_sar_2_realtime_llm_supervision_finishes(llama_server, tmp_path):
+    """Realtime clock: answers arrive after their measured latency; the search still ends in
+    the cube around the person, whatever the model proposed (infeasible intents fall back)."""
+    m, events = _run_sar(
+        [
+            "--llm",
+            "openai",
+            "--llm-base-url",
+            llama_server,
+            "--llm-timeout",
+            "60",
+            "--clock",
+            "realtime",
+        ],
+        tmp_path,
+    )
+    assert m["search"]["detected"]
+    assert m["final"][0]["formation"] == "cube" and m["final"][0]["formation_rmse_m"] < 0.5
+    responses = [e for e in events if e["kind"] == "llm_response"]
+    assert responses and all(e["sim_delay_s"] >= e["latency_s"] - 0.06 for e in responses)
+    assert m["supervision"]["clock"] == "realtime"
+
+
+def _run_sar(args, out):
+    res = CliRunner().invoke(app, ["run", "sar-2", "--out", str(out), "--no-snapshots", *args])
+    assert res.exit_code == 0, res.output
+    m = json.loads((out / "metrics.json").read_text())
+    events = [json.loads(x) for x in (out / "events.jsonl").read_text().splitlines()]
+    return m, events

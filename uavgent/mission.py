@@ -273,8 +273,9 @@ class Mission:
         self._drain_sink(t)
         return self._apply_intent(state, text, result, exc)
 
-    def _apply_intent(self, state: WorldState, text: str, intent, exc) -> bool:
+    def _apply_intent(self, state: WorldState, text: str, intent, exc, source=None) -> bool:
         t = state.t
+        source = source or getattr(self.interpreter, "name", "?")
         if exc is not None:
             if not isinstance(exc, IntentError):
                 exc = IntentError(f"interpreter failed: {type(exc).__name__}: {exc}")
@@ -287,16 +288,33 @@ class Mission:
             )
             return False
         self.events.record(
-            t,
-            "interpretation",
-            source=getattr(self.interpreter, "name", "?"),
-            intent=intent.model_dump(mode="json"),
+            t, "interpretation", source=source, intent=intent.model_dump(mode="json")
         )
         fresh = self.intent is None or intent.mode != self.intent.mode
+        saved = (self.intent, self.plan, self.refs, self.clusters, self.planner)
         self.intent = intent
         if fresh:
             self.clusters = ()
-        self._replan(state, reason=f"command: {text}")
+        try:
+            self._replan(state, reason=f"command: {text}")
+        except ValueError as err:
+            # a valid intent this swarm cannot fly (e.g. a search altitude above the sensing
+            # range): keep flying the previous plan, say why
+            self.intent, self.plan, self.refs, self.clusters, self.planner = saved
+            if source != "rules":
+                # an LLM's intent that cannot be flown: the embedded rules try the same words
+                self.events.record(
+                    t, "llm_fallback", role="interpret", reason=f"cannot plan the intent: {err}"
+                )
+                try:
+                    again = RuleInterpreter().interpret(text, self.context(), self.intent)
+                except IntentError as rule_err:
+                    return self._apply_intent(state, text, None, rule_err, source="rules")
+                return self._apply_intent(state, text, again, None, source="rules")
+            self.events.record(
+                t, "command_rejected", text=text, reason=f"cannot plan this intent: {err}", words=[]
+            )
+            return False
         self._awaiting = "formed" if len(self.moments) == 1 else "reformed"
         return True
 
