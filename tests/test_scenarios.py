@@ -177,3 +177,32 @@ def test_end_state_holds_across_seeds(name, seed):
     assert all(g["formation_rmse_m"] < 0.5 for g in m["final"])
     assert m["final_min_separation_m"] > 0.9 * 2.0
     assert m["theory"]["bound_violations"] == 0
+
+
+def test_incremental_operator_edits_apply_to_live_groups():
+    """'now make group 2 a V' and 'change the spacing to 3 m' edit the current intent."""
+    from dataclasses import replace
+
+    from uavgent.scenario import Command
+
+    sc = load_scenario("police-chase-1")
+    sc = replace(
+        sc,
+        commands=(
+            *sc.commands,
+            Command(75.0, "now make group 2 a V"),
+            Command(80.0, "change the spacing to 3 m"),
+        ),
+    )
+    r = Mission(sc).run()
+    final = {tuple(g["targets"]): g["formation"] for g in r.metrics["final"]}
+    assert final == {("car1",): "circle", ("car2",): "v", ("car3",): "cross"}
+    last = r.events.of_kind("interpretation")[-1].data["intent"]
+    assert last["spacing"] == 3.0 and not r.events.of_kind("command_rejected")
+    p = r.drone_positions[-1]
+    car1 = [i for i, lab in enumerate(r.labels[-1]) if lab == 0]
+    from uavgent.formations import circle_radius
+
+    centre = r.target_positions[-1, 0, :2]
+    radii = np.linalg.norm(p[car1, :2] - centre, axis=1)
+    assert np.allclose(radii, circle_radius(8, 3.0), atol=0.5)  # the new spacing is flown
