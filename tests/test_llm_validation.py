@@ -87,6 +87,27 @@ SEARCH_OUTSIDE = json.dumps(
         "search_target": "missing person",
     }
 )
+# recorded from SmolLM2-135M (in-process, greedy, repeat penalty 1.0, max_tokens 384) for
+# "Track car 2 in a circle": it repeats groups until the token limit
+SMOLLM2_LOOP = (
+    '{"mode": "track", "tracking": true, "groups": [{"targets": ["car1"], "all_targets": false,'
+    ' "formation": "circle", "drones": null}, {"targets": ["car3"], "all_targets": false,'
+    ' "formation": "square", "drones": null}, {"targets": ["car2"], "all_targets": false,'
+    ' "formation": "circle", "drones": null}, {"targets": ["car1"], "all_targets": false,'
+    ' "formation": "grid", "drones": null}, {"targets": ["car2"], "all_targets": false,'
+    ' "formation": "square", "drones": null}, {"targets": ["car3"], "all_targets": false,'
+    ' "formation": "circle", "drones": null}, {"targets": ["car'
+)
+# recorded from SmolLM2-135M (repeat penalty 1.1) for "Form a circle at 15 m altitude.":
+# JSON of the right shape, wrong in every respect (a search, invented groups and region)
+SMOLLM2_BOTH = (
+    '{"mode": "search", "tracking": false, "groups": [{"targets": ["car1"], "all_targets":'
+    ' true, "formation": "circle", "drones": null}, {"targets": ["car3"], "all_targets": false,'
+    ' "formation": "square", "drones": null}], "formation": "grid", "even_split": false,'
+    ' "spacing": 2, "altitude": 15, "search_region": {"kind": "box", "xmin": 0, "ymin": 0,'
+    ' "xmax": 24, "ymax": 36}, "search_target": "missing person", "on_detect": "circle",'
+    ' "hold_position": false}'
+)
 CSV_OK = "id,x,y,z\n" + "\n".join(
     f"{i},{x:.3f},{y:.3f},{z:.3f}" for i, (x, y, z) in enumerate(formation_offsets("line", 4, 2.0))
 )
@@ -149,7 +170,8 @@ class TestInterpreterAnswers:
         interp, chat, _ = make(VALID)
         interp.interpret("Track car 2 in a circle", CTX)
         schema = chat.calls[0][1]
-        assert schema == intent_answer_schema()
+        assert schema == intent_answer_schema(CTX)
+        assert schema["properties"]["groups"]["maxItems"] == 3
         assert "raw_text" not in schema["properties"]
 
     def test_code_fences_tolerated(self):
@@ -168,6 +190,8 @@ class TestInterpreterAnswers:
             ("", "parse"),
             (UNKNOWN_TARGET, "grounding"),
             (BAD_SHAPE, "schema"),
+            (SMOLLM2_LOOP, "parse"),
+            (SMOLLM2_BOTH, "schema"),
         ],
     )
     def test_invalid_then_reprompt_then_valid(self, bad, kind):

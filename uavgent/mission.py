@@ -245,8 +245,9 @@ class Mission:
     def _submit(self, kind: str, t: float, fn, *args, **data) -> None:
         if self._executor is None:
             self._executor = ThreadPoolExecutor(max_workers=2, thread_name_prefix="uavgent-llm")
+        wall = time.perf_counter()  # before submitting: the call may start at once
         fut = self._executor.submit(_timed, fn, *args)
-        self._pending.append(_Pending(kind, t, time.perf_counter(), fut, data))
+        self._pending.append(_Pending(kind, t, wall, fut, data))
         self.events.record(
             t,
             "llm_request",

@@ -30,6 +30,7 @@ drones not converging) is overruled: success is judged from the simulated state.
 from __future__ import annotations
 
 import copy
+import functools
 import json
 import logging
 import re
@@ -219,13 +220,8 @@ def validate_intent_answer(raw: str, text: str, context: InterpretContext) -> In
     return intent
 
 
-def intent_answer_schema() -> dict:
-    """JSON schema the LLM answers with: :class:`Intent` without ``raw_text``.
-
-    Every property is required (grammar-constrained decoders then emit every field in
-    order, which small models follow better); long ``maxLength`` / ``maxItems`` bounds are
-    dropped (they blow up llama.cpp grammars; pydantic still enforces them).
-    """
+@functools.cache
+def _base_answer_schema() -> str:
     s = copy.deepcopy(Intent.model_json_schema())
     s["properties"].pop("raw_text", None)
 
@@ -244,6 +240,23 @@ def intent_answer_schema() -> dict:
                 walk(v)
 
     walk(s)
+    return json.dumps(s)
+
+
+def intent_answer_schema(context: InterpretContext | None = None) -> dict:
+    """JSON schema the LLM answers with: :class:`Intent` without ``raw_text``.
+
+    Every property is required (grammar-constrained decoders then emit every field in
+    order, which small models follow better); long ``maxLength`` / ``maxItems`` bounds are
+    dropped (they blow up llama.cpp grammars; pydantic still enforces them). With a
+    ``context``, ``groups`` holds at most one group per target (greedy decoding of small
+    models otherwise repeats groups until ``max_tokens``). Target names are deliberately
+    NOT an enum: a command naming a target that does not exist must fail grounding (and
+    be rejected), not be forced onto a real target by the grammar.
+    """
+    s = json.loads(_base_answer_schema())
+    if context is not None:
+        s["properties"]["groups"]["maxItems"] = max(1, len(context.target_names))
     return s
 
 
@@ -501,10 +514,11 @@ class LLMInterpreter(_LLMPart):
             return self._fall_back(skip, text, context, current)
         base = self.messages(text, context, current)
         messages = base
+        schema = intent_answer_schema(context)
         attempts = int(self.config.max_retries) + 1
         reason = "no valid answer"
         for attempt in range(1, attempts + 1):
-            raw, latency, outcome, error, down = self._call(attempt, messages, self.schema)
+            raw, latency, outcome, error, down = self._call(attempt, messages, schema)
             if down is not None:
                 self._record(
                     attempt, latency, raw, outcome, error, unavailable=True, prompt=self.prompt
