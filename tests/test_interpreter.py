@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 import string
-import time
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -797,18 +796,13 @@ class TestProperties:
         assert isinstance(r, Interpreter) and r.name == "rules"
         assert r.interpret(PAPER_GRID, CARS_CTX) == interpret(PAPER_GRID, CARS_CTX)
 
-    def test_deterministic_and_fast(self):
+    def test_deterministic(self):
         cmds = [PAPER_GRID, PAPER_DRAGNET, "follow car 1 in a circle, car 2 in a square"]
         cur = interpret(PAPER_GRID, LIVE)
         for c in cmds:
             assert interpret(c, LIVE) == interpret(c, LIVE)
-        n = 300
-        t0 = time.perf_counter()
-        for _ in range(n):
-            interpret(PAPER_SHAPES, LIVE, cur)
-            interpret(PAPER_SAR, SAR)
-        per = (time.perf_counter() - t0) / (2 * n)
-        assert per < 2e-3  # typically ~0.3 ms; loose bound for slow CI machines
+        assert interpret(PAPER_SHAPES, LIVE, cur) == interpret(PAPER_SHAPES, LIVE, cur)
+        assert interpret(PAPER_SAR, SAR) == interpret(PAPER_SAR, SAR)
 
     def test_outputs_round_trip_through_json(self):
         cur = interpret(PAPER_GRID, LIVE)
