@@ -191,7 +191,7 @@ def run_commands(name: str, corpus: list[dict], args) -> dict:
     per_field: dict[str, list[bool]] = {}
     whole: list[bool] = []
     latencies: list[float] = []
-    fallbacks = llm_answered = 0
+    fallbacks = llm_answered = llm_answered_ok = 0
     should_reject = rejected_ok = false_reject = 0
     rows = []
     for item in corpus:
@@ -219,7 +219,9 @@ def run_commands(name: str, corpus: list[dict], args) -> dict:
             false_reject += intent is None
         fell = any(k == "llm_fallback" for k, _ in events)
         fallbacks += fell
-        llm_answered += any(k == "llm_call" and d["outcome"] == "ok" for k, d in events)
+        answered = any(k == "llm_call" and d["outcome"] == "ok" for k, d in events)
+        llm_answered += answered
+        llm_answered_ok += answered and ok_all
         if args.progress and len(rows) % 10 == 9:
             print(f"{name}: {len(rows) + 1}/{len(corpus)} commands", file=sys.stderr, flush=True)
         rows.append(
@@ -248,6 +250,7 @@ def run_commands(name: str, corpus: list[dict], args) -> dict:
         "timeouts": summary.get("timeouts", 0),
         "fallback_rate": round(fallbacks / n, 3) if name != "rules" else None,
         "llm_answered_rate": round(llm_answered / n, 3) if name != "rules" else None,
+        "llm_answered_accuracy": round(llm_answered_ok / llm_answered, 3) if llm_answered else None,
         "latency_p50_s": round(float(np.percentile(lat, 50)), 4),
         "latency_p95_s": round(float(np.percentile(lat, 95)), 4),
         "failures": [r for r in rows if not r["ok"]],
@@ -396,6 +399,7 @@ def print_tables(cmd: list[dict], ver: list[dict]) -> None:
         "false-rej",
         "invalid",
         "fallback",
+        "llm-answered (acc)",
         "p50 s",
         "p95 s",
     ]
@@ -411,6 +415,9 @@ def print_tables(cmd: list[dict], ver: list[dict]) -> None:
                 _fmt(r["false_rejection_rate"]),
                 _fmt(r["invalid_answer_rate"]),
                 _fmt(r["fallback_rate"]),
+                "-"
+                if r["llm_answered_rate"] is None
+                else f"{_fmt(r['llm_answered_rate'])} ({_fmt(r['llm_answered_accuracy'])})",
                 _fmt(r["latency_p50_s"]),
                 _fmt(r["latency_p95_s"]),
             ]
