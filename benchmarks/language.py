@@ -379,17 +379,7 @@ def _fmt(v) -> str:
 
 
 def print_tables(cmd: list[dict], ver: list[dict]) -> None:
-    cols = [
-        "mode",
-        "targets",
-        "formation",
-        "spacing",
-        "altitude",
-        "even_split",
-        "region",
-        "on_detect",
-        "hold_position",
-    ]
+    cols = list(FIELDS)
     print("Command interpretation (fraction correct; n per field in brackets)")
     head = [
         "backend",
