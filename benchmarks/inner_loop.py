@@ -4,7 +4,7 @@ Scenario (per size N): drones uniform in a cube whose side gives ~10 neighbours 
 ``r = 1``; world-anchored references (``anchor_weight = 1``) drawn uniformly in the same cube,
 so the swarm is in transient flight and the neighbour graph keeps changing; gain 1,
 ``dt = 0.01`` s, optional small random disturbance.  The headline columns time the package's
-own step, ``uavgent.world.InnerLoop.step`` (compiled Verlet list with an adaptive skin, eq. 5,
+own step, ``uavgent.inner.world.InnerLoop.step`` (compiled Verlet list with an adaptive skin, eq. 5,
 Gershgorin sub-stepping, immutable state), with the radius graph exact at every step.  Extra
 columns time the bare kernels:
 
@@ -111,7 +111,7 @@ def make_fast_stepper(
     redraw_every: int = 100,
     adaptive: bool = False,
 ) -> Callable[[], None]:
-    """One-step callable of the compiled path (swap this for ``uavgent.world`` later).
+    """One-step callable of the compiled path (swap this for ``uavgent.inner.world`` later).
 
     ``mode="csr"``: ``VerletList.candidates`` + ``edge_error_control_csr`` (caller-order CSR);
     ``mode="fused"``: ``VerletList.control`` (same result, cell-sorted internal list);
@@ -119,8 +119,8 @@ def make_fast_stepper(
     callable advances its own state by ``DT`` and exposes ``rebuilds()`` (Verlet rebuild count)
     and ``positions()``.
     """
-    from uavgent.kernels import edge_error_control_csr
-    from uavgent.neighbours import VerletList
+    from uavgent.inner.fast.kernels import edge_error_control_csr
+    from uavgent.inner.fast.neighbours import VerletList
 
     if mode not in ("csr", "fused"):
         raise ValueError(f"unknown mode {mode!r}")
@@ -156,15 +156,15 @@ def make_world_stepper(
     skin: float | None = None,
     redraw_every: int = 100,
 ) -> Callable[[], None]:
-    """One-step callable of the package's own step, ``uavgent.world.InnerLoop.step``.
+    """One-step callable of the package's own step, ``uavgent.inner.world.InnerLoop.step``.
 
     Same swarm, references and radius as :func:`make_fast_stepper`; everything the package
     does per step is timed: the exact radius graph (compiled Verlet list), eq. 5, the
     Gershgorin sub-step count, the disturbance and the immutable-state update.
     """
-    from uavgent.disturbance import NoDisturbance, RandomGusts
-    from uavgent.references import AnchoredReferences
-    from uavgent.world import InnerLoop, InnerLoopConfig, WorldState
+    from uavgent.inner.disturbance import NoDisturbance, RandomGusts
+    from uavgent.inner.references import AnchoredReferences
+    from uavgent.inner.world import InnerLoop, InnerLoopConfig, WorldState
 
     p0, _ = initial_state(n, seed)
     refs = _References(n, seed, redraw_every)
@@ -370,7 +370,9 @@ def print_table(rows: list[dict]) -> None:
         from rich.console import Console
         from rich.table import Table
 
-        table = Table(title="inner loop: uavgent.world.InnerLoop.step vs dense O(N^2) baseline")
+        table = Table(
+            title="inner loop: uavgent.inner.world.InnerLoop.step vs dense O(N^2) baseline"
+        )
         for name, _, _ in cols:
             table.add_column(name, justify="right")
         for r in rows:

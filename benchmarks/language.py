@@ -6,11 +6,11 @@ operator-command corpus (``benchmarks/language_corpus.jsonl``) and prints per-fi
 accuracy (mode, targets, formation, spacing, altitude, even_split, region, ...), whole
 intent accuracy, rejection correctness, LLM invalid-answer and fallback rates and latency
 p50/p95. It then measures the verifier on recorded states
-(:func:`uavgent.llm.states.verification_states`: consistent, merged, reconverged,
+(:func:`verification_states.verification_states`: consistent, merged, reconverged,
 unbalanced, distorted) against the construction labels (which the numeric RuleVerifier
 reproduces), and turns the false-alarm / miss rates into the two-state chain of the paper
 (``a = P(C->W)`` ~ false-alarm rate, ``b = P(W->C)`` ~ 1 - miss rate) to evaluate
-:func:`uavgent.theory.long_run_bound` and :func:`uavgent.theory.horizon_bound` with the
+:func:`uavgent.theory.bounds.long_run_bound` and :func:`uavgent.theory.bounds.horizon_bound` with the
 example constants printed below.
 
 Usage::
@@ -30,9 +30,9 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from verification_states import verification_states
 
 from uavgent.intent import Intent, IntentError, InterpretContext, SearchRegion
-from uavgent.interpreter import RuleInterpreter
 from uavgent.llm import (
     LLMConfig,
     LLMInterpreter,
@@ -42,9 +42,9 @@ from uavgent.llm import (
     find_smollm2,
     make_chat,
 )
-from uavgent.llm.states import verification_states
-from uavgent.supervisor import RuleVerifier, SupervisorConfig
-from uavgent.theory import horizon_bound, long_run_bound
+from uavgent.middle.supervisor import RuleVerifier, SupervisorConfig
+from uavgent.outer.interpreter import RuleInterpreter
+from uavgent.theory.bounds import horizon_bound, long_run_bound
 
 CORPUS = Path(__file__).with_name("language_corpus.jsonl")
 FIELDS = (

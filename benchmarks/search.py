@@ -10,7 +10,7 @@ import json
 
 import numpy as np
 
-from uavgent.experiments import detection_times
+from uavgent.run.experiments import detection_times
 
 
 def main() -> None:

@@ -1,4 +1,4 @@
-"""Tests for uavgent.assignment."""
+"""Tests for uavgent.middle.assignment."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 from scipy.spatial.distance import cdist
 
-from uavgent.assignment import assign_groups, assign_slots, balanced_group_sizes
+from uavgent.middle.assignment import assign_groups, assign_slots, balanced_group_sizes
 
 coord = st.floats(-100.0, 100.0, allow_nan=False, allow_infinity=False)
 

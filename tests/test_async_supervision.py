@@ -8,10 +8,10 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from uavgent.interpreter import RuleInterpreter
-from uavgent.mission import Mission
-from uavgent.scenario import load_scenario
-from uavgent.supervisor import RuleVerifier
+from uavgent.middle.supervisor import RuleVerifier
+from uavgent.outer.interpreter import RuleInterpreter
+from uavgent.run.mission import Mission
+from uavgent.run.scenario import load_scenario
 
 
 class SlowInterpreter:

@@ -9,8 +9,8 @@ import pytest
 from typer.testing import CliRunner
 
 from uavgent.cli import app
-from uavgent.events import EventLog
-from uavgent.scenario import ScenarioError, load_scenario, parse_scenario
+from uavgent.run.events import EventLog
+from uavgent.run.scenario import ScenarioError, load_scenario, parse_scenario
 
 runner = CliRunner()
 
@@ -73,8 +73,8 @@ def test_rejected_command_is_logged_and_swarm_keeps_going():
     sc = load_scenario("sar-1")
     from dataclasses import replace
 
-    from uavgent.mission import Mission
-    from uavgent.scenario import Command
+    from uavgent.run.mission import Mission
+    from uavgent.run.scenario import Command
 
     sc = replace(
         sc,
@@ -158,8 +158,8 @@ def test_unflyable_intent_is_rejected_and_previous_plan_kept():
     """A valid intent the swarm cannot fly (search above the sensing range) is refused."""
     from dataclasses import replace
 
-    from uavgent.mission import Mission
-    from uavgent.scenario import Command
+    from uavgent.run.mission import Mission
+    from uavgent.run.scenario import Command
 
     sc = load_scenario("sar-1")
     sc = replace(

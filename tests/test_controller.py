@@ -6,8 +6,8 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from uavgent.controller import local_control, saturate, swarm_control
-from uavgent.graph import anchored_laplacian, radius_graph
+from uavgent.inner.controller import local_control, saturate, swarm_control
+from uavgent.inner.graph import anchored_laplacian, radius_graph
 
 
 @settings(max_examples=30, deadline=None)

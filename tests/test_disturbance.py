@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from uavgent.disturbance import ConstantWind, NoDisturbance, RandomGusts, Sum
+from uavgent.inner.disturbance import ConstantWind, NoDisturbance, RandomGusts, Sum
 
 
 def test_gusts_bounded_deterministic_and_varying():

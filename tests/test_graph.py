@@ -8,7 +8,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from uavgent.graph import (
+from uavgent.inner.graph import (
     actuated_edge_laplacian,
     anchored_laplacian,
     connected_components,

@@ -1,4 +1,4 @@
-"""Tests for uavgent.interpreter (the deterministic Motion Descriptor backend)."""
+"""Tests for uavgent.outer.interpreter (the deterministic Motion Descriptor backend)."""
 
 from __future__ import annotations
 
@@ -18,7 +18,7 @@ from uavgent.intent import (
     PolygonRegion,
     SearchRegion,
 )
-from uavgent.interpreter import (
+from uavgent.outer.interpreter import (
     EVEN_SPLIT_WORDS,
     UNSUPPORTED_SHAPES,
     Interpreter,

@@ -1,4 +1,4 @@
-"""Tests of the compiled inner-loop kernels (uavgent.kernels) and the Verlet list.
+"""Tests of the compiled inner-loop kernels (uavgent.inner.fast.kernels) and the Verlet list.
 
 References are independent: scipy's cKDTree (pairs) and a dense numpy evaluation of the control
 law (paper eq. 5 plus the anchor term).  Comparisons of graphs are exact (sets of pairs), so a
@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from uavgent import kernels as K
-from uavgent.neighbours import VerletList
+from uavgent.inner.fast import kernels as K
+from uavgent.inner.fast.neighbours import VerletList
 
 # ----------------------------------------------------------------------------------------------
 # helpers

@@ -14,9 +14,9 @@ import urllib.request
 
 import numpy as np
 import pytest
+from verification_states import verification_states
 
 from uavgent.intent import Intent, IntentError, InterpretContext, check_intent
-from uavgent.interpreter import RuleInterpreter
 from uavgent.llm import (
     EmbeddedChat,
     LLMConfig,
@@ -27,8 +27,8 @@ from uavgent.llm import (
     OpenAIChat,
     extract_json,
 )
-from uavgent.llm.states import verification_states
-from uavgent.supervisor import RuleVerifier, SupervisorConfig
+from uavgent.middle.supervisor import RuleVerifier, SupervisorConfig
+from uavgent.outer.interpreter import RuleInterpreter
 
 pytestmark = pytest.mark.llm_server
 

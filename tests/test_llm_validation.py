@@ -13,10 +13,10 @@ import socket
 
 import numpy as np
 import pytest
+from verification_states import verification_states
 
 from uavgent.formations import formation_offsets
 from uavgent.intent import Intent, IntentError, InterpretContext, SearchRegion, check_intent
-from uavgent.interpreter import RuleInterpreter
 from uavgent.llm import (
     ChatBackend,
     EmbeddedChat,
@@ -38,8 +38,8 @@ from uavgent.llm import (
 )
 from uavgent.llm.backends import AnswerError, validate_intent_answer
 from uavgent.llm.prompts import fewshot_messages, fill, load_prompt, prompt_id
-from uavgent.llm.states import verification_states
-from uavgent.supervisor import RuleVerifier, SupervisorConfig
+from uavgent.middle.supervisor import RuleVerifier, SupervisorConfig
+from uavgent.outer.interpreter import RuleInterpreter
 
 CARS = ("car1", "car2", "car3")
 CTX = InterpretContext(

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from uavgent.references import AnchoredReferences
+from uavgent.inner.references import AnchoredReferences
 
 
 def test_world_and_centroid_anchors():

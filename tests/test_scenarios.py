@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from uavgent.intent import parse_region
-from uavgent.mission import Mission
-from uavgent.scenario import builtin_scenarios, load_scenario
+from uavgent.run.mission import Mission
+from uavgent.run.scenario import builtin_scenarios, load_scenario
 
 
 @pytest.fixture(scope="module")
@@ -183,7 +183,7 @@ def test_incremental_operator_edits_apply_to_live_groups():
     """'now make group 2 a V' and 'change the spacing to 3 m' edit the current intent."""
     from dataclasses import replace
 
-    from uavgent.scenario import Command
+    from uavgent.run.scenario import Command
 
     sc = load_scenario("police-chase-1")
     sc = replace(

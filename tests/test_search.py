@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from uavgent.intent import SearchRegion
-from uavgent.search import SearchConfig, SearchPlanner, footprint_radius
+from uavgent.middle.search import SearchConfig, SearchPlanner, footprint_radius
 
 
 def planner(strategy="coverage", p=1.0, region=None, n=4):

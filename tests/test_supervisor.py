@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from uavgent.intent import GroupSpec, Intent
-from uavgent.supervisor import (
+from uavgent.middle.supervisor import (
     Observation,
     RuleVerifier,
     SupervisorConfig,

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from uavgent.targets import TargetScript, WaypointPath
+from uavgent.inner.targets import TargetScript, WaypointPath
 
 
 def test_piecewise_linear_with_dwell_and_uturn():

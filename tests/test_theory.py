@@ -1,4 +1,4 @@
-"""Tests for :mod:`uavgent.theory` (paper §5 and the appendix).
+"""Tests for :mod:`uavgent.theory.bounds` (paper §5 and the appendix).
 
 The closed-loop checks integrate the *controller* (eq. controller, written here from the
 neighbour sums, independently of the incidence-matrix algebra in ``theory``) with RK4 on a
@@ -18,7 +18,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from uavgent import theory as th
-from uavgent.graph import (
+from uavgent.inner.graph import (
     RadiusGraph,
     anchored_laplacian,
     drone_incidence,

@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from uavgent.disturbance import ConstantWind, RandomGusts, Sum
-from uavgent.references import AnchoredReferences
-from uavgent.targets import TargetScript, WaypointPath
-from uavgent.world import DroneLimits, InnerLoop, InnerLoopConfig, WorldState
+from uavgent.inner.disturbance import ConstantWind, RandomGusts, Sum
+from uavgent.inner.references import AnchoredReferences
+from uavgent.inner.targets import TargetScript, WaypointPath
+from uavgent.inner.world import DroneLimits, InnerLoop, InnerLoopConfig, WorldState
 
 
 def grid(n_side: int, spacing: float = 2.0, z: float = 10.0) -> np.ndarray:
@@ -45,7 +45,7 @@ def test_unsubstepped_euler_would_diverge():
     refs = AnchoredReferences.world(ref)
     state = WorldState(0.0, p, np.zeros((0, 3)))
     g = loop.graph(state, refs)
-    from uavgent.controller import swarm_control
+    from uavgent.inner.controller import swarm_control
 
     for _ in range(20):
         p = p + 0.5 * swarm_control(p, ref, g)

@@ -24,7 +24,7 @@ err_console = Console(stderr=True)
 @app.command()
 def scenarios() -> None:
     """List the built-in scenarios."""
-    from uavgent.scenario import builtin_scenarios, load_scenario
+    from uavgent.run.scenario import builtin_scenarios, load_scenario
 
     table = Table(title="Built-in scenarios")
     table.add_column("name")
@@ -49,8 +49,8 @@ LLM_HELP = "interpreter/verifier backend: rules (embedded, default), embedded (S
 
 def _llm_backends(llm: str, base_url, model, timeout, supervisor, sink, formations: bool):
     """(interpreter, verifier, formation generator) for ``--llm``; rules when unreachable."""
-    from uavgent.interpreter import RuleInterpreter
-    from uavgent.supervisor import RuleVerifier
+    from uavgent.middle.supervisor import RuleVerifier
+    from uavgent.outer.interpreter import RuleInterpreter
 
     if llm == "rules":
         return RuleInterpreter(), RuleVerifier(supervisor), None
@@ -92,9 +92,9 @@ def run(
     ] = None,
 ) -> None:
     """Run a scenario and write metrics.json, events.jsonl, trajectory.npz and snapshots."""
-    from uavgent.events import EventLog
-    from uavgent.mission import EventSink, Mission
-    from uavgent.scenario import ScenarioError, load_scenario
+    from uavgent.run.events import EventLog
+    from uavgent.run.mission import EventSink, Mission
+    from uavgent.run.scenario import ScenarioError, load_scenario
 
     if llm not in ("rules", "embedded", "openai"):
         err_console.print(f"[red]error:[/red] --llm must be rules, embedded or openai, not {llm!r}")
@@ -146,7 +146,7 @@ def run(
     )
     pngs = []
     if snapshots:
-        from uavgent.plotting import save_snapshots
+        from uavgent.run.plotting import save_snapshots
 
         pngs = save_snapshots(result, out, sc.targets.names)
     _print_summary(result.metrics)
@@ -199,9 +199,9 @@ def parse(
 ) -> None:
     """Interpret a command and print the intent as JSON."""
     from uavgent.intent import IntentError, InterpretContext
-    from uavgent.mission import EventSink
-    from uavgent.scenario import ScenarioError, load_scenario
-    from uavgent.supervisor import SupervisorConfig
+    from uavgent.middle.supervisor import SupervisorConfig
+    from uavgent.run.mission import EventSink
+    from uavgent.run.scenario import ScenarioError, load_scenario
 
     if scenario is not None:
         try:

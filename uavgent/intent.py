@@ -5,7 +5,7 @@ into an intent summary with a reference type ``mode`` in {stationary, track, sea
 ``tracking``, one group per target mentioned, a formation (default ``grid``),
 ``even_split`` and ``spacing`` (default 2). This module fixes that contract as pydantic
 v2 models so that every interpreter backend -- the embedded deterministic
-:class:`uavgent.interpreter.RuleInterpreter` or an LLM constrained by
+:class:`uavgent.outer.interpreter.RuleInterpreter` or an LLM constrained by
 ``Intent.model_json_schema()`` -- produces the same validated object.
 
 Units: all lengths are metres, in the world frame (x east, y north, z up).

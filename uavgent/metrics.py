@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
-from uavgent.assignment import assign_slots
+from uavgent.middle.assignment import assign_slots
 
 __all__ = [
     "FormationError",

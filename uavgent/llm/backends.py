@@ -11,7 +11,7 @@ Every LLM answer goes through the same chain (see ``docs/llm.md``):
 4. on failure: **re-prompt** with the error (``config.max_retries`` times), except for
    limit violations, which are never re-prompted (the model would be invited to clamp an
    out-of-range request silently); then the deterministic **fallback**
-   (:class:`~uavgent.interpreter.RuleInterpreter`, :class:`~uavgent.supervisor.RuleVerifier`,
+   (:class:`~uavgent.outer.interpreter.RuleInterpreter`, :class:`~uavgent.middle.supervisor.RuleVerifier`,
    :func:`~uavgent.formations.formation_offsets`). If the rules interpreter rejects the
    command too, its :class:`~uavgent.intent.IntentError` is raised: the command is rejected.
 
@@ -50,7 +50,6 @@ from uavgent.formations import (
     validate_offsets,
 )
 from uavgent.intent import Intent, IntentError, InterpretContext, check_intent
-from uavgent.interpreter import Interpreter, RuleInterpreter, check_command_input
 from uavgent.llm.client import (
     ChatBackend,
     LLMConfig,
@@ -61,7 +60,8 @@ from uavgent.llm.client import (
 )
 from uavgent.llm.prompts import PROMPT_VERSION, fewshot_messages, fill, load_prompt, prompt_id
 from uavgent.llm.stats import CallRecord, LLMStats
-from uavgent.supervisor import Decision, Observation, Plan, RuleVerifier, SupervisorConfig
+from uavgent.middle.supervisor import Decision, Observation, Plan, RuleVerifier, SupervisorConfig
+from uavgent.outer.interpreter import Interpreter, RuleInterpreter, check_command_input
 
 __all__ = [
     "AnswerError",
@@ -431,7 +431,7 @@ class _LLMPart:
 class LLMInterpreter(_LLMPart):
     """Outer layer through an LLM (the paper's Motion Descriptor prompt).
 
-    Implements :class:`~uavgent.interpreter.Interpreter`; ``name`` is the backend
+    Implements :class:`~uavgent.outer.interpreter.Interpreter`; ``name`` is the backend
     ("openai" or "embedded"). Whatever the model answers, :meth:`interpret` returns an
     intent that passed :func:`~uavgent.intent.check_intent` -- the LLM's, or the
     fallback's -- or raises :class:`~uavgent.intent.IntentError` (command rejected).
@@ -565,7 +565,7 @@ _GROUPING = ("targets diverged", "targets reconverged", "drone groups do not mat
 
 
 def rule_decision_kind(decision: Decision) -> str:
-    """What a :class:`~uavgent.supervisor.RuleVerifier` decision found:
+    """What a :class:`~uavgent.middle.supervisor.RuleVerifier` decision found:
     ``consistent``, ``grouping``, ``balance``, ``distorted``, ``stuck`` or ``other``."""
     if not decision.correct:
         return "consistent"
@@ -588,8 +588,8 @@ VETO_KINDS: frozenset[str] = frozenset({"grouping", "balance", "distorted", "stu
 class LLMVerifier(_LLMPart):
     """Middle-layer check through an LLM (the paper's Auto-correction prompt).
 
-    Implements :class:`~uavgent.supervisor.Verifier`. The numeric ``fallback`` (a
-    :class:`~uavgent.supervisor.RuleVerifier`) runs at every check; the LLM answer must be
+    Implements :class:`~uavgent.middle.supervisor.Verifier`. The numeric ``fallback`` (a
+    :class:`~uavgent.middle.supervisor.RuleVerifier`) runs at every check; the LLM answer must be
     exactly ``{"feedback": bool, "reason": str}`` (``feedback`` true: revise). Outcomes:
 
     * no usable answer (invalid, timeout, unreachable) -- "no decision": the numeric

@@ -6,9 +6,9 @@ from dataclasses import replace
 
 import numpy as np
 
-from uavgent.mission import Mission
-from uavgent.scenario import Scenario, load_scenario
-from uavgent.targets import TargetScript, WaypointPath
+from uavgent.inner.targets import TargetScript, WaypointPath
+from uavgent.run.mission import Mission
+from uavgent.run.scenario import Scenario, load_scenario
 
 __all__ = ["detection_times"]
 

@@ -2,7 +2,7 @@
 
 A :class:`Plan` is what the supervisor enforces: drone groups (each tracking a set of
 targets, or holding a world point) with their formation templates, turned into
-:class:`~uavgent.references.AnchoredReferences`.  At each check a :class:`Verifier` compares
+:class:`~uavgent.inner.references.AnchoredReferences`.  At each check a :class:`Verifier` compares
 the swarm with the intent and answers ``consistent`` or ``correct`` with a reason; on
 ``correct`` the supervisor re-grounds on the current target estimates, re-clusters targets
 (split / merge with hysteresis and a cooldown), rebalances groups and regenerates references.
@@ -22,11 +22,11 @@ import numpy as np
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial.distance import pdist, squareform
 
-from uavgent.assignment import assign_groups, assign_slots, balanced_group_sizes
 from uavgent.formations import formation_offsets
+from uavgent.inner.references import WORLD, AnchoredReferences
 from uavgent.intent import Intent
 from uavgent.metrics import formation_error
-from uavgent.references import WORLD, AnchoredReferences
+from uavgent.middle.assignment import assign_groups, assign_slots, balanced_group_sizes
 
 OffsetsFn = Callable[[str, int, float, float], np.ndarray]
 """``offsets(shape, n, spacing, altitude) -> (n, 3)`` formation generator, metres."""

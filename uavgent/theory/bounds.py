@@ -3,7 +3,7 @@
 Conventions
 -----------
 * Positions are stacked as ``(N, d)`` arrays in metres (rows: drones, targets, virtual
-  anchors, in the order of :mod:`uavgent.graph`); edge quantities are ``(m, d)`` arrays whose
+  anchors, in the order of :mod:`uavgent.inner.graph`); edge quantities are ``(m, d)`` arrays whose
   row ``e`` belongs to incidence column ``e``.  Norms of stacked vectors are Euclidean, i.e. the
   Frobenius norm of the ``(rows, d)`` array.
 * ``lam`` is the graph eigenvalue ``λ_k`` (dimensionless, eq. lambda_k_def).  The controller
@@ -23,7 +23,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from scipy.sparse.csgraph import connected_components as _cc
 
-from uavgent.graph import RadiusGraph, drone_incidence, incidence_matrix
+from uavgent.inner.graph import RadiusGraph, drone_incidence, incidence_matrix
 
 __all__ = [
     "HorizonBound",
@@ -220,7 +220,7 @@ def lambda_k(
     ----------
     e_a : RadiusGraph or (Na, m) array / sparse matrix
         Drone-row incidence ``E_a`` (a graph is converted with
-        :func:`uavgent.graph.drone_incidence`).  Dimensionless.
+        :func:`uavgent.inner.graph.drone_incidence`).  Dimensionless.
     dense_max : int
         Matrices (or, on the sparse path, connected components) with at most this many
         rows use dense ``numpy.linalg.eigvalsh``; larger components use ARPACK
@@ -317,7 +317,7 @@ def spectral_norm(
 ) -> float:
     """Spectral norm ``||M||_2 = ||M ⊗ I_d||_2 = sqrt(λ_max(M M^T))`` (dimensionless).
 
-    A :class:`RadiusGraph` is converted with :func:`uavgent.graph.incidence_matrix` (full
+    A :class:`RadiusGraph` is converted with :func:`uavgent.inner.graph.incidence_matrix` (full
     ``E``).  Dense SVD up to ``dense_max`` rows/columns, else ARPACK on the smaller Gram matrix.
     """
     if isinstance(m, RadiusGraph):

@@ -18,11 +18,11 @@ from typing import Literal
 
 import numpy as np
 
-from uavgent.controller import saturate, swarm_control
-from uavgent.disturbance import Disturbance, NoDisturbance
-from uavgent.graph import RadiusGraph, radius_graph
-from uavgent.references import AnchoredReferences
-from uavgent.targets import TargetScript
+from uavgent.inner.controller import saturate, swarm_control
+from uavgent.inner.disturbance import Disturbance, NoDisturbance
+from uavgent.inner.graph import RadiusGraph, radius_graph
+from uavgent.inner.references import AnchoredReferences
+from uavgent.inner.targets import TargetScript
 
 __all__ = ["DroneLimits", "InnerLoop", "InnerLoopConfig", "StepInfo", "WorldState"]
 
@@ -240,7 +240,7 @@ class InnerLoop:
         """Control ``u`` (Na, d), degree and drone degree (Na,) at positions ``p``, ``q``."""
         cfg = self.config
         if self._use_numba(p.shape[0]):
-            from uavgent.neighbours import VerletList
+            from uavgent.inner.fast.neighbours import VerletList
 
             if self._verlet is None:
                 # no skin given: the skin is re-chosen at each rebuild from a cost model

@@ -14,7 +14,7 @@ Format (every key optional unless marked; units: metres, seconds, m/s)::
     centre = [0.0, 0.0, 10.0]
     spread = 15.0                        # disc radius of a scatter start, m
 
-    [inner]                              # see uavgent.world.InnerLoopConfig
+    [inner]                              # see uavgent.inner.world.InnerLoopConfig
     radius = 20.0
     gain = 1.0
     dt = 0.05
@@ -23,14 +23,14 @@ Format (every key optional unless marked; units: metres, seconds, m/s)::
     max_speed = 12.0
     altitude_band = [2.0, 60.0]
 
-    [supervisor]                         # see uavgent.supervisor.SupervisorConfig
+    [supervisor]                         # see uavgent.middle.supervisor.SupervisorConfig
     check_period = 5.0
     split_distance = 25.0
     merge_distance = 12.0
     cooldown = 8.0
     default_altitude = 10.0
 
-    [search]                             # see uavgent.search.SearchConfig
+    [search]                             # see uavgent.middle.search.SearchConfig
     sensing_radius = 15.0
     detect_probability = 1.0
 
@@ -68,12 +68,12 @@ from pathlib import Path
 
 import numpy as np
 
-from uavgent.disturbance import ConstantWind, Disturbance, NoDisturbance, RandomGusts, Sum
+from uavgent.inner.disturbance import ConstantWind, Disturbance, NoDisturbance, RandomGusts, Sum
+from uavgent.inner.targets import TargetScript, WaypointPath
+from uavgent.inner.world import DroneLimits, InnerLoopConfig
 from uavgent.intent import SearchRegion, parse_region
-from uavgent.search import SearchConfig
-from uavgent.supervisor import SupervisorConfig
-from uavgent.targets import TargetScript, WaypointPath
-from uavgent.world import DroneLimits, InnerLoopConfig
+from uavgent.middle.search import SearchConfig
+from uavgent.middle.supervisor import SupervisorConfig
 
 __all__ = ["Command", "Scenario", "ScenarioError", "builtin_scenarios", "load_scenario"]
 

@@ -17,11 +17,11 @@ from typing import Literal
 
 import numpy as np
 
-from uavgent.events import EventLog
 from uavgent.formations import formation_offsets
-from uavgent.graph import is_anchored
+from uavgent.inner.graph import is_anchored
+from uavgent.inner.references import AnchoredReferences
+from uavgent.inner.world import InnerLoop, WorldState
 from uavgent.intent import Intent, IntentError, InterpretContext
-from uavgent.interpreter import Interpreter, RuleInterpreter
 from uavgent.metrics import (
     centroid_error,
     circle_radius_error,
@@ -29,11 +29,8 @@ from uavgent.metrics import (
     min_separation,
     spacing_cv,
 )
-from uavgent.monitor import BoundMonitor
-from uavgent.references import AnchoredReferences
-from uavgent.scenario import Scenario
-from uavgent.search import SearchPlanner
-from uavgent.supervisor import (
+from uavgent.middle.search import SearchPlanner
+from uavgent.middle.supervisor import (
     Decision,
     Observation,
     Plan,
@@ -47,7 +44,10 @@ from uavgent.supervisor import (
     tracked_targets,
     world_plan,
 )
-from uavgent.world import InnerLoop, WorldState
+from uavgent.outer.interpreter import Interpreter, RuleInterpreter
+from uavgent.run.events import EventLog
+from uavgent.run.scenario import Scenario
+from uavgent.theory.monitor import BoundMonitor
 
 __all__ = ["Clock", "EventSink", "Mission", "RunResult"]
 

@@ -92,7 +92,7 @@ def save_snapshot(
 
 
 def save_snapshots(result, out_dir: str | Path, target_names: tuple[str, ...]) -> list[Path]:
-    """One PNG per key moment of a :class:`~uavgent.mission.RunResult`, plus per-target views.
+    """One PNG per key moment of a :class:`~uavgent.run.mission.RunResult`, plus per-target views.
 
     Per-target close-ups are drawn for moments after the swarm split into several groups;
     search runs show the search region in force at that moment.

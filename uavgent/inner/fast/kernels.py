@@ -19,14 +19,14 @@ Public functions
 * :func:`build_cell_candidates` -- exact, O(M) cell-list construction of the full (both
   directions) CSR list of node pairs within a cutoff distance, in the caller's node order.
 * :func:`edge_error_control_csr` -- the control law on a *candidate* CSR list (typically a
-  Verlet list with cutoff ``r + skin``, see :mod:`uavgent.neighbours`); the true radius graph is
+  Verlet list with cutoff ``r + skin``, see :mod:`uavgent.inner.fast.neighbours`); the true radius graph is
   recovered exactly by filtering every candidate with ``||p_i - p_j|| <= r``.
 * :func:`radius_edges_from_candidates` -- exact edge list of the radius graph (edges with a drone
   end point), used to assemble sparse incidence matrices at large N.
 * :func:`build_sorted_candidates`, :func:`edge_error_control_sorted`,
   :func:`build_and_control_sorted`, :func:`sorted_to_caller` -- the same on the internal
   *cell-sorted half list* (each pair stored once, nodes renumbered by cell for memory locality).
-  This is what :class:`uavgent.neighbours.VerletList` keeps; its ``control`` method is the
+  This is what :class:`uavgent.inner.fast.neighbours.VerletList` keeps; its ``control`` method is the
   fastest exact path (2-3x faster than candidates + :func:`edge_error_control_csr` at 10^5
   drones in random order, whose caller-order list and neighbour gathers miss the caches).
 
@@ -1093,7 +1093,7 @@ def radius_edges_from_candidates(
         Target positions [m] (nodes ``Na .. Na+Nb-1``).
     indptr, indices : CSR candidate list over all nodes (any superset of the radius graph whose
         drone rows are symmetric among drones, e.g. from :func:`build_cell_candidates` or
-        :class:`uavgent.neighbours.VerletList`).
+        :class:`uavgent.inner.fast.neighbours.VerletList`).
     radius : float
         Observation radius ``r`` [m]; edges use ``<= r``.
 

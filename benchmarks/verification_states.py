@@ -1,12 +1,12 @@
 """Recorded swarm states for measuring verifiers (consistent and deliberately wrong ones).
 
 :func:`verification_states` builds small, deterministic check situations with the
-supervisor's own helpers (:func:`~uavgent.supervisor.build_plan`,
-:func:`~uavgent.supervisor.world_plan`): consistent formations, and wrong ones of four
+supervisor's own helpers (:func:`~uavgent.middle.supervisor.build_plan`,
+:func:`~uavgent.middle.supervisor.world_plan`): consistent formations, and wrong ones of four
 kinds -- ``merged`` (targets separated, drones still in one group), ``reconverged``
 (targets together, drones still in separate groups), ``unbalanced`` (drones moved between
 groups) and ``distorted`` (reference shape broken). Each state is labelled by construction;
-the numeric :class:`~uavgent.supervisor.RuleVerifier` is expected to agree (checked in the
+the numeric :class:`~uavgent.middle.supervisor.RuleVerifier` is expected to agree (checked in the
 tests and the language benchmark).
 """
 
@@ -16,9 +16,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from uavgent.inner.references import AnchoredReferences
 from uavgent.intent import GroupSpec, Intent
-from uavgent.references import AnchoredReferences
-from uavgent.supervisor import Observation, Plan, SupervisorConfig, build_plan, world_plan
+from uavgent.middle.supervisor import Observation, Plan, SupervisorConfig, build_plan, world_plan
 
 __all__ = ["WRONG_KINDS", "VerificationState", "verification_states"]
 

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from uavgent.graph import RadiusGraph
+from uavgent.inner.graph import RadiusGraph
 
 __all__ = ["local_control", "saturate", "swarm_control"]
 

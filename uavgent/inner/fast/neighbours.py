@@ -4,7 +4,7 @@ The inner loop needs the exact radius graph ``||p_i - p_j|| <= r`` at every step
 Building it costs a cell-list search; :class:`VerletList` amortises that cost by building a
 *candidate* list with the larger cutoff ``r + skin`` and reusing it for as long as it provably
 still contains every pair within ``r``.  The control kernel
-(:func:`uavgent.kernels.edge_error_control_csr`) filters candidates with the true distance, so
+(:func:`uavgent.inner.fast.kernels.edge_error_control_csr`) filters candidates with the true distance, so
 the graph it uses is exact at every step.
 
 Why the reuse test is exact
@@ -31,7 +31,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from uavgent.kernels import (
+from uavgent.inner.fast.kernels import (
     SortedCandidates,
     _pad3,
     build_and_control_sorted,
@@ -239,7 +239,7 @@ class VerletList:
         Rebuilds (cell list, cutoff ``radius + skin``) only when :meth:`needs_rebuild` says
         so; otherwise returns the cached arrays.  The list is a superset of the radius-``r``
         graph of the given positions, which is all that
-        :func:`uavgent.kernels.edge_error_control_csr` needs to be exact.
+        :func:`uavgent.inner.fast.kernels.edge_error_control_csr` needs to be exact.
 
         Parameters
         ----------

@@ -15,8 +15,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from uavgent import theory
-from uavgent.graph import RadiusGraph, incidence_matrix
+from uavgent.inner.graph import RadiusGraph, incidence_matrix
+from uavgent.theory import bounds as theory
 
 __all__ = ["BoundMonitor"]
 

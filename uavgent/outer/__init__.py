@@ -1,0 +1,12 @@
+"""Outer layer: operator text -> a validated :class:`~uavgent.intent.Intent`.
+
+The embedded, deterministic :class:`RuleInterpreter` (the paper's Motion Descriptor rules)
+is the default; LLM interpreters live in :mod:`uavgent.llm` and implement the same
+:class:`Interpreter` protocol.
+"""
+
+from __future__ import annotations
+
+from uavgent.outer.interpreter import Interpreter, RuleInterpreter, check_command_input
+
+__all__ = ["Interpreter", "RuleInterpreter", "check_command_input"]
