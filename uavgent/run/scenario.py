@@ -1,87 +1,510 @@
 """Scenario files (TOML): world, drones, targets, radii, timing, disturbance, operator timeline.
 
-Format (every key optional unless marked; units: metres, seconds, m/s)::
+The file format is the pydantic model :class:`ScenarioFile` (one model per table, every key
+typed, finite and in range, unknown keys an error with the nearest valid key suggested);
+``docs/scenarios.md`` documents every key with its type, unit, range and default. A valid
+file converts into the :class:`Scenario` the rest of the code uses. Units: metres, seconds,
+m/s. Example::
 
-    name = "police-chase-1"             # required
-    description = "..."
-    seed = 0
-    duration = 150.0                     # s of simulated time
-    record_period = 0.25                 # s between trajectory frames
+    name = "police-chase-1"              # required
+    duration = 100.0                     # s of simulated time, <= MAX_DURATION
 
     [drones]
-    count = 24                           # required
-    start = "scatter"                    # "scatter" (uniform in a disc) | "base" | "grid"
-    centre = [0.0, 0.0, 10.0]
-    spread = 15.0                        # disc radius of a scatter start, m
+    count = 24                           # required, 1 <= count <= MAX_DRONES
+    start = "scatter"                    # "scatter" | "base" | "grid"
+    centre = [-85.0, 0.0, 10.0]
 
-    [inner]                              # see uavgent.inner.world.InnerLoopConfig
+    [inner]
     radius = 20.0
-    gain = 1.0
-    dt = 0.05
-    feedforward = true
-    track_gps = false
-    max_speed = 12.0
     altitude_band = [2.0, 60.0]
-
-    [supervisor]                         # see uavgent.middle.supervisor.SupervisorConfig
-    check_period = 5.0
-    split_distance = 25.0
-    merge_distance = 12.0
-    cooldown = 8.0
-    default_altitude = 10.0
-
-    [search]                             # see uavgent.middle.search.SearchConfig
-    sensing_radius = 15.0
-    detect_probability = 1.0
-
-    [disturbance]
-    wind = [0.3, 0.0, 0.0]               # constant, m/s
-    gust = 0.3                           # bound of random gusts, m/s
-    gust_time = 2.0                      # correlation time, s
-
-    [regions.forest]                     # named regions the operator may refer to
-    kind = "box"
-    xmin = 0.0
-    ymin = 0.0
-    xmax = 200.0
-    ymax = 150.0
 
     [[targets]]
     name = "car1"
-    label = "red car"
-    waypoints = [[0, 0, 0], [60, 0, 0]]
-    speed = 4.0                          # scalar or one per leg
-    dwell = 0.0                          # scalar or one per waypoint
-    start_time = 0.0
+    waypoints = [[-80.0, 0.0, 0.0], [400.0, 0.0, 0.0]]
+    speed = 4.0
 
     [[commands]]
     t = 0.0
     text = "Follow the group of cars in a grid formation."
+
+Every problem raises :class:`ScenarioError`, whose one-line message names the file, the key
+path and the problem, e.g. ``my.toml: drones.count: must be an integer >= 1 and <= 100000,
+got 2.7``. Paths count array entries from 0: ``targets[1].speed`` is the second
+``[[targets]]`` table.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import math
 import tomllib
-from dataclasses import dataclass, field, fields, replace
+import types
+import typing
+from dataclasses import dataclass, field, replace
+from enum import StrEnum
 from importlib import resources
 from pathlib import Path
+from typing import Annotated, Any, Literal, NamedTuple
 
 import numpy as np
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Field,
+    ValidationError,
+    WrapValidator,
+    model_validator,
+)
+from pydantic_core import PydanticCustomError
+from rapidfuzz import fuzz, process
 
 from uavgent.inner.disturbance import ConstantWind, Disturbance, NoDisturbance, RandomGusts, Sum
 from uavgent.inner.targets import TargetScript, WaypointPath
 from uavgent.inner.world import DroneLimits, InnerLoopConfig
-from uavgent.intent import SearchRegion, parse_region
+from uavgent.intent import AnyRegion, SearchRegion
 from uavgent.middle.search import SearchConfig
 from uavgent.middle.supervisor import SupervisorConfig
 
-__all__ = ["Command", "Scenario", "ScenarioError", "builtin_scenarios", "load_scenario"]
+__all__ = [
+    "MAX_DRONES",
+    "MAX_DURATION",
+    "RESERVED_NAMES",
+    "Command",
+    "Problem",
+    "Scenario",
+    "ScenarioError",
+    "ScenarioFile",
+    "StartKind",
+    "builtin_scenarios",
+    "load_scenario",
+    "parse_scenario",
+]
+
+# ------------------------------------------------------------------------- documented limits
+MAX_DURATION = 3600.0
+"""Longest simulated time of a scenario (s)."""
+MAX_DRONES = 100_000
+"""Most drones in a scenario."""
+MAX_TARGETS = 1_000
+MAX_WAYPOINTS = 10_000
+"""Most waypoints of one target."""
+MAX_COMMANDS = 10_000
+MAX_COORD = 1.0e5
+"""Largest ``|x|``, ``|y|``, ``|z|`` of a point, and largest distance setting (m)."""
+MAX_RANGE = 1.0e4
+"""Largest radius / spread / tolerance setting (m)."""
+MAX_ALTITUDE = 1.0e4
+"""Highest altitude (m)."""
+MAX_SPEED = 100.0
+"""Fastest drone speed limit and target speed (m/s)."""
+MAX_WIND = 50.0
+"""Largest ``|wind|`` and gust bound (m/s)."""
+MAX_GAIN = 100.0
+"""Largest controller gain ``k`` (1/s)."""
+MIN_DT = 1.0e-3
+"""Smallest simulation step (s)."""
+MAX_SUBSTEPS = 10_000_000
+MAX_RECORDED = 20_000_000
+"""Most recorded drone positions (frames x drones): about 0.6 GB of trajectory."""
+MAX_FILE_BYTES = 16 * 2**20
+"""Largest scenario file read (bytes)."""
+MAX_COMMAND_CHARS = 2000
+"""Longest command text; the rule interpreter refuses longer ones (same limit)."""
+RESERVED_NAMES = frozenset(
+    """all any both each every everyone everybody everything none nobody convoy swarm group
+    groups target targets drone drones region regions it them""".split()
+)
+"""Words a target or region may not be named: the interpreter reads them as quantifiers or
+nouns ("follow all", "each target")."""
+
+_TARGET_NAME_CHARS = "abcdefghijklmnopqrstuvwxyz0123456789_-"
+_REGION_NAME_CHARS = _TARGET_NAME_CHARS + " "
+_SCENARIO_NAME_CHARS = _TARGET_NAME_CHARS + "."
+
+
+# ------------------------------------------------------------------------- errors
+class Problem(NamedTuple):
+    """One problem of a scenario file: the key path (``drones.count``) and what is wrong."""
+
+    path: str
+    message: str
 
 
 class ScenarioError(ValueError):
-    """A scenario file that cannot be used; the message names the file and the key."""
+    """A scenario file that cannot be used; the one-line message names the file and the key.
+
+    Attributes
+    ----------
+    problems : tuple of Problem
+        Every problem found (the message shows the first three).
+    """
+
+    def __init__(self, message: str, problems: tuple[Problem, ...] = ()) -> None:
+        super().__init__(" ".join(str(message).splitlines()))
+        self.problems = problems
 
 
+class _At(ValueError):
+    """A cross-field problem raised in a validator, at ``rel`` below the validated table."""
+
+    def __init__(self, rel: tuple[str | int, ...], message: str) -> None:
+        super().__init__(message)
+        self.rel = rel
+
+
+def _explain(description: str) -> WrapValidator:
+    """Replace pydantic's message for a scalar by ``must be <description>``."""
+
+    def wrap(value: Any, handler: Any) -> Any:
+        try:
+            return handler(value)
+        except ValidationError:
+            raise PydanticCustomError(
+                "scenario_value", "must be {description}", {"description": description}
+            ) from None
+
+    return WrapValidator(wrap)
+
+
+def _num(
+    kind: type,
+    *,
+    ge: float | None = None,
+    gt: float | None = None,
+    le: float | None = None,
+    lt: float | None = None,
+    unit: str = "",
+) -> Any:
+    """A finite int/float type with bounds and a message that states them."""
+    bounds = [
+        f"{op} {v:g}" for op, v in ((">=", ge), (">", gt), ("<=", le), ("<", lt)) if v is not None
+    ]
+    what = "an integer" if kind is int else "a finite number"
+    description = " and ".join([f"{what} {bounds[0]}" if bounds else what, *bounds[1:]])
+    if unit:
+        description += f" ({unit})"
+    return Annotated[kind, Field(ge=ge, gt=gt, le=le, lt=lt), _explain(description)]
+
+
+def _vector(n: int, what: str) -> BeforeValidator:
+    """Accept a TOML array of ``n`` entries (as a tuple); anything else names the shape."""
+
+    def check(value: Any) -> Any:
+        if not isinstance(value, list | tuple) or len(value) != n:
+            raise PydanticCustomError("scenario_value", "must be {what}", {"what": what})
+        return tuple(value)
+
+    return BeforeValidator(check)
+
+
+def _one_or_many(value: Any) -> Any:
+    """A scalar or an array, as a tuple (a scalar applies to every entry)."""
+    return tuple(value) if isinstance(value, list | tuple) else (value,)
+
+
+def _name_check(chars: str, kind: str, longest: int) -> AfterValidator:
+    def check(name: str) -> str:
+        low = name.lower()
+        if not name or name != name.strip() or len(name) > longest or set(low) - set(chars):
+            raise ValueError(
+                f"a {kind} name must be 1-{longest} letters, digits, '_' or '-'"
+                + (" (spaces inside allowed)" if " " in chars else "")
+                + f", got {name!r}"
+            )
+        if kind != "scenario" and not low[0].isalpha():
+            raise ValueError(f"a {kind} name must start with a letter, got {name!r}")
+        if low in RESERVED_NAMES:
+            raise ValueError(f"{name!r} is a reserved word and cannot be a {kind} name")
+        return name
+
+    return AfterValidator(check)
+
+
+def _choice(*values: str) -> Any:
+    return Annotated[Literal[values], _explain("one of " + ", ".join(repr(v) for v in values))]
+
+
+Flag = Annotated[bool, _explain("true or false")]
+Text = Annotated[str, Field(max_length=10_000), _explain("a string of at most 10000 characters")]
+Coord = _num(float, ge=-MAX_COORD, le=MAX_COORD, unit="m")
+Point3 = Annotated[tuple[Coord, Coord, Coord], _vector(3, "a 3-D point [x, y, z] (m)")]
+Duration = _num(float, gt=0, le=MAX_DURATION, unit="s")
+TimeOfDay = _num(float, ge=0, le=MAX_DURATION, unit="s")
+Range = _num(float, gt=0, le=MAX_RANGE, unit="m")
+Distance = _num(float, gt=0, le=MAX_COORD, unit="m")
+Tolerance = _num(float, gt=0, le=100, unit="spacings")
+Altitude = _num(float, ge=0, le=MAX_ALTITUDE, unit="m")
+TargetSpeed = _num(float, gt=0, le=MAX_SPEED, unit="m/s")
+WindComponent = _num(float, ge=-MAX_WIND, le=MAX_WIND, unit="m/s")
+TargetName = Annotated[str, _explain("a string"), _name_check(_TARGET_NAME_CHARS, "target", 32)]
+RegionName = Annotated[str, _name_check(_REGION_NAME_CHARS, "region", 64)]
+ScenarioName = Annotated[
+    str, _explain("a string"), _name_check(_SCENARIO_NAME_CHARS, "scenario", 64)
+]
+
+
+def _altitude_band(band: tuple[float, float]) -> tuple[float, float]:
+    lo, hi = band
+    if not lo < hi:
+        raise ValueError(f"must be [low, high] with low < high (m), got [{lo:g}, {hi:g}]")
+    return band
+
+
+def _nonblank(text: str) -> str:
+    if not text.strip():
+        raise ValueError(f"must not be blank, got {text!r}")
+    return text
+
+
+def _default(cls: type, name: str) -> Any:
+    """The default of dataclass field ``cls.name`` (the schema never restates it)."""
+    f = next(f for f in dataclasses.fields(cls) if f.name == name)
+    return f.default
+
+
+# ------------------------------------------------------------------------- the schema
+class _Table(BaseModel):
+    """Base of every TOML table: typed (strict: no "1" for 1, no 1 for true), finite."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True, allow_inf_nan=False)
+
+
+class StartKind(StrEnum):
+    """How the drones are placed at t = 0."""
+
+    SCATTER = "scatter"
+    """Uniform in a disc of radius ``spread`` about ``centre``."""
+    BASE = "base"
+    """Parked 1 m apart on a square pad about ``centre``."""
+    GRID = "grid"
+    """A square grid of side ``spread`` about ``centre``."""
+
+
+class DronesTable(_Table):
+    """``[drones]``: how many drones and where they start."""
+
+    count: _num(int, ge=1, le=MAX_DRONES) = Field(description="Number of drones.")
+    start: Annotated[
+        StartKind, Field(strict=False), _explain("one of 'scatter', 'base', 'grid'")
+    ] = StartKind.SCATTER
+    centre: Point3 = Field((0.0, 0.0, 10.0), description="Centre of the start (m).")
+    spread: Range = Field(15.0, description="Disc radius (scatter) / grid side (grid) (m).")
+
+
+class InnerTable(_Table):
+    """``[inner]``: the inner loop (:class:`uavgent.inner.world.InnerLoopConfig`)."""
+
+    radius: Range = _default(InnerLoopConfig, "radius")
+    gain: _num(float, gt=0, le=MAX_GAIN, unit="1/s") = _default(InnerLoopConfig, "gain")
+    dt: _num(float, ge=MIN_DT, le=MAX_DURATION, unit="s") = _default(InnerLoopConfig, "dt")
+    feedforward: Flag = _default(InnerLoopConfig, "feedforward")
+    track_gps: Flag = _default(InnerLoopConfig, "track_gps")
+    backend: _choice("auto", "numpy", "numba") = _default(InnerLoopConfig, "backend")
+    skin: Range | None = _default(InnerLoopConfig, "skin")
+    stability: _num(float, gt=0, lt=2) = _default(InnerLoopConfig, "stability")
+    max_substeps: _num(int, ge=1, le=MAX_SUBSTEPS) = _default(InnerLoopConfig, "max_substeps")
+    max_speed: TargetSpeed | None = _default(DroneLimits, "max_speed")
+    altitude_band: (
+        Annotated[
+            tuple[Altitude, Altitude],
+            _vector(2, "[low, high] altitudes (m)"),
+            AfterValidator(_altitude_band),
+        ]
+        | None
+    ) = _default(DroneLimits, "altitude_band")
+
+
+class SupervisorTable(_Table):
+    """``[supervisor]``: :class:`uavgent.middle.supervisor.SupervisorConfig`."""
+
+    check_period: Duration = _default(SupervisorConfig, "check_period")
+    split_distance: Distance = _default(SupervisorConfig, "split_distance")
+    merge_distance: Distance = _default(SupervisorConfig, "merge_distance")
+    cooldown: TimeOfDay = _default(SupervisorConfig, "cooldown")
+    formation_tolerance: Tolerance = _default(SupervisorConfig, "formation_tolerance")
+    stuck_tolerance: Tolerance = _default(SupervisorConfig, "stuck_tolerance")
+    default_altitude: Altitude = _default(SupervisorConfig, "default_altitude")
+
+    @model_validator(mode="after")
+    def _merge_below_split(self) -> SupervisorTable:
+        if not self.merge_distance < self.split_distance:
+            raise _At(
+                ("merge_distance",),
+                f"must be < split_distance ({self.split_distance:g} m), "
+                f"got {self.merge_distance:g}",
+            )
+        return self
+
+
+class SearchTable(_Table):
+    """``[search]``: :class:`uavgent.middle.search.SearchConfig`."""
+
+    sensing_radius: Range = _default(SearchConfig, "sensing_radius")
+    detect_probability: _num(float, gt=0, le=1) = _default(SearchConfig, "detect_probability")
+    scan_period: Duration = _default(SearchConfig, "scan_period")
+    arrival_tolerance: Range = _default(SearchConfig, "arrival_tolerance")
+    strategy: _choice("coverage", "random") = _default(SearchConfig, "strategy")
+    expansion_factor: _num(float, gt=1, le=10) = _default(SearchConfig, "expansion_factor")
+    max_expansions: _num(int, ge=0, le=100) = _default(SearchConfig, "max_expansions")
+
+
+class DisturbanceTable(_Table):
+    """``[disturbance]``: constant wind plus bounded random gusts."""
+
+    wind: (
+        Annotated[
+            tuple[WindComponent, WindComponent, WindComponent],
+            _vector(3, "a 3-D wind velocity [x, y, z] (m/s)"),
+        ]
+        | None
+    ) = None
+    gust: _num(float, ge=0, le=MAX_WIND, unit="m/s") = 0.0
+    gust_time: Duration = 2.0
+
+    @model_validator(mode="after")
+    def _wind_bounded(self) -> DisturbanceTable:
+        if self.wind is not None and math.hypot(*self.wind) > MAX_WIND:
+            raise _At(
+                ("wind",),
+                f"|wind| must be <= {MAX_WIND:g} m/s, got {math.hypot(*self.wind):g}",
+            )
+        return self
+
+    @property
+    def bound(self) -> float:
+        """Largest disturbance speed ``|wind| + gust`` (m/s)."""
+        return (math.hypot(*self.wind) if self.wind is not None else 0.0) + self.gust
+
+
+class TargetTable(_Table):
+    """``[[targets]]``: one scripted target moving along waypoints."""
+
+    name: TargetName | None = Field(None, description="Identifier; default target<k+1>.")
+    label: Annotated[str, Field(max_length=200), _explain("a string of <= 200 characters")] = ""
+    waypoints: Annotated[list[Point3], Field(min_length=1, max_length=MAX_WAYPOINTS)]
+    speed: Annotated[tuple[TargetSpeed, ...], BeforeValidator(_one_or_many)] = (1.0,)
+    dwell: Annotated[tuple[TimeOfDay, ...], BeforeValidator(_one_or_many)] = (0.0,)
+    start_time: TimeOfDay = 0.0
+
+    @model_validator(mode="after")
+    def _lengths(self) -> TargetTable:
+        k = len(self.waypoints)
+        if len(self.speed) not in (1, k - 1):
+            raise _At(("speed",), f"needs 1 speed or one per leg ({k - 1}), got {len(self.speed)}")
+        if len(self.dwell) not in (1, k):
+            raise _At(
+                ("dwell",), f"needs 1 dwell time or one per waypoint ({k}), got {len(self.dwell)}"
+            )
+        return self
+
+
+class CommandTable(_Table):
+    """``[[commands]]``: an operator command typed at sim time ``t``."""
+
+    t: TimeOfDay
+    text: Annotated[
+        str,
+        Field(min_length=1, max_length=MAX_COMMAND_CHARS),
+        _explain(f"a non-empty string of at most {MAX_COMMAND_CHARS} characters"),
+        AfterValidator(_nonblank),
+    ]
+
+
+class ScenarioFile(_Table):
+    """A whole scenario file (the top-level TOML table)."""
+
+    name: ScenarioName
+    description: Text = ""
+    seed: _num(int, ge=0) = 0
+    duration: Duration = 60.0
+    record_period: Duration = 0.25
+    drones: DronesTable
+    inner: InnerTable = InnerTable()
+    supervisor: SupervisorTable = SupervisorTable()
+    search: SearchTable = SearchTable()
+    disturbance: DisturbanceTable = DisturbanceTable()
+    regions: dict[RegionName, AnyRegion] = Field(default_factory=dict)
+    targets: Annotated[list[TargetTable], Field(max_length=MAX_TARGETS)] = Field(
+        default_factory=list
+    )
+    commands: Annotated[list[CommandTable], Field(max_length=MAX_COMMANDS)] = Field(
+        default_factory=list
+    )
+
+    @property
+    def target_names(self) -> tuple[str, ...]:
+        """Name of every target (``target<k+1>`` where the file gives none)."""
+        return tuple(t.name or f"target{k + 1}" for k, t in enumerate(self.targets))
+
+    @model_validator(mode="after")
+    def _consistent(self) -> ScenarioFile:
+        inner, sup = self.inner, self.supervisor
+        if inner.dt > sup.check_period:
+            raise _At(
+                ("inner", "dt"),
+                f"must be <= supervisor.check_period ({sup.check_period:g} s), got {inner.dt:g}",
+            )
+        for key in ("record_period", "duration"):
+            if getattr(self, key) < inner.dt:
+                raise _At(
+                    (key,), f"must be >= inner.dt ({inner.dt:g} s), got {getattr(self, key):g}"
+                )
+        seen: dict[float, int] = {}
+        for i, c in enumerate(self.commands):
+            if c.t > self.duration:
+                raise _At(
+                    ("commands", i, "t"),
+                    f"must be within [0, duration = {self.duration:g}] s, got {c.t:g}",
+                )
+            if c.t in seen:
+                raise _At(
+                    ("commands", i, "t"),
+                    f"duplicate time {c.t:g} s (also commands[{seen[c.t]}])",
+                )
+            seen[c.t] = i
+        owners: dict[str, int] = {}
+        for i, name in enumerate(self.target_names):
+            key = name.lower()
+            if key in owners:
+                raise _At(
+                    ("targets", i, "name"),
+                    f"duplicate target name {name!r} (also targets[{owners[key]}]; "
+                    "names are case-insensitive)",
+                )
+            if key in {r.lower() for r in self.regions}:
+                raise _At(("targets", i, "name"), f"{name!r} is also the name of a region")
+            owners[key] = i
+        if inner.max_speed is not None and self.disturbance.bound >= inner.max_speed:
+            raise _At(
+                ("disturbance",),
+                f"|wind| + gust = {self.disturbance.bound:g} m/s must be below "
+                f"inner.max_speed ({inner.max_speed:g} m/s), or the drones cannot hold station",
+            )
+        # eq. 5 is sub-stepped in ceil(k dt λ̄ / stability) steps, λ̄ <= 2 Na + Nb + 1
+        lam = 2 * self.drones.count + len(self.targets) + 1
+        worst = math.ceil(inner.gain * inner.dt * lam / inner.stability)
+        if worst > inner.max_substeps:
+            raise _At(
+                ("inner", "gain"),
+                f"gain {inner.gain:g} 1/s with dt {inner.dt:g} s may need {worst} sub-steps per "
+                f"step with {self.drones.count} drones (max_substeps {inner.max_substeps}); "
+                "lower gain or dt",
+            )
+        frames = (math.floor(self.duration / max(self.record_period, inner.dt)) + 2) * (
+            self.drones.count
+        )
+        if frames > MAX_RECORDED:
+            raise _At(
+                ("record_period",),
+                f"{self.record_period:g} s records {frames} drone positions over "
+                f"{self.duration:g} s (limit {MAX_RECORDED}); raise record_period",
+            )
+        return self
+
+
+# ------------------------------------------------------------------------- the Scenario
 @dataclass(frozen=True)
 class Command:
     """An operator command typed at sim time ``t`` (s)."""
@@ -119,135 +542,251 @@ class Scenario:
         return replace(self, seed=int(seed))
 
 
-def _section(data: dict, key: str, cls, src: str, rename: dict | None = None) -> object:
-    raw = dict(data.get(key, {}))
-    rename = rename or {}
-    allowed = {f.name for f in fields(cls)} | set(rename)
-    unknown = sorted(set(raw) - allowed)
-    if unknown:
-        raise ScenarioError(
-            f"{src}: unknown key(s) {unknown} in [{key}]; allowed: {sorted(allowed)}"
-        )
-    kwargs = {rename.get(k, k): v for k, v in raw.items()}
-    try:
-        return cls(**kwargs)
-    except (TypeError, ValueError) as exc:
-        raise ScenarioError(f"{src}: [{key}] {exc}") from exc
-
-
-def drone_start_positions(spec: dict, seed: int, src: str) -> np.ndarray:
+def drone_start_positions(drones: DronesTable, seed: int) -> np.ndarray:
     """(Na, 3) start positions from the ``[drones]`` table, metres."""
-    try:
-        n = int(spec["count"])
-    except KeyError as exc:
-        raise ScenarioError(f"{src}: [drones] needs count") from exc
-    if n < 1:
-        raise ScenarioError(f"{src}: [drones] count must be >= 1, got {n}")
-    start = spec.get("start", "scatter")
-    centre = np.asarray(spec.get("centre", [0.0, 0.0, 10.0]), dtype=float)
-    spread = float(spec.get("spread", 15.0))
-    rng = np.random.default_rng([seed, 7])
-    if start == "scatter":
+    n = drones.count
+    centre = np.asarray(drones.centre, dtype=float)
+    spread = drones.spread
+    if drones.start is StartKind.SCATTER:
+        rng = np.random.default_rng([seed, 7])
         r = spread * np.sqrt(rng.random(n))
         a = rng.uniform(0, 2 * np.pi, n)
         z = rng.uniform(-0.3 * spread, 0.3 * spread, n) * 0.2
         pts = centre + np.column_stack([r * np.cos(a), r * np.sin(a), z])
-    elif start == "base":
-        # parked on a small pad around the base point, 1 m apart
-        k = int(np.ceil(np.sqrt(n)))
-        i = np.arange(n)
-        pts = centre + np.column_stack([(i % k) - (k - 1) / 2, (i // k) - (k - 1) / 2, 0 * i])
-    elif start == "grid":
-        k = int(np.ceil(np.sqrt(n)))
-        i = np.arange(n)
-        pts = centre + spread / max(k - 1, 1) * np.column_stack(
-            [(i % k) - (k - 1) / 2, (i // k) - (k - 1) / 2, 0 * i]
-        )
     else:
-        raise ScenarioError(f"{src}: [drones] start must be scatter, base or grid, got {start!r}")
+        k = int(np.ceil(np.sqrt(n)))
+        i = np.arange(n)
+        pad = np.column_stack([(i % k) - (k - 1) / 2, (i // k) - (k - 1) / 2, 0 * i])
+        # base: parked on a small pad around the base point, 1 m apart
+        pts = centre + (pad if drones.start is StartKind.BASE else spread / max(k - 1, 1) * pad)
     return pts.astype(float)
 
 
-def _disturbance(spec: dict, seed: int, src: str) -> Disturbance:
+def _disturbance(spec: DisturbanceTable, seed: int) -> Disturbance:
     parts: list[Disturbance] = []
-    unknown = sorted(set(spec) - {"wind", "gust", "gust_time"})
-    if unknown:
-        raise ScenarioError(f"{src}: unknown key(s) {unknown} in [disturbance]")
-    try:
-        if "wind" in spec:
-            parts.append(ConstantWind(tuple(float(v) for v in spec["wind"])))
-        if float(spec.get("gust", 0.0)) > 0:
-            parts.append(RandomGusts(float(spec["gust"]), float(spec.get("gust_time", 2.0)), seed))
-    except ValueError as exc:
-        raise ScenarioError(f"{src}: [disturbance] {exc}") from exc
+    if spec.wind is not None:
+        parts.append(ConstantWind(spec.wind))
+    if spec.gust > 0:
+        parts.append(RandomGusts(spec.gust, spec.gust_time, seed))
     if not parts:
         return NoDisturbance()
     return parts[0] if len(parts) == 1 else Sum(tuple(parts))
 
 
-def parse_scenario(data: dict, src: str = "<scenario>") -> Scenario:
-    """Validate a scenario dictionary (as read from TOML)."""
-    if "name" not in data:
-        raise ScenarioError(f"{src}: missing name")
-    seed = int(data.get("seed", 0))
-    inner_raw = dict(data.get("inner", {}))
-    limits = DroneLimits(
-        max_speed=inner_raw.pop("max_speed", None),
-        altitude_band=tuple(inner_raw.pop("altitude_band"))
-        if "altitude_band" in inner_raw
-        else None,
+def to_scenario(spec: ScenarioFile) -> Scenario:
+    """The :class:`Scenario` of a validated file."""
+    inner = InnerLoopConfig(
+        radius=spec.inner.radius,
+        gain=spec.inner.gain,
+        dt=spec.inner.dt,
+        limits=DroneLimits(max_speed=spec.inner.max_speed, altitude_band=spec.inner.altitude_band),
+        backend=spec.inner.backend,
+        skin=spec.inner.skin,
+        stability=spec.inner.stability,
+        track_gps=spec.inner.track_gps,
+        feedforward=spec.inner.feedforward,
+        max_substeps=spec.inner.max_substeps,
     )
-    inner = replace(_section({"inner": inner_raw}, "inner", InnerLoopConfig, src), limits=limits)
-    supervisor = _section(data, "supervisor", SupervisorConfig, src)
-    search = _section(data, "search", SearchConfig, src)
-    paths = []
-    labels = {}
-    for k, t in enumerate(data.get("targets", [])):
-        try:
-            p = WaypointPath.create(
-                t["waypoints"],
-                t.get("speed", 1.0),
-                t.get("dwell", 0.0),
-                t.get("start_time", 0.0),
-                t.get("name", f"target{k + 1}"),
-                t.get("label", ""),
-            )
-        except (KeyError, ValueError) as exc:
-            raise ScenarioError(f"{src}: target {k + 1}: {exc}") from exc
-        paths.append(p)
-        if p.label:
-            labels[p.name] = p.label
-    regions = {}
-    for name, spec in data.get("regions", {}).items():
-        try:
-            regions[name] = parse_region(spec)
-        except ValueError as exc:
-            raise ScenarioError(f"{src}: region {name!r}: {exc}") from exc
-    cmds = []
-    for c in data.get("commands", []):
-        if "t" not in c or "text" not in c:
-            raise ScenarioError(f"{src}: every [[commands]] entry needs t and text")
-        cmds.append(Command(float(c["t"]), str(c["text"])))
-    cmds.sort(key=lambda c: c.t)
-    duration = float(data.get("duration", 60.0))
-    if not duration > 0:
-        raise ScenarioError(f"{src}: duration must be > 0 s")
+    paths = tuple(
+        WaypointPath.create(
+            t.waypoints,
+            t.speed[0] if len(t.speed) == 1 else t.speed,
+            t.dwell[0] if len(t.dwell) == 1 else t.dwell,
+            t.start_time,
+            name,
+            t.label,
+        )
+        for t, name in zip(spec.targets, spec.target_names, strict=True)
+    )
     return Scenario(
-        name=str(data["name"]),
-        description=str(data.get("description", "")),
-        seed=seed,
-        duration=duration,
-        record_period=float(data.get("record_period", 0.25)),
-        drone_start=drone_start_positions(data.get("drones", {}), seed, src),
-        targets=TargetScript(tuple(paths)),
+        name=spec.name,
+        description=spec.description,
+        seed=spec.seed,
+        duration=spec.duration,
+        record_period=spec.record_period,
+        drone_start=drone_start_positions(spec.drones, spec.seed),
+        targets=TargetScript(paths),
         inner=inner,
-        supervisor=supervisor,
-        search=search,
-        disturbance=_disturbance(data.get("disturbance", {}), seed, src),
-        regions=regions,
-        commands=tuple(cmds),
-        target_labels=labels,
+        supervisor=SupervisorConfig(**spec.supervisor.model_dump()),
+        search=SearchConfig(**spec.search.model_dump()),
+        disturbance=_disturbance(spec.disturbance, spec.seed),
+        regions=dict(spec.regions),
+        commands=tuple(sorted((Command(c.t, c.text) for c in spec.commands), key=lambda c: c.t)),
+        target_labels={p.name: p.label for p in paths if p.label},
     )
+
+
+# ------------------------------------------------------------------------- error messages
+_PLAIN = {
+    "missing": "required key missing",
+    "int_type": "must be an integer",
+    "int_parsing": "must be an integer",
+    "int_from_float": "must be an integer",
+    "float_type": "must be a finite number",
+    "float_parsing": "must be a finite number",
+    "finite_number": "must be a finite number",
+    "bool_type": "must be true or false",
+    "bool_parsing": "must be true or false",
+    "string_type": "must be a string",
+    "model_type": "must be a table",
+    "model_attributes_type": "must be a table",
+    "dict_type": "must be a table",
+    "list_type": "must be an array",
+    "tuple_type": "must be an array",
+}
+
+
+def _peel(tp: Any) -> Any:
+    """``tp`` without ``Annotated[...]`` and ``| None``."""
+    while True:
+        origin = typing.get_origin(tp)
+        if origin is Annotated:
+            tp = typing.get_args(tp)[0]
+        elif origin in (typing.Union, types.UnionType):
+            args = [a for a in typing.get_args(tp) if a is not type(None)]
+            if len(args) != 1:
+                return tp
+            tp = args[0]
+        else:
+            return tp
+
+
+def _child(tp: Any, key: str | int) -> Any:
+    """The type found at ``key`` below the type ``tp`` (None when unknown)."""
+    tp = _peel(tp)
+    if isinstance(tp, type) and issubclass(tp, BaseModel):
+        f = tp.model_fields.get(key) if isinstance(key, str) else None
+        return None if f is None else f.annotation
+    origin = typing.get_origin(tp)
+    if origin in (list, tuple):
+        return typing.get_args(tp)[0]
+    if origin is dict:
+        return typing.get_args(tp)[1]
+    if origin in (typing.Union, types.UnionType):  # a discriminated union: key is the tag
+        for member in map(_peel, typing.get_args(tp)):
+            kind = getattr(member, "model_fields", {}).get("kind")
+            if kind is not None and kind.default == key:
+                return member
+    return None
+
+
+def _keys_at(loc: tuple[str | int, ...]) -> list[str]:
+    """Valid keys of the table at ``loc`` (empty when it is not a table)."""
+    tp: Any = ScenarioFile
+    for key in loc:
+        tp = _child(tp, key)
+    tp = _peel(tp)
+    return list(tp.model_fields) if isinstance(tp, type) and issubclass(tp, BaseModel) else []
+
+
+def _path(
+    data: Any, loc: tuple[str | int, ...], missing: bool | Literal["all"] = False
+) -> tuple[tuple[str | int, ...], str]:
+    """(the loc in the file, printed): the keys of ``loc`` present in ``data`` (pydantic adds
+    union tags, ``[key]`` marks and indices of a scalar taken as an array), and the last one
+    if it is ``missing`` (every one: ``"all"``)."""
+    kept: list[str | int] = []
+    cur = data
+    for n, key in enumerate(loc):
+        if isinstance(cur, dict) and key in cur:
+            cur = cur[key]
+        elif isinstance(cur, list) and isinstance(key, int) and 0 <= key < len(cur):
+            cur = cur[key]
+        elif missing == "all" or (missing and n == len(loc) - 1):
+            cur = None
+        else:
+            continue
+        kept.append(key)
+    text = ""
+    for key in kept:
+        if isinstance(key, int):
+            text += f"[{key}]"
+        else:
+            bare = key and all(ch.isalnum() or ch in "_-" for ch in key)
+            text += ("." if text else "") + (key if bare else f'"{key}"')
+    return tuple(kept), text
+
+
+def _show(value: Any) -> str:
+    if isinstance(value, dict):
+        return "a table"
+    if isinstance(value, list) and value and all(isinstance(v, dict) for v in value):
+        return "an array of tables"
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def _problem(data: dict, err: dict) -> Problem:
+    loc = tuple(err["loc"])
+    kind = err["type"]
+    cause = (err.get("ctx") or {}).get("error")
+    if isinstance(cause, _At):
+        _, path = _path(data, loc + cause.rel, missing="all")
+        return Problem(path or "(top level)", str(cause))
+    if kind in ("union_tag_invalid", "union_tag_not_found"):
+        ctx = err.get("ctx") or {}
+        _, path = _path(data, (*loc, ctx.get("discriminator", "kind").strip("'")), missing=True)
+        tags = ctx.get("expected_tags", "")
+        if kind == "union_tag_not_found":
+            return Problem(path, f"required key missing (one of {tags})")
+        return Problem(path, f"must be one of {tags}, got {ctx.get('tag')!r}")
+    kept, path = _path(data, loc, missing=kind == "missing")
+    path = path or "(top level)"
+    got = f", got {_show(err['input'])}"
+    if kind == "extra_forbidden":
+        key = str(kept[-1]) if kept else ""
+        valid = _keys_at(tuple(k for k in loc[:-1]))
+        what = "unknown table" if isinstance(err["input"], dict | list) else "unknown key"
+        near = process.extractOne(key, valid, scorer=fuzz.ratio, score_cutoff=60)
+        if near is not None:
+            return Problem(path, f"{what}; did you mean {near[0]!r}?")
+        return Problem(path, f"{what}; valid keys: {', '.join(valid)}")
+    if kind == "missing":
+        table = _keys_at(loc)
+        return Problem(path, "required table missing" if table else "required key missing")
+    if kind == "value_error":  # from a validator here or in a region: says what it got
+        return Problem(path, err["msg"].removeprefix("Value error, "))
+    if kind == "scenario_value":
+        return Problem(path, err["msg"] + got)
+    if kind in ("too_short", "too_long"):
+        ctx = err.get("ctx") or {}
+        lo, n = ctx.get("min_length"), ctx.get("actual_length")
+        hi = ctx.get("max_length")
+        need = lo if kind == "too_short" else hi
+        word = "entry" if need == 1 else "entries"
+        least = "at least" if kind == "too_short" else "at most"
+        return Problem(path, f"must have {least} {need} {word}, got {n}")
+    if kind in ("literal_error", "enum"):
+        return Problem(path, f"must be one of {err['ctx']['expected']}{got}")
+    if kind in _PLAIN:
+        return Problem(path, _PLAIN[kind] + ("" if kind.startswith("missing") else got))
+    return Problem(path, err["msg"][:1].lower() + err["msg"][1:] + got)
+
+
+def _error(src: str, problems: list[Problem]) -> ScenarioError:
+    shown = "; ".join(f"{p.path}: {p.message}" for p in problems[:3])
+    more = f" (+{len(problems) - 3} more)" if len(problems) > 3 else ""
+    return ScenarioError(f"{src}: {shown}{more}", tuple(problems))
+
+
+# ------------------------------------------------------------------------- loading
+def parse_scenario(data: dict, src: str = "<scenario>") -> Scenario:
+    """Validate a scenario dictionary (as read from TOML) and build the :class:`Scenario`.
+
+    Raises
+    ------
+    ScenarioError
+        One line naming ``src``, the key path and the problem (``problems`` has them all).
+    """
+    try:
+        spec = ScenarioFile.model_validate(data)
+    except ValidationError as exc:
+        errs = sorted(exc.errors(), key=lambda e: e["type"] != "extra_forbidden")
+        raise _error(src, [_problem(data, e) for e in errs]) from None
+    try:
+        return to_scenario(spec)
+    except (TypeError, ValueError) as exc:  # the schema should have caught it: still one line
+        raise _error(src, [Problem("(scenario)", str(exc))]) from exc
 
 
 def builtin_scenarios() -> dict[str, Path]:
@@ -256,8 +795,41 @@ def builtin_scenarios() -> dict[str, Path]:
     return {Path(str(p)).stem: Path(str(p)) for p in root.iterdir() if str(p).endswith(".toml")}
 
 
+def _read(path: Path) -> dict:
+    """The TOML table of ``path``; every problem as a :class:`ScenarioError`."""
+    if path.is_dir():
+        raise ScenarioError(f"{path}: is a directory, not a scenario file")
+    if not path.is_file():
+        raise ScenarioError(f"{path}: not a regular file")
+    try:
+        if path.stat().st_size > MAX_FILE_BYTES:
+            raise ScenarioError(f"{path}: larger than {MAX_FILE_BYTES // 2**20} MiB")
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise ScenarioError(f"{path}: cannot read: {exc.strerror or exc}") from exc
+    try:
+        text = raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise ScenarioError(
+            f"{path}: not UTF-8 text (byte 0x{raw[exc.start]:02x} at offset {exc.start}); "
+            "save the file as UTF-8"
+        ) from exc
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ScenarioError(f"{path}: invalid TOML: {exc}") from exc
+    except RecursionError as exc:
+        raise ScenarioError(f"{path}: invalid TOML: arrays or tables nested too deeply") from exc
+
+
 def load_scenario(name_or_path: str | Path, seed: int | None = None) -> Scenario:
-    """Load a built-in scenario by name or a TOML file by path; ``seed`` overrides the file's."""
+    """Load a built-in scenario by name or a TOML file by path; ``seed`` overrides the file's.
+
+    Raises
+    ------
+    ScenarioError
+        A missing/unreadable/undecodable file, invalid TOML or an invalid scenario.
+    """
     builtin = builtin_scenarios()
     path = Path(name_or_path)
     if str(name_or_path) in builtin:
@@ -267,10 +839,7 @@ def load_scenario(name_or_path: str | Path, seed: int | None = None) -> Scenario
             f"no scenario {str(name_or_path)!r}: not a file, and the built-in ones are "
             f"{', '.join(sorted(builtin))}"
         )
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except tomllib.TOMLDecodeError as exc:
-        raise ScenarioError(f"{path}: invalid TOML: {exc}") from exc
+    data = _read(path)
     if seed is not None:
-        data["seed"] = int(seed)
+        data["seed"] = seed
     return parse_scenario(data, str(path))
