@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import json
+import tempfile
 from pathlib import Path
 from typing import Annotated
 
 import numpy as np
 import typer
 from rich.console import Console
+from rich.markup import escape
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
@@ -19,6 +21,26 @@ app = typer.Typer(
 )
 console = Console()
 err_console = Console(stderr=True)
+
+
+def _print_error(message: str) -> None:
+    """``error: message`` as one line on stderr, printed literally (no markup, emoji, wrap)."""
+    err_console.print(
+        "[red]error:[/red] " + escape(message), soft_wrap=True, emoji=False, highlight=False
+    )
+
+
+def _out_problem(out: Path) -> str | None:
+    """Why results cannot be written to the directory ``out`` (created if need be), or None."""
+    if out.exists() and not out.is_dir():
+        return f"--out {out}: exists and is not a directory"
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=out):
+            pass
+    except OSError as exc:
+        return f"--out {out}: cannot write there ({exc.strerror or exc})"
+    return None
 
 
 @app.command()
@@ -105,10 +127,13 @@ def run(
     try:
         sc = load_scenario(scenario, seed=seed)
     except ScenarioError as exc:
-        err_console.print(f"[red]error:[/red] {exc}")
+        _print_error(str(exc))
         raise typer.Exit(2) from exc
     out = out or Path("runs") / sc.name
-    out.mkdir(parents=True, exist_ok=True)
+    problem = _out_problem(out)
+    if problem is not None:
+        _print_error(problem)
+        raise typer.Exit(2)
     events = EventLog(out / "events.jsonl")
     if llm_formations and clock == "realtime":
         # formation offsets are generated while planning; an LLM there would block the loop
@@ -207,7 +232,7 @@ def parse(
         try:
             sc = load_scenario(scenario)
         except ScenarioError as exc:
-            err_console.print(f"[red]error:[/red] {exc}")
+            _print_error(str(exc))
             raise typer.Exit(2) from exc
         ctx = InterpretContext(
             target_names=sc.targets.names,

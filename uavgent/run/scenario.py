@@ -43,6 +43,7 @@ import typing
 from dataclasses import dataclass, field, replace
 from enum import StrEnum
 from importlib import resources
+from numbers import Integral
 from pathlib import Path
 from typing import Annotated, Any, Literal, NamedTuple
 
@@ -839,7 +840,9 @@ def load_scenario(name_or_path: str | Path, seed: int | None = None) -> Scenario
             f"no scenario {str(name_or_path)!r}: not a file, and the built-in ones are "
             f"{', '.join(sorted(builtin))}"
         )
+    if seed is not None and (isinstance(seed, bool) or not isinstance(seed, Integral) or seed < 0):
+        raise ScenarioError(f"the seed override must be an integer >= 0, got {seed!r}")
     data = _read(path)
     if seed is not None:
-        data["seed"] = seed
+        data["seed"] = int(seed)
     return parse_scenario(data, str(path))
