@@ -42,7 +42,8 @@ from uavgent.llm import (
     find_smollm2,
     make_chat,
 )
-from uavgent.middle.supervisor import RuleVerifier, SupervisorConfig
+from uavgent.middle.supervisor import SupervisorConfig
+from uavgent.middle.verifier import RuleVerifier
 from uavgent.outer.interpreter import RuleInterpreter
 from uavgent.theory.bounds import horizon_bound, long_run_bound
 

@@ -18,7 +18,9 @@ import numpy as np
 
 from uavgent.inner.references import AnchoredReferences
 from uavgent.intent import GroupSpec, Intent
-from uavgent.middle.supervisor import Observation, Plan, SupervisorConfig, build_plan, world_plan
+from uavgent.middle.plans import Plan, build_plan, world_plan
+from uavgent.middle.supervisor import SupervisorConfig
+from uavgent.middle.verifier import Observation
 
 __all__ = ["WRONG_KINDS", "VerificationState", "verification_states"]
 

@@ -8,7 +8,8 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from uavgent.middle.supervisor import RuleVerifier
+from uavgent.backend import Backend
+from uavgent.middle.verifier import RuleVerifier
 from uavgent.outer.interpreter import RuleInterpreter
 from uavgent.run.mission import Mission
 from uavgent.run.scenario import load_scenario
@@ -18,6 +19,7 @@ class SlowInterpreter:
     """A real interpreter that takes ``delay`` seconds of wall time (like a remote LLM)."""
 
     name = "slow"
+    backend = Backend.CUSTOM
 
     def __init__(self, delay: float) -> None:
         self.delay = delay
@@ -32,6 +34,7 @@ class BrokenVerifier:
     """A verifier whose every call fails (a server that died)."""
 
     name = "broken"
+    backend = Backend.CUSTOM
 
     def verify(self, intent, plan, obs, clusters):
         raise ConnectionError("server went away")

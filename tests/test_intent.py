@@ -20,10 +20,13 @@ from uavgent.intent import (
     IntentError,
     InterpretContext,
     PolygonRegion,
+    Problem,
+    ProblemKind,
     SearchRegion,
     check_intent,
     circle_region,
     parse_region,
+    require_valid,
 )
 
 CARS = ("car1", "car2", "car3")
@@ -376,7 +379,7 @@ class TestInterpretContext:
         with pytest.raises(TypeError):
             InterpretContext(CARS, 24)  # type: ignore[misc]
         c = ctx()
-        with pytest.raises(AttributeError):
+        with pytest.raises(ValidationError):  # a frozen pydantic model
             c.n_drones = 3  # type: ignore[misc]
 
     @pytest.mark.parametrize(
@@ -406,23 +409,30 @@ class TestInterpretContext:
 class TestCheckIntent:
     def test_accepts_valid(self):
         i = track(spacing=3.0, altitude=20.0)
-        assert check_intent(i, ctx()) is i
+        assert check_intent(i, ctx()) == []
+        assert require_valid(i, ctx()) is i
 
     def test_unknown_target(self):
         i = track(groups=[{"targets": ["car7"]}])
+        (p,) = check_intent(i, ctx())
+        assert p == Problem(
+            ProblemKind.GROUNDING,
+            "unknown target(s) ['car7']; known targets: ['car1', 'car2', 'car3']",
+            ("car7",),
+        )
         with pytest.raises(IntentError) as ei:
-            check_intent(i, ctx())
+            require_valid(i, ctx())
         assert ei.value.words == ["car7"]
 
     def test_limits(self):
         with pytest.raises(IntentError, match="spacing") as ei:
-            check_intent(track(spacing=60.0), ctx())
+            require_valid(track(spacing=60.0), ctx())
         assert ei.value.words == ["60 m"]
         with pytest.raises(IntentError, match="altitude") as ei:
-            check_intent(track(altitude=5000.0), ctx())
+            require_valid(track(altitude=5000.0), ctx())
         assert ei.value.words == ["5000 m"]
         with pytest.raises(IntentError, match="drones"):
-            check_intent(
+            require_valid(
                 track(
                     groups=[
                         {"targets": ["car1"], "drones": 20},
@@ -432,14 +442,33 @@ class TestCheckIntent:
                 ctx(),
             )
         with pytest.raises(IntentError, match="drones"):
-            check_intent(track(groups=[{"targets": [n]} for n in CARS]), ctx(n_drones=2))
+            require_valid(track(groups=[{"targets": [n]} for n in CARS]), ctx(n_drones=2))
         with pytest.raises(IntentError, match="no targets"):
-            check_intent(track(), ctx(target_names=()))
+            require_valid(track(), ctx(target_names=()))
+
+    def test_every_problem_is_classified(self):
+        i = track(
+            groups=[{"targets": ["car7"], "drones": 30}, {"targets": ["car1"]}],
+            spacing=60.0,
+            altitude=5000.0,
+        )
+        problems = check_intent(i, ctx(n_drones=1))
+        kinds = [p.kind for p in problems]
+        assert kinds == [ProblemKind.GROUNDING] + [ProblemKind.LIMIT] * 4
+        assert [p.words for p in problems] == [
+            ("car7",),
+            (),
+            ("30 drones",),
+            ("60 m",),
+            ("5000 m",),
+        ]
+        assert all(isinstance(p.error(), IntentError) for p in problems)
 
     def test_geofence(self):
         fence = SearchRegion.box(-100, -100, 100, 100)
         ok = Intent(mode="search", search_region=SearchRegion.box(0, 0, 50, 50))
         bad = Intent(mode="search", search_region=SearchRegion.box(0, 0, 150, 50))
-        assert check_intent(ok, ctx(geofence=fence)) is ok
+        assert require_valid(ok, ctx(geofence=fence)) is ok
+        assert [p.kind for p in check_intent(bad, ctx(geofence=fence))] == [ProblemKind.LIMIT]
         with pytest.raises(IntentError, match="geofence"):
-            check_intent(bad, ctx(geofence=fence))
+            require_valid(bad, ctx(geofence=fence))

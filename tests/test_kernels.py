@@ -19,6 +19,11 @@ from uavgent.inner.fast.neighbours import VerletList
 # ----------------------------------------------------------------------------------------------
 
 
+def _cell_candidates(p: np.ndarray, cutoff: float) -> tuple[np.ndarray, np.ndarray]:
+    """Caller-order CSR list of all pairs within ``cutoff`` from the cell-list kernels."""
+    return K.sorted_to_caller(K.build_sorted_candidates(p, cutoff))
+
+
 def _pairs_from_csr(indptr: np.ndarray, indices: np.ndarray) -> np.ndarray:
     """Sorted (K, 2) array of the ordered pairs of a CSR list; asserts no duplicates."""
     rows = np.repeat(np.arange(indptr.shape[0] - 1), np.diff(indptr))
@@ -71,6 +76,17 @@ def _cloud(n: int, seed: int, dim: int = 3, degree: float = 8.0, r: float = 1.0)
     return p
 
 
+@pytest.mark.parametrize("kernel", [K._SORTED_CANDIDATES, K._SORTED_CONTROL, K._EDGE_ERROR_CONTROL])
+def test_variants_are_two_compilations_with_separate_caches(kernel):
+    # one body, compiled with and without parallel=True under different names: numba's disk
+    # cache is keyed by name and bytecode only, so a shared name would mix the two
+    assert kernel.serial.py_func.__code__ is kernel.parallel.py_func.__code__
+    assert kernel.serial.py_func.__qualname__ != kernel.parallel.py_func.__qualname__
+    assert kernel.parallel.targetoptions.get("parallel") is True
+    assert not kernel.serial.targetoptions.get("parallel")
+    assert kernel.pick(True) is kernel.parallel and kernel.pick(False) is kernel.serial
+
+
 @pytest.fixture(params=["serial", "parallel"])
 def variant(request, monkeypatch):
     """Run a test through the serial kernels and through the prange kernels."""
@@ -89,7 +105,7 @@ def variant(request, monkeypatch):
 def test_cell_candidates_match_kdtree(n, dim, seed, variant):
     p = _cloud(n, seed, dim)
     for cutoff in (1.0, 1.37):
-        got = _pairs_from_csr(*K.build_cell_candidates(p, cutoff))
+        got = _pairs_from_csr(*_cell_candidates(p, cutoff))
         np.testing.assert_array_equal(got, _kdtree_pairs(p, cutoff))
 
 
@@ -97,7 +113,7 @@ def test_cell_candidates_match_kdtree(n, dim, seed, variant):
 def test_cell_candidates_match_brute_force_including_large_cutoffs(n, variant):
     p = _cloud(n, 7)
     for cutoff in (0.0, 0.3, 2.5, 1e3):
-        got = _pairs_from_csr(*K.build_cell_candidates(p, cutoff))
+        got = _pairs_from_csr(*_cell_candidates(p, cutoff))
         np.testing.assert_array_equal(got, _brute_pairs(p, cutoff))
 
 
@@ -105,7 +121,7 @@ def test_pairs_at_exactly_the_cutoff_are_included(variant):
     # integer lattice: axis neighbours at exactly 1, face diagonals at d2 = 2, body at d2 = 3
     g = np.stack(np.meshgrid(*[np.arange(7.0)] * 3, indexing="ij"), -1).reshape(-1, 3)
     for cutoff, margin, per_interior_node in ((1.0, 1, 6), (2.0, 2, 6 + 12 + 8 + 6)):
-        ip, ix = K.build_cell_candidates(g, cutoff)
+        ip, ix = _cell_candidates(g, cutoff)
         np.testing.assert_array_equal(_pairs_from_csr(ip, ix), _brute_pairs(g, cutoff))
         interior = np.all((g >= margin) & (g <= 6 - margin), axis=1)
         assert np.all(np.diff(ip)[interior] == per_interior_node)
@@ -113,28 +129,28 @@ def test_pairs_at_exactly_the_cutoff_are_included(variant):
     rng = np.random.default_rng(3)
     base = rng.integers(0, 8, size=(200, 3)).astype(float) * 2.0
     q = np.concatenate([base, base + np.array([0.375, 0.5, 0.0])])
-    got = _pairs_from_csr(*K.build_cell_candidates(q, 0.625))
+    got = _pairs_from_csr(*_cell_candidates(q, 0.625))
     np.testing.assert_array_equal(got, _brute_pairs(q, 0.625))
     assert got.shape[0] >= 2 * 200  # every offset pair is an edge at exactly the cutoff
 
 
 def test_degenerate_inputs(variant):
-    ip, ix = K.build_cell_candidates(np.empty((0, 3)), 1.0)
+    ip, ix = _cell_candidates(np.empty((0, 3)), 1.0)
     assert ip.tolist() == [0] and ix.size == 0
-    ip, ix = K.build_cell_candidates(np.zeros((1, 3)), 1.0)
+    ip, ix = _cell_candidates(np.zeros((1, 3)), 1.0)
     assert ip.tolist() == [0, 0] and ix.size == 0
     same = np.full((50, 3), 3.25)
     for cutoff in (0.0, 1.0):
-        got = _pairs_from_csr(*K.build_cell_candidates(same, cutoff))
+        got = _pairs_from_csr(*_cell_candidates(same, cutoff))
         assert got.shape[0] == 50 * 49
     # 2-D arrays (n, 2) are zero-padded
     p2 = _cloud(500, 4, dim=2)[:, :2]
-    got = _pairs_from_csr(*K.build_cell_candidates(p2, 1.0))
+    got = _pairs_from_csr(*_cell_candidates(p2, 1.0))
     np.testing.assert_array_equal(got, _kdtree_pairs(p2, 1.0))
     with pytest.raises(ValueError):
-        K.build_cell_candidates(np.array([[0.0, 0.0, np.nan]]), 1.0)
+        _cell_candidates(np.array([[0.0, 0.0, np.nan]]), 1.0)
     with pytest.raises(ValueError):
-        K.build_cell_candidates(np.zeros((3, 3)), -1.0)
+        _cell_candidates(np.zeros((3, 3)), -1.0)
 
 
 def test_huge_and_sparse_extents_use_hashed_cells(variant):
@@ -143,13 +159,11 @@ def test_huge_and_sparse_extents_use_hashed_cells(variant):
     p = (centres[:, None, :] + rng.normal(0.0, 0.7, size=(60, 30, 3))).reshape(-1, 3)
     dense = K._bin_nodes(p, 1.0)[4]
     assert not dense  # the hashed grid is exercised
-    np.testing.assert_array_equal(
-        _pairs_from_csr(*K.build_cell_candidates(p, 1.0)), _kdtree_pairs(p, 1.0)
-    )
+    np.testing.assert_array_equal(_pairs_from_csr(*_cell_candidates(p, 1.0)), _kdtree_pairs(p, 1.0))
     # extents that overflow float64 differences: single cell, still exact
     far = np.array([[-1e308, 0, 0], [1e308, 0, 0], [0, 0, 0], [0.5, 0, 0], [0.5, 0.5, 0]])
     np.testing.assert_array_equal(
-        _pairs_from_csr(*K.build_cell_candidates(far, 0.75)), _brute_pairs(far[2:], 0.75) + 2
+        _pairs_from_csr(*_cell_candidates(far, 0.75)), _brute_pairs(far[2:], 0.75) + 2
     )
 
 
@@ -187,7 +201,7 @@ def test_control_matches_dense_numpy(na, nb, seed, variant):
     u_ref, deg_ref, ddeg_ref = _dense_control(p, pr, q, r, gain, w)
     allp = np.concatenate([p, q])
     for cutoff in (r, 1.3 * r, 3.0 * r):  # any superset candidate list gives the exact law
-        ip, ix = K.build_cell_candidates(allp, cutoff)
+        ip, ix = _cell_candidates(allp, cutoff)
         u, deg, ddeg = K.edge_error_control_csr(p, pr, q, ip, ix, r, gain, w)
         np.testing.assert_allclose(u, u_ref, rtol=1e-12, atol=1e-12)
         np.testing.assert_array_equal(deg, deg_ref)
@@ -229,9 +243,7 @@ def test_control_uses_edges_at_exactly_the_radius(variant):
     u_ref, deg_ref, ddeg_ref = _dense_control(g, pr, q, 1.0, 1.0, w)
     assert deg_ref.max() == 6 and deg_ref.sum() == 2 * 3 * 4 * 25 + 1
     allp = np.concatenate([g, q])
-    u, deg, ddeg = K.edge_error_control_csr(
-        g, pr, q, *K.build_cell_candidates(allp, 1.3), 1.0, 1.0, w
-    )
+    u, deg, ddeg = K.edge_error_control_csr(g, pr, q, *_cell_candidates(allp, 1.3), 1.0, 1.0, w)
     us, degs, ddegs = VerletList(1.0).control(g, pr, q, 1.0, w)
     for uu, dd, dr in ((u, deg, ddeg), (us, degs, ddegs)):
         np.testing.assert_allclose(uu, u_ref, rtol=1e-12, atol=1e-12)
@@ -269,7 +281,7 @@ def test_target_neighbour_acts_as_moving_anchor():
     p = np.array([[0.0, 0.0, 0.0]])
     pr = np.array([[2.0, -1.0, 0.5]])
     q = np.array([[0.5, 0.0, 0.0], [5.0, 0.0, 0.0]])  # one target within r, one not
-    ip, ix = K.build_cell_candidates(np.concatenate([p, q]), 1.0)
+    ip, ix = _cell_candidates(np.concatenate([p, q]), 1.0)
     for w in (0.0, 1.5):
         u, deg, ddeg = K.edge_error_control_csr(p, pr, q, ip, ix, 1.0, 2.0, np.array([w]))
         np.testing.assert_allclose(u[0], 2.0 * (1.0 + w) * (pr[0] - p[0]))
@@ -280,7 +292,7 @@ def test_two_dimensional_inputs_keep_their_dimension():
     p = _cloud(300, 12, dim=2)[:, :2]
     pr = p + 0.3
     q = np.empty((0, 2))
-    ip, ix = K.build_cell_candidates(p, 1.0)
+    ip, ix = _cell_candidates(p, 1.0)
     u, _, _ = K.edge_error_control_csr(p, pr, q, ip, ix, 1.0, 1.0, 0.5)
     assert u.shape == (300, 2)
     pad = np.concatenate([p, np.zeros((300, 1))], axis=1)
@@ -311,31 +323,18 @@ def test_isolated_drone_with_anchor_converges_to_reference(w):
     np.testing.assert_array_equal(p[1], [100.0, 0.0, 0.0])  # no anchor, no neighbour: at rest
 
 
-def test_radius_edges_from_candidates(variant):
-    p = _cloud(800, 13)
-    q = _cloud(50, 14)
-    allp = np.concatenate([p, q])
-    ip, ix = K.build_cell_candidates(allp, 1.3)
-    e = K.radius_edges_from_candidates(p, q, ip, ix, 1.0)
-    full = _kdtree_pairs(allp, 1.0)
-    want = full[(full[:, 0] < 800) & ((full[:, 0] < full[:, 1]) | (full[:, 1] >= 800))]
-    np.testing.assert_array_equal(e, want)  # also checks the lexicographic order
-    assert e.dtype == np.int64 and e.shape[1] == 2
-
-
 # ----------------------------------------------------------------------------------------------
 # Verlet list
 # ----------------------------------------------------------------------------------------------
 
 
 def _check_exact(v: VerletList, p: np.ndarray, q: np.ndarray) -> None:
-    ip, ix = v.candidates(p, q)
+    """The candidates of ``v``, filtered with the true distance, are exactly the radius graph."""
     allp = np.concatenate([p, q])
-    e = K.radius_edges_from_candidates(p, q, ip, ix, v.radius)
-    full = _kdtree_pairs(allp, v.radius)
-    na = p.shape[0]
-    want = full[(full[:, 0] < na) & ((full[:, 0] < full[:, 1]) | (full[:, 1] >= na))]
-    np.testing.assert_array_equal(e, want)
+    pairs = _pairs_from_csr(*v.candidates(p, q))
+    d = allp[pairs[:, 0]] - allp[pairs[:, 1]]
+    within = d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1] + d[:, 2] * d[:, 2] <= v.radius**2
+    np.testing.assert_array_equal(pairs[within], _kdtree_pairs(allp, v.radius))
 
 
 def test_verlet_list_is_exact_along_a_random_trajectory():

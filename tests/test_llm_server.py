@@ -27,7 +27,8 @@ from uavgent.llm import (
     OpenAIChat,
     extract_json,
 )
-from uavgent.middle.supervisor import RuleVerifier, SupervisorConfig
+from uavgent.middle.supervisor import SupervisorConfig
+from uavgent.middle.verifier import RuleVerifier
 from uavgent.outer.interpreter import RuleInterpreter
 
 pytestmark = pytest.mark.llm_server
@@ -61,7 +62,7 @@ def test_end_to_end_intents_are_valid(llama_server):
         except IntentError:
             pytest.fail(f"{text!r} is a valid command; the rules fallback grounds it")
         assert isinstance(intent, Intent) and intent.raw_text == text
-        check_intent(intent, CTX)
+        assert check_intent(intent, CTX) == []
         calls = [d for k, d in ev if k == "llm_call"]
         assert calls, ev
         for d in calls:
@@ -103,7 +104,7 @@ def test_truncated_answers_fall_back(llama_server):
     interp, _, ev = interpreter(llama_server, max_tokens=6, max_retries=1)
     text = "Track car 3 in a square 4 m apart"
     intent = interp.interpret(text, CTX)
-    check_intent(intent, CTX)
+    assert check_intent(intent, CTX) == []
     assert intent == RULES.interpret(text, CTX)
     assert [(k, d.get("outcome") or d.get("result")) for k, d in ev] == [
         ("llm_call", "invalid"),
@@ -123,7 +124,7 @@ def test_nonexistent_target_is_rejected(llama_server):
         assert "car 7" in str(exc) or "car7" in str(exc)
         assert ev[-1][0] == "llm_fallback" and ev[-1][1]["result"] == "rejected"
     else:
-        check_intent(intent, CTX)
+        assert check_intent(intent, CTX) == []
         assert all(t in CARS for g in intent.groups for t in g.targets)
 
 
@@ -203,6 +204,6 @@ def test_embedded_in_process(llm_model):
     interp = LLMInterpreter(EmbeddedChat(cfg), cfg)
     assert interp.name == "embedded"
     intent = interp.interpret("Track car 2 in a circle", CTX)
-    check_intent(intent, CTX)
+    assert check_intent(intent, CTX) == []
     s = interp.llm_summary()["interpreter"]
     assert s["calls"] == 1 and s["timeouts"] == 0

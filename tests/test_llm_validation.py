@@ -10,11 +10,13 @@ from __future__ import annotations
 import json
 import logging
 import socket
+from dataclasses import replace
 
 import numpy as np
 import pytest
 from verification_states import verification_states
 
+from uavgent.backend import Backend
 from uavgent.formations import formation_offsets
 from uavgent.intent import Intent, IntentError, InterpretContext, SearchRegion, check_intent
 from uavgent.llm import (
@@ -34,11 +36,17 @@ from uavgent.llm import (
     make_formation,
     make_interpreter,
     make_verifier,
-    rule_decision_kind,
 )
-from uavgent.llm.backends import AnswerError, validate_intent_answer
+from uavgent.llm.backends import (
+    AnswerError,
+    AnswerKind,
+    semantic_problems,
+    validate_intent_answer,
+)
 from uavgent.llm.prompts import fewshot_messages, fill, load_prompt, prompt_id
-from uavgent.middle.supervisor import RuleVerifier, SupervisorConfig
+from uavgent.middle.supervisor import SupervisorConfig
+from uavgent.middle.verifier import NUMERIC_FINDINGS, DecisionKind, RuleVerifier
+from uavgent.outer.base import disagreements
 from uavgent.outer.interpreter import RuleInterpreter
 
 CARS = ("car1", "car2", "car3")
@@ -159,7 +167,7 @@ class TestInterpreterAnswers:
         i = interp.interpret("Track car 2 in a circle, 3 m apart", CTX)
         assert i.groups[0].targets == ["car2"] and i.formation == "circle" and i.spacing == 3
         assert i.raw_text == "Track car 2 in a circle, 3 m apart"
-        check_intent(i, CTX)
+        assert check_intent(i, CTX) == []
         assert len(chat.calls) == 1
         assert kinds(ev) == [("llm_call", "ok")]
         assert ev[0][1]["raw"] == VALID and ev[0][1]["role"] == "interpreter"
@@ -216,7 +224,7 @@ class TestInterpreterAnswers:
         assert kinds(ev) == [("llm_call", "invalid")] * 3 + [("llm_fallback", "intent")]
         assert "car7" in ev[-1][1]["reason"] and ev[-1][1]["to"] == "rules"
         assert i == RULES.interpret(text, CTX)
-        check_intent(i, CTX)
+        assert check_intent(i, CTX) == []
         s = interp.llm_summary()["interpreter"]
         assert (s["requests"], s["calls"], s["invalid"], s["fallbacks"]) == (1, 3, 3, 1)
         assert s["invalid_rate"] == 1.0 and s["fallback_rate"] == 1.0
@@ -252,7 +260,7 @@ class TestInterpreterAnswers:
         i = interp.interpret(text, SAR)
         assert ev[0][1]["error_kind"] == "limit" and "geofence" in ev[0][1]["error"]
         assert i.search_region == FOREST  # the rules grounded "the forest"
-        check_intent(i, SAR)
+        assert check_intent(i, SAR) == []
 
     def test_valid_search_answer(self):
         ans = json.loads(SEARCH_OUTSIDE)
@@ -359,6 +367,16 @@ class TestValidateIntentAnswer:
         with pytest.raises(AnswerError) as e:
             validate_intent_answer(VALID.replace('"spacing": 3', '"spacing": 80'), "c", CTX)
         assert e.value.kind == "limit" and "spacing 80" in str(e.value)
+
+    def test_limit_only_when_every_problem_is_a_limit(self):
+        ans = UNKNOWN_TARGET.replace('"spacing": 3', '"spacing": 80')
+        with pytest.raises(AnswerError) as e:
+            validate_intent_answer(ans, "c", CTX)
+        assert e.value.kind == "grounding" and e.value.kind is AnswerKind.GROUNDING
+        assert "car7" in str(e.value) and "spacing 80" in str(e.value)
+        problems = semantic_problems(Intent.model_validate_json(ans), CTX)
+        assert [k for k, _ in problems] == ["grounding", "limit"]
+        assert "; ".join(m for _, m in problems) == str(e.value)
 
     def test_track_without_targets_in_scenario(self):
         empty = InterpretContext(n_drones=4)
@@ -498,7 +516,7 @@ class TestVerifier:
         got = {}
         for s in verification_states(n_consistent=2, n_per_wrong_kind=1):
             d = RuleVerifier(SupervisorConfig()).verify(s.intent, s.plan, s.obs, s.clusters)
-            got[s.kind] = rule_decision_kind(d)
+            got[s.kind] = d.kind
         assert got == {
             "consistent": "consistent",
             "merged": "grouping",
@@ -690,4 +708,128 @@ def test_recorded_answers_are_intents_or_rejections():
             except IntentError:
                 continue
             assert isinstance(i, Intent)
-            check_intent(i, CTX)
+            assert check_intent(i, CTX) == []
+
+
+# ------------------------------------------------------------ veto on Decision.kind
+class RewordedRules(RuleVerifier):
+    """The numeric verifier with every reason reworded: the veto must not depend on words."""
+
+    def verify(self, intent, plan, obs, clusters):
+        d = super().verify(intent, plan, obs, clusters)
+        return replace(d, reason=f"finding #{len(d.reason)}")
+
+
+class TestVetoByKind:
+    def test_veto_survives_reworded_reasons(self):
+        for s in verification_states(n_consistent=0, n_per_wrong_kind=1):
+            v = LLMVerifier(
+                Replay('{"feedback": false, "reason": "All good."}'),
+                LLMConfig(base_url="http://replay/v1"),
+                RewordedRules(SupervisorConfig()),
+            )
+            d = check(v, s)
+            assert d.correct and d.source == "rules", (s.kind, d)
+            assert d.kind in NUMERIC_FINDINGS
+            assert v.llm_summary()["verifier"]["vetoes"] == 1
+
+    def test_llm_revision_has_its_own_kind(self):
+        v, _, _ = verifier('{"feedback": true, "reason": "One cluster but three groups."}')
+        d = check(v, CONSISTENT)
+        assert d.kind is DecisionKind.REVISION_REQUESTED and d.correct
+
+    def test_narrow_veto_lets_the_llm_overrule_other_kinds(self):
+        unbalanced = next(
+            s for s in verification_states(n_consistent=0) if s.kind == "unbalanced"
+        )
+        v = LLMVerifier(
+            Replay('{"feedback": false, "reason": "Sizes are fine."}'),
+            LLMConfig(base_url="http://replay/v1"),
+            RuleVerifier(SupervisorConfig()),
+            veto=frozenset({DecisionKind.GROUPING}),
+        )
+        d = check(v, unbalanced)
+        assert not d.correct and d.source == "llm" and d.kind is DecisionKind.CONSISTENT
+
+
+# ------------------------------------------------- cross-check against the rules
+TRACK_GRID = json.dumps(
+    {
+        "mode": "track",
+        "tracking": True,
+        "groups": [{"targets": [], "all_targets": True, "formation": "grid", "drones": None}],
+        "formation": "grid",
+        "spacing": 2,
+    }
+)
+HOLD_LINE = json.dumps(
+    {"mode": "stationary", "tracking": False, "groups": [], "formation": "line", "spacing": 2}
+)
+
+
+class TestCrossCheck:
+    def test_disagreeing_llm_answer_is_not_executed(self):
+        interp, _, ev = make(HOLD_LINE)
+        text = "Track the three cars in a grid."
+        got = interp.interpret_traced(text, CTX)
+        assert got.backend is Backend.RULES and got.intent == RULES.interpret(text, CTX)
+        assert got.intent.mode == "track" and "conflict" in got.note
+        conflict = [d for k, d in ev if k == "interpretation_conflict"]
+        assert len(conflict) == 1
+        assert conflict[0]["llm"]["mode"] == "stationary"
+        assert conflict[0]["rules"]["mode"] == "track"
+        assert conflict[0]["differences"] == ["mode stationary vs track"]
+        assert interp.llm_summary()["interpreter"]["conflicts"] == 1
+
+    def test_agreeing_llm_answer_stands(self):
+        interp, _, ev = make(TRACK_GRID)
+        got = interp.interpret_traced("Track the three cars in a grid.", CTX)
+        assert got.backend is Backend.OPENAI and not got.single_source
+        assert not [k for k, _ in ev if k == "interpretation_conflict"]
+
+    def test_per_group_formations_are_compared(self):
+        two_groups = json.dumps(
+            {
+                "mode": "track",
+                "tracking": True,
+                "groups": [
+                    {"targets": ["car1", "car2"], "formation": "grid"},
+                    {"targets": ["car3"], "formation": "square"},
+                ],
+                "formation": "grid",
+            }
+        )
+        interp, _, _ = make(two_groups)
+        text = "Car 1 in a circle, car 2 in a square and car 3 in a cross."
+        got = interp.interpret_traced(text, CTX)
+        assert got.backend is Backend.RULES
+        shapes = {tuple(g.targets): g.formation for g in got.intent.groups}
+        assert shapes == {("car1",): "circle", ("car2",): "square", ("car3",): "cross"}
+
+    def test_rules_cannot_read_llm_answer_is_single_source(self):
+        class Refuser(RuleInterpreter):
+            def interpret(self, text, context, current=None):
+                raise IntentError("cannot place 'convoy'", ["convoy"])
+
+        ev: list = []
+        interp = LLMInterpreter(
+            Replay(TRACK_GRID),
+            LLMConfig(backend="openai", base_url="http://replay/v1"),
+            Refuser(),
+            on_event=lambda k, **d: ev.append((k, d)),
+        )
+        got = interp.interpret_traced("Shadow the convoy, grid", CTX)
+        assert got.backend is Backend.OPENAI and got.single_source
+        assert [k for k, _ in ev if k == "llm_single_source"]
+
+    def test_fallback_names_the_rules(self):
+        interp, _, _ = make("not json", "still not json", "nope")
+        got = interp.interpret_traced("Track car 2 in a circle", CTX)
+        assert got.backend is Backend.RULES and got.note.startswith("fallback:")
+
+
+def test_disagreements_are_symmetric_in_what_they_find():
+    a = RULES.interpret("Track the three cars in a grid.", CTX)
+    b = RULES.interpret("Track the three cars in a circle.", CTX)
+    assert disagreements(a, a, CARS) == []
+    assert disagreements(a, b, CARS) and disagreements(b, a, CARS)

@@ -5,17 +5,15 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from uavgent.intent import GroupSpec, Intent
-from uavgent.middle.supervisor import (
-    Observation,
-    RuleVerifier,
-    SupervisorConfig,
-    build_plan,
-    cluster_targets,
-    hold_plan,
-    local_reassignment,
-    rally_plan,
-)
+from uavgent.formations import formation_offsets
+from uavgent.inner.graph import radius_graph
+from uavgent.inner.reanchoring import local_reassignment
+from uavgent.inner.world import WorldState
+from uavgent.intent import GroupSpec, Intent, SearchRegion
+from uavgent.middle.plans import build_plan, cluster_targets, hold_plan, rally_plan
+from uavgent.middle.search import SearchConfig
+from uavgent.middle.supervisor import CheckRequest, PlanError, Supervisor, SupervisorConfig
+from uavgent.middle.verifier import DecisionKind, Observation, RuleVerifier
 
 NAMES = ("car1", "car2", "car3")
 CFG = SupervisorConfig(split_distance=25.0, merge_distance=12.0)
@@ -178,3 +176,115 @@ def test_config_validation():
         SupervisorConfig(split_distance=10.0, merge_distance=20.0)
     with pytest.raises(ValueError):
         SupervisorConfig(check_period=0.0)
+
+
+# -- the formation generator passed in is the one used ------------------------------------
+def test_build_plan_uses_the_formation_generator_passed_in():
+    calls = []
+
+    def generator(shape, n, spacing, altitude):
+        calls.append((shape, n, spacing, altitude))
+        return formation_offsets("line", n, spacing, altitude)
+
+    rng = np.random.default_rng(1)
+    p = rng.uniform(-30, 30, (12, 3)) + [0, 0, 10]
+    q = cars((40, 0), (0, 40), (0, -40))
+    plan = build_plan(track("circle"), ((0,), (1,), (2,)), p, q, NAMES, CFG, generator)
+    assert [c[:2] for c in calls] == [("circle", 4)] * 3
+    for g in plan.groups:  # the generator's line, not the embedded circle
+        t = g.template[:, :2] - g.template[:, :2].mean(axis=0)
+        assert np.allclose(t[:, 1], 0.0) or np.allclose(t[:, 0], 0.0)
+
+
+# -- the Supervisor driven alone, without a Mission ----------------------------------------
+class Log:
+    def __init__(self):
+        self.events = []
+
+    def record(self, t, kind, **data):
+        self.events.append((t, kind, data))
+
+    def kinds(self):
+        return [k for _, k, _ in self.events]
+
+
+def radius_graph_of(radius):
+    def graph(state, refs):
+        return radius_graph(state.drone_positions, state.target_positions, radius)
+
+    return graph
+
+
+def supervisor(n=12, names=NAMES):
+    rng = np.random.default_rng(0)
+    start = rng.uniform(-5, 5, (n, 3)) + [0, 0, 10]
+    log = Log()
+    sup = Supervisor(
+        CFG,
+        SearchConfig(),
+        names,
+        start,
+        radius_graph_of(30.0),
+        30.0,
+        log,
+        np.random.default_rng(1),
+    )
+    return sup, log, start
+
+
+def test_supervisor_alone_plans_checks_and_corrects_a_split():
+    sup, log, start = supervisor()
+    together = cars((0, 0), (4, 0), (8, 0))
+    s0 = WorldState(0.0, start, together)
+    sup.apply_intent(s0, track("grid"), reason="command: follow the cars")
+    assert sup.clusters == ((0, 1, 2),) and "plan" in log.kinds()
+    assert sup.refs is sup.plan.references or sup.refs.n_drones == 12
+    # the targets split far apart; past the cooldown the verifier sees the wrong grouping
+    apart = cars((60, 0), (0, 60), (-60, -60))
+    pr = sup.refs.positions(together)
+    s1 = WorldState(20.0, pr, apart)
+    req = sup.begin_check(s1)
+    assert isinstance(req, CheckRequest)
+    d = RuleVerifier(CFG).verify(req.intent, req.plan, req.obs, req.clusters)
+    assert d.kind is DecisionKind.GROUPING and d.correct
+    sup.conclude_check(s1, d, req)
+    assert sup.clusters == ((0,), (1,), (2,))
+    assert sup.corrections == 1 and sup.checks == 1
+    assert {"split", "correction"} <= set(log.kinds())
+    check = next(data for _, k, data in log.events if k == "check")
+    assert check["finding"] == "grouping" and check["decision"] == "correct"
+
+
+def test_supervisor_defers_regrouping_during_cooldown_and_drops_stale_answers():
+    sup, log, start = supervisor()
+    s0 = WorldState(0.0, start, cars((0, 0), (4, 0), (8, 0)))
+    sup.apply_intent(s0, track("grid"), reason="command")
+    s1 = WorldState(3.0, start, cars((60, 0), (0, 60), (-60, -60)))
+    d = sup.begin_check(s1)  # 3 s after the plan, cooldown 8 s
+    assert d.kind is DecisionKind.DEFERRED and not d.correct
+    # an answer to a check whose plan was replaced in the meantime is not applied
+    s2 = WorldState(10.0, start, s0.target_positions)
+    req = sup.begin_check(s2)
+    sup.apply_intent(s2, track("circle"), reason="command: now a circle")
+    stale = RuleVerifier(CFG).verify(req.intent, req.plan, req.obs, req.clusters)
+    sup.conclude_check(s2, stale, req)
+    assert "check_stale" in log.kinds() and sup.plan.groups[0].formation == "circle"
+
+
+def test_supervisor_keeps_the_previous_plan_when_an_intent_cannot_be_flown():
+    sup, log, start = supervisor(n=8, names=("person",))
+    s0 = WorldState(0.0, start, np.array([[50.0, 50.0, 0.0]]))
+    hover = Intent(mode="stationary", groups=[], formation="circle", raw_text="hover")
+    sup.apply_intent(s0, hover, reason="command")
+    version, plan = sup.ref_version, sup.plan
+    too_high = Intent(
+        mode="search",
+        groups=[],
+        search_region=SearchRegion.box(0, 0, 100, 100),
+        altitude=40.0,  # above the 15 m sensing range: nothing on the ground is seen
+        raw_text="search from 40 m",
+    )
+    with pytest.raises(PlanError):
+        sup.apply_intent(s0, too_high, reason="command")
+    assert sup.intent is hover and sup.plan is plan and sup.planner is None
+    assert sup.ref_version > version  # the inner loop is told the references were reset

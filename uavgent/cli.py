@@ -71,7 +71,7 @@ LLM_HELP = "interpreter/verifier backend: rules (embedded, default), embedded (S
 
 def _llm_backends(llm: str, base_url, model, timeout, supervisor, sink, formations: bool):
     """(interpreter, verifier, formation generator) for ``--llm``; rules when unreachable."""
-    from uavgent.middle.supervisor import RuleVerifier
+    from uavgent.middle.verifier import RuleVerifier
     from uavgent.outer.interpreter import RuleInterpreter
 
     if llm == "rules":

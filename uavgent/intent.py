@@ -20,23 +20,33 @@ Contents
 * :class:`IntentError` -- a command that cannot be grounded, naming the words at fault.
 * :class:`InterpretContext` -- what the interpreter may ground words to (targets, named
   regions, the supervisor's live grouping, limits).
-* :func:`check_intent` -- check an intent (e.g. an LLM's) against a context.
+* :func:`check_intent` -- THE check of an intent (any backend's) against a context: a list
+  of :class:`Problem` (``kind`` :class:`ProblemKind` grounding / limit, ``message``,
+  ``words``); :func:`require_valid` raises the first as an :class:`IntentError`;
+  :func:`spacing_problem`, :func:`altitude_problem`, :func:`geofence_problem` are its
+  single-value parts (the rule interpreter checks values with them as it parses).
+
+Region geometry is :mod:`shapely` (>= 2.0): see ``docs/decisions/010-intent-contract.md``.
 """
 
 from __future__ import annotations
 
+import functools
 import math
 from abc import abstractmethod
-from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, field
+from collections.abc import Iterable
+from dataclasses import dataclass
+from enum import StrEnum
 from typing import Annotated, Any, Literal
 
 import numpy as np
+import shapely
 from pydantic import (
     BaseModel,
     ConfigDict,
     Field,
     TypeAdapter,
+    ValidationInfo,
     field_validator,
     model_validator,
 )
@@ -54,10 +64,16 @@ __all__ = [
     "InterpretContext",
     "Mode",
     "PolygonRegion",
+    "Problem",
+    "ProblemKind",
     "SearchRegion",
+    "altitude_problem",
     "check_intent",
     "circle_region",
+    "geofence_problem",
     "parse_region",
+    "require_valid",
+    "spacing_problem",
 ]
 
 MODES: tuple[str, ...] = ("stationary", "track", "search")
@@ -67,6 +83,7 @@ FormationName = Literal[FORMATIONS]  # type: ignore[valid-type]
 
 _AREA_EPS = 1e-9  # m^2; smaller is "no area"
 _MAX_VERTICES = 256
+_CLEARANCE = 1e-9  # relative to the polygon's size: closer boundary parts count as touching
 
 
 class IntentError(ValueError):
@@ -99,114 +116,15 @@ def _as_points(points: Any) -> np.ndarray:
     return pts
 
 
-def _shoelace(v: np.ndarray) -> float:
-    """Signed area (m^2) of the closed polygon with vertices ``v`` (counter-clockwise > 0)."""
-    x, y = v[:, 0], v[:, 1]
-    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
+@functools.lru_cache(maxsize=512)
+def _geometry(coords: tuple[tuple[float, float], ...]) -> shapely.Polygon:
+    """The (prepared) shapely polygon with boundary vertices ``coords`` (metres, in order).
 
-
-def _orient(ax, ay, bx, by, cx, cy, tol=0.0):
-    """Sign of the cross product (b - a) x (c - a), vectorised; |cross| <= tol counts as 0."""
-    cross = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
-    return np.where(np.abs(cross) <= tol, 0.0, np.sign(cross))
-
-
-def _cross_tol(*arrays: np.ndarray) -> float:
-    """Collinearity tolerance (m^2) for polygons of the size of ``arrays``."""
-    scale = max(1.0, max(float(np.abs(a).max()) for a in arrays))
-    return 1e-12 * scale * scale
-
-
-def _point_segment_distance(r: np.ndarray, p: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """Distance from points ``r`` to segments ``p``-``q`` (row-wise, metres)."""
-    d = q - p
-    len2 = np.einsum("ij,ij->i", d, d)
-    t = np.einsum("ij,ij->i", r - p, d) / np.where(len2 > 0, len2, 1.0)
-    t = np.clip(t, 0.0, 1.0)
-    return np.linalg.norm(r - (p + t[:, None] * d), axis=1)
-
-
-def _self_intersects(v: np.ndarray) -> bool:
-    """True if the closed polygon ``v`` is not simple.
-
-    Non-adjacent edges that cross or come within ``1e-9 * size`` of each other, and
-    adjacent edges folding back onto each other (zero-width spikes), count.
+    Cached by the vertex tuple (regions are immutable); never mutate the result.
     """
-    m = len(v)
-    a, b = v, np.roll(v, -1, axis=0)
-    tol = _cross_tol(v)
-    d, d_next = b - a, np.roll(b - a, -1, axis=0)
-    cross = d[:, 0] * d_next[:, 1] - d[:, 1] * d_next[:, 0]
-    dot = np.einsum("ij,ij->i", d, d_next)
-    if np.any((np.abs(cross) <= tol) & (dot < 0)):
-        return True
-    if m < 4:
-        return False
-    i, j = np.triu_indices(m, k=2)
-    keep = ~((i == 0) & (j == m - 1))  # first and last edges share vertex 0
-    i, j = i[keep], j[keep]
-    if i.size == 0:
-        return False
-    p1, p2, q1, q2 = a[i], b[i], a[j], b[j]
-    o1 = _orient(p1[:, 0], p1[:, 1], p2[:, 0], p2[:, 1], q1[:, 0], q1[:, 1])
-    o2 = _orient(p1[:, 0], p1[:, 1], p2[:, 0], p2[:, 1], q2[:, 0], q2[:, 1])
-    o3 = _orient(q1[:, 0], q1[:, 1], q2[:, 0], q2[:, 1], p1[:, 0], p1[:, 1])
-    o4 = _orient(q1[:, 0], q1[:, 1], q2[:, 0], q2[:, 1], p2[:, 0], p2[:, 1])
-    if np.any((o1 * o2 < 0) & (o3 * o4 < 0)):
-        return True
-    dist = np.minimum.reduce(
-        [
-            _point_segment_distance(q1, p1, p2),
-            _point_segment_distance(q2, p1, p2),
-            _point_segment_distance(p1, q1, q2),
-            _point_segment_distance(p2, q1, q2),
-        ]
-    )
-    return bool(np.any(dist <= math.sqrt(tol)))
-
-
-def _ray_cast(pts: np.ndarray, v: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray]:
-    """Even-odd ray cast of ``pts`` against polygon ``v``: (inside, on_boundary) masks.
-
-    ``on_boundary`` is "within ``tol`` metres of an edge".
-    """
-    x, y = pts[:, 0:1], pts[:, 1:2]  # (N, 1)
-    ax, ay = v[:, 0][None, :], v[:, 1][None, :]  # (1, M)
-    bx, by = np.roll(v[:, 0], -1)[None, :], np.roll(v[:, 1], -1)[None, :]
-    straddle = (ay > y) != (by > y)
-    denom = np.where(straddle, by - ay, 1.0)  # != 0 wherever the edge straddles y
-    with np.errstate(over="ignore", invalid="ignore"):
-        x_cross = ax + (y - ay) * (bx - ax) / denom
-    crossings = np.sum(straddle & (x < x_cross), axis=1)
-    inside = (crossings % 2) == 1
-    ex, ey = bx - ax, by - ay
-    len2 = ex * ex + ey * ey
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t = np.where(len2 > 0, ((x - ax) * ex + (y - ay) * ey) / len2, 0.0)
-    t = np.clip(t, 0.0, 1.0)
-    dx, dy = x - (ax + t * ex), y - (ay + t * ey)
-    on_edge = np.any(dx * dx + dy * dy <= tol * tol, axis=1)
-    return inside, on_edge
-
-
-def _points_in_polygon(pts: np.ndarray, v: np.ndarray, tol: float) -> np.ndarray:
-    """Points inside polygon ``v`` or within ``tol`` metres of its boundary."""
-    inside, on_edge = _ray_cast(pts, v, tol)
-    return inside | on_edge
-
-
-def _edges_cross(v: np.ndarray, w: np.ndarray) -> bool:
-    """True if an edge of closed polygon ``v`` properly crosses an edge of ``w``."""
-    a, b = v, np.roll(v, -1, axis=0)
-    c, d = w, np.roll(w, -1, axis=0)
-    i, j = np.meshgrid(np.arange(len(v)), np.arange(len(w)), indexing="ij")
-    i, j = i.ravel(), j.ravel()
-    p1, p2, q1, q2 = a[i], b[i], c[j], d[j]
-    o1 = _orient(p1[:, 0], p1[:, 1], p2[:, 0], p2[:, 1], q1[:, 0], q1[:, 1])
-    o2 = _orient(p1[:, 0], p1[:, 1], p2[:, 0], p2[:, 1], q2[:, 0], q2[:, 1])
-    o3 = _orient(q1[:, 0], q1[:, 1], q2[:, 0], q2[:, 1], p1[:, 0], p1[:, 1])
-    o4 = _orient(q1[:, 0], q1[:, 1], q2[:, 0], q2[:, 1], p2[:, 0], p2[:, 1])
-    return bool(np.any((o1 * o2 < 0) & (o3 * o4 < 0)))
+    poly = shapely.Polygon(coords)
+    shapely.prepare(poly)
+    return poly
 
 
 def _require_kind(schema: dict[str, Any]) -> None:
@@ -238,44 +156,50 @@ class SearchRegion(BaseModel):
         """Simple polygon from ``[[x, y], ...]`` vertices (metres, >= 3, in order)."""
         return PolygonRegion(vertices=[tuple(p) for p in vertices])
 
-    # -- geometry (overridden where a closed form is cheaper)
+    # -- geometry (shapely; overridden where a closed form is cheaper)
     @abstractmethod
     def vertices_array(self) -> np.ndarray:
         """Boundary vertices, shape ``(M, 2)`` metres, in order."""
 
+    def geometry(self) -> shapely.Polygon:
+        """The region as a prepared :class:`shapely.Polygon` (metres; shared, read-only)."""
+        return _geometry(tuple(map(tuple, self.vertices_array().tolist())))
+
     def area(self) -> float:
         """Area in m^2 (> 0)."""
-        return abs(_shoelace(self.vertices_array()))
+        return float(self.geometry().area)
 
     def bounds(self) -> tuple[float, float, float, float]:
         """Bounding box ``(xmin, ymin, xmax, ymax)`` in metres."""
-        v = self.vertices_array()
-        return (
-            float(v[:, 0].min()),
-            float(v[:, 1].min()),
-            float(v[:, 0].max()),
-            float(v[:, 1].max()),
-        )
+        xmin, ymin, xmax, ymax = self.geometry().bounds
+        return (float(xmin), float(ymin), float(xmax), float(ymax))
 
     def centroid(self) -> tuple[float, float]:
         """Area centroid ``(x, y)`` in metres."""
-        v = self.vertices_array()
-        a = _shoelace(v)
-        x, y = v[:, 0], v[:, 1]
-        x1, y1 = np.roll(x, -1), np.roll(y, -1)
-        cross = x * y1 - x1 * y
-        cx = float(np.sum((x + x1) * cross) / (6.0 * a))
-        cy = float(np.sum((y + y1) * cross) / (6.0 * a))
-        return (cx, cy)
+        c = self.geometry().centroid
+        return (float(c.x), float(c.y))
 
     def contains(self, points: Any, tol: float = 1e-9) -> np.ndarray:
         """Which of ``points`` (shape ``(N, 2)`` or ``(2,)``, metres) lie in the region.
 
-        The boundary (within ``tol`` metres) counts as inside. Returns a ``(N,)`` bool
-        array.
+        The boundary, and anything within ``tol`` metres of it, counts as inside. Returns
+        a ``(N,)`` bool array.
         """
         pts = _as_points(points)
-        return _points_in_polygon(pts, self.vertices_array(), tol)
+        poly = self.geometry()
+        inside = np.asarray(shapely.intersects_xy(poly, pts[:, 0], pts[:, 1]), dtype=bool)
+        if tol > 0.0 and not inside.all():
+            xmin, ymin, xmax, ymax = poly.bounds
+            near = (
+                ~inside
+                & (pts[:, 0] >= xmin - tol)
+                & (pts[:, 0] <= xmax + tol)
+                & (pts[:, 1] >= ymin - tol)
+                & (pts[:, 1] <= ymax + tol)
+            )
+            if near.any():
+                inside[near] = shapely.distance(poly, shapely.points(pts[near])) <= tol
+        return inside
 
     def expanded(self, factor: float) -> SearchRegion:
         """The region scaled by ``factor`` (> 0, linear) about its centroid."""
@@ -291,20 +215,11 @@ class SearchRegion(BaseModel):
         return PolygonRegion(vertices=[(float(x), float(y)) for x, y in self.vertices_array()])
 
     def within(self, other: SearchRegion, tol: float = 1e-6) -> bool:
-        """True if this region lies inside ``other`` (boundaries may touch)."""
-        v = self.vertices_array()
-        if not np.all(other.contains(v, tol=tol)):
-            return False
-        if isinstance(other, BoxRegion):  # convex: vertices inside suffice
-            return True
-        ov = other.vertices_array()
-        if _edges_cross(v, ov):
-            return False
-        inside, on_edge = _ray_cast(ov, v, tol)
-        if np.any(inside & ~on_edge):  # a vertex of `other` pokes into self
-            return False
-        mids = 0.5 * (v + np.roll(v, -1, axis=0))
-        return bool(np.all(other.contains(mids, tol=tol)))
+        """True if this region lies inside ``other`` grown by ``tol`` m (boundaries may touch)."""
+        fence = other.geometry()
+        if tol > 0.0:
+            fence = shapely.buffer(fence, tol, join_style="mitre")
+        return bool(shapely.covers(fence, self.geometry()))
 
     def sample_grid(self, cell: float) -> np.ndarray:
         """Centres of a square lattice of pitch ``cell`` (m) that fall in the region.
@@ -442,9 +357,12 @@ class PolygonRegion(SearchRegion):
         centred = (arr - arr.mean(axis=0)) / scale
         if np.linalg.svd(centred, compute_uv=False)[-1] <= 1e-9:
             raise ValueError("region has no area: the polygon's vertices are collinear")
-        if _self_intersects(arr):
+        poly = shapely.Polygon(arr)
+        # invalid: crossing or touching edges, spikes; a clearance this small would turn
+        # invalid under rounding (e.g. in expanded())
+        if not shapely.is_valid(poly) or shapely.minimum_clearance(poly) <= _CLEARANCE * scale:
             raise ValueError("polygon edges intersect each other (not a simple polygon)")
-        if abs(_shoelace(arr)) <= _AREA_EPS * scale * scale:
+        if poly.area <= _AREA_EPS * scale * scale:
             raise ValueError("region has no area")
         return v
 
@@ -690,30 +608,19 @@ class Intent(BaseModel):
             data.pop("tracking", None)
         return Intent.model_validate(data)
 
-    def group_target_names(self, all_names: Iterable[str]) -> list[tuple[str, ...]]:
-        """Concrete target names of every group (``all_targets`` expanded)."""
-        names = tuple(all_names)
-        return [g.target_names(names) for g in self.groups]
-
 
 # --------------------------------------------------------------------------- context
 
 
-def _check_band(value: Any, what: str, positive: bool) -> tuple[float, float]:
-    try:
-        lo, hi = (float(x) for x in value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{what} must be a pair (low, high), got {value!r}") from None
-    if not (math.isfinite(lo) and math.isfinite(hi)) or lo > hi:
-        raise ValueError(f"{what} must be finite with low <= high, got {value!r}")
-    if positive and lo <= 0.0:
-        raise ValueError(f"{what} low end must be > 0, got {lo}")
-    return (lo, hi)
+_Finite = Annotated[float, Field(allow_inf_nan=False)]
+_Band = tuple[_Finite, _Finite]
 
 
-@dataclass(frozen=True, kw_only=True)
-class InterpretContext:
-    """What a command may be grounded to (keyword-only, immutable after creation).
+class InterpretContext(BaseModel):
+    """What a command may be grounded to (keyword-only, immutable, validated by pydantic).
+
+    Invalid or unknown fields raise ``pydantic.ValidationError`` (a ``ValueError``), as
+    does assigning to a field.
 
     Attributes
     ----------
@@ -744,26 +651,29 @@ class InterpretContext:
         Change (m) for "higher"/"lower" without a number.
     """
 
+    model_config = ConfigDict(extra="forbid", frozen=True, coerce_numbers_to_str=True)
+
     n_drones: int
     target_names: tuple[str, ...] = ()
-    target_labels: Mapping[str, str] = field(default_factory=dict)
-    regions: Mapping[str, SearchRegion] = field(default_factory=dict)
+    target_labels: dict[str, str] = Field(default_factory=dict)
+    regions: dict[str, AnyRegion] = Field(default_factory=dict)
     current_groups: tuple[tuple[str, ...], ...] = ()
-    altitude_band: tuple[float, float] = (2.0, 120.0)
-    spacing_range: tuple[float, float] = (0.5, 50.0)
-    geofence: SearchRegion | None = None
-    default_altitude: float = 10.0
-    altitude_step: float = 5.0
+    altitude_band: _Band = (2.0, 120.0)
+    spacing_range: _Band = (0.5, 50.0)
+    geofence: AnyRegion | None = None
+    default_altitude: Annotated[_Finite, Field(ge=0.0)] = 10.0
+    altitude_step: Annotated[_Finite, Field(ge=0.0)] = 5.0
 
-    def __post_init__(self) -> None:
-        put = object.__setattr__
-        n = self.n_drones
+    @field_validator("n_drones", mode="before")
+    @classmethod
+    def _whole_count(cls, n: Any) -> int:
         if isinstance(n, bool) or not isinstance(n, int | np.integer) or n < 1:
             raise ValueError(f"n_drones must be an int >= 1, got {n!r}")
-        put(self, "n_drones", int(n))
-        if isinstance(self.target_names, str):
-            raise ValueError("target_names must be a sequence of names, not one string")
-        names = tuple(str(t) for t in self.target_names)
+        return int(n)
+
+    @field_validator("target_names", mode="after")
+    @classmethod
+    def _names(cls, names: tuple[str, ...]) -> tuple[str, ...]:
         for t in names:
             if not t.strip():
                 raise ValueError("target names must be non-empty")
@@ -771,21 +681,33 @@ class InterpretContext:
                 raise ValueError("'all' is reserved and cannot be a target name")
         if len({t.lower() for t in names}) != len(names):
             raise ValueError(f"target names must be unique (case-insensitive): {names}")
-        put(self, "target_names", names)
-        labels = {str(k): str(v) for k, v in dict(self.target_labels).items()}
-        unknown = sorted(set(labels) - set(names))
+        return names
+
+    @field_validator("regions", mode="after")
+    @classmethod
+    def _region_names(cls, regions: dict[str, SearchRegion]) -> dict[str, SearchRegion]:
+        if any(not k.strip() for k in regions):
+            raise ValueError("region names must be non-empty")
+        return regions
+
+    @field_validator("altitude_band", "spacing_range", mode="after")
+    @classmethod
+    def _band(cls, band: tuple[float, float], info: ValidationInfo) -> tuple[float, float]:
+        lo, hi = band
+        if lo > hi:
+            raise ValueError(f"{info.field_name} must have low <= high, got {band!r}")
+        if info.field_name == "spacing_range" and lo <= 0.0:
+            raise ValueError(f"spacing_range low end must be > 0, got {lo}")
+        return band
+
+    @model_validator(mode="after")
+    def _known_targets(self) -> InterpretContext:
+        names = self.target_names
+        unknown = sorted(set(self.target_labels) - set(names))
         if unknown:
             raise ValueError(f"target_labels name unknown targets: {unknown}")
-        put(self, "target_labels", labels)
-        regions: dict[str, SearchRegion] = {}
-        for k, r in dict(self.regions).items():
-            if not str(k).strip():
-                raise ValueError("region names must be non-empty")
-            regions[str(k)] = parse_region(r)
-        put(self, "regions", regions)
-        groups = tuple(tuple(str(t) for t in g) for g in self.current_groups)
         seen: set[str] = set()
-        for g in groups:
+        for g in self.current_groups:
             if not g:
                 raise ValueError("current_groups must not contain empty groups")
             for t in g:
@@ -794,68 +716,152 @@ class InterpretContext:
                 if t in seen:
                     raise ValueError(f"target {t!r} is in more than one current group")
                 seen.add(t)
-        put(self, "current_groups", groups)
-        put(self, "altitude_band", _check_band(self.altitude_band, "altitude_band", False))
-        put(self, "spacing_range", _check_band(self.spacing_range, "spacing_range", True))
-        if self.geofence is not None:
-            put(self, "geofence", parse_region(self.geofence))
-        for what in ("default_altitude", "altitude_step"):
-            v = float(getattr(self, what))
-            if not math.isfinite(v) or v < 0:
-                raise ValueError(f"{what} must be finite and >= 0, got {v}")
-            put(self, what, v)
+        return self
 
 
 def _fmt(x: float) -> str:
     return f"{x:.6g}"
 
 
-def check_intent(intent: Intent, context: InterpretContext) -> Intent:
-    """Check an intent (from any backend) against ``context``; return it unchanged.
+# ----------------------------------------------------------------------------- check
 
-    Raises
-    ------
-    IntentError
-        Unknown target names, more groups than drones, group drone counts exceeding the
-        swarm, spacing/altitude outside the context limits, track mode without targets,
-        or a search region outside the geofence.
+
+class ProblemKind(StrEnum):
+    """Class of a :class:`Problem` (the value is the LLM answer-error kind).
+
+    ``GROUNDING``: the intent names something the context does not have (unknown
+    targets, track mode without targets). ``LIMIT``: a number outside the context's
+    limits (spacing, altitude, geofence, drone or group counts); an LLM is never
+    re-prompted for these (it would be invited to clamp the request silently).
     """
+
+    GROUNDING = "grounding"
+    LIMIT = "limit"
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One reason why an intent does not fit an :class:`InterpretContext`.
+
+    Attributes
+    ----------
+    kind : ProblemKind
+        Grounding or limit.
+    message : str
+        Human-readable reason.
+    words : tuple[str, ...]
+        The words at fault (e.g. ``("car7",)`` or ``("60 m",)``); empty when none in
+        particular.
+    """
+
+    kind: ProblemKind
+    message: str
+    words: tuple[str, ...] = ()
+
+    def error(self) -> IntentError:
+        """This problem as an :class:`IntentError` (to raise)."""
+        return IntentError(self.message, self.words)
+
+
+def _band_problem(
+    what: str, band_name: str, value: float, band: tuple[float, float], words: str | None
+) -> Problem | None:
+    lo, hi = band
+    if lo <= value <= hi:
+        return None
+    said = f" ({words!r})" if words else ""
+    return Problem(
+        ProblemKind.LIMIT,
+        f"{what} {_fmt(value)} m{said} is outside the allowed {band_name} "
+        f"[{_fmt(lo)}, {_fmt(hi)}] m",
+        (words or f"{_fmt(value)} m",),
+    )
+
+
+def spacing_problem(
+    spacing: float, context: InterpretContext, words: str | None = None
+) -> Problem | None:
+    """The problem of ``spacing`` (m) outside ``context.spacing_range``, else None.
+
+    ``words`` are the command's words that gave the value (quoted in the message); by
+    default the value itself (``"60 m"``).
+    """
+    return _band_problem("spacing", "range", spacing, context.spacing_range, words)
+
+
+def altitude_problem(
+    altitude: float, context: InterpretContext, words: str | None = None
+) -> Problem | None:
+    """The problem of ``altitude`` (m) outside ``context.altitude_band``, else None."""
+    return _band_problem("altitude", "band", altitude, context.altitude_band, words)
+
+
+def geofence_problem(
+    region: SearchRegion, context: InterpretContext, words: str | None = None
+) -> Problem | None:
+    """The problem of a search ``region`` not inside ``context.geofence``, else None."""
+    if context.geofence is None or region.within(context.geofence):
+        return None
+    said = f" {words!r}" if words else ""
+    return Problem(
+        ProblemKind.LIMIT,
+        f"the search region{said} leaves the geofence",
+        (words,) if words else (),
+    )
+
+
+def check_intent(intent: Intent, context: InterpretContext) -> list[Problem]:
+    """Every problem of an intent (from any backend) in ``context``, in a fixed order.
+
+    The one check of an intent against the context limits, used by the rule interpreter
+    (through :func:`require_valid`) and the LLM answer validation. In order: unknown
+    target names (one problem per group), track mode without targets, more groups than
+    drones, group drone counts exceeding the swarm, spacing, altitude, search region
+    outside the geofence. An empty list means the intent fits.
+    """
+    out: list[Problem | None] = []
     names = set(context.target_names)
     for g in intent.groups:
         bad = [t for t in g.targets if t not in names]
         if bad:
-            raise IntentError(
-                f"unknown target(s) {bad}; known targets: {list(context.target_names)}", bad
+            out.append(
+                Problem(
+                    ProblemKind.GROUNDING,
+                    f"unknown target(s) {bad}; known targets: {list(context.target_names)}",
+                    tuple(bad),
+                )
             )
     if intent.mode == "track" and not context.target_names:
-        raise IntentError("track mode, but this scenario has no targets", [])
-    if len(intent.groups) > context.n_drones:
-        raise IntentError(f"{len(intent.groups)} groups but only {context.n_drones} drones", [])
+        out.append(Problem(ProblemKind.GROUNDING, "track mode, but this scenario has no targets"))
+    n = context.n_drones
+    if len(intent.groups) > n:
+        out.append(Problem(ProblemKind.LIMIT, f"{len(intent.groups)} groups but only {n} drones"))
     total = sum(g.drones or 0 for g in intent.groups)
-    if total > context.n_drones:
-        raise IntentError(
-            f"groups ask for {total} drones but the swarm has {context.n_drones}",
-            [f"{g.drones} drones" for g in intent.groups if g.drones],
-        )
-    lo, hi = context.spacing_range
-    if not lo <= intent.spacing <= hi:
-        raise IntentError(
-            f"spacing {_fmt(intent.spacing)} m is outside the allowed range "
-            f"[{_fmt(lo)}, {_fmt(hi)}] m",
-            [f"{_fmt(intent.spacing)} m"],
-        )
-    if intent.altitude is not None:
-        lo, hi = context.altitude_band
-        if not lo <= intent.altitude <= hi:
-            raise IntentError(
-                f"altitude {_fmt(intent.altitude)} m is outside the allowed band "
-                f"[{_fmt(lo)}, {_fmt(hi)}] m",
-                [f"{_fmt(intent.altitude)} m"],
+    if total > n:
+        out.append(
+            Problem(
+                ProblemKind.LIMIT,
+                f"groups ask for {total} drones but the swarm has {n}",
+                tuple(f"{g.drones} drones" for g in intent.groups if g.drones),
             )
-    if (
-        intent.search_region is not None
-        and context.geofence is not None
-        and not intent.search_region.within(context.geofence)
-    ):
-        raise IntentError("the search region leaves the geofence", [])
+        )
+    out.append(spacing_problem(intent.spacing, context))
+    if intent.altitude is not None:
+        out.append(altitude_problem(intent.altitude, context))
+    if intent.search_region is not None:
+        out.append(geofence_problem(intent.search_region, context))
+    return [p for p in out if p is not None]
+
+
+def require_valid(intent: Intent, context: InterpretContext) -> Intent:
+    """Return ``intent`` unchanged if :func:`check_intent` finds no problem.
+
+    Raises
+    ------
+    IntentError
+        The first problem's message, naming its words.
+    """
+    problems = check_intent(intent, context)
+    if problems:
+        raise problems[0].error()
     return intent

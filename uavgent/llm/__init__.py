@@ -27,7 +27,6 @@ from uavgent.llm.backends import (
     make_interpreter,
     make_verifier,
     render_context,
-    rule_decision_kind,
     semantic_problems,
     validate_intent_answer,
 )
@@ -74,7 +73,6 @@ __all__ = [
     "make_interpreter",
     "make_verifier",
     "render_context",
-    "rule_decision_kind",
     "semantic_problems",
     "validate_intent_answer",
 ]

@@ -5,9 +5,9 @@ Every LLM answer goes through the same chain (see ``docs/llm.md``):
 1. **parse** -- JSON (code fences tolerated) / CSV for formations;
 2. **schema** -- :class:`~uavgent.intent.Intent` (pydantic, ``extra="forbid"``),
    :class:`VerifierAnswer`, or :func:`~uavgent.formations.validate_offsets`;
-3. **grounding** -- :func:`~uavgent.intent.check_intent` plus :func:`semantic_problems`
-   (targets exist, formations exist, spacing / altitude inside the limits, search region
-   inside the geofence, drone counts);
+3. **grounding** -- :func:`~uavgent.intent.check_intent`, the one check shared with the
+   rules (targets exist, spacing / altitude inside the limits, search region inside the
+   geofence, drone counts), each problem classified grounding or limit;
 4. on failure: **re-prompt** with the error (``config.max_retries`` times), except for
    limit violations, which are never re-prompted (the model would be invited to clamp an
    out-of-range request silently); then the deterministic **fallback**
@@ -37,19 +37,26 @@ import re
 import threading
 import time
 from collections.abc import Callable
+from enum import StrEnum
 from typing import Any
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
+from uavgent.backend import Backend
 from uavgent.formations import (
-    FORMATIONS,
     FormationError,
     formation_offsets,
     parse_formation_csv,
     validate_offsets,
 )
-from uavgent.intent import Intent, IntentError, InterpretContext, check_intent
+from uavgent.intent import (
+    Intent,
+    IntentError,
+    InterpretContext,
+    ProblemKind,
+    check_intent,
+)
 from uavgent.llm.client import (
     ChatBackend,
     LLMConfig,
@@ -60,11 +67,21 @@ from uavgent.llm.client import (
 )
 from uavgent.llm.prompts import PROMPT_VERSION, fewshot_messages, fill, load_prompt, prompt_id
 from uavgent.llm.stats import CallRecord, LLMStats
-from uavgent.middle.supervisor import Decision, Observation, Plan, RuleVerifier, SupervisorConfig
-from uavgent.outer.interpreter import Interpreter, RuleInterpreter, check_command_input
+from uavgent.middle.plans import Plan
+from uavgent.middle.supervisor import SupervisorConfig
+from uavgent.middle.verifier import (
+    NUMERIC_FINDINGS,
+    Decision,
+    DecisionKind,
+    Observation,
+    RuleVerifier,
+)
+from uavgent.outer.base import Interpretation, Interpreter, disagreements
+from uavgent.outer.interpreter import RuleInterpreter, check_command_input
 
 __all__ = [
     "AnswerError",
+    "AnswerKind",
     "LLMFormation",
     "LLMInterpreter",
     "LLMVerifier",
@@ -76,7 +93,6 @@ __all__ = [
     "make_interpreter",
     "make_verifier",
     "render_context",
-    "rule_decision_kind",
     "semantic_problems",
     "validate_intent_answer",
 ]
@@ -91,17 +107,31 @@ _REPROMPT_CHARS = 1500
 # ------------------------------------------------------------------------ answers
 
 
-class AnswerError(ValueError):
-    """An LLM answer that failed validation.
+class AnswerKind(StrEnum):
+    """Stage at which an LLM answer failed (the ``error_kind`` of ``llm_call`` events).
 
-    ``kind`` is ``"parse"`` (not JSON / CSV), ``"schema"`` (wrong fields or types),
-    ``"grounding"`` (unknown targets, bad formation, ...) or ``"limit"`` (spacing,
-    altitude, geofence or drone count outside the context limits).
+    ``PARSE``: not JSON / CSV; ``SCHEMA``: wrong fields or types; ``GROUNDING`` and
+    ``LIMIT``: the :class:`~uavgent.intent.ProblemKind` of the failed
+    :func:`~uavgent.intent.check_intent` (unknown targets, ... / spacing, altitude,
+    geofence or drone counts outside the context limits; limits are never re-prompted).
     """
 
-    def __init__(self, message: str, kind: str) -> None:
+    PARSE = "parse"
+    SCHEMA = "schema"
+    GROUNDING = ProblemKind.GROUNDING.value
+    LIMIT = ProblemKind.LIMIT.value
+
+
+class AnswerError(ValueError):
+    """An LLM answer that failed validation; ``kind`` is an :class:`AnswerKind`.
+
+    ``kind`` may be given as the enum or its value (``"parse"``, ``"schema"``,
+    ``"grounding"``, ``"limit"``); it compares equal to the value.
+    """
+
+    def __init__(self, message: str, kind: AnswerKind | str) -> None:
         super().__init__(message)
-        self.kind = kind
+        self.kind = AnswerKind(kind)
 
 
 _FENCE = re.compile(r"^\s*```[a-zA-Z0-9_-]*\s*\n?(.*?)\n?\s*```\s*$", re.DOTALL)
@@ -147,59 +177,19 @@ def _fmt(x: float) -> str:
 def semantic_problems(intent: Intent, context: InterpretContext) -> list[tuple[str, str]]:
     """Problems of a schema-valid intent in ``context``: ``[(kind, message)]``.
 
-    ``kind`` is ``"limit"`` or ``"grounding"`` (see :class:`AnswerError`). Complements
-    :func:`~uavgent.intent.check_intent` (which is also run) with the checks the LLM path
-    needs to classify: limits are never re-prompted.
+    :func:`~uavgent.intent.check_intent` (the one check) as ``(kind, message)`` pairs;
+    ``kind`` is the :class:`~uavgent.intent.ProblemKind` value, ``"limit"`` or
+    ``"grounding"`` (see :class:`AnswerError`): limits are never re-prompted.
     """
-    out: list[tuple[str, str]] = []
-    shapes = [intent.formation, intent.on_detect, *(g.formation for g in intent.groups)]
-    bad_shapes = sorted({s for s in shapes if s is not None and s not in FORMATIONS})
-    if bad_shapes:
-        out.append(
-            ("grounding", f"unknown formation(s) {bad_shapes}; use one of {list(FORMATIONS)}")
-        )
-    names = set(context.target_names)
-    for g in intent.groups:
-        bad = [t for t in g.targets if t not in names]
-        if bad:
-            out.append(
-                (
-                    "grounding",
-                    f"unknown target(s) {bad}; known targets: {list(context.target_names)}",
-                )
-            )
-    if intent.mode == "track" and not context.target_names:
-        out.append(("grounding", "track mode, but this scenario has no targets"))
-    lo, hi = context.spacing_range
-    if not lo <= intent.spacing <= hi:
-        out.append(
-            ("limit", f"spacing {_fmt(intent.spacing)} m is outside [{_fmt(lo)}, {_fmt(hi)}] m")
-        )
-    if intent.altitude is not None:
-        lo, hi = context.altitude_band
-        if not lo <= intent.altitude <= hi:
-            out.append(
-                (
-                    "limit",
-                    f"altitude {_fmt(intent.altitude)} m is outside [{_fmt(lo)}, {_fmt(hi)}] m",
-                )
-            )
-    if intent.search_region is not None and context.geofence is not None:
-        if not intent.search_region.within(context.geofence):
-            out.append(("limit", "the search region leaves the geofence"))
-    total = sum(g.drones or 0 for g in intent.groups)
-    if total > context.n_drones or len(intent.groups) > context.n_drones:
-        out.append(
-            ("limit", f"the groups need more drones than the swarm has ({context.n_drones})")
-        )
-    return out
+    return [(p.kind.value, p.message) for p in check_intent(intent, context)]
 
 
 def validate_intent_answer(raw: str, text: str, context: InterpretContext) -> Intent:
     """Turn an LLM answer into a checked :class:`Intent` (``raw_text`` = ``text``).
 
-    Raises :class:`AnswerError` with the first problem found (parse, schema, grounding,
-    limit).
+    Raises :class:`AnswerError` at the first stage that fails (parse, schema, then
+    :func:`~uavgent.intent.check_intent`). A failed check reports every problem; its kind
+    is ``"limit"`` only when all of them are limit problems (else ``"grounding"``).
     """
     data = extract_json(raw)
     data.pop("raw_text", None)
@@ -207,16 +197,12 @@ def validate_intent_answer(raw: str, text: str, context: InterpretContext) -> In
     try:
         intent = Intent.model_validate(data)
     except ValidationError as exc:
-        raise AnswerError(_pydantic_errors(exc), "schema") from None
-    problems = semantic_problems(intent, context)
-    limits = [m for k, m in problems if k == "limit"]
+        raise AnswerError(_pydantic_errors(exc), AnswerKind.SCHEMA) from None
+    problems = check_intent(intent, context)
     if problems:
-        kind = "limit" if limits and len(limits) == len(problems) else "grounding"
-        raise AnswerError("; ".join(m for _, m in problems), kind)
-    try:
-        check_intent(intent, context)
-    except IntentError as exc:
-        raise AnswerError(str(exc), "grounding") from None
+        limit = all(p.kind is ProblemKind.LIMIT for p in problems)
+        kind = AnswerKind.LIMIT if limit else AnswerKind.GROUNDING
+        raise AnswerError("; ".join(p.message for p in problems), kind)
     return intent
 
 
@@ -360,7 +346,8 @@ class _LLMPart:
         self.config = config
         self.on_event = on_event
         self.stats = stats if stats is not None else LLMStats()
-        self.name = config.backend
+        self.backend = Backend(config.backend)
+        self.name = self.backend.value
         self._down_until = 0.0
         self._down_reason = ""
         self._lock = threading.Lock()
@@ -480,7 +467,15 @@ class LLMInterpreter(_LLMPart):
             {"role": "user", "content": user},
         ]
 
-    def _fall_back(self, reason: str, text, context, current) -> Intent:
+    def fall_back(
+        self, reason: str, text: str, context: InterpretContext, current: Intent | None
+    ) -> Interpretation:
+        """The rules' reading of ``text`` in place of the LLM's, with ``reason`` logged.
+
+        The one place where an LLM interpretation falls back: no valid answer, the LLM
+        unavailable, or an LLM intent the swarm cannot fly. Raises IntentError when the
+        rules reject the command too.
+        """
         self.stats.count(self.role, "fallbacks")
         try:
             intent = self.fallback.interpret(text, context, current)
@@ -501,17 +496,54 @@ class LLMInterpreter(_LLMPart):
             to=getattr(self.fallback, "name", "rules"),
             result="intent",
         )
-        return intent
+        return Interpretation(intent, self.fallback.backend, note=f"fallback: {reason}")
 
     def interpret(
         self, text: str, context: InterpretContext, current: Intent | None = None
     ) -> Intent:
         """Ground ``text`` (see the class docstring); raises IntentError if rejected."""
+        return self.interpret_traced(text, context, current).intent
+
+    def cross_check(
+        self, intent: Intent, text: str, context: InterpretContext, current: Intent | None
+    ) -> Interpretation:
+        """Check a valid LLM ``intent`` against the rules' reading of the same words.
+
+        The rules reading wins when it exists and differs on mode, targets, per-group
+        formations or region (an ``interpretation_conflict`` event records both); when the
+        rules cannot read the command the LLM's answer stands, marked single-source.
+        """
+        try:
+            rules = self.fallback.interpret(text, context, current)
+        except IntentError as exc:
+            self.stats.count(self.role, "single_source")
+            self._emit("llm_single_source", role=self.role, rules_error=str(exc))
+            return Interpretation(intent, self.backend, single_source=True)
+        diffs = disagreements(intent, rules, context.target_names)
+        if not diffs:
+            return Interpretation(intent, self.backend)
+        self.stats.count(self.role, "conflicts")
+        self._emit(
+            "interpretation_conflict",
+            role=self.role,
+            text=text,
+            differences=diffs,
+            llm=intent.model_dump(mode="json"),
+            rules=rules.model_dump(mode="json"),
+            chosen=self.fallback.backend.value,
+        )
+        note = "conflict with the rules reading: " + "; ".join(diffs)
+        return Interpretation(rules, self.fallback.backend, note=note)
+
+    def interpret_traced(
+        self, text: str, context: InterpretContext, current: Intent | None = None
+    ) -> Interpretation:
+        """Like :meth:`interpret`, naming the backend that produced the intent."""
         check_command_input(text, context, current)
         self.stats.count(self.role, "requests")
         skip = self._skip_reason()
         if skip:
-            return self._fall_back(skip, text, context, current)
+            return self.fall_back(skip, text, context, current)
         base = self.messages(text, context, current)
         messages = base
         schema = intent_answer_schema(context)
@@ -524,7 +556,7 @@ class LLMInterpreter(_LLMPart):
                     attempt, latency, raw, outcome, error, unavailable=True, prompt=self.prompt
                 )
                 self._mark_down(down)
-                return self._fall_back(f"LLM unavailable: {error}", text, context, current)
+                return self.fall_back(f"LLM unavailable: {error}", text, context, current)
             if outcome != "ok":
                 self._record(attempt, latency, raw, outcome, error, prompt=self.prompt)
                 reason = f"{outcome}: {error}"
@@ -555,34 +587,14 @@ class LLMInterpreter(_LLMPart):
                 ]
                 continue
             self._record(attempt, latency, raw, "ok", "", prompt=self.prompt)
-            return intent
-        return self._fall_back(reason, text, context, current)
+            return self.cross_check(intent, text, context, current)
+        return self.fall_back(reason, text, context, current)
 
 
 # ------------------------------------------------------------------------ verifier
 
-_GROUPING = ("targets diverged", "targets reconverged", "drone groups do not match")
-
-
-def rule_decision_kind(decision: Decision) -> str:
-    """What a :class:`~uavgent.middle.supervisor.RuleVerifier` decision found:
-    ``consistent``, ``grouping``, ``balance``, ``distorted``, ``stuck`` or ``other``."""
-    if not decision.correct:
-        return "consistent"
-    r = decision.reason
-    if any(k in r for k in _GROUPING):
-        return "grouping"
-    if "unbalanced" in r:
-        return "balance"
-    if "distorted" in r:
-        return "distorted"
-    if "not converging" in r:
-        return "stuck"
-    return "other"
-
-
 #: Numeric findings an LLM "consistent" can never overrule (all of them by default).
-VETO_KINDS: frozenset[str] = frozenset({"grouping", "balance", "distorted", "stuck", "other"})
+VETO_KINDS: frozenset[DecisionKind] = NUMERIC_FINDINGS
 
 
 class LLMVerifier(_LLMPart):
@@ -613,14 +625,14 @@ class LLMVerifier(_LLMPart):
         stats: LLMStats | None = None,
         *,
         supervisor: SupervisorConfig | None = None,
-        veto: frozenset[str] = VETO_KINDS,
+        veto: frozenset[DecisionKind] = VETO_KINDS,
         prompt_version: str = PROMPT_VERSION,
     ) -> None:
         super().__init__(chat, config, on_event, stats)
         self.fallback = (
             fallback if fallback is not None else RuleVerifier(supervisor or SupervisorConfig())
         )
-        self.veto = frozenset(veto)
+        self.veto = frozenset(DecisionKind(k) for k in veto)
         self.schema = _verifier_schema()
         self._system = load_prompt("auto_correction", prompt_version)
         self._input = load_prompt("auto_correction_input", prompt_version)
@@ -670,7 +682,6 @@ class LLMVerifier(_LLMPart):
         if plan is None:
             return numeric
         answer, why = self.ask(intent, plan, obs)
-        kind = rule_decision_kind(numeric)
         findings = dict(numeric.findings)
         if answer is None:
             self.stats.count(self.role, "no_decision")
@@ -683,24 +694,26 @@ class LLMVerifier(_LLMPart):
                 result="correct" if numeric.correct else "consistent",
             )
             findings["llm"] = {"decision": None, "error": why}
-            return Decision(numeric.correct, numeric.reason, findings, "rules")
+            return Decision(numeric.kind, numeric.reason, findings, Backend.RULES)
         findings["llm"] = {"feedback": answer.feedback, "reason": answer.reason}
-        if numeric.correct and kind in self.veto and not answer.feedback:
+        if numeric.kind in self.veto and not answer.feedback:
             self.stats.count(self.role, "vetoes")
             self._emit(
                 "llm_veto",
                 role=self.role,
                 llm_reason=answer.reason,
                 rules_reason=numeric.reason,
-                finding=kind,
+                finding=numeric.kind.value,
             )
-            return Decision(True, numeric.reason, findings, "rules")
+            return Decision(numeric.kind, numeric.reason, findings, Backend.RULES)
         if answer.feedback:
             reason = answer.reason.strip() or "LLM asks for a revision"
+            kind = numeric.kind if numeric.correct else DecisionKind.REVISION_REQUESTED
             if numeric.correct:
                 reason = f"{reason} [rules: {numeric.reason}]"
-            return Decision(True, reason, findings, "llm")
-        return Decision(False, answer.reason.strip() or numeric.reason, findings, "llm")
+            return Decision(kind, reason, findings, "llm")
+        reason = answer.reason.strip() or numeric.reason
+        return Decision(DecisionKind.CONSISTENT, reason, findings, "llm")
 
 
 # ----------------------------------------------------------------------- formation

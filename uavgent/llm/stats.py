@@ -37,7 +37,9 @@ class RoleStats:
     requests (commands interpreted, checks made, formations asked for); ``fallbacks``
     counts requests answered by the deterministic fallback; ``no_decision`` (verifier)
     counts checks where the LLM gave no usable decision; ``vetoes`` counts LLM "consistent"
-    answers overruled by the numeric check.
+    answers overruled by the numeric check; ``conflicts`` (interpreter) counts valid LLM
+    intents overruled by a different rules reading of the same words; ``single_source``
+    counts LLM intents the rules could not read (not cross-checked).
     """
 
     requests: int = 0
@@ -50,6 +52,8 @@ class RoleStats:
     fallbacks: int = 0
     no_decision: int = 0
     vetoes: int = 0
+    conflicts: int = 0
+    single_source: int = 0
     latencies: list[float] = field(default_factory=list)
 
     def summary(self) -> dict:
@@ -97,7 +101,7 @@ class LLMStats:
             self.records.append(rec)
 
     def count(self, role: str, what: str, n: int = 1) -> None:
-        """Add ``n`` to counter ``what`` (requests, fallbacks, no_decision, vetoes)."""
+        """Add ``n`` to counter ``what`` (requests, fallbacks, no_decision, vetoes, ...)."""
         with self._lock:
             r = self._roles.setdefault(role, RoleStats())
             setattr(r, what, getattr(r, what) + n)

@@ -1,51 +1,68 @@
-"""Middle layer: plans references from the intent and checks the swarm every Δt (paper §3.2).
+"""The supervisor of the middle layer: checks the swarm every Δt and corrects it (paper §3.2).
 
-A :class:`Plan` is what the supervisor enforces: drone groups (each tracking a set of
-targets, or holding a world point) with their formation templates, turned into
-:class:`~uavgent.inner.references.AnchoredReferences`.  At each check a :class:`Verifier` compares
-the swarm with the intent and answers ``consistent`` or ``correct`` with a reason; on
-``correct`` the supervisor re-grounds on the current target estimates, re-clusters targets
-(split / merge with hysteresis and a cooldown), rebalances groups and regenerates references.
+:class:`Supervisor` owns the middle layer's state: the intent in force, the plan, the live
+references it hands to the inner loop, the target clustering with its cooldown, the search
+(planner, detection) and the milestones of the run.  Its methods are the paper's steps:
 
-Between checks the inner layer may re-anchor drones locally (:func:`local_reassignment`,
-paper Phase II): drones of a group whose targets diverged follow their nearest observed
-target, which degrades the formation until the next check corrects it.
+* :meth:`Supervisor.apply_intent` -- a new intent: plan it (one planner per mode);
+* :meth:`Supervisor.begin_check` / :meth:`Supervisor.conclude_check` -- a check at
+  ``t_k``: observe, ask a :class:`~uavgent.middle.verifier.Verifier` (which may answer
+  later), and on *correct* re-ground, re-cluster, rebalance and re-plan;
+* :meth:`Supervisor.between_checks` -- every step between checks: local re-anchoring of
+  tracking drones (Phase II), search waypoints, scans and the rally at a detection.
+
+It records every decision and its reason through an :class:`EventRecorder` and never
+touches the clock, the interpreter or the LLM call scheduling (those are the run loop's).
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
-from scipy.sparse.csgraph import connected_components
-from scipy.spatial.distance import pdist, squareform
 
 from uavgent.formations import formation_offsets
-from uavgent.inner.references import WORLD, AnchoredReferences
+from uavgent.inner.graph import RadiusGraph, is_anchored
+from uavgent.inner.reanchoring import local_reassignment
+from uavgent.inner.references import AnchoredReferences
+from uavgent.inner.world import WorldState
 from uavgent.intent import Intent
-from uavgent.metrics import formation_error
-from uavgent.middle.assignment import assign_groups, assign_slots, balanced_group_sizes
-
-OffsetsFn = Callable[[str, int, float, float], np.ndarray]
-"""``offsets(shape, n, spacing, altitude) -> (n, 3)`` formation generator, metres."""
+from uavgent.middle.plans import (
+    OffsetsFn,
+    Plan,
+    build_plan,
+    cluster_targets,
+    hold_plan,
+    rally_plan,
+    tracked_targets,
+    world_plan,
+)
+from uavgent.middle.search import SearchConfig, SearchPlanner
+from uavgent.middle.verifier import Decision, DecisionKind, Observation
 
 __all__ = [
-    "Decision",
-    "Group",
-    "Observation",
-    "Plan",
-    "RuleVerifier",
+    "FORMED_TOLERANCE",
+    "CheckRequest",
+    "EventRecorder",
+    "PlanError",
+    "Supervisor",
     "SupervisorConfig",
-    "Verifier",
-    "build_plan",
-    "cluster_targets",
-    "group_labels",
-    "hold_plan",
-    "local_reassignment",
-    "rally_plan",
 ]
+
+FORMED_TOLERANCE = 0.25
+"""A group is *formed* when its formation RMSE is under this many spacings."""
+
+
+class EventRecorder(Protocol):
+    """Where the supervisor records what it does: ``record(t, kind, **data)``."""
+
+    def record(self, t: float, kind: str, **data): ...
+
+
+class PlanError(ValueError):
+    """A valid intent this swarm cannot fly (e.g. a search altitude above the sensing range)."""
 
 
 @dataclass(frozen=True)
@@ -87,437 +104,451 @@ class SupervisorConfig:
 
 
 @dataclass(frozen=True)
-class Group:
-    """One drone group of a plan.
+class CheckRequest:
+    """A check that needs a verifier: what it sees, and the plan it judges.
 
-    Attributes
-    ----------
-    targets : tuple of int
-        Target indices it tracks (empty: a world-anchored group).
-    formation : str
-    drones : (n,) int
-        Drone indices.
-    template : (n, 3) float, metres
-        Formation offsets of the group, in the order of ``drones``.
-    centre : (3,) float, metres
-        World anchor of a world-anchored group (unused when tracking).
+    The decision may arrive later (``realtime`` clock); :meth:`Supervisor.conclude_check`
+    drops it when the intent or plan changed in the meantime.
     """
 
-    targets: tuple[int, ...]
-    formation: str
-    drones: np.ndarray
-    template: np.ndarray
-    centre: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    intent: Intent
+    plan: Plan
+    obs: Observation
+    clusters: tuple[tuple[int, ...], ...]
 
 
-@dataclass(frozen=True)
-class Plan:
-    """Groups and the references they induce."""
-
-    groups: tuple[Group, ...]
-    references: AnchoredReferences
-    spacing: float
-
-    def group_of_drone(self) -> np.ndarray:
-        """(Na,) group index of each drone in the plan."""
-        lab = np.full(self.references.n_drones, -1, dtype=np.int64)
-        for g, grp in enumerate(self.groups):
-            lab[grp.drones] = g
-        return lab
-
-
-@dataclass(frozen=True)
-class Observation:
-    """What a verifier sees at a check: sim time (s), positions (m) and the live references."""
-
-    t: float
-    drone_positions: np.ndarray
-    target_positions: np.ndarray
-    target_names: tuple[str, ...]
-    references: AnchoredReferences
-
-
-@dataclass(frozen=True)
-class Decision:
-    """Outcome of a check: ``correct`` or not, a one-line reason, findings and who decided."""
-
-    correct: bool
-    reason: str
-    findings: dict = field(default_factory=dict)
-    source: str = "rules"
-
-
-class Verifier(Protocol):
-    """Decides whether the swarm is consistent with the intent."""
-
-    name: str
-
-    def verify(self, intent: Intent, plan: Plan, obs: Observation, clusters) -> Decision:
-        """Return the decision for this check."""
-        ...
-
-
-# -- target clustering ---------------------------------------------------------------------
-def _components(points: np.ndarray, threshold: float) -> np.ndarray:
-    if points.shape[0] == 1:
-        return np.zeros(1, dtype=np.int64)
-    adj = squareform(pdist(points[:, :2])) <= threshold
-    return connected_components(adj, directed=False)[1]
-
-
-def cluster_targets(
-    target_positions: np.ndarray,
-    previous: tuple[tuple[int, ...], ...],
-    candidates: tuple[int, ...],
-    split_distance: float,
-    merge_distance: float,
-) -> tuple[tuple[int, ...], ...]:
-    """Partition the tracked targets into groups with hysteresis.
-
-    A previous cluster is split into its components at ``split_distance`` (single linkage,
-    horizontal distance); clusters are then merged when any of their targets come within
-    ``merge_distance``.  With no previous clustering, the components at ``split_distance``.
+class Supervisor:
+    """The middle layer of one swarm (see the module docstring).
 
     Parameters
     ----------
-    target_positions : (Nb, 3) float, metres
-    previous : tuple of tuple of int
-        Clustering before this check (may be empty).
-    candidates : tuple of int
-        Targets that the intent tracks.
-    """
-    cand = [int(c) for c in candidates]
-    if not cand:
-        return ()
-    prev = [tuple(c for c in s if c in cand) for s in previous]
-    prev = [s for s in prev if s]
-    seen = {c for s in prev for c in s}
-    prev += [(c,) for c in cand if c not in seen]
-    if not previous:
-        prev = [tuple(cand)]
-    pieces: list[tuple[int, ...]] = []
-    for s in prev:
-        lab = _components(target_positions[list(s)], split_distance)
-        for k in np.unique(lab):
-            pieces.append(tuple(int(s[i]) for i in np.flatnonzero(lab == k)))
-    # merge pieces whose closest targets are within merge_distance
-    n = len(pieces)
-    adj = np.zeros((n, n), dtype=bool)
-    for a in range(n):
-        for b in range(a + 1, n):
-            pa = target_positions[list(pieces[a]), :2]
-            pb = target_positions[list(pieces[b]), :2]
-            dmin = np.min(np.linalg.norm(pa[:, None] - pb[None], axis=2))
-            adj[a, b] = adj[b, a] = dmin <= merge_distance
-    lab = connected_components(adj, directed=False)[1] if n > 1 else np.zeros(n, dtype=int)
-    merged = []
-    for k in np.unique(lab):
-        merged.append(tuple(sorted(c for i in np.flatnonzero(lab == k) for c in pieces[i])))
-    merged.sort(key=lambda s: s[0])
-    return tuple(merged)
-
-
-# -- plans ---------------------------------------------------------------------------------
-def _altitude(intent: Intent, config: SupervisorConfig) -> float:
-    return float(intent.altitude) if intent.altitude is not None else config.default_altitude
-
-
-def _formation_for(intent: Intent, targets: tuple[int, ...], names: tuple[str, ...]) -> str:
-    """Formation of the group tracking ``targets``: the first group spec naming one of them."""
-    for spec in intent.groups:
-        if not spec.all_targets and any(names[t] in spec.targets for t in targets):
-            return spec.formation or intent.formation
-    for spec in intent.groups:
-        if spec.all_targets:
-            return spec.formation or intent.formation
-    return intent.formation
-
-
-def _requested_size(intent: Intent, targets: tuple[int, ...], names: tuple[str, ...]):
-    for spec in intent.groups:
-        if (
-            spec.drones is not None
-            and not spec.all_targets
-            and set(spec.targets) == {names[t] for t in targets}
-        ):
-            return spec.drones
-    return None
-
-
-def tracked_targets(intent: Intent, names: tuple[str, ...]) -> tuple[int, ...]:
-    """Indices of the targets an intent tracks."""
-    out: list[int] = []
-    for spec in intent.groups:
-        if spec.all_targets:
-            return tuple(range(len(names)))
-        out += [names.index(t) for t in spec.targets if t in names]
-    return tuple(sorted(set(out)))
-
-
-def _group_sizes(intent, clusters, names, n_drones) -> np.ndarray:
-    req = [_requested_size(intent, c, names) for c in clusters]
-    sizes = balanced_group_sizes(n_drones, len(clusters))
-    if any(r is not None for r in req):
-        fixed = sum(r for r in req if r is not None)
-        free = [i for i, r in enumerate(req) if r is None]
-        if fixed > n_drones or (not free and fixed != n_drones):
-            return sizes  # infeasible request: fall back to balanced, reason logged by caller
-        rest = balanced_group_sizes(n_drones - fixed, len(free)) if free else []
-        sizes = np.array([r if r is not None else 0 for r in req])
-        for i, s in zip(free, rest, strict=True):
-            sizes[i] = s
-    return sizes
-
-
-def build_plan(
-    intent: Intent,
-    clusters: tuple[tuple[int, ...], ...],
-    drone_positions: np.ndarray,
-    target_positions: np.ndarray,
-    target_names: tuple[str, ...],
-    config: SupervisorConfig,
-    offsets: OffsetsFn = formation_offsets,
-) -> Plan:
-    """Tracking plan: one group per target cluster, balanced, slots by least travel.
-
-    Parameters
-    ----------
-    clusters : tuple of tuple of int
-        Target clusters, one group each.
-    drone_positions : (Na, 3), target_positions : (Nb, 3) float, metres
-    offsets : callable
-        ``offsets(shape, n, spacing, altitude) -> (n, 3)`` formation generator (the
-        embedded one, or a validated LLM one).
-    """
-    na = drone_positions.shape[0]
-    alt = _altitude(intent, config)
-    anchors = np.stack([target_positions[list(c)].mean(axis=0) for c in clusters])
-    sizes = _group_sizes(intent, clusters, target_names, na)
-    centres = anchors + np.array([0.0, 0.0, alt])
-    labels = assign_groups(drone_positions, centres, balanced=True, sizes=sizes)
-    offsets = np.zeros_like(drone_positions)
-    anchor_index = np.zeros(na, dtype=np.int64)
-    groups = []
-    for g, c in enumerate(clusters):
-        members = np.flatnonzero(labels == g)
-        shape = _formation_for(intent, c, target_names)
-        template = (
-            formation_offsets(shape, members.size, intent.spacing, alt)
-            if members.size
-            else np.zeros((0, 3))
-        )
-        perm = assign_slots(drone_positions[members], anchors[g] + template)
-        offsets[members] = template[perm]
-        anchor_index[members] = g
-        groups.append(Group(tuple(c), shape, members, template[perm]))
-    refs = AnchoredReferences.tracking(offsets, anchor_index, tuple(tuple(c) for c in clusters))
-    return Plan(tuple(groups), refs, float(intent.spacing))
-
-
-def world_plan(
-    intent: Intent,
-    centre: np.ndarray,
-    formation: str,
-    drone_positions: np.ndarray,
-    config: SupervisorConfig,
-    offsets: OffsetsFn = formation_offsets,
-) -> Plan:
-    """One world-anchored group of all drones in ``formation`` about ``centre`` (3,) m."""
-    na = drone_positions.shape[0]
-    alt = _altitude(intent, config)
-    c = np.array([centre[0], centre[1], 0.0])
-    template = offsets(formation, na, intent.spacing, alt)
-    perm = assign_slots(drone_positions, c + template)
-    refs = AnchoredReferences(
-        template[perm], np.full(na, WORLD, dtype=np.int64), np.tile(c, (na, 1))
-    )
-    grp = Group((), formation, np.arange(na), template[perm], c)
-    return Plan((grp,), refs, float(intent.spacing))
-
-
-def rally_plan(
-    intent: Intent,
-    location: np.ndarray,
-    drone_positions: np.ndarray,
-    config: SupervisorConfig,
-    offsets: OffsetsFn = formation_offsets,
-) -> Plan:
-    """All drones take the ``on_detect`` formation around a detected ``location`` (3,) m."""
-    shape = intent.on_detect or "circle"
-    return world_plan(intent, location, shape, drone_positions, config, offsets)
-
-
-def hold_plan(plan: Plan, target_positions: np.ndarray) -> Plan:
-    """Freeze every group where its anchor is now: world anchors, same offsets (stop tracking)."""
-    refs = plan.references
-    anchors = refs.anchor_positions(target_positions)
-    held = AnchoredReferences(
-        refs.offsets.copy(), np.full(refs.n_drones, WORLD, dtype=np.int64), anchors
-    )
-    groups = tuple(
-        Group(
-            g.targets,
-            g.formation,
-            g.drones,
-            g.template,
-            anchors[g.drones[0]] if g.drones.size else np.zeros(3),
-        )
-        for g in plan.groups
-    )
-    return Plan(groups, held, plan.spacing)
-
-
-def group_labels(refs: AnchoredReferences) -> np.ndarray:
-    """(Na,) anchor index of every drone: its live group (-1: world anchor)."""
-    return np.asarray(refs.anchor_index, dtype=np.int64)
-
-
-# -- inner-layer local reassignment ----------------------------------------------------------
-def local_reassignment(
-    refs: AnchoredReferences,
-    drone_positions: np.ndarray,
-    target_positions: np.ndarray,
-    radius: float,
-    threshold: float,
-    max_offset: float,
-) -> tuple[AnchoredReferences, list[tuple[int, tuple[int, ...], int]]]:
-    """Re-anchor drones of diverging target sets to their nearest observed target.
-
-    A drone anchored to a set of targets whose spread exceeds ``threshold`` (m) switches to
-    the nearest target within its observation ``radius`` (m).  Its reference is kept where it
-    is (the offset becomes the reference minus that target) with the horizontal offset
-    clipped to ``max_offset`` (m), so the drone migrates towards the target it now follows.
-
-    Returns
-    -------
-    references : AnchoredReferences
-    moves : list of (drone, old target set, new target)
-    """
-    sets = refs.anchor_sets
-    if not sets:
-        return refs, []
-    spread = []
-    for s in sets:
-        pts = target_positions[list(s), :2]
-        spread.append(float(pdist(pts).max()) if len(s) > 1 else 0.0)
-    diverged = np.flatnonzero(np.asarray(spread) > threshold)
-    if diverged.size == 0:
-        return refs, []
-    idx = np.asarray(refs.anchor_index)
-    movers = np.flatnonzero(np.isin(idx, diverged))
-    if movers.size == 0:
-        return refs, []
-    pr = refs.positions(target_positions)
-    new_sets = list(sets)
-    new_idx = idx.copy()
-    new_off = refs.offsets.copy()
-    moves = []
-    for i in movers:
-        cand = list(sets[idx[i]])
-        d = np.linalg.norm(target_positions[cand] - drone_positions[i], axis=1)
-        seen = d <= radius
-        if not seen.any():
-            continue  # observes none of its targets: keeps its anchor until the next check
-        tgt = cand[int(np.argmin(np.where(seen, d, np.inf)))]
-        key = (tgt,)
-        if key not in new_sets:
-            new_sets.append(key)
-        off = pr[i] - target_positions[tgt]
-        h = np.linalg.norm(off[:2])
-        if h > max_offset:
-            off[:2] *= max_offset / h
-        new_idx[i] = new_sets.index(key)
-        new_off[i] = off
-        moves.append((int(i), tuple(sets[idx[i]]), int(tgt)))
-    return AnchoredReferences(new_off, new_idx, refs.world_points.copy(), tuple(new_sets)), moves
-
-
-# -- the deterministic verifier ---------------------------------------------------------------
-@dataclass
-class RuleVerifier:
-    """Numeric consistency check of the swarm against the intent (embedded default).
-
-    Checks, in order: the target grouping against the clustering of the tracked targets,
-    group balance, the reference formation of each group against its template, and
-    formation errors of the drones that are not shrinking.  Deviations under the tolerances
-    are "small numeric deviations" and do not trigger revision.
+    config : SupervisorConfig
+    search : SearchConfig
+    target_names : tuple of str
+    start : (Na, 3) float, metres
+        Drone start positions: the first references hold them.
+    graph : callable
+        ``graph(state, references) -> RadiusGraph``: the inner loop's radius graph (used to
+        find drones that observe no target).
+    radius : float
+        Observation radius ``r`` of a drone (m), for local re-anchoring.
+    events : EventRecorder
+    rng : numpy Generator
+        Search randomness (scans, random waypoints).
+    formation : callable, optional
+        Formation generator ``offsets(shape, n, spacing, altitude) -> (n, 3)``; the embedded
+        :func:`~uavgent.formations.formation_offsets` by default.
     """
 
-    config: SupervisorConfig
-    name: str = "rules"
-    _last_rmse: dict = field(default_factory=dict)
+    def __init__(
+        self,
+        config: SupervisorConfig,
+        search: SearchConfig,
+        target_names: tuple[str, ...],
+        start: np.ndarray,
+        graph: Callable[[WorldState, AnchoredReferences], RadiusGraph],
+        radius: float,
+        events: EventRecorder,
+        rng: np.random.Generator,
+        formation: OffsetsFn | None = None,
+    ) -> None:
+        self.config = config
+        self.search_config = search
+        self.names = tuple(target_names)
+        self.n_drones = int(np.asarray(start).shape[0])
+        self.graph = graph
+        self.radius = float(radius)
+        self.events = events
+        self.rng = rng
+        self.formation = formation or formation_offsets
+        self.intent: Intent | None = None
+        self.plan: Plan | None = None
+        self.ref_version = 0
+        self._refs = AnchoredReferences.world(np.asarray(start, dtype=float))
+        self.clusters: tuple[tuple[int, ...], ...] = ()
+        self.last_structure_change = -np.inf
+        self.planner: SearchPlanner | None = None
+        self.detected: dict | None = None
+        self.checks = 0
+        self.corrections = 0
+        self.coverage: list[list[float]] = []
+        self.milestones: list[tuple[str, float]] = []
+        self.region_history: list[tuple[float, np.ndarray]] = []
+        self._awaiting: str | None = None
+        self._split_time = np.inf
+        self._next_scan = 0.0
+        # one planner / between-check step per mode, chosen once
+        self._planners = {
+            "track": self._plan_track,
+            "stationary": self._plan_stationary,
+            "search": self._plan_search,
+        }
+        self._steps = {"track": self._reanchor, "search": self._search_step}
 
-    def verify(self, intent: Intent, plan: Plan, obs: Observation, clusters) -> Decision:
-        """Decide ``correct`` or ``consistent`` for this check (see class docstring)."""
-        names = obs.target_names
-        tol = self.config.formation_tolerance * plan.spacing
-        refs = obs.references
-        findings: dict = {}
-        if intent.mode == "track":
-            live = {
-                tuple(s)
-                for s in refs.anchor_sets
-                if np.any(np.asarray(refs.anchor_index) == refs.anchor_sets.index(s))
+    # -- state handed to the other layers ------------------------------------------------
+    @property
+    def refs(self) -> AnchoredReferences:
+        """The references the inner loop tracks now."""
+        return self._refs
+
+    @refs.setter
+    def refs(self, value: AnchoredReferences) -> None:
+        self._refs = value
+        self.ref_version += 1
+
+    def current_groups(self) -> tuple[tuple[str, ...], ...]:
+        """The live grouping of targets by name ("group 2" for the interpreter)."""
+        return tuple(tuple(self.names[t] for t in c) for c in self.clusters)
+
+    def labels(self) -> np.ndarray:
+        """(Na,) colour label of each drone: the first target of its anchor, else its group."""
+        idx = np.asarray(self.refs.anchor_index)
+        out = np.full(idx.size, -1, dtype=np.int64)
+        for s, members in enumerate(self.refs.anchor_sets):
+            out[idx == s] = members[0] if len(members) == 1 else 100 + s
+        if self.plan is not None and np.all(idx < 0):
+            out = self.plan.group_of_drone()
+        return out
+
+    def group_summary(self) -> list[dict]:
+        """Targets, formation and size of every planned group."""
+        if self.plan is None:
+            return []
+        return [
+            {
+                "targets": [self.names[t] for t in g.targets],
+                "formation": g.formation,
+                "size": int(g.drones.size),
             }
-            findings["clusters"] = [[names[t] for t in c] for c in clusters]
-            findings["groups"] = [[names[t] for t in s] for s in sorted(live)]
-            if set(map(tuple, clusters)) != live:
-                return Decision(True, self._grouping_reason(clusters, live, names), findings)
-            idx = np.asarray(refs.anchor_index)
-            sizes = [int(np.count_nonzero(idx == refs.anchor_sets.index(c))) for c in clusters]
-            findings["sizes"] = sizes
-            if max(sizes) - min(sizes) > 1 and all(
-                _requested_size(intent, c, names) is None for c in clusters
-            ):
-                sz = "/".join(map(str, sizes))
-                return Decision(True, f"group sizes {sz} are unbalanced", findings)
-        # reference shape against the template of each planned group
-        pr = refs.positions(obs.target_positions)
-        rmse_ref, rmse_pos = [], []
-        for g, grp in enumerate(plan.groups):
-            if grp.drones.size == 0:
-                continue
-            tmpl = grp.template
-            e_ref = formation_error(pr[grp.drones], tmpl, shape_only=True).rms
-            e_pos = formation_error(obs.drone_positions[grp.drones], tmpl, shape_only=True).rms
-            rmse_ref.append(round(e_ref, 3))
-            rmse_pos.append(round(e_pos, 3))
-            if e_ref > tol:
-                findings.update(reference_rmse_m=rmse_ref)
-                return Decision(
-                    True,
-                    f"group {g + 1} ({grp.formation}) is distorted: reference RMSE "
-                    f"{e_ref:.1f} m > {tol:.1f} m",
-                    findings,
-                )
-            last = self._last_rmse.get(g)
-            if (
-                e_pos > self.config.stuck_tolerance * plan.spacing
-                and last is not None
-                and (e_pos > 0.9 * last)
-            ):
-                self._last_rmse.clear()
-                findings.update(formation_rmse_m=rmse_pos)
-                return Decision(
-                    True,
-                    f"group {g + 1} ({grp.formation}) is not converging: RMSE {e_pos:.1f} m",
-                    findings,
-                )
-            self._last_rmse[g] = e_pos
-        findings.update(formation_rmse_m=rmse_pos)
-        shapes = ", ".join(sorted({g.formation for g in plan.groups}))
-        return Decision(False, f"{shapes} matches the request", findings)
+            for g in self.plan.groups
+        ]
 
-    @staticmethod
-    def _grouping_reason(clusters, live, names) -> str:
-        def fmt(sets) -> str:
-            return " | ".join("+".join(names[t] for t in s) for s in sorted(sets))
+    def _named(self, clusters) -> list[list[str]]:
+        return [[self.names[t] for t in c] for c in clusters]
 
-        want, have = set(map(tuple, clusters)), set(live)
-        if any(len(s) > 1 and s not in want for s in have) and len(want) > len(have):
-            verb = "targets diverged"
-        elif len(want) < len(have):
-            verb = "targets reconverged"
+    # -- a new intent --------------------------------------------------------------------
+    def apply_intent(self, state: WorldState, intent: Intent, reason: str) -> None:
+        """Make ``intent`` the one in force and plan it.
+
+        Raises
+        ------
+        PlanError
+            The swarm cannot fly it; the previous intent and plan stay in force.
+        """
+        saved = (self.intent, self.plan, self.clusters, self.planner)
+        saved_refs = self.refs
+        fresh = self.intent is None or intent.mode != self.intent.mode
+        self.intent = intent
+        if fresh:
+            self.clusters = ()
+        try:
+            self.replan(state, reason=reason)
+        except ValueError as err:
+            self.intent, self.plan, self.clusters, self.planner = saved
+            self.refs = saved_refs
+            raise PlanError(str(err)) from err
+        self._awaiting = "formed" if not self.milestones else "reformed"
+
+    def replan(self, state: WorldState, reason: str, clusters=None) -> None:
+        """Plan the intent in force on the current observations (one planner per mode)."""
+        assert self.intent is not None
+        if self._planners[self.intent.mode](state, clusters) is None:
+            return  # the search planner set waypoint references itself
+        self.refs = self.plan.references
+        self._rendezvous(state)
+        self.events.record(state.t, "plan", reason=reason, groups=self.group_summary())
+
+    def _cluster(self, state: WorldState) -> tuple[tuple[int, ...], ...]:
+        cfg = self.config
+        return cluster_targets(
+            state.target_positions,
+            self.clusters,
+            tracked_targets(self.intent, self.names),
+            cfg.split_distance,
+            cfg.merge_distance,
+        )
+
+    def _plan_track(self, state: WorldState, clusters) -> Plan:
+        clusters = self._cluster(state) if clusters is None else clusters
+        if clusters != self.clusters:
+            if self.clusters:
+                kind = "split" if len(clusters) > len(self.clusters) else "merge"
+                self.events.record(
+                    state.t, kind, before=self._named(self.clusters), after=self._named(clusters)
+                )
+            self.last_structure_change = state.t
+            self.clusters = clusters
+        p, q = state.drone_positions, state.target_positions
+        self.plan = build_plan(
+            self.intent, self.clusters, p, q, self.names, self.config, self.formation
+        )
+        return self.plan
+
+    def _plan_stationary(self, state: WorldState, clusters) -> Plan:
+        intent, p = self.intent, state.drone_positions
+        if intent.hold_position and self.plan is not None:
+            self.plan = hold_plan(self.plan, state.target_positions)
         else:
-            verb = "drone groups do not match the targets"
-        return f"{verb}: targets are grouped {fmt(want)} but drones track {fmt(have)}"
+            shape = (intent.groups[0].formation if intent.groups else None) or intent.formation
+            self.plan = world_plan(intent, p.mean(axis=0), shape, p, self.config, self.formation)
+        self.clusters = ()
+        return self.plan
+
+    def _plan_search(self, state: WorldState, clusters) -> Plan | None:
+        if self.detected is not None:
+            self.plan = rally_plan(
+                self.intent,
+                self.detected["location"],
+                state.drone_positions,
+                self.config,
+                self.formation,
+            )
+            return self.plan
+        self._start_search(state)
+        return None
+
+    def _rendezvous(self, state: WorldState) -> None:
+        """GPS edge for tracking drones that observe no target, directly or via neighbours.
+
+        The supervisor broadcasts target estimates; a drone whose component of the radius
+        graph holds no target would otherwise have no anchor (``E_a E_a^T`` singular) and
+        never reach its group.  Re-evaluated at every check.
+        """
+        if self.intent is None or self.intent.mode != "track":
+            return
+        base = self.refs.with_gps(None)
+        lost = ~is_anchored(self.graph(state, base))
+        before = self.refs.gps
+        self.refs = base.with_gps(lost if lost.any() else None)
+        was = np.flatnonzero(before) if before is not None else np.zeros(0, dtype=int)
+        now = np.flatnonzero(lost)
+        if not np.array_equal(was, now):
+            self.events.record(
+                state.t,
+                "rendezvous",
+                drones=now.tolist(),
+                reason="observe no target: guided by broadcast target estimate",
+            )
+
+    # -- a check -------------------------------------------------------------------------
+    def begin_check(self, state: WorldState) -> Decision | CheckRequest | None:
+        """Start the check at ``state.t`` (paper eq. 3).
+
+        Returns None with no intent, a :class:`Decision` the supervisor took itself (search
+        progress, a regrouping deferred by the cooldown) -- already applied -- or a
+        :class:`CheckRequest` for the verifier, to be answered through
+        :meth:`conclude_check`.
+        """
+        if self.intent is None:
+            return None
+        self.checks += 1
+        t, intent = state.t, self.intent
+        if intent.mode == "search" and self.detected is None:
+            return self._check_search(state)
+        clusters = self.clusters
+        if intent.mode == "track":
+            clusters = self._cluster(state)
+            wait = self.config.cooldown - (t - self.last_structure_change)
+            if clusters != self.clusters and wait > 0:
+                d = Decision(
+                    DecisionKind.DEFERRED,
+                    f"regrouping {self._named(self.clusters)} -> "
+                    f"{self._named(clusters)} deferred: cooldown {wait:.1f} s left",
+                    {"clusters": self._named(clusters)},
+                )
+                self._record_check(t, d)
+                return d
+        obs = Observation(t, state.drone_positions, state.target_positions, self.names, self.refs)
+        return CheckRequest(intent, self.plan, obs, clusters)
+
+    def _record_check(self, t: float, d: Decision, checked_at: float | None = None) -> None:
+        extra = {} if checked_at is None else {"checked_at": round(checked_at, 4)}
+        self.events.record(
+            t,
+            "check",
+            decision="correct" if d.correct else "consistent",
+            finding=d.kind.value,
+            reason=d.reason,
+            source=str(d.source),
+            findings=d.findings,
+            **extra,
+        )
+
+    def conclude_check(self, state: WorldState, decision: Decision, req: CheckRequest) -> Decision:
+        """Apply the verifier's ``decision`` on ``req`` at ``state.t``: correct or carry on."""
+        t, intent = state.t, self.intent
+        clusters = req.clusters
+        self._record_check(t, decision, checked_at=req.obs.t)
+        if req.intent is not intent or req.plan is not self.plan:
+            self.events.record(
+                t,
+                "check_stale",
+                reason="the intent or plan changed while "
+                "the check was running; decision not applied",
+            )
+            return decision
+        if decision.correct:
+            self.corrections += 1
+            since = t - self._split_time
+            if since >= 0.5 * self.config.check_period and not any(
+                m[0] == "after-split" for m in self.milestones
+            ):
+                # the degraded formation just before the supervisor corrects it
+                self.milestones.append(("after-split", t))
+            if intent.mode == "track" and req.obs.t != t:
+                clusters = None  # answer arrived later: re-cluster on current estimates
+            self.replan(
+                state,
+                reason=f"correction: {decision.reason}",
+                clusters=clusters if intent.mode == "track" else None,
+            )
+            self.events.record(
+                t, "correction", reason=decision.reason, groups=self.group_summary()
+            )
+            if self._awaiting is None:
+                self._awaiting = "corrected"
+        else:
+            self._rendezvous(state)
+            rmse = decision.findings.get("formation_rmse_m", [])
+            if self._awaiting and rmse and max(rmse) < FORMED_TOLERANCE * intent.spacing:
+                self.milestones.append((self._awaiting, t))
+                self.events.record(t, "formed", moment=self._awaiting, rmse_m=rmse)
+                self._awaiting = None
+        return decision
+
+    # -- search --------------------------------------------------------------------------
+    def _start_search(self, state: WorldState) -> None:
+        intent = self.intent
+        alt = intent.altitude if intent.altitude is not None else self.config.default_altitude
+        everyone = np.arange(self.n_drones)
+        self.planner = SearchPlanner(
+            intent.search_region, self.n_drones, alt, self.search_config, self.rng
+        )
+        self.region_history.append((state.t, self.planner.region.vertices_array()))
+        wps = self.planner.assign(everyone, state.drone_positions)
+        self._set_waypoint_refs(everyone)
+        self.plan = None
+        self.events.record(
+            state.t,
+            "search_started",
+            cells=len(self.planner.cells),
+            footprint_m=round(self.planner.footprint, 2),
+            waypoints=np.round(wps, 2),
+        )
+
+    def _check_search(self, state: WorldState) -> Decision:
+        pl, t = self.planner, state.t
+        self.coverage.append([round(t, 3), round(pl.fraction_cleared, 4)])
+        if not pl.region_cleared:
+            d = Decision(
+                DecisionKind.CONSISTENT,
+                f"search progressing: {100 * pl.fraction_cleared:.0f}% cleared",
+                {"fraction_cleared": pl.fraction_cleared},
+            )
+        elif pl.expand():
+            everyone = np.arange(self.n_drones)
+            pl.assign(everyone, state.drone_positions)
+            self._set_waypoint_refs(everyone)
+            reason = (
+                f"region cleared without detection: expanded x"
+                f"{self.search_config.expansion_factor} to "
+                f"{[round(v, 1) for v in pl.region.bounds()]}"
+            )
+            self.corrections += 1
+            self.milestones.append(("expanded", t))
+            self.region_history.append((t, pl.region.vertices_array()))
+            self.events.record(
+                t, "region_expanded", reason=reason, bounds=list(pl.region.bounds()),
+                cells=len(pl.cells),
+            )
+            d = Decision(
+                DecisionKind.REGION_CLEARED, reason, {"fraction_cleared": pl.fraction_cleared}
+            )
+        else:
+            d = Decision(
+                DecisionKind.CONSISTENT,
+                "region cleared, no expansion left: holding",
+                {"fraction_cleared": 1.0},
+            )
+        self._record_check(t, d)
+        return d
+
+    def _set_waypoint_refs(self, drones: np.ndarray) -> None:
+        wp = self.planner.waypoints
+        pts = np.array(self.refs.world_points, copy=True)
+        if not np.all(self.refs.world_anchored):
+            pts = self.refs.positions(np.zeros((len(self.names), 3)))
+        pts[drones, :2] = wp[drones]
+        pts[drones, 2] = self.planner.altitude
+        self.refs = AnchoredReferences.world(pts)
+
+    # -- between checks ------------------------------------------------------------------
+    def between_checks(self, state: WorldState) -> None:
+        """The steps between two checks for the mode in force (none for stationary)."""
+        if self.intent is None:
+            return
+        step = self._steps.get(self.intent.mode)
+        if step is not None:
+            step(state)
+
+    def _reanchor(self, state: WorldState) -> None:
+        refs, moves = local_reassignment(
+            self.refs,
+            state.drone_positions,
+            state.target_positions,
+            self.radius,
+            self.config.split_distance,
+            3.0 * self.intent.spacing,
+        )
+        if moves:
+            self.refs = refs
+            self._split_time = min(self._split_time, state.t)
+            self.events.record(
+                state.t,
+                "local_reassignment",
+                moves=[
+                    {"drone": d, "from": [self.names[t] for t in s], "to": self.names[g]}
+                    for d, s, g in moves
+                ],
+            )
+
+    def _search_step(self, state: WorldState) -> None:
+        if self.detected is not None or self.planner is None:
+            return
+        pl, p = self.planner, state.drone_positions
+        done = np.flatnonzero(pl.arrived(p))
+        scanning = done
+        if state.t + 1e-9 >= self._next_scan:
+            self._next_scan = state.t + self.search_config.scan_period
+            scanning = np.arange(p.shape[0])
+        if scanning.size:
+            if self._scan(state, scanning):
+                return
+            pl.update_coverage(p[scanning])
+        if done.size:
+            for i in done:
+                self.events.record(
+                    state.t, "clear", drone=int(i), waypoint=np.round(pl.waypoints[i], 2)
+                )
+            pl.assign(done, p)
+            pl.reassignments += int(done.size)
+            self._set_waypoint_refs(done)
+
+    def _scan(self, state: WorldState, drones: np.ndarray) -> bool:
+        """Scan with ``drones``; on a detection rally the swarm and return True."""
+        pl, p = self.planner, state.drone_positions
+        for k, name in enumerate(self.names):
+            hits = drones[pl.scan(p[drones], state.target_positions[k])]
+            if hits.size:
+                loc = state.target_positions[k].copy()
+                self.detected = {"t": state.t, "drone": int(hits[0]), "target": name,
+                                 "location": loc}
+                self.events.record(
+                    state.t, "detection", drone=int(hits[0]), target=name,
+                    location=np.round(loc, 2),
+                )
+                self.milestones.append(("detection", state.t))
+                self.replan(state, reason=f"detection of {name}: rally")
+                self._awaiting = "encircled"
+                return True
+        return False

@@ -7,6 +7,14 @@ is the default; LLM interpreters live in :mod:`uavgent.llm` and implement the sa
 
 from __future__ import annotations
 
-from uavgent.outer.interpreter import Interpreter, RuleInterpreter, check_command_input
+from uavgent.outer.base import Interpretation, Interpreter, disagreements, read
+from uavgent.outer.interpreter import RuleInterpreter, check_command_input
 
-__all__ = ["Interpreter", "RuleInterpreter", "check_command_input"]
+__all__ = [
+    "Interpretation",
+    "Interpreter",
+    "RuleInterpreter",
+    "check_command_input",
+    "disagreements",
+    "read",
+]

@@ -54,10 +54,12 @@ outside the context limits, "group 4" with three groups, shape/group count misma
 
 Typos: only shape words are corrected, and only for words of >= 5 letters that are not
 otherwise known, when their optimal-string-alignment (Damerau-Levenshtein) distance to a
-shape word is 1 ("circel", "sqaure", "triangel"). ``difflib``'s ratio with cutoff 0.85
-rejects exactly these single transpositions of six-letter words (ratio 0.83), so the
-edit distance is used instead; a few real words at distance 1 ("across", "gross",
-"spinal", ...) are excluded.
+shape word is 1 ("circel", "sqaure", "triangel"; ``rapidfuzz.distance.OSA``). ``difflib``'s
+ratio with cutoff 0.85 rejects exactly these single transpositions of six-letter words
+(ratio 0.83), so the edit distance is used instead; a few real words at distance 1
+("across", "gross", "spinal", ...) are excluded.
+
+The word lists, tables and regular expressions are data in :mod:`uavgent.outer.lexicon`.
 
 Deterministic and pure; typically 0.1-0.5 ms per command.
 """
@@ -68,13 +70,14 @@ import itertools
 import math
 import re
 import unicodedata
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
-from typing import Protocol, runtime_checkable
 
 from pydantic import ValidationError
+from rapidfuzz.distance import OSA
 
-from uavgent.formations import FORMATION_ALIASES, FORMATIONS
+from uavgent.backend import Backend
+from uavgent.formations import FORMATIONS
 from uavgent.intent import (
     BoxRegion,
     Intent,
@@ -82,8 +85,70 @@ from uavgent.intent import (
     InterpretContext,
     PolygonRegion,
     SearchRegion,
-    check_intent,
+    altitude_problem,
     circle_region,
+    geofence_problem,
+    require_valid,
+    spacing_problem,
+)
+from uavgent.outer.base import Interpreter
+from uavgent.outer.lexicon import (
+    ARTICLES,
+    CLAUSE_PUNCT,
+    CLAUSE_WORDS,
+    COLORS,
+    DOWN_WORDS,
+    DRONE_WORDS,
+    EDIT_WORDS,
+    ENUM_MARKERS,
+    EVEN_SPLIT_WORDS,
+    GENERIC_NOUNS,
+    GROUP_NOUNS,
+    GROUP_PLURALS,
+    GUARD_WORDS,
+    IRREGULAR_SINGULAR,
+    KNOWN_WORDS,
+    NUMERIC,
+    ORDINALS,
+    PERSON_NOUNS,
+    PT_RX,
+    RAW,
+    RX_ALT_ABS,
+    RX_ALT_AT,
+    RX_ALT_REL,
+    RX_ALT_REL_STEP,
+    RX_ALT_VERB,
+    RX_AXES,
+    RX_BRACKETS,
+    RX_CIRCLES,
+    RX_CORNERS,
+    RX_DETECT,
+    RX_DRONES,
+    RX_EXPAND,
+    RX_LENGTH,
+    RX_LOOKFOR,
+    RX_POINTLIST,
+    RX_POLYGON,
+    RX_RESUME,
+    RX_SEARCH_NOUN,
+    RX_SPACING,
+    RX_SPACING_REL,
+    RX_STOP,
+    RX_UNKNOWN_REGION,
+    RX_WHOLE,
+    SEARCH_TARGET_STOP,
+    SEARCH_VERBS,
+    SHAPE_WORDS,
+    SMALL,
+    TARGET_NOUNS,
+    TENS,
+    TRACK_VERBS,
+    TRANS,
+    TYPO_TARGETS,
+    UNIT_FACTOR,
+    UNIT_WORDS,
+    UNSUPPORTED_SHAPES,
+    VEHICLE_NOUNS,
 )
 
 __all__ = [
@@ -99,208 +164,7 @@ __all__ = [
 MAX_COMMAND_CHARS = 2000
 
 
-@runtime_checkable
-class Interpreter(Protocol):
-    """An outer-layer backend: command text (+ context, + current intent) -> Intent."""
-
-    name: str
-
-    def interpret(
-        self, text: str, context: InterpretContext, current: Intent | None = None
-    ) -> Intent:
-        """Ground ``text``; raise :class:`IntentError` when it cannot be grounded."""
-        ...
-
-
-# ----------------------------------------------------------------------- vocabulary
-
-#: Shape words (lower case) -> canonical formation name.
-SHAPE_WORDS: dict[str, str] = {
-    **{f: f for f in FORMATIONS if f != "v"},
-    **{a: c for a, c in FORMATION_ALIASES.items() if a.isalpha() and a != "plus"},
-    "grids": "grid",
-    "matrix": "grid",
-    "circles": "circle",
-    "circular": "circle",
-    "circling": "circle",
-    "rings": "circle",
-    "encircle": "circle",
-    "encircles": "circle",
-    "encircled": "circle",
-    "encircling": "circle",
-    "encirclements": "circle",
-    "surround": "circle",
-    "surrounds": "circle",
-    "squares": "square",
-    "lines": "line",
-    "columns": "line",
-    "rows": "line",
-    "wedges": "v",
-    "chevron": "v",
-    "crosses": "cross",
-    "spirals": "spiral",
-    "triangles": "triangle",
-    "triangular": "triangle",
-    "cubes": "cube",
-    "cubic": "cube",
-    "boxes": "cube",
-    "spheres": "sphere",
-    "spherical": "sphere",
-}
-
-#: Shape nouns that are recognised but not supported (an IntentError lists the valid ones).
-UNSUPPORTED_SHAPES: frozenset[str] = frozenset(
-    """hexagon hexagons hexagonal pentagon pentagons pentagonal octagon octagons octagonal
-    heptagon heptagonal polygon polygons star stars heart hearts diamond diamonds crescent
-    crescents helix helices helical oval ovals ellipse ellipses elliptical rectangle
-    rectangles rectangular rhombus trapezoid parallelogram pyramid pyramids cone cones
-    cylinder torus donut doughnut zigzag arrow arrowhead semicircle arc wave cluster
-    clusters blob infinity swirl checkerboard honeycomb tetrahedron octahedron dome
-    echelon""".split()
-)
-
-#: The only words that set ``even_split`` (Motion Descriptor rule 5).
-EVEN_SPLIT_WORDS: frozenset[str] = frozenset({"evenly", "equally", "balanced"})
-
-_TYPO_TARGETS = (
-    "circle",
-    "square",
-    "cross",
-    "spiral",
-    "triangle",
-    "sphere",
-    "lattice",
-    "column",
-    "dragnet",
-    "encircle",
-    "hexagon",
-    "pentagon",
-    "octagon",
-    "diamond",
-    "crescent",
-)
-_TYPO_EXCLUDE = frozenset(
-    "across gross crass cress crows dross spinal squire circlet sphered triangles".split()
-)
-
-_TRACK_VERBS = frozenset(
-    """track tracks tracking tracked follow follows following followed chase chases chasing
-    chased pursue pursues pursuing pursued pursuit escort escorts escorting escorted shadow
-    shadows shadowing shadowed dragnet""".split()
-)
-_SEARCH_VERBS = frozenset(
-    """search searches searching searched scan scans scanning scanned explore explores
-    exploring explored exploration patrol patrols patrolling patrolled sweep sweeps
-    sweeping comb combing survey surveying locate locating find finding seek seeking
-    hunt hunting""".split()
-)
-_VERB_ALT = "|".join(sorted(_TRACK_VERBS | _SEARCH_VERBS, key=len, reverse=True))
-
-_UNIT_WORDS = {
-    "m": "m",
-    "metre": "m",
-    "metres": "m",
-    "meter": "m",
-    "meters": "m",
-    "mtr": "m",
-    "mtrs": "m",
-    "ft": "ft",
-    "foot": "ft",
-    "feet": "ft",
-    "km": "km",
-    "kilometre": "km",
-    "kilometres": "km",
-    "kilometer": "km",
-    "kilometers": "km",
-    "cm": "cm",
-    "centimetre": "cm",
-    "centimetres": "cm",
-    "centimeter": "cm",
-    "centimeters": "cm",
-}
-_UNIT_FACTOR = {"m": 1.0, "ft": 0.3048, "km": 1000.0, "cm": 0.01}
-
-_SMALL = {
-    w: i
-    for i, w in enumerate(
-        "zero one two three four five six seven eight nine ten eleven twelve thirteen "
-        "fourteen fifteen sixteen seventeen eighteen nineteen".split()
-    )
-}
-_TENS = {
-    w: 10 * (i + 2)
-    for i, w in enumerate("twenty thirty forty fifty sixty seventy eighty ninety".split())
-}
-_ORDINALS = {
-    w: i + 1
-    for i, w in enumerate(
-        "first second third fourth fifth sixth seventh eighth ninth tenth".split()
-    )
-}
-
-_VEHICLE_NOUNS = frozenset(
-    """car truck van bus vehicle suv sedan motorcycle motorbike bike bicycle lorry jeep
-    taxi boat ship""".split()
-)
-_PERSON_NOUNS = frozenset(
-    """person man woman child kid hiker victim human individual pedestrian runner climber
-    survivor casualty""".split()
-)
-_GENERIC_NOUNS = frozenset({"target", "suspect", "subject"})
-_TARGET_NOUNS = _VEHICLE_NOUNS | _PERSON_NOUNS | _GENERIC_NOUNS
-_IRREGULAR_PLURAL = {
-    "person": "people",
-    "man": "men",
-    "woman": "women",
-    "child": "children",
-    "bus": "buses",
-}
-_IRREGULAR_SINGULAR = {v: k for k, v in _IRREGULAR_PLURAL.items()} | {"persons": "person"}
-_COLORS = frozenset(
-    """red blue green white black silver grey gray yellow orange brown purple pink gold
-    golden dark light""".split()
-)
-_DRONE_WORDS = frozenset(
-    """drone drones uav uavs quadcopter quadcopters quadrotor quadrotors agent agents robot
-    robots copter copters you""".split()
-)
-_GROUP_NOUNS = frozenset({"group", "team", "squad", "subgroup", "subswarm"})
-_GROUP_PLURALS = frozenset({"groups", "teams", "squads", "subgroups", "subswarms"})
-_ENUM_MARKERS = frozenset({"another", "other", "others", "last", "rest", "remaining"})
-_EDIT_WORDS = frozenset(
-    """now change changes switch instead set adjust update modify increase decrease reduce
-    raise lower higher widen expand enlarge shrink tighten split rebalance also reform
-    rearrange reshape convert""".split()
-)
-_CLAUSE_WORDS = frozenset({"and", "while", "whereas", "but", "then", "whilst", "also"})
-_CLAUSE_PUNCT = frozenset({",", ";", ".", "!", "?", ":"})
-_ARTICLES = frozenset({"the", "a", "an", "this", "that", "these", "those", "our", "my"})
-_GUARD_WORDS = frozenset(
-    """radius diameter wide width side sides long length behind ahead away far front back
-    left right north south east west below beneath under deep from within around of across
-    size big large circumference perimeter tall over beyond range inside outside""".split()
-)
-_SEARCH_TARGET_STOP = frozenset(
-    """and when once in within inside at on near around then if with using before after by
-    from to until while across throughout over under through""".split()
-)
-
 # ------------------------------------------------------------------------- tokens
-
-_TRANS = str.maketrans(
-    {
-        "\u2018": "'",
-        "\u2019": "'",
-        "\u201c": '"',
-        "\u201d": '"',
-        "\u2212": "-",
-        "\u2013": "-",
-        "\u2014": "-",
-        "\u00d7": "x",
-    }
-)
-_RAW = re.compile(r"(?:(?<![\w)\].])-)?[0-9]+(?:\.[0-9]+)?|[a-z]+(?:'[a-z]+)?|[^\s\w]")
-_NUMERIC = re.compile(r"-?[0-9]+(?:\.[0-9]+)?")
 
 
 @dataclass(slots=True)
@@ -327,9 +191,9 @@ def _as_int(v: float | None) -> int | None:
 
 def _raw_tokens(s: str) -> list[_Tok]:
     out: list[_Tok] = []
-    for m in _RAW.finditer(s):
+    for m in RAW.finditer(s):
         t = m.group()
-        if _NUMERIC.fullmatch(t):
+        if NUMERIC.fullmatch(t):
             out.append(_Tok(t, m.start(), m.end(), num=float(t), src=t))
         else:
             out.append(_Tok(t, m.start(), m.end(), src=t))
@@ -372,14 +236,14 @@ def _read_number(toks: list[_Tok], i: int) -> tuple[float | None, int]:
         w = t.text
         if t.num is not None and last is None:
             current, last = t.num, "unit"
-        elif w in _SMALL and (last is None or (last == "tens" and _SMALL[w] < 10)):
-            current += _SMALL[w]
+        elif w in SMALL and (last is None or (last == "tens" and SMALL[w] < 10)):
+            current += SMALL[w]
             last = "unit"
-        elif w in _SMALL and last in ("scale", "thousand"):
-            current += _SMALL[w]
+        elif w in SMALL and last in ("scale", "thousand"):
+            current += SMALL[w]
             last = "unit"
-        elif w in _TENS and last in (None, "scale", "thousand"):
-            current += _TENS[w]
+        elif w in TENS and last in (None, "scale", "thousand"):
+            current += TENS[w]
             last = "tens"
         elif w == "hundred" and last in ("unit", "a") and current < 100:
             current = max(current, 1.0) * 100.0
@@ -405,11 +269,11 @@ def _read_number(toks: list[_Tok], i: int) -> tuple[float | None, int]:
             w == "and"
             and last in ("scale", "thousand")
             and j + 1 < n
-            and (toks[j + 1].text in _SMALL or toks[j + 1].text in _TENS)
+            and (toks[j + 1].text in SMALL or toks[j + 1].text in TENS)
         ):
             j += 1
             continue
-        elif w == "-" and last == "tens" and j + 1 < n and _SMALL.get(toks[j + 1].text, 99) < 10:
+        elif w == "-" and last == "tens" and j + 1 < n and SMALL.get(toks[j + 1].text, 99) < 10:
             j += 1
             continue
         else:
@@ -432,11 +296,11 @@ def _tokens(s: str) -> list[_Tok]:
             out.append(_Tok(_numtext(val), t.start, raw[j - 1].end, num=val, src=t.src))
             i = j
             continue
-        if t.text in _ORDINALS:
-            k = _ORDINALS[t.text]
+        if t.text in ORDINALS:
+            k = ORDINALS[t.text]
             out.append(_Tok(f"ord{k}", t.start, t.end, ordinal=k, src=t.text))
-        elif t.text in _UNIT_WORDS:
-            out.append(_Tok(_UNIT_WORDS[t.text], t.start, t.end, src=t.text))
+        elif t.text in UNIT_WORDS:
+            out.append(_Tok(UNIT_WORDS[t.text], t.start, t.end, src=t.text))
         else:
             out.append(t)
         i += 1
@@ -444,7 +308,7 @@ def _tokens(s: str) -> list[_Tok]:
 
 
 def _prepare(text: str) -> str:
-    return unicodedata.normalize("NFKC", text).translate(_TRANS).lower()
+    return unicodedata.normalize("NFKC", text).translate(TRANS).lower()
 
 
 def _name_tokens(name: str) -> tuple[str, ...]:
@@ -453,8 +317,8 @@ def _name_tokens(name: str) -> tuple[str, ...]:
 
 
 def _singular(w: str) -> str:
-    if w in _IRREGULAR_SINGULAR:
-        return _IRREGULAR_SINGULAR[w]
+    if w in IRREGULAR_SINGULAR:
+        return IRREGULAR_SINGULAR[w]
     if len(w) > 4 and w.endswith(("ches", "shes", "sses", "xes")):
         return w[:-2]
     if len(w) > 3 and w.endswith("s") and not w.endswith("ss"):
@@ -464,215 +328,6 @@ def _singular(w: str) -> str:
 
 def _is_plural(w: str) -> bool:
     return _singular(w) != w
-
-
-def _osa(a: str, b: str) -> int:
-    """Optimal-string-alignment distance (edits incl. adjacent transpositions)."""
-    if abs(len(a) - len(b)) > 1:
-        return 2
-    prev2: list[int] = []
-    prev = list(range(len(b) + 1))
-    for i in range(1, len(a) + 1):
-        cur = [i] + [0] * len(b)
-        for j in range(1, len(b) + 1):
-            cost = 0 if a[i - 1] == b[j - 1] else 1
-            cur[j] = min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost)
-            if i > 1 and j > 1 and a[i - 1] == b[j - 2] and a[i - 2] == b[j - 1]:
-                cur[j] = min(cur[j], prev2[j - 2] + 1)
-        prev2, prev = prev, cur
-    return prev[-1]
-
-
-# --------------------------------------------------------------------- patterns
-
-_N = r"-?[0-9]+(?:\.[0-9]+)?"
-_U = r"(?:m|ft|km|cm)"
-_PTG = rf"\( {_N} , {_N} \)"
-_PT = rf"\( (?P<px>{_N}) , (?P<py>{_N}) \)"
-_APPROX = r"(?:(?:about|approximately|roughly|around|exactly|~) )?"
-
-
-def _rx(p: str) -> re.Pattern[str]:
-    return re.compile(rf"(?<!\S)(?:{p})(?!\S)")
-
-
-_PT_RX = re.compile(rf"\( ({_N}) , ({_N}) \)")
-_SEP = r"(?:, and|,|and|to|-|then)"
-_RX_POLYGON = _rx(
-    rf"(?:(?:a|the) )?polygon(?: (?:with|of|at|through))?(?: the)?"
-    rf"(?: (?:vertices|points|corners))?(?: (?:at|of))?(?: :)? {_PTG}(?: {_SEP} {_PTG}){{2,}}"
-    rf"(?: (?P<u>{_U}))?"
-)
-_RX_POINTLIST = _rx(
-    rf"(?:(?:the )?(?:area|region|zone) )?(?:(?:with )?(?:vertices|corners|points) )?"
-    rf"(?:at )?{_PTG}(?: (?:, and|,|and|-|then) {_PTG}){{2,}}(?: (?P<u>{_U}))?"
-)
-_BOXWORDS = r"(?:bounding box|box|rectangle|rect|square|area|region|zone)"
-_RX_CORNERS = _rx(
-    rf"(?:(?:(?:the|a) )?{_BOXWORDS}(?: (?:from|between|spanning|with corners at|with corners"
-    rf"|corners))? |(?:from|between) )?\( (?P<x0>{_N}) , (?P<y0>{_N}) \) (?:to|and|-|through)"
-    rf" \( (?P<x1>{_N}) , (?P<y1>{_N}) \)(?: (?P<u>{_U}))?"
-)
-
-
-def _axis(ax: str) -> str:
-    return (
-        rf"{ax}(?: (?:from|between|in|=|:|range|ranges|ranging|is|goes))* (?:\[ )?"
-        rf"(?P<{ax}0>{_N})(?: (?P<{ax}u0>{_U}))? (?:to|and|-|,|\. \.|until|through) "
-        rf"(?P<{ax}1>{_N})(?: (?P<{ax}u1>{_U}))?(?: \])?"
-    )
-
-
-_RX_AXES = [
-    _rx(rf"{_axis('x')}(?: ,)?(?: and)?(?: ,)? {_axis('y')}"),
-    _rx(rf"{_axis('y')}(?: ,)?(?: and)?(?: ,)? {_axis('x')}"),
-]
-_RX_BRACKETS = _rx(
-    rf"(?:(?:the )?(?:area|region|box|zone) )?\[ (?P<x0>{_N}) , (?P<x1>{_N}) \] (?:x|by|\*) "
-    rf"\[ (?P<y0>{_N}) , (?P<y1>{_N}) \](?: (?P<u>{_U}))?"
-)
-_RX_CIRCLES = [
-    _rx(
-        rf"(?:within|inside) (?:a )?(?:(?:radius|distance) of )?(?P<r>{_N}) (?P<u>{_U})"
-        rf"(?: radius)? (?:of|around|from|about) (?:the point )?{_PT}"
-    ),
-    _rx(
-        rf"(?:(?:a|the) )?(?:circle|circular area|circular region|disc|disk|radius)"
-        rf"(?: (?:of|with))?(?: (?:a )?radius)?(?: of)? (?P<r>{_N}) (?P<u>{_U})(?: radius)? "
-        rf"(?:around|centred at|centered at|centred on|centered on|about|at|of|from) "
-        rf"(?:the point )?{_PT}"
-    ),
-]
-_RX_WHOLE = _rx(
-    r"(?:the )?(?:whole|entire|full) (?:area|map|region|zone|field|geofence|operating area)"
-    r"|everywhere|anywhere"
-)
-_RX_EXPAND = _rx(
-    rf"(?P<verb>expand|enlarge|widen|grow|extend|increase|broaden|scale up|double|triple)"
-    rf"(?: the)?(?: size of the)? (?:search )?(?:area|region|zone|search)"
-    rf"(?: (?:by (?:a factor of )?(?P<v>{_N})(?P<pct> %| percent)?|to (?P<t>{_N}) times"
-    rf"(?: its size| the size)?))?"
-)
-_RX_SEARCH_NOUN = _rx(r"search (?:area|region|zone|pattern|grid|box|polygon)")
-_RX_UNKNOWN_REGION = _rx(
-    r"(?:search|searching|scan|scanning|explore|exploring|patrol|patrolling|sweep|sweeping"
-    r"|comb|combing|survey|surveying)(?: (?:through|across|over|around|in))? "
-    r"(?P<w>(?:the|this|that|a) [a-z]+)"
-)
-_DET_SUBJ = (
-    r"(?: (?:it|they|he|she|someone|anyone|you|we|one|a drone|any drone|the drones|drones"
-    r"|the (?:target|person|victim|hiker|suspect|car)))?"
-)
-_DET_VERB = (
-    r"(?:found|located|detected|spotted|seen|discovered|finding|locating|detecting|spotting"
-    r"|detection|discovery|sighting|find|finds|locate|locates|detect|detects|spot|spots|see"
-    r"|sees|discover|discovers)"
-)
-_RX_DETECT = _rx(
-    rf"(?:as soon as|when|once|if|after|upon|on|whenever){_DET_SUBJ}"
-    rf"(?: (?:is|are|has been|have been|gets|get|is being))? {_DET_VERB}"
-    r"(?: (?:it|them|him|her))?"
-)
-_STOP_VERBS = (
-    r"(?:tracking|track|following|follow|chasing|chase|pursuing|pursuit|pursue|escorting"
-    r"|escort|shadowing|shadow|searching|search|the search|scanning|scan|exploring|explore"
-    r"|patrolling|patrol|sweeping|sweep|looking|moving|everything|all|it|now|the mission)"
-)
-_RX_STOP = [
-    _rx(rf"(?:stop|halt|freeze|abort|cease)(?: (?P<v>{_STOP_VERBS}))?"),
-    _rx(
-        rf"(?:end|cancel|discontinue|terminate|quit|don't|dont|do not|no longer|never|cease)"
-        rf"(?: the)? (?P<v>{_STOP_VERBS}|mission)"
-    ),
-    _rx(
-        r"(?:hold|keep|maintain)(?: (?:your|the|current|our|this|their))*"
-        r" (?:position|positions|station|place)|hold still|hold here|hover in place|hover here"
-        r"|stay (?:here|put|in place|where you are|where they are|still)|remain in place"
-        r"|stand still|stand by|standby"
-    ),
-]
-_RESUME_VERBS = (
-    r"(?:tracking|track|following|follow|chasing|chase|pursuing|pursuit|pursue|escorting"
-    r"|escort|shadowing|shadow|searching|search|the search|scanning|scan|exploring|explore"
-    r"|patrolling|patrol|sweeping|sweep)"
-)
-_RX_RESUME = [
-    _rx(
-        rf"(?:resume|continue|restart|keep|go back to|return to)(?: the)?"
-        rf" (?P<v>{_RESUME_VERBS})(?: again)?"
-    ),
-    _rx(rf"(?:start )?(?P<v>{_RESUME_VERBS}) again"),
-    _rx(r"resume|continue"),
-]
-_RX_LOOKFOR = _rx(r"(?:look|looking|looks|hunt|hunting) for")
-
-_ALT_KW = r"(?:altitude|height|elevation|alt|agl)"
-_RX_ALT_ABS = [
-    _rx(
-        rf"(?:(?:an|the|a) )?{_ALT_KW}(?: (?:of|at|to|is|=|:|level|above ground|agl|be|set"
-        rf"|should be))* {_APPROX}(?P<v>{_N})(?: (?P<u>{_U}))?"
-    ),
-    _rx(
-        rf"(?P<v>{_N}) (?P<u>{_U})(?: (?:of|in))? (?:altitude|height|elevation|high|up|agl"
-        r"|aloft|above|overhead|in the air)"
-    ),
-]
-_NOT_SPACING = (
-    r"(?! (?:apart|spacing|separation|from|away|distance|between|spaced|gap|of spacing"
-    r"|radius|diameter|wide|behind|ahead|in front))"
-)
-_RX_ALT_VERB = _rx(
-    r"(?:fly|flying|flies|hover|hovering|climb|climbing|ascend|ascending|descend|descending"
-    r"|go|going|rise|drop|cruise|cruising|stay|staying|operate|operating|move|remain|hold"
-    rf"|holding|maintain)(?: (?:up|down))? (?:at|to) (?:(?:an|a) )?{_APPROX}(?P<v>{_N})"
-    rf"(?>(?: (?P<u>{_U}))?){_NOT_SPACING}"
-)
-_RX_ALT_AT = _rx(rf"(?:at|to) {_APPROX}(?P<v>{_N}) (?>(?P<u>{_U})){_NOT_SPACING}")
-_UP = r"higher|up|climb|ascend|rise|raise|increase|go up|move up|fly higher"
-_DOWN = r"lower|down|descend|drop|decrease|reduce|go down|move down|fly lower"
-_RX_ALT_REL = [
-    _rx(
-        rf"(?P<dir>climb|ascend|descend|rise|drop|go up|go down|move up|move down|fly higher"
-        rf"|fly lower|higher|lower|up|down)(?: by)? (?P<v>{_N}) (?P<u>{_U})"
-    ),
-    _rx(
-        rf"(?P<dir>raise|increase|lower|decrease|reduce|drop)(?: the)? {_ALT_KW}(?: by)?"
-        rf" (?P<v>{_N})(?: (?P<u>{_U}))?"
-    ),
-    _rx(rf"(?P<v>{_N}) (?P<u>{_U}) (?P<dir>higher|lower|up|down)"),
-]
-_RX_ALT_REL_STEP = [
-    _rx(
-        r"(?P<dir>(?:fly |go |move )?(?:higher|lower)|climb|ascend|descend)"
-        r"(?! (?:the )?(?:spacing|separation|gap))"
-    ),
-    _rx(rf"(?P<dir>raise|increase|lower|decrease|reduce)(?: the)? {_ALT_KW}"),
-]
-_SPACING_KW = (
-    r"(?:spacing|separation|spaced(?: out)?|gap|interval|distance between (?:the )?"
-    r"(?:drones|uavs|neighbours|neighbors|each drone|them|each other|agents))"
-)
-_RX_SPACING_REL = _rx(
-    rf"(?P<dir>increase|decrease|reduce|widen|raise|lower|tighten|expand|shrink)(?: the)?"
-    rf" (?:spacing|separation|gap|distance)(?: between (?:the )?(?:drones|uavs))? by"
-    rf" (?P<v>{_N})(?: (?P<u>{_U}))?"
-)
-_RX_SPACING = [
-    _rx(
-        rf"{_SPACING_KW}(?: (?:of|at|to|is|=|:|be|should be|set to))* {_APPROX}(?P<v>{_N})"
-        rf"(?: (?P<u>{_U}))?"
-    ),
-    _rx(
-        rf"(?P<v>{_N}) (?P<u>{_U})(?: -)?(?: of)? (?:apart|spacing|separation|gap|spaced"
-        r"|intervals?|between (?:each|the|drones|them|neighbours|neighbors|uavs|agents)"
-        r"|from each other|away from each other)"
-    ),
-]
-_RX_LENGTH = _rx(rf"(?P<v>{_N}) (?P<u>{_U})")
-_RX_DRONES = _rx(
-    rf"(?:(?P<all>all)(?: of)?(?: the)? )?(?P<v>{_N}) (?:drones?|uavs?|quadcopters?|quadrotors?"
-    r"|agents?|robots?|copters?)"
-)
 
 
 # ----------------------------------------------------------------------- parse doc
@@ -696,7 +351,7 @@ class _Doc:
         self._view: str | None = None
         clause, self.clause = 0, []
         for t in self.toks:
-            if t.text in _CLAUSE_PUNCT or t.text in _CLAUSE_WORDS:
+            if t.text in CLAUSE_PUNCT or t.text in CLAUSE_WORDS:
                 clause += 1
             self.clause.append(clause)
 
@@ -768,6 +423,29 @@ class _Shape:
     words: str
 
 
+_SEVERAL_NAMED = "several formations named; say which group gets which"
+_SEVERAL_ON_DETECT = "several formations for when the target is found"
+
+
+def _distinct_shapes(shapes: Iterable[_Shape]) -> list[str]:
+    """The formations named in ``shapes``, without repeats, in order of mention."""
+    return list(dict.fromkeys(s.shape for s in shapes))
+
+
+def _only_shape(shapes: Sequence[_Shape], message: str) -> str | None:
+    """The one formation named in ``shapes`` (None if none).
+
+    Raises
+    ------
+    IntentError
+        ``message`` when several distinct formations are named, naming all their words.
+    """
+    distinct = _distinct_shapes(shapes)
+    if len(distinct) > 1:
+        raise IntentError(message, [s.words for s in shapes])
+    return distinct[0] if distinct else None
+
+
 @dataclass
 class _Value:
     value: float
@@ -799,11 +477,11 @@ class _Targets:
             if alpha:
                 noun = _singular(alpha[-1])
                 t.classes.setdefault(noun, []).append(name)
-                idx = _as_int(float(toks[-1])) if _NUMERIC.fullmatch(toks[-1]) else None
+                idx = _as_int(float(toks[-1])) if NUMERIC.fullmatch(toks[-1]) else None
                 if idx is not None:
                     t.by_index[(noun, idx)] = name
         for name, label in ctx.target_labels.items():
-            toks = tuple(w for w in _name_tokens(label) if w not in _ARTICLES)
+            toks = tuple(w for w in _name_tokens(label) if w not in ARTICLES)
             if not toks:
                 continue
             t.labels[toks] = name
@@ -819,13 +497,13 @@ class _Targets:
         """Targets a singular noun refers to; None if the noun is not a target noun."""
         if noun in self.classes:
             return list(self.classes[noun])
-        if noun in _GENERIC_NOUNS:
+        if noun in GENERIC_NOUNS:
             return list(self.names)
         if noun == "vehicle":
-            return [n for c, ms in self.classes.items() if c in _VEHICLE_NOUNS for n in ms]
-        if noun in _PERSON_NOUNS:
-            return [n for c, ms in self.classes.items() if c in _PERSON_NOUNS for n in ms]
-        if noun in _TARGET_NOUNS:
+            return [n for c, ms in self.classes.items() if c in VEHICLE_NOUNS for n in ms]
+        if noun in PERSON_NOUNS:
+            return [n for c, ms in self.classes.items() if c in PERSON_NOUNS for n in ms]
+        if noun in TARGET_NOUNS:
             return []
         return None
 
@@ -889,7 +567,7 @@ class _Parse:
 
     def _unit(self, m: re.Match[str], group: str = "u") -> float:
         u = m.groupdict().get(group)
-        return _UNIT_FACTOR[u] if u else 1.0
+        return UNIT_FACTOR[u] if u else 1.0
 
     def _add_region(self, make, a: int, b: int) -> None:
         words = self.doc.words(a, b)
@@ -909,32 +587,32 @@ class _Parse:
 
     def _regions(self) -> None:
         doc = self.doc
-        for rx in (_RX_POLYGON, _RX_POINTLIST):
+        for rx in (RX_POLYGON, RX_POINTLIST):
             for m, a, b in doc.find(rx):
                 f = self._unit(m)
-                pts = [(float(x) * f, float(y) * f) for x, y in _PT_RX.findall(m.group())]
+                pts = [(float(x) * f, float(y) * f) for x, y in PT_RX.findall(m.group())]
                 self._add_region(lambda pts=pts: PolygonRegion(vertices=pts), a, b)
-        for m, a, b in doc.find(_RX_CIRCLES[0]):
+        for m, a, b in doc.find(RX_CIRCLES[0]):
             self._circle(m, a, b)
-        for m, a, b in doc.find(_RX_CIRCLES[1]):
+        for m, a, b in doc.find(RX_CIRCLES[1]):
             self._circle(m, a, b)
-        for m, a, b in doc.find(_RX_CORNERS):
+        for m, a, b in doc.find(RX_CORNERS):
             f = self._unit(m)
             x0, y0, x1, y1 = (float(m.group(g)) * f for g in ("x0", "y0", "x1", "y1"))
             self._add_region(lambda c=(x0, y0, x1, y1): _box(*c), a, b)
-        for rx in _RX_AXES:
+        for rx in RX_AXES:
             for m, a, b in doc.find(rx):
                 vals = []
                 for g in ("x0", "x1", "y0", "y1"):
                     u = m.group(g[0] + "u" + g[1]) or m.group(g[0] + "u1")
-                    vals.append(float(m.group(g)) * (_UNIT_FACTOR[u] if u else 1.0))
+                    vals.append(float(m.group(g)) * (UNIT_FACTOR[u] if u else 1.0))
                 x0, x1, y0, y1 = vals
                 self._add_region(lambda c=(x0, y0, x1, y1): _box(*c), a, b)
-        for m, a, b in doc.find(_RX_BRACKETS):
+        for m, a, b in doc.find(RX_BRACKETS):
             f = self._unit(m)
             x0, x1, y0, y1 = (float(m.group(g)) * f for g in ("x0", "x1", "y0", "y1"))
             self._add_region(lambda c=(x0, y0, x1, y1): _box(*c), a, b)
-        for _m, a, b in doc.find(_RX_WHOLE):
+        for _m, a, b in doc.find(RX_WHOLE):
             if self.ctx.geofence is None:
                 w = doc.words(a, b)
                 raise IntentError(f"{w!r}: this scenario defines no geofence", [w])
@@ -950,7 +628,7 @@ class _Parse:
                 if doc.free(k, k + L) and tuple(t.text for t in doc.toks[k : k + L]) == seq:
                     self.regions.append((self.ctx.regions[key], doc.words(k, k + L), k))
                     doc.claim(k, k + L)
-        for m, a, b in doc.find(_RX_EXPAND):
+        for m, a, b in doc.find(RX_EXPAND):
             verb = m.group("verb")
             if m.group("v") is not None:
                 v = float(m.group("v"))
@@ -979,13 +657,13 @@ class _Parse:
         self._add_region(lambda: circle_region(cx, cy, r), a, b)
 
     def _detection_and_nouns(self) -> None:
-        for rx in (_RX_SEARCH_NOUN, _RX_DETECT):
+        for rx in (RX_SEARCH_NOUN, RX_DETECT):
             for _m, a, b in self.doc.find(rx):
                 self.doc.claim(a, b)
 
     def _stop_resume(self) -> None:
         doc = self.doc
-        for rx in _RX_STOP:
+        for rx in RX_STOP:
             for m, a, b in doc.find(rx):
                 v = m.groupdict().get("v")
                 kind = None
@@ -997,7 +675,7 @@ class _Parse:
                 if self.stop is None:
                     self.stop = (a, b, kind)
                 doc.claim(a, b)
-        for rx in _RX_RESUME:
+        for rx in RX_RESUME:
             for m, a, b in doc.find(rx):
                 v = m.groupdict().get("v") or ""
                 kind = None
@@ -1011,22 +689,22 @@ class _Parse:
 
     def _mode_verbs(self) -> None:
         doc = self.doc
-        for _m, a, b in doc.find(_RX_LOOKFOR):
+        for _m, a, b in doc.find(RX_LOOKFOR):
             self.search_k.append(a)
             doc.claim(a, b)
         for k, t in enumerate(doc.toks):
             if doc.claimed[k]:
                 continue
-            if t.text in _SEARCH_VERBS:
+            if t.text in SEARCH_VERBS:
                 self.search_k.append(k)
-            elif t.text in _TRACK_VERBS:
+            elif t.text in TRACK_VERBS:
                 self.track_k.append(k)
-        for m, _a, _b in doc.find(_RX_UNKNOWN_REGION):
+        for m, _a, _b in doc.find(RX_UNKNOWN_REGION):
             self.unknown_region = m.group("w")
 
     def _drone_counts(self) -> None:
         doc = self.doc
-        for m, a, b in doc.find(_RX_DRONES):
+        for m, a, b in doc.find(RX_DRONES):
             w = doc.words(a, b)
             n = _as_int(float(m.group("v")))
             if n is None or n < 1:
@@ -1063,7 +741,7 @@ class _Parse:
         )
 
     def _article_start(self, k: int) -> int:
-        return k - 1 if k > 0 and self.doc.text(k - 1) in _ARTICLES else k
+        return k - 1 if k > 0 and self.doc.text(k - 1) in ARTICLES else k
 
     def _targets(self) -> None:
         doc, tg = self.doc, self.tg
@@ -1079,7 +757,7 @@ class _Parse:
                 continue
             nxt = doc.text(k + 1)
             # -- group references: "group 2", "the second group", "all groups"
-            if w in _GROUP_NOUNS:
+            if w in GROUP_NOUNS:
                 j = k + 1
                 if doc.text(j) in ("number", "no", "#"):
                     j += 1
@@ -1089,7 +767,7 @@ class _Parse:
                     doc.claim(k, j + 1)
                     k = j + 1
                     continue
-            if w in _GROUP_PLURALS and nxt is not None and doc.toks[k + 1].num is not None:
+            if w in GROUP_PLURALS and nxt is not None and doc.toks[k + 1].num is not None:
                 j = k + 1
                 while j < n and doc.text(j) is not None:
                     idx = _as_int(doc.toks[j].num)
@@ -1101,7 +779,7 @@ class _Parse:
                 doc.claim(k, j)
                 k = j
                 continue
-            if (w.startswith("ord") or w == "last") and nxt in _GROUP_NOUNS:
+            if (w.startswith("ord") or w == "last") and nxt in GROUP_NOUNS:
                 idx = doc.toks[k].ordinal
                 a = self._article_start(k)
                 self.group_refs.append(
@@ -1111,9 +789,9 @@ class _Parse:
                 k += 2
                 continue
             if w in ("all", "every", "each", "both") and (
-                nxt in _GROUP_NOUNS
-                or nxt in _GROUP_PLURALS
-                or (nxt in ("the", "of") and doc.text(k + 2) in _GROUP_PLURALS)
+                nxt in GROUP_NOUNS
+                or nxt in GROUP_PLURALS
+                or (nxt in ("the", "of") and doc.text(k + 2) in GROUP_PLURALS)
             ):
                 j = k + 1
                 while doc.text(j) in ("the", "of"):
@@ -1139,7 +817,7 @@ class _Parse:
                 if (
                     doc.text(j) is not None
                     and doc.toks[j].num is not None
-                    and doc.text(j + 1) not in _UNIT_FACTOR
+                    and doc.text(j + 1) not in UNIT_FACTOR
                 ):
                     nums: list[tuple[int, int]] = []
                     jj = j
@@ -1173,7 +851,7 @@ class _Parse:
                     k += 2
                     continue
             # -- colour + noun without a matching label: "the blue car"
-            if w in _COLORS and nxt is not None and nxt.isalpha():
+            if w in COLORS and nxt is not None and nxt.isalpha():
                 nm = tg.members(_singular(nxt))
                 if nm is not None:
                     a = self._article_start(k)
@@ -1239,8 +917,8 @@ class _Parse:
     def _resolve_index(self, noun: str, idx: int, members: list[str]) -> str | None:
         if (noun, idx) in self.tg.by_index:
             return self.tg.by_index[(noun, idx)]
-        if noun in _GENERIC_NOUNS or (noun == "vehicle" and members):
-            pool = list(self.ctx.target_names) if noun in _GENERIC_NOUNS else members
+        if noun in GENERIC_NOUNS or (noun == "vehicle" and members):
+            pool = list(self.ctx.target_names) if noun in GENERIC_NOUNS else members
             return pool[idx - 1] if 1 <= idx <= len(pool) else None
         return None
 
@@ -1257,7 +935,7 @@ class _Parse:
             j += 1
         nw = doc.text(j)
         each = q in ("each", "every")
-        if nw is not None and nw.isalpha() and nw not in _DRONE_WORDS:
+        if nw is not None and nw.isalpha() and nw not in DRONE_WORDS:
             nm = self.tg.members(_singular(nw))
             if nm is not None and (each or _is_plural(nw) or q == "both"):
                 nm = self.tg.ordered(_singular(nw), nm)
@@ -1278,13 +956,13 @@ class _Parse:
                 count=count,
             )
             return True
-        if count is not None and (nw is None or nw not in _DRONE_WORDS):
+        if count is not None and (nw is None or nw not in DRONE_WORDS):
             self._mention(k, j, self.ctx.target_names, lenient, collective=True, count=count)
             return True
-        if q == "both" and (nw is None or nw not in _DRONE_WORDS):
+        if q == "both" and (nw is None or nw not in DRONE_WORDS):
             self._mention(k, k + 1, self.ctx.target_names, lenient, collective=True, count=2)
             return True
-        if q == "all" and k > 0 and doc.toks[k - 1].text in _TRACK_VERBS:
+        if q == "all" and k > 0 and doc.toks[k - 1].text in TRACK_VERBS:
             self._mention(k, k + 1, self.ctx.target_names, lenient, collective=True)
             return True
         return False
@@ -1302,11 +980,11 @@ class _Parse:
 
     def _numbers(self) -> None:
         doc = self.doc
-        for rx in _RX_ALT_ABS:
+        for rx in RX_ALT_ABS:
             for m, a, b in doc.find(rx):
                 self.alt_abs.append(self._value(m, a, b))
                 doc.claim(a, b)
-        for m, a, b in doc.find(_RX_SPACING_REL):
+        for m, a, b in doc.find(RX_SPACING_REL):
             sign = (
                 -1.0
                 if m.group("dir") in ("decrease", "reduce", "lower", "tighten", "shrink")
@@ -1314,24 +992,24 @@ class _Parse:
             )
             self.spacing_rel.append(self._value(m, a, b, rel_sign=sign))
             doc.claim(a, b)
-        for rx in _RX_SPACING:
+        for rx in RX_SPACING:
             for m, a, b in doc.find(rx):
                 self.spacing_abs.append(self._value(m, a, b))
                 doc.claim(a, b)
-        for rx in (_RX_ALT_VERB, _RX_ALT_AT):
+        for rx in (RX_ALT_VERB, RX_ALT_AT):
             for m, a, b in doc.find(rx):
                 self.alt_abs.append(self._value(m, a, b))
                 doc.claim(a, b)
-        for rx in _RX_ALT_REL:
+        for rx in RX_ALT_REL:
             for m, a, b in doc.find(rx):
                 d = m.group("dir")
-                sign = -1.0 if re.fullmatch(_DOWN, d) else 1.0
+                sign = -1.0 if re.fullmatch(DOWN_WORDS, d) else 1.0
                 self.alt_rel.append(self._value(m, a, b, rel_sign=sign))
                 doc.claim(a, b)
-        for rx in _RX_ALT_REL_STEP:
+        for rx in RX_ALT_REL_STEP:
             for m, a, b in doc.find(rx):
                 d = m.group("dir").split()[-1]
-                sign = -1.0 if re.fullmatch(_DOWN, d) else 1.0
+                sign = -1.0 if re.fullmatch(DOWN_WORDS, d) else 1.0
                 self.alt_rel.append(
                     _Value(sign * self.ctx.altitude_step, doc.words(a, b), a, relative=True)
                 )
@@ -1340,9 +1018,9 @@ class _Parse:
     def _lengths(self) -> None:
         """Leftover 'N unit' lengths are the spacing (rule 6) unless a guard word is near."""
         doc = self.doc
-        for m, a, b in doc.find(_RX_LENGTH):
+        for m, a, b in doc.find(RX_LENGTH):
             near = {doc.toks[k].text for k in range(max(0, a - 2), min(len(doc), b + 2))}
-            guard = near & _GUARD_WORDS
+            guard = near & GUARD_WORDS
             if guard:
                 ks = [
                     k
@@ -1386,9 +1064,9 @@ class _Parse:
                 continue
             if w in UNSUPPORTED_SHAPES:
                 self._unsupported(w)
-            if len(w) >= 5 and w not in _KNOWN_WORDS:
-                for cand in _TYPO_TARGETS:
-                    if _osa(w, cand) == 1:
+            if len(w) >= 5 and w not in KNOWN_WORDS:
+                for cand in TYPO_TARGETS:
+                    if OSA.distance(w, cand, score_cutoff=1) == 1:
                         if cand in UNSUPPORTED_SHAPES:
                             self._unsupported(w)
                         self._add_shape(k, SHAPE_WORDS[cand], w)
@@ -1411,11 +1089,11 @@ class _Parse:
             w = t.text
             if w in EVEN_SPLIT_WORDS:
                 self.even = True
-            if w in _EDIT_WORDS:
+            if w in EDIT_WORDS:
                 self.edit_words.append(w)
             if w == "make" and k + 1 < len(doc) and doc.toks[k + 1].text not in ("a", "an"):
                 self.edit_words.append(w)
-            if (t.num == 1 and t.src == "one") or w in _ENUM_MARKERS:
+            if (t.num == 1 and t.src == "one") or w in ENUM_MARKERS:
                 self.enum_markers.append(k)
 
     # ---------------------------------------------------------------- build
@@ -1465,7 +1143,7 @@ class _Parse:
             else:
                 w = " ".join(self.raw.split())[:80]
                 raise IntentError(f"could not understand the command {w!r}", [w.lower()])
-        return check_intent(intent, self.ctx)
+        return require_valid(intent, self.ctx)
 
     def _make(self, **data) -> Intent:
         data.setdefault("raw_text", self.raw)
@@ -1489,16 +1167,12 @@ class _Parse:
         rel = self._single(self.spacing_rel, "spacing change")
         if ab and rel:
             raise IntentError("give either a spacing or a spacing change", [ab.words, rel.words])
-        value, words = (ab.value, ab.words) if ab else (base, "")
-        if rel:
-            value, words = base + rel.value, rel.words
-        lo, hi = self.ctx.spacing_range
-        if (ab or rel) and not lo <= value <= hi:
-            raise IntentError(
-                f"spacing {value:.6g} m ({words!r}) is outside the allowed range "
-                f"[{lo:g}, {hi:g}] m",
-                [words],
-            )
+        if not ab and not rel:
+            return base
+        value, words = (base + rel.value, rel.words) if rel else (ab.value, ab.words)
+        problem = spacing_problem(value, self.ctx, words)
+        if problem is not None:
+            raise problem.error()
         return value
 
     def _altitude(self, base: float | None) -> float | None:
@@ -1515,13 +1189,9 @@ class _Parse:
         else:
             start = base if base is not None else self.ctx.default_altitude
             value, words = start + rel.value, rel.words
-        lo, hi = self.ctx.altitude_band
-        if not lo <= value <= hi:
-            raise IntentError(
-                f"altitude {value:.6g} m ({words!r}) is outside the allowed band "
-                f"[{lo:g}, {hi:g}] m",
-                [words],
-            )
+        problem = altitude_problem(value, self.ctx, words)
+        if problem is not None:
+            raise problem.error()
         return value
 
     def _region(self, base: SearchRegion | None) -> SearchRegion | None:
@@ -1542,10 +1212,10 @@ class _Parse:
                 )
             region = region.expanded(self.expand[0])
             words = self.expand[1]
-        fence = self.ctx.geofence
-        if region is not None and fence is not None and region is not base:
-            if not region.within(fence):
-                raise IntentError(f"the search region {words!r} leaves the geofence", [words])
+        if region is not None and region is not base:
+            problem = geofence_problem(region, self.ctx, words)
+            if problem is not None:
+                raise problem.error()
         return region
 
     def _search_target(self) -> str | None:
@@ -1556,7 +1226,7 @@ class _Parse:
         toks = doc.toks
         for k in range(s + 1, len(toks)):
             w = toks[k].text
-            if w in _CLAUSE_PUNCT:
+            if w in CLAUSE_PUNCT:
                 break
             if w == "for" or (
                 k == s + 1
@@ -1564,14 +1234,14 @@ class _Parse:
                 in ("find", "locate", "look", "hunt", "looking", "hunting", "locating", "finding")
             ):
                 j = k + 1 if w == "for" else k
-                while j < len(toks) and toks[j].text in _ARTICLES | {"any", "some"}:
+                while j < len(toks) and toks[j].text in ARTICLES | {"any", "some"}:
                     j += 1
                 out = []
                 while j < len(toks) and len(out) < 6:
                     t = toks[j].text
                     if (
                         not (t.isalpha() or (toks[j].num is not None and out))
-                        or t in _SEARCH_TARGET_STOP
+                        or t in SEARCH_TARGET_STOP
                         or self._structural[j]
                     ):
                         break
@@ -1607,9 +1277,7 @@ class _Parse:
         out: list[_Shape] = []
         for lo, hi in itertools.pairwise(bounds):
             seg = [s for s in self.shapes if lo <= s.k < hi]
-            distinct = list(dict.fromkeys(s.shape for s in seg))
-            if len(distinct) > 1:
-                raise IntentError("one group is given several formations", [s.words for s in seg])
+            _only_shape(seg, "one group is given several formations")
             if seg:
                 out.append(seg[0])
         return out
@@ -1626,11 +1294,7 @@ class _Parse:
         pending: list[int] = []
         for c in sorted(by_clause):
             subs, shs = by_clause[c]
-            distinct = list(dict.fromkeys(s.shape for s in shs))
-            if len(distinct) > 1:
-                raise IntentError(
-                    "several formations for the same group(s)", [s.words for s in shs]
-                )
+            _only_shape(shs, "several formations for the same group(s)")
             pending += subs
             if shs:
                 if not pending:
@@ -1688,7 +1352,7 @@ class _Parse:
         """Fresh groups (one per target, or one collective) with formations."""
         if not mentions:
             return [], []
-        distinct = list(dict.fromkeys(s.shape for s in self.shapes))
+        distinct = _distinct_shapes(self.shapes)
         if len(distinct) <= 1:
             shape_of = {i: None for i in range(len(mentions))}
         else:
@@ -1780,7 +1444,7 @@ class _Parse:
     def _ref_groups(self, live, cur, mentions, *, edit: bool) -> list[dict]:
         subjects = [*self.group_refs, *mentions]
         subjects.sort(key=lambda s: s.a)
-        distinct = list(dict.fromkeys(s.shape for s in self.shapes))
+        distinct = _distinct_shapes(self.shapes)
         if len(distinct) == 1:
             assign = {i: self.shapes[0] for i in range(len(subjects))}
         elif len(distinct) > 1:
@@ -1859,13 +1523,7 @@ class _Parse:
                     [verb],
                 )
             data["search_region"] = region
-            distinct = list(dict.fromkeys(s.shape for s in self.shapes))
-            if len(distinct) > 1:
-                raise IntentError(
-                    "several formations for when the target is found",
-                    [s.words for s in self.shapes],
-                )
-            data["on_detect"] = distinct[0] if distinct else "circle"
+            data["on_detect"] = _only_shape(self.shapes, _SEVERAL_ON_DETECT) or "circle"
             data["search_target"] = self._search_target()
             if self.drones:
                 for _n, words, _pos, is_all in self.drones:
@@ -1883,14 +1541,9 @@ class _Parse:
 
     def _one_shape(self) -> str | None:
         """The single formation named (None if none); several distinct -> IntentError."""
-        distinct = list(dict.fromkeys(s.shape for s in self.shapes))
-        if len(distinct) > 1:
-            raise IntentError(
-                "several formations named; say which group gets which "
-                "(e.g. 'car 1 in a circle, car 2 in a square')",
-                [s.words for s in self.shapes],
-            )
-        return distinct[0] if distinct else None
+        return _only_shape(
+            self.shapes, f"{_SEVERAL_NAMED} (e.g. 'car 1 in a circle, car 2 in a square')"
+        )
 
     def _base(self, cur: Intent) -> dict:
         data = cur.model_dump()
@@ -1922,13 +1575,7 @@ class _Parse:
         mentions = self.mentions
         if cur.mode == "search":
             if self.shapes:
-                distinct = list(dict.fromkeys(s.shape for s in self.shapes))
-                if len(distinct) > 1:
-                    raise IntentError(
-                        "several formations for when the target is found",
-                        [s.words for s in self.shapes],
-                    )
-                data["on_detect"] = distinct[0]
+                data["on_detect"] = _only_shape(self.shapes, _SEVERAL_ON_DETECT)
                 changed = True
         else:
             enum = self._enumeration()
@@ -1946,15 +1593,11 @@ class _Parse:
                 data["groups"] = groups
                 changed = True
             elif self.shapes:
-                distinct = list(dict.fromkeys(s.shape for s in self.shapes))
-                if len(distinct) > 1:
-                    raise IntentError(
-                        "several formations named; say which group gets which "
-                        "(e.g. 'group 1 circle, group 2 square')",
-                        [s.words for s in self.shapes],
-                    )
-                data["formation"] = distinct[0]
-                data["groups"] = [{**g, "formation": distinct[0]} for g in data["groups"]]
+                shape = _only_shape(
+                    self.shapes, f"{_SEVERAL_NAMED} (e.g. 'group 1 circle, group 2 square')"
+                )
+                data["formation"] = shape
+                data["groups"] = [{**g, "formation": shape} for g in data["groups"]]
                 changed = True
             if self.drones and not (mentions or self.group_refs or enum):
                 groups = [dict(g) for g in data["groups"]]
@@ -2005,14 +1648,9 @@ class _Parse:
     def _apply_shape_edit(self, data: dict) -> None:
         if not self.shapes:
             return
-        distinct = list(dict.fromkeys(s.shape for s in self.shapes))
-        if len(distinct) > 1:
-            raise IntentError(
-                "several formations named; say which group gets which",
-                [s.words for s in self.shapes],
-            )
-        data["formation"] = distinct[0]
-        data["groups"] = [{**dict(g), "formation": distinct[0]} for g in data.get("groups", [])]
+        shape = _only_shape(self.shapes, _SEVERAL_NAMED)
+        data["formation"] = shape
+        data["groups"] = [{**dict(g), "formation": shape} for g in data.get("groups", [])]
 
     def _resumed(self) -> Intent:
         cur = self.current
@@ -2054,30 +1692,6 @@ def _box(x0: float, y0: float, x1: float, y1: float) -> BoxRegion:
     return BoxRegion(xmin=min(x0, x1), ymin=min(y0, y1), xmax=max(x0, x1), ymax=max(y0, y1))
 
 
-_KNOWN_WORDS: frozenset[str] = frozenset(
-    set(SHAPE_WORDS)
-    | UNSUPPORTED_SHAPES
-    | _TYPO_EXCLUDE
-    | _TRACK_VERBS
-    | _SEARCH_VERBS
-    | set(_UNIT_WORDS)
-    | set(_SMALL)
-    | set(_TENS)
-    | set(_ORDINALS)
-    | _TARGET_NOUNS
-    | {_IRREGULAR_PLURAL.get(w, w + "s") for w in _TARGET_NOUNS}
-    | _COLORS
-    | _DRONE_WORDS
-    | _GROUP_NOUNS
-    | _GROUP_PLURALS
-    | _EDIT_WORDS
-    | _GUARD_WORDS
-    | _SEARCH_TARGET_STOP
-    | EVEN_SPLIT_WORDS
-    | {"formation", "formations", "shape", "shaped", "pattern", "forms", "altitude", "spacing"}
-)
-
-
 # ---------------------------------------------------------------------- backend
 
 
@@ -2106,6 +1720,7 @@ def check_command_input(text: object, context: object, current: object) -> None:
 class RuleInterpreter:
     """Deterministic rule-based backend (the default); see the module docstring."""
 
+    backend: Backend = Backend.RULES
     name: str = "rules"
 
     def interpret(

@@ -16,19 +16,20 @@ targets, :math:`p^r_j := p_j` for targets (so a target neighbour contributes
 
 Public functions
 ----------------
-* :func:`build_cell_candidates` -- exact, O(M) cell-list construction of the full (both
-  directions) CSR list of node pairs within a cutoff distance, in the caller's node order.
-* :func:`edge_error_control_csr` -- the control law on a *candidate* CSR list (typically a
-  Verlet list with cutoff ``r + skin``, see :mod:`uavgent.inner.fast.neighbours`); the true radius graph is
-  recovered exactly by filtering every candidate with ``||p_i - p_j|| <= r``.
-* :func:`radius_edges_from_candidates` -- exact edge list of the radius graph (edges with a drone
-  end point), used to assemble sparse incidence matrices at large N.
-* :func:`build_sorted_candidates`, :func:`edge_error_control_sorted`,
-  :func:`build_and_control_sorted`, :func:`sorted_to_caller` -- the same on the internal
-  *cell-sorted half list* (each pair stored once, nodes renumbered by cell for memory locality).
-  This is what :class:`uavgent.inner.fast.neighbours.VerletList` keeps; its ``control`` method is the
-  fastest exact path (2-3x faster than candidates + :func:`edge_error_control_csr` at 10^5
-  drones in random order, whose caller-order list and neighbour gathers miss the caches).
+* :func:`build_sorted_candidates` -- exact, O(M) cell-list construction of the *cell-sorted half
+  list* of node pairs within a cutoff distance (each pair stored once, nodes renumbered by cell
+  for memory locality); :func:`sorted_to_caller` mirrors it into a symmetric CSR list in the
+  caller's node order.
+* :func:`edge_error_control_sorted`, :func:`build_and_control_sorted` -- the control law on the
+  sorted half list (typically a Verlet list with cutoff ``r + skin``, see
+  :mod:`uavgent.inner.fast.neighbours`), the second one fused with the rebuild.  The true radius
+  graph is recovered exactly by filtering every candidate with ``||p_i - p_j|| <= r``.  This is
+  what :meth:`uavgent.inner.fast.neighbours.VerletList.control` (and so the package's inner
+  loop) uses.
+* :func:`edge_error_control_csr` -- the same law on a caller-order CSR candidate list.  Kept only
+  as the baseline of ``benchmarks/inner_loop.py`` (its ``csr`` columns, quoted in
+  ``docs/performance.md``): the sorted path is 2-3x faster at 10^5 drones in random order, whose
+  caller-order list and neighbour gathers miss the caches.
 
 Node convention: candidate lists are indexed over ``M = Na + Nb`` nodes, drones first
 (``0 .. Na-1``) then targets (``Na .. Na+Nb-1``).  Positions are in metres (any consistent
@@ -36,14 +37,19 @@ length unit) and must be finite; ``(n, d)`` arrays with ``d < 3`` are zero-padde
 m/s when ``gain`` is in 1/s.
 
 The public functions are thin Python wrappers (validation, dtype/contiguity normalisation, and
-the choice between a serial and a ``prange`` variant by problem size) around
+the choice between a serial and a parallel variant by problem size) around
 ``@njit(cache=True, fastmath=False)`` kernels (leading underscore) that other numba code can
-call directly.  All results are deterministic and independent of the number of threads.
+call directly.  A kernel with a parallel variant is written once, as a plain function whose
+outer loops use ``prange``, and compiled twice by :func:`_serial_and_parallel` (see
+``docs/decisions/011-kernel-variants.md``).  All results are deterministic and independent of
+the number of threads.
 """
 
 from __future__ import annotations
 
 import os
+import types
+from collections.abc import Callable
 from typing import NamedTuple
 
 import numpy as np
@@ -53,11 +59,9 @@ __all__ = [
     "PARALLEL_THRESHOLD",
     "SortedCandidates",
     "build_and_control_sorted",
-    "build_cell_candidates",
     "build_sorted_candidates",
     "edge_error_control_csr",
     "edge_error_control_sorted",
-    "radius_edges_from_candidates",
     "sorted_to_caller",
 ]
 
@@ -81,6 +85,38 @@ _MAX_CELLS_PER_DIM = 1 << 20
 _MASK = (1 << 20) - 1
 _CHUNK = 512  # sorted nodes per work item of the search (fixed => deterministic output)
 _FIB = np.uint64(0x9E3779B97F4A7C15)  # Fibonacci hashing multiplier
+
+
+class _Variants(NamedTuple):
+    """One kernel body compiled twice: ``serial`` (``prange`` runs as ``range``), ``parallel``."""
+
+    serial: Callable
+    parallel: Callable
+
+    def pick(self, parallel: bool) -> Callable:
+        """The parallel variant if ``parallel``, else the serial one."""
+        return self.parallel if parallel else self.serial
+
+
+def _serial_and_parallel(body: Callable) -> _Variants:
+    """Compile ``body`` (a plain function whose outer loops use ``prange``) both ways.
+
+    With ``parallel=False`` numba runs ``prange`` as ``range``, so both variants execute the
+    same statements; a body whose iterations write disjoint entries (every one here) gives
+    bitwise equal results either way.  The parallel variant is compiled from a copy of the
+    function under the name ``<name>_parallel``: numba's on-disk cache is keyed by qualified
+    name and bytecode but not by compile options, so two dispatchers of one function object
+    would load each other's machine code.
+    """
+    twin = types.FunctionType(
+        body.__code__, body.__globals__, f"{body.__name__}_parallel", body.__defaults__
+    )
+    twin.__qualname__ = f"{body.__qualname__}_parallel"
+    twin.__doc__ = body.__doc__
+    return _Variants(
+        njit(cache=True, fastmath=False)(body),
+        njit(cache=True, fastmath=False, parallel=True)(twin),
+    )
 
 
 class SortedCandidates(NamedTuple):
@@ -394,28 +430,9 @@ def _make_slabs(start, nd, dense, m):
     return tmp[: ns + 1].copy()
 
 
-@njit(cache=True, fastmath=False)
-def _sorted_candidates_serial(pos, cutoff):
-    m = pos.shape[0]
-    order, start, slin, nd, dense, hbits, finite = _bin_nodes(pos, cutoff)
-    ps = np.empty(3 * m)
-    _gather_rows(0, m, pos, order, ps)
-    nchunk = (m + _CHUNK - 1) // _CHUNK
-    ub = np.zeros(nchunk + 1, dtype=np.int64)
-    for c in range(nchunk):
-        ub[c + 1] = ub[c] + _chunk_bound(c, m, slin, start, nd, dense, hbits)
-    buf = np.empty(ub[nchunk] + 1, dtype=np.int32)
-    fstart = np.empty(m, dtype=np.int64)
-    nf = np.empty(m, dtype=np.int64)
-    cut2 = cutoff * cutoff
-    for c in range(nchunk):
-        _chunk_search(c, m, ps, slin, start, nd, dense, hbits, cut2, ub[c], buf, fstart, nf)
-    slabs = _make_slabs(start, nd, dense, m)
-    return order, fstart, nf, buf, slabs, dense, finite
-
-
-@njit(cache=True, fastmath=False, parallel=True)
-def _sorted_candidates_parallel(pos, cutoff):
+def _sorted_candidates(pos, cutoff):
+    """Cell-sorted half list of ``pos`` (see :func:`build_sorted_candidates`); one body for
+    both variants (work items are whole chunks, so the output does not depend on threads)."""
     m = pos.shape[0]
     order, start, slin, nd, dense, hbits, finite = _bin_nodes(pos, cutoff)
     ps = np.empty(3 * m)
@@ -434,6 +451,9 @@ def _sorted_candidates_parallel(pos, cutoff):
         _chunk_search(c, m, ps, slin, start, nd, dense, hbits, cut2, ub[c], buf, fstart, nf)
     slabs = _make_slabs(start, nd, dense, m)
     return order, fstart, nf, buf, slabs, dense, finite
+
+
+_SORTED_CANDIDATES = _serial_and_parallel(_sorted_candidates)
 
 
 @njit(cache=True, fastmath=False)
@@ -514,31 +534,15 @@ def build_sorted_candidates(positions: np.ndarray, cutoff: float) -> SortedCandi
         raise ValueError(f"cutoff must be >= 0, got {cutoff}")
     if pos.shape[0] >= 2**31 - 1:
         raise ValueError("at most 2**31 - 2 nodes are supported")
-    fn = _sorted_candidates_parallel if pos.shape[0] >= PARALLEL_THRESHOLD else None
-    order, fstart, nf, buf, slabs, dense, finite = (fn or _sorted_candidates_serial)(pos, cutoff)
+    fn = _SORTED_CANDIDATES.pick(pos.shape[0] >= PARALLEL_THRESHOLD)
+    order, fstart, nf, buf, slabs, dense, finite = fn(pos, cutoff)
     if not finite:
         raise ValueError("positions must be finite")
     return SortedCandidates(order, fstart, nf, buf, slabs, bool(dense), int(nf.sum()))
 
 
 def sorted_to_caller(sc: SortedCandidates) -> tuple[np.ndarray, np.ndarray]:
-    """Symmetric caller-order CSR ``(indptr (M+1,) int64, indices (K,) int64)`` of ``sc``."""
-    return _half_to_caller(sc.order, sc.start, sc.count, sc.buf)
-
-
-def build_cell_candidates(positions: np.ndarray, cutoff: float) -> tuple[np.ndarray, np.ndarray]:
-    """All ordered node pairs ``(i, j)``, ``i != j``, with ``||p_i - p_j|| <= cutoff`` (exact).
-
-    See :func:`build_sorted_candidates` for the algorithm (O(M) cell list, 27-cell stencil
-    visited as a half stencil, dense or hashed grid); the half list is then mirrored into the
-    caller's node order.
-
-    Parameters
-    ----------
-    positions : (M, d) float64, d <= 3
-        Node positions [m], finite; ``d < 3`` is zero-padded (2-D data may also use ``z = 0``).
-    cutoff : float
-        Distance threshold [m], ``>= 0``.
+    """Symmetric CSR list of ``sc`` in the caller's node order.
 
     Returns
     -------
@@ -548,7 +552,28 @@ def build_cell_candidates(positions: np.ndarray, cutoff: float) -> tuple[np.ndar
         Neighbour indices; row ``i`` is ``indices[indptr[i]:indptr[i+1]]`` (unordered).  The
         list is symmetric (``j`` in row ``i`` iff ``i`` in row ``j``), without self-pairs.
     """
-    return sorted_to_caller(build_sorted_candidates(positions, cutoff))
+    return _half_to_caller(sc.order, sc.start, sc.count, sc.buf)
+
+
+def _control_inputs(
+    drone_pos: np.ndarray,
+    drone_ref: np.ndarray,
+    target_pos: np.ndarray,
+    anchor_weight: np.ndarray | float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """``(pa, pr, pb, w)``: the control-law inputs padded to 3-D, with matching shapes."""
+    pa = _pad3(drone_pos, "drone_pos")
+    pr = _pad3(drone_ref, "drone_ref")
+    pb = _pad3(target_pos, "target_pos")
+    if pr.shape[0] != pa.shape[0]:
+        raise ValueError("drone_ref must have the same shape as drone_pos")
+    return pa, pr, pb, _weights(anchor_weight, pa.shape[0])
+
+
+def _unpad(u: np.ndarray, like: np.ndarray) -> np.ndarray:
+    """``u`` (n, 3) cut back to the dimension ``d`` of the caller's (n, d) array ``like``."""
+    d = np.shape(like)[1] if np.ndim(like) == 2 else 3
+    return u if d == 3 else np.ascontiguousarray(u[:, :d])
 
 
 # --------------------------------------------------------------------------------------------
@@ -598,25 +623,8 @@ def _control_row(i, pa, pt, pb, indptr, indices, r2, gain, anchor_w, u, deg, dde
     ddeg[i] = cd
 
 
-@njit(cache=True, fastmath=False)
-def _edge_error_control_serial(pa, pr, pb, indptr, indices, radius, gain, anchor_w):
-    na = pa.shape[0]
-    pt = np.empty((na, 3))
-    for i in range(na):
-        pt[i, 0] = pa[i, 0] - pr[i, 0]
-        pt[i, 1] = pa[i, 1] - pr[i, 1]
-        pt[i, 2] = pa[i, 2] - pr[i, 2]
-    u = np.empty((na, 3))
-    deg = np.empty(na, dtype=np.int64)
-    ddeg = np.empty(na, dtype=np.int64)
-    r2 = radius * radius
-    for i in range(na):
-        _control_row(i, pa, pt, pb, indptr, indices, r2, gain, anchor_w, u, deg, ddeg)
-    return u, deg, ddeg
-
-
-@njit(cache=True, fastmath=False, parallel=True)
-def _edge_error_control_parallel(pa, pr, pb, indptr, indices, radius, gain, anchor_w):
+def _edge_error_control(pa, pr, pb, indptr, indices, radius, gain, anchor_w):
+    """The law on a caller-order candidate CSR list, row by row (rows are independent)."""
     na = pa.shape[0]
     pt = np.empty((na, 3))
     for i in prange(na):
@@ -632,7 +640,11 @@ def _edge_error_control_parallel(pa, pr, pb, indptr, indices, radius, gain, anch
     return u, deg, ddeg
 
 
-def _check_csr(indptr: np.ndarray, indices: np.ndarray, na: int, m: int) -> tuple:
+_EDGE_ERROR_CONTROL = _serial_and_parallel(_edge_error_control)
+
+
+def _check_csr(indptr: np.ndarray, indices: np.ndarray, na: int) -> tuple:
+    """Contiguous int64 ``(indptr, indices)`` with at least the ``na`` drone rows."""
     ip = np.ascontiguousarray(indptr, dtype=np.int64)
     ix = np.ascontiguousarray(indices, dtype=np.int64)
     if ip.ndim != 1 or ip.shape[0] < na + 1:
@@ -652,62 +664,35 @@ def edge_error_control_csr(
     gain: float,
     anchor_weight: np.ndarray | float,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Edge-error control law (paper eq. 5, plus optional anchor edge) on the exact radius graph.
+    """:func:`edge_error_control_sorted` on a caller-order CSR candidate list.
 
-    .. math::
-
-        u_i = k \\Big(\\sum_{j \\in N_i} ((p_j - p_i) - (p^r_j - p^r_i)) + w_i (p^r_i - p_i)\\Big)
-
-    with :math:`N_i = \\{j \\ne i: \\|p_j - p_i\\| \\le r\\}` over drones and targets and
-    :math:`p^r_j = p_j` for targets.  ``N_i`` is obtained by filtering the candidate row ``i``
-    with the true distance, so any superset candidate list (e.g. a Verlet list with cutoff
-    ``r + skin`` that is still valid) yields the exact result.
+    The benchmark baseline (see the module docstring); the package evaluates the law on the
+    sorted half list.  Each drone row is filtered with the true distance, so any superset
+    candidate list yields the exact result, equal to the sorted path up to the summation order.
 
     Parameters
     ----------
-    drone_pos : (Na, 3) float64
-        Drone positions :math:`p_a` [m]; nodes ``0 .. Na-1``.
-    drone_ref : (Na, 3) float64
-        Enforced drone references :math:`p^r_a` [m].
-    target_pos : (Nb, 3) float64
-        Target positions :math:`p_b` [m]; nodes ``Na .. Na+Nb-1``.
+    drone_pos, drone_ref : (Na, d) float64
+        Drone positions and references [m]; nodes ``0 .. Na-1``.
+    target_pos : (Nb, d) float64
+        Target positions [m]; nodes ``Na .. Na+Nb-1``.
     indptr : (>= Na+1,) int64
         CSR row pointer of the candidate list over all nodes; only drone rows are read.
     indices : (K,) int64
         Candidate node indices (drones and targets), no self-pairs.
-    radius : float
-        Observation radius ``r`` [m]; edges use ``<= r``.
-    gain : float
-        Scalar gain ``k`` [1/s].
-    anchor_weight : (Na,) float64 or float
-        Weight ``w_i >= 0`` of the virtual edge to the world anchor (0 = paper's eq. 5).
+    radius, gain, anchor_weight
+        As in :func:`edge_error_control_sorted`.
 
     Returns
     -------
-    u : (Na, 3) float64
-        Control velocities [m/s].
-    degree : (Na,) int64
-        Number of true neighbours (drones + targets).
-    drone_degree : (Na,) int64
-        Number of true drone neighbours.
+    u : (Na, d) float64, degree : (Na,) int64, drone_degree : (Na,) int64
+        As in :func:`edge_error_control_sorted`.
     """
-    pa = _pad3(drone_pos, "drone_pos")
-    na = pa.shape[0]
-    pr = _pad3(drone_ref, "drone_ref")
-    pb = _pad3(target_pos, "target_pos")
-    if pr.shape[0] != na:
-        raise ValueError("drone_ref must have the same shape as drone_pos")
-    ip, ix = _check_csr(indptr, indices, na, na + pb.shape[0])
-    w = _weights(anchor_weight, na)
-    if na >= PARALLEL_THRESHOLD:
-        fn = _edge_error_control_parallel
-    else:
-        fn = _edge_error_control_serial
+    pa, pr, pb, w = _control_inputs(drone_pos, drone_ref, target_pos, anchor_weight)
+    ip, ix = _check_csr(indptr, indices, pa.shape[0])
+    fn = _EDGE_ERROR_CONTROL.pick(pa.shape[0] >= PARALLEL_THRESHOLD)
     u, deg, ddeg = fn(pa, pr, pb, ip, ix, float(radius), float(gain), w)
-    d = np.shape(drone_pos)[1] if np.ndim(drone_pos) == 2 else 3
-    if d != 3:
-        u = np.ascontiguousarray(u[:, :d])
-    return u, deg, ddeg
+    return _unpad(u, drone_pos), deg, ddeg
 
 
 # --------------------------------------------------------------------------------------------
@@ -802,29 +787,10 @@ def _finish_rows(lo, hi, na, order, T, A, D, gain, aw, u, deg, ddeg):
         ddeg[o] = np.int64(A[s, 3])
 
 
-@njit(cache=True, fastmath=False)
-def _sorted_control_serial(pa, pr, pb, order, fstart, nf, buf, slabs, radius, gain, aw):
-    m = order.shape[0]
-    na = pa.shape[0]
-    P = np.empty(3 * m)
-    T = np.empty((m, 4))
-    _gather_state(0, m, pa, pr, pb, order, P, T)
-    A = np.zeros((m, 4))
-    D = np.zeros(m, dtype=np.int64)
-    r2 = radius * radius
-    ns = slabs.shape[0] - 1
-    for phase in range(2):  # same visiting order as the parallel variant => same rounding
-        for k in range(phase, ns, 2):
-            _half_pairs(slabs[k], slabs[k + 1], P, T, fstart, nf, buf, r2, A, D)
-    u = np.empty((na, 3))
-    deg = np.empty(na, dtype=np.int64)
-    ddeg = np.empty(na, dtype=np.int64)
-    _finish_rows(0, m, na, order, T, A, D, gain, aw, u, deg, ddeg)
-    return u, deg, ddeg
-
-
-@njit(cache=True, fastmath=False, parallel=True)
-def _sorted_control_parallel(pa, pr, pb, order, fstart, nf, buf, slabs, radius, gain, aw):
+def _sorted_control(pa, pr, pb, order, fstart, nf, buf, slabs, radius, gain, aw):
+    """The law on a sorted half list.  Even slabs, then odd slabs: with a ``local`` list no two
+    concurrent slabs write the same node, and the serial variant visits the same order (same
+    rounding, bitwise equal results)."""
     m = order.shape[0]
     na = pa.shape[0]
     P = np.empty(3 * m)
@@ -840,7 +806,7 @@ def _sorted_control_parallel(pa, pr, pb, order, fstart, nf, buf, slabs, radius, 
         D[lo:hi] = 0
     r2 = radius * radius
     ns = slabs.shape[0] - 1
-    for phase in range(2):  # even slabs, then odd slabs: no two threads write the same node
+    for phase in range(2):
         for q in prange((ns - phase + 1) // 2):
             k = phase + 2 * q
             _half_pairs(slabs[k], slabs[k + 1], P, T, fstart, nf, buf, r2, A, D)
@@ -851,6 +817,9 @@ def _sorted_control_parallel(pa, pr, pb, order, fstart, nf, buf, slabs, radius, 
         lo = c * _CHUNK
         _finish_rows(lo, min(m, lo + _CHUNK), na, order, T, A, D, gain, aw, u, deg, ddeg)
     return u, deg, ddeg
+
+
+_SORTED_CONTROL = _serial_and_parallel(_sorted_control)
 
 
 @njit(cache=True, fastmath=False)
@@ -873,9 +842,9 @@ def _build_control_serial(pos, pr, na, cutoff, radius, gain, aw):
 
     Used when a Verlet rebuild coincides with a control evaluation: every forward row is
     searched and its edges accumulated right away, reusing the sorted positions and the fresh
-    row while they are in cache.  Rows are visited in the slab order of ``_sorted_control_*``
+    row while they are in cache.  Rows are visited in the slab order of ``_sorted_control``
     (each chunk keeps its own region of ``buf``), so the list has the same rows as
-    ``_sorted_candidates_*`` (possibly at other offsets) and ``(u, degree, drone_degree)`` are
+    ``_sorted_candidates`` (possibly at other offsets) and ``(u, degree, drone_degree)`` are
     bitwise equal to building and then calling the control kernels.  ``pos`` = drones, then
     targets.
     """
@@ -940,7 +909,7 @@ def build_and_control_sorted(
     cutoff : float
         Candidate cutoff [m] (``>= radius`` for the list to be useful later).
     radius, gain, anchor_weight
-        As in :func:`edge_error_control_csr`.
+        As in :func:`edge_error_control_sorted`.
 
     Returns
     -------
@@ -979,132 +948,52 @@ def edge_error_control_sorted(
     gain: float,
     anchor_weight: np.ndarray | float,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """:func:`edge_error_control_csr` on a sorted half list (see :func:`build_sorted_candidates`).
+    """Edge-error law (paper eq. 5, plus optional anchor edge) on the exact radius graph.
 
-    Inputs and outputs are in the caller's order.  The state is gathered into cell order
-    (O(M) per call), each candidate pair is tested once and both end points are updated, so the
-    neighbour loop reads memory locally and does half the distance tests.  Equal to
-    :func:`edge_error_control_csr` up to the summation order (rounding, ~1e-15 relative).
+    .. math::
+
+        u_i = k \\Big(\\sum_{j \\in N_i} ((p_j - p_i) - (p^r_j - p^r_i)) + w_i (p^r_i - p_i)\\Big)
+
+    with :math:`N_i = \\{j \\ne i: \\|p_j - p_i\\| \\le r\\}` over drones and targets and
+    :math:`p^r_j = p_j` for targets.  ``N_i`` is obtained by filtering the candidates of the
+    half list ``sc`` (see :func:`build_sorted_candidates`) with the true distance, so any
+    superset list (e.g. a Verlet list with cutoff ``r + skin`` that is still valid) yields the
+    exact result.  Inputs and outputs are in the caller's order: the state is gathered into
+    cell order (O(M) per call), each candidate pair is tested once and both end points are
+    updated, so the neighbour loop reads memory locally and does half the distance tests.
 
     Parameters
     ----------
-    drone_pos, drone_ref : (Na, d) float64
-        Drone positions and references [m].
+    drone_pos : (Na, d) float64
+        Drone positions :math:`p_a` [m]; nodes ``0 .. Na-1``.
+    drone_ref : (Na, d) float64
+        Enforced drone references :math:`p^r_a` [m].
     target_pos : (Nb, d) float64
-        Target positions [m].
+        Target positions :math:`p_b` [m]; nodes ``Na .. Na+Nb-1``.
     sc : SortedCandidates
         Half list over the ``M = Na + Nb`` nodes (drones first).
-    radius, gain, anchor_weight
-        As in :func:`edge_error_control_csr`.
+    radius : float
+        Observation radius ``r`` [m]; edges use ``<= r``.
+    gain : float
+        Scalar gain ``k`` [1/s].
+    anchor_weight : (Na,) float64 or float
+        Weight ``w_i >= 0`` of the virtual edge to the world anchor (0 = paper's eq. 5).
 
     Returns
     -------
     u : (Na, d) float64
         Control velocities [m/s].
-    degree, drone_degree : (Na,) int64
-        True neighbour counts (drones + targets; drones only).
+    degree : (Na,) int64
+        Number of true neighbours (drones + targets).
+    drone_degree : (Na,) int64
+        Number of true drone neighbours.
     """
-    pa = _pad3(drone_pos, "drone_pos")
-    na = pa.shape[0]
-    pr = _pad3(drone_ref, "drone_ref")
-    pb = _pad3(target_pos, "target_pos")
-    if pr.shape[0] != na:
-        raise ValueError("drone_ref must have the same shape as drone_pos")
-    if sc.order.shape[0] != na + pb.shape[0]:
+    pa, pr, pb, w = _control_inputs(drone_pos, drone_ref, target_pos, anchor_weight)
+    if sc.order.shape[0] != pa.shape[0] + pb.shape[0]:
         raise ValueError("sorted candidate list does not match Na + Nb nodes")
-    w = _weights(anchor_weight, na)
-    par = sc.local and sc.order.shape[0] >= PARALLEL_THRESHOLD
-    fn = _sorted_control_parallel if par else _sorted_control_serial
+    fn = _SORTED_CONTROL.pick(sc.local and sc.order.shape[0] >= PARALLEL_THRESHOLD)
     u, deg, ddeg = fn(
         pa, pr, pb, sc.order, sc.start, sc.count, sc.buf, sc.slabs,
         float(radius), float(gain), w,
     )  # fmt: skip
-    d = np.shape(drone_pos)[1] if np.ndim(drone_pos) == 2 else 3
-    if d != 3:
-        u = np.ascontiguousarray(u[:, :d])
-    return u, deg, ddeg
-
-
-# --------------------------------------------------------------------------------------------
-# Exact edge list
-# --------------------------------------------------------------------------------------------
-@njit(cache=True, fastmath=False)
-def _edge_row(i, pa, pb, indptr, indices, r2, out, w):
-    """Count (``out`` of size 0) or write the edges of drone row ``i``; sorted by j."""
-    na = pa.shape[0]
-    n = 0
-    for k in range(indptr[i], indptr[i + 1]):
-        j = indices[k]
-        if j < na:
-            if j <= i:
-                continue
-            dx = pa[j, 0] - pa[i, 0]
-            dy = pa[j, 1] - pa[i, 1]
-            dz = pa[j, 2] - pa[i, 2]
-        else:
-            dx = pb[j - na, 0] - pa[i, 0]
-            dy = pb[j - na, 1] - pa[i, 1]
-            dz = pb[j - na, 2] - pa[i, 2]
-        if dx * dx + dy * dy + dz * dz <= r2:
-            if out.shape[0] > 0:
-                # insertion sort on j within the row
-                q = w + n
-                while q > w and out[q - 1, 1] > j:
-                    out[q, 0] = i
-                    out[q, 1] = out[q - 1, 1]
-                    q -= 1
-                out[q, 0] = i
-                out[q, 1] = j
-            n += 1
-    return n
-
-
-@njit(cache=True, fastmath=False, parallel=True)
-def _radius_edges(pa, pb, indptr, indices, radius):
-    na = pa.shape[0]
-    r2 = radius * radius
-    cnt = np.zeros(na + 1, dtype=np.int64)
-    empty = np.empty((0, 2), dtype=np.int64)
-    for i in prange(na):
-        cnt[i + 1] = _edge_row(i, pa, pb, indptr, indices, r2, empty, 0)
-    for i in range(na):
-        cnt[i + 1] += cnt[i]
-    out = np.empty((cnt[na], 2), dtype=np.int64)
-    if cnt[na] > 0:
-        for i in prange(na):
-            _edge_row(i, pa, pb, indptr, indices, r2, out, cnt[i])
-    return out
-
-
-def radius_edges_from_candidates(
-    drone_pos: np.ndarray,
-    target_pos: np.ndarray,
-    indptr: np.ndarray,
-    indices: np.ndarray,
-    radius: float,
-) -> np.ndarray:
-    """Exact edge list of the radius graph restricted to edges with a drone end point.
-
-    Parameters
-    ----------
-    drone_pos : (Na, 3) float64
-        Drone positions [m] (nodes ``0 .. Na-1``).
-    target_pos : (Nb, 3) float64
-        Target positions [m] (nodes ``Na .. Na+Nb-1``).
-    indptr, indices : CSR candidate list over all nodes (any superset of the radius graph whose
-        drone rows are symmetric among drones, e.g. from :func:`build_cell_candidates` or
-        :class:`uavgent.inner.fast.neighbours.VerletList`).
-    radius : float
-        Observation radius ``r`` [m]; edges use ``<= r``.
-
-    Returns
-    -------
-    edges : (m, 2) int64
-        Rows ``(i, j)`` with ``i`` a drone and ``j`` a node index; drone-drone edges appear once
-        with ``i < j``; drone-target edges have ``j >= Na``.  Target-target pairs are not
-        included.  Sorted lexicographically by ``(i, j)``.
-    """
-    pa = _pad3(drone_pos, "drone_pos")
-    pb = _pad3(target_pos, "target_pos")
-    ip, ix = _check_csr(indptr, indices, pa.shape[0], pa.shape[0] + pb.shape[0])
-    return _radius_edges(pa, pb, ip, ix, float(radius))
+    return _unpad(u, drone_pos), deg, ddeg

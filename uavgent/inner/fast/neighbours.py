@@ -3,9 +3,9 @@
 The inner loop needs the exact radius graph ``||p_i - p_j|| <= r`` at every step (paper §4.1).
 Building it costs a cell-list search; :class:`VerletList` amortises that cost by building a
 *candidate* list with the larger cutoff ``r + skin`` and reusing it for as long as it provably
-still contains every pair within ``r``.  The control kernel
-(:func:`uavgent.inner.fast.kernels.edge_error_control_csr`) filters candidates with the true distance, so
-the graph it uses is exact at every step.
+still contains every pair within ``r``.  The control kernels of
+:mod:`uavgent.inner.fast.kernels` filter candidates with the true distance, so the graph they use
+is exact at every step.
 
 Why the reuse test is exact
 ---------------------------
@@ -34,6 +34,7 @@ from numba import njit
 from uavgent.inner.fast.kernels import (
     SortedCandidates,
     _pad3,
+    _unpad,
     build_and_control_sorted,
     build_sorted_candidates,
     edge_error_control_sorted,
@@ -239,7 +240,9 @@ class VerletList:
         Rebuilds (cell list, cutoff ``radius + skin``) only when :meth:`needs_rebuild` says
         so; otherwise returns the cached arrays.  The list is a superset of the radius-``r``
         graph of the given positions, which is all that
-        :func:`uavgent.inner.fast.kernels.edge_error_control_csr` needs to be exact.
+        :func:`uavgent.inner.fast.kernels.edge_error_control_csr` needs to be exact.  The
+        caller-order list serves that benchmark baseline and tests; :meth:`control` is the
+        package's path and never builds it.
 
         Parameters
         ----------
@@ -309,15 +312,7 @@ class VerletList:
                 anchor_weight,
             )  # fmt: skip
             self._commit(allpos, sc, pa.shape[0])
-        d = np.shape(drone_positions)[1] if np.ndim(drone_positions) == 2 else 3
-        if d != 3:
-            u = np.ascontiguousarray(u[:, :d])
-        return u, deg, ddeg
-
-    @property
-    def sorted_candidates(self) -> SortedCandidates | None:
-        """Internal cell-sorted half list of the last build (``None`` before the first)."""
-        return self._sorted
+        return _unpad(u, drone_positions), deg, ddeg
 
     def __repr__(self) -> str:
         return (

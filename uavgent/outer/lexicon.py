@@ -1,0 +1,430 @@
+"""The rule interpreter's lexicon: word lists, lookup tables and regular expressions (data only).
+
+Everything :class:`uavgent.outer.interpreter.RuleInterpreter` knows about English lives
+here, so that the parser is code and this module is data. Nothing here depends on a
+command or a context.
+
+Conventions
+-----------
+* Words are lower case; sets are ``frozenset``, tables ``dict``.
+* The ``RX_*`` patterns are matched against the parser's *token view*: the command
+  tokenised, numbers written as digits ("twenty" -> ``20``), unit words as ``m``, ``ft``,
+  ``km`` or ``cm``, joined by single spaces, with claimed tokens masked. Named groups:
+  ``v`` a value, ``u`` its unit, ``dir`` a direction word, ``px``/``py`` a point,
+  ``x0``/``y0``/``x1``/``y1`` box corners, ``r`` a radius.
+* :data:`KNOWN_WORDS` are never typo-corrected into a shape word.
+
+Sections: vocabulary (shapes, verbs, numbers, units, nouns, clause and edit words),
+tokens (character normalisation and the raw token pattern), patterns (regions, detection
+clauses, stop/resume phrases, altitude, spacing, lengths, drone counts), known words.
+"""
+
+from __future__ import annotations
+
+import re
+
+from uavgent.formations import FORMATION_ALIASES, FORMATIONS
+
+# ----------------------------------------------------------------------- vocabulary
+
+#: Shape words (lower case) -> canonical formation name.
+SHAPE_WORDS: dict[str, str] = {
+    **{f: f for f in FORMATIONS if f != "v"},
+    **{a: c for a, c in FORMATION_ALIASES.items() if a.isalpha() and a != "plus"},
+    "grids": "grid",
+    "matrix": "grid",
+    "circles": "circle",
+    "circular": "circle",
+    "circling": "circle",
+    "rings": "circle",
+    "encircle": "circle",
+    "encircles": "circle",
+    "encircled": "circle",
+    "encircling": "circle",
+    "encirclements": "circle",
+    "surround": "circle",
+    "surrounds": "circle",
+    "squares": "square",
+    "lines": "line",
+    "columns": "line",
+    "rows": "line",
+    "wedges": "v",
+    "chevron": "v",
+    "crosses": "cross",
+    "spirals": "spiral",
+    "triangles": "triangle",
+    "triangular": "triangle",
+    "cubes": "cube",
+    "cubic": "cube",
+    "boxes": "cube",
+    "spheres": "sphere",
+    "spherical": "sphere",
+}
+
+#: Shape nouns that are recognised but not supported (an IntentError lists the valid ones).
+UNSUPPORTED_SHAPES: frozenset[str] = frozenset(
+    """hexagon hexagons hexagonal pentagon pentagons pentagonal octagon octagons octagonal
+    heptagon heptagonal polygon polygons star stars heart hearts diamond diamonds crescent
+    crescents helix helices helical oval ovals ellipse ellipses elliptical rectangle
+    rectangles rectangular rhombus trapezoid parallelogram pyramid pyramids cone cones
+    cylinder torus donut doughnut zigzag arrow arrowhead semicircle arc wave cluster
+    clusters blob infinity swirl checkerboard honeycomb tetrahedron octahedron dome
+    echelon""".split()
+)
+
+#: The only words that set ``even_split`` (Motion Descriptor rule 5).
+EVEN_SPLIT_WORDS: frozenset[str] = frozenset({"evenly", "equally", "balanced"})
+
+TYPO_TARGETS = (
+    "circle",
+    "square",
+    "cross",
+    "spiral",
+    "triangle",
+    "sphere",
+    "lattice",
+    "column",
+    "dragnet",
+    "encircle",
+    "hexagon",
+    "pentagon",
+    "octagon",
+    "diamond",
+    "crescent",
+)
+_TYPO_EXCLUDE = frozenset(
+    "across gross crass cress crows dross spinal squire circlet sphered triangles".split()
+)
+
+TRACK_VERBS = frozenset(
+    """track tracks tracking tracked follow follows following followed chase chases chasing
+    chased pursue pursues pursuing pursued pursuit escort escorts escorting escorted shadow
+    shadows shadowing shadowed dragnet""".split()
+)
+SEARCH_VERBS = frozenset(
+    """search searches searching searched scan scans scanning scanned explore explores
+    exploring explored exploration patrol patrols patrolling patrolled sweep sweeps
+    sweeping comb combing survey surveying locate locating find finding seek seeking
+    hunt hunting""".split()
+)
+
+UNIT_WORDS = {
+    "m": "m",
+    "metre": "m",
+    "metres": "m",
+    "meter": "m",
+    "meters": "m",
+    "mtr": "m",
+    "mtrs": "m",
+    "ft": "ft",
+    "foot": "ft",
+    "feet": "ft",
+    "km": "km",
+    "kilometre": "km",
+    "kilometres": "km",
+    "kilometer": "km",
+    "kilometers": "km",
+    "cm": "cm",
+    "centimetre": "cm",
+    "centimetres": "cm",
+    "centimeter": "cm",
+    "centimeters": "cm",
+}
+UNIT_FACTOR = {"m": 1.0, "ft": 0.3048, "km": 1000.0, "cm": 0.01}
+
+SMALL = {
+    w: i
+    for i, w in enumerate(
+        "zero one two three four five six seven eight nine ten eleven twelve thirteen "
+        "fourteen fifteen sixteen seventeen eighteen nineteen".split()
+    )
+}
+TENS = {
+    w: 10 * (i + 2)
+    for i, w in enumerate("twenty thirty forty fifty sixty seventy eighty ninety".split())
+}
+ORDINALS = {
+    w: i + 1
+    for i, w in enumerate(
+        "first second third fourth fifth sixth seventh eighth ninth tenth".split()
+    )
+}
+
+VEHICLE_NOUNS = frozenset(
+    """car truck van bus vehicle suv sedan motorcycle motorbike bike bicycle lorry jeep
+    taxi boat ship""".split()
+)
+PERSON_NOUNS = frozenset(
+    """person man woman child kid hiker victim human individual pedestrian runner climber
+    survivor casualty""".split()
+)
+GENERIC_NOUNS = frozenset({"target", "suspect", "subject"})
+TARGET_NOUNS = VEHICLE_NOUNS | PERSON_NOUNS | GENERIC_NOUNS
+_IRREGULAR_PLURAL = {
+    "person": "people",
+    "man": "men",
+    "woman": "women",
+    "child": "children",
+    "bus": "buses",
+}
+IRREGULAR_SINGULAR = {v: k for k, v in _IRREGULAR_PLURAL.items()} | {"persons": "person"}
+COLORS = frozenset(
+    """red blue green white black silver grey gray yellow orange brown purple pink gold
+    golden dark light""".split()
+)
+DRONE_WORDS = frozenset(
+    """drone drones uav uavs quadcopter quadcopters quadrotor quadrotors agent agents robot
+    robots copter copters you""".split()
+)
+GROUP_NOUNS = frozenset({"group", "team", "squad", "subgroup", "subswarm"})
+GROUP_PLURALS = frozenset({"groups", "teams", "squads", "subgroups", "subswarms"})
+ENUM_MARKERS = frozenset({"another", "other", "others", "last", "rest", "remaining"})
+EDIT_WORDS = frozenset(
+    """now change changes switch instead set adjust update modify increase decrease reduce
+    raise lower higher widen expand enlarge shrink tighten split rebalance also reform
+    rearrange reshape convert""".split()
+)
+CLAUSE_WORDS = frozenset({"and", "while", "whereas", "but", "then", "whilst", "also"})
+CLAUSE_PUNCT = frozenset({",", ";", ".", "!", "?", ":"})
+ARTICLES = frozenset({"the", "a", "an", "this", "that", "these", "those", "our", "my"})
+GUARD_WORDS = frozenset(
+    """radius diameter wide width side sides long length behind ahead away far front back
+    left right north south east west below beneath under deep from within around of across
+    size big large circumference perimeter tall over beyond range inside outside""".split()
+)
+SEARCH_TARGET_STOP = frozenset(
+    """and when once in within inside at on near around then if with using before after by
+    from to until while across throughout over under through""".split()
+)
+
+# ------------------------------------------------------------------------- tokens
+
+TRANS = str.maketrans(
+    {
+        "\u2018": "'",
+        "\u2019": "'",
+        "\u201c": '"',
+        "\u201d": '"',
+        "\u2212": "-",
+        "\u2013": "-",
+        "\u2014": "-",
+        "\u00d7": "x",
+    }
+)
+RAW = re.compile(r"(?:(?<![\w)\].])-)?[0-9]+(?:\.[0-9]+)?|[a-z]+(?:'[a-z]+)?|[^\s\w]")
+NUMERIC = re.compile(r"-?[0-9]+(?:\.[0-9]+)?")
+
+
+# --------------------------------------------------------------------- patterns
+
+_N = r"-?[0-9]+(?:\.[0-9]+)?"
+_U = r"(?:m|ft|km|cm)"
+_PTG = rf"\( {_N} , {_N} \)"
+_PT = rf"\( (?P<px>{_N}) , (?P<py>{_N}) \)"
+_APPROX = r"(?:(?:about|approximately|roughly|around|exactly|~) )?"
+
+
+def _rx(p: str) -> re.Pattern[str]:
+    return re.compile(rf"(?<!\S)(?:{p})(?!\S)")
+
+
+PT_RX = re.compile(rf"\( ({_N}) , ({_N}) \)")
+_SEP = r"(?:, and|,|and|to|-|then)"
+RX_POLYGON = _rx(
+    rf"(?:(?:a|the) )?polygon(?: (?:with|of|at|through))?(?: the)?"
+    rf"(?: (?:vertices|points|corners))?(?: (?:at|of))?(?: :)? {_PTG}(?: {_SEP} {_PTG}){{2,}}"
+    rf"(?: (?P<u>{_U}))?"
+)
+RX_POINTLIST = _rx(
+    rf"(?:(?:the )?(?:area|region|zone) )?(?:(?:with )?(?:vertices|corners|points) )?"
+    rf"(?:at )?{_PTG}(?: (?:, and|,|and|-|then) {_PTG}){{2,}}(?: (?P<u>{_U}))?"
+)
+_BOXWORDS = r"(?:bounding box|box|rectangle|rect|square|area|region|zone)"
+RX_CORNERS = _rx(
+    rf"(?:(?:(?:the|a) )?{_BOXWORDS}(?: (?:from|between|spanning|with corners at|with corners"
+    rf"|corners))? |(?:from|between) )?\( (?P<x0>{_N}) , (?P<y0>{_N}) \) (?:to|and|-|through)"
+    rf" \( (?P<x1>{_N}) , (?P<y1>{_N}) \)(?: (?P<u>{_U}))?"
+)
+
+
+def _axis(ax: str) -> str:
+    return (
+        rf"{ax}(?: (?:from|between|in|=|:|range|ranges|ranging|is|goes))* (?:\[ )?"
+        rf"(?P<{ax}0>{_N})(?: (?P<{ax}u0>{_U}))? (?:to|and|-|,|\. \.|until|through) "
+        rf"(?P<{ax}1>{_N})(?: (?P<{ax}u1>{_U}))?(?: \])?"
+    )
+
+
+RX_AXES = [
+    _rx(rf"{_axis('x')}(?: ,)?(?: and)?(?: ,)? {_axis('y')}"),
+    _rx(rf"{_axis('y')}(?: ,)?(?: and)?(?: ,)? {_axis('x')}"),
+]
+RX_BRACKETS = _rx(
+    rf"(?:(?:the )?(?:area|region|box|zone) )?\[ (?P<x0>{_N}) , (?P<x1>{_N}) \] (?:x|by|\*) "
+    rf"\[ (?P<y0>{_N}) , (?P<y1>{_N}) \](?: (?P<u>{_U}))?"
+)
+RX_CIRCLES = [
+    _rx(
+        rf"(?:within|inside) (?:a )?(?:(?:radius|distance) of )?(?P<r>{_N}) (?P<u>{_U})"
+        rf"(?: radius)? (?:of|around|from|about) (?:the point )?{_PT}"
+    ),
+    _rx(
+        rf"(?:(?:a|the) )?(?:circle|circular area|circular region|disc|disk|radius)"
+        rf"(?: (?:of|with))?(?: (?:a )?radius)?(?: of)? (?P<r>{_N}) (?P<u>{_U})(?: radius)? "
+        rf"(?:around|centred at|centered at|centred on|centered on|about|at|of|from) "
+        rf"(?:the point )?{_PT}"
+    ),
+]
+RX_WHOLE = _rx(
+    r"(?:the )?(?:whole|entire|full) (?:area|map|region|zone|field|geofence|operating area)"
+    r"|everywhere|anywhere"
+)
+RX_EXPAND = _rx(
+    rf"(?P<verb>expand|enlarge|widen|grow|extend|increase|broaden|scale up|double|triple)"
+    rf"(?: the)?(?: size of the)? (?:search )?(?:area|region|zone|search)"
+    rf"(?: (?:by (?:a factor of )?(?P<v>{_N})(?P<pct> %| percent)?|to (?P<t>{_N}) times"
+    rf"(?: its size| the size)?))?"
+)
+RX_SEARCH_NOUN = _rx(r"search (?:area|region|zone|pattern|grid|box|polygon)")
+RX_UNKNOWN_REGION = _rx(
+    r"(?:search|searching|scan|scanning|explore|exploring|patrol|patrolling|sweep|sweeping"
+    r"|comb|combing|survey|surveying)(?: (?:through|across|over|around|in))? "
+    r"(?P<w>(?:the|this|that|a) [a-z]+)"
+)
+_DET_SUBJ = (
+    r"(?: (?:it|they|he|she|someone|anyone|you|we|one|a drone|any drone|the drones|drones"
+    r"|the (?:target|person|victim|hiker|suspect|car)))?"
+)
+_DET_VERB = (
+    r"(?:found|located|detected|spotted|seen|discovered|finding|locating|detecting|spotting"
+    r"|detection|discovery|sighting|find|finds|locate|locates|detect|detects|spot|spots|see"
+    r"|sees|discover|discovers)"
+)
+RX_DETECT = _rx(
+    rf"(?:as soon as|when|once|if|after|upon|on|whenever){_DET_SUBJ}"
+    rf"(?: (?:is|are|has been|have been|gets|get|is being))? {_DET_VERB}"
+    r"(?: (?:it|them|him|her))?"
+)
+_STOP_VERBS = (
+    r"(?:tracking|track|following|follow|chasing|chase|pursuing|pursuit|pursue|escorting"
+    r"|escort|shadowing|shadow|searching|search|the search|scanning|scan|exploring|explore"
+    r"|patrolling|patrol|sweeping|sweep|looking|moving|everything|all|it|now|the mission)"
+)
+RX_STOP = [
+    _rx(rf"(?:stop|halt|freeze|abort|cease)(?: (?P<v>{_STOP_VERBS}))?"),
+    _rx(
+        rf"(?:end|cancel|discontinue|terminate|quit|don't|dont|do not|no longer|never|cease)"
+        rf"(?: the)? (?P<v>{_STOP_VERBS}|mission)"
+    ),
+    _rx(
+        r"(?:hold|keep|maintain)(?: (?:your|the|current|our|this|their))*"
+        r" (?:position|positions|station|place)|hold still|hold here|hover in place|hover here"
+        r"|stay (?:here|put|in place|where you are|where they are|still)|remain in place"
+        r"|stand still|stand by|standby"
+    ),
+]
+_RESUME_VERBS = (
+    r"(?:tracking|track|following|follow|chasing|chase|pursuing|pursuit|pursue|escorting"
+    r"|escort|shadowing|shadow|searching|search|the search|scanning|scan|exploring|explore"
+    r"|patrolling|patrol|sweeping|sweep)"
+)
+RX_RESUME = [
+    _rx(
+        rf"(?:resume|continue|restart|keep|go back to|return to)(?: the)?"
+        rf" (?P<v>{_RESUME_VERBS})(?: again)?"
+    ),
+    _rx(rf"(?:start )?(?P<v>{_RESUME_VERBS}) again"),
+    _rx(r"resume|continue"),
+]
+RX_LOOKFOR = _rx(r"(?:look|looking|looks|hunt|hunting) for")
+
+_ALT_KW = r"(?:altitude|height|elevation|alt|agl)"
+RX_ALT_ABS = [
+    _rx(
+        rf"(?:(?:an|the|a) )?{_ALT_KW}(?: (?:of|at|to|is|=|:|level|above ground|agl|be|set"
+        rf"|should be))* {_APPROX}(?P<v>{_N})(?: (?P<u>{_U}))?"
+    ),
+    _rx(
+        rf"(?P<v>{_N}) (?P<u>{_U})(?: (?:of|in))? (?:altitude|height|elevation|high|up|agl"
+        r"|aloft|above|overhead|in the air)"
+    ),
+]
+_NOT_SPACING = (
+    r"(?! (?:apart|spacing|separation|from|away|distance|between|spaced|gap|of spacing"
+    r"|radius|diameter|wide|behind|ahead|in front))"
+)
+RX_ALT_VERB = _rx(
+    r"(?:fly|flying|flies|hover|hovering|climb|climbing|ascend|ascending|descend|descending"
+    r"|go|going|rise|drop|cruise|cruising|stay|staying|operate|operating|move|remain|hold"
+    rf"|holding|maintain)(?: (?:up|down))? (?:at|to) (?:(?:an|a) )?{_APPROX}(?P<v>{_N})"
+    rf"(?>(?: (?P<u>{_U}))?){_NOT_SPACING}"
+)
+RX_ALT_AT = _rx(rf"(?:at|to) {_APPROX}(?P<v>{_N}) (?>(?P<u>{_U})){_NOT_SPACING}")
+DOWN_WORDS = r"lower|down|descend|drop|decrease|reduce|go down|move down|fly lower"
+RX_ALT_REL = [
+    _rx(
+        rf"(?P<dir>climb|ascend|descend|rise|drop|go up|go down|move up|move down|fly higher"
+        rf"|fly lower|higher|lower|up|down)(?: by)? (?P<v>{_N}) (?P<u>{_U})"
+    ),
+    _rx(
+        rf"(?P<dir>raise|increase|lower|decrease|reduce|drop)(?: the)? {_ALT_KW}(?: by)?"
+        rf" (?P<v>{_N})(?: (?P<u>{_U}))?"
+    ),
+    _rx(rf"(?P<v>{_N}) (?P<u>{_U}) (?P<dir>higher|lower|up|down)"),
+]
+RX_ALT_REL_STEP = [
+    _rx(
+        r"(?P<dir>(?:fly |go |move )?(?:higher|lower)|climb|ascend|descend)"
+        r"(?! (?:the )?(?:spacing|separation|gap))"
+    ),
+    _rx(rf"(?P<dir>raise|increase|lower|decrease|reduce)(?: the)? {_ALT_KW}"),
+]
+_SPACING_KW = (
+    r"(?:spacing|separation|spaced(?: out)?|gap|interval|distance between (?:the )?"
+    r"(?:drones|uavs|neighbours|neighbors|each drone|them|each other|agents))"
+)
+RX_SPACING_REL = _rx(
+    rf"(?P<dir>increase|decrease|reduce|widen|raise|lower|tighten|expand|shrink)(?: the)?"
+    rf" (?:spacing|separation|gap|distance)(?: between (?:the )?(?:drones|uavs))? by"
+    rf" (?P<v>{_N})(?: (?P<u>{_U}))?"
+)
+RX_SPACING = [
+    _rx(
+        rf"{_SPACING_KW}(?: (?:of|at|to|is|=|:|be|should be|set to))* {_APPROX}(?P<v>{_N})"
+        rf"(?: (?P<u>{_U}))?"
+    ),
+    _rx(
+        rf"(?P<v>{_N}) (?P<u>{_U})(?: -)?(?: of)? (?:apart|spacing|separation|gap|spaced"
+        r"|intervals?|between (?:each|the|drones|them|neighbours|neighbors|uavs|agents)"
+        r"|from each other|away from each other)"
+    ),
+]
+RX_LENGTH = _rx(rf"(?P<v>{_N}) (?P<u>{_U})")
+RX_DRONES = _rx(
+    rf"(?:(?P<all>all)(?: of)?(?: the)? )?(?P<v>{_N}) (?:drones?|uavs?|quadcopters?|quadrotors?"
+    r"|agents?|robots?|copters?)"
+)
+
+
+KNOWN_WORDS: frozenset[str] = frozenset(
+    set(SHAPE_WORDS)
+    | UNSUPPORTED_SHAPES
+    | _TYPO_EXCLUDE
+    | TRACK_VERBS
+    | SEARCH_VERBS
+    | set(UNIT_WORDS)
+    | set(SMALL)
+    | set(TENS)
+    | set(ORDINALS)
+    | TARGET_NOUNS
+    | {_IRREGULAR_PLURAL.get(w, w + "s") for w in TARGET_NOUNS}
+    | COLORS
+    | DRONE_WORDS
+    | GROUP_NOUNS
+    | GROUP_PLURALS
+    | EDIT_WORDS
+    | GUARD_WORDS
+    | SEARCH_TARGET_STOP
+    | EVEN_SPLIT_WORDS
+    | {"formation", "formations", "shape", "shaped", "pattern", "forms", "altitude", "spacing"}
+)
