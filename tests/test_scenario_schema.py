@@ -33,7 +33,14 @@ from uavgent.run.scenario import (
 
 FIXTURES = Path(__file__).parent / "fixtures"
 DOCS = Path(__file__).parent.parent / "docs" / "scenarios.md"
-DELETE = object()
+
+
+class _Delete:
+    def __repr__(self) -> str:  # stable test ids across xdist workers
+        return "DELETE"
+
+
+DELETE = _Delete()
 NAN, INF = float("nan"), float("inf")
 
 
