@@ -108,3 +108,13 @@ def test_bad_clock_is_rejected():
     with pytest.raises(ValueError, match="latency"):
         Mission(short(), clock="realtime", latency=-1.0)
     assert RuleVerifier  # the default verifier stays importable for users
+
+
+def test_numeric_fallback_keeps_its_history_across_checks():
+    """A failing verifier falls back to ONE numeric verifier for the whole run, so the
+    "not converging" check (which compares with the previous check) can fire."""
+    sc = short("police-chase-1", duration=30.0)
+    m = Mission(sc, verifier=BrokenVerifier())
+    first = m._rule_verifier
+    m.run()
+    assert m._rule_verifier is first and first._last_rmse  # errors of earlier checks kept

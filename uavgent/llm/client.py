@@ -659,8 +659,3 @@ def probe(
     if not models or not models[0].get("id"):
         raise LLMUnavailable(f"LLM server at {chat.base_url} lists no model")
     return str(models[0]["id"])
-
-
-def dumps_compact(obj: Any) -> str:
-    """Deterministic compact JSON (sorted keys are NOT used: field order is meaningful)."""
-    return json.dumps(obj, ensure_ascii=False, separators=(", ", ": "))

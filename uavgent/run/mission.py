@@ -16,10 +16,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from uavgent.backend import Backend
 from uavgent.inner.world import InnerLoop, WorldState
 from uavgent.intent import IntentError, InterpretContext
-from uavgent.metrics import min_separation
 from uavgent.middle.plans import OffsetsFn
 from uavgent.middle.supervisor import CheckRequest, PlanError, Supervisor
 from uavgent.middle.verifier import Decision, RuleVerifier, Verifier
@@ -27,7 +25,7 @@ from uavgent.outer.base import Interpretation, Interpreter, read
 from uavgent.outer.interpreter import RuleInterpreter
 from uavgent.run.calls import Call, CallScheduler, Clock, EventSink, Outcome
 from uavgent.run.events import EventLog
-from uavgent.run.report import final_groups, min_separation_over, search_report
+from uavgent.run.report import run_metrics
 from uavgent.run.scenario import Scenario
 from uavgent.theory.monitor import BoundMonitor
 
@@ -91,9 +89,7 @@ class Mission:
         self.calls = CallScheduler(clock, latency)
         self.interpreter = interpreter or RuleInterpreter()
         self.verifier = verifier or RuleVerifier(sc.supervisor)
-        self._rule_verifier = (
-            self.verifier if isinstance(self.verifier, RuleVerifier) else RuleVerifier(sc.supervisor)
-        )
+        self._rule_verifier = _numeric_verifier(self.verifier, sc.supervisor)
         self.events = events if events is not None else EventLog()
         self.sink = sink if sink is not None else EventSink()
         self.loop = InnerLoop(sc.inner, sc.targets, sc.disturbance)
@@ -291,7 +287,11 @@ class Mission:
         cmds = list(sc.commands)
         times, ps, qs, labels = [], [], [], []
         self.events.record(
-            0.0, "start", scenario=sc.name, seed=sc.seed, drones=sc.n_drones,
+            0.0,
+            "start",
+            scenario=sc.name,
+            seed=sc.seed,
+            drones=sc.n_drones,
             targets=list(self.names),
         )
         for k in range(n_steps + 1):
@@ -320,7 +320,8 @@ class Mission:
             )
         self._drain_sink(state.t)
         moments = self.moments(state.t)
-        metrics = self.final_metrics(state, time.perf_counter() - wall0, np.asarray(ps), moments)
+        wall = time.perf_counter() - wall0
+        metrics = run_metrics(self, state, wall, np.asarray(ps), moments)
         self.events.record(state.t, "end", metrics=metrics)
         return RunResult(
             sc.name,
@@ -346,53 +347,15 @@ class Mission:
         out += [(name, t - shift.get(name, 0.0)) for name, t in self.supervisor.milestones]
         return [*out, ("end", t_end)]
 
-    def _supervision_summary(self) -> dict:
-        out: dict = {
-            "clock": self.calls.clock.value,
-            "interpreter": _backend_name(self.interpreter),
-            "verifier": _backend_name(self.verifier),
-            "skipped_checks": self.skipped_checks,
-            "calls": self.calls.summary(),
-        }
-        for role, backend in (("interpreter", self.interpreter), ("verifier", self.verifier)):
-            summary = getattr(backend, "llm_summary", None)
-            if callable(summary):
-                out[f"{role}_llm"] = summary()
-        return out
-
-    def final_metrics(
-        self, state: WorldState, wall: float, traj: np.ndarray, moments: list[tuple[str, float]]
-    ) -> dict:
-        """The run's reported outputs (see docs/scenarios.md)."""
-        sc, sup = self.scenario, self.supervisor
-        out = {
-            "scenario": sc.name,
-            "seed": sc.seed,
-            "drones": sc.n_drones,
-            "sim_duration_s": round(state.t, 3),
-            "wall_time_s": round(wall, 3),
-            "checks": sup.checks,
-            "corrections": sup.corrections,
-            "commands": len(sc.commands),
-            "rejected_commands": len(self.events.of_kind("command_rejected")),
-            "mode": sup.intent.mode if sup.intent else None,
-            "final": final_groups(sup, state),
-            "min_separation_m": round(min_separation_over(traj), 4),
-            "final_min_separation_m": round(float(min_separation(state.drone_positions)), 4),
-            "moments": [[name, round(t, 3)] for name, t in moments],
-            "supervision": self._supervision_summary(),
-            "theory": self.monitor.summary(),
-        }
-        search = search_report(sup, state)
-        if search is not None:
-            out["search"] = search
-        return out
-
 
 def _verify_args(req: CheckRequest) -> tuple:
     return (req.intent, req.plan, req.obs, req.clusters)
 
 
-def _backend_name(backend) -> str:
-    b = getattr(backend, "backend", None)
-    return b.value if isinstance(b, Backend) else getattr(backend, "name", "?")
+def _numeric_verifier(verifier: Verifier, config) -> RuleVerifier:
+    """The run's embedded numeric verifier: ``verifier`` itself, its numeric fallback, or a
+    new one -- one instance per run, since it keeps each group's last error."""
+    for v in (verifier, getattr(verifier, "fallback", None)):
+        if isinstance(v, RuleVerifier):
+            return v
+    return RuleVerifier(config)

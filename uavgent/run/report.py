@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
+from uavgent.backend import Backend
 from uavgent.inner.world import WorldState
 from uavgent.metrics import (
     centroid_error,
@@ -14,7 +17,10 @@ from uavgent.metrics import (
 )
 from uavgent.middle.supervisor import Supervisor
 
-__all__ = ["final_groups", "search_report"]
+if TYPE_CHECKING:
+    from uavgent.run.mission import Mission
+
+__all__ = ["final_groups", "run_metrics", "search_report", "supervision_summary"]
 
 
 def final_groups(sup: Supervisor, state: WorldState) -> list[dict]:
@@ -69,3 +75,68 @@ def search_report(sup: Supervisor, state: WorldState) -> dict | None:
 def min_separation_over(frames: np.ndarray) -> float:
     """Least pair distance (m) over recorded frames ``(T, Na, 3)``."""
     return min(float(min_separation(f)) for f in frames) if len(frames) else float("inf")
+
+
+def _backend_name(backend) -> str:
+    b = getattr(backend, "backend", None)
+    return b.value if isinstance(b, Backend) else getattr(backend, "name", "?")
+
+
+def supervision_summary(mission: Mission) -> dict:
+    """Clock, backends, skipped checks, call latencies and the LLM counters of a run."""
+    out: dict = {
+        "clock": mission.calls.clock.value,
+        "interpreter": _backend_name(mission.interpreter),
+        "verifier": _backend_name(mission.verifier),
+        "skipped_checks": mission.skipped_checks,
+        "calls": mission.calls.summary(),
+    }
+    for role, backend in (("interpreter", mission.interpreter), ("verifier", mission.verifier)):
+        summary = getattr(backend, "llm_summary", None)
+        if callable(summary):
+            out[f"{role}_llm"] = summary()
+    return out
+
+
+def run_metrics(
+    mission: Mission,
+    state: WorldState,
+    wall: float,
+    traj: np.ndarray,
+    moments: list[tuple[str, float]],
+) -> dict:
+    """The run's reported outputs (``metrics.json``; see docs/scenarios.md).
+
+    Parameters
+    ----------
+    state : WorldState
+        The final state.
+    wall : float
+        Wall-clock time of the run (s).
+    traj : (T, Na, 3) float, metres
+        Recorded drone positions.
+    moments : list of (name, t)
+    """
+    sc, sup = mission.scenario, mission.supervisor
+    out = {
+        "scenario": sc.name,
+        "seed": sc.seed,
+        "drones": sc.n_drones,
+        "sim_duration_s": round(state.t, 3),
+        "wall_time_s": round(wall, 3),
+        "checks": sup.checks,
+        "corrections": sup.corrections,
+        "commands": len(sc.commands),
+        "rejected_commands": len(mission.events.of_kind("command_rejected")),
+        "mode": sup.intent.mode if sup.intent else None,
+        "final": final_groups(sup, state),
+        "min_separation_m": round(min_separation_over(traj), 4),
+        "final_min_separation_m": round(float(min_separation(state.drone_positions)), 4),
+        "moments": [[name, round(t, 3)] for name, t in moments],
+        "supervision": supervision_summary(mission),
+        "theory": mission.monitor.summary(),
+    }
+    search = search_report(sup, state)
+    if search is not None:
+        out["search"] = search
+    return out
