@@ -216,10 +216,12 @@ class SearchRegion(BaseModel):
 
     def within(self, other: SearchRegion, tol: float = 1e-6) -> bool:
         """True if this region lies inside ``other`` grown by ``tol`` m (boundaries may touch)."""
-        fence = other.geometry()
-        if tol > 0.0:
-            fence = shapely.buffer(fence, tol, join_style="mitre")
-        return bool(shapely.covers(fence, self.geometry()))
+        fence, mine = other.geometry(), self.geometry()
+        if shapely.covers(fence, mine):
+            return True
+        return tol > 0.0 and bool(
+            shapely.covers(shapely.buffer(fence, tol, join_style="mitre"), mine)
+        )
 
     def sample_grid(self, cell: float) -> np.ndarray:
         """Centres of a square lattice of pitch ``cell`` (m) that fall in the region.

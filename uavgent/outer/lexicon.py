@@ -75,6 +75,7 @@ UNSUPPORTED_SHAPES: frozenset[str] = frozenset(
 #: The only words that set ``even_split`` (Motion Descriptor rule 5).
 EVEN_SPLIT_WORDS: frozenset[str] = frozenset({"evenly", "equally", "balanced"})
 
+#: Shape words a misspelt word (>= 5 letters, not known) is corrected to at OSA distance 1.
 TYPO_TARGETS = (
     "circle",
     "square",
@@ -92,15 +93,18 @@ TYPO_TARGETS = (
     "diamond",
     "crescent",
 )
+# Real words at distance 1 from a shape word, never corrected ("across" ~ "cross").
 _TYPO_EXCLUDE = frozenset(
     "across gross crass cress crows dross spinal squire circlet sphered triangles".split()
 )
 
+#: Words that make a command a fresh ``track`` command (Motion Descriptor rule 1).
 TRACK_VERBS = frozenset(
     """track tracks tracking tracked follow follows following followed chase chases chasing
     chased pursue pursues pursuing pursued pursuit escort escorts escorting escorted shadow
     shadows shadowing shadowed dragnet""".split()
 )
+#: Words that make a command a fresh ``search`` command (search wins over track).
 SEARCH_VERBS = frozenset(
     """search searches searching searched scan scans scanning scanned explore explores
     exploring explored exploration patrol patrols patrolling patrolled sweep sweeps
@@ -108,6 +112,7 @@ SEARCH_VERBS = frozenset(
     hunt hunting""".split()
 )
 
+#: Length unit words -> unit token (``m``, ``ft``, ``km``, ``cm``).
 UNIT_WORDS = {
     "m": "m",
     "metre": "m",
@@ -130,8 +135,10 @@ UNIT_WORDS = {
     "centimeter": "cm",
     "centimeters": "cm",
 }
+#: Unit token -> metres per unit.
 UNIT_FACTOR = {"m": 1.0, "ft": 0.3048, "km": 1000.0, "cm": 0.01}
 
+#: Number words 0-19 -> value (numbers written as words are read into digits).
 SMALL = {
     w: i
     for i, w in enumerate(
@@ -139,10 +146,12 @@ SMALL = {
         "fourteen fifteen sixteen seventeen eighteen nineteen".split()
     )
 }
+#: Tens words -> value ("twenty" -> 20; "twenty-one" is read as 21).
 TENS = {
     w: 10 * (i + 2)
     for i, w in enumerate("twenty thirty forty fifty sixty seventy eighty ninety".split())
 }
+#: Ordinal words -> 1-based index ("second car", "the third group").
 ORDINALS = {
     w: i + 1
     for i, w in enumerate(
@@ -150,16 +159,21 @@ ORDINALS = {
     )
 }
 
+#: Nouns for vehicle targets ("the van"); ``vehicle`` means any of them.
 VEHICLE_NOUNS = frozenset(
     """car truck van bus vehicle suv sedan motorcycle motorbike bike bicycle lorry jeep
     taxi boat ship""".split()
 )
+#: Nouns for person targets ("the hiker").
 PERSON_NOUNS = frozenset(
     """person man woman child kid hiker victim human individual pedestrian runner climber
     survivor casualty""".split()
 )
+#: Nouns that mean any target ("target 2" is the second target name).
 GENERIC_NOUNS = frozenset({"target", "suspect", "subject"})
+#: Every noun that may refer to a target.
 TARGET_NOUNS = VEHICLE_NOUNS | PERSON_NOUNS | GENERIC_NOUNS
+# Irregular plurals of target nouns.
 _IRREGULAR_PLURAL = {
     "person": "people",
     "man": "men",
@@ -167,31 +181,43 @@ _IRREGULAR_PLURAL = {
     "child": "children",
     "bus": "buses",
 }
+#: Irregular plural -> singular (regular ones lose their "s" / "es").
 IRREGULAR_SINGULAR = {v: k for k, v in _IRREGULAR_PLURAL.items()} | {"persons": "person"}
+#: Colour words ("the blue car" matches a label, or the only car).
 COLORS = frozenset(
     """red blue green white black silver grey gray yellow orange brown purple pink gold
     golden dark light""".split()
 )
+#: Words for the drones themselves ("all 8 drones" is not a target mention).
 DRONE_WORDS = frozenset(
     """drone drones uav uavs quadcopter quadcopters quadrotor quadrotors agent agents robot
     robots copter copters you""".split()
 )
+#: Nouns of a group reference ("group 2", "the second team").
 GROUP_NOUNS = frozenset({"group", "team", "squad", "subgroup", "subswarm"})
+#: Plural group nouns ("groups 1 and 3", "all groups").
 GROUP_PLURALS = frozenset({"groups", "teams", "squads", "subgroups", "subswarms"})
+#: Words that start an enumerated group ("one ..., another ..., the last ...").
 ENUM_MARKERS = frozenset({"another", "other", "others", "last", "rest", "remaining"})
+#: Words that make a command an edit of the current intent.
 EDIT_WORDS = frozenset(
     """now change changes switch instead set adjust update modify increase decrease reduce
     raise lower higher widen expand enlarge shrink tighten split rebalance also reform
     rearrange reshape convert""".split()
 )
+#: Conjunctions that end a clause (shapes attach to the subjects of their clause).
 CLAUSE_WORDS = frozenset({"and", "while", "whereas", "but", "then", "whilst", "also"})
+#: Punctuation that ends a clause.
 CLAUSE_PUNCT = frozenset({",", ";", ".", "!", "?", ":"})
+#: Articles and determiners skipped before names, labels and nouns.
 ARTICLES = frozenset({"the", "a", "an", "this", "that", "these", "those", "our", "my"})
+#: Words near a bare length that make it something other than a spacing (rejected).
 GUARD_WORDS = frozenset(
     """radius diameter wide width side sides long length behind ahead away far front back
     left right north south east west below beneath under deep from within around of across
     size big large circumference perimeter tall over beyond range inside outside""".split()
 )
+#: Words that end the description of what is sought ("search for a man in ...").
 SEARCH_TARGET_STOP = frozenset(
     """and when once in within inside at on near around then if with using before after by
     from to until while across throughout over under through""".split()
@@ -199,6 +225,7 @@ SEARCH_TARGET_STOP = frozenset(
 
 # ------------------------------------------------------------------------- tokens
 
+#: Typographic characters -> ASCII (quotes, dashes, minus, multiplication sign).
 TRANS = str.maketrans(
     {
         "\u2018": "'",
@@ -211,12 +238,15 @@ TRANS = str.maketrans(
         "\u00d7": "x",
     }
 )
+#: Raw tokens: signed decimal numbers, words (with an apostrophe), single symbols.
 RAW = re.compile(r"(?:(?<![\w)\].])-)?[0-9]+(?:\.[0-9]+)?|[a-z]+(?:'[a-z]+)?|[^\s\w]")
+#: A token that is a decimal number.
 NUMERIC = re.compile(r"-?[0-9]+(?:\.[0-9]+)?")
 
 
 # --------------------------------------------------------------------- patterns
 
+# Regex fragments: a number, a unit, a point ``( x , y )`` (grouped ``px``/``py``), a hedge.
 _N = r"-?[0-9]+(?:\.[0-9]+)?"
 _U = r"(?:m|ft|km|cm)"
 _PTG = rf"\( {_N} , {_N} \)"
@@ -228,18 +258,22 @@ def _rx(p: str) -> re.Pattern[str]:
     return re.compile(rf"(?<!\S)(?:{p})(?!\S)")
 
 
+#: Every point ``( x , y )`` of a polygon or point list.
 PT_RX = re.compile(rf"\( ({_N}) , ({_N}) \)")
 _SEP = r"(?:, and|,|and|to|-|then)"
+#: Polygon regions: "a polygon with vertices (x, y), (x, y), (x, y) ...".
 RX_POLYGON = _rx(
     rf"(?:(?:a|the) )?polygon(?: (?:with|of|at|through))?(?: the)?"
     rf"(?: (?:vertices|points|corners))?(?: (?:at|of))?(?: :)? {_PTG}(?: {_SEP} {_PTG}){{2,}}"
     rf"(?: (?P<u>{_U}))?"
 )
+#: Polygon regions given as a bare list of >= 3 points.
 RX_POINTLIST = _rx(
     rf"(?:(?:the )?(?:area|region|zone) )?(?:(?:with )?(?:vertices|corners|points) )?"
     rf"(?:at )?{_PTG}(?: (?:, and|,|and|-|then) {_PTG}){{2,}}(?: (?P<u>{_U}))?"
 )
 _BOXWORDS = r"(?:bounding box|box|rectangle|rect|square|area|region|zone)"
+#: Box regions from two corners: "the box from (x0, y0) to (x1, y1)".
 RX_CORNERS = _rx(
     rf"(?:(?:(?:the|a) )?{_BOXWORDS}(?: (?:from|between|spanning|with corners at|with corners"
     rf"|corners))? |(?:from|between) )?\( (?P<x0>{_N}) , (?P<y0>{_N}) \) (?:to|and|-|through)"
@@ -255,14 +289,17 @@ def _axis(ax: str) -> str:
     )
 
 
+#: Box regions from axis ranges: "x from 0 to 200 and y from 0 to 100" (either order).
 RX_AXES = [
     _rx(rf"{_axis('x')}(?: ,)?(?: and)?(?: ,)? {_axis('y')}"),
     _rx(rf"{_axis('y')}(?: ,)?(?: and)?(?: ,)? {_axis('x')}"),
 ]
+#: Box regions from interval products: "[0, 200] x [0, 100]".
 RX_BRACKETS = _rx(
     rf"(?:(?:the )?(?:area|region|box|zone) )?\[ (?P<x0>{_N}) , (?P<x1>{_N}) \] (?:x|by|\*) "
     rf"\[ (?P<y0>{_N}) , (?P<y1>{_N}) \](?: (?P<u>{_U}))?"
 )
+#: Circular regions: "within 50 m of (x, y)", "a circle of radius 50 m around (x, y)".
 RX_CIRCLES = [
     _rx(
         rf"(?:within|inside) (?:a )?(?:(?:radius|distance) of )?(?P<r>{_N}) (?P<u>{_U})"
@@ -275,17 +312,21 @@ RX_CIRCLES = [
         rf"(?:the point )?{_PT}"
     ),
 ]
+#: The whole operating area (the geofence).
 RX_WHOLE = _rx(
     r"(?:the )?(?:whole|entire|full) (?:area|map|region|zone|field|geofence|operating area)"
     r"|everywhere|anywhere"
 )
+#: Search-region expansion ("expand the search area by 50%", "double the area").
 RX_EXPAND = _rx(
     rf"(?P<verb>expand|enlarge|widen|grow|extend|increase|broaden|scale up|double|triple)"
     rf"(?: the)?(?: size of the)? (?:search )?(?:area|region|zone|search)"
     rf"(?: (?:by (?:a factor of )?(?P<v>{_N})(?P<pct> %| percent)?|to (?P<t>{_N}) times"
     rf"(?: its size| the size)?))?"
 )
+#: "search area" and similar nouns (not a search verb).
 RX_SEARCH_NOUN = _rx(r"search (?:area|region|zone|pattern|grid|box|polygon)")
+#: A search verb with an object that is not a known region (for the error).
 RX_UNKNOWN_REGION = _rx(
     r"(?:search|searching|scan|scanning|explore|exploring|patrol|patrolling|sweep|sweeping"
     r"|comb|combing|survey|surveying)(?: (?:through|across|over|around|in))? "
@@ -300,6 +341,7 @@ _DET_VERB = (
     r"|detection|discovery|sighting|find|finds|locate|locates|detect|detects|spot|spots|see"
     r"|sees|discover|discovers)"
 )
+#: Detection clauses ("when found", "once the person is spotted").
 RX_DETECT = _rx(
     rf"(?:as soon as|when|once|if|after|upon|on|whenever){_DET_SUBJ}"
     rf"(?: (?:is|are|has been|have been|gets|get|is being))? {_DET_VERB}"
@@ -310,6 +352,7 @@ _STOP_VERBS = (
     r"|escort|shadowing|shadow|searching|search|the search|scanning|scan|exploring|explore"
     r"|patrolling|patrol|sweeping|sweep|looking|moving|everything|all|it|now|the mission)"
 )
+#: Stop phrases ("stop tracking", "hold position"); ``v`` names what stops.
 RX_STOP = [
     _rx(rf"(?:stop|halt|freeze|abort|cease)(?: (?P<v>{_STOP_VERBS}))?"),
     _rx(
@@ -328,6 +371,7 @@ _RESUME_VERBS = (
     r"|escort|shadowing|shadow|searching|search|the search|scanning|scan|exploring|explore"
     r"|patrolling|patrol|sweeping|sweep)"
 )
+#: Resume phrases ("resume tracking", "track them again").
 RX_RESUME = [
     _rx(
         rf"(?:resume|continue|restart|keep|go back to|return to)(?: the)?"
@@ -336,9 +380,11 @@ RX_RESUME = [
     _rx(rf"(?:start )?(?P<v>{_RESUME_VERBS}) again"),
     _rx(r"resume|continue"),
 ]
+#: "look for" / "hunt for" (a search verb of two words).
 RX_LOOKFOR = _rx(r"(?:look|looking|looks|hunt|hunting) for")
 
 _ALT_KW = r"(?:altitude|height|elevation|alt|agl)"
+#: Absolute altitudes with a keyword: "altitude of 15 m", "20 m high".
 RX_ALT_ABS = [
     _rx(
         rf"(?:(?:an|the|a) )?{_ALT_KW}(?: (?:of|at|to|is|=|:|level|above ground|agl|be|set"
@@ -353,14 +399,18 @@ _NOT_SPACING = (
     r"(?! (?:apart|spacing|separation|from|away|distance|between|spaced|gap|of spacing"
     r"|radius|diameter|wide|behind|ahead|in front))"
 )
+#: Absolute altitudes after a flight verb: "fly at 20 m" (not a spacing).
 RX_ALT_VERB = _rx(
     r"(?:fly|flying|flies|hover|hovering|climb|climbing|ascend|ascending|descend|descending"
     r"|go|going|rise|drop|cruise|cruising|stay|staying|operate|operating|move|remain|hold"
     rf"|holding|maintain)(?: (?:up|down))? (?:at|to) (?:(?:an|a) )?{_APPROX}(?P<v>{_N})"
     rf"(?>(?: (?P<u>{_U}))?){_NOT_SPACING}"
 )
+#: Absolute altitudes "at 20 m" (not followed by a spacing word).
 RX_ALT_AT = _rx(rf"(?:at|to) {_APPROX}(?P<v>{_N}) (?>(?P<u>{_U})){_NOT_SPACING}")
+#: Direction words of a descent (relative altitude changes are negative).
 DOWN_WORDS = r"lower|down|descend|drop|decrease|reduce|go down|move down|fly lower"
+#: Relative altitude changes with a value: "climb 5 m", "raise the altitude by 3".
 RX_ALT_REL = [
     _rx(
         rf"(?P<dir>climb|ascend|descend|rise|drop|go up|go down|move up|move down|fly higher"
@@ -372,6 +422,7 @@ RX_ALT_REL = [
     ),
     _rx(rf"(?P<v>{_N}) (?P<u>{_U}) (?P<dir>higher|lower|up|down)"),
 ]
+#: Relative altitude changes without a value (one ``altitude_step``): "fly higher".
 RX_ALT_REL_STEP = [
     _rx(
         r"(?P<dir>(?:fly |go |move )?(?:higher|lower)|climb|ascend|descend)"
@@ -383,11 +434,13 @@ _SPACING_KW = (
     r"(?:spacing|separation|spaced(?: out)?|gap|interval|distance between (?:the )?"
     r"(?:drones|uavs|neighbours|neighbors|each drone|them|each other|agents))"
 )
+#: Relative spacing changes: "increase the spacing by 2 m".
 RX_SPACING_REL = _rx(
     rf"(?P<dir>increase|decrease|reduce|widen|raise|lower|tighten|expand|shrink)(?: the)?"
     rf" (?:spacing|separation|gap|distance)(?: between (?:the )?(?:drones|uavs))? by"
     rf" (?P<v>{_N})(?: (?P<u>{_U}))?"
 )
+#: Absolute spacings: "spacing of 3 m", "3 m apart".
 RX_SPACING = [
     _rx(
         rf"{_SPACING_KW}(?: (?:of|at|to|is|=|:|be|should be|set to))* {_APPROX}(?P<v>{_N})"
@@ -399,13 +452,16 @@ RX_SPACING = [
         r"|from each other|away from each other)"
     ),
 ]
+#: Any leftover length "N unit" (a spacing unless a guard word is near).
 RX_LENGTH = _rx(rf"(?P<v>{_N}) (?P<u>{_U})")
+#: Drone counts: "4 drones", "all 8 drones".
 RX_DRONES = _rx(
     rf"(?:(?P<all>all)(?: of)?(?: the)? )?(?P<v>{_N}) (?:drones?|uavs?|quadcopters?|quadrotors?"
     r"|agents?|robots?|copters?)"
 )
 
 
+#: Every word the lexicon knows (never typo-corrected into a shape).
 KNOWN_WORDS: frozenset[str] = frozenset(
     set(SHAPE_WORDS)
     | UNSUPPORTED_SHAPES
