@@ -96,9 +96,9 @@ def test_rejected_command_is_logged_and_swarm_keeps_going():
 
 
 def test_scenario_validation_messages(tmp_path):
-    with pytest.raises(ScenarioError, match="unknown key"):
+    with pytest.raises(ScenarioError, match=r"inner\.radious: unknown key; did you mean 'radius'"):
         parse_scenario({"name": "x", "drones": {"count": 2}, "inner": {"radious": 3}})
-    with pytest.raises(ScenarioError, match="count"):
+    with pytest.raises(ScenarioError, match=r"drones\.count: required key missing"):
         parse_scenario({"name": "x", "drones": {}})
     with pytest.raises(ScenarioError, match="no area"):
         parse_scenario(
