@@ -12,11 +12,10 @@ from __future__ import annotations
 import json
 import threading
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from typing import ClassVar
 
 import pytest
-from typer.testing import CliRunner
-
-from uavgent.cli import app
+from cli_runs import end_state, run_cli
 
 MISREADING = {
     "mode": "stationary",
@@ -37,7 +36,7 @@ CONSISTENT = {"feedback": False, "reason": "The formation matches the request."}
 class ScriptedLLM(BaseHTTPRequestHandler):
     """``GET /v1/models`` and ``POST /v1/chat/completions`` with scripted answers."""
 
-    answered: list[str] = []
+    answered: ClassVar[list[str]] = []
 
     def log_message(self, *args) -> None:  # keep pytest output clean
         pass
@@ -94,28 +93,15 @@ def scripted_llm():
         server.server_close()
 
 
-def _run(args, out):
-    res = CliRunner().invoke(
-        app, ["run", "police-chase-1", "--out", str(out), "--no-snapshots", *args]
-    )
-    assert res.exit_code == 0, res.output
-    m = json.loads((out / "metrics.json").read_text())
-    events = [json.loads(x) for x in (out / "events.jsonl").read_text().splitlines()]
-    return m, events
-
-
-def _end_state(m):
-    return sorted((tuple(g["targets"]), g["formation"], g["size"]) for g in m["final"])
-
-
 def test_misreading_llm_is_overruled_by_the_rules_reading(scripted_llm, tmp_path):
-    rules, _ = _run([], tmp_path / "rules")
-    llm, events = _run(
+    rules, _ = run_cli("police-chase-1", [], tmp_path / "rules")
+    llm, events = run_cli(
+        "police-chase-1",
         ["--llm", "openai", "--llm-base-url", scripted_llm, "--llm-timeout", "10"],
         tmp_path / "llm",
     )
     assert "interpret" in ScriptedLLM.answered and "verify" in ScriptedLLM.answered
-    assert _end_state(llm) == _end_state(rules)
+    assert end_state(llm) == end_state(rules)
     commands = [e for e in events if e["kind"] == "command"]
     conflicts = [e for e in events if e["kind"] == "interpretation_conflict"]
     readings = [e for e in events if e["kind"] == "interpretation"]

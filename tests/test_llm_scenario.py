@@ -6,36 +6,20 @@ leave police-chase-1 in the same end state as the embedded rules backend.
 
 from __future__ import annotations
 
-import json
-
 import pytest
-from typer.testing import CliRunner
-
-from uavgent.cli import app
+from cli_runs import end_state, run_cli
 
 pytestmark = pytest.mark.llm_server
 
 
-def _run(args, out):
-    res = CliRunner().invoke(
-        app, ["run", "police-chase-1", "--out", str(out), "--no-snapshots", *args]
-    )
-    assert res.exit_code == 0, res.output
-    m = json.loads((out / "metrics.json").read_text())
-    events = [json.loads(x) for x in (out / "events.jsonl").read_text().splitlines()]
-    return m, events
-
-
-def _end_state(m):
-    return sorted((tuple(g["targets"]), g["formation"], g["size"]) for g in m["final"])
-
-
 def test_police_chase_1_with_llm_matches_rules(llama_server, tmp_path):
-    rules, _ = _run([], tmp_path / "rules")
-    llm, events = _run(
-        ["--llm", "openai", "--llm-base-url", llama_server, "--llm-timeout", "60"], tmp_path / "llm"
+    rules, _ = run_cli("police-chase-1", [], tmp_path / "rules")
+    llm, events = run_cli(
+        "police-chase-1",
+        ["--llm", "openai", "--llm-base-url", llama_server, "--llm-timeout", "60"],
+        tmp_path / "llm",
     )
-    assert _end_state(llm) == _end_state(rules)
+    assert end_state(llm) == end_state(rules)
     assert all(g["formation_rmse_m"] < 0.5 for g in llm["final"])
     kinds = {e["kind"] for e in events}
     assert "llm_call" in kinds  # the model was really asked, answers and latencies logged
@@ -49,7 +33,8 @@ def test_police_chase_1_with_llm_matches_rules(llama_server, tmp_path):
 def test_sar_2_realtime_llm_supervision_finishes(llama_server, tmp_path):
     """Realtime clock: answers arrive after their measured latency; the search still ends in
     the cube around the person, whatever the model proposed (infeasible intents fall back)."""
-    m, events = _run_sar(
+    m, events = run_cli(
+        "sar-2",
         [
             "--llm",
             "openai",
@@ -67,11 +52,3 @@ def test_sar_2_realtime_llm_supervision_finishes(llama_server, tmp_path):
     responses = [e for e in events if e["kind"] == "llm_response"]
     assert responses and all(e["sim_delay_s"] >= e["latency_s"] - 0.06 for e in responses)
     assert m["supervision"]["clock"] == "realtime"
-
-
-def _run_sar(args, out):
-    res = CliRunner().invoke(app, ["run", "sar-2", "--out", str(out), "--no-snapshots", *args])
-    assert res.exit_code == 0, res.output
-    m = json.loads((out / "metrics.json").read_text())
-    events = [json.loads(x) for x in (out / "events.jsonl").read_text().splitlines()]
-    return m, events

@@ -272,7 +272,7 @@ def test_supervisor_defers_regrouping_during_cooldown_and_drops_stale_answers():
 
 
 def test_supervisor_keeps_the_previous_plan_when_an_intent_cannot_be_flown():
-    sup, log, start = supervisor(n=8, names=("person",))
+    sup, _log, start = supervisor(n=8, names=("person",))
     s0 = WorldState(0.0, start, np.array([[50.0, 50.0, 0.0]]))
     hover = Intent(mode="stationary", groups=[], formation="circle", raw_text="hover")
     sup.apply_intent(s0, hover, reason="command")
