@@ -81,6 +81,7 @@ __all__ = [
     "builtin_scenarios",
     "load_scenario",
     "parse_scenario",
+    "to_scenario",
 ]
 
 # ------------------------------------------------------------------------- documented limits
