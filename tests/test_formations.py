@@ -13,18 +13,18 @@ from scipy.spatial import cKDTree
 from uavgent.formations import (
     FORMATION_ALIASES,
     FORMATIONS,
+    VOLUMETRIC_FORMATIONS,
     FormationError,
     canonical_formation,
     circle_radius,
     formation_offsets,
-    is_volumetric,
-    min_pairwise_distance,
     nearest_neighbour_distances,
     parse_formation_csv,
     validate_offsets,
 )
+from uavgent.metrics import min_separation
 
-PLANAR = tuple(f for f in FORMATIONS if not is_volumetric(f))
+PLANAR = tuple(f for f in FORMATIONS if f not in VOLUMETRIC_FORMATIONS)
 EPS = 1e-9
 
 
@@ -49,8 +49,8 @@ def check_invariants(name: str, n: int, spacing: float, altitude: float, heading
     assert np.all(np.isfinite(pts))
     assert np.allclose(pts[:, :2].mean(axis=0), 0.0, atol=1e-9 * max(1.0, spacing * n))
     if n > 1:
-        assert min_pairwise_distance(pts) >= 0.5 * spacing * (1 - EPS)
-    if is_volumetric(name):
+        assert min_separation(pts) >= 0.5 * spacing * (1 - EPS)
+    if canonical_formation(name) in VOLUMETRIC_FORMATIONS:
         assert pts[:, 2].mean() == pytest.approx(altitude, abs=1e-9 * max(1.0, spacing * n))
     else:
         assert np.all(pts[:, 2] == altitude)
@@ -247,9 +247,9 @@ def test_spiral_spacing_along_arc():
     assert r[-1] > r[0]
 
 
-def test_is_volumetric():
-    assert is_volumetric("cube") and is_volumetric("sphere") and is_volumetric("Box")
-    assert not any(is_volumetric(f) for f in PLANAR)
+def test_volumetric_shapes():
+    assert VOLUMETRIC_FORMATIONS == {"cube", "sphere"} and canonical_formation("Box") == "cube"
+    assert len(PLANAR) == len(FORMATIONS) - 2
 
 
 # ------------------------------------------------------------------ names
@@ -324,12 +324,17 @@ def test_numpy_integer_n_accepted():
 # ------------------------------------------------------------------ distances
 
 
-def test_min_pairwise_distance():
-    assert min_pairwise_distance(np.zeros((1, 3))) == math.inf
-    assert min_pairwise_distance(np.zeros((0, 3))) == math.inf
+def test_nearest_neighbour_distances_edge_cases():
+    assert nearest_neighbour_distances(np.zeros((0, 3))).shape == (0,)
+    assert nearest_neighbour_distances(np.zeros((1, 3))).tolist() == [math.inf]
     pts = np.array([[0.0, 0, 0], [3, 4, 0], [10, 0, 0]])
-    assert min_pairwise_distance(pts) == pytest.approx(5.0)
-    assert min_pairwise_distance(np.vstack([pts, pts[:1]])) == 0.0
+    np.testing.assert_allclose(nearest_neighbour_distances(pts), [5.0, 5.0, math.sqrt(65.0)])
+    dup = nearest_neighbour_distances(np.vstack([pts, pts[:1]]))
+    np.testing.assert_allclose(dup, [0.0, 5.0, math.sqrt(65.0), 0.0])  # duplicates: 0
+    with pytest.raises(ValueError, match="2-D"):
+        nearest_neighbour_distances(np.zeros(3))
+    with pytest.raises(ValueError, match="NaN or inf at rows \\[1\\]"):
+        nearest_neighbour_distances(np.array([[0.0, 0, 0], [np.nan, 0, 0]]))
 
 
 # ------------------------------------------------------------------ CSV

@@ -7,10 +7,10 @@ import pytest
 
 from uavgent.formations import circle_radius, formation_offsets
 from uavgent.metrics import (
+    FormationDeviation,
     centroid_error,
     circle_radius_error,
     formation_error,
-    group_sizes,
     min_separation,
     spacing_cv,
 )
@@ -21,6 +21,7 @@ def test_formation_error_is_assignment_invariant():
     rng = np.random.default_rng(0)
     perm = rng.permutation(9)
     fe = formation_error(slots[perm], slots)
+    assert isinstance(fe, FormationDeviation)
     assert fe.rms == pytest.approx(0.0, abs=1e-12)
     assert np.array_equal(slots[fe.assignment], slots[perm])
 
@@ -50,7 +51,14 @@ def test_circle_metrics_on_regular_circle():
     assert centroid_error(pts, c + [0, 0, 8.0]) == pytest.approx(0.0, abs=1e-9)
 
 
-def test_group_sizes_and_degenerate_inputs():
-    assert group_sizes(np.array([0, 2, 2, -1, 1, 2]), 3).tolist() == [1, 1, 3]
+def test_degenerate_inputs():
     assert min_separation(np.zeros((1, 3))) == float("inf")
+    assert min_separation(np.zeros((0, 3))) == float("inf")
+    pts = np.array([[0.0, 0, 0], [3, 4, 0], [10, 0, 0]])
+    assert min_separation(pts) == pytest.approx(5.0)
+    assert min_separation(np.vstack([pts, pts[:1]])) == 0.0  # coinciding drones
+    assert np.isnan(spacing_cv(np.zeros((1, 3)))) and np.isnan(spacing_cv(np.zeros((0, 3))))
+    assert np.isnan(spacing_cv(np.zeros((4, 3))))  # all coincide: mean spacing 0
     assert np.isnan(centroid_error(np.zeros((0, 3)), np.zeros(3)))
+    empty = formation_error(np.zeros((0, 3)), np.zeros((0, 3)))
+    assert (empty.rms, empty.max, empty.assignment.size) == (0.0, 0.0, 0)

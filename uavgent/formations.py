@@ -26,6 +26,8 @@ from collections.abc import Callable
 import numpy as np
 from scipy.spatial import cKDTree
 
+from uavgent._arrays import as_points
+
 __all__ = [
     "FORMATIONS",
     "FORMATION_ALIASES",
@@ -35,8 +37,6 @@ __all__ = [
     "canonical_formation",
     "circle_radius",
     "formation_offsets",
-    "is_volumetric",
-    "min_pairwise_distance",
     "nearest_neighbour_distances",
     "parse_formation_csv",
     "validate_offsets",
@@ -119,16 +119,14 @@ def canonical_formation(name: str) -> str:
     )
 
 
-def is_volumetric(name: str) -> bool:
-    """Return True for 3-D shapes (``cube``, ``sphere``), False for planar ones."""
-    return canonical_formation(name) in VOLUMETRIC_FORMATIONS
-
-
 # ------------------------------------------------------------------------ distances
 
 
 def nearest_neighbour_distances(points: np.ndarray) -> np.ndarray:
-    """Distance from each point to its nearest other point.
+    """Distance from each point to its nearest other point (the package's one definition).
+
+    Used by the shape generators and checks here and by the metrics of
+    :mod:`uavgent.metrics` (``min_separation``, ``spacing_cv``).
 
     Parameters
     ----------
@@ -138,35 +136,20 @@ def nearest_neighbour_distances(points: np.ndarray) -> np.ndarray:
     Returns
     -------
     (N,) float
-        Nearest-neighbour distances (metres); ``inf`` for every point when ``N < 2``.
+        Nearest-neighbour distances (metres).  Edge cases: ``N = 0`` gives an empty array,
+        ``N = 1`` gives ``[inf]`` (no other point), and a point with a duplicate (another
+        point at the same coordinates) gets ``0.0``.
+
+    Raises
+    ------
+    ValueError
+        If ``points`` is not 2-D or is not finite.
     """
-    pts = np.asarray(points, dtype=float)
-    if pts.ndim != 2:
-        raise ValueError(f"points must be a 2-D (N, D) array, got shape {pts.shape}")
-    if not np.all(np.isfinite(pts)):
-        raise ValueError("points contain NaN or inf")
+    pts = as_points(points, "points")
     if pts.shape[0] < 2:
         return np.full(pts.shape[0], np.inf)
     dist, _ = cKDTree(pts).query(pts, k=2)
     return dist[:, 1]
-
-
-def min_pairwise_distance(points: np.ndarray) -> float:
-    """Smallest distance between any two points.
-
-    Parameters
-    ----------
-    points : (N, D) float
-        Point coordinates (metres); must be finite.
-
-    Returns
-    -------
-    float
-        Minimum pairwise distance (metres); ``inf`` when ``N < 2``, ``0.0`` if two
-        points coincide.
-    """
-    nn = nearest_neighbour_distances(points)
-    return float(nn.min()) if nn.size else math.inf
 
 
 def circle_radius(n: int, spacing: float) -> float:

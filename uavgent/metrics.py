@@ -8,25 +8,26 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial import cKDTree
 
+from uavgent.formations import nearest_neighbour_distances
 from uavgent.middle.assignment import assign_slots
 
 __all__ = [
-    "FormationError",
+    "FormationDeviation",
     "centroid_error",
     "circle_radius_error",
     "formation_error",
-    "group_sizes",
     "min_separation",
-    "nearest_neighbour_distances",
     "spacing_cv",
 ]
 
 
 @dataclass(frozen=True)
-class FormationError:
-    """Error of a group against its slots after the best drone-to-slot assignment.
+class FormationDeviation:
+    """Deviation of a group from its slots after the best drone-to-slot assignment.
+
+    (Not to be confused with :class:`uavgent.formations.FormationError`, the exception for
+    an invalid formation request.)
 
     Attributes
     ----------
@@ -43,8 +44,8 @@ class FormationError:
 
 def formation_error(
     positions: np.ndarray, slots: np.ndarray, *, shape_only: bool = False
-) -> FormationError:
-    """Formation error of a group.
+) -> FormationDeviation:
+    """Formation error of a group: how far its drones are from their slots.
 
     Parameters
     ----------
@@ -60,13 +61,13 @@ def formation_error(
     if p.shape != s.shape:
         raise ValueError(f"{p.shape[0]} drones but {s.shape[0]} slots")
     if p.shape[0] == 0:
-        return FormationError(0.0, 0.0, np.zeros(0, dtype=np.int64))
+        return FormationDeviation(0.0, 0.0, np.zeros(0, dtype=np.int64))
     if shape_only:
         p = p - p.mean(axis=0)
         s = s - s.mean(axis=0)
     perm = assign_slots(p, s)
     dist = np.linalg.norm(p - s[perm], axis=1)
-    return FormationError(float(np.sqrt(np.mean(dist**2))), float(dist.max()), perm)
+    return FormationDeviation(float(np.sqrt(np.mean(dist**2))), float(dist.max()), perm)
 
 
 def centroid_error(positions: np.ndarray, anchor: np.ndarray) -> float:
@@ -77,33 +78,25 @@ def centroid_error(positions: np.ndarray, anchor: np.ndarray) -> float:
     return float(np.linalg.norm(p.mean(axis=0) - np.asarray(anchor, dtype=float)))
 
 
-def nearest_neighbour_distances(positions: np.ndarray) -> np.ndarray:
-    """(n,) distance of each point to its nearest other point (m); empty when n < 2."""
-    p = np.asarray(positions, dtype=float)
-    if p.shape[0] < 2:
-        return np.zeros(0)
-    d, _ = cKDTree(p).query(p, k=2)
-    return d[:, 1]
-
-
 def min_separation(positions: np.ndarray) -> float:
-    """Smallest inter-drone distance (m); ``inf`` for fewer than two drones."""
+    """Smallest inter-drone distance (m) of ``positions`` (n, d).
+
+    ``inf`` for fewer than two drones, ``0.0`` when two drones coincide (see
+    :func:`uavgent.formations.nearest_neighbour_distances`).
+    """
     d = nearest_neighbour_distances(positions)
     return float(d.min()) if d.size else float("inf")
 
 
 def spacing_cv(positions: np.ndarray) -> float:
-    """Coefficient of variation of nearest-neighbour distances (std / mean, -)."""
+    """Coefficient of variation of nearest-neighbour distances (std / mean, -).
+
+    ``nan`` for fewer than two drones or when all drones coincide (mean 0).
+    """
     d = nearest_neighbour_distances(positions)
-    if d.size == 0 or d.mean() == 0:
+    if d.size < 2 or d.mean() == 0:
         return float("nan")
     return float(d.std() / d.mean())
-
-
-def group_sizes(labels: np.ndarray, n_groups: int) -> np.ndarray:
-    """(n_groups,) int drone count per group label in ``[0, n_groups)``; -1 labels ignored."""
-    lab = np.asarray(labels, dtype=np.int64)
-    return np.bincount(lab[lab >= 0], minlength=n_groups)[:n_groups]
 
 
 def circle_radius_error(

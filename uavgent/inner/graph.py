@@ -18,6 +18,8 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components as _cc
 from scipy.spatial import cKDTree
 
+from uavgent._arrays import as_points
+
 __all__ = [
     "RadiusGraph",
     "actuated_edge_laplacian",
@@ -95,16 +97,6 @@ class RadiusGraph:
         return degree, drone_degree
 
 
-def _as_points(x: np.ndarray, name: str) -> np.ndarray:
-    x = np.asarray(x, dtype=float)
-    if x.ndim != 2:
-        raise ValueError(f"{name} must be a 2-D (N, d) array, got shape {x.shape}")
-    if not np.all(np.isfinite(x)):
-        bad = np.flatnonzero(~np.isfinite(x).all(axis=1))
-        raise ValueError(f"{name} contains NaN/inf at rows {bad[:10].tolist()}")
-    return x
-
-
 def radius_graph(
     drone_positions: np.ndarray,
     target_positions: np.ndarray | None,
@@ -122,12 +114,12 @@ def radius_graph(
     anchored : (Na,) bool, optional
         Drones that also observe a world-frame anchor (virtual edge).
     """
-    p = _as_points(drone_positions, "drone_positions")
+    p = as_points(drone_positions, "drone_positions")
     d = p.shape[1]
     q = (
         np.zeros((0, d))
         if target_positions is None
-        else _as_points(target_positions, "target_positions")
+        else as_points(target_positions, "target_positions")
     )
     if q.shape[1] != d:
         raise ValueError(f"targets are {q.shape[1]}-D but drones are {d}-D")

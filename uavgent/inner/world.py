@@ -18,6 +18,7 @@ from typing import Literal
 
 import numpy as np
 
+from uavgent._arrays import as_points
 from uavgent.inner.controller import saturate, swarm_control
 from uavgent.inner.disturbance import Disturbance, NoDisturbance
 from uavgent.inner.graph import RadiusGraph, radius_graph
@@ -114,13 +115,9 @@ class InnerLoopConfig:
             raise ValueError(f"backend must be auto, numpy or numba, got {self.backend!r}")
 
 
-def _finite_points(x: np.ndarray, name: str) -> np.ndarray:
-    a = np.array(x, dtype=float, copy=True)
-    if a.ndim != 2:
-        raise ValueError(f"{name} must be (N, d), got shape {a.shape}")
-    if not np.all(np.isfinite(a)):
-        rows = np.flatnonzero(~np.isfinite(a).all(axis=1))
-        raise ValueError(f"{name} has NaN/inf at rows {rows[:10].tolist()}")
+def _frozen_points(x: np.ndarray, name: str) -> np.ndarray:
+    """A read-only copy of ``x`` validated by :func:`uavgent._arrays.as_points`."""
+    a = as_points(x, name).copy()
     a.setflags(write=False)
     return a
 
@@ -144,8 +141,8 @@ class WorldState:
     step_count: int = 0
 
     def __post_init__(self) -> None:
-        p = _finite_points(self.drone_positions, "drone_positions")
-        q = _finite_points(
+        p = _frozen_points(self.drone_positions, "drone_positions")
+        q = _frozen_points(
             np.zeros((0, p.shape[1]))
             if np.size(self.target_positions) == 0
             else self.target_positions,

@@ -13,21 +13,13 @@ from scipy.optimize import linear_sum_assignment
 from scipy.spatial import cKDTree
 from scipy.spatial.distance import cdist
 
+from uavgent._arrays import as_points as _as_points
+
 __all__ = [
     "assign_groups",
     "assign_slots",
     "balanced_group_sizes",
 ]
-
-
-def _as_points(array: np.ndarray, what: str) -> np.ndarray:
-    """Return ``array`` as a finite ``(N, D)`` float array or raise ValueError."""
-    pts = np.asarray(array, dtype=float)
-    if pts.ndim != 2:
-        raise ValueError(f"{what} must be a 2-D (N, D) array, got shape {pts.shape}")
-    if not np.all(np.isfinite(pts)):
-        raise ValueError(f"{what} contains NaN or inf")
-    return pts
 
 
 def _as_count(value: object, what: str, minimum: int) -> int:
