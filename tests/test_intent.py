@@ -23,10 +23,13 @@ from uavgent.intent import (
     Problem,
     ProblemKind,
     SearchRegion,
+    altitude_problem,
     check_intent,
     circle_region,
+    geofence_problem,
     parse_region,
     require_valid,
+    spacing_problem,
 )
 
 CARS = ("car1", "car2", "car3")
@@ -138,6 +141,16 @@ class TestPolygonRegion:
         across_gap = SearchRegion.box(1, 20, 29, 25)  # corners in the arms, middle in the gap
         assert inside_arm.within(u)
         assert not across_gap.within(u)
+
+    def test_within_and_contains_tolerance(self):
+        tri = SearchRegion.polygon([(0, 0), (100, 0), (0, 100)])
+        assert tri.within(tri) and tri.within(tri.expanded(1.0))
+        assert SearchRegion.polygon([(0, 0), (100, 1e-7), (0, 100)]).within(tri)
+        assert not SearchRegion.polygon([(0, 0), (100, 1e-3), (0, 100)]).within(tri)
+        near = [[50 + 1e-10, 50 + 1e-10], [50.5, 50.5], [-1e-3, 50]]
+        assert tri.contains(near).tolist() == [True, False, False]
+        assert tri.contains(near, tol=1e-2).tolist() == [True, False, True]
+        assert tri.contains(near, tol=0.0).tolist() == [False, False, False]
 
     def test_to_polygon(self):
         b = SearchRegion.box(0, 0, 4, 2)
@@ -463,6 +476,17 @@ class TestCheckIntent:
             ("5000 m",),
         ]
         assert all(isinstance(p.error(), IntentError) for p in problems)
+
+    def test_value_checks_quote_the_words(self):
+        c = ctx(geofence=SearchRegion.box(-100, -100, 100, 100))
+        assert spacing_problem(3.0, c) is None and altitude_problem(20.0, c) is None
+        p = spacing_problem(60.0, c, "60 m apart")
+        assert p.message == "spacing 60 m ('60 m apart') is outside the allowed range [0.5, 50] m"
+        assert p.words == ("60 m apart",) and p.kind is ProblemKind.LIMIT
+        assert altitude_problem(1.0, c).words == ("1 m",)
+        g = geofence_problem(SearchRegion.box(0, 0, 150, 50), c, "the box")
+        assert g.message == "the search region 'the box' leaves the geofence"
+        assert geofence_problem(SearchRegion.box(0, 0, 100, 100), c) is None  # touching
 
     def test_geofence(self):
         fence = SearchRegion.box(-100, -100, 100, 100)
