@@ -11,6 +11,10 @@ columns time the bare kernels:
     csr:   VerletList.candidates  ->  edge_error_control_csr  ->  p += dt * (u + d)
     fused: VerletList.control (cell-sorted list, build and control in one pass)
 
+``csr`` is a baseline only: the caller-order candidate list and ``edge_error_control_csr`` are
+kept in the package for this column (the textbook Verlet-list layout the fused path is measured
+against, see docs/performance.md); the package itself steps on the fused path.
+
 The dense baseline recomputes the (N, N) distance matrix every step and applies
 ``u = deg * pt - A @ pt + w * pt`` with ``pt = p^r - p``.
 
@@ -111,9 +115,10 @@ def make_fast_stepper(
     redraw_every: int = 100,
     adaptive: bool = False,
 ) -> Callable[[], None]:
-    """One-step callable of the compiled path (swap this for ``uavgent.inner.world`` later).
+    """One-step callable of a bare compiled path (no sub-stepping, no immutable state).
 
-    ``mode="csr"``: ``VerletList.candidates`` + ``edge_error_control_csr`` (caller-order CSR);
+    ``mode="csr"``: ``VerletList.candidates`` + ``edge_error_control_csr`` (caller-order CSR,
+    the baseline);
     ``mode="fused"``: ``VerletList.control`` (same result, cell-sorted internal list);
     ``adaptive``: ``VerletList(..., adaptive=True)`` (skin re-chosen at each rebuild).  The
     callable advances its own state by ``DT`` and exposes ``rebuilds()`` (Verlet rebuild count)
