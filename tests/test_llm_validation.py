@@ -739,9 +739,7 @@ class TestVetoByKind:
         assert d.kind is DecisionKind.REVISION_REQUESTED and d.correct
 
     def test_narrow_veto_lets_the_llm_overrule_other_kinds(self):
-        unbalanced = next(
-            s for s in verification_states(n_consistent=0) if s.kind == "unbalanced"
-        )
+        unbalanced = next(s for s in verification_states(n_consistent=0) if s.kind == "unbalanced")
         v = LLMVerifier(
             Replay('{"feedback": false, "reason": "Sizes are fine."}'),
             LLMConfig(base_url="http://replay/v1"),

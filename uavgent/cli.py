@@ -14,6 +14,8 @@ from rich.markup import escape
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
+from uavgent.intent import IntentError
+
 app = typer.Typer(
     add_completion=False,
     no_args_is_help=True,
@@ -213,48 +215,132 @@ def _print_summary(m: dict) -> None:
         )
 
 
+def _parse_one(mission_of, text: str, after: list[str], at: float) -> tuple[dict, bool]:
+    """Interpret ``text`` after the commands ``after``, grounded as a run of the scenario
+    at sim time ``at`` (targets where they are then; drones at their start).
+
+    Returns the JSON record (``intent``, ``readback``, ``source`` or ``error``, ``words``)
+    and whether it was interpreted.
+    """
+    from uavgent.outer.base import read
+
+    mission = mission_of()
+    state = mission.initial_state(at)
+    record: dict = {"text": text, "after": list(after)}
+    for k, previous in enumerate(after):
+        if not mission.command(state, previous):
+            why = mission.events.of_kind("command_rejected")[-1].data
+            record.update(
+                error=f"previous command {k + 1} ({previous!r}) was rejected: {why['reason']}",
+                words=why.get("words", []),
+            )
+            return record, False
+    try:
+        got = read(mission.interpreter, text, mission.context(), mission.supervisor.intent)
+    except IntentError as exc:
+        record.update(error=str(exc), words=list(exc.words))
+        return record, False
+    record.update(
+        source=got.backend.value,
+        readback=got.intent.describe(),
+        intent=got.intent.model_dump(mode="json"),
+    )
+    return record, True
+
+
 @app.command()
 def parse(
-    text: Annotated[str, typer.Argument(help="the operator's command")],
-    scenario: Annotated[str | None, typer.Option(help="ground names on this scenario")] = None,
+    text: Annotated[str | None, typer.Argument(help="the operator's command")] = None,
+    scenario: Annotated[
+        str, typer.Option(help="ground names and limits as a run of this scenario does")
+    ] = "police-chase-1",
+    after: Annotated[
+        list[str] | None,
+        typer.Option(help="a previous command, applied first (repeatable, in order)"),
+    ] = None,
+    at: Annotated[
+        float,
+        typer.Option(help="sim time (s) of the command: targets where they are then", min=0),
+    ] = 0.0,
+    batch: Annotated[
+        Path | None,
+        typer.Option(help='JSON lines {"text", "after"?} -> one JSON line per command'),
+    ] = None,
     llm: Annotated[str, typer.Option(help=LLM_HELP)] = "rules",
     llm_base_url: Annotated[str | None, typer.Option(help="OpenAI-compatible URL")] = None,
     llm_model: Annotated[str | None, typer.Option(help="model name")] = None,
     llm_timeout: Annotated[float | None, typer.Option(help="seconds per LLM call")] = None,
 ) -> None:
-    """Interpret a command and print the intent as JSON."""
-    from uavgent.intent import IntentError, InterpretContext
-    from uavgent.middle.supervisor import SupervisorConfig
-    from uavgent.run.mission import EventSink
+    """Interpret a command as a run of SCENARIO would (after --after commands); print the
+    read-back and the intent as JSON.  --batch FILE interprets one command per line."""
+    from uavgent.run.mission import EventSink, Mission
     from uavgent.run.scenario import ScenarioError, load_scenario
 
-    if scenario is not None:
-        try:
-            sc = load_scenario(scenario)
-        except ScenarioError as exc:
-            _print_error(str(exc))
-            raise typer.Exit(2) from exc
-        ctx = InterpretContext(
-            target_names=sc.targets.names,
-            target_labels=sc.target_labels,
-            n_drones=sc.n_drones,
-            regions=dict(sc.regions),
-        )
-    else:
-        ctx = InterpretContext(target_names=("car1", "car2", "car3"), n_drones=24)
+    if (text is None) == (batch is None):
+        _print_error("give a command TEXT or --batch FILE (one of them)")
+        raise typer.Exit(2)
+    try:
+        sc = load_scenario(scenario)
+    except ScenarioError as exc:
+        _print_error(str(exc))
+        raise typer.Exit(2) from exc
     sink = EventSink()
     interp, _, _ = _llm_backends(
-        llm, llm_base_url, llm_model, llm_timeout, SupervisorConfig(), sink, False
+        llm, llm_base_url, llm_model, llm_timeout, sc.supervisor, sink, False
     )
-    try:
-        intent = interp.interpret(text, ctx)
-    except IntentError as exc:
-        err_console.print(f"[red]cannot interpret:[/red] {exc}")
-        raise typer.Exit(1) from exc
+
+    def mission_of() -> Mission:
+        return Mission(sc, interp, sink=sink)
+
+    if batch is not None:
+        items = _batch_items(batch)
+        for item in items:
+            record, _ = _parse_one(mission_of, item["text"], item.get("after", []), at)
+            print(json.dumps(record, ensure_ascii=False), flush=True)
+        return
+    record, ok = _parse_one(mission_of, text, list(after or []), at)
     for kind, data in sink.drain():
-        if kind == "llm_fallback":
-            err_console.print(f"[yellow]{kind}:[/yellow] {data.get('reason', '')}")
-    console.print_json(intent.model_dump_json())
+        if kind in ("llm_fallback", "interpretation_conflict"):
+            err_console.print(
+                f"{kind}: " + escape(str(data.get("reason") or data.get("differences"))),
+                highlight=False,
+            )
+    if not ok:
+        _print_error("cannot interpret: " + record["error"])
+        raise typer.Exit(1)
+    console.print(escape(record["readback"]), highlight=False, soft_wrap=True)
+    console.print_json(json.dumps(record["intent"]))
+
+
+def _batch_items(path: Path) -> list[dict]:
+    """The lines of a --batch file, each ``{"text": str, "after": [str, ...]?}``."""
+    try:
+        lines = path.read_text(encoding="utf-8").splitlines()
+    except (OSError, UnicodeDecodeError) as exc:
+        _print_error(f"--batch {path}: cannot read ({exc})")
+        raise typer.Exit(2) from exc
+    items = []
+    for n, line in enumerate(lines, 1):
+        if not line.strip():
+            continue
+        try:
+            item = json.loads(line)
+        except json.JSONDecodeError as exc:
+            _print_error(f"--batch {path}:{n}: not JSON ({exc.msg})")
+            raise typer.Exit(2) from exc
+        ok = (
+            isinstance(item, dict)
+            and isinstance(item.get("text"), str)
+            and set(item) <= {"text", "after"}
+            and isinstance(item.get("after", []), list)
+            and all(isinstance(a, str) for a in item.get("after", []))
+        )
+        if not ok:
+            want = '{"text": str, "after": [str, ...]}'
+            _print_error(f"--batch {path}:{n}: expected {want}, got {line[:80]}")
+            raise typer.Exit(2)
+        items.append(item)
+    return items
 
 
 if __name__ == "__main__":  # pragma: no cover

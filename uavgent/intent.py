@@ -610,6 +610,74 @@ class Intent(BaseModel):
             data.pop("tracking", None)
         return Intent.model_validate(data)
 
+    def describe(self) -> str:
+        """The intent as one canonical English sentence (the operator's read-back).
+
+        Examples
+        --------
+        >>> Intent(mode="track", groups=[GroupSpec(targets=["car1"], formation="circle"),
+        ...     GroupSpec(targets=["car2", "car3"], formation="square")], raw_text="x",
+        ...     even_split=True).describe()
+        'Track car1 in a circle and car2 and car3 together in a square, 2 m apart, groups balanced.'
+        >>> Intent(mode="stationary", hold_position=True, raw_text="x").describe()
+        'Stop tracking and hold every group where it is.'
+        """
+        return _describe(self)
+
+
+def _num(x: float) -> str:
+    return f"{x:.4g}"
+
+
+def _shape(formation: str | None) -> str:
+    name = {"v": "V"}.get(formation or "grid", formation or "grid")
+    return f"an {name}" if name[0] in "aeiouAEIOU" else f"a {name}"
+
+
+def _and(parts: list[str]) -> str:
+    return parts[0] if len(parts) == 1 else ", ".join(parts[:-1]) + " and " + parts[-1]
+
+
+def _region_words(region: SearchRegion) -> str:
+    x0, y0, x1, y1 = (_num(v) for v in region.bounds())
+    if isinstance(region, BoxRegion):
+        return f"the box x {x0} to {x1} m, y {y0} to {y1} m"
+    n = region.vertices_array().shape[0]
+    return f"the {n}-sided polygon within x {x0} to {x1} m, y {y0} to {y1} m"
+
+
+def _describe(intent: Intent) -> str:
+    tail = [f"{_num(intent.spacing)} m apart"]
+    if intent.altitude is not None:
+        tail.append(f"at {_num(intent.altitude)} m altitude")
+    if intent.mode == "track":
+        groups = []
+        for g in intent.groups:
+            who = "all targets" if g.all_targets else _and(list(g.targets))
+            if len(g.targets) > 1:
+                who += " together"
+            size = f" with {g.drones} drones" if g.drones else ""
+            groups.append(f"{who} in {_shape(g.formation or intent.formation)}{size}")
+        if intent.even_split:
+            tail.append("groups balanced")
+        return f"Track {_and(groups)}, {', '.join(tail)}."
+    if intent.mode == "stationary":
+        if intent.hold_position:
+            return "Stop tracking and hold every group where it is."
+        shape = (intent.groups[0].formation if intent.groups else None) or intent.formation
+        return f"Hold station in {_shape(shape)}, {', '.join(tail)}."
+    region = intent.search_region
+    where = _region_words(region) if region is not None else "the area"
+    what = intent.search_target or "the target"
+    if what.split()[0].lower() not in ("the", "a", "an"):
+        what = f"the {what}"
+    alt = f" at {_num(intent.altitude)} m altitude" if intent.altitude is not None else ""
+    on = _shape(intent.on_detect or "circle")
+    return (
+        f"Search {where} for {what}{alt}; when found, form {on} around it, "
+        f"{_num(intent.spacing)} m apart."
+    )
+
 
 # --------------------------------------------------------------------------- context
 

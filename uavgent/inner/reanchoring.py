@@ -67,5 +67,3 @@ def local_reassignment(
         new_off[i] = off
         moves.append((int(i), tuple(sets[idx[i]]), int(tgt)))
     return AnchoredReferences(new_off, new_idx, refs.world_points.copy(), tuple(new_sets)), moves
-
-

@@ -11,7 +11,8 @@ Every LLM answer goes through the same chain (see ``docs/llm.md``):
 4. on failure: **re-prompt** with the error (``config.max_retries`` times), except for
    limit violations, which are never re-prompted (the model would be invited to clamp an
    out-of-range request silently); then the deterministic **fallback**
-   (:class:`~uavgent.outer.interpreter.RuleInterpreter`, :class:`~uavgent.middle.supervisor.RuleVerifier`,
+   (:class:`~uavgent.outer.interpreter.RuleInterpreter`,
+   :class:`~uavgent.middle.verifier.RuleVerifier`,
    :func:`~uavgent.formations.formation_offsets`). If the rules interpreter rejects the
    command too, its :class:`~uavgent.intent.IntentError` is raised: the command is rejected.
 
@@ -600,8 +601,8 @@ VETO_KINDS: frozenset[DecisionKind] = NUMERIC_FINDINGS
 class LLMVerifier(_LLMPart):
     """Middle-layer check through an LLM (the paper's Auto-correction prompt).
 
-    Implements :class:`~uavgent.middle.supervisor.Verifier`. The numeric ``fallback`` (a
-    :class:`~uavgent.middle.supervisor.RuleVerifier`) runs at every check; the LLM answer must be
+    Implements :class:`~uavgent.middle.verifier.Verifier`. The numeric ``fallback`` (a
+    :class:`~uavgent.middle.verifier.RuleVerifier`) runs at every check; the LLM answer must be
     exactly ``{"feedback": bool, "reason": str}`` (``feedback`` true: revise). Outcomes:
 
     * no usable answer (invalid, timeout, unreachable) -- "no decision": the numeric

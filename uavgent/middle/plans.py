@@ -293,5 +293,3 @@ def hold_plan(plan: Plan, target_positions: np.ndarray) -> Plan:
         for g in plan.groups
     )
     return Plan(groups, held, plan.spacing)
-
-

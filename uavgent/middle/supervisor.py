@@ -402,9 +402,7 @@ class Supervisor:
                 reason=f"correction: {decision.reason}",
                 clusters=clusters if intent.mode == "track" else None,
             )
-            self.events.record(
-                t, "correction", reason=decision.reason, groups=self.group_summary()
-            )
+            self.events.record(t, "correction", reason=decision.reason, groups=self.group_summary())
             if self._awaiting is None:
                 self._awaiting = "corrected"
         else:
@@ -458,7 +456,10 @@ class Supervisor:
             self.milestones.append(("expanded", t))
             self.region_history.append((t, pl.region.vertices_array()))
             self.events.record(
-                t, "region_expanded", reason=reason, bounds=list(pl.region.bounds()),
+                t,
+                "region_expanded",
+                reason=reason,
+                bounds=list(pl.region.bounds()),
                 cells=len(pl.cells),
             )
             d = Decision(
@@ -541,10 +542,17 @@ class Supervisor:
             hits = drones[pl.scan(p[drones], state.target_positions[k])]
             if hits.size:
                 loc = state.target_positions[k].copy()
-                self.detected = {"t": state.t, "drone": int(hits[0]), "target": name,
-                                 "location": loc}
+                self.detected = {
+                    "t": state.t,
+                    "drone": int(hits[0]),
+                    "target": name,
+                    "location": loc,
+                }
                 self.events.record(
-                    state.t, "detection", drone=int(hits[0]), target=name,
+                    state.t,
+                    "detection",
+                    drone=int(hits[0]),
+                    target=name,
                     location=np.round(loc, 2),
                 )
                 self.milestones.append(("detection", state.t))

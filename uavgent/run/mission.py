@@ -115,6 +115,12 @@ class Mission:
         self.skipped_checks = 0
         self._saturated = False
 
+    def initial_state(self, t: float = 0.0) -> WorldState:
+        """The world at sim time ``t`` (s) before anything flew: drones at their start,
+        targets where their scripted paths have them at ``t``."""
+        sc = self.scenario
+        return WorldState(float(t), sc.drone_start, sc.targets.positions(float(t)))
+
     # -- outer layer ---------------------------------------------------------------------
     def context(self) -> InterpretContext:
         """What the interpreter may ground words on."""
@@ -162,6 +168,7 @@ class Mission:
             source=interp.backend.value,
             single_source=interp.single_source,
             note=interp.note,
+            readback=interp.intent.describe(),
             intent=interp.intent.model_dump(mode="json"),
         )
         try:
@@ -279,7 +286,7 @@ class Mission:
         """Run the scenario to its end; ``progress(fraction)`` is called as it goes."""
         sc, sup = self.scenario, self.supervisor
         wall0 = time.perf_counter()
-        state = WorldState(0.0, sc.drone_start, sc.targets.positions(0.0))
+        state = self.initial_state()
         dt = sc.inner.dt
         n_steps = round(sc.duration / dt)
         check_every = max(1, round(sc.supervisor.check_period / dt))

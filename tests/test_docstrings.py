@@ -1,0 +1,16 @@
+"""The examples in the public docstrings run (python-control style docstring tests)."""
+
+from __future__ import annotations
+
+import doctest
+import importlib
+
+import pytest
+
+MODULES = ["uavgent.intent", "uavgent.outer.base", "uavgent.middle.verifier"]
+
+
+@pytest.mark.parametrize("name", MODULES)
+def test_docstring_examples(name):
+    result = doctest.testmod(importlib.import_module(name), optionflags=doctest.ELLIPSIS)
+    assert result.failed == 0
