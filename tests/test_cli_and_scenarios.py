@@ -62,7 +62,9 @@ def test_run_unknown_scenario_is_a_clear_error():
 def test_parse_prints_intent_and_rejects_nonsense():
     res = runner.invoke(app, ["parse", "Follow car 2 in a V formation with 3 m spacing"])
     assert res.exit_code == 0
-    intent = json.loads(res.stdout)
+    readback, body = res.stdout.split("\n", 1)  # the read-back sentence, then the JSON
+    assert readback == "Track car2 in a V, 3 m apart."
+    intent = json.loads(body)
     assert intent["mode"] == "track" and intent["spacing"] == 3.0
     assert intent["groups"][0]["targets"] == ["car2"] and intent["groups"][0]["formation"] == "v"
     res = runner.invoke(app, ["parse", "Follow car 7"])

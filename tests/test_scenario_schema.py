@@ -390,7 +390,12 @@ def test_cli_runs_a_one_drone_file(tmp_path):
         app, ["run", str(write(tmp_path, data)), "--out", str(tmp_path), "--no-snapshots"]
     )
     assert res.exit_code == 0, res.output
-    assert json.loads((tmp_path / "metrics.json").read_text())["drones"] == 1
+    def strict(token):
+        raise AssertionError(f"metrics.json is not strict JSON: {token}")
+
+    m = json.loads((tmp_path / "metrics.json").read_text(), parse_constant=strict)
+    assert m["drones"] == 1
+    assert m["min_separation_m"] is None and m["final_min_separation_m"] is None
 
 
 # ----------------------------------------------------------------------------- docs in sync

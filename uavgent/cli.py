@@ -162,7 +162,7 @@ def run(
         task = bar.add_task("run", total=1.0)
         result = mission.run(progress=lambda f: bar.update(task, completed=f))
     events.close()
-    (out / "metrics.json").write_text(json.dumps(result.metrics, indent=2))
+    (out / "metrics.json").write_text(json.dumps(result.metrics, indent=2, allow_nan=False))
     np.savez_compressed(
         out / "trajectory.npz",
         times=result.times,

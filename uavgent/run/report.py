@@ -77,6 +77,12 @@ def min_separation_over(frames: np.ndarray) -> float:
     return min(float(min_separation(f)) for f in frames) if len(frames) else float("inf")
 
 
+def _finite_or_none(x: float, digits: int = 4) -> float | None:
+    """``x`` rounded, or None where it is not finite (one drone has no separation):
+    metrics.json stays strict JSON."""
+    return round(float(x), digits) if np.isfinite(x) else None
+
+
 def _backend_name(backend) -> str:
     b = getattr(backend, "backend", None)
     return b.value if isinstance(b, Backend) else getattr(backend, "name", "?")
@@ -130,8 +136,8 @@ def run_metrics(
         "rejected_commands": len(mission.events.of_kind("command_rejected")),
         "mode": sup.intent.mode if sup.intent else None,
         "final": final_groups(sup, state),
-        "min_separation_m": round(min_separation_over(traj), 4),
-        "final_min_separation_m": round(float(min_separation(state.drone_positions)), 4),
+        "min_separation_m": _finite_or_none(min_separation_over(traj)),
+        "final_min_separation_m": _finite_or_none(min_separation(state.drone_positions)),
         "moments": [[name, round(t, 3)] for name, t in moments],
         "supervision": supervision_summary(mission),
         "theory": mission.monitor.summary(),
