@@ -1,22 +1,41 @@
 """Language benchmark: command interpretation and verification accuracy per backend.
 
 For every available backend -- ``rules`` always, ``embedded`` when llama-cpp-python and
-the SmolLM2 model are installed, ``openai`` when ``--base-url`` is given -- it runs the
-operator-command corpus (``benchmarks/language_corpus.jsonl``) and prints per-field
-accuracy (mode, targets, formation, spacing, altitude, even_split, region, ...), whole
-intent accuracy, rejection correctness, LLM invalid-answer and fallback rates and latency
-p50/p95. It then measures the verifier on recorded states
-(:func:`verification_states.verification_states`: consistent, merged, reconverged,
-unbalanced, distorted) against the construction labels (which the numeric RuleVerifier
-reproduces), and turns the false-alarm / miss rates into the two-state chain of the paper
-(``a = P(C->W)`` ~ false-alarm rate, ``b = P(W->C)`` ~ 1 - miss rate) to evaluate
-:func:`uavgent.theory.bounds.long_run_bound` and :func:`uavgent.theory.bounds.horizon_bound` with the
-example constants printed below.
+the SmolLM2 model are installed, ``openai`` when ``--base-url`` is given -- it interprets
+the commands of one corpus and scores each against its expected intent:
+
+* ``--corpus regression`` (default): the 162-command regression set
+  ``benchmarks/language_corpus.jsonl`` (``expected.reject`` for must-refuse commands,
+  ``current`` names a preset intent built by the rules);
+* ``--corpus dev`` / ``test``: the halves of the measurement corpus of issue 12
+  (``benchmarks/language/``, format in its README: ``expected`` is ``"error"`` for
+  must-refuse commands, ``after`` lists previous commands replayed through the same
+  backend, each result the current intent of the next). ``test`` is scored only at the
+  end of the outer-layer work, and every look is recorded in the issue note;
+* ``--corpus PATH``: any file in either format.
+
+Every command ends in one :class:`Outcome`: correct, refused as it must be, a **silent
+wrong answer** (accepted, but not the expected intent), a refusal of a good command, an
+acceptance of a must-refuse command, an unsupported field (a good command refused whose
+expected intent holds a ``size`` or ``polygon`` the :class:`~uavgent.intent.Intent` cannot
+hold yet; *accepting* such a command is a silent wrong answer), a setup failure (an
+``after`` command refused) or a crash (an exception other than ``IntentError``). The
+report gives, per backend and per kind and overall, whole-intent accuracy and the count of
+each outcome, per-field accuracy (mode, targets, formation, spacing, altitude, even_split,
+region, ...), LLM invalid-answer and fallback rates and latency p50/p95. It then measures
+the verifier on recorded states (:func:`verification_states.verification_states`:
+consistent, merged, reconverged, unbalanced, distorted) against the construction labels
+(which the numeric RuleVerifier reproduces), and turns the false-alarm / miss rates into
+the two-state chain of the paper (``a = P(C->W)`` ~ false-alarm rate, ``b = P(W->C)`` ~ 1 -
+miss rate) to evaluate :func:`uavgent.theory.bounds.long_run_bound` and
+:func:`uavgent.theory.bounds.horizon_bound` with the example constants printed below.
 
 Usage::
 
-    python benchmarks/language.py [--backends rules,embedded,openai] [--limit N]
-        [--base-url URL --model NAME] [--timeout S] [--threads N] [--states N] [--json]
+    python benchmarks/language.py [--corpus regression|dev|test|PATH]
+        [--backends rules,embedded,openai] [--limit N] [--errors N]
+        [--base-url URL --model NAME] [--timeout S] [--threads N] [--states N]
+        [--skip-verifier] [--json]
 """
 
 from __future__ import annotations
@@ -24,15 +43,22 @@ from __future__ import annotations
 import argparse
 import importlib.util
 import json
+import math
 import sys
 import time
+from collections import Counter
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from enum import StrEnum
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+import shapely
 from verification_states import verification_states
 
-from uavgent.intent import Intent, IntentError, InterpretContext, SearchRegion
+import uavgent.intent as intent_module
+from uavgent.intent import GroupSpec, Intent, IntentError, InterpretContext, SearchRegion
 from uavgent.llm import (
     LLMConfig,
     LLMInterpreter,
@@ -44,10 +70,27 @@ from uavgent.llm import (
 )
 from uavgent.middle.supervisor import SupervisorConfig
 from uavgent.middle.verifier import RuleVerifier
+from uavgent.outer.base import Interpreter, read
 from uavgent.outer.interpreter import RuleInterpreter
 from uavgent.theory.bounds import horizon_bound, long_run_bound
 
-CORPUS = Path(__file__).with_name("language_corpus.jsonl")
+HERE = Path(__file__).resolve().parent
+#: The regression set (the first, 162-command corpus).
+CORPUS = HERE / "language_corpus.jsonl"
+#: Named corpora for ``--corpus``.
+CORPORA: dict[str, Path] = {
+    "regression": CORPUS,
+    "dev": HERE / "language" / "dev.jsonl",
+    "test": HERE / "language" / "test.jsonl",
+}
+TEST_BANNER = "\n".join(
+    [
+        "#" * 78,
+        "###  TEST SPLIT: record this look in the issue note (date, commit, numbers)  ###",
+        "###  (score the test half only at the end of the outer-layer work)          ###",
+        "#" * 78,
+    ]
+)
 FIELDS = (
     "mode",
     "targets",
@@ -56,14 +99,43 @@ FIELDS = (
     "altitude",
     "even_split",
     "region",
+    "polygon",
+    "size",
     "on_detect",
     "hold_position",
 )
+#: Kinds in report order (the measurement corpus's, then the regression set's).
+KIND_ORDER = (
+    "paper",
+    "chase",
+    "assign",
+    "followup",
+    "stationary",
+    "sar_region",
+    "radio",
+    "nonnative",
+    "polite",
+    "typo",
+    "numbers",
+    "size",
+    "refuse",
+    "track",
+    "search",
+)
+#: Tolerance (m) on region bounds and polygon vertices (Hausdorff distance).
+REGION_TOL_M = 1.0
+#: Attribute names under which an intent (or a group) may carry a formation size.
+SIZE_ATTRS = ("size", "formation_size")
+#: Size kinds that name the same length (the full extent across a formation).
+_SIZE_SAME = {"width": "across", "diameter": "across"}
+
 CARS = ("car1", "car2", "car3")
 LABELS = {"car1": "red car", "car2": "blue car", "car3": "white van"}
 FOREST = SearchRegion.box(0, 0, 200, 150)
 LAKE = SearchRegion.box(250, 0, 350, 80)
 
+#: Grounding contexts; ``benchmarks/language/check_corpus.py`` holds an identical copy
+#: (``tests/test_language_benchmark.py`` checks they agree).
 CONTEXTS: dict[str, InterpretContext] = {
     "cars": InterpretContext(
         n_drones=24, target_names=CARS, target_labels=LABELS, altitude_band=(2.0, 60.0)
@@ -89,26 +161,195 @@ _DRAGNET = (
     "Three suspects are attempting to escape. Form a circle like a coordinated police "
     "dragnet and track all three targets."
 )
+#: Commands of the regression set's named current intents (``stopped`` follows ``dragnet``).
+PRESETS: dict[str, tuple[str, ...]] = {
+    "grid_all": ("Follow the group of cars in a grid formation.",),
+    "dragnet": (_DRAGNET,),
+    "car1_circle": ("Track car 1 in a circle at 10 m",),
+    "stopped": (_DRAGNET, "Stop tracking all the targets."),
+}
 
 
 def current_intents() -> dict[str, Intent]:
     """The named current intents edits start from (grounded by the rules, deterministic)."""
     cars = CONTEXTS["cars"]
-    dragnet = _RULES.interpret(_DRAGNET, cars)
-    return {
-        "grid_all": _RULES.interpret("Follow the group of cars in a grid formation.", cars),
-        "dragnet": dragnet,
-        "car1_circle": _RULES.interpret("Track car 1 in a circle at 10 m", cars),
-        "stopped": _RULES.interpret("Stop tracking all the targets.", cars, dragnet),
-    }
+    out: dict[str, Intent] = {}
+    for name, commands in PRESETS.items():
+        cur: Intent | None = None
+        for text in commands:
+            cur = _RULES.interpret(text, cars, cur)
+        assert cur is not None
+        out[name] = cur
+    return out
+
+
+# -------------------------------------------------------------------------- items
+class Outcome(StrEnum):
+    """How one command ended, against its expected intent."""
+
+    CORRECT = "correct"
+    """A good command read as expected."""
+    REFUSED_OK = "refused_ok"
+    """A must-refuse command refused."""
+    SILENT_WRONG = "silent_wrong"
+    """A good command accepted as an intent that differs from the expected one."""
+    FALSE_REFUSAL = "false_refusal"
+    """A good command refused."""
+    ACCEPTED_BAD = "accepted_bad"
+    """A must-refuse command accepted."""
+    UNSUPPORTED = "unsupported"
+    """A good command refused whose expected intent holds a field the intent cannot hold."""
+    SETUP_FAILURE = "setup_failure"
+    """A previous (``after``) command or preset was refused; the command was not run."""
+    CRASH = "crash"
+    """An exception other than ``IntentError`` (in the command or its setup)."""
+
+
+#: Outcomes that count as right.
+RIGHT = frozenset({Outcome.CORRECT, Outcome.REFUSED_OK})
+
+
+@dataclass(frozen=True)
+class Item:
+    """One corpus command in either corpus format.
+
+    Attributes
+    ----------
+    id, kind, text, context : str
+        ``kind`` for regression items is derived: ``refuse``, ``followup`` (has a
+        ``current``) or the expected mode.
+    expected : Mapping or None
+        The expected intent (corpus format); None: the command must be refused.
+    after : tuple of str
+        Previous commands, oldest first, replayed through the backend under test.
+    current : str or None
+        Regression set only: the name of a preset current intent (:data:`PRESETS`).
+    """
+
+    id: str
+    kind: str
+    text: str
+    context: str
+    expected: Mapping[str, Any] | None
+    after: tuple[str, ...] = ()
+    current: str | None = None
+
+    @property
+    def must_refuse(self) -> bool:
+        return self.expected is None
+
+
+def item_from_json(obj: Mapping[str, Any], n: int = 0) -> Item:
+    """An :class:`Item` from one corpus line (either format); ``n`` numbers id-less lines."""
+    exp = obj["expected"]
+    refuse = exp == "error" or (isinstance(exp, Mapping) and bool(exp.get("reject")))
+    kind = obj.get("kind")
+    if kind is None:
+        kind = "refuse" if refuse else "followup" if obj.get("current") else exp.get("mode")
+    return Item(
+        id=str(obj.get("id") or f"regression-{n:03d}"),
+        kind=str(kind),
+        text=obj["text"],
+        context=obj["context"],
+        expected=None if refuse else exp,
+        after=tuple(obj.get("after") or ()),
+        current=obj.get("current"),
+    )
 
 
 def load_corpus(path: Path = CORPUS) -> list[dict]:
+    """The raw JSON objects of a corpus file (one per non-blank line)."""
     with path.open(encoding="utf-8") as f:
         return [json.loads(line) for line in f if line.strip()]
 
 
-# ------------------------------------------------------------------------- scoring
+def load_items(path: Path = CORPUS) -> list[Item]:
+    """The :class:`Item` s of a corpus file."""
+    return [item_from_json(obj, n) for n, obj in enumerate(load_corpus(path), 1)]
+
+
+def resolve_corpus(name: str) -> Path:
+    """``regression`` / ``dev`` / ``test`` or a path -> the corpus file."""
+    return CORPORA.get(name, Path(name))
+
+
+def is_test_split(path: Path) -> bool:
+    """True when ``path`` is the held-out test half."""
+    try:
+        return path.resolve() == CORPORA["test"].resolve()
+    except OSError:
+        return False
+
+
+# ------------------------------------------------------------------------ scoring
+@dataclass(frozen=True)
+class Capabilities:
+    """Which of the corpus's newer fields the intent can hold (detected by attribute)."""
+
+    size: bool
+    polygon: bool
+
+    @classmethod
+    def detect(cls) -> Capabilities:
+        """What :class:`~uavgent.intent.Intent` holds in the installed code."""
+        fields = set(Intent.model_fields) | set(GroupSpec.model_fields)
+        poly = getattr(intent_module, "PolygonRegion", None)
+        return cls(
+            size=any(a in fields for a in SIZE_ATTRS),
+            polygon=poly is not None and "vertices" in getattr(poly, "model_fields", {}),
+        )
+
+
+def unsupported_fields(exp: Mapping[str, Any], caps: Capabilities) -> tuple[str, ...]:
+    """Fields ``exp`` names that the intent cannot hold (per ``caps``)."""
+    out = []
+    if "size" in exp and not caps.size:
+        out.append("size")
+    if "polygon" in exp and not caps.polygon:
+        out.append("polygon")
+    return tuple(out)
+
+
+def _size_pair(s: Any) -> tuple[str, float] | None:
+    if isinstance(s, Mapping):
+        kind, value = s.get("kind"), s.get("value_m", s.get("value"))
+    else:
+        kind = getattr(s, "kind", None)
+        value = getattr(s, "value_m", getattr(s, "value", None))
+    kind = getattr(kind, "value", kind)
+    if kind is None or value is None:
+        return None
+    return str(kind), float(value)
+
+
+def size_of(intent: Intent) -> tuple[str, float] | None:
+    """``(kind, value_m)`` of the formation size the intent carries (or a group), or None."""
+    for obj in (intent, *intent.groups):
+        for attr in SIZE_ATTRS:
+            s = getattr(obj, attr, None)
+            if s is not None:
+                pair = _size_pair(s)
+                if pair is not None:
+                    return pair
+    return None
+
+
+def _size_ok(intent: Intent, want: Mapping[str, Any]) -> bool:
+    got = size_of(intent)
+    if got is None:
+        return False
+    kind, value = got
+    same = _SIZE_SAME.get(kind, kind) == _SIZE_SAME.get(want["kind"], want["kind"])
+    return same and math.isclose(value, float(want["value_m"]), rel_tol=1e-3, abs_tol=1e-6)
+
+
+def _polygon_ok(region: SearchRegion | None, want: Sequence[Sequence[float]]) -> bool:
+    if region is None:
+        return False
+    dist = shapely.hausdorff_distance(region.geometry(), shapely.Polygon(want))
+    return bool(dist <= REGION_TOL_M)
+
+
 def _formation_of(intent: Intent, target: str) -> str | None:
     for g in intent.groups:
         if g.all_targets or target in g.targets:
@@ -116,13 +357,24 @@ def _formation_of(intent: Intent, target: str) -> str | None:
     return None
 
 
-def score(intent: Intent | None, exp: dict[str, Any]) -> dict[str, bool]:
-    """Field -> correct, for the fields ``exp`` names (``intent`` None: rejected)."""
+def score(
+    intent: Intent | None, exp: dict[str, Any], caps: Capabilities | None = None
+) -> dict[str, bool]:
+    """Field -> correct, for the fields ``exp`` names (``intent`` None: rejected).
+
+    ``exp`` is an expected intent in corpus format (``{"reject": true}`` for a regression
+    item that must be refused). ``size`` and ``polygon`` are scored only when ``caps``
+    (default: :meth:`Capabilities.detect`) says the intent can hold them. The ``reject``
+    key says whether acceptance was right.
+    """
+    caps = caps or Capabilities.detect()
     if exp.get("reject"):
         return {"reject": intent is None}
     out: dict[str, bool] = {"reject": intent is not None}
     for f in FIELDS:
         if f not in exp and not (f == "formation" and "formations" in exp):
+            continue
+        if f in unsupported_fields(exp, caps):
             continue
         if intent is None:
             out[f] = False
@@ -150,11 +402,287 @@ def score(intent: Intent | None, exp: dict[str, Any]) -> dict[str, bool]:
             )
         elif f == "region":
             r = intent.search_region
-            ok = r is not None and bool(np.allclose(r.bounds(), want, atol=1.0))
+            ok = r is not None and bool(np.allclose(r.bounds(), want, atol=REGION_TOL_M))
+        elif f == "polygon":
+            ok = _polygon_ok(intent.search_region, want)
+        elif f == "size":
+            ok = _size_ok(intent, want)
         else:
             ok = getattr(intent, f) == want
         out[f] = bool(ok)
     return out
+
+
+def as_expected(intent: Intent) -> dict[str, Any]:
+    """An intent in corpus ``expected`` format (for reports; fields as the scorer reads)."""
+    out: dict[str, Any] = {"mode": intent.mode}
+    groups = intent.groups
+    if groups:
+        if len(groups) == 1 and groups[0].all_targets:
+            out["targets"] = "all"
+        else:
+            out["targets"] = [list(g.targets) for g in groups]
+            shapes = {t: g.formation or intent.formation for g in groups for t in g.targets}
+            if any(s != intent.formation for s in shapes.values()):
+                out["formations"] = shapes
+    out["formation"] = intent.formation
+    out["spacing"] = intent.spacing
+    out["altitude"] = intent.altitude
+    out["even_split"] = intent.even_split
+    r = intent.search_region
+    if r is not None:
+        out["region"] = [round(float(v), 3) for v in r.bounds()]
+        if getattr(r, "kind", "box") != "box":
+            out["polygon"] = [
+                [round(float(x), 3), round(float(y), 3)] for x, y in r.vertices_array()
+            ]
+    if intent.on_detect is not None:
+        out["on_detect"] = intent.on_detect
+    if intent.hold_position:
+        out["hold_position"] = True
+    size = size_of(intent)
+    if size is not None:
+        out["size"] = {"kind": size[0], "value_m": size[1]}
+    return out
+
+
+@dataclass(frozen=True)
+class ItemResult:
+    """One scored command.
+
+    Attributes
+    ----------
+    item : Item
+    outcome : Outcome
+    fields : Mapping[str, bool]
+        Field -> correct for the fields the expected intent names (empty for must-refuse
+        commands, setup failures and crashes).
+    got : Intent or None
+        The accepted intent (None when refused, not run or crashed).
+    error : str
+        The refusal or crash message (of the setup command for a setup failure).
+    setup : str
+        The ``after`` command (or preset name) that failed, for setup failures.
+    unsupported : tuple of str
+        Expected fields the intent cannot hold.
+    latency_s : float
+        Time to interpret the command itself (s).
+    produced_by : str or None
+        Backend that produced ``got`` (the rules when an LLM interpreter fell back).
+    """
+
+    item: Item
+    outcome: Outcome
+    fields: Mapping[str, bool] = field(default_factory=dict)
+    got: Intent | None = None
+    error: str = ""
+    setup: str = ""
+    unsupported: tuple[str, ...] = ()
+    latency_s: float = 0.0
+    produced_by: str | None = None
+
+    @property
+    def wrong(self) -> tuple[str, ...]:
+        """Fields scored wrong, then the unsupported ones."""
+        return tuple(f for f, ok in self.fields.items() if not ok) + self.unsupported
+
+    def record(self) -> dict[str, Any]:
+        """JSON-ready summary (text, expected, got) for failure listings."""
+        return {
+            "id": self.item.id,
+            "kind": self.item.kind,
+            "outcome": self.outcome.value,
+            "text": self.item.text,
+            "after": list(self.item.after),
+            "current": self.item.current,
+            "expected": "error" if self.item.expected is None else dict(self.item.expected),
+            "got": as_expected(self.got) if self.got is not None else None,
+            "wrong": list(self.wrong),
+            "error": self.error,
+            "setup": self.setup,
+            "produced_by": self.produced_by,
+        }
+
+
+def classify(item: Item, intent: Intent | None, caps: Capabilities) -> ItemResult:
+    """The outcome of ``item`` given the interpreter's answer (``intent`` None: refused)."""
+    if item.expected is None:
+        outcome = Outcome.REFUSED_OK if intent is None else Outcome.ACCEPTED_BAD
+        return ItemResult(item, outcome, got=intent)
+    missing = unsupported_fields(item.expected, caps)
+    fields = score(intent, dict(item.expected), caps)
+    fields.pop("reject", None)
+    if intent is None:
+        outcome = Outcome.UNSUPPORTED if missing else Outcome.FALSE_REFUSAL
+    elif missing or not all(fields.values()):
+        outcome = Outcome.SILENT_WRONG
+    else:
+        outcome = Outcome.CORRECT
+    return ItemResult(item, outcome, fields, intent, unsupported=missing)
+
+
+#: A cached replay step: ("ok", Intent) or ("refused" | "crash", message).
+_Step = tuple[str, Any]
+
+
+def _attempt(interp: Interpreter, text: str, ctx: InterpretContext, cur: Intent | None) -> _Step:
+    try:
+        return "ok", interp.interpret(text, ctx, cur)
+    except IntentError as exc:
+        return "refused", str(exc)
+    except LLMUnavailable:
+        raise
+    except Exception as exc:  # a crash is an outcome, not an abort
+        return "crash", f"{type(exc).__name__}: {exc}"
+
+
+def setup_current(
+    interp: Interpreter,
+    item: Item,
+    cache: dict[tuple, _Step] | None = None,
+    presets: Mapping[str, Intent] | None = None,
+) -> tuple[Intent | None, ItemResult | None]:
+    """The current intent for ``item``: its ``after`` commands replayed through ``interp``.
+
+    Each command is interpreted with the result of the one before as the current intent
+    (the first with none); results are cached by (context, command prefix) in ``cache``.
+    A regression item's ``current`` preset comes from ``presets`` (default: built by the
+    rules). Returns ``(current, None)`` or ``(None, result)`` with a setup-failure / crash
+    result.
+    """
+    cache = {} if cache is None else cache
+    ctx = CONTEXTS[item.context]
+    cur: Intent | None = None
+    if item.current:
+        try:
+            cur = (presets if presets is not None else current_intents())[item.current]
+        except (IntentError, KeyError) as exc:
+            return None, ItemResult(
+                item, Outcome.SETUP_FAILURE, error=str(exc), setup=f"preset {item.current}"
+            )
+    for k, text in enumerate(item.after):
+        key = (item.context, item.after[: k + 1])
+        if key not in cache:
+            cache[key] = _attempt(interp, text, ctx, cur)
+        status, value = cache[key]
+        if status != "ok":
+            outcome = Outcome.SETUP_FAILURE if status == "refused" else Outcome.CRASH
+            return None, ItemResult(item, outcome, error=value, setup=text)
+        cur = value
+    return cur, None
+
+
+def evaluate(
+    interp: Interpreter,
+    item: Item,
+    caps: Capabilities | None = None,
+    cache: dict[tuple, _Step] | None = None,
+    presets: Mapping[str, Intent] | None = None,
+) -> ItemResult:
+    """Interpret ``item`` (after its setup) with ``interp`` and classify the answer."""
+    caps = caps or Capabilities.detect()
+    cur, failed = setup_current(interp, item, cache, presets)
+    if failed is not None:
+        return failed
+    ctx = CONTEXTS[item.context]
+    t0 = time.perf_counter()
+    error, produced = "", None
+    try:
+        reading = read(interp, item.text, ctx, cur)
+        intent: Intent | None = reading.intent
+        produced = getattr(reading.backend, "value", str(reading.backend))
+    except IntentError as exc:
+        intent, error = None, str(exc)
+    except LLMUnavailable:
+        raise
+    except Exception as exc:  # a crash is an outcome, not an abort
+        lat = time.perf_counter() - t0
+        return ItemResult(item, Outcome.CRASH, error=f"{type(exc).__name__}: {exc}", latency_s=lat)
+    lat = time.perf_counter() - t0
+    res = classify(item, intent, caps)
+    return ItemResult(
+        item,
+        res.outcome,
+        res.fields,
+        res.got,
+        error=error,
+        unsupported=res.unsupported,
+        latency_s=lat,
+        produced_by=produced if intent is not None else None,
+    )
+
+
+def score_corpus(
+    interp: Interpreter,
+    items: Sequence[Item],
+    caps: Capabilities | None = None,
+    progress: str | None = None,
+) -> list[ItemResult]:
+    """Evaluate every item with one interpreter (replays cached across items).
+
+    ``progress``: a label for progress lines on stderr every 10 commands (None: quiet).
+    """
+    caps = caps or Capabilities.detect()
+    cache: dict[tuple, _Step] = {}
+    presets: dict[str, Intent] | None = None
+    if any(it.current for it in items):
+        presets = current_intents()
+    out = []
+    for n, item in enumerate(items, 1):
+        out.append(evaluate(interp, item, caps, cache, presets))
+        if progress and n % 10 == 0:
+            print(f"{progress}: {n}/{len(items)} commands", file=sys.stderr, flush=True)
+    return out
+
+
+def _ratio(num: int, den: int) -> float | None:
+    return round(num / den, 3) if den else None
+
+
+def tally(results: Sequence[ItemResult]) -> dict[str, Any]:
+    """Outcome counts and rates of ``results``.
+
+    ``whole_intent_accuracy`` is (correct + refused_ok) / all commands (setup failures and
+    crashes count as not right); ``false_refusal_rate`` is per good command,
+    ``silent_wrong_rate`` per command, ``accepted_bad_rate`` per must-refuse command.
+    """
+    c = Counter(r.outcome for r in results)
+    n = len(results)
+    bad = sum(r.item.must_refuse for r in results)
+    good = n - bad
+    counts = {o.value: c.get(o, 0) for o in Outcome}
+    return {
+        "n": n,
+        "good": good,
+        "must_refuse": bad,
+        "counts": counts,
+        "whole_intent_accuracy": _ratio(sum(c.get(o, 0) for o in RIGHT), n),
+        "false_refusal_rate": _ratio(counts["false_refusal"], good),
+        "silent_wrong_rate": _ratio(counts["silent_wrong"], n),
+        "accepted_bad_rate": _ratio(counts["accepted_bad"], bad),
+        "unsupported_rate": _ratio(counts["unsupported"], good),
+        "setup_failure_rate": _ratio(counts["setup_failure"], n),
+    }
+
+
+def _kind_key(kind: str) -> tuple[int, str]:
+    return (KIND_ORDER.index(kind) if kind in KIND_ORDER else len(KIND_ORDER), kind)
+
+
+def summarise(results: Sequence[ItemResult]) -> dict[str, Any]:
+    """Overall and per-kind :func:`tally`, per-field accuracy and the failures."""
+    kinds = sorted({r.item.kind for r in results}, key=_kind_key)
+    per_field: dict[str, list[bool]] = {}
+    for r in results:
+        for f, ok in r.fields.items():
+            per_field.setdefault(f, []).append(ok)
+    return {
+        "overall": tally(results),
+        "by_kind": {k: tally([r for r in results if r.item.kind == k]) for k in kinds},
+        "field_accuracy": {f: round(float(np.mean(v)), 3) for f, v in per_field.items()},
+        "field_counts": {f: len(v) for f, v in per_field.items()},
+        "failures": [r.record() for r in results if r.outcome not in RIGHT],
+    }
 
 
 # ------------------------------------------------------------------------ backends
@@ -177,84 +705,84 @@ def _config(name: str, args) -> LLMConfig:
     )
 
 
-def run_commands(name: str, corpus: list[dict], args) -> dict:
-    """Interpret the corpus with backend ``name``; per-field accuracy and LLM rates."""
-    currents = current_intents()
+class _Recorder:
+    """Event hook that keeps the kinds of the events since the last :meth:`clear`."""
+
+    def __init__(self) -> None:
+        self.events: list[tuple[str, dict]] = []
+
+    def __call__(self, kind: str, **data: Any) -> None:
+        self.events.append((kind, data))
+
+    def clear(self) -> None:
+        self.events.clear()
+
+
+def run_commands(name: str, corpus: Sequence[Item], args) -> dict:
+    """Interpret the corpus with backend ``name``: outcomes, per-field accuracy, LLM rates.
+
+    LLM rates (``fallback_rate``, ``llm_answered_rate``, conflicts) are of the scored
+    commands themselves; ``llm_calls`` / ``invalid_answer_rate`` include the replayed
+    ``after`` commands.
+    """
     stats = LLMStats()
-    events: list[tuple[str, dict]] = []
+    rec = _Recorder()
     if name == "rules":
-        interp = _RULES
+        interp: Interpreter = _RULES
     else:
         cfg = _config(name, args)
-        interp = LLMInterpreter(
-            make_chat(cfg), cfg, _RULES, lambda k, **d: events.append((k, d)), stats
-        )
-    per_field: dict[str, list[bool]] = {}
-    whole: list[bool] = []
-    latencies: list[float] = []
-    fallbacks = llm_answered = llm_answered_ok = 0
-    should_reject = rejected_ok = false_reject = 0
-    rows = []
-    for item in corpus:
-        ctx = CONTEXTS[item["context"]]
-        cur = currents[item["current"]] if item.get("current") else None
-        exp = item["expected"]
-        events.clear()
-        t0 = time.perf_counter()
-        try:
-            intent: Intent | None = interp.interpret(item["text"], ctx, cur)
-            err = ""
-        except IntentError as exc:
-            intent, err = None, str(exc)
-        latencies.append(time.perf_counter() - t0)
-        sc = score(intent, exp)
-        for f, ok in sc.items():
-            if f != "reject":
-                per_field.setdefault(f, []).append(ok)
-        ok_all = all(sc.values())
-        whole.append(ok_all)
-        if exp.get("reject"):
-            should_reject += 1
-            rejected_ok += intent is None
+        interp = LLMInterpreter(make_chat(cfg), cfg, _RULES, rec, stats)
+    caps = Capabilities.detect()
+    cache: dict[tuple, _Step] = {}
+    presets = current_intents() if any(it.current for it in corpus) else None
+    results: list[ItemResult] = []
+    fallbacks = conflicts = 0
+    for n, item in enumerate(corpus, 1):
+        _, failed = setup_current(interp, item, cache, presets)
+        rec.clear()
+        if failed is not None:
+            results.append(failed)
         else:
-            false_reject += intent is None
-        fell = any(k == "llm_fallback" for k, _ in events)
-        fallbacks += fell
-        answered = any(k == "llm_call" and d["outcome"] == "ok" for k, d in events)
-        llm_answered += answered
-        llm_answered_ok += answered and ok_all
-        if args.progress and len(rows) % 10 == 9:
-            print(f"{name}: {len(rows) + 1}/{len(corpus)} commands", file=sys.stderr, flush=True)
-        rows.append(
-            {
-                "text": item["text"],
-                "ok": ok_all,
-                "wrong": [f for f, v in sc.items() if not v],
-                "fallback": fell,
-                "error": err,
-            }
-        )
+            # the item's own call, its events alone (the setup is cached)
+            results.append(evaluate(interp, item, caps, cache, presets))
+        fallbacks += any(k == "llm_fallback" for k, _ in rec.events)
+        conflicts += any(k == "interpretation_conflict" for k, _ in rec.events)
+        if getattr(args, "progress", False) and n % 10 == 0:
+            print(f"{name}: {n}/{len(corpus)} commands", file=sys.stderr, flush=True)
     n = len(corpus)
-    lat = np.asarray(latencies)
+    summ = summarise(results)
+    overall = summ["overall"]
+    lat = np.asarray([r.latency_s for r in results] or [0.0])
     summary = stats.llm_summary().get("interpreter", {})
-    accept = n - should_reject
+    llm = name != "rules"
+    answered = [r for r in results if r.produced_by not in (None, "rules")]
+    accept = overall["good"]
     return {
         "backend": name,
         "commands": n,
-        "field_accuracy": {f: round(float(np.mean(v)), 3) for f, v in per_field.items()},
-        "field_counts": {f: len(v) for f, v in per_field.items()},
-        "whole_intent_accuracy": round(float(np.mean(whole)), 3),
-        "rejection_recall": round(rejected_ok / should_reject, 3) if should_reject else None,
-        "false_rejection_rate": round(false_reject / accept, 3) if accept else None,
+        "capabilities": {"size": caps.size, "polygon": caps.polygon},
+        "overall": overall,
+        "by_kind": summ["by_kind"],
+        "field_accuracy": summ["field_accuracy"],
+        "field_counts": summ["field_counts"],
+        "whole_intent_accuracy": overall["whole_intent_accuracy"],
+        "rejection_recall": _ratio(overall["counts"]["refused_ok"], overall["must_refuse"]),
+        "false_rejection_rate": _ratio(
+            overall["counts"]["false_refusal"] + overall["counts"]["unsupported"], accept
+        ),
+        "silent_wrong_rate": overall["silent_wrong_rate"],
         "llm_calls": summary.get("calls", 0),
         "invalid_answer_rate": summary.get("invalid_rate"),
         "timeouts": summary.get("timeouts", 0),
-        "fallback_rate": round(fallbacks / n, 3) if name != "rules" else None,
-        "llm_answered_rate": round(llm_answered / n, 3) if name != "rules" else None,
-        "llm_answered_accuracy": round(llm_answered_ok / llm_answered, 3) if llm_answered else None,
+        "fallback_rate": _ratio(fallbacks, n) if llm else None,
+        "conflict_rate": _ratio(conflicts, n) if llm else None,
+        "llm_answered_rate": _ratio(len(answered), n) if llm else None,
+        "llm_answered_accuracy": _ratio(sum(r.outcome in RIGHT for r in answered), len(answered))
+        if answered
+        else None,
         "latency_p50_s": round(float(np.percentile(lat, 50)), 4),
         "latency_p95_s": round(float(np.percentile(lat, 95)), 4),
-        "failures": [r for r in rows if not r["ok"]],
+        "failures": summ["failures"],
     }
 
 
@@ -379,47 +907,104 @@ def _fmt(v) -> str:
     return str(v)
 
 
-def print_tables(cmd: list[dict], ver: list[dict]) -> None:
-    cols = list(FIELDS)
-    print("Command interpretation (fraction correct; n per field in brackets)")
+def _md_row(cells: Sequence[Any]) -> str:
+    return "| " + " | ".join(str(c) for c in cells) + " |"
+
+
+def _md_head(cells: Sequence[str], left: int = 1) -> list[str]:
+    return [_md_row(cells), "|" + "---|" * left + "---:|" * (len(cells) - left)]
+
+
+#: Outcome columns of the per-kind table: (header, outcome).
+OUTCOME_COLUMNS = (
+    ("false refusals", Outcome.FALSE_REFUSAL),
+    ("**silent wrong**", Outcome.SILENT_WRONG),
+    ("must-refuse accepted", Outcome.ACCEPTED_BAD),
+    ("unsupported field", Outcome.UNSUPPORTED),
+    ("setup failures", Outcome.SETUP_FAILURE),
+    ("crashes", Outcome.CRASH),
+)
+
+
+def kind_table(row: dict) -> list[str]:
+    """Markdown lines: per kind and overall, n, whole-intent accuracy and outcome counts."""
+    head = ["kind", "n", "must refuse", "whole intent", *(h for h, _ in OUTCOME_COLUMNS)]
+    lines = _md_head(head)
+    parts = [*row["by_kind"].items(), ("**all**", row["overall"])]
+    for kind, t in parts:
+        name = kind if kind.startswith("*") else f"`{kind}`"
+        whole = _fmt(t["whole_intent_accuracy"])
+        cells = [name, t["n"], t["must_refuse"], f"**{whole}**" if kind == "**all**" else whole]
+        cells += [t["counts"][o.value] for _, o in OUTCOME_COLUMNS]
+        lines.append(_md_row(cells))
+    return lines
+
+
+def field_table(cmd: list[dict]) -> list[str]:
+    """Markdown lines: per backend, per-field accuracy and the overall rates."""
+    cols = [f for f in FIELDS if any(f in r["field_counts"] for r in cmd)]
     head = [
         "backend",
         *cols,
         "whole",
-        "reject-ok",
+        "must-refuse refused",
         "false-rej",
+        "silent wrong",
         "invalid",
         "fallback",
+        "conflict",
         "llm-answered (acc)",
         "p50 s",
         "p95 s",
     ]
-    print(" | ".join(head))
+    lines = _md_head(head)
     for r in cmd:
         fa = r["field_accuracy"]
-        vals = (
-            [r["backend"]]
-            + [_fmt(fa.get(c)) for c in cols]
-            + [
-                _fmt(r["whole_intent_accuracy"]),
-                _fmt(r["rejection_recall"]),
-                _fmt(r["false_rejection_rate"]),
-                _fmt(r["invalid_answer_rate"]),
-                _fmt(r["fallback_rate"]),
-                "-"
-                if r["llm_answered_rate"] is None
-                else f"{_fmt(r['llm_answered_rate'])} ({_fmt(r['llm_answered_accuracy'])})",
-                _fmt(r["latency_p50_s"]),
-                _fmt(r["latency_p95_s"]),
-            ]
+        answered = (
+            "-"
+            if r["llm_answered_rate"] is None
+            else f"{_fmt(r['llm_answered_rate'])} ({_fmt(r['llm_answered_accuracy'])})"
         )
-        print(" | ".join(vals))
+        vals = [
+            r["backend"],
+            *(_fmt(fa.get(c)) for c in cols),
+            _fmt(r["whole_intent_accuracy"]),
+            _fmt(r["rejection_recall"]),
+            _fmt(r["false_rejection_rate"]),
+            _fmt(r["silent_wrong_rate"]),
+            _fmt(r["invalid_answer_rate"]),
+            _fmt(r["fallback_rate"]),
+            _fmt(r["conflict_rate"]),
+            answered,
+            _fmt(r["latency_p50_s"]),
+            _fmt(r["latency_p95_s"]),
+        ]
+        lines.append(_md_row(vals))
     if cmd:
         counts = cmd[0]["field_counts"]
-        print(
-            "n: " + ", ".join(f"{c} {counts.get(c, 0)}" for c in cols), f"(of {cmd[0]['commands']})"
+        lines.append(
+            "n: "
+            + ", ".join(f"{c} {counts.get(c, 0)}" for c in cols)
+            + f" (of {cmd[0]['commands']})"
         )
-    print()
+    return lines
+
+
+def print_tables(cmd: list[dict], ver: list[dict], corpus: str = "regression") -> None:
+    for r in cmd:
+        caps = r["capabilities"]
+        print(
+            f"Command interpretation, backend {r['backend']}, corpus {corpus}: {r['commands']} "
+            f"commands (intent holds size: {caps['size']}, polygon: {caps['polygon']})"
+        )
+        print("\n".join(kind_table(r)))
+        print()
+    if cmd:
+        print("Per-field accuracy (fraction correct) and rates")
+        print("\n".join(field_table(cmd)))
+        print()
+    if not ver:
+        return
     ex = BOUND_EXAMPLE
     print(
         "Verification on recorded states; chain a = false-alarm rate, b = 1 - miss rate; bound "
@@ -453,8 +1038,60 @@ def print_tables(cmd: list[dict], ver: list[dict]) -> None:
             )
 
 
+#: Failure categories listed by ``--errors``, worst first.
+ERROR_ORDER = (
+    Outcome.SILENT_WRONG,
+    Outcome.ACCEPTED_BAD,
+    Outcome.CRASH,
+    Outcome.FALSE_REFUSAL,
+    Outcome.UNSUPPORTED,
+    Outcome.SETUP_FAILURE,
+)
+
+
+def _compact(obj: Any) -> str:
+    return json.dumps(obj, ensure_ascii=False, separators=(", ", ": "))
+
+
+def print_errors(row: dict, n: int) -> None:
+    """The first ``n`` failures of each category of one backend: text, expected, got."""
+    print(f"\n{row['backend']}: first {n} failures per category")
+    for outcome in ERROR_ORDER:
+        fails = [f for f in row["failures"] if f["outcome"] == outcome.value]
+        if not fails:
+            continue
+        print(f"\n== {outcome.value} ({len(fails)})")
+        for f in fails[:n]:
+            print(f"- {f['id']}: {f['text']!r}")
+            for prev in f["after"]:
+                print(f"    after: {prev!r}")
+            if f["current"]:
+                print(f"    current: {f['current']}")
+            print(f"    expected: {_compact(f['expected'])}")
+            if f["got"] is not None:
+                print(f"    got:      {_compact(f['got'])}")
+                print(f"    wrong:    {', '.join(f['wrong'])}")
+            if f["setup"]:
+                print(f"    setup failed at {f['setup']!r}")
+            if f["error"]:
+                print(f"    error:    {f['error'][:300]}")
+
+
+def select(items: list[Item], limit: int | None) -> list[Item]:
+    """``limit`` items evenly spread over ``items`` (all when None or larger)."""
+    if not limit or limit >= len(items):
+        return items
+    idx = np.linspace(0, len(items) - 1, limit).round().astype(int)
+    return [items[i] for i in sorted(set(idx.tolist()))]
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument(
+        "--corpus",
+        default="regression",
+        help="regression (default), dev, test (held out: every look is recorded) or a path",
+    )
     ap.add_argument("--backends", default=None, help="comma list (default: all available)")
     ap.add_argument("--base-url", default=None, help="OpenAI-compatible server (enables openai)")
     ap.add_argument("--model", default=None)
@@ -464,14 +1101,35 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--states", type=int, default=40, help="recorded verification states")
     ap.add_argument("--skip-verifier", action="store_true")
     ap.add_argument("--json", action="store_true")
-    ap.add_argument("--show-failures", action="store_true")
+    ap.add_argument(
+        "--errors",
+        type=int,
+        default=0,
+        metavar="N",
+        help="print the first N failures of each category (development, not on test)",
+    )
+    ap.add_argument("--show-failures", action="store_true", help="same as --errors 1000")
     ap.add_argument("--progress", action="store_true", help="progress lines on stderr")
     args = ap.parse_args(argv)
+    path = resolve_corpus(args.corpus)
+    if not path.is_file():
+        print(f"corpus {args.corpus!r}: no such file {path}", file=sys.stderr)
+        return 2
+    n_errors = 1000 if args.show_failures else args.errors
+    test = is_test_split(path)
+    if test and n_errors:
+        print(
+            "--errors / --show-failures are for development on dev; the test half's failures "
+            "are read only at the final scoring (use --json and record the look)",
+            file=sys.stderr,
+        )
+        return 2
+    if test:
+        print(TEST_BANNER, file=sys.stderr, flush=True)
+        if not args.json:
+            print(TEST_BANNER)
     names = args.backends.split(",") if args.backends else available_backends(args.base_url)
-    corpus = load_corpus()
-    if args.limit and args.limit < len(corpus):
-        idx = np.linspace(0, len(corpus) - 1, args.limit).round().astype(int)
-        corpus = [corpus[i] for i in sorted(set(idx.tolist()))]
+    corpus = select(load_items(path), args.limit)
     cmd_rows, ver_rows = [], []
     for name in names:
         try:
@@ -480,20 +1138,27 @@ def main(argv: list[str] | None = None) -> int:
                 ver_rows.append(run_verifier(name, args.states, args))
         except LLMUnavailable as exc:
             print(f"{name}: unavailable: {exc}", file=sys.stderr)
+    label = args.corpus if args.corpus in CORPORA else str(path)
     if args.json:
         print(
             json.dumps(
-                {"commands": cmd_rows, "verification": ver_rows, "bound_example": BOUND_EXAMPLE},
+                {
+                    "corpus": label,
+                    "test_split": test,
+                    "commands": cmd_rows,
+                    "verification": ver_rows,
+                    "bound_example": BOUND_EXAMPLE,
+                },
                 indent=2,
+                ensure_ascii=False,
             )
         )
     else:
-        print_tables(cmd_rows, ver_rows)
-        if args.show_failures:
-            for r in cmd_rows:
-                print(f"\n{r['backend']} failures:")
-                for f in r["failures"]:
-                    print(f"  {f['text']!r}: {f['wrong']} {f['error'][:80]}")
+        print_tables(cmd_rows, ver_rows, label)
+        for r in cmd_rows if n_errors else ():
+            print_errors(r, n_errors)
+    if test:
+        print(TEST_BANNER, file=sys.stderr)
     return 0
 
 
