@@ -104,8 +104,10 @@ FIELDS = (
     "on_detect",
     "hold_position",
 )
-#: Kinds in report order (the measurement corpus's, then the regression set's).
+#: Kinds in report order (the regression set's derived modes, then the corpus's kinds).
 KIND_ORDER = (
+    "track",
+    "search",
     "paper",
     "chase",
     "assign",
@@ -119,8 +121,6 @@ KIND_ORDER = (
     "numbers",
     "size",
     "refuse",
-    "track",
-    "search",
 )
 #: Tolerance (m) on region bounds and polygon vertices (Hausdorff distance).
 REGION_TOL_M = 1.0
@@ -948,7 +948,7 @@ def field_table(cmd: list[dict]) -> list[str]:
         *cols,
         "whole",
         "must-refuse refused",
-        "false-rej",
+        "good refused",
         "silent wrong",
         "invalid",
         "fallback",
