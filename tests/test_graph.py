@@ -12,6 +12,7 @@ from uavgent.inner.graph import (
     actuated_edge_laplacian,
     anchored_laplacian,
     connected_components,
+    degree_bound,
     drone_incidence,
     gershgorin_bound,
     incidence_matrix,
@@ -112,6 +113,8 @@ def test_gershgorin_bounds_the_largest_eigenvalue():
         g = radius_graph(p, rng.uniform(0, 5, (2, 3)), 2.0, anchored=rng.random(30) < 0.3)
         lmax = np.linalg.eigvalsh(anchored_laplacian(g).toarray()).max() if g.n_edges else 0
         assert lmax <= gershgorin_bound(g) + 1e-9
+        assert gershgorin_bound(g) == degree_bound(*g.degrees())
+    assert degree_bound(np.zeros(0, int), np.zeros(0, int)) == 0.0  # no drones
 
 
 def test_degrees_match_matrix():

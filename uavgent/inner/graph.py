@@ -25,6 +25,7 @@ __all__ = [
     "actuated_edge_laplacian",
     "anchored_laplacian",
     "connected_components",
+    "degree_bound",
     "drone_incidence",
     "gershgorin_bound",
     "incidence_matrix",
@@ -215,11 +216,19 @@ def is_anchored(graph: RadiusGraph) -> np.ndarray:
 
 
 def gershgorin_bound(graph: RadiusGraph) -> float:
-    """Upper bound on ``λ_max(E_a E_a^T)`` from Gershgorin's theorem.
+    """Upper bound on ``λ_max(E_a E_a^T)`` from Gershgorin's theorem (see below)."""
+    return degree_bound(*graph.degrees())
 
-    Row ``i`` has diagonal ``deg_i`` and ``drone_deg_i`` off-diagonal entries equal to -1.
+
+def degree_bound(degree: np.ndarray, drone_degree: np.ndarray) -> float:
+    """Gershgorin bound ``max_i (deg_i + drone_deg_i)`` on ``λ_max(E_a E_a^T)``; 0 for no drones.
+
+    Row ``i`` of ``E_a E_a^T`` has diagonal ``deg_i`` (drones, targets and the virtual anchor)
+    and ``drone_deg_i`` off-diagonal entries equal to -1.
+
+    Parameters
+    ----------
+    degree, drone_degree : (Na,) int
+        As returned by :meth:`RadiusGraph.degrees` (or the compiled kernels).
     """
-    if graph.n_drones == 0:
-        return 0.0
-    degree, drone_degree = graph.degrees()
-    return float(np.max(degree + drone_degree))
+    return float(np.max(degree + drone_degree)) if np.size(degree) else 0.0

@@ -21,7 +21,7 @@ import numpy as np
 from uavgent._arrays import as_points
 from uavgent.inner.controller import saturate, swarm_control
 from uavgent.inner.disturbance import Disturbance, NoDisturbance
-from uavgent.inner.graph import RadiusGraph, radius_graph
+from uavgent.inner.graph import RadiusGraph, degree_bound, radius_graph
 from uavgent.inner.references import AnchoredReferences
 from uavgent.inner.targets import TargetScript
 
@@ -285,7 +285,7 @@ class InnerLoop:
         q = state.target_positions
         pr = references.positions(q)
         u, degree, drone_degree = self._control(p, pr, q, anchor)
-        lam = float(np.max(degree + drone_degree)) if degree.size else 0.0
+        lam = degree_bound(degree, drone_degree)
         n_sub = max(1, math.ceil(cfg.gain * cfg.dt * lam / cfg.stability - 1e-12))
         if n_sub > cfg.max_substeps:
             raise ValueError(
