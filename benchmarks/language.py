@@ -521,19 +521,27 @@ def classify(item: Item, intent: Intent | None, caps: Capabilities) -> ItemResul
     return ItemResult(item, outcome, fields, intent, unsupported=missing)
 
 
-#: A cached replay step: ("ok", Intent) or ("refused" | "crash", message).
-_Step = tuple[str, Any]
+class _Status(StrEnum):
+    """How one replayed ``after`` command ended."""
+
+    OK = "ok"
+    REFUSED = "refused"
+    CRASH = "crash"
+
+
+#: A cached replay step: (OK, Intent) or (REFUSED | CRASH, message).
+_Step = tuple[_Status, Any]
 
 
 def _attempt(interp: Interpreter, text: str, ctx: InterpretContext, cur: Intent | None) -> _Step:
     try:
-        return "ok", interp.interpret(text, ctx, cur)
+        return _Status.OK, interp.interpret(text, ctx, cur)
     except IntentError as exc:
-        return "refused", str(exc)
+        return _Status.REFUSED, str(exc)
     except LLMUnavailable:
         raise
     except Exception as exc:  # a crash is an outcome, not an abort
-        return "crash", f"{type(exc).__name__}: {exc}"
+        return _Status.CRASH, f"{type(exc).__name__}: {exc}"
 
 
 def setup_current(
@@ -565,8 +573,8 @@ def setup_current(
         if key not in cache:
             cache[key] = _attempt(interp, text, ctx, cur)
         status, value = cache[key]
-        if status != "ok":
-            outcome = Outcome.SETUP_FAILURE if status == "refused" else Outcome.CRASH
+        if status is not _Status.OK:
+            outcome = Outcome.SETUP_FAILURE if status is _Status.REFUSED else Outcome.CRASH
             return None, ItemResult(item, outcome, error=value, setup=text)
         cur = value
     return cur, None
