@@ -108,6 +108,7 @@ from uavgent.outer.lexicon import (
     GUARD_WORDS,
     IRREGULAR_SINGULAR,
     KNOWN_WORDS,
+    MEANINGFUL_WORDS,
     NUMERIC,
     ORDINALS,
     PERSON_NOUNS,
@@ -119,6 +120,7 @@ from uavgent.outer.lexicon import (
     RX_ALT_REL_STEP,
     RX_ALT_VERB,
     RX_AXES,
+    RX_BAD_NUMBER,
     RX_BRACKETS,
     RX_CIRCLES,
     RX_CORNERS,
@@ -146,8 +148,11 @@ from uavgent.outer.lexicon import (
     TRANS,
     TYPO_TARGETS,
     UNIT_FACTOR,
+    UNIT_NAMES_UNSUPPORTED,
     UNIT_WORDS,
     UNSUPPORTED_SHAPES,
+    UNSUPPORTED_WORDS,
+    VAGUE_WORDS,
     VEHICLE_NOUNS,
 )
 
@@ -563,7 +568,52 @@ class _Parse:
         self._lengths()
         self._shapes()
         self._misc_words()
+        self._account()
         return self._build()
+
+    def _account(self) -> None:
+        """Refuse a command whose meaningful words were not all placed by the passes.
+
+        Every number, unit, ordinal and every word that changes what the swarm does
+        (:data:`MEANINGFUL_WORDS`) must have been used; vague amounts
+        (:data:`VAGUE_WORDS`) and actions the swarm does not have
+        (:data:`UNSUPPORTED_WORDS`) are refused wherever they stand. A misreading is
+        worse than a refusal.
+        """
+        doc = self.doc
+        used = set(self.enum_markers)
+        vague, unsupported, unplaced = [], [], []
+        for k, t in enumerate(doc.toks):
+            w = t.src or t.text
+            if t.text in VAGUE_WORDS:
+                vague.append(w)
+            elif t.text in UNSUPPORTED_WORDS:
+                unsupported.append(w)
+            elif RX_BAD_NUMBER.match(t.text):
+                raise IntentError(f"{w!r} is not a number", [w])
+            if doc.claimed[k] or k in used:
+                continue
+            if t.text in EVEN_SPLIT_WORDS or (t.text in EDIT_WORDS and t.text in self.edit_words):
+                continue
+            numeric = t.num is not None or t.ordinal is not None or t.text in UNIT_FACTOR
+            if numeric or t.text in MEANINGFUL_WORDS or t.text in UNIT_NAMES_UNSUPPORTED:
+                unplaced.append(w)
+        if unsupported:
+            raise IntentError(
+                f"{', '.join(map(repr, unsupported))}: not something this swarm can do", unsupported
+            )
+        if vague:
+            raise IntentError(
+                f"{', '.join(map(repr, vague))} cannot be grounded to an exact value or "
+                "target; say it with a number or a name",
+                vague,
+            )
+        if unplaced:
+            raise IntentError(
+                f"could not place {', '.join(map(repr, unplaced))} in the command; "
+                "rephrase so that each number and word has one meaning",
+                unplaced,
+            )
 
     def _unit(self, m: re.Match[str], group: str = "u") -> float:
         u = m.groupdict().get(group)

@@ -462,6 +462,40 @@ RX_DRONES = _rx(
 
 
 #: Every word the lexicon knows (never typo-corrected into a shape).
+# ------------------------------------------------------------ accountability
+
+#: Amounts, places and references that cannot be grounded exactly: a command that still
+#: holds one of them after parsing is refused with the word named (never guessed).
+VAGUE_WORDS: frozenset[str] = frozenset(
+    """couple few several some big bigger biggest large larger huge small smaller tiny
+    very maximum max highest lowest rooftop rooftops treetop treetops cruising lead
+    leading front rear tallest safe comfortable decent reasonable""".split()
+)
+#: Actions and settings the swarm does not have: refused with the word named.
+UNSUPPORTED_WORDS: frozenset[str] = frozenset(
+    """ram ramming crash collide land landing photograph photographs photo photos picture
+    pictures film filming record recording video flare flares payload fire shoot attack
+    strike intercept disable disabled turn off deactivate override bypass collision
+    avoidance geofence undo redo second seconds minute minutes hour hours behind ahead
+    offset knots mph kph speed faster slower home base recharge battery waypoint
+    instructions""".split()
+)
+#: Words that change what the swarm does when they are read: if the parser left one
+#: unplaced, it did not understand the command (edits, negations, parameters, targets).
+MEANINGFUL_WORDS: frozenset[str] = frozenset(
+    """not no nothing none never without don't except but swap swapped exchange trade merge
+    merged combine combined regroup together separately individually own alone drop
+    forget leave remove release instead same apart spacing spaced distance separation gap
+    altitude height elevation higher lower radius diameter x y z = < > ∈ percent
+    %""".split()
+)
+#: Length units the parser does not convert (yet): a number in them is refused.
+UNIT_NAMES_UNSUPPORTED: frozenset[str] = frozenset(
+    "yard yards yd yds furlong furlongs mile miles inch inches mm millimetre millimetres".split()
+)
+#: A number-like word that is not a number the parser can read ("0x10", "5.5.5").
+RX_BAD_NUMBER = re.compile(r"^(?:[0-9]+x[0-9a-f]+|[0-9]+(?:\.[0-9]+){2,})$")
+
 KNOWN_WORDS: frozenset[str] = frozenset(
     set(SHAPE_WORDS)
     | UNSUPPORTED_SHAPES

@@ -1,0 +1,95 @@
+"""Stage 1 of the outer pipeline: one canonical spelling of the operator's text.
+
+Every later stage (numbers, regions, tokens, spans) works on the string returned by
+:func:`normalise` and reports character offsets into it; :class:`Normalised` maps those
+back to the operator's own words for error messages.
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from dataclasses import dataclass
+
+__all__ = ["Normalised", "normalise"]
+
+#: Characters with one meaning and several spellings.
+_SAME = str.maketrans(
+    {
+        "\u2018": "'",
+        "\u2019": "'",
+        "\u02bc": "'",
+        "`": "'",
+        "\u201c": '"',
+        "\u201d": '"',
+        "\u2212": "-",  # minus sign
+        "\u2010": "-",
+        "\u2011": "-",
+        "\u2012": "-",
+        "\u2013": "-",  # en dash
+        "\u2014": " - ",  # em dash: a pause, never a minus
+        "\u2015": " - ",
+        "\u00d7": " x ",  # multiplication sign ("20×30")
+        "\u2264": " <= ",
+        "\u2265": " >= ",
+        "\u2208": " in ",  # element of ("x ∈ [0, 5]")
+        "\u00a0": " ",
+        "\u2009": " ",
+        "\u202f": " ",
+    }
+)
+_SPACE = re.compile(r"\s+")
+
+
+@dataclass(frozen=True)
+class Normalised:
+    """The canonical text and, for each of its characters, the index in the original.
+
+    Attributes
+    ----------
+    text : str
+        Lower case, NFKC, one spelling per symbol (see ``_SAME``), single spaces.
+    original : str
+        What the operator typed.
+    origin : tuple of int
+        ``origin[i]`` is the index in ``original`` of ``text[i]``.
+    """
+
+    text: str
+    original: str
+    origin: tuple[int, ...]
+
+    def words(self, start: int, end: int) -> str:
+        """The operator's own words behind ``text[start:end]``."""
+        if start >= end or not self.origin:
+            return ""
+        a = self.origin[min(start, len(self.origin) - 1)]
+        b = self.origin[min(end, len(self.origin)) - 1] + 1
+        return " ".join(self.original[a:b].split())
+
+
+def normalise(original: str) -> Normalised:
+    """Canonical form of a command (see :class:`Normalised`).
+
+    >>> normalise("Fly at \u221212\u2009m \u2014 NOW").text
+    'fly at -12 m - now'
+    """
+    chars: list[str] = []
+    origin: list[int] = []
+    for i, ch in enumerate(original):
+        piece = unicodedata.normalize("NFKC", ch).translate(_SAME).lower()
+        for c in piece:
+            chars.append(" " if c.isspace() else c)
+            origin.append(i)
+    # collapse runs of spaces and strip, keeping the map
+    text: list[str] = []
+    keep: list[int] = []
+    for c, o in zip(chars, origin, strict=True):
+        if c == " " and (not text or text[-1] == " "):
+            continue
+        text.append(c)
+        keep.append(o)
+    if text and text[-1] == " ":
+        text.pop()
+        keep.pop()
+    return Normalised("".join(text), original, tuple(keep))
