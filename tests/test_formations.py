@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -13,13 +14,18 @@ from scipy.spatial import cKDTree
 from uavgent.formations import (
     FORMATION_ALIASES,
     FORMATIONS,
+    SIZE_KINDS,
     VOLUMETRIC_FORMATIONS,
     FormationError,
+    SizeKind,
     canonical_formation,
     circle_radius,
     formation_offsets,
     nearest_neighbour_distances,
     parse_formation_csv,
+    size_kinds,
+    size_of,
+    spacing_for_size,
     validate_offsets,
 )
 from uavgent.metrics import min_separation
@@ -453,3 +459,102 @@ def test_validate_bad_arguments():
         validate_offsets(pts, 4, 2.0, rel_tol=1.0)
     with pytest.raises(FormationError):
         validate_offsets(pts, 0, 2.0)
+
+
+# ------------------------------------------------------------------- formation size
+SHAPE_KINDS = [(shape, kind) for shape in FORMATIONS for kind in sorted(SIZE_KINDS[shape])]
+
+
+def size(kind, value):
+    return SimpleNamespace(kind=kind, value_m=value)
+
+
+def measured(shape: str, kind: SizeKind, pts: np.ndarray) -> float:
+    """The size definitions of size_of, measured on built offsets (heading 0)."""
+    c = pts - pts.mean(axis=0)
+    radius = float(np.linalg.norm(c, axis=1).max())
+    if kind is SizeKind.RADIUS:
+        return radius
+    if kind is SizeKind.DIAMETER or (shape == "circle" and kind is SizeKind.WIDTH):
+        return 2.0 * radius
+    if kind is SizeKind.SIDE and shape == "cube":
+        return float(np.ptp(pts, axis=0).max())
+    if kind is SizeKind.SIDE and shape == "triangle":
+        return math.sqrt(3.0) * float(np.linalg.norm(pts[0] - pts.mean(axis=0)))  # see test
+    return float(np.ptp(pts[:, :2], axis=0).max())
+
+
+def test_size_kinds_cover_every_shape():
+    assert set(SIZE_KINDS) == set(FORMATIONS)
+    assert size_kinds("ring") == {SizeKind.RADIUS, SizeKind.DIAMETER, SizeKind.WIDTH}
+    assert size_kinds("square") == {SizeKind.SIDE, SizeKind.WIDTH}
+    assert size_kinds("grid") == size_kinds("line") == {SizeKind.WIDTH}
+
+
+@pytest.mark.parametrize(("shape", "kind"), SHAPE_KINDS)
+@pytest.mark.parametrize("n", range(2, 31))
+def test_spacing_for_size_inverts_size_of(shape, kind, n):
+    for value in (0.7, 5.0, 123.0):
+        s = spacing_for_size(shape, n, size(kind, value))
+        assert s > 0.0
+        assert size_of(shape, n, s, kind) == pytest.approx(value, rel=1e-12)
+        assert spacing_for_size(shape, n, size(kind, size_of(shape, n, 2.5, kind))) == (
+            pytest.approx(2.5, rel=1e-12)
+        )
+
+
+@pytest.mark.parametrize(("shape", "kind"), SHAPE_KINDS)
+@pytest.mark.parametrize("n", [2, 3, 4, 5, 7, 8, 9, 12, 16, 24, 27, 30])
+def test_built_formation_has_the_requested_size(shape, kind, n):
+    if kind is SizeKind.SIDE and shape == "triangle" and n % 3:
+        pytest.skip("the triangle's far vertices are occupied only for n a multiple of 3")
+    s = spacing_for_size(shape, n, size(kind, 7.0))
+    pts = formation_offsets(shape, n, s, 3.0)
+    assert measured(shape, kind, pts) == pytest.approx(7.0, abs=1e-9)
+    # the size does not depend on heading or altitude
+    assert size_of(shape, n, s, kind) == pytest.approx(7.0, rel=1e-12)
+
+
+@pytest.mark.parametrize("n", range(2, 31))
+def test_closed_forms(n):
+    r = size_of("circle", n, 2.0, SizeKind.RADIUS)
+    assert r == pytest.approx(circle_radius(n, 2.0), rel=1e-15)
+    assert size_of("circle", n, 2.0, "width") == size_of("circle", n, 2.0, "diameter") == 2 * r
+    assert size_of("line", n, 2.0, "width") == pytest.approx(2.0 * (n - 1))
+    assert size_of("grid", n, 2.0, "width") == pytest.approx(2.0 * (math.ceil(math.sqrt(n)) - 1))
+    side = 2.0 * (n / 4 if n > 4 else 1.0)
+    assert size_of("square", n, 2.0, "side") == pytest.approx(side)
+    assert size_of("square", n, 2.0, "width") == pytest.approx(side)
+    assert size_of("triangle", n, 2.0, "side") == pytest.approx(2.0 * max(n, 3) / 3)
+
+
+@pytest.mark.parametrize("n", range(4, 31))
+def test_triangle_drones_stand_on_the_triangle_of_that_side(n):
+    s = spacing_for_size("triangle", n, size(SizeKind.SIDE, 9.0))
+    pts = formation_offsets("triangle", n, s)[:, :2]
+    # the triangle has vertex 0 at the front; its centre is at the circumradius behind it
+    centre = pts[0] - [9.0 / math.sqrt(3.0), 0.0]
+    ang = math.pi / 3 + 2 * math.pi * np.arange(3) / 3  # outward normals of the sides
+    normals = np.column_stack([np.cos(ang), np.sin(ang)])
+    d = (pts - centre) @ normals.T  # distance along each normal
+    inradius = 9.0 / (2.0 * math.sqrt(3.0))
+    assert np.all(d <= inradius + 1e-9)
+    assert np.allclose(d.max(axis=1), inradius, atol=1e-9)  # on the boundary
+
+
+def test_cube_side_of_a_full_lattice():
+    assert size_of("cube", 27, 1.5, "side") == pytest.approx(3.0)
+    assert size_of("cube", 64, 1.0, "width") == pytest.approx(3.0)
+
+
+def test_size_errors():
+    with pytest.raises(FormationError, match="one drone"):
+        spacing_for_size("grid", 1, size(SizeKind.WIDTH, 5.0))
+    assert size_of("grid", 1, 2.0, "width") == 0.0
+    with pytest.raises(FormationError, match="a circle has no side"):
+        spacing_for_size("ring", 8, size(SizeKind.SIDE, 5.0))
+    with pytest.raises(FormationError, match="unknown size kind"):
+        size_of("circle", 8, 2.0, "height")
+    for bad in (0.0, -1.0, math.inf, math.nan):
+        with pytest.raises(FormationError):
+            spacing_for_size("circle", 8, size(SizeKind.RADIUS, bad))

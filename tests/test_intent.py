@@ -15,6 +15,7 @@ from pydantic import ValidationError
 from uavgent.formations import FORMATIONS
 from uavgent.intent import (
     BoxRegion,
+    FormationSize,
     GroupSpec,
     Intent,
     IntentError,
@@ -23,6 +24,7 @@ from uavgent.intent import (
     Problem,
     ProblemKind,
     SearchRegion,
+    SizeKind,
     altitude_problem,
     check_intent,
     circle_region,
@@ -496,3 +498,149 @@ class TestCheckIntent:
         assert [p.kind for p in check_intent(bad, ctx(geofence=fence))] == [ProblemKind.LIMIT]
         with pytest.raises(IntentError, match="geofence"):
             require_valid(bad, ctx(geofence=fence))
+
+
+# ------------------------------------------------------------------- formation size
+
+
+def radius(value: float) -> FormationSize:
+    return FormationSize(kind=SizeKind.RADIUS, value_m=value)
+
+
+class TestFormationSize:
+    def test_model(self):
+        s = FormationSize(kind="side", value_m=10)
+        assert s.kind is SizeKind.SIDE and s.value_m == 10.0 and s.words() == "10 m side"
+        for bad in (0.0, -1.0, math.inf, math.nan, 1e6):
+            with pytest.raises(ValidationError):
+                FormationSize(kind="radius", value_m=bad)
+        with pytest.raises(ValidationError):
+            FormationSize(kind="height", value_m=2.0)
+        with pytest.raises(ValidationError):
+            FormationSize(kind="radius", value_m=2.0, unit="ft")
+        with pytest.raises(ValidationError):
+            s.value_m = 3.0  # frozen
+
+    def test_intent_field_default_and_json_round_trip(self):
+        assert track().formation_size is None
+        i = track(groups=[{"all_targets": True, "formation": "ring"}], formation_size=radius(2))
+        j = Intent.from_json(i.to_json())
+        assert j == i and j.formation_size == radius(2.0)
+        assert json.loads(i.to_json())["formation_size"] == {"kind": "radius", "value_m": 2.0}
+        assert (
+            Intent.model_validate({**i.model_dump(), "formation_size": None}).formation_size is None
+        )
+        assert i.replace(spacing=3.0).formation_size == radius(2.0)
+        with pytest.raises(ValidationError):
+            track(formation_size={"kind": "radius", "value_m": 2.0, "extra": 1})
+
+    def test_json_schema_documents_the_field(self):
+        schema = Intent.model_json_schema()
+        prop = schema["properties"]["formation_size"]
+        assert "radius" in prop["description"] and "derived" in prop["description"]
+        assert "formation_size" not in schema.get("required", [])
+        defs = schema["$defs"]
+        assert defs["SizeKind"]["enum"] == ["radius", "diameter", "side", "width"]
+        assert defs["FormationSize"]["additionalProperties"] is False
+
+    def test_read_back(self):
+        circle = [GroupSpec(targets=["car1"], formation="circle")]
+        i = Intent(mode="track", groups=circle, formation_size=radius(5), raw_text="x")
+        assert i.describe() == "Track car1 in a circle of 5 m radius."
+        i = i.replace(altitude=12.0, formation_size=FormationSize(kind="diameter", value_m=10))
+        assert i.describe() == "Track car1 in a circle of 10 m diameter, at 12 m altitude."
+        two = Intent(
+            mode="track",
+            groups=[
+                GroupSpec(targets=["car1"], formation="circle"),
+                GroupSpec(targets=["car2", "car3"], formation="square"),
+            ],
+            even_split=True,
+            formation_size=FormationSize(kind="width", value_m=8),
+        )
+        assert two.describe() == (
+            "Track car1 in a circle and car2 and car3 together in a square, each 8 m wide, "
+            "groups balanced."
+        )
+        sq = Intent(
+            mode="stationary", formation="square", formation_size={"kind": "side", "value_m": 6}
+        )
+        assert sq.describe() == "Hold station in a square with 6 m sides."
+        search = Intent(
+            mode="search",
+            search_region=SearchRegion.box(0, 0, 10, 10),
+            search_target="person",
+            formation_size=radius(4),
+        )
+        assert search.describe() == (
+            "Search the box x 0 to 10 m, y 0 to 10 m for the person; when found, form a "
+            "circle of 4 m radius around it."
+        )
+
+    def test_limit_problem_names_the_size(self):
+        ring = track(
+            groups=[{"all_targets": True, "formation": "ring"}], formation_size=radius(1.8)
+        )
+        (p,) = check_intent(ring, ctx())
+        assert p.kind is ProblemKind.LIMIT and p.words == ("1.8 m radius",)
+        assert p.message == (
+            "a circle of 1.8 m radius for 24 drones gives 0.47 m spacing; at least 0.5 m is needed"
+        )
+        with pytest.raises(IntentError) as ei:
+            require_valid(ring, ctx())
+        assert ei.value.words == ["1.8 m radius"]
+        assert check_intent(ring.replace(formation_size=radius(2.0)), ctx()) == []  # 0.52 m
+        big = ring.replace(formation_size=radius(500.0))
+        (p,) = check_intent(big, ctx())
+        assert p.message.endswith("gives 131 m spacing; at most 50 m is allowed")
+
+    def test_limit_uses_the_balanced_group_sizes(self):
+        groups = [{"targets": ["car1"], "formation": "line"}, {"targets": ["car2"]}]
+        i = track(groups=groups, formation_size=FormationSize(kind="width", value_m=5.0))
+        # 24 drones -> 12 + 12: a 5 m line of 12 is 0.4545 m apart, a 5 m grid of 12 is 1.67 m
+        (p,) = check_intent(i, ctx())
+        assert "a line 5 m wide for 12 drones gives 0.455 m" in p.message
+        assert check_intent(i, ctx(n_drones=10)) == []  # 5 + 5: 1.25 m
+        fixed = track(
+            groups=[{"targets": ["car1"], "formation": "line", "drones": 3}, {"targets": ["car2"]}],
+            formation_size=FormationSize(kind="width", value_m=5.0),
+        )
+        assert check_intent(fixed, ctx()) == []  # 3 drones in the line: 2.5 m
+        one = track(groups=[{"targets": ["car1"], "drones": 1}, {"targets": ["car2"]}])
+        one = one.replace(formation_size=FormationSize(kind="width", value_m=0.1))
+        assert check_intent(one, ctx(n_drones=2)) == []  # 1-drone groups have no spacing
+        assert len(check_intent(one, ctx(n_drones=3))) == 1  # 1 + 2: 0.1 m apart
+
+    def test_size_replaces_the_spacing_check(self):
+        c = ctx(spacing_range=(3.0, 50.0))
+        ring = track(
+            groups=[{"all_targets": True, "formation": "circle"}], formation_size=radius(20)
+        )
+        assert ring.spacing == 2.0  # below the range, but not used
+        assert check_intent(ring, c) == []  # 24 drones on 20 m radius: 5.2 m
+        assert [p.words for p in check_intent(ring.replace(formation_size=None), c)] == [("2 m",)]
+
+    def test_kind_that_does_not_fit_the_shape_is_a_grounding_problem(self):
+        i = track(
+            groups=[{"targets": ["car1"], "formation": "circle"}, {"targets": ["car2"]}],
+            formation_size=FormationSize(kind="side", value_m=4.0),
+        )
+        problems = check_intent(i, ctx())
+        assert [(p.kind, p.words) for p in problems] == [
+            (ProblemKind.GROUNDING, ("4 m side",)),
+            (ProblemKind.GROUNDING, ("4 m side",)),
+        ]
+        assert (
+            problems[0].message
+            == "a circle has no side ('4 m side'); give its diameter, radius or width"
+        )
+        assert problems[1].message == "a grid has no side ('4 m side'); give its width"
+        search = Intent(
+            mode="search",
+            search_region=SearchRegion.box(0, 0, 10, 10),
+            on_detect="line",
+            formation_size=radius(4),
+        )
+        assert [p.kind for p in check_intent(search, ctx())] == [ProblemKind.GROUNDING]
+        hold = Intent(mode="stationary", hold_position=True, formation_size=radius(4))
+        assert check_intent(hold, ctx()) == []  # holds where it is: no formation is built

@@ -288,3 +288,113 @@ def test_supervisor_keeps_the_previous_plan_when_an_intent_cannot_be_flown():
         sup.apply_intent(s0, too_high, reason="command")
     assert sup.intent is hover and sup.plan is plan and sup.planner is None
     assert sup.ref_version > version  # the inner loop is told the references were reset
+
+
+# ------------------------------------------------------------------- formation size
+
+
+def _sized(formation, kind, value, groups=None, **kw):
+    from uavgent.intent import FormationSize
+
+    return Intent(
+        mode="track",
+        groups=groups or [GroupSpec(all_targets=True, formation=formation)],
+        formation_size=FormationSize(kind=kind, value_m=value),
+        raw_text="x",
+        **kw,
+    )
+
+
+@pytest.mark.parametrize("n", [5, 8, 24])
+def test_plan_with_a_radius_builds_that_circle(n):
+    from uavgent.formations import spacing_for_size
+
+    p = np.random.default_rng(4).uniform(-20, 20, (n, 3))
+    q = cars((0, 0), (3, 0), (6, 0))
+    intent = _sized("circle", "radius", 5.0)
+    plan = build_plan(intent, ((0, 1, 2),), p, q, NAMES, CFG)
+    (g,) = plan.groups
+    r = np.linalg.norm(g.template[:, :2] - g.template[:, :2].mean(axis=0), axis=1)
+    assert np.allclose(r, 5.0, atol=1e-9)  # every drone on the 5 m circle
+    assert g.spacing == plan.spacing == spacing_for_size("circle", n, intent.formation_size)
+    assert plan.spacing != intent.spacing
+    pr = plan.references.positions(q)
+    d = np.linalg.norm(pr[:, :2] - q.mean(axis=0)[:2], axis=1)
+    assert np.allclose(d, 5.0, atol=1e-9)
+
+
+def test_plan_with_a_side_keeps_a_spacing_per_group():
+    p = np.random.default_rng(5).uniform(-30, 30, (20, 3))
+    q = cars((40, 0), (0, 40), (0, -40))
+    groups = [
+        GroupSpec(targets=["car1"], formation="square", drones=12),
+        GroupSpec(targets=["car2"], formation="square"),
+        GroupSpec(targets=["car3"], formation="triangle"),
+    ]
+    plan = build_plan(_sized("grid", "side", 6.0, groups), ((0,), (1,), (2,)), p, q, NAMES, CFG)
+    sizes = {g.targets: g.drones.size for g in plan.groups}
+    assert sizes == {(0,): 12, (1,): 4, (2,): 4}
+    for g in plan.groups:
+        extent = np.ptp(g.template[:, :2], axis=0).max()
+        if g.formation == "square":
+            assert extent == pytest.approx(6.0, abs=1e-9)  # the square's side
+    by = {g.targets: g.spacing for g in plan.groups}
+    assert by[(0,)] == pytest.approx(2.0) and by[(1,)] == pytest.approx(6.0)
+    assert by[(2,)] == pytest.approx(6.0 * 3 / 4)  # triangle of 4: perimeter 3 L = 4 s
+    assert plan.spacing == min(by.values()) and plan.group_spacing(1) == by[(1,)]
+    held = hold_plan(plan, q)
+    assert [g.spacing for g in held.groups] == [g.spacing for g in plan.groups]
+    assert held.spacing == plan.spacing
+
+
+def test_world_and_rally_plans_use_the_size():
+    from uavgent.intent import FormationSize
+
+    p = np.random.default_rng(6).uniform(-10, 10, (9, 3))
+    search = Intent(
+        mode="search",
+        search_region=SearchRegion.box(0, 0, 50, 50),
+        formation_size=FormationSize(kind="diameter", value_m=12.0),
+        raw_text="x",
+    )
+    rally = rally_plan(search, np.array([5.0, 5.0, 0.0]), p, CFG)
+    pr = rally.references.positions(np.zeros((0, 3)))
+    assert np.allclose(np.linalg.norm(pr[:, :2] - [5.0, 5.0], axis=1), 6.0, atol=1e-9)
+    hover = Intent(
+        mode="stationary",
+        formation="line",
+        formation_size=FormationSize(kind="width", value_m=16.0),
+        raw_text="x",
+    )
+    sup, _log, start = supervisor(n=9)
+    sup.apply_intent(WorldState(0.0, start, cars((0, 0), (5, 0), (9, 0))), hover, reason="c")
+    assert np.ptp(sup.plan.groups[0].template[:, 1]) == pytest.approx(16.0, abs=1e-9)
+    assert sup.plan.spacing == pytest.approx(2.0)  # 9 drones over 16 m
+
+
+def test_verifier_tolerance_is_per_group_spacing():
+    from uavgent.inner.references import AnchoredReferences
+    from uavgent.metrics import formation_error
+
+    # a 2-drone and a 16-drone circle of 6 m radius: 12 m and 2.34 m apart
+    p = np.random.default_rng(7).uniform(-30, 30, (18, 3))
+    q = cars((40, 0), (0, 40), (0, -40))
+    groups = [
+        GroupSpec(targets=["car1"], formation="circle", drones=2),
+        GroupSpec(targets=["car2"], formation="circle"),
+    ]
+    intent = _sized("grid", "radius", 6.0, groups)
+    plan = build_plan(intent, ((0,), (1,)), p, q, NAMES, CFG)
+    assert [g.drones.size for g in plan.groups] == [2, 16]
+    assert plan.group_spacing(0) == pytest.approx(12.0) and plan.spacing < 2.4
+    # bend the pair's references by the pair's tolerance (RMSE half of it)
+    refs = plan.references
+    bent = refs.offsets.copy()
+    bent[plan.groups[0].drones[0], 0] += CFG.formation_tolerance * 12.0
+    refs2 = AnchoredReferences.tracking(bent, refs.anchor_index, refs.anchor_sets)
+    pr = refs2.positions(q)
+    g0 = plan.groups[0]
+    e_ref = formation_error(pr[g0.drones], g0.template, shape_only=True).rms
+    assert CFG.formation_tolerance * plan.spacing < e_ref < CFG.formation_tolerance * 12.0
+    d = RuleVerifier(CFG).verify(intent, plan, Observation(0.0, pr, q, NAMES, refs2), ((0,), (1,)))
+    assert d.kind is DecisionKind.CONSISTENT, d.reason  # within the pair's own tolerance

@@ -19,9 +19,12 @@ The module also parses and checks the CSV table the LLM is asked to produce
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 from collections.abc import Callable
+from enum import StrEnum
+from typing import Protocol
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -31,14 +34,20 @@ from uavgent._arrays import as_points
 __all__ = [
     "FORMATIONS",
     "FORMATION_ALIASES",
+    "SIZE_KINDS",
     "VOLUMETRIC_FORMATIONS",
     "V_HALF_ANGLE",
     "FormationError",
+    "SizeKind",
+    "SizeLike",
     "canonical_formation",
     "circle_radius",
     "formation_offsets",
     "nearest_neighbour_distances",
     "parse_formation_csv",
+    "size_kinds",
+    "size_of",
+    "spacing_for_size",
     "validate_offsets",
 ]
 
@@ -441,6 +450,172 @@ def formation_offsets(
     # Remove floating-point residue so n = 1 (and symmetric shapes) sit exactly on 0.
     pts[:, :2] -= pts[:, :2].mean(axis=0)
     return pts
+
+
+# ------------------------------------------------------------------- formation size
+
+
+class SizeKind(StrEnum):
+    """Which size of a formation was given: radius, diameter, side or width."""
+
+    RADIUS = "radius"
+    DIAMETER = "diameter"
+    SIDE = "side"
+    WIDTH = "width"
+
+
+_ROUND = frozenset({SizeKind.RADIUS, SizeKind.DIAMETER, SizeKind.WIDTH})
+
+#: Canonical shape -> the size kinds it can be given in.
+SIZE_KINDS: dict[str, frozenset[SizeKind]] = {
+    "grid": frozenset({SizeKind.WIDTH}),
+    "circle": _ROUND,
+    "square": frozenset({SizeKind.SIDE, SizeKind.WIDTH}),
+    "line": frozenset({SizeKind.WIDTH}),
+    "v": _ROUND,
+    "cross": _ROUND,
+    "spiral": _ROUND,
+    "triangle": _ROUND | {SizeKind.SIDE},
+    "cube": _ROUND | {SizeKind.SIDE},
+    "sphere": _ROUND,
+}
+
+
+class SizeLike(Protocol):
+    """A formation size: ``kind`` and ``value_m`` (metres), e.g. ``intent.FormationSize``."""
+
+    @property
+    def kind(self) -> SizeKind: ...
+
+    @property
+    def value_m(self) -> float: ...
+
+
+def size_kinds(name: str) -> frozenset[SizeKind]:
+    """The size kinds that the named shape (or alias) can be given in (:data:`SIZE_KINDS`)."""
+    return SIZE_KINDS[canonical_formation(name)]
+
+
+def _check_kind(shape: str, kind: object) -> SizeKind:
+    try:
+        k = SizeKind(kind)
+    except ValueError:
+        raise FormationError(
+            f"unknown size kind {kind!r}; valid: {', '.join(k.value for k in SizeKind)}"
+        ) from None
+    if k not in SIZE_KINDS[shape]:
+        valid = ", ".join(sorted(v.value for v in SIZE_KINDS[shape]))
+        raise FormationError(f"a {shape} has no {k.value} (give its {valid})")
+    return k
+
+
+@functools.lru_cache(maxsize=4096)
+def _unit_size(shape: str, n: int, kind: SizeKind) -> float:
+    """Size (m) of ``kind`` of the shape built at spacing 1 m (every generator is linear)."""
+    if kind is SizeKind.SIDE and shape == "triangle":
+        return max(n, 3) / 3.0  # the triangle's side L: perimeter 3 L = n s (s for n <= 3)
+    if shape == "circle" and kind is not SizeKind.RADIUS:
+        return 2.0 * circle_radius(n, 1.0)
+    if shape == "circle":
+        return circle_radius(n, 1.0)
+    pts = formation_offsets(shape, n, 1.0)
+    pts[:, 2] -= pts[:, 2].mean()
+    if kind is SizeKind.RADIUS:
+        return float(np.linalg.norm(pts, axis=1).max())
+    if kind is SizeKind.DIAMETER:
+        return 2.0 * float(np.linalg.norm(pts, axis=1).max())
+    if kind is SizeKind.SIDE:  # square (= its width) and cube (longest bounding-box edge)
+        return float(np.ptp(pts, axis=0).max())
+    return float(np.ptp(pts[:, :2], axis=0).max())
+
+
+def size_of(name: str, n: int, spacing: float, kind: SizeKind | str) -> float:
+    """The size of ``kind`` (metres) of the formation :func:`formation_offsets` builds.
+
+    Sizes are measured in the formation's own frame (heading 0; they do not depend on
+    ``heading`` or ``altitude``), on the ``n`` drone positions, for spacing ``s``:
+
+    * ``RADIUS``: ``max |p_i - c|``, the largest distance of a drone from the centroid
+      ``c`` of the drones (3-D for ``cube`` and ``sphere``). For ``circle`` this is the
+      circle's radius ``s / (2 sin(pi / n))`` (:func:`circle_radius`).
+    * ``DIAMETER``: ``2 * RADIUS``.
+    * ``WIDTH``: ``max(ptp(x), ptp(y))``, the larger side of the horizontal bounding box:
+      ``line`` its length ``(n - 1) s``; ``grid`` its extent across,
+      ``(ceil(sqrt(n)) - 1) s``; ``square`` its side. For ``circle``, WIDTH is the diameter.
+    * ``SIDE``: ``square``: the side ``L`` of the square the drones stand on, ``L = s`` for
+      ``n <= 4`` and ``n s / 4`` otherwise (equal to its bounding box); ``triangle``: the
+      side of the equilateral triangle the drones stand on, ``max(n, 3) s / 3`` (vertex 0
+      is always occupied, the others when ``n`` is a multiple of 3); ``cube``: the longest
+      edge of the block's bounding box (``(k - 1) s`` for ``n = k**3``).
+
+    Every generator is linear in the spacing, so ``size_of(.., s, ..) = s * size_of(.., 1,
+    ..)``; :func:`spacing_for_size` is the exact inverse.
+
+    Parameters
+    ----------
+    name : str
+        Shape name or alias.
+    n : int
+        Number of drones, ``>= 1`` (a single drone has size 0).
+    spacing : float
+        Neighbour spacing (metres, finite, > 0).
+    kind : SizeKind or str
+        One of :data:`SIZE_KINDS` ``[shape]``.
+
+    Returns
+    -------
+    float
+        The size in metres (``0.0`` when ``n == 1``).
+
+    Raises
+    ------
+    FormationError
+        Unknown shape, a kind the shape has not (e.g. ``side`` of a ``circle``), or invalid
+        ``n`` / ``spacing``.
+    """
+    shape = canonical_formation(name)
+    k = _check_kind(shape, kind)
+    n = _check_n(n)
+    s = _check_positive(spacing, "spacing")
+    if n == 1:
+        return 0.0
+    return s * _unit_size(shape, n, k)
+
+
+def spacing_for_size(name: str, n: int, size: SizeLike) -> float:
+    """The spacing (metres) at which :func:`formation_offsets` builds a formation of ``size``.
+
+    The inverse of :func:`size_of` (see there for what each size means per shape):
+    ``size_of(name, n, spacing_for_size(name, n, size), size.kind) == size.value_m`` to
+    rounding.
+
+    Parameters
+    ----------
+    name : str
+        Shape name or alias.
+    n : int
+        Number of drones, ``>= 2`` (one drone has no size to scale).
+    size : SizeLike
+        ``kind`` (:class:`SizeKind`) and ``value_m`` (metres, finite, > 0), e.g. an
+        :class:`uavgent.intent.FormationSize`.
+
+    Returns
+    -------
+    float
+        Neighbour spacing in metres (not checked against any limit).
+
+    Raises
+    ------
+    FormationError
+        Unknown shape, a kind the shape has not, ``n < 2``, or an invalid size value.
+    """
+    shape = canonical_formation(name)
+    k = _check_kind(shape, size.kind)
+    n = _check_n(n)
+    value = _check_positive(size.value_m, f"formation {k.value}")
+    if n < 2:
+        raise FormationError(f"a {shape} of one drone has no {k.value} to derive a spacing from")
+    return value / _unit_size(shape, n, k)
 
 
 # ---------------------------------------------------------------------- CSV tables

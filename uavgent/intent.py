@@ -16,6 +16,8 @@ Contents
   bounded area of a ``search`` intent; :data:`AnyRegion` is the discriminated union used
   in fields (``{"kind": "box", ...}`` / ``{"kind": "polygon", ...}``); :func:`parse_region`.
 * :class:`GroupSpec` -- one drone group: which targets it follows and in what formation.
+* :class:`FormationSize` -- a formation's size as the operator gave it (radius, diameter,
+  side or width, :class:`~uavgent.formations.SizeKind`); the spacing is derived from it.
 * :class:`Intent` -- the whole grounded command.
 * :class:`IntentError` -- a command that cannot be grounded, naming the words at fault.
 * :class:`InterpretContext` -- what the interpreter may ground words to (targets, named
@@ -51,13 +53,21 @@ from pydantic import (
     model_validator,
 )
 
-from uavgent.formations import FORMATIONS, FormationError, canonical_formation
+from uavgent.formations import (
+    FORMATIONS,
+    SIZE_KINDS,
+    FormationError,
+    SizeKind,
+    canonical_formation,
+    spacing_for_size,
+)
 
 __all__ = [
     "MODES",
     "AnyRegion",
     "BoxRegion",
     "FormationName",
+    "FormationSize",
     "GroupSpec",
     "Intent",
     "IntentError",
@@ -67,6 +77,7 @@ __all__ = [
     "Problem",
     "ProblemKind",
     "SearchRegion",
+    "SizeKind",
     "altitude_problem",
     "check_intent",
     "circle_region",
@@ -471,6 +482,25 @@ class GroupSpec(BaseModel):
         return tuple(all_names) if self.all_targets else tuple(self.targets)
 
 
+class FormationSize(BaseModel):
+    """A formation size as the operator gave it, e.g. a ring of 2 m radius (metres)."""
+
+    # What each kind means for each shape: uavgent.formations.size_of; the spacing of a
+    # group of n drones is derived at plan time (uavgent.formations.spacing_for_size).
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    kind: SizeKind = Field(
+        description="Which size was given: 'radius', 'diameter', 'side' or 'width'."
+    )
+    value_m: float = Field(
+        gt=0.0, le=10_000.0, allow_inf_nan=False, description="The size in metres (> 0)."
+    )
+
+    def words(self) -> str:
+        """The size as the operator's words, e.g. ``"2 m radius"``."""
+        return f"{_num(self.value_m)} m {self.kind.value}"
+
+
 class Intent(BaseModel):
     """A grounded operator command (the paper's intent summary, extended).
 
@@ -482,6 +512,11 @@ class Intent(BaseModel):
     ``mode``), groups without a formation get ``formation``, and ``on_detect`` defaults to
     ``"circle"`` in search mode. Formation aliases ("ring", "wedge", ...) are accepted and
     stored canonically.
+
+    ``formation_size`` (optional) replaces ``spacing``: every group's spacing is then
+    derived from the size and the group's drone count when the middle layer plans it
+    (:func:`uavgent.formations.spacing_for_size`); :func:`check_intent` checks the derived
+    spacings and that the size kind fits each shape.
     """
 
     model_config = ConfigDict(extra="forbid", frozen=True)
@@ -511,7 +546,14 @@ class Intent(BaseModel):
         gt=0.0,
         le=1000.0,
         allow_inf_nan=False,
-        description="Distance between neighbouring drones (m).",
+        description="Distance between neighbouring drones (m); not used when "
+        "formation_size is given.",
+    )
+    formation_size: FormationSize | None = Field(
+        None,
+        description="Size of each group's formation as the operator gave it (radius, "
+        "diameter, side or width in m); null = use spacing. When given, the spacing of "
+        "each group is derived from it and the group's drone count.",
     )
     altitude: float | None = Field(
         None,
@@ -621,6 +663,9 @@ class Intent(BaseModel):
         'Track car1 in a circle and car2 and car3 together in a square, 2 m apart, groups balanced.'
         >>> Intent(mode="stationary", hold_position=True, raw_text="x").describe()
         'Stop tracking and hold every group where it is.'
+        >>> Intent(mode="track", groups=[GroupSpec(targets=["car1"], formation="circle")],
+        ...     formation_size=FormationSize(kind="radius", value_m=5), raw_text="x").describe()
+        'Track car1 in a circle of 5 m radius.'
         """
         return _describe(self)
 
@@ -638,6 +683,10 @@ def _and(parts: list[str]) -> str:
     return parts[0] if len(parts) == 1 else ", ".join(parts[:-1]) + " and " + parts[-1]
 
 
+def _or(parts: list[str]) -> str:
+    return parts[0] if len(parts) == 1 else ", ".join(parts[:-1]) + " or " + parts[-1]
+
+
 def _region_words(region: SearchRegion) -> str:
     x0, y0, x1, y1 = (_num(v) for v in region.bounds())
     if isinstance(region, BoxRegion):
@@ -646,26 +695,51 @@ def _region_words(region: SearchRegion) -> str:
     return f"the {n}-sided polygon within x {x0} to {x1} m, y {y0} to {y1} m"
 
 
+def _size_words(size: FormationSize, each: bool = False) -> str:
+    """``"of 5 m radius"``, ``"with 5 m sides"``, ``"5 m wide"`` (``each``: for every group)."""
+    v = _num(size.value_m)
+    words = {
+        SizeKind.RADIUS: f"of {v} m radius",
+        SizeKind.DIAMETER: f"of {v} m diameter",
+        SizeKind.SIDE: f"with {v} m sides",
+        SizeKind.WIDTH: f"{v} m wide",
+    }[size.kind]
+    return f"each {words}" if each else words
+
+
+def _sentence(head: str, tail: list[str]) -> str:
+    return f"{head}, {', '.join(tail)}." if tail else f"{head}."
+
+
 def _describe(intent: Intent) -> str:
-    tail = [f"{_num(intent.spacing)} m apart"]
+    size = intent.formation_size
+    tail = [] if size is not None else [f"{_num(intent.spacing)} m apart"]
     if intent.altitude is not None:
         tail.append(f"at {_num(intent.altitude)} m altitude")
     if intent.mode == "track":
         groups = []
+        one = len(intent.groups) == 1
         for g in intent.groups:
             who = "all targets" if g.all_targets else _and(list(g.targets))
             if len(g.targets) > 1:
                 who += " together"
-            size = f" with {g.drones} drones" if g.drones else ""
-            groups.append(f"{who} in {_shape(g.formation or intent.formation)}{size}")
+            shape = _shape(g.formation or intent.formation)
+            if size is not None and one:
+                shape += f" {_size_words(size)}"
+            count = f" with {g.drones} drones" if g.drones else ""
+            groups.append(f"{who} in {shape}{count}")
+        if size is not None and not one:
+            tail.insert(0, _size_words(size, each=True))
         if intent.even_split:
             tail.append("groups balanced")
-        return f"Track {_and(groups)}, {', '.join(tail)}."
+        return _sentence(f"Track {_and(groups)}", tail)
     if intent.mode == "stationary":
         if intent.hold_position:
             return "Stop tracking and hold every group where it is."
-        shape = (intent.groups[0].formation if intent.groups else None) or intent.formation
-        return f"Hold station in {_shape(shape)}, {', '.join(tail)}."
+        shape = _shape(_stationary_shape(intent))
+        if size is not None:
+            shape += f" {_size_words(size)}"
+        return _sentence(f"Hold station in {shape}", tail)
     region = intent.search_region
     where = _region_words(region) if region is not None else "the area"
     what = intent.search_target or "the target"
@@ -673,10 +747,19 @@ def _describe(intent: Intent) -> str:
         what = f"the {what}"
     alt = f" at {_num(intent.altitude)} m altitude" if intent.altitude is not None else ""
     on = _shape(intent.on_detect or "circle")
+    if size is not None:
+        return (
+            f"Search {where} for {what}{alt}; when found, form {on} {_size_words(size)} around it."
+        )
     return (
         f"Search {where} for {what}{alt}; when found, form {on} around it, "
         f"{_num(intent.spacing)} m apart."
     )
+
+
+def _stationary_shape(intent: Intent) -> str:
+    """The formation a (non-hold) stationary intent takes."""
+    return (intent.groups[0].formation if intent.groups else None) or intent.formation
 
 
 # --------------------------------------------------------------------------- context
@@ -880,6 +963,80 @@ def geofence_problem(
     )
 
 
+def _balanced(n: int, k: int) -> list[int]:
+    """``n`` drones shared over ``k`` groups, sizes differing by at most one (extra first)."""
+    return [n // k + (i < n % k) for i in range(k)] if k > 0 else []
+
+
+def _nominal_groups(intent: Intent, n_drones: int) -> list[tuple[str, int]]:
+    """``(shape, drones)`` of each group the intent asks for, as the planner would share them.
+
+    Track: one group per group spec (an ``all_targets`` group is the only one), drone counts
+    as requested, the rest balanced (all balanced when the request does not fit); stationary
+    (not holding) and search (the ``on_detect`` rally): one group of every drone. The
+    supervisor may later split or merge groups as the targets move; the plan derives the
+    spacing again for the groups it builds.
+    """
+    if intent.mode == "search":
+        return [(intent.on_detect or "circle", n_drones)]
+    if intent.mode == "stationary":
+        return [] if intent.hold_position else [(_stationary_shape(intent), n_drones)]
+    specs = intent.groups
+    shapes = [g.formation or intent.formation for g in specs]
+    req = [g.drones for g in specs]
+    fixed = sum(r for r in req if r is not None)
+    free = [i for i, r in enumerate(req) if r is None]
+    if any(r is not None for r in req) and fixed <= n_drones and (free or fixed == n_drones):
+        rest = iter(_balanced(n_drones - fixed, len(free)))
+        sizes = [r if r is not None else next(rest) for r in req]
+    else:
+        sizes = _balanced(n_drones, len(specs))
+    return list(zip(shapes, sizes, strict=True))
+
+
+def _size_problems(intent: Intent, context: InterpretContext) -> list[Problem]:
+    """Problems of ``intent.formation_size``: a kind a shape has not (grounding), or a
+    derived spacing outside ``context.spacing_range`` (limit), once per (shape, drones)."""
+    size = intent.formation_size
+    if size is None:
+        return []
+    words = size.words()
+    lo, hi = context.spacing_range
+    out: list[Problem] = []
+    seen: set[tuple[str, int]] = set()
+    for shape, n in _nominal_groups(intent, context.n_drones):
+        if (shape, n) in seen:
+            continue
+        seen.add((shape, n))
+        if size.kind not in SIZE_KINDS[shape]:
+            valid = _or(sorted(k.value for k in SIZE_KINDS[shape]))
+            out.append(
+                Problem(
+                    ProblemKind.GROUNDING,
+                    f"a {shape} has no {size.kind.value} ({words!r}); give its {valid}",
+                    (words,),
+                )
+            )
+            continue
+        if n < 2:
+            continue  # one drone (or none): no spacing to derive
+        spacing = spacing_for_size(shape, n, size)
+        if lo <= spacing <= hi:
+            continue
+        need = f"at least {_fmt(lo)} m is needed" if spacing < lo else f"at most {_fmt(hi)} m"
+        if spacing > hi:
+            need += " is allowed"
+        out.append(
+            Problem(
+                ProblemKind.LIMIT,
+                f"a {shape} {_size_words(size)} for {n} drones gives {spacing:.3g} m "
+                f"spacing; {need}",
+                (words,),
+            )
+        )
+    return out
+
+
 def check_intent(intent: Intent, context: InterpretContext) -> list[Problem]:
     """Every problem of an intent (from any backend) in ``context``, in a fixed order.
 
@@ -888,6 +1045,11 @@ def check_intent(intent: Intent, context: InterpretContext) -> list[Problem]:
     target names (one problem per group), track mode without targets, more groups than
     drones, group drone counts exceeding the swarm, spacing, altitude, search region
     outside the geofence. An empty list means the intent fits.
+
+    With a ``formation_size`` the spacing check is on the spacings derived from it for
+    each group (the drones shared as the planner shares them; ``spacing`` itself is not
+    used), and a size kind that a group's shape has not (``side`` of a circle) is a
+    grounding problem.
     """
     out: list[Problem | None] = []
     names = set(context.target_names)
@@ -915,7 +1077,10 @@ def check_intent(intent: Intent, context: InterpretContext) -> list[Problem]:
                 tuple(f"{g.drones} drones" for g in intent.groups if g.drones),
             )
         )
-    out.append(spacing_problem(intent.spacing, context))
+    if intent.formation_size is None:
+        out.append(spacing_problem(intent.spacing, context))
+    else:
+        out.extend(_size_problems(intent, context))
     if intent.altitude is not None:
         out.append(altitude_problem(intent.altitude, context))
     if intent.search_region is not None:

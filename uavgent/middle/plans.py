@@ -7,6 +7,10 @@ they induce, one planner per mode (paper §3.2).
   (freeze every group where it is);
 * search: :func:`rally_plan` (the ``on_detect`` formation at a detection); waypoints come
   from :class:`~uavgent.middle.search.SearchPlanner`.
+
+Each group's template is built at the intent's ``spacing``, or, when the intent has a
+``formation_size``, at the spacing that gives that size for the group's drone count
+(:func:`group_spacing`).
 """
 
 from __future__ import annotations
@@ -19,7 +23,7 @@ import numpy as np
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial.distance import pdist, squareform
 
-from uavgent.formations import formation_offsets
+from uavgent.formations import formation_offsets, spacing_for_size
 from uavgent.inner.references import WORLD, AnchoredReferences
 from uavgent.intent import Intent
 from uavgent.middle.assignment import assign_groups, assign_slots, balanced_group_sizes
@@ -36,6 +40,7 @@ __all__ = [
     "Plan",
     "build_plan",
     "cluster_targets",
+    "group_spacing",
     "hold_plan",
     "rally_plan",
     "requested_size",
@@ -59,6 +64,9 @@ class Group:
         Formation offsets of the group, in the order of ``drones``.
     centre : (3,) float, metres
         World anchor of a world-anchored group (unused when tracking).
+    spacing : float, metres, or None
+        Neighbour spacing the template was built at (derived from the intent's
+        ``formation_size`` when it has one); None: the plan's spacing.
     """
 
     targets: tuple[int, ...]
@@ -66,15 +74,26 @@ class Group:
     drones: np.ndarray
     template: np.ndarray
     centre: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    spacing: float | None = None
 
 
 @dataclass(frozen=True)
 class Plan:
-    """Groups and the references they induce."""
+    """Groups and the references they induce.
+
+    ``spacing`` (metres) is the smallest spacing of its groups (the intent's spacing, or
+    the ones derived from its ``formation_size``); each group keeps its own in
+    :attr:`Group.spacing`.
+    """
 
     groups: tuple[Group, ...]
     references: AnchoredReferences
     spacing: float
+
+    def group_spacing(self, g: int) -> float:
+        """Spacing (metres) of group ``g``'s template (the plan's when the group has none)."""
+        s = self.groups[g].spacing
+        return self.spacing if s is None else s
 
     def group_of_drone(self) -> np.ndarray:
         """(Na,) group index of each drone in the plan."""
@@ -172,6 +191,31 @@ def requested_size(intent: Intent, targets: tuple[int, ...], names: tuple[str, .
     return None
 
 
+def group_spacing(intent: Intent, shape: str, n: int) -> float:
+    """Spacing (metres) of a group of ``n`` drones in ``shape`` under ``intent``.
+
+    ``intent.spacing``, or with a ``formation_size`` the spacing that gives that size
+    (:func:`uavgent.formations.spacing_for_size`); a group of fewer than two drones has no
+    size and keeps ``intent.spacing``.
+
+    Raises
+    ------
+    FormationError
+        The size kind does not fit ``shape`` (:func:`uavgent.intent.check_intent` reports it
+        before any plan is built).
+    """
+    size = intent.formation_size
+    if size is None or n < 2:
+        return float(intent.spacing)
+    return float(spacing_for_size(shape, n, size))
+
+
+def _plan_spacing(intent: Intent, groups: list[Group]) -> float:
+    """The smallest spacing of the groups with two or more drones (else the intent's)."""
+    sized = [g.spacing for g in groups if g.spacing is not None and g.drones.size >= 2]
+    return float(min(sized)) if sized else float(intent.spacing)
+
+
 def tracked_targets(intent: Intent, names: tuple[str, ...]) -> tuple[int, ...]:
     """Indices of the targets an intent tracks."""
     out: list[int] = []
@@ -229,17 +273,16 @@ def build_plan(
     for g, c in enumerate(clusters):
         members = np.flatnonzero(labels == g)
         shape = _formation_for(intent, c, target_names)
-        template = (
-            offsets(shape, members.size, intent.spacing, alt) if members.size else np.zeros((0, 3))
-        )
+        spacing = group_spacing(intent, shape, members.size)
+        template = offsets(shape, members.size, spacing, alt) if members.size else np.zeros((0, 3))
         perm = assign_slots(drone_positions[members], anchors[g] + template)
         drone_offsets[members] = template[perm]
         anchor_index[members] = g
-        groups.append(Group(tuple(c), shape, members, template[perm]))
+        groups.append(Group(tuple(c), shape, members, template[perm], spacing=spacing))
     refs = AnchoredReferences.tracking(
         drone_offsets, anchor_index, tuple(tuple(c) for c in clusters)
     )
-    return Plan(tuple(groups), refs, float(intent.spacing))
+    return Plan(tuple(groups), refs, _plan_spacing(intent, groups))
 
 
 def world_plan(
@@ -254,13 +297,14 @@ def world_plan(
     na = drone_positions.shape[0]
     alt = _altitude(intent, config)
     c = np.array([centre[0], centre[1], 0.0])
-    template = offsets(formation, na, intent.spacing, alt)
+    spacing = group_spacing(intent, formation, na)
+    template = offsets(formation, na, spacing, alt)
     perm = assign_slots(drone_positions, c + template)
     refs = AnchoredReferences(
         template[perm], np.full(na, WORLD, dtype=np.int64), np.tile(c, (na, 1))
     )
-    grp = Group((), formation, np.arange(na), template[perm], c)
-    return Plan((grp,), refs, float(intent.spacing))
+    grp = Group((), formation, np.arange(na), template[perm], c, spacing=spacing)
+    return Plan((grp,), refs, _plan_spacing(intent, [grp]))
 
 
 def rally_plan(
@@ -289,6 +333,7 @@ def hold_plan(plan: Plan, target_positions: np.ndarray) -> Plan:
             g.drones,
             g.template,
             anchors[g.drones[0]] if g.drones.size else np.zeros(3),
+            spacing=g.spacing,
         )
         for g in plan.groups
     )
