@@ -408,7 +408,8 @@ class Supervisor:
         else:
             self._rendezvous(state)
             rmse = decision.findings.get("formation_rmse_m", [])
-            if self._awaiting and rmse and max(rmse) < FORMED_TOLERANCE * intent.spacing:
+            spacing = req.plan.spacing if req.plan is not None else intent.spacing
+            if self._awaiting and rmse and max(rmse) < FORMED_TOLERANCE * spacing:
                 self.milestones.append((self._awaiting, t))
                 self.events.record(t, "formed", moment=self._awaiting, rmse_m=rmse)
                 self._awaiting = None
@@ -499,7 +500,7 @@ class Supervisor:
             state.target_positions,
             self.radius,
             self.config.split_distance,
-            3.0 * self.intent.spacing,
+            3.0 * (self.plan.spacing if self.plan is not None else self.intent.spacing),
         )
         if moves:
             self.refs = refs

@@ -136,7 +136,6 @@ class RuleVerifier:
     def verify(self, intent: Intent, plan: Plan, obs: Observation, clusters) -> Decision:
         """Decide ``correct`` or ``consistent`` for this check (see class docstring)."""
         names = obs.target_names
-        tol = self.config.formation_tolerance * plan.spacing
         refs = obs.references
         findings: dict = {}
         if intent.mode == "track":
@@ -161,6 +160,7 @@ class RuleVerifier:
             if grp.drones.size == 0:
                 continue
             tmpl = grp.template
+            tol = self.config.formation_tolerance * plan.group_spacing(g)
             e_ref = formation_error(pr[grp.drones], tmpl, shape_only=True).rms
             e_pos = formation_error(obs.drone_positions[grp.drones], tmpl, shape_only=True).rms
             rmse_ref.append(round(e_ref, 3))
@@ -175,7 +175,7 @@ class RuleVerifier:
                 )
             last = self._last_rmse.get(g)
             if (
-                e_pos > self.config.stuck_tolerance * plan.spacing
+                e_pos > self.config.stuck_tolerance * plan.group_spacing(g)
                 and last is not None
                 and (e_pos > 0.9 * last)
             ):
