@@ -70,7 +70,7 @@ import itertools
 import math
 import re
 import unicodedata
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 
 from pydantic import ValidationError
@@ -126,6 +126,7 @@ from uavgent.outer.lexicon import (
     RX_CORNERS,
     RX_DETECT,
     RX_DRONES,
+    RX_EVEN_PHRASE,
     RX_EXPAND,
     RX_LENGTH,
     RX_LOOKFOR,
@@ -155,6 +156,7 @@ from uavgent.outer.lexicon import (
     VAGUE_WORDS,
     VEHICLE_NOUNS,
 )
+from uavgent.outer.typos import COMMAND_WORDS, correct_word
 
 __all__ = [
     "EVEN_SPLIT_WORDS",
@@ -290,8 +292,15 @@ def _read_number(toks: list[_Tok], i: int) -> tuple[float | None, int]:
     return total + current, j
 
 
-def _tokens(s: str) -> list[_Tok]:
+def _tokens(s: str, correct: Callable[[str], str] | None = None) -> list[_Tok]:
     raw = _raw_tokens(s)
+    if correct is not None:  # misspelt words -> command words (src keeps the original)
+        raw = [
+            _Tok(correct(t.text), t.start, t.end, t.num, t.ordinal, t.src)
+            if t.num is None and t.text.isalpha()
+            else t
+            for t in raw
+        ]
     out: list[_Tok] = []
     i = 0
     while i < len(raw):
@@ -314,6 +323,30 @@ def _tokens(s: str) -> list[_Tok]:
 
 def _prepare(text: str) -> str:
     return unicodedata.normalize("NFKC", text).translate(TRANS).lower()
+
+
+def _corrector(ctx: InterpretContext) -> Callable[[str], str]:
+    """Typo correction against the command words and this context's names and labels."""
+    own = {
+        w
+        for text in (*ctx.target_names, *ctx.target_labels.values(), *ctx.regions)
+        for w in _prepare(text).replace("_", " ").split()
+        if w.isalpha()
+    }
+    known = KNOWN_WORDS | frozenset(own)
+    vocabulary = sorted(COMMAND_WORDS | own | _label_colours(ctx))
+
+    def correct(word: str) -> str:
+        return correct_word(word, known, vocabulary)
+
+    return correct
+
+
+def _label_colours(ctx: InterpretContext) -> frozenset[str]:
+    """Colour words of the context's labels ("red car" -> "red")."""
+    return frozenset(
+        w for label in ctx.target_labels.values() for w in _prepare(label).split() if w in COLORS
+    )
 
 
 def _name_tokens(name: str) -> tuple[str, ...]:
@@ -341,9 +374,9 @@ def _is_plural(w: str) -> bool:
 class _Doc:
     """Tokenised command with a claim mask and regex search on a masked view."""
 
-    def __init__(self, prepared: str) -> None:
+    def __init__(self, prepared: str, correct: Callable[[str], str] | None = None) -> None:
         self.s = prepared
-        self.toks = _tokens(prepared)
+        self.toks = _tokens(prepared, correct)
         self.claimed = [False] * len(self.toks)
         self.starts: dict[int, int] = {}
         self.ends: dict[int, int] = {}
@@ -533,7 +566,7 @@ class _Parse:
         self.raw = text
         self.ctx = ctx
         self.current = current
-        self.doc = _Doc(_prepare(text))
+        self.doc = _Doc(_prepare(text), _corrector(ctx))
         self.tg = _Targets.build(ctx)
         self.regions: list[tuple[SearchRegion, str, int]] = []
         self.expand: tuple[float, str] | None = None
@@ -914,7 +947,7 @@ class _Parse:
                 if self._quantifier(k, lenient):
                     k += 1
                     continue
-            if w in ("convoy", "everyone", "everybody"):
+            if w == "convoy":  # "everyone" means the drones, not the targets
                 self._mention(
                     self._article_start(k), k + 1, self.ctx.target_names, lenient, collective=True
                 )
@@ -1133,6 +1166,8 @@ class _Parse:
 
     def _misc_words(self) -> None:
         doc = self.doc
+        if RX_EVEN_PHRASE.search(doc.s):
+            self.even = True
         for k, t in enumerate(doc.toks):
             if doc.claimed[k]:
                 continue

@@ -74,6 +74,10 @@ UNSUPPORTED_SHAPES: frozenset[str] = frozenset(
 
 #: The only words that set ``even_split`` (Motion Descriptor rule 5).
 EVEN_SPLIT_WORDS: frozenset[str] = frozenset({"evenly", "equally", "balanced"})
+#: Phrases that also set ``even_split`` ("an equal share of drones").
+RX_EVEN_PHRASE = re.compile(
+    r"\bequal (?:share|shares|numbers?|split|groups|sizes)\b|\bsplit (?:the drones )?evenly\b"
+)
 
 #: Shape words a misspelt word (>= 5 letters, not known) is corrected to at OSA distance 1.
 TYPO_TARGETS = (
@@ -359,6 +363,12 @@ RX_STOP = [
         rf"(?:end|cancel|discontinue|terminate|quit|don't|dont|do not|no longer|never|cease)"
         rf"(?: the)? (?P<v>{_STOP_VERBS}|mission)"
     ),
+    _rx(rf"(?:pause|suspend|call off|break off|no more|enough)(?: the| all)? (?P<v>{_STOP_VERBS})"),
+    _rx(
+        r"hang in the air(?: where you are)?|hold what you've got|hold what you have"
+        r"|(?:don't|do not|dont) (?:move|go anywhere)|(?:just|everyone|everybody|all) hover"
+        r"|hover (?:right here|where you are|there|in position)|stay in the air where you are"
+    ),
     _rx(
         r"(?:hold|keep|maintain)(?: (?:your|the|current|our|this|their))*"
         r" (?:position|positions|station|place)|hold still|hold here|hover in place|hover here"
@@ -381,7 +391,10 @@ RX_RESUME = [
     _rx(r"resume|continue"),
 ]
 #: "look for" / "hunt for" (a search verb of two words).
-RX_LOOKFOR = _rx(r"(?:look|looking|looks|hunt|hunting) for")
+RX_LOOKFOR = _rx(
+    r"(?:look|looking|looks|hunt|hunting) (?:for|through|in|around)|check (?:the|around)"
+    r"|go through|comb through|fly over and search"
+)
 
 _ALT_KW = r"(?:altitude|height|elevation|alt|agl)"
 #: Absolute altitudes with a keyword: "altitude of 15 m", "20 m high".

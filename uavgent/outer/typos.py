@@ -1,0 +1,79 @@
+"""Stage 2 of the outer pipeline: misspelt command words corrected against the lexicon.
+
+A word that is not known (:data:`~uavgent.outer.lexicon.KNOWN_WORDS`, the context's own
+names, or :data:`COMMON_WORDS`) is replaced by the one command word (:data:`COMMAND_WORDS`
+or a context word) at the smallest optimal-string-alignment distance when that nearest
+word is unique: distance 1 for words of 5 to 7 letters, 2 from 8 letters, and only a swap
+of two adjacent letters for 4-letter words.  Anything else is left as written (and
+refused later if it mattered).  ``rapidfuzz`` computes the distances.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from rapidfuzz import process
+from rapidfuzz.distance import OSA
+
+__all__ = ["COMMAND_WORDS", "COMMON_WORDS", "correct_word"]
+
+#: The words a misspelling may be corrected to (besides the context's names and labels).
+COMMAND_WORDS: frozenset[str] = frozenset(
+    """
+    follow following track tracking pursue pursuit chase shadow escort tail search
+    searching scan sweep explore survey patrol locate find hover hold position station
+    stop resume continue formation formations spacing altitude height metres meters metre
+    meter feet evenly equally balanced together individually separately respectively
+    group groups target targets cars vehicle vehicles suspects person missing forest lake
+    circle circles square squares triangle triangles cross crosses sphere spheres cube
+    cubes spiral spirals line lines grid grids wedge column lattice dragnet encircle ring
+    when found detection around apart between drones higher lower climb descend swap drop
+    forget instead same again please the and with
+    """.split()
+)
+#: Real words near a command word that are never corrected ("across" is not "cross").
+COMMON_WORDS: frozenset[str] = frozenset(
+    """
+    across gross crass cress crows dross spinal squire circlet sphered tower power cover
+    lover bower mower over ever even never seven eleven fever hovel hotel hostel cold
+    gold bold told fold sold mold holds hole whole holy folly hollow fellow yellow mellow
+    billow pillow willow tallow lines lions liner lane fine mine nine wine pine line lone
+    loan lean rings wings kings sings dings things brings track trick truck trace tract
+    tracks trucks forget forgot target tarot parcel cancel cared carts cards scars spars
+    stars start stare spare share shore score scare squire square aqua ground around
+    round sound found bound pound wound mound hound fount count mount found fund fond
+    find fine mind kind wind bind hind pond pony bond cube tube lube rube cute cure
+    cubed tubes cross grass glass class brass crest chest crust crush trust thrust crisp
+    drop drip drag prop crop chop shop stop step stay slay play pray gray grey prey
+    there these those three threw throw their them then than that what when where were
+    hello help held hell hall halt salt vault fault malt melt belt bolt colt jolt
+    about above abode alone along among apart aparts april party pasta pastor
+    balance balanced make take lake wake bake cake fake sake rake
+    please pleased lease least lead leaf load road read reed seed feed need deed
+    """.split()
+)
+
+
+def correct_word(word: str, known: frozenset[str], vocabulary: Iterable[str]) -> str:
+    """``word`` corrected to the unique nearest word of ``vocabulary``, or unchanged.
+
+    Four-letter words are corrected only for a swap of two adjacent letters (a real word
+    is too often one edit away from a command word).
+
+    >>> correct_word("altitdue", frozenset(), COMMAND_WORDS)
+    'altitude'
+    >>> correct_word("across", frozenset(), COMMAND_WORDS)
+    'across'
+    """
+    if len(word) < 4 or not word.isalpha() or word in known or word in COMMON_WORDS:
+        return word
+    pool = list(vocabulary)
+    if len(word) == 4:  # short words: only a swap of two adjacent letters ("cueb", "lnie")
+        pool = [w for w in pool if sorted(w) == sorted(word)]
+    limit = 1 if len(word) < 8 else 2
+    hits = process.extract(word, pool, scorer=OSA.distance, score_cutoff=limit, limit=None)
+    if not hits:
+        return word
+    best = min(h[1] for h in hits)
+    nearest = {h[0] for h in hits if h[1] == best}
+    return nearest.pop() if len(nearest) == 1 else word
