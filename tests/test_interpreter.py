@@ -438,7 +438,8 @@ class TestNumbers:
         "phrase, value",
         [
             ("1.5m apart", 1.5),
-            ("three metres", 3.0),
+            ("three metres apart", 3.0),
+            ("in a circle three metres", 3.0),
             ("spacing of 4", 4.0),
             ("10 feet apart", 3.048),
             ("10 ft apart", 3.048),
@@ -452,6 +453,15 @@ class TestNumbers:
     )
     def test_spacing_units(self, phrase, value):
         assert interpret(f"follow the cars {phrase}", CARS_CTX).spacing == pytest.approx(value)
+
+    @pytest.mark.parametrize(
+        "text",
+        ["follow the cars three metres", "Follow car 2 in a grid, 8 m.", "track car 1, 5 m"],
+    )
+    def test_a_bare_length_is_not_guessed(self, text):
+        """Spacing or altitude? A length with no keyword is refused, not read as a spacing."""
+        with pytest.raises(IntentError, match="spacing or the altitude"):
+            interpret(text, CARS_CTX)
 
     @pytest.mark.parametrize(
         "phrase, value",

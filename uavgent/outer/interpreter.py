@@ -1116,8 +1116,22 @@ class _Parse:
                     "altitude ('at 15 m altitude') can be set",
                     [w],
                 )
+            if not self._spacing_context(a, b):
+                w = doc.words(a, b)
+                raise IntentError(
+                    f"{w!r}: is it the spacing or the altitude? say '{w} apart' or 'at {w}'",
+                    [w],
+                )
             self.spacing_abs.append(self._value(m, a, b))
             doc.claim(a, b)
+
+    def _spacing_context(self, a: int, b: int) -> bool:
+        """A bare length reads as the spacing only right after a shape ("a circle 3 m")."""
+        doc = self.doc
+        k = a - 1
+        while k >= 0 and doc.toks[k].text in ("formation", "shape", "with", "of"):
+            k -= 1
+        return k >= 0 and doc.toks[k].text in SHAPE_WORDS
 
     # --------------------------------------------------------------- shapes
     def _shapes(self) -> None:
