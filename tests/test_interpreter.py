@@ -777,7 +777,8 @@ class TestErrors:
         assert e.words == ["circle", "square"]
 
     def test_ungroundable_distance(self):
-        assert err("follow car 1 with a radius of 10 m").words == ["radius of 10 m"]
+        # a grid has no radius: the size is read, and refused for the shape it is given to
+        assert err("follow car 1 with a radius of 10 m").words == ["10 m radius"]
         assert err("stay 20 m behind car 1").words == ["20 m behind"]
 
     def test_drones(self):
@@ -881,3 +882,29 @@ class TestFuzz:
         if out.altitude is not None:
             assert ctx.altitude_band[0] <= out.altitude <= ctx.altitude_band[1]
         assert all(math.isfinite(v) for v in (out.spacing, out.altitude or 0.0))
+
+
+class TestFormationSize:
+    @pytest.mark.parametrize(
+        "text, kind, value",
+        [
+            ("Follow car 2 in a circle ten metres wide.", "width", 10.0),
+            ("Encircle all three cars with a 30 m diameter ring.", "diameter", 30.0),
+            ("Track car 1 in a triangle with a side of 10 m.", "side", 10.0),
+            ("Follow car 1 with a circle of radius 30 ft.", "radius", 9.144),
+            ("Hover in a circle 20 m across.", "diameter", 20.0),
+        ],
+    )
+    def test_size_words(self, text, kind, value):
+        size = interpret(text, CARS_CTX).formation_size
+        assert size is not None and size.kind == kind
+        assert size.value_m == pytest.approx(value)
+
+    def test_size_and_spacing_together_is_refused(self):
+        with pytest.raises(IntentError, match="both a size"):
+            interpret("follow car 1 in a circle of radius 10 m, 3 m apart", CARS_CTX)
+
+    def test_a_new_spacing_replaces_the_size(self):
+        cur = interpret("follow car 1 in a circle of radius 10 m", CARS_CTX)
+        new = interpret("3 m apart", CARS_CTX, cur)
+        assert new.formation_size is None and new.spacing == 3.0

@@ -80,6 +80,7 @@ from uavgent.backend import Backend
 from uavgent.formations import FORMATIONS
 from uavgent.intent import (
     BoxRegion,
+    FormationSize,
     Intent,
     IntentError,
     InterpretContext,
@@ -134,6 +135,7 @@ from uavgent.outer.lexicon import (
     RX_POLYGON,
     RX_RESUME,
     RX_SEARCH_NOUN,
+    RX_SIZES,
     RX_SPACING,
     RX_SPACING_REL,
     RX_STOP,
@@ -586,6 +588,7 @@ class _Parse:
         self.edit_words: list[str] = []
         self.enum_markers: list[int] = []
         self.unknown_region: str | None = None
+        self.sizes: list[tuple[FormationSize, str]] = []
         self._structural: list[bool] = []
 
     # ------------------------------------------------------------------ passes
@@ -596,6 +599,7 @@ class _Parse:
         self._structural = list(self.doc.claimed)  # regions, detection, stop/resume words
         self._mode_verbs()
         self._drone_counts()
+        self._sizes()
         self._numbers()
         self._targets()
         self._lengths()
@@ -1060,6 +1064,20 @@ class _Parse:
         if rel_sign:
             return _Value(rel_sign * v, doc.words(a, b), a, relative=True)
         return _Value(v, words, a)
+
+    def _sizes(self) -> None:
+        """Formation sizes ("a circle 10 m wide", "radius twenty metres", "10 m on a side")."""
+        doc = self.doc
+        for kind, patterns in RX_SIZES.items():
+            for rx in patterns:
+                for m, a, b in doc.find(rx):
+                    if not m.group("u") and not any(
+                        doc.toks[k].text in SHAPE_WORDS for k in range(max(0, a - 3), a)
+                    ):
+                        continue  # a bare number is a size only right after a shape
+                    v = self._value(m, a, b).value
+                    self.sizes.append((FormationSize(kind=kind, value_m=v), doc.words(a, b)))
+                    doc.claim(a, b)
 
     def _numbers(self) -> None:
         doc = self.doc
@@ -1601,6 +1619,7 @@ class _Parse:
         data: dict = {"mode": mode, "even_split": self.even}
         data["spacing"] = self._spacing(2.0)
         data["altitude"] = self._altitude(None)
+        self._apply_size(data)
         if mode == "search":
             region = self._region(None)
             if region is None:
@@ -1657,6 +1676,7 @@ class _Parse:
         if self.alt_abs or self.alt_rel:
             data["altitude"] = self._altitude(data.get("altitude"))
             changed = True
+        changed |= self._apply_size(data)
         if self.even and not data.get("even_split"):
             data["even_split"] = True
             changed = True
@@ -1667,6 +1687,21 @@ class _Parse:
             data["search_region"] = self._region(base)
             changed = True
         return changed
+
+    def _apply_size(self, data: dict) -> bool:
+        """Set ``formation_size`` from the size words (a new spacing clears it)."""
+        if not self.sizes:
+            if self.spacing_abs or self.spacing_rel:
+                data["formation_size"] = None  # a new spacing replaces a size
+            return False
+        if len({(z.kind, z.value_m) for z, _ in self.sizes}) > 1:
+            words = [w for _, w in self.sizes]
+            raise IntentError(f"several formation sizes: {', '.join(words)}", words)
+        if self.spacing_abs:
+            w = [self.sizes[0][1], self.spacing_abs[0].words]
+            raise IntentError(f"both a size ({w[0]}) and a spacing ({w[1]}): give one of them", w)
+        data["formation_size"] = self.sizes[0][0]
+        return True
 
     def _edit(self, cur: Intent) -> Intent:
         data = self._base(cur)

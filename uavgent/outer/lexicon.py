@@ -467,6 +467,27 @@ RX_SPACING = [
 ]
 #: Any leftover length "N unit" (a spacing unless a guard word is near).
 RX_LENGTH = _rx(rf"(?P<v>{_N}) (?P<u>{_U})")
+_SZ = rf"{_APPROX}(?P<v>{_N}) ?(?P<u>{_U})?"
+#: Formation sizes: kind -> patterns ("a 5 m radius", "radius of 20 m", "ten metres wide",
+#: "20 m across", "10 m on a side", "a side of 10 m", "a line 20 m long").
+RX_SIZES: dict[str, list[re.Pattern[str]]] = {
+    "radius": [
+        _rx(rf"(?:with )?(?:a |an )?radius (?:of )?{_SZ}"),
+        _rx(rf"(?:of |with )?(?:a |an )?{_SZ} (?:in )?radius"),
+    ],
+    "diameter": [
+        _rx(rf"(?:with )?(?:a |an )?diameter (?:of )?{_SZ}"),
+        _rx(rf"(?:of |with )?(?:a |an )?{_SZ} (?:in )?(?:diameter|across)"),
+    ],
+    "width": [
+        _rx(rf"(?:with )?(?:a |an )?width (?:of )?{_SZ}"),
+        _rx(rf"(?:of |with )?(?:a |an )?{_SZ} (?:wide|in width|long|in length)"),
+    ],
+    "side": [
+        _rx(rf"(?:with )?(?:a |an )?side (?:length )?(?:of )?{_SZ}"),
+        _rx(rf"(?:of |with )?(?:a |an )?{_SZ} (?:on a side|on each side|per side|sides?)"),
+    ],
+}
 #: Drone counts: "4 drones", "all 8 drones".
 RX_DRONES = _rx(
     rf"(?:(?P<all>all)(?: of)?(?: the)? )?(?P<v>{_N}) (?:drones?|uavs?|quadcopters?|quadrotors?"
