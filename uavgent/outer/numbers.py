@@ -113,6 +113,10 @@ _ORDINALS = frozenset(
     "thirtieth fortieth fiftieth sixtieth seventieth eightieth ninetieth hundredth "
     "thousandth millionth".split()
 )
+#: Words that make "two thirds", "three quarters" a fraction, which is refused.
+_FRACTIONS = frozenset(
+    "third thirds quarter quarters fourths fifths sixths sevenths eighths ninths tenths".split()
+)
 _ORDINAL_SUFFIXES = frozenset({"st", "nd", "rd", "th"})
 _NON_FINITE = frozenset({"nan", "inf", "infinity"})
 _HEDGES = frozenset({"about", "around", "roughly", "approximately", "approx", "circa"})
@@ -143,6 +147,10 @@ _COORDINATE_WORDS = frozenset(
 #: Connectors that make "A <c> B <unit>" a range of lengths.
 _RANGE_CONNECTORS = frozenset({"-", "to", "or", "and"})
 _SENTENCE_BREAKS = frozenset(".,;:!?")
+#: Words a "-"/"+" sign may be attached to ("-five", "-inf").
+_SIGNABLE = _NUMBER_WORDS | _NON_FINITE | {"point", "half"}
+#: Words skipped when looking for a radio keyword ("spacing to about minus two five").
+_FILLER = _HEDGES | _SIGN_WORDS | {"to", "at", "of", "is", "be", "by"}
 
 # ----------------------------------------------------------------------- units (pint)
 
@@ -352,7 +360,7 @@ class _Reader:
             return False
         if not self._adjacent(i, i + 1):
             return False
-        if not (self.toks[i + 1].kind is _Kind.NUM or self._word(i + 1) in _NON_FINITE):
+        if not (self.toks[i + 1].kind is _Kind.NUM or self._word(i + 1) in _SIGNABLE):
             return False
         before = self._tok(i - 1)
         attached = self._adjacent(i - 1, i) and before is not None
@@ -421,7 +429,7 @@ class _Reader:
             return  # "3, 4" or "3,x": a list comma
         if self.depth[k] > 0:
             return  # "(10,20)", "[0,320]": coordinates
-        before = self.words_before(k, 3)
+        before = [t.text for t in self.toks[max(0, k - 6) : k] if t.kind is _Kind.WORD]
         pair = (
             signed
             or "." in self.toks[k].text
@@ -597,6 +605,8 @@ class _Reader:
                 return None, ordinal + 1
         if len(words) == 1 and words[0] in _RUN_ONLY:
             return None, k + 1
+        if after is not None and self.toks[after].text in _FRACTIONS:
+            raise self._fail("'{w}' is a fraction: give the value in digits", k, after)
         digit_run = len(words) > 1 and all(w in _DIGIT_WORDS for w in words)
         if digit_run:
             if words[0] in _RUN_ONLY and self.word_just_before(k) in _DETERMINERS:
@@ -635,7 +645,8 @@ class _Reader:
             1 for j in range(found.first, found.last + 1) if self._word(j) in _DIGIT_WORDS
         )
         spaced = " " in joiners
-        context = bool(_RADIO_CONTEXT & set(self.words_before(k, 3)))
+        before = [w for w in self.words_before(k, 8) if w not in _FILLER][:3]
+        context = bool(_RADIO_CONTEXT & set(before))
         if spaced and not context and not (n_digits >= 3 and found.metres_per is not None):
             raise self._fail(
                 "'{w}': one number read digit by digit, or separate numbers? "
