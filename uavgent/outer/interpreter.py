@@ -71,7 +71,7 @@ import math
 import re
 import unicodedata
 from collections.abc import Callable, Iterable, Iterator, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from pydantic import ValidationError
 from rapidfuzz.distance import OSA
@@ -127,18 +127,28 @@ from uavgent.outer.lexicon import (
     RX_CORNERS,
     RX_DETECT,
     RX_DRONES,
+    RX_DROP,
     RX_EVEN_PHRASE,
+    RX_EXCEPT,
     RX_EXPAND,
+    RX_FROM_TRACKING,
+    RX_INDIVIDUALLY,
     RX_LENGTH,
     RX_LOOKFOR,
+    RX_ON_ITS_OWN,
+    RX_OTHERS,
     RX_POINTLIST,
     RX_POLYGON,
+    RX_RESPECTIVELY,
     RX_RESUME,
+    RX_SAME,
     RX_SEARCH_NOUN,
     RX_SIZES,
     RX_SPACING,
     RX_SPACING_REL,
     RX_STOP,
+    RX_SWAP,
+    RX_TOGETHER,
     RX_UNKNOWN_REGION,
     RX_WHOLE,
     SEARCH_TARGET_STOP,
@@ -589,6 +599,12 @@ class _Parse:
         self.enum_markers: list[int] = []
         self.unknown_region: str | None = None
         self.sizes: list[tuple[FormationSize, str]] = []
+        self.together: set[int] = set()  # clauses that combine their targets
+        self.individually = False
+        self.dropped: list = []  # mentions / group refs to drop from the current intent
+        self.swap: str | None = None
+        self.same: str | None = None
+        self.respectively = False
         self._structural: list[bool] = []
 
     # ------------------------------------------------------------------ passes
@@ -602,6 +618,7 @@ class _Parse:
         self._sizes()
         self._numbers()
         self._targets()
+        self._structure()
         self._lengths()
         self._shapes()
         self._misc_words()
@@ -992,6 +1009,63 @@ class _Parse:
                 continue
             k += 1
 
+    def _structure(self) -> None:
+        """Words that shape the groups: together, individually, the others, except, drop,
+        swap, same, respectively (each claimed where it is read)."""
+        doc = self.doc
+        for _m, a, b in doc.find(RX_ON_ITS_OWN):
+            doc.claim(a, b)
+        for _m, a, b in doc.find(RX_TOGETHER):
+            self.together.add(doc.clause[a])
+            doc.claim(a, b)
+        for _m, a, b in doc.find(RX_INDIVIDUALLY):
+            self.individually = True
+            doc.claim(a, b)
+        for _m, a, b in doc.find(RX_RESPECTIVELY):
+            self.respectively = True
+            doc.claim(a, b)
+        for _m, a, b in doc.find(RX_SAME):
+            self.same = self.same or doc.words(a, b)
+            doc.claim(a, b)
+        for _m, a, b in doc.find(RX_SWAP):
+            self.swap = self.swap or doc.words(a, b)
+            doc.claim(a, b)
+        for _m, a, b in doc.find(RX_EXCEPT):
+            nxt = [m for m in self.mentions if m.a in (b, b + 1)]
+            if not nxt:
+                continue  # a "not" elsewhere is left for the accountability check
+            doc.claim(a, b)
+            out = set(nxt[0].names)
+            self.mentions = [m for m in self.mentions if m is not nxt[0]]
+            self.mentions = [
+                replace(m, names=tuple(n for n in m.names if n not in out), all_targets=False)
+                if m.collective
+                else m
+                for m in self.mentions
+            ]
+        for _m, a, b in doc.find(RX_DROP):
+            end = next(
+                (k for k in range(b, len(doc)) if doc.toks[k].text in CLAUSE_PUNCT), len(doc)
+            )
+            subjects = [x for x in (*self.mentions, *self.group_refs) if b <= x.a < end]
+            if not subjects:
+                continue
+            doc.claim(a, b)
+            self.dropped += subjects
+            self.mentions = [m for m in self.mentions if m not in subjects]
+            self.group_refs = [g for g in self.group_refs if g not in subjects]
+            for _m2, a2, b2 in doc.find(RX_FROM_TRACKING):
+                doc.claim(a2, b2)
+        for _m, a, b in doc.find(RX_OTHERS):
+            named = {n for x in (*self.mentions, *self.dropped) for n in getattr(x, "names", ())}
+            rest = [n for n in self.ctx.target_names if n not in named]
+            words = doc.words(a, b)
+            if not rest or not named:
+                raise IntentError(f"{words!r}: no other targets to refer to", [words])
+            doc.claim(a, b)
+            self.mentions.append(_Mention(a, b, words, tuple(rest), collective=True))
+            self.mentions.sort(key=lambda m: m.a)
+
     def _match_seq(self, k: int, table) -> tuple[int, str] | None:
         doc = self.doc
         for seq, name in table:
@@ -1217,6 +1291,13 @@ class _Parse:
     def _build(self) -> Intent:
         fresh = "search" if self.search_k else ("track" if self.track_k else None)
         cur = self.current
+        edit_only = self.dropped or self.swap
+        if (edit_only or self.same) and self.stop is None:
+            if cur is None:
+                w = self.swap or self.same or self.dropped[0].words
+                raise IntentError(f"{w!r}: there is no current intent to change", [w])
+            if not (fresh == "search" and cur.mode != "search"):
+                return require_valid(self._edit(cur), self.ctx)
         if self.stop is not None and fresh is None:
             intent = self._stopped()
         elif self.resume is not None and fresh is None:
@@ -1470,11 +1551,30 @@ class _Parse:
         if not mentions:
             return [], []
         distinct = _distinct_shapes(self.shapes)
+        if self.individually:
+            mentions = [replace(m, collective=False, all_targets=False) for m in mentions]
+        names_in_order = list(dict.fromkeys(n for m in mentions for n in m.names))
+        if self.respectively and len(self.shapes) > 1:
+            if len(self.shapes) != len(names_in_order):
+                raise IntentError(
+                    f"{len(self.shapes)} formations for {len(names_in_order)} targets "
+                    f"({', '.join(names_in_order)})",
+                    [sh.words for sh in self.shapes],
+                )
+            groups = [
+                {"targets": [n], "formation": sh.shape}
+                for n, sh in zip(names_in_order, self.shapes, strict=True)
+            ]
+            return groups, [[m.a] for m in mentions for _ in m.names][: len(groups)]
         if len(distinct) <= 1:
             shape_of = {i: None for i in range(len(mentions))}
+            assigned: dict[int, _Shape] = {}
         else:
-            shape_of = {i: s.shape for i, s in self._clause_assign(mentions).items()}
+            assigned = self._clause_assign(mentions)
+            shape_of = {i: sh.shape for i, sh in assigned.items()}
         single = distinct[0] if len(distinct) == 1 else default
+        if self.together:
+            return self._combined(mentions, assigned, single)
         collective = [m for m in mentions if m.collective]
         if collective and len(distinct) <= 1:
             names = tuple(dict.fromkeys(n for m in mentions for n in m.names))
@@ -1494,6 +1594,37 @@ class _Parse:
                 groups[name] = {"targets": [name], "formation": shape}
                 sources.setdefault(name, []).append(m.a)
         return list(groups.values()), list(sources.values())
+
+    def _combined(
+        self, mentions: list[_Mention], assigned: dict[int, _Shape], single: str | None
+    ) -> tuple[list[dict], list[list[int]]]:
+        """Groups when 'together' combines targets: the mentions that share a shape in a
+        'together' clause (or all of them, with one shape) form one group."""
+        doc = self.doc
+        by_shape: dict[int, list[int]] = {}
+        for i in range(len(mentions)):
+            sh = assigned.get(i)
+            key = id(sh) if sh is not None else -1
+            by_shape.setdefault(key, []).append(i)
+        groups, sources = [], []
+        for key, idx in by_shape.items():
+            sh = assigned.get(idx[0])
+            clauses = {doc.clause[mentions[i].a] for i in idx}
+            if sh is not None:
+                clauses.add(doc.clause[sh.k])
+            names = list(dict.fromkeys(n for i in idx for n in mentions[i].names))
+            shape = sh.shape if sh is not None else single
+            if clauses & self.together or (key == -1 and len(by_shape) == 1):
+                if set(names) == set(self.ctx.target_names) and len(by_shape) == 1:
+                    groups.append({"all_targets": True, "formation": shape})
+                else:
+                    groups.append({"targets": names, "formation": shape})
+                sources.append([mentions[i].a for i in idx])
+            else:
+                for n in names:
+                    groups.append({"targets": [n], "formation": shape})
+                    sources.append([mentions[i].a for i in idx if n in mentions[i].names])
+        return groups, sources
 
     def _track_groups(self, cur: Intent | None, mentions: list[_Mention]) -> list[dict]:
         """Groups of a fresh command; ``cur`` only serves 'track them' (no target named)."""
@@ -1703,9 +1834,79 @@ class _Parse:
         data["formation_size"] = self.sizes[0][0]
         return True
 
+    def _drop_and_swap(self, data: dict, cur: Intent) -> bool:
+        """Remove the dropped targets / groups; exchange two groups' formations."""
+        if not (self.dropped or self.swap):
+            return False
+        alln = self.ctx.target_names
+        live = self._live_groups(cur)
+        groups = [
+            {"targets": list(g.target_names(alln)), "formation": g.formation, "drones": g.drones}
+            for g in cur.groups
+        ]
+        if self.dropped:
+            gone: set[str] = set()
+            for x in self.dropped:
+                names = (
+                    [n for j in self._resolve_ref(x, live) for n in live[j]]
+                    if isinstance(x, _GroupRef)
+                    else list(x.names)
+                )
+                missing = [n for n in names if not any(n in g["targets"] for g in groups)]
+                if missing:
+                    raise IntentError(
+                        f"{x.words!r}: {', '.join(missing)} is not tracked", [x.words]
+                    )
+                gone |= set(names)
+            groups = [{**g, "targets": [n for n in g["targets"] if n not in gone]} for g in groups]
+            groups = [g for g in groups if g["targets"]]
+            # a collective group keeps its formation over the targets that stay
+        if self.swap:
+            subjects = [*self.group_refs, *self.mentions]
+            if subjects:
+                idx = []
+                for x in sorted(subjects, key=lambda x: x.a):
+                    if isinstance(x, _GroupRef):
+                        idx += self._resolve_ref(x, live)
+                    else:
+                        idx += [i for i, g in enumerate(groups) if set(x.names) & set(g["targets"])]
+                idx = list(dict.fromkeys(idx))
+            else:
+                idx = list(range(len(groups)))
+            if len(idx) != 2:
+                raise IntentError(
+                    f"{self.swap!r}: say which two groups swap formations "
+                    f"({len(groups)} groups are flying)",
+                    [self.swap],
+                )
+            i, j = idx
+            groups[i]["formation"], groups[j]["formation"] = (
+                groups[j]["formation"],
+                groups[i]["formation"],
+            )
+            self.group_refs, self.mentions = [], []
+        keep = {n for g in groups for n in g["targets"]}
+        for m in self.mentions:  # "keep the other two", "follow car 3 instead"
+            for name in m.names:
+                if name not in keep:
+                    shape = _only_shape(self.shapes, _SEVERAL_NAMED) or cur.formation
+                    groups.append({"targets": [name], "formation": shape})
+                    keep.add(name)
+        self.mentions = []
+        if (
+            len(groups) == 1
+            and set(groups[0]["targets"]) == set(alln)
+            and cur.groups[0].all_targets
+        ):
+            groups = [{"all_targets": True, "formation": groups[0]["formation"]}]
+        data["groups"] = groups
+        return True
+
     def _edit(self, cur: Intent) -> Intent:
         data = self._base(cur)
         changed = self._apply_params(data, cur)
+        changed |= self._drop_and_swap(data, cur)
+        changed |= self.same is not None
         mentions = self.mentions
         if cur.mode == "search":
             if self.shapes:

@@ -496,6 +496,49 @@ RX_DRONES = _rx(
 
 
 #: Every word the lexicon knows (never typo-corrected into a shape).
+# ------------------------------------------------------------ structure words
+
+#: Phrases that combine the targets of their clause into one group.
+RX_TOGETHER = _rx(
+    r"(?:all )?together|combined|one combined|jointly|as (?:one|a single) group|as one"
+    r"|in (?:one|a single) (?:group|formation)"
+)
+#: Phrases that split a collective mention into one group per target.
+RX_INDIVIDUALLY = _rx(
+    r"individually|separately|(?:each )?(?:in )?(?:its|their) own(?: (?:group|formation))?"
+    r"|one (?:group )?each"
+)
+#: "on its own": the target before it is a group of its own (the default).
+RX_ON_ITS_OWN = _rx(r"on (?:its|their) own|by itself|alone")
+#: The targets no other mention names ("squares on the other two").
+RX_OTHERS = _rx(
+    r"(?:the )?other (?:two|three|ones|cars|targets|vehicles)|the others|others|the rest"
+    r"|(?:everything|everyone|everybody) else|(?:the )?remaining(?: (?:two|cars|targets|ones))?"
+    r"|(?:the )?two others"
+)
+#: Verbs that drop the targets or groups after them from the current intent.
+RX_DROP = _rx(
+    r"drop|forget(?: about)?|leave|remove|release|let go(?: of)?|take away|take off"
+    r"|break off(?: from)?|disengage(?: from)?|stop (?:following|tracking|chasing)"
+)
+#: "... from tracking" after a dropped target (not a new tracking order).
+RX_FROM_TRACKING = _rx(r"from (?:tracking|following|the pursuit|the chase)")
+#: Exchange the formations of two groups.
+RX_SWAP = _rx(
+    r"(?:swap|switch|exchange|trade)(?: around)?(?: the)? (?:formations|shapes)"
+    r"(?: of| between| for)?"
+    r"|(?:swap|exchange)"
+)
+#: Keep what the current intent does ("same formation", "in that formation", "same but").
+RX_SAME = _rx(
+    r"(?:in )?(?:that|the same|same) (?:formation|shape|pattern|approach)(?: as before)?"
+    r"(?: otherwise)?|(?:the )?same(?: thing)?(?: but| as before| again)?|as before"
+)
+#: Shapes listed in the order of the targets.
+RX_RESPECTIVELY = _rx(r"respectively|in (?:that|this|the same) order|in order")
+#: "nothing on car 3", "not car 2", "except car 1": the next target is left out.
+RX_EXCEPT = _rx(r"nothing on|nothing for|none on|not|except(?: for)?|but not|apart from")
+
 # ------------------------------------------------------------ accountability
 
 #: Amounts, places and references that cannot be grounded exactly: a command that still
@@ -517,7 +560,7 @@ UNSUPPORTED_WORDS: frozenset[str] = frozenset(
 #: Words that change what the swarm does when they are read: if the parser left one
 #: unplaced, it did not understand the command (edits, negations, parameters, targets).
 MEANINGFUL_WORDS: frozenset[str] = frozenset(
-    """not no nothing none never without don't except but swap swapped exchange trade merge
+    """not no nothing none never without don't except swap swapped exchange trade merge
     merged combine combined regroup together separately individually own alone drop
     forget leave remove release instead same apart spacing spaced distance separation gap
     altitude height elevation higher lower radius diameter x y z = < > ∈ percent
