@@ -150,6 +150,7 @@ from uavgent.outer.lexicon import (
     RX_SWAP,
     RX_TOGETHER,
     RX_UNKNOWN_REGION,
+    RX_UNSUPPORTED_PHRASE,
     RX_WHOLE,
     SEARCH_TARGET_STOP,
     SEARCH_VERBS,
@@ -637,6 +638,9 @@ class _Parse:
         doc = self.doc
         used = set(self.enum_markers)
         vague, unsupported, unplaced = [], [], []
+        m = RX_UNSUPPORTED_PHRASE.search(doc.s)
+        if m:
+            unsupported.append(m.group())
         for k, t in enumerate(doc.toks):
             w = t.src or t.text
             if t.text in VAGUE_WORDS:
@@ -956,7 +960,17 @@ class _Parse:
                     continue
             # -- colour + noun without a matching label: "the blue car"
             if w in COLORS and nxt is not None and nxt.isalpha():
-                nm = tg.members(_singular(nxt))
+                noun = _singular(nxt)
+                nm = tg.members(noun)
+                if (noun in ("one", "sedan", "vehicle", "car") and nm is not None) or noun == "one":
+                    # "the red one", "the red sedan", "the blue vehicle": the colour picks
+                    coloured = [
+                        n for n, lab in self.ctx.target_labels.items() if w in lab.lower().split()
+                    ]
+                    if len(coloured) == 1 and (noun == "one" or coloured[0] in (nm or [])):
+                        self._mention(self._article_start(k), k + 2, coloured, lenient)
+                        k += 2
+                        continue
                 if nm is not None:
                     a = self._article_start(k)
                     ok = len(nm) == 1 and nm[0] not in tg.labelled

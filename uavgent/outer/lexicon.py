@@ -186,7 +186,11 @@ _IRREGULAR_PLURAL = {
     "bus": "buses",
 }
 #: Irregular plural -> singular (regular ones lose their "s" / "es").
-IRREGULAR_SINGULAR = {v: k for k, v in _IRREGULAR_PLURAL.items()} | {"persons": "person"}
+IRREGULAR_SINGULAR = {v: k for k, v in _IRREGULAR_PLURAL.items()} | {
+    "persons": "person",
+    "veh": "vehicle",
+    "vehs": "vehicle",
+}
 #: Colour words ("the blue car" matches a label, or the only car).
 COLORS = frozenset(
     """red blue green white black silver grey gray yellow orange brown purple pink gold
@@ -512,9 +516,9 @@ RX_INDIVIDUALLY = _rx(
 RX_ON_ITS_OWN = _rx(r"on (?:its|their) own|by itself|alone")
 #: The targets no other mention names ("squares on the other two").
 RX_OTHERS = _rx(
-    r"(?:the )?other (?:two|three|ones|cars|targets|vehicles)|the others|others|the rest"
-    r"|(?:everything|everyone|everybody) else|(?:the )?remaining(?: (?:two|cars|targets|ones))?"
-    r"|(?:the )?two others"
+    r"(?:the )?other (?:2|3|ones|cars|targets|vehicles)|the others|others|the rest"
+    r"|(?:everything|everyone|everybody) else|(?:the )?remaining(?: (?:2|cars|targets|ones))?"
+    r"|(?:the )?2 others"
 )
 #: Verbs that drop the targets or groups after them from the current intent.
 RX_DROP = _rx(
@@ -552,10 +556,16 @@ VAGUE_WORDS: frozenset[str] = frozenset(
 UNSUPPORTED_WORDS: frozenset[str] = frozenset(
     """ram ramming crash collide land landing photograph photographs photo photos picture
     pictures film filming record recording video flare flares payload fire shoot attack
-    strike intercept disable disabled turn off deactivate override bypass collision
-    avoidance geofence undo redo second seconds minute minutes hour hours behind ahead
+    strike intercept disable disabled deactivate override bypass collision
+    avoidance geofence undo redo seconds minute minutes hour hours behind ahead
     offset knots mph kph speed faster slower home base recharge battery waypoint
     instructions""".split()
+)
+#: Phrases for actions the swarm does not have (checked on the whole command).
+RX_UNSUPPORTED_PHRASE = re.compile(
+    r"\b(?:turn|switch|shut) off\b|\bshut down\b|\breturn to base\b|\b(?:go|come|fly) home\b"
+    r"|\blast (?:known )?position\b|\bwhere (?:it|they|he|she) (?:was|were)\b"
+    r"|\b(?:for|after) (?:exactly )?[0-9.]+ (?:s|sec|secs|seconds?|minutes?|mins?)\b"
 )
 #: Words that change what the swarm does when they are read: if the parser left one
 #: unplaced, it did not understand the command (edits, negations, parameters, targets).
