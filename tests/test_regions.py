@@ -1,0 +1,475 @@
+"""Tests for uavgent.outer.regions: the region sub-language of operator commands."""
+
+from __future__ import annotations
+
+import doctest
+import itertools
+import math
+
+import pytest
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
+
+import uavgent.outer.regions as regions_mod
+from uavgent.intent import BoxRegion, IntentError, PolygonRegion, SearchRegion, circle_region
+from uavgent.outer.normalise import normalise
+from uavgent.outer.regions import GEOFENCE_NAME, RegionSpan, find_regions
+
+FOREST = SearchRegion.box(0, 0, 100, 100)
+FIELD = SearchRegion.box(200, 0, 300, 50)
+NAMED = {"forest": FOREST, "North_Field": FIELD}
+GEOFENCE = SearchRegion.box(-1000, -1000, 1000, 1000)
+
+
+def regions(command: str, named=None, geofence=GEOFENCE) -> list[RegionSpan]:
+    """find_regions on the normalised command, checking the span invariants."""
+    text = normalise(command).text
+    spans = find_regions(text, NAMED if named is None else named, geofence)
+    for s in spans:
+        assert text[s.start : s.end] == s.words
+        assert s.explicit == (s.name is None)
+    for a, b in itertools.pairwise(spans):
+        assert a.end <= b.start
+    return spans
+
+
+def one(command: str, **kw) -> RegionSpan:
+    spans = regions(command, **kw)
+    assert len(spans) == 1, spans
+    return spans[0]
+
+
+def box_of(command: str) -> tuple[float, float, float, float]:
+    s = one(command)
+    assert s.explicit and isinstance(s.region, BoxRegion)
+    return s.region.bounds()
+
+
+def error(command: str, **kw) -> IntentError:
+    with pytest.raises(IntentError) as exc:
+        regions(command, **kw)
+    assert exc.value.words and all(exc.value.words)
+    text = normalise(command).text
+    for w in exc.value.words:
+        assert w in text
+    return exc.value
+
+
+# ------------------------------------------------------------------------ notations
+
+BOX = (0.0, 0.0, 200.0, 150.0)
+CORNERS = [
+    "search from (0, 0) to (200, 150)",
+    "scan between (0,0) and (200,150) please",
+    "sweep the box (0,0)-(200,150)",
+    "the rectangle from (0 m, 0 m) to (200 m, 150 m)",
+    "corners (0, 0) and (200, 150)",
+    "the area with corners at (0, 0) and (200, 150)",
+    "search (0,0) to (200,150)",
+    "search (0, 0) – (200, 150)",  # en dash
+    "from (200, 150) to (0, 0)",  # corners in any order
+    "from (0, 150) to (200, 0)",
+    "the bounding box (0, 0), (200, 150)",
+]
+
+
+@pytest.mark.parametrize("command", CORNERS)
+def test_two_corners(command):
+    assert box_of(command) == BOX
+
+
+AXES = [
+    "x from 0 to 320 and y from 0 to 200",
+    "y from 0 to 200 and x from 0 to 320",
+    "x 0-320, y 0-200",
+    "x 0-320 m, y 0-200 m",
+    "x: 0 to 320; y: 0 to 200",
+    "x between 0 and 320, y between 0 and 200",
+    "between x = 0 and x = 320 and between y = 0 and y = 200",
+    "between x=0 and x=320 and y=0 and y=200",
+    "from x = 0 to x = 320 and from y = 0 to y = 200",
+    "x = 0..320, y = 0..200",
+    "x in [0, 320], y in [0, 200]",
+    "x ∈ [0, 320], y ∈ [0, 200]",
+    "0 <= x <= 320 and 0 <= y <= 200",
+    "0 ≤ x ≤ 320 and 0 ≤ y ≤ 200",
+    "320 >= x >= 0, 200 >= y >= 0",
+    "x >= 0 and x <= 320 and y >= 0 and y <= 200",
+    "0 <= x, x <= 320, 0 <= y, y <= 200",
+    "[0, 320] x [0, 200]",
+    "[0, 320] × [0, 200]",
+    "the area where 0 <= x <= 320 and 0 <= y <= 200",
+    "the box with x from 0 to 320 and y from 0 to 200",
+    "x from 320 to 0 and y from 200 to 0",  # ranges in words are order-free
+    "x between 320 and 0 and y between 200 and 0",
+]
+
+
+@pytest.mark.parametrize("command", AXES)
+def test_axis_extents(command):
+    assert box_of(command) == (0.0, 0.0, 320.0, 200.0)
+
+
+@pytest.mark.parametrize(
+    ("command", "bounds"),
+    [
+        ("-50 < x < 50 and -50 < y < 50", (-50.0, -50.0, 50.0, 50.0)),
+        ("−50 < x < 50 and −50 < y < 50", (-50.0, -50.0, 50.0, 50.0)),  # unicode minus
+        ("x from -50 to -10, y -50--10", (-50.0, -50.0, -10.0, -10.0)),
+        ("x −5.5–2.25, y .5–1.5", (-5.5, 0.5, 2.25, 1.5)),
+        ("x = -1e3..1e3, y = 0..2.5e2", (-1000.0, 0.0, 1000.0, 250.0)),
+        ("from (-5, -3) to (5, 3)", (-5.0, -3.0, 5.0, 3.0)),
+    ],
+)
+def test_negative_and_decimal_numbers(command, bounds):
+    assert box_of(command) == bounds
+
+
+@pytest.mark.parametrize(
+    ("command", "bounds"),
+    [
+        ("a 100 by 80 m box centred at (50, 40)", (0.0, 0.0, 100.0, 80.0)),
+        ("a 100 m by 80 m box centered on (50, 40)", (0.0, 0.0, 100.0, 80.0)),
+        ("a 100 x 80 rectangle around (50, 40)", (0.0, 0.0, 100.0, 80.0)),
+        ("centered on (50,40), 100 x 80", (0.0, 0.0, 100.0, 80.0)),
+        ("centred at (50, 40), 100 × 80 m", (0.0, 0.0, 100.0, 80.0)),
+        ("the box with its centre at (50, 40), 100 by 80", (0.0, 0.0, 100.0, 80.0)),
+        ("a 60 m square around (10, 10)", (-20.0, -20.0, 40.0, 40.0)),
+        ("a square of side 60 centred at (10, 10)", (-20.0, -20.0, 40.0, 40.0)),
+        ("a 200 by 150 m area from the origin", (0.0, 0.0, 200.0, 150.0)),
+        ("200 by 150 from the origin", (0.0, 0.0, 200.0, 150.0)),
+        ("a 200 by 150 m area starting at the origin", (0.0, 0.0, 200.0, 150.0)),
+        ("a 200 by 150 m box from (10, 20)", (10.0, 20.0, 210.0, 170.0)),
+    ],
+)
+def test_centre_or_corner_and_size(command, bounds):
+    assert box_of(command) == bounds
+
+
+@pytest.mark.parametrize(
+    ("command", "centre", "radius"),
+    [
+        ("within 50 m of (100, 80)", (100, 80), 50),
+        ("within 50 of (100, 80)", (100, 80), 50),
+        ("within a radius of 50 m of (100, 80)", (100, 80), 50),
+        ("within a 50 m radius of (100,80)", (100, 80), 50),
+        ("a circle of radius 40 around (0,0)", (0, 0), 40),
+        ("a circle with a radius of 40 m centred at (0, 0)", (0, 0), 40),
+        ("a circle around (0,0) with radius 40", (0, 0), 40),
+        ("a 40 m radius around (0, 0)", (0, 0), 40),
+        ("a circle of diameter 80 at (0,0)", (0, 0), 40),
+        ("within 0.5 km of (-1000, 2000) m", (-1000, 2000), 500),
+        ("within 0.5 km of (-1, 2) km", (-1000, 2000), 500),
+    ],
+)
+def test_circle(command, centre, radius):
+    s = one(command)
+    assert s.explicit and isinstance(s.region, PolygonRegion)
+    assert s.region == circle_region(*centre, radius)
+
+
+@pytest.mark.parametrize(
+    ("command", "vertices"),
+    [
+        ("the polygon (0,0), (100,0), (100,50), (0,50)", [(0, 0), (100, 0), (100, 50), (0, 50)]),
+        ("a polygon with vertices at (0,0); (10,0); (5,8)", [(0, 0), (10, 0), (5, 8)]),
+        ("vertices (0,0) (10,0) (5,8)", [(0, 0), (10, 0), (5, 8)]),
+        ("corners (0, 0), (10, 0) and (5, 8)", [(0, 0), (10, 0), (5, 8)]),
+        ("search (0,0), (10,0), (10,10)", [(0, 0), (10, 0), (10, 10)]),
+        ("the area (0,0) - (10,0) - (5,8)", [(0, 0), (10, 0), (5, 8)]),
+    ],
+)
+def test_polygon(command, vertices):
+    s = one(command)
+    assert isinstance(s.region, PolygonRegion)
+    assert s.region.vertices == [(float(x), float(y)) for x, y in vertices]
+
+
+def test_units():
+    # a unit at the end applies to every number without one
+    assert box_of("the box from (0, 0) to (2, 3) km") == (0.0, 0.0, 2000.0, 3000.0)
+    assert box_of("x from 0 to 3 and y from 0 to 2 km") == (0.0, 0.0, 3000.0, 2000.0)
+    # a unit applies to its group: a range, a size, a point
+    assert box_of("x from 0 to 10 ft and y from 0 to 20 ft") == (0.0, 0.0, 3.048, 6.096)
+    assert box_of("x from 0 to 1 km and y from 0 to 500 m") == (0.0, 0.0, 1000.0, 500.0)
+    assert box_of("x 0-320 metres, y 0-200 meters") == (0.0, 0.0, 320.0, 200.0)
+    assert box_of("from (0 m, 0 m) to (2 km, 1 km)") == (0.0, 0.0, 2000.0, 1000.0)
+    assert box_of("a 1 by 0.5 km box centred at (1000, 500) m") == (500.0, 250.0, 1500.0, 750.0)
+    # numbers without a unit are metres when metres are the only unit used
+    assert box_of("a 100 by 80 m box centred at (50, 40)") == (0.0, 0.0, 100.0, 80.0)
+
+
+def test_span_covers_the_whole_expression():
+    s = one("please scan the box from (0,0) to (200,150) now")
+    assert s.words == "the box from (0,0) to (200,150)"
+    s = one("search a 100 by 80 m box centred at (50, 40) quickly")
+    assert s.words == "a 100 by 80 m box centred at (50, 40)"
+    s = one("search x 0-320, y 0-200 and track car 1")
+    assert s.words == "x 0-320, y 0-200"
+
+
+# ------------------------------------------------------------------------ named regions
+
+
+def test_named_regions():
+    s = one("search the forest")
+    assert (s.words, s.name, s.explicit, s.region) == ("the forest", "forest", False, FOREST)
+    assert one("Search FOREST now").words == "forest"
+    assert one("comb the forest area").words == "the forest area"
+    s = one("sweep the north field zone")
+    assert (s.words, s.name, s.region) == ("the north field zone", "North_Field", FIELD)
+    assert one("sweep north_field").name == "North_Field"
+    assert regions("search the forests") == []  # whole words only
+    spans = regions("search the forest, then the north field")
+    assert [s.name for s in spans] == ["forest", "North_Field"]
+
+
+@pytest.mark.parametrize(
+    "command", ["search the whole area", "look everywhere", "scan the entire map"]
+)
+def test_whole_area_is_the_geofence(command):
+    s = one(command)
+    assert (s.name, s.explicit, s.region) == (GEOFENCE_NAME, False, GEOFENCE)
+
+
+def test_whole_area_without_geofence_is_an_error():
+    err = error("search the whole area", geofence=None)
+    assert err.words == ["the whole area"]
+
+
+def test_explicit_and_named_together():
+    spans = regions("scan the forest between x=20 and x=120 and y=0 and y=50")
+    assert [(s.words, s.explicit) for s in spans] == [
+        ("the forest", False),
+        ("between x=20 and x=120 and y=0 and y=50", True),
+    ]
+    assert spans[1].region.bounds() == (20.0, 0.0, 120.0, 50.0)
+    spans = regions("search the forest from (10, 10) to (20, 30)")
+    assert [s.explicit for s in spans] == [False, True]
+    assert spans[1].words == "from (10, 10) to (20, 30)"
+
+
+def test_keyword_names_are_explicit_when_coordinates_follow():
+    named = {"square": FOREST, "box": FIELD}
+    assert one("search the square", named=named).name == "square"
+    s = one("search a 60 m square around (10, 10)", named=named)
+    assert s.explicit
+    s = one("search the box (0,0)-(200,150)", named=named)
+    assert s.explicit and s.region.bounds() == BOX
+
+
+# ------------------------------------------------------------------------ not regions
+
+
+@pytest.mark.parametrize(
+    "command",
+    [
+        "track car 1 in a 3 by 3 grid",
+        "track car 1 in a 3 x 3 grid",
+        "stay within 50 m of car 1",
+        "track car 1 in a circle of radius 2 m",
+        "a ring two metres radius around car 2",
+        "form a 2 m square around car 1",
+        "spacing 2-3 m",
+        "increase the spacing x 2",
+        "fly to (3, 4)",
+        "track car 1 (the red one) in a circle",
+        "fly at 15 m from 10 to 20",
+        "",
+    ],
+)
+def test_no_region(command):
+    assert regions(command) == []
+
+
+# ------------------------------------------------------------------------ errors
+
+
+@pytest.mark.parametrize(
+    ("command", "words", "message"),
+    [
+        ("x from 0 to 320", "x from 0 to 320", "the y extent is missing"),
+        ("scan y between 0 and 5 now", "y between 0 and 5", "the x extent is missing"),
+        ("x from 0 to 320 within the forest", "x from 0 to 320", "the y extent is missing"),
+        ("x >= 0 and x <= 5 and y >= 0", "x >= 0 and x <= 5 and y >= 0", "upper y bound"),
+        ("x from 0 to 5 and x from 1 to 6", "x from 0 to 5 and x from 1 to 6", "given twice"),
+        ("from (0,0) to (200", "from (0,0) to (200", "incomplete"),
+        ("from (0, 0) to (200, ) now", "from (0, 0) to (200, )", "unexpected ')'"),
+        ("from (0,0,0) to (1,1,1)", "from (0,0,", "unexpected ','"),
+        ("x from 0 to and y from 0 to 5", "x from 0 to and", "unexpected 'and'"),
+        ("from (0, 0) to (0, 150)", "from (0, 0) to (0, 150)", "no area"),
+        ("5 <= x <= 5 and 0 <= y <= 1", "5 <= x <= 5 and 0 <= y <= 1", "no area"),
+        ("x in [320, 0], y in [0, 200]", "x in [320, 0], y in [0, 200]", "reversed"),
+        ("320 <= x <= 0 and 0 <= y <= 1", "320 <= x <= 0 and 0 <= y <= 1", "reversed"),
+        ("[320, 0] x [0, 200]", "[320, 0] x [0, 200]", "a < b"),
+        ("x from 0 to 1e999, y 0-5", "x from 0 to 1e999, y 0-5", "not a finite"),
+        ("x from nan to 5, y 0-5", "x from nan to 5, y 0-5", "not a finite"),
+        ("from (0, 0) to (inf, 5)", "from (0, 0) to (inf, 5)", "not a finite"),
+        ("x -1e308..1e308, y 0-1", "x -1e308..1e308, y 0-1", "not finite"),
+        ("within 0 m of (1, 1)", "within 0 m of (1, 1)", "radius must be > 0"),
+        ("a 0 by 80 box centred at (5, 5)", "a 0 by 80 box centred at (5, 5)", "> 0"),
+        ("a 100 by 80 box at (5, 5)", "a 100 by 80 box at (5, 5)", "centre or its corner"),
+        ("search a 100 by 80 m area", "a 100 by 80 m area", "where is this box"),
+        ("bounding box 0,0 200,150", "bounding box 0,0 200,150", "ambiguous"),
+        ("from 0,0 to 200,150", "from 0,0 to 200,150", "ambiguous"),
+        ("x from 1,000 to 2,000, y 0-5", "x from 1,", "digit grouping"),
+        ("from (0 m, 1 km) to (2, 3)", "from (0 m, 1 km) to (2, 3)", "mixed units"),
+        ("within 0.5 km of (-1000, 2000)", "within 0.5 km of (-1000, 2000)", "unit of every"),
+        ("a 1 by 2 km box centred at (5, 5)", "a 1 by 2 km box centred at (5, 5)", "unit of"),
+        ("the polygon (0,0), (1,1)", "the polygon (0,0), (1,1)", "at least 3"),
+        ("the polygon (0,0), (1,1), (2,2)", "the polygon (0,0), (1,1), (2,2)", "no area"),
+        ("polygon (0,0), (2,2), (2,0), (0,2)", "polygon (0,0), (2,2), (2,0), (0,2)", "intersect"),
+        ("go to (3, 4) and (5, 6)", "(3, 4) and (5, 6)", "two points"),
+        ("hover at x = 10 and y = 20", "x = 10 and y = 20", "a point, not an extent"),
+    ],
+)
+def test_errors_name_the_words(command, words, message):
+    err = error(command)
+    assert err.words == [words]
+    assert message in str(err)
+
+
+# ------------------------------------------------------------------------ properties
+
+_coord = st.one_of(
+    st.integers(-100_000, 100_000).map(float),
+    st.decimals(-10_000, 10_000, places=2, allow_nan=False, allow_infinity=False).map(float),
+    st.floats(-1e6, 1e6, allow_nan=False, allow_infinity=False, width=32).map(float),
+)
+
+
+def _num(v: float, unicode_minus: bool) -> str:
+    s = repr(v)
+    return s.replace("-", "\u2212") if unicode_minus else s
+
+
+BOX_NOTATIONS = [
+    "from ({a}, {b}) to ({c}, {d})",
+    "between ({a},{b}) and ({c},{d})",
+    "the box ({a},{b})-({c},{d})",
+    "corners ({a}, {b}) and ({c}, {d})",
+    "from ({c}, {d}) to ({a}, {b}){u}",
+    "x from {a} to {c} and y from {b} to {d}{u}",
+    "y from {b}{u} to {d}{u}, x from {a}{u} to {c}{u}",
+    "x {a}-{c}, y {b}-{d}",
+    "x between {a} and {c}, y between {b} and {d}",
+    "between x = {a} and x = {c} and between y = {b} and y = {d}",
+    "x = {a}..{c}, y = {b}..{d}",
+    "x \u2208 [{a}, {c}], y \u2208 [{b}, {d}]",
+    "{a} \u2264 x \u2264 {c} and {b} \u2264 y \u2264 {d}",
+    "{a} < x < {c}, {b} < y < {d}",
+    "x >= {a} and x <= {c} and y >= {b} and y <= {d}",
+    "[{a}, {c}] \u00d7 [{b}, {d}]{u}",
+]
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    xs=st.lists(_coord, min_size=2, max_size=2, unique=True),
+    ys=st.lists(_coord, min_size=2, max_size=2, unique=True),
+    notation=st.sampled_from(BOX_NOTATIONS),
+    unicode_minus=st.booleans(),
+    unit=st.sampled_from(["", " m", " metres"]),
+    prefix=st.sampled_from(["", "search ", "please scan "]),
+)
+def test_random_boxes_round_trip_exactly(xs, ys, notation, unicode_minus, unit, prefix):
+    (x0, x1), (y0, y1) = sorted(xs), sorted(ys)
+    assume((x1 - x0) * (y1 - y0) > 1e-6)
+    f = {k: _num(v, unicode_minus) for k, v in zip("abcd", (x0, y0, x1, y1), strict=True)}
+    command = prefix + notation.format(u=unit, **f) + " and track the car"
+    s = one(command)
+    assert s.explicit
+    assert s.region == SearchRegion.box(x0, y0, x1, y1)
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    cx=st.integers(-10_000, 10_000).map(lambda v: v / 2),
+    cy=st.integers(-10_000, 10_000).map(lambda v: v / 2),
+    w=st.integers(1, 10_000).map(float),
+    h=st.integers(1, 10_000).map(float),
+    kind=st.integers(0, 3),
+)
+def test_random_centred_and_cornered_boxes_round_trip(cx, cy, w, h, kind):
+    if kind == 0:
+        command = f"a {w!r} by {h!r} m box centred at ({cx!r}, {cy!r})"
+        expected = (cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2)
+    elif kind == 1:
+        command = f"centered on ({cx!r}, {cy!r}), {w!r} x {h!r}"
+        expected = (cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2)
+    elif kind == 2:
+        command = f"a {w!r} by {h!r} m area from the origin"
+        expected = (0.0, 0.0, w, h)
+    else:
+        command = f"a {w!r} m square around ({cx!r}, {cy!r})"
+        expected = (cx - w / 2, cy - w / 2, cx + w / 2, cy + w / 2)
+    assert box_of(command) == expected
+
+
+@settings(max_examples=100, deadline=None)
+@given(
+    cx=_coord,
+    cy=_coord,
+    r=st.floats(0.5, 1e5, allow_nan=False),
+    form=st.sampled_from(
+        ["within {r} m of ({x}, {y})", "a circle of radius {r} around ({x}, {y})"]
+    ),
+)
+def test_random_circles_round_trip(cx, cy, r, form):
+    s = one(form.format(r=repr(r), x=repr(cx), y=repr(cy)))
+    assert s.region == circle_region(cx, cy, r)
+
+
+@settings(max_examples=100, deadline=None)
+@given(pts=st.lists(st.tuples(_coord, _coord), min_size=3, max_size=3, unique=True))
+def test_random_triangles_round_trip(pts):
+    (ax, ay), (bx, by), (cx, cy) = pts
+    scale = max(1.0, *(abs(v) for p in pts for v in p))
+    assume(abs((bx - ax) * (cy - ay) - (by - ay) * (cx - ax)) > 1e-3 * scale * scale)
+    text = "the polygon " + ", ".join(f"({x!r}, {y!r})" for x, y in pts)
+    s = one(text)
+    assert s.region == PolygonRegion(vertices=pts)
+
+
+_PIECES = (
+    "x y ( ) [ ] , - -- = <= >= < > .. : ; from to between and by the a box area circle "
+    "radius diameter within of around centred at with polygon vertices corners square side "
+    "origin starting where m km ft 0 1 -2 3.5 .5 1e3 1e999 nan inf 1,000 forest north field "
+    "whole everywhere car track \u2212 \u2264 \u00d7 \u2208"
+).split()
+
+
+@settings(max_examples=400, deadline=None)
+@given(
+    st.one_of(
+        st.lists(st.sampled_from(_PIECES), max_size=60).map(" ".join),
+        st.lists(st.sampled_from(_PIECES), max_size=60).map("".join),
+        st.text(max_size=200),
+    ),
+    st.booleans(),
+)
+def test_random_text_raises_only_intent_errors(command, with_geofence):
+    text = normalise(command).text
+    try:
+        spans = find_regions(text, NAMED, GEOFENCE if with_geofence else None)
+    except IntentError as exc:
+        assert all(w in text for w in exc.words)
+        return
+    for s in spans:
+        assert text[s.start : s.end] == s.words
+        assert isinstance(s.region, SearchRegion)
+        assert all(math.isfinite(v) for v in s.region.bounds())
+
+
+def test_long_inputs_stay_bounded():
+    # 2000-character inputs: linear scan, long point lists re-parsed once (no copies)
+    text = normalise("search x 0-320, y 0-200 and track car 1 " * 50).text
+    spans = find_regions(text, NAMED)
+    assert len(spans) == 50
+    pts = " ".join(f"({i}, {i * i % 97})" for i in range(300))
+    with pytest.raises(IntentError):
+        find_regions("the polygon " + pts, {})
+
+
+def test_docstring_examples():
+    assert doctest.testmod(regions_mod).failed == 0
