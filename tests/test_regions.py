@@ -102,6 +102,9 @@ AXES = [
     "the box with x from 0 to 320 and y from 0 to 200",
     "x from 320 to 0 and y from 200 to 0",  # ranges in words are order-free
     "x between 320 and 0 and y between 200 and 0",
+    "x 320-0, y = 200..0",
+    "x in (0, 320), y in (0, 200)",
+    "x = 0 and x = 320, y = 0 and y = 200",
 ]
 
 
