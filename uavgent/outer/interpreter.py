@@ -169,6 +169,8 @@ from uavgent.outer.lexicon import (
     VAGUE_WORDS,
     VEHICLE_NOUNS,
 )
+from uavgent.outer.normalise import normalise
+from uavgent.outer.numbers import find_quantities
 from uavgent.outer.typos import COMMAND_WORDS, correct_word
 
 __all__ = [
@@ -305,7 +307,32 @@ def _read_number(toks: list[_Tok], i: int) -> tuple[float | None, int]:
     return total + current, j
 
 
-def _tokens(s: str, correct: Callable[[str], str] | None = None) -> list[_Tok]:
+def _command_tokens(s: str, correct: Callable[[str], str]) -> list[_Tok]:
+    """Tokens of a normalised command: numbers from the numbers stage
+    (:func:`uavgent.outer.numbers.find_quantities`: exact, with units in metres, or an
+    IntentError), words typo-corrected, ordinals and unit words as in :func:`_tokens`."""
+    out: list[_Tok] = []
+    pos = 0
+
+    def words(a: int, b: int) -> None:
+        for t in _tokens(s[a:b], correct, numbers=False):
+            out.append(replace(t, start=t.start + a, end=t.end + a))
+
+    for q in find_quantities(s):
+        words(pos, q.start)
+        out.append(_Tok(_numtext(q.value), q.start, q.end, num=q.value, src=q.words))
+        if q.unit is not None:
+            out.append(_Tok("m", q.end, q.end, src=""))
+        elif q.words.endswith(("%", "percent", "per cent")):
+            out.append(_Tok("%", q.end, q.end, src=""))
+        pos = q.end
+    words(pos, len(s))
+    return out
+
+
+def _tokens(
+    s: str, correct: Callable[[str], str] | None = None, *, numbers: bool = True
+) -> list[_Tok]:
     raw = _raw_tokens(s)
     if correct is not None:  # misspelt words -> command words (src keeps the original)
         raw = [
@@ -318,7 +345,7 @@ def _tokens(s: str, correct: Callable[[str], str] | None = None) -> list[_Tok]:
     i = 0
     while i < len(raw):
         t = raw[i]
-        val, j = _read_number(raw, i)
+        val, j = _read_number(raw, i) if numbers else (None, i)
         if val is not None and j > i:
             out.append(_Tok(_numtext(val), t.start, raw[j - 1].end, num=val, src=t.src))
             i = j
@@ -389,7 +416,7 @@ class _Doc:
 
     def __init__(self, prepared: str, correct: Callable[[str], str] | None = None) -> None:
         self.s = prepared
-        self.toks = _tokens(prepared, correct)
+        self.toks = _tokens(prepared) if correct is None else _command_tokens(prepared, correct)
         self.claimed = [False] * len(self.toks)
         self.starts: dict[int, int] = {}
         self.ends: dict[int, int] = {}
@@ -579,7 +606,7 @@ class _Parse:
         self.raw = text
         self.ctx = ctx
         self.current = current
-        self.doc = _Doc(_prepare(text), _corrector(ctx))
+        self.doc = _Doc(normalise(text).text, _corrector(ctx))
         self.tg = _Targets.build(ctx)
         self.regions: list[tuple[SearchRegion, str, int]] = []
         self.expand: tuple[float, str] | None = None
@@ -1164,7 +1191,10 @@ class _Parse:
                     ):
                         continue  # a bare number is a size only right after a shape
                     v = self._value(m, a, b).value
-                    self.sizes.append((FormationSize(kind=kind, value_m=v), doc.words(a, b)))
+                    words = doc.words(a, b)
+                    if not (math.isfinite(v) and 0 < v <= 10_000):
+                        raise IntentError(f"{words!r}: a formation size must be > 0 m", [words])
+                    self.sizes.append((FormationSize(kind=kind, value_m=v), words))
                     doc.claim(a, b)
 
     def _numbers(self) -> None:

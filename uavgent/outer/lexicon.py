@@ -573,7 +573,7 @@ MEANINGFUL_WORDS: frozenset[str] = frozenset(
     """not no nothing none never without don't except swap swapped exchange trade merge
     merged combine combined regroup together separately individually own alone drop
     forget leave remove release instead same apart spacing spaced distance separation gap
-    altitude height elevation higher lower radius diameter x y z = < > ∈ percent
+    altitude height elevation higher lower radius diameter half x y z = < > ∈ percent
     %""".split()
 )
 #: Length units the parser does not convert (yet): a number in them is refused.
