@@ -527,8 +527,11 @@ class TestRegions:
         assert r.centroid() == pytest.approx((10, 20), abs=1e-6)
         assert r.contains([[60, 20], [10, -30], [45, 55]]).all()
         assert not r.contains([[10, 75]]).any()
-        i = interpret("search a circle of radius 1 km around (0, 0)", SAR)
+        i = interpret("search a circle of radius 1 km around (0 km, 0 km)", SAR)
         assert i.search_region.bounds()[2] == pytest.approx(1000, rel=0.01)
+        # a unit on the radius only: are the centre's numbers metres or km? refused
+        with pytest.raises(IntentError, match="unit"):
+            interpret("search a circle of radius 1 km around (10, 20)", SAR)
 
     def test_whole_area_is_the_geofence(self):
         fence = SearchRegion.box(-500, -500, 500, 500)
@@ -685,7 +688,7 @@ class TestErrors:
         assert e.words == ["x from 0 to 0 and y from 0 to 10"]
         e = err("search the polygon (0,0), (1,1), (2,2)", SAR)
         assert "no area" in str(e) and e.words == ["the polygon (0,0), (1,1), (2,2)"]
-        assert "no area" in str(err("search within 0 m of (1, 1)", SAR))
+        assert "radius must be > 0" in str(err("search within 0 m of (1, 1)", SAR))
 
     def test_self_intersecting_polygon(self):
         e = err("search polygon (0,0), (10,10), (10,0), (0,10)", SAR)

@@ -79,15 +79,12 @@ from rapidfuzz.distance import OSA
 from uavgent.backend import Backend
 from uavgent.formations import FORMATIONS
 from uavgent.intent import (
-    BoxRegion,
     FormationSize,
     Intent,
     IntentError,
     InterpretContext,
-    PolygonRegion,
     SearchRegion,
     altitude_problem,
-    circle_region,
     geofence_problem,
     require_valid,
     spacing_problem,
@@ -113,18 +110,13 @@ from uavgent.outer.lexicon import (
     NUMERIC,
     ORDINALS,
     PERSON_NOUNS,
-    PT_RX,
     RAW,
     RX_ALT_ABS,
     RX_ALT_AT,
     RX_ALT_REL,
     RX_ALT_REL_STEP,
     RX_ALT_VERB,
-    RX_AXES,
     RX_BAD_NUMBER,
-    RX_BRACKETS,
-    RX_CIRCLES,
-    RX_CORNERS,
     RX_DETECT,
     RX_DRONES,
     RX_DROP,
@@ -137,8 +129,6 @@ from uavgent.outer.lexicon import (
     RX_LOOKFOR,
     RX_ON_ITS_OWN,
     RX_OTHERS,
-    RX_POINTLIST,
-    RX_POLYGON,
     RX_RESPECTIVELY,
     RX_RESUME,
     RX_SAME,
@@ -151,7 +141,6 @@ from uavgent.outer.lexicon import (
     RX_TOGETHER,
     RX_UNKNOWN_REGION,
     RX_UNSUPPORTED_PHRASE,
-    RX_WHOLE,
     SEARCH_TARGET_STOP,
     SEARCH_VERBS,
     SHAPE_WORDS,
@@ -171,6 +160,7 @@ from uavgent.outer.lexicon import (
 )
 from uavgent.outer.normalise import normalise
 from uavgent.outer.numbers import find_quantities
+from uavgent.outer.regions import find_regions
 from uavgent.outer.typos import COMMAND_WORDS, correct_word
 
 __all__ = [
@@ -608,7 +598,7 @@ class _Parse:
         self.current = current
         self.doc = _Doc(normalise(text).text, _corrector(ctx))
         self.tg = _Targets.build(ctx)
-        self.regions: list[tuple[SearchRegion, str, int]] = []
+        self.regions: list[tuple[SearchRegion, str, int, bool]] = []  # region, words, k, explicit
         self.expand: tuple[float, str] | None = None
         self.stop: tuple[int, int, str | None] | None = None
         self.resume: tuple[int, int, str | None] | None = None
@@ -704,65 +694,18 @@ class _Parse:
         u = m.groupdict().get(group)
         return UNIT_FACTOR[u] if u else 1.0
 
-    def _add_region(self, make, a: int, b: int) -> None:
-        words = self.doc.words(a, b)
-        try:
-            region = make()
-        except (ValidationError, ValueError) as exc:
-            msg = str(exc)
-            if "no area" in msg:
-                raise IntentError(f"region has no area: {words!r}", [words]) from None
-            if "intersect" in msg:
-                raise IntentError(
-                    f"polygon edges intersect each other: {words!r}", [words]
-                ) from None
-            raise IntentError(f"invalid region {words!r}: {msg.splitlines()[0]}", [words]) from None
-        self.regions.append((region, words, a))
-        self.doc.claim(a, b)
-
     def _regions(self) -> None:
+        """Search regions from the region stage (:func:`uavgent.outer.regions.find_regions`:
+        named regions, boxes, extents, centre and size, circles, polygons; an IntentError
+        for one that cannot be read exactly); then region expansion words."""
         doc = self.doc
-        for rx in (RX_POLYGON, RX_POINTLIST):
-            for m, a, b in doc.find(rx):
-                f = self._unit(m)
-                pts = [(float(x) * f, float(y) * f) for x, y in PT_RX.findall(m.group())]
-                self._add_region(lambda pts=pts: PolygonRegion(vertices=pts), a, b)
-        for m, a, b in doc.find(RX_CIRCLES[0]):
-            self._circle(m, a, b)
-        for m, a, b in doc.find(RX_CIRCLES[1]):
-            self._circle(m, a, b)
-        for m, a, b in doc.find(RX_CORNERS):
-            f = self._unit(m)
-            x0, y0, x1, y1 = (float(m.group(g)) * f for g in ("x0", "y0", "x1", "y1"))
-            self._add_region(lambda c=(x0, y0, x1, y1): _box(*c), a, b)
-        for rx in RX_AXES:
-            for m, a, b in doc.find(rx):
-                vals = []
-                for g in ("x0", "x1", "y0", "y1"):
-                    u = m.group(g[0] + "u" + g[1]) or m.group(g[0] + "u1")
-                    vals.append(float(m.group(g)) * (UNIT_FACTOR[u] if u else 1.0))
-                x0, x1, y0, y1 = vals
-                self._add_region(lambda c=(x0, y0, x1, y1): _box(*c), a, b)
-        for m, a, b in doc.find(RX_BRACKETS):
-            f = self._unit(m)
-            x0, x1, y0, y1 = (float(m.group(g)) * f for g in ("x0", "x1", "y0", "y1"))
-            self._add_region(lambda c=(x0, y0, x1, y1): _box(*c), a, b)
-        for _m, a, b in doc.find(RX_WHOLE):
-            if self.ctx.geofence is None:
-                w = doc.words(a, b)
-                raise IntentError(f"{w!r}: this scenario defines no geofence", [w])
-            self.regions.append((self.ctx.geofence, doc.words(a, b), a))
-            doc.claim(a, b)
-        # named regions (longest names first)
-        named = sorted(((_name_tokens(k), k) for k in self.ctx.regions), key=lambda p: -len(p[0]))
-        for seq, key in named:
-            if not seq:
+        for sp in find_regions(doc.s, self.ctx.regions, self.ctx.geofence):
+            ks = [k for k, t in enumerate(doc.toks) if t.start >= sp.start and t.end <= sp.end]
+            if not ks or not doc.free(ks[0], ks[-1] + 1):
                 continue
-            L = len(seq)
-            for k in range(len(doc) - L + 1):
-                if doc.free(k, k + L) and tuple(t.text for t in doc.toks[k : k + L]) == seq:
-                    self.regions.append((self.ctx.regions[key], doc.words(k, k + L), k))
-                    doc.claim(k, k + L)
+            a, b = ks[0], ks[-1] + 1
+            self.regions.append((sp.region, doc.words(a, b), a, sp.explicit))
+            doc.claim(a, b)
         for m, a, b in doc.find(RX_EXPAND):
             verb = m.group("verb")
             if m.group("v") is not None:
@@ -784,12 +727,6 @@ class _Parse:
                 raise IntentError(f"{w!r}: expansion factor must be in (0, 100]", [w])
             self.expand = (factor, doc.words(a, b))
             doc.claim(a, b)
-
-    def _circle(self, m: re.Match[str], a: int, b: int) -> None:
-        f = self._unit(m)
-        r = float(m.group("r")) * f
-        cx, cy = float(m.group("px")), float(m.group("py"))
-        self._add_region(lambda: circle_region(cx, cy, r), a, b)
 
     def _detection_and_nouns(self) -> None:
         for rx in (RX_SEARCH_NOUN, RX_DETECT):
@@ -1439,12 +1376,12 @@ class _Parse:
     def _region(self, base: SearchRegion | None) -> SearchRegion | None:
         region = base
         if self.regions:
-            distinct = {r.model_dump_json() for r, _, _ in self.regions}
+            explicit = [r for r in self.regions if r[3]]
+            chosen = explicit or self.regions  # explicit coordinates beat a named region
+            distinct = {r.model_dump_json() for r, _, _, _ in chosen}
             if len(distinct) > 1:
-                raise IntentError(
-                    "more than one search region given", [w for _, w, _ in self.regions]
-                )
-            region, words, _ = self.regions[0]
+                raise IntentError("more than one search region given", [w for _, w, _, _ in chosen])
+            region, words, _, _ = chosen[0]
         else:
             words = ""
         if self.expand is not None:
@@ -2065,10 +2002,6 @@ class _Parse:
             if self.shapes:
                 data["on_detect"] = self.shapes[0].shape
         return self._make(**data)
-
-
-def _box(x0: float, y0: float, x1: float, y1: float) -> BoxRegion:
-    return BoxRegion(xmin=min(x0, x1), ymin=min(y0, y1), xmax=max(x0, x1), ymax=max(y0, y1))
 
 
 # ---------------------------------------------------------------------- backend

@@ -257,8 +257,6 @@ NUMERIC = re.compile(r"-?[0-9]+(?:\.[0-9]+)?")
 # Regex fragments: a number, a unit, a point ``( x , y )`` (grouped ``px``/``py``), a hedge.
 _N = r"-?[0-9]+(?:\.[0-9]+)?"
 _U = r"(?:m|ft|km|cm)"
-_PTG = rf"\( {_N} , {_N} \)"
-_PT = rf"\( (?P<px>{_N}) , (?P<py>{_N}) \)"
 _APPROX = r"(?:(?:about|approximately|roughly|around|exactly|~) )?"
 
 
@@ -266,65 +264,7 @@ def _rx(p: str) -> re.Pattern[str]:
     return re.compile(rf"(?<!\S)(?:{p})(?!\S)")
 
 
-#: Every point ``( x , y )`` of a polygon or point list.
-PT_RX = re.compile(rf"\( ({_N}) , ({_N}) \)")
-_SEP = r"(?:, and|,|and|to|-|then)"
-#: Polygon regions: "a polygon with vertices (x, y), (x, y), (x, y) ...".
-RX_POLYGON = _rx(
-    rf"(?:(?:a|the) )?polygon(?: (?:with|of|at|through))?(?: the)?"
-    rf"(?: (?:vertices|points|corners))?(?: (?:at|of))?(?: :)? {_PTG}(?: {_SEP} {_PTG}){{2,}}"
-    rf"(?: (?P<u>{_U}))?"
-)
-#: Polygon regions given as a bare list of >= 3 points.
-RX_POINTLIST = _rx(
-    rf"(?:(?:the )?(?:area|region|zone) )?(?:(?:with )?(?:vertices|corners|points) )?"
-    rf"(?:at )?{_PTG}(?: (?:, and|,|and|-|then) {_PTG}){{2,}}(?: (?P<u>{_U}))?"
-)
-_BOXWORDS = r"(?:bounding box|box|rectangle|rect|square|area|region|zone)"
-#: Box regions from two corners: "the box from (x0, y0) to (x1, y1)".
-RX_CORNERS = _rx(
-    rf"(?:(?:(?:the|a) )?{_BOXWORDS}(?: (?:from|between|spanning|with corners at|with corners"
-    rf"|corners))? |(?:from|between) )?\( (?P<x0>{_N}) , (?P<y0>{_N}) \) (?:to|and|-|through)"
-    rf" \( (?P<x1>{_N}) , (?P<y1>{_N}) \)(?: (?P<u>{_U}))?"
-)
-
-
-def _axis(ax: str) -> str:
-    return (
-        rf"{ax}(?: (?:from|between|in|=|:|range|ranges|ranging|is|goes))* (?:\[ )?"
-        rf"(?P<{ax}0>{_N})(?: (?P<{ax}u0>{_U}))? (?:to|and|-|,|\. \.|until|through) "
-        rf"(?P<{ax}1>{_N})(?: (?P<{ax}u1>{_U}))?(?: \])?"
-    )
-
-
-#: Box regions from axis ranges: "x from 0 to 200 and y from 0 to 100" (either order).
-RX_AXES = [
-    _rx(rf"{_axis('x')}(?: ,)?(?: and)?(?: ,)? {_axis('y')}"),
-    _rx(rf"{_axis('y')}(?: ,)?(?: and)?(?: ,)? {_axis('x')}"),
-]
-#: Box regions from interval products: "[0, 200] x [0, 100]".
-RX_BRACKETS = _rx(
-    rf"(?:(?:the )?(?:area|region|box|zone) )?\[ (?P<x0>{_N}) , (?P<x1>{_N}) \] (?:x|by|\*) "
-    rf"\[ (?P<y0>{_N}) , (?P<y1>{_N}) \](?: (?P<u>{_U}))?"
-)
-#: Circular regions: "within 50 m of (x, y)", "a circle of radius 50 m around (x, y)".
-RX_CIRCLES = [
-    _rx(
-        rf"(?:within|inside) (?:a )?(?:(?:radius|distance) of )?(?P<r>{_N}) (?P<u>{_U})"
-        rf"(?: radius)? (?:of|around|from|about) (?:the point )?{_PT}"
-    ),
-    _rx(
-        rf"(?:(?:a|the) )?(?:circle|circular area|circular region|disc|disk|radius)"
-        rf"(?: (?:of|with))?(?: (?:a )?radius)?(?: of)? (?P<r>{_N}) (?P<u>{_U})(?: radius)? "
-        rf"(?:around|centred at|centered at|centred on|centered on|about|at|of|from) "
-        rf"(?:the point )?{_PT}"
-    ),
-]
-#: The whole operating area (the geofence).
-RX_WHOLE = _rx(
-    r"(?:the )?(?:whole|entire|full) (?:area|map|region|zone|field|geofence|operating area)"
-    r"|everywhere|anywhere"
-)
+# Search regions are read by the region stage (uavgent.outer.regions, a lark grammar).
 #: Search-region expansion ("expand the search area by 50%", "double the area").
 RX_EXPAND = _rx(
     rf"(?P<verb>expand|enlarge|widen|grow|extend|increase|broaden|scale up|double|triple)"
