@@ -923,15 +923,16 @@ class _Parse:
                     k += 2
                     continue
             # -- colour + noun without a matching label: "the blue car"
-            if w in COLORS and nxt is not None and nxt.isalpha():
-                noun = _singular(nxt)
-                nm = tg.members(noun)
-                if (noun in ("one", "sedan", "vehicle", "car") and nm is not None) or noun == "one":
+            one = nxt is not None and doc.toks[k + 1].src == "one"
+            if w in COLORS and nxt is not None and (nxt.isalpha() or one):
+                noun = "one" if one else _singular(nxt)
+                nm = tg.members(noun) if not one else None
+                if one or (nm is not None and noun in VEHICLE_NOUNS):
                     # "the red one", "the red sedan", "the blue vehicle": the colour picks
                     coloured = [
                         n for n, lab in self.ctx.target_labels.items() if w in lab.lower().split()
                     ]
-                    if len(coloured) == 1 and (noun == "one" or coloured[0] in (nm or [])):
+                    if len(coloured) == 1 and (one or not nm or coloured[0] in nm):
                         self._mention(self._article_start(k), k + 2, coloured, lenient)
                         k += 2
                         continue
@@ -952,19 +953,20 @@ class _Parse:
                 )
                 k += 1
                 continue
-            # -- number + plural noun: "three suspects"
-            if (
-                doc.toks[k].num is not None
-                and nxt is not None
-                and nxt.isalpha()
-                and _is_plural(nxt)
-            ):
-                nm = tg.members(_singular(nxt))
+            # -- number (+ one adjective) + plural noun: "three suspects", "three escaping cars"
+            if doc.toks[k].num is not None and nxt is not None and nxt.isalpha():
+                j = k + 1
+                noun = nxt
+                if not _is_plural(noun) or self.tg.members(_singular(noun)) is None:
+                    after = doc.text(k + 2)
+                    if after is not None and after.isalpha() and _is_plural(after):
+                        j, noun = k + 2, after
+                nm = tg.members(_singular(noun)) if _is_plural(noun) else None
                 cnt = _as_int(doc.toks[k].num)
                 if nm is not None and cnt is not None:
-                    nm = tg.ordered(_singular(nxt), nm)
-                    self._mention(k, k + 2, nm, lenient, collective=True, count=cnt)
-                    k += 2
+                    nm = tg.ordered(_singular(noun), nm)
+                    self._mention(k, j + 1, nm, lenient, collective=True, count=cnt)
+                    k = j + 1
                     continue
             # -- bare nouns
             if members is not None:
@@ -1069,7 +1071,11 @@ class _Parse:
         while doc.text(j) in ("of", "the", "these", "those"):
             j += 1
         count = None
-        if doc.text(j) is not None and doc.toks[j].num is not None:
+        if doc.text(j) is not None and doc.toks[j].src == "one" and doc.text(j + 1) == "of":
+            j += 2  # "every one of them", "each one of the cars"
+            while doc.text(j) in ("the", "these", "those"):
+                j += 1
+        elif doc.text(j) is not None and doc.toks[j].num is not None:
             count = _as_int(doc.toks[j].num)
             j += 1
         nw = doc.text(j)
