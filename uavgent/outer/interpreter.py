@@ -73,6 +73,7 @@ import unicodedata
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field, replace
 
+import numpy as np
 from pydantic import ValidationError
 from rapidfuzz.distance import OSA
 
@@ -111,12 +112,15 @@ from uavgent.outer.lexicon import (
     ORDINALS,
     PERSON_NOUNS,
     RAW,
+    REGION_SYNONYMS,
     RX_ALT_ABS,
     RX_ALT_AT,
     RX_ALT_REL,
     RX_ALT_REL_STEP,
     RX_ALT_VERB,
     RX_BAD_NUMBER,
+    RX_CALL_SIGN_NAMED,
+    RX_CALL_SIGN_PREFIX,
     RX_DETECT,
     RX_DRONES,
     RX_DROP,
@@ -129,10 +133,13 @@ from uavgent.outer.lexicon import (
     RX_LOOKFOR,
     RX_ON_ITS_OWN,
     RX_OTHERS,
+    RX_RADIO_END,
+    RX_REPLACED_SHAPE,
     RX_RESPECTIVELY,
     RX_RESUME,
     RX_SAME,
     RX_SEARCH_NOUN,
+    RX_SHIFT,
     RX_SIZES,
     RX_SPACING,
     RX_SPACING_REL,
@@ -617,6 +624,8 @@ class _Parse:
         self.enum_markers: list[int] = []
         self.unknown_region: str | None = None
         self.sizes: list[tuple[FormationSize, str]] = []
+        self.shift: tuple[float, float, str] | None = None
+        self.search_noun = False  # "the search zone is ..."
         self.together: set[int] = set()  # clauses that combine their targets
         self.individually = False
         self.dropped: list = []  # mentions / group refs to drop from the current intent
@@ -627,6 +636,7 @@ class _Parse:
 
     # ------------------------------------------------------------------ passes
     def run(self) -> Intent:
+        self._radio()
         self._regions()
         self._detection_and_nouns()
         self._stop_resume()
@@ -639,9 +649,32 @@ class _Parse:
         self._structure()
         self._lengths()
         self._shapes()
+        self._replaced_shapes()
         self._misc_words()
         self._account()
         return self._build()
+
+    def _radio(self) -> None:
+        """Call signs and radio words carry no order: "Rescue Two: ...", "Hawk One, ...",
+        "... over." are claimed (a prefix that names a verb, shape, target, parameter or
+        edit is kept)."""
+        doc = self.doc
+        blocked = TRACK_VERBS | SEARCH_VERBS | set(SHAPE_WORDS) | MEANINGFUL_WORDS
+        blocked |= TARGET_NOUNS | set(self.ctx.regions) | EDIT_WORDS
+        blocked |= {"leave", "drop", "forget", "remove", "release", "keep", "hold", "stop"}
+
+        def claim_if_no_order(ks: list[int]) -> None:
+            words = {doc.toks[k].text for k in ks}
+            if ks and len(ks) <= 10 and not words & blocked:
+                doc.claim(ks[0], ks[-1] + 1)
+
+        m = RX_CALL_SIGN_PREFIX.match(doc.s)
+        if m:
+            claim_if_no_order([k for k, t in enumerate(doc.toks) if t.end <= m.end()])
+        for _m, a, b in doc.find(RX_CALL_SIGN_NAMED):
+            claim_if_no_order(list(range(a, b)))
+        for _m, a, b in doc.find(RX_RADIO_END):
+            doc.claim(a, b)
 
     def _account(self) -> None:
         """Refuse a command whose meaningful words were not all placed by the passes.
@@ -699,15 +732,30 @@ class _Parse:
         named regions, boxes, extents, centre and size, circles, polygons; an IntentError
         for one that cannot be read exactly); then region expansion words."""
         doc = self.doc
-        for sp in find_regions(doc.s, self.ctx.regions, self.ctx.geofence):
+        named = dict(self.ctx.regions)
+        for key, words in REGION_SYNONYMS.items():
+            if key in named:
+                for w in words:
+                    named.setdefault(w, named[key])
+        for sp in find_regions(doc.s, named, self.ctx.geofence):
             ks = [k for k, t in enumerate(doc.toks) if t.start >= sp.start and t.end <= sp.end]
             if not ks or not doc.free(ks[0], ks[-1] + 1):
                 continue
             a, b = ks[0], ks[-1] + 1
             self.regions.append((sp.region, doc.words(a, b), a, sp.explicit))
             doc.claim(a, b)
+        for m, a, b in doc.find(RX_SHIFT):
+            d = float(m.group("v")) * self._unit(m)
+            dx, dy = {"east": (d, 0), "west": (-d, 0), "north": (0, d), "south": (0, -d)}[
+                m.group("dir")
+            ]
+            self.shift = (dx, dy, doc.words(a, b))
+            doc.claim(a, b)
         for m, a, b in doc.find(RX_EXPAND):
             verb = m.group("verb")
+            if self.regions and m.group("v") is None and m.group("t") is None:
+                doc.claim(a, b)  # "expand the search to x 0 to 300, ...": the new region
+                continue
             if m.group("v") is not None:
                 v = float(m.group("v"))
                 factor = 1.0 + v / 100.0 if m.group("pct") else v
@@ -732,6 +780,8 @@ class _Parse:
         for rx in (RX_SEARCH_NOUN, RX_DETECT):
             for _m, a, b in self.doc.find(rx):
                 self.doc.claim(a, b)
+                if rx is RX_SEARCH_NOUN:
+                    self.search_noun = True
 
     def _stop_resume(self) -> None:
         doc = self.doc
@@ -993,6 +1043,19 @@ class _Parse:
         """Words that shape the groups: together, individually, the others, except, drop,
         swap, same, respectively (each claimed where it is read)."""
         doc = self.doc
+        for k, t in enumerate(doc.toks):  # bare ordinals: "..., second a square, third a cross"
+            if doc.claimed[k] or t.ordinal is None:
+                continue
+            if self.group_refs:
+                self.group_refs.append(_GroupRef(k, k + 1, t.src, t.ordinal - 1))
+                doc.claim(k, k + 1)
+            elif self.mentions and len(self.ctx.target_names) > 1:
+                i = t.ordinal - 1
+                names = self.ctx.target_names
+                name = names[i] if 0 <= i < len(names) else None
+                self._mention(k, k + 1, [name] if name else [], False)
+        self.mentions.sort(key=lambda m: m.a)
+        self.group_refs.sort(key=lambda g: g.a)
         for _m, a, b in doc.find(RX_ON_ITS_OWN):
             doc.claim(a, b)
         for _m, a, b in doc.find(RX_TOGETHER):
@@ -1248,6 +1311,15 @@ class _Parse:
                         self._add_shape(k, SHAPE_WORDS[cand], w)
                         break
 
+    def _replaced_shapes(self) -> None:
+        """ "a circle instead of a cube": the shape after 'instead of' is the old one."""
+        doc = self.doc
+        for _m, a, b in doc.find(RX_REPLACED_SHAPE):
+            old = [sh for sh in self.shapes if sh.k == b]
+            if old:
+                doc.claim(a, b)
+                self.shapes = [sh for sh in self.shapes if sh is not old[0]]
+
     def _add_shape(self, k: int, shape: str, words: str) -> None:
         self.shapes.append(_Shape(k, shape, words))
         self.doc.claim(k, k + 1)
@@ -1278,6 +1350,10 @@ class _Parse:
     def _build(self) -> Intent:
         fresh = "search" if self.search_k else ("track" if self.track_k else None)
         cur = self.current
+        if fresh is None and self.search_noun and self.regions and not self.track_k:
+            fresh = "search"  # "search zone is x from 0 to 100, ...": a search order
+        if fresh == "search" and not self.regions and cur is not None and cur.mode == "search":
+            fresh = None  # "fly the search at 15 m": an edit of the search in force
         edit_only = self.dropped or self.swap
         if (edit_only or self.same) and self.stop is None:
             if cur is None:
@@ -1390,6 +1466,17 @@ class _Parse:
             region, words, _, _ = chosen[0]
         else:
             words = ""
+        if self.shift is not None:
+            if region is None:
+                w = self.shift[2]
+                raise IntentError(f"{w!r}: there is no search region to move", [w])
+            v = region.vertices_array() + np.array(self.shift[:2])
+            region = (
+                SearchRegion.polygon(v)
+                if region.kind != "box"
+                else SearchRegion.box(*v.min(axis=0), *v.max(axis=0))
+            )
+            words = self.shift[2]
         if self.expand is not None:
             if region is None:
                 raise IntentError(
@@ -1734,6 +1821,13 @@ class _Parse:
     def _fresh(self, mode: str) -> Intent:
         stop_clause = self.doc.clause[self.stop[0]] if self.stop else None
         mentions = [m for m in self.mentions if self.doc.clause[m.a] != stop_clause]
+        stopped = {n for m in self.mentions if self.doc.clause[m.a] == stop_clause for n in m.names}
+        both = sorted(stopped & {n for m in mentions for n in m.names})
+        if both:
+            raise IntentError(
+                f"contradictory orders for {', '.join(both)}: follow and stop following",
+                [m.words for m in self.mentions if set(m.names) & set(both)],
+            )
         data: dict = {"mode": mode, "even_split": self.even}
         data["spacing"] = self._spacing(2.0)
         data["altitude"] = self._altitude(None)
@@ -1800,7 +1894,7 @@ class _Parse:
             changed = True
         elif self.even:
             changed = True
-        if self.regions or self.expand:
+        if self.regions or self.expand or self.shift:
             base = cur.search_region if cur is not None else None
             data["search_region"] = self._region(base)
             changed = True
@@ -1905,6 +1999,11 @@ class _Parse:
             if enum is not None:
                 data["groups"] = self._enum_groups(enum, live, cur)
                 data["formation"] = enum[0].shape
+                changed = True
+            elif self.together and mentions and not self.group_refs:
+                groups, sources = self._groups_from_mentions(mentions, cur.formation)
+                self._drone_attach(groups, sources)
+                data["groups"] = groups
                 changed = True
             elif self.group_refs or (mentions and self.shapes):
                 data["groups"] = self._ref_groups(live, cur, mentions, edit=True)

@@ -328,11 +328,11 @@ _RESUME_VERBS = (
 #: Resume phrases ("resume tracking", "track them again").
 RX_RESUME = [
     _rx(
-        rf"(?:resume|continue|restart|keep|go back to|return to)(?: the)?"
+        rf"(?:resume|continue|restart|keep|keep on|carry on|go back to|return to)(?: the)?"
         rf" (?P<v>{_RESUME_VERBS})(?: again)?"
     ),
     _rx(rf"(?:start )?(?P<v>{_RESUME_VERBS}) again"),
-    _rx(r"resume|continue"),
+    _rx(r"resume|continue|carry on"),
 ]
 #: "look for" / "hunt for" (a search verb of two words).
 RX_LOOKFOR = _rx(
@@ -340,7 +340,7 @@ RX_LOOKFOR = _rx(
     r"|go through|comb through|fly over and search"
 )
 
-_ALT_KW = r"(?:altitude|height|elevation|alt|agl)"
+_ALT_KW = r"(?:altitude|height|elevation|alt|agl|the high)"
 #: Absolute altitudes with a keyword: "altitude of 15 m", "20 m high".
 RX_ALT_ABS = [
     _rx(
@@ -388,7 +388,9 @@ RX_ALT_REL_STEP = [
     _rx(rf"(?P<dir>raise|increase|lower|decrease|reduce)(?: the)? {_ALT_KW}"),
 ]
 _SPACING_KW = (
-    r"(?:spacing|separation|spaced(?: out)?|gap|interval|distance between (?:the )?"
+    r"(?:spacing|separation|spaced(?: out)?(?: about| roughly| around)?|gap|interval"
+    r"|(?:tighten|close|open)(?: the spacing)?(?: up)?|(?:the )?distance ,?"
+    r"|distance between (?:the )?"
     r"(?:drones|uavs|neighbours|neighbors|each drone|them|each other|agents))"
 )
 #: Relative spacing changes: "increase the spacing by 2 m".
@@ -404,8 +406,9 @@ RX_SPACING = [
         rf"(?: (?P<u>{_U}))?"
     ),
     _rx(
-        rf"(?P<v>{_N}) (?P<u>{_U})(?: -)?(?: of)? (?:apart|spacing|separation|gap|spaced"
-        r"|intervals?|between (?:each|the|drones|them|neighbours|neighbors|uavs|agents)"
+        rf"(?:spaced )?(?P<v>{_N}) (?P<u>{_U})(?: -)?(?: of)?"
+        r" (?:apart|spacing|separation|gap|spaced|intervals?"
+        r"|between (?:each|the|drones|them|neighbours|neighbors|uavs|agents)"
         r"|from each other|away from each other)"
     ),
 ]
@@ -482,6 +485,23 @@ RX_SAME = _rx(
 RX_RESPECTIVELY = _rx(r"respectively|in (?:that|this|the same) order|in order")
 #: "nothing on car 3", "not car 2", "except car 1": the next target is left out.
 RX_EXCEPT = _rx(r"nothing on|nothing for|none on|not|except(?: for)?|but not|apart from")
+
+#: A call sign or radio preamble before the order ("Rescue Two:", "Hawk One,", "over").
+RX_CALL_SIGN_PREFIX = re.compile(r"^(?P<p>[^:]{1,60}):")
+RX_CALL_SIGN_NAMED = re.compile(r"^(?:[a-z]+ ){0,2}(?:1|2|3|4|5|6|7|8|9|lead|alpha|one|two) ,")
+RX_RADIO_END = _rx(r"(?:, )?(?:over(?: and out)?|out|over \.|out \.)(?: \.)?$")
+#: "instead of a cube", "rather than a circle": the shape that is replaced (not a new one).
+RX_REPLACED_SHAPE = _rx(r"(?:instead of|rather than|not)(?: a| an| the)?")
+#: Search edits on the current region: "shift the search area 100 m east".
+RX_SHIFT = _rx(
+    rf"(?:shift|move|slide)(?: the)?(?: search)?(?: area| region| zone)?(?: by)? (?P<v>{_N})"
+    rf" (?P<u>{_U})(?: to the)? (?P<dir>east|west|north|south)(?:wards?)?"
+)
+#: Named regions also known by another word in the same scenario ("the woods").
+REGION_SYNONYMS: dict[str, tuple[str, ...]] = {
+    "forest": ("woods", "woodland", "wood", "the woods", "trees"),
+    "lake": ("pond", "the water", "lakeside", "reservoir"),
+}
 
 # ------------------------------------------------------------ accountability
 
