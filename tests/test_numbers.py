@@ -430,6 +430,187 @@ def test_long_input_is_linear() -> None:
     assert len(find_quantities(", ".join(["twenty"] * 400))) == 400
 
 
+# ----------------------------------------------------------------------- halves after a unit
+
+
+@pytest.mark.parametrize(
+    ("text", "words", "metres"),
+    [
+        ("a metre and a half apart", "a metre and a half", 1.5),
+        ("a foot and a half", "a foot and a half", 0.4572),
+        ("two metres and a half", "two metres and a half", 2.5),
+        ("2 metres and a half apart", "2 metres and a half", 2.5),
+        ("one and a half metres", "one and a half metres", 1.5),
+        ("about a metre and a half", "about a metre and a half", 1.5),
+        ("minus two metres and a half", "minus two metres and a half", -2.5),
+    ],
+)
+def test_and_a_half_after_the_unit_belongs_to_the_number(
+    text: str, words: str, metres: float
+) -> None:
+    ((w, value, unit, _),) = read(text)
+    assert (w, unit) == (words, M)
+    assert value == pytest.approx(metres, rel=1e-12)
+
+
+def test_a_half_that_is_not_part_of_the_length() -> None:
+    assert read("2 m and a half circle") == [("2 m", 2.0, M, False)]
+    assert read("2 m and a half-circle") == [("2 m", 2.0, M, False)]
+    # "and a half metre": a second length (the interpreter decides what two lengths mean)
+    assert [w for w, _, _, _ in read("2 m and a half metre")] == ["2 m", "a half metre"]
+
+
+@pytest.mark.parametrize(
+    ("text", "words"),
+    [
+        ("3.5 m and a half", ["3.5 m and a half"]),
+        ("half a metre and a half", ["half a metre and a half"]),
+        ("one and a half metres and a half", ["one and a half metres and a half"]),
+        ("two and a quarter metres", ["two and a quarter"]),
+        ("a metre and three quarters", ["a metre and three quarters"]),
+        ("2 m and a third of a metre", ["2 m and a third"]),
+    ],
+)
+def test_partial_values_refused(text: str, words: list[str]) -> None:
+    assert refused(text) == words
+
+
+def test_and_a_third_car_is_an_ordinal() -> None:
+    assert read("car 1 and a third car") == [("1", 1.0, None, False)]
+
+
+# ----------------------------------------------------------------------- radio single digits
+
+
+@pytest.mark.parametrize(
+    ("text", "words", "value", "unit"),
+    [
+        ("spacing fife metres", "fife metres", 5.0, M),
+        ("spacing tree metres", "tree metres", 3.0, M),
+        ("height niner metres", "niner metres", 9.0, M),
+        ("altitude tree zero", "tree zero", 30.0, None),
+        ("altitude tree", "tree", 3.0, None),
+        ("climb fife", "fife", 5.0, None),
+        ("tail veh tree in a column", "tree", 3.0, None),
+        ("follow car fife", "fife", 5.0, None),
+        ("group tree square", "tree", 3.0, None),
+        ("fife m apart", "fife m", 5.0, M),
+        ("tree-metre spacing", "tree-metre", 3.0, M),
+    ],
+)
+def test_tree_and_fife_as_single_digits(
+    text: str, words: str, value: float, unit: Unit | None
+) -> None:
+    assert read(text) == [(words, value, unit, False)]
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "the tree",
+        "a tree",
+        "tree line",
+        "fly to the tree line",
+        "climb the tree",
+        "spacing, tree",  # not directly after the keyword
+        "land near tree top",
+        "altitude oh",
+        "the tree metres",
+    ],
+)
+def test_tree_and_fife_as_words(text: str) -> None:
+    assert read(text) == []
+
+
+def test_radio_dispatch_sentence() -> None:
+    text = "Dispatch, tail veh three in a column, spacing fife metres, over."
+    assert read(text) == [("three", 3.0, None, False), ("fife metres", 5.0, M, False)]
+
+
+# ----------------------------------------------------------------------- call signs
+
+
+@pytest.mark.parametrize(
+    ("text", "values"),
+    [
+        ("Rescue Two: call off the search, hover, over.", [2.0]),
+        ("Hawk One, follow the blue car, spacing three metres, over.", [1.0, 3.0]),
+        (
+            "Eagle flight, tail the white van, height niner metres. Out.",
+            [9.0],
+        ),  # call sign has no number
+        ("Swarm lead, this is Control: follow vehicle two, over.", [2.0]),
+        ("Rescue One to swarm: search the lake, altitude one-five metres, over.", [1.0, 15.0]),
+        ("Viper one-two, hold position", [12.0]),
+        # a spaced digit run in call-sign position (head of a sentence part, before , or :)
+        ("Hawk one two, follow car 3", [12.0, 3.0]),
+        ("Control, Viper one two: climb to tree fife zero", [12.0, 350.0]),
+    ],
+)
+def test_call_signs_are_returned_as_bare_numbers(text: str, values: list[float]) -> None:
+    found = read(text)
+    assert [v for _, v, _, _ in found] == values
+    if not text.startswith("Eagle"):
+        assert found[0][2] is None  # the call sign's number is bare
+
+
+def test_spaced_run_outside_call_sign_position_still_refused() -> None:
+    assert refused("track cars one two, and three") == ["one two"]
+    assert refused("hawk one two follow car 3") == ["one two"]
+
+
+# ----------------------------------------------------------------------- digits inside words
+
+
+@pytest.mark.parametrize(
+    ("text", "values"),
+    [
+        ("Foll0w car 2 in a lnie", [2.0]),
+        ("h0ld at 5 m", [5.0]),
+        ("a2b", []),
+        ("f0ll0w car 3", [3.0]),
+        ("car2", [2.0]),  # letters on one side only: a number
+        ("3m", [3.0]),
+        ("follow the 5th car", []),  # an ordinal
+    ],
+)
+def test_digit_inside_a_word_is_not_a_number(text: str, values: list[float]) -> None:
+    assert [v for _, v, _, _ in read(text)] == values
+
+
+@pytest.mark.parametrize(
+    ("text", "words"),
+    [
+        ("0x10 m apart", ["0x10"]),
+        ("spacing 0xff", ["0xff"]),
+        ("spacing two-dash-three metres", ["two-dash-three"]),
+        ("spacing two dash three metres", ["two dash three"]),
+    ],
+)
+def test_hexadecimal_and_dashed_digits_refused(text: str, words: list[str]) -> None:
+    assert refused(text) == words
+
+
+def test_times_between_numbers_is_not_hexadecimal() -> None:
+    assert [v for _, v, _, _ in read("a 20x30 m box")] == [20.0, 30.0]
+
+
+# ----------------------------------------------------------------------- misspelt units
+
+
+@pytest.mark.parametrize(
+    ("text", "words"),
+    [
+        ("follow car 1 at 15 meteres", "15"),
+        ("15meteres", "15"),
+        ("spacing 15 metrs", "15"),
+        ("spacing 15 meeters apart", "15"),
+    ],
+)
+def test_misspelt_unit_leaves_a_bare_number_and_the_word(text: str, words: str) -> None:
+    assert read(text)[-1] == (words, 15.0, None, False)  # the span stops before the word
+
+
 # ----------------------------------------------------------------------- properties
 
 _ONES = "zero one two three four five six seven eight nine".split()
@@ -560,6 +741,7 @@ _VOCAB = [
     *"one two three twenty five hundred thousand million and a half point dozen oh niner".split(),
     *"tree fife zero minus negative about around m metres ft feet km cm in per".split(),
     *"to or between from car group spacing altitude first 1st st nan inf the".split(),
+    *"0x10 0xff dash foll0w quarter quarters third hawk : metre foot".split(),
 ]
 
 

@@ -13,6 +13,8 @@ docs/decisions/015-numbers-and-units.md; in short:
   forms it lacks: ``a hundred``, ``one point five``, ``two and a half``, ``half a metre``,
   ``a dozen``, ``minus twelve``;
 * radio digit runs (``two-five`` = 25, ``one two zero`` = 120, ``niner``/``fife``/``tree``/``oh``);
+  ``tree``/``fife`` alone only after a keyword or before a unit; call-sign numbers bare;
+* ``a metre and a half`` = 1.5 m; digits inside a word (``foll0w``) are not numbers;
 * length units through ``pint`` (m, cm, mm, km, ft, yd, inch, mile), converted to metres;
 * hedges ``about``/``around``/``roughly``/``approximately``/``~`` set ``approximate``.
 """
@@ -113,6 +115,17 @@ _ORDINALS = frozenset(
     "thirtieth fortieth fiftieth sixtieth seventieth eightieth ninetieth hundredth "
     "thousandth millionth".split()
 )
+#: "tree"/"fife" alone are a digit directly after one of these ("spacing fife metres",
+#: "altitude tree"); before a length unit they are a digit too ("tree metres").
+_SINGLE_DIGIT_KEYWORDS = frozenset(
+    "spacing altitude alt height elevation separation climb descend car veh vehicle group".split()
+)
+#: Nouns after which "tree" is a tree ("tree line", "tree top").
+_TREE_NOUNS = frozenset("line lines top tops cover canopy trunk trunks".split())
+#: Words after "and a half" that make "half" part of something else ("and a half circle").
+_NOT_HALF_OF_A_LENGTH = frozenset(
+    "circle circles ring rings moon turn way hour hours minute minutes second seconds".split()
+)
 #: Words that make "two thirds", "three quarters" a fraction, which is refused.
 _FRACTIONS = frozenset(
     "third thirds quarter quarters fourths fifths sixths sevenths eighths ninths tenths".split()
@@ -151,6 +164,8 @@ _SENTENCE_BREAKS = frozenset(".,;:!?")
 _SIGNABLE = _NUMBER_WORDS | _NON_FINITE | {"point", "half"}
 #: Words skipped when looking for a radio keyword ("spacing to about minus two five").
 _FILLER = _HEDGES | _SIGN_WORDS | {"to", "at", "of", "is", "be", "by"}
+#: Words before a spaced digit run that make it something other than a call sign.
+_CALL_SIGN_NOT = _IDENTIFIERS | _RADIO_CONTEXT | _DETERMINERS | _FILLER | {"and", "or"}
 
 # ----------------------------------------------------------------------- units (pint)
 
@@ -388,6 +403,10 @@ class _Reader:
         t = self.toks[k]
         s = t.text
         nxt = self._tok(k + 1)
+        if self._in_word(k):
+            return None, k + 1  # "foll0w": a typo inside a word, the word is the interpreter's
+        if s == "0" and self._hex(k):
+            raise self._fail("'{w}' is not a decimal number (hexadecimal?)", k, self._hex(k))
         if nxt is not None and self._adjacent(k, k + 1):
             if nxt.kind is _Kind.NUM and nxt.text.startswith("."):
                 raise self._fail("'{w}' is not a number (more than one decimal point)", k, k + 1)
@@ -418,6 +437,29 @@ class _Reader:
         elif self._word(k + 1) in _SCALE_VALUE and not self._adjacent(k, k + 1):
             value, last = value * _SCALE_VALUE[self._word(k + 1)], k + 1
         return self._tail(k, last, value, literal=s)
+
+    def _in_word(self, k: int) -> bool:
+        """Digits ``k`` have letters attached on both sides ("foll0w", "a2b")."""
+        return (
+            self._word(k - 1) is not None
+            and self._adjacent(k - 1, k)
+            and self._word(k + 1) is not None
+            and self._adjacent(k, k + 1)
+        )
+
+    def _hex(self, k: int) -> int:
+        """Last token of a hexadecimal literal "0x10"/"0xff" starting at ``k``, or 0."""
+        w = self._word(k + 1)
+        if w is None or not w.startswith("x") or not self._adjacent(k, k + 1):
+            return 0
+        if w == "x":
+            nxt = self._tok(k + 2)
+            return (
+                k + 2
+                if nxt is not None and nxt.kind is _Kind.NUM and self._adjacent(k + 1, k + 2)
+                else 0
+            )
+        return k + 1 if all(c in "0123456789abcdef" for c in w[1:]) else 0
 
     def _check_comma(self, k: int) -> None:
         """``k`` is a number directly followed by ","; refuse a thousands/decimal comma."""
@@ -460,6 +502,7 @@ class _Reader:
             self._tok(j + 1) and self._adjacent(j, j + 1) and self.toks[j + 1].kind is _Kind.NUM
         ):
             metres_per = _metres_per(w)
+        self._refuse_and_fraction(first, last)
         if metres_per is not None:
             last = j
             if self._sym(last + 1) == "/" or self._word(last + 1) == "per":
@@ -467,6 +510,11 @@ class _Reader:
                 raise self._fail(
                     "'{w}' is a speed or a rate; only lengths can be given", first, end
                 )
+            if self._unit_and_a_half(last):  # "a metre and a half", "two feet and a half"
+                if value != value.to_integral_value():
+                    raise self._fail("'{w}' cannot be read as one number", first, last + 3)
+                value, last = value + Decimal("0.5"), last + 3
+            self._refuse_and_fraction(first, last)
         elif self._sym(last + 1) == "%":
             percent, last = True, last + 1
         elif self._word(last + 1) in _PERCENT_WORDS:
@@ -474,6 +522,33 @@ class _Reader:
         elif self._word(last + 1) == "per" and self._word(last + 2) == "cent":
             percent, last = True, last + 2
         return self._found(first, last, value, metres_per, percent, literal), last + 1
+
+    def _unit_and_a_half(self, unit: int) -> bool:
+        """The unit at token ``unit`` is followed by "and a half" that belongs to it."""
+        if not self._words_at(unit, ("and", "a", "half")):
+            return False
+        half = unit + 3
+        if self._sym(half + 1) == "-" and self._adjacent(half, half + 1):
+            return False  # "and a half-circle"
+        nxt = self._word(half + 1)
+        if nxt is not None and (nxt in _NOT_HALF_OF_A_LENGTH or nxt == "dozen"):
+            return False
+        return nxt is None or _metres_per(nxt) is None  # "and a half metre": its own length
+
+    def _refuse_and_fraction(self, first: int, last: int) -> None:
+        """Refuse "two and a quarter", "a metre and three quarters": a partial value."""
+        if self._word(last + 1) != "and":
+            return
+        j = last + 2
+        if self._word(j) in ("a", "one", "two", "three"):
+            j += 1
+        w = self._word(j)
+        if w == "third":  # "car 1 and a third car": an ordinal
+            nxt = self._word(j + 1)
+            if not (nxt is None or nxt == "of" or _metres_per(nxt) is not None):
+                return
+        if w in _FRACTIONS:
+            raise self._fail("'{w}' is a fraction: give the value in digits", first, j)
 
     def _found(
         self,
@@ -603,8 +678,17 @@ class _Reader:
             ordinal = self._next_word(after)
             if ordinal is not None and self.toks[ordinal].text in _ORDINALS:
                 return None, ordinal + 1
-        if len(words) == 1 and words[0] in _RUN_ONLY:
+        single_radio = len(words) == 1 and words[0] in _RUN_ONLY
+        if single_radio and not self._single_digit_word(k):
             return None, k + 1
+        if after is not None and self.toks[after].text == "dash":
+            other = self._next_word(after)
+            if other is not None and self.toks[other].text in _NUMBER_WORDS:
+                raise self._fail(
+                    "'{w}': a range or one number read digit by digit? give one value in digits",
+                    k,
+                    other,
+                )
         if after is not None and self.toks[after].text in _FRACTIONS:
             raise self._fail("'{w}' is a fraction: give the value in digits", k, after)
         digit_run = len(words) > 1 and all(w in _DIGIT_WORDS for w in words)
@@ -635,9 +719,41 @@ class _Reader:
         elif self._word(last + 1) == "dozen" and not self._adjacent(last, last + 1):
             value, last = value * 12, last + 1
         found, j = self._tail(k, last, value, literal=None)
+        if single_radio and found.metres_per is None and not self._after_keyword(k):
+            return None, k + 1  # "tree"/"fife" alone and not before a unit: a word
         if digit_run:
             self._check_radio(found, joiners, k)
         return found, j
+
+    def _after_keyword(self, k: int) -> bool:
+        """Token ``k`` follows a length/identifier keyword directly ("spacing fife")."""
+        return self._word(k - 1) in _SINGLE_DIGIT_KEYWORDS and not self._adjacent(k - 1, k)
+
+    def _single_digit_word(self, k: int) -> bool:
+        """ "tree"/"fife" at ``k`` may be a digit on its own: directly after a keyword or
+        before a length unit (checked by the caller), never after a determiner ("the tree",
+        "a fife") or before a noun ("tree line"); "oh" alone is never a digit."""
+        w = self.toks[k].text
+        if w == "oh" or self.word_just_before(k) in _DETERMINERS:
+            return False
+        return self._word(k + 1) not in _TREE_NOUNS
+
+    def _call_sign_position(self, found: _Found) -> bool:
+        """A spaced run at the head of a sentence part, after one or two plain words and
+        before "," or ":" ("Hawk one two, follow car 3"): a call sign, for the interpreter."""
+        if self._sym(found.last + 1) not in (",", ":"):
+            return False
+        words = 0
+        j = found.first - 1
+        while j >= 0 and self.toks[j].kind is _Kind.WORD:
+            w = self.toks[j].text
+            if w in _CALL_SIGN_NOT or w in _NUMBER_WORDS:
+                return False
+            words += 1
+            j -= 1
+        if j >= 0 and self._sym(j) not in (".", "!", "?", ";", ":", ","):
+            return False
+        return 1 <= words <= 2
 
     def _check_radio(self, found: _Found, joiners: list[str], k: int) -> None:
         """Refuse a radio digit run whose reading is not clear (see the module rules)."""
@@ -647,7 +763,8 @@ class _Reader:
         spaced = " " in joiners
         before = [w for w in self.words_before(k, 8) if w not in _FILLER][:3]
         context = bool(_RADIO_CONTEXT & set(before))
-        if spaced and not context and not (n_digits >= 3 and found.metres_per is not None):
+        unit_run = n_digits >= 3 and found.metres_per is not None
+        if spaced and not context and not unit_run and not self._call_sign_position(found):
             raise self._fail(
                 "'{w}': one number read digit by digit, or separate numbers? "
                 "hyphenate it (two-five) or write digits",
