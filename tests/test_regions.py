@@ -70,6 +70,16 @@ CORNERS = [
     "from (200, 150) to (0, 0)",  # corners in any order
     "from (0, 150) to (200, 0)",
     "the bounding box (0, 0), (200, 150)",
+    "the area bounded by (200, 150) and (0, 0)",
+    "the box enclosed by (0, 0) and (200, 150)",
+    "from the south-west corner (0, 0) to the north-east corner (200, 150)",
+    "from the north-east corner (200, 150) to the south-west corner (0, 0)",
+    "from the sw corner (0, 0) to the ne corner (200, 150)",
+    "from the southwest corner at (0, 0) to the northeast corner at (200, 150)",
+    "from the lower-left (0, 0) to the upper right (200, 150)",
+    "between the bottom left corner (0, 0) and the top right corner (200, 150)",
+    "from the north-west corner (0, 150) to the south-east corner (200, 0)",
+    "from the south-west corner (0, 0) to (200, 150)",
 ]
 
 
@@ -105,6 +115,15 @@ AXES = [
     "x 320-0, y = 200..0",
     "x in (0, 320), y in (0, 200)",
     "x = 0 and x = 320, y = 0 and y = 200",
+    "x from 0 until 320, y from 0 until 200",
+    "x from 0 till 320 and y from 0 till 200",
+    "x=[0,320], y=[0,200]",
+    "x = [0, 320], y = [0, 200]",
+    "x: [0, 320]; y: [0, 200]",
+    "x = (0, 320), y = (0, 200)",
+    "between x=0 and x=320, y=0 to y=200",
+    "y=0 to y=200 and between x = 0 and x = 320",
+    "x = 0 to x = 320, y = 200 to y = 0",
 ]
 
 
@@ -143,6 +162,15 @@ def test_negative_and_decimal_numbers(command, bounds):
         ("200 by 150 from the origin", (0.0, 0.0, 200.0, 150.0)),
         ("a 200 by 150 m area starting at the origin", (0.0, 0.0, 200.0, 150.0)),
         ("a 200 by 150 m box from (10, 20)", (10.0, 20.0, 210.0, 170.0)),
+        ("centre (60, 60), 80 wide and 40 tall", (20.0, 40.0, 100.0, 80.0)),
+        ("center (60, 60), 80 m wide by 40 m high", (20.0, 40.0, 100.0, 80.0)),
+        ("centred on (60, 60), 80 wide, 40 tall", (20.0, 40.0, 100.0, 80.0)),
+        ("80 wide and 40 tall, centred on (60, 60)", (20.0, 40.0, 100.0, 80.0)),
+        ("a box 80 wide by 40 tall around (60, 60)", (20.0, 40.0, 100.0, 80.0)),
+        ("a 40 m tall by 80 m wide box centered at (60, 60)", (20.0, 40.0, 100.0, 80.0)),
+        ("an 80 by 40 box, centred at (60, 60)", (20.0, 40.0, 100.0, 80.0)),
+        ("the 200 m x 100 m block starting at the origin", (0.0, 0.0, 200.0, 100.0)),
+        ("a 200 x 100 area starting at (10, 20)", (10.0, 20.0, 210.0, 120.0)),
     ],
 )
 def test_centre_or_corner_and_size(command, bounds):
@@ -200,6 +228,10 @@ def test_units():
     assert box_of("a 1 by 0.5 km box centred at (1000, 500) m") == (500.0, 250.0, 1500.0, 750.0)
     # numbers without a unit are metres when metres are the only unit used
     assert box_of("a 100 by 80 m box centred at (50, 40)") == (0.0, 0.0, 100.0, 80.0)
+    # a zero needs no unit (0 m = 0 km)
+    assert box_of("the box (0, 0)-(0.1 km, 0.08 km)") == (0.0, 0.0, 100.0, 80.0)
+    assert box_of("x from 0 to 2 km and y from 0.0 to 1 km") == (0.0, 0.0, 2000.0, 1000.0)
+    assert box_of("from (-0, 0) to (1 km, 2 km)") == (0.0, 0.0, 1000.0, 2000.0)
 
 
 def test_span_covers_the_whole_expression():
@@ -228,11 +260,37 @@ def test_named_regions():
 
 
 @pytest.mark.parametrize(
-    "command", ["search the whole area", "look everywhere", "scan the entire map"]
+    "command",
+    [
+        "search the whole area",
+        "look everywhere",
+        "scan the entire map",
+        "search everywhere you're allowed to fly",
+        "search anywhere you can",
+        "keep looking around everywhere",
+        "don't stop, search everywhere",
+    ],
 )
 def test_whole_area_is_the_geofence(command):
     s = one(command)
     assert (s.name, s.explicit, s.region) == (GEOFENCE_NAME, False, GEOFENCE)
+
+
+@pytest.mark.parametrize(
+    "command",
+    [
+        "just hover, don't go anywhere.",
+        "do not go anywhere",
+        "don't search anywhere",
+        "we are not searching anywhere yet",
+        "never look anywhere else",
+        "go anywhere",
+        "everywhere",
+        "hold position, cars are everywhere",
+    ],
+)
+def test_anywhere_without_a_search_verb_is_no_region(command):
+    assert regions(command) == []
 
 
 def test_whole_area_without_geofence_is_an_error():
@@ -250,6 +308,41 @@ def test_explicit_and_named_together():
     spans = regions("search the forest from (10, 10) to (20, 30)")
     assert [s.explicit for s in spans] == [False, True]
     assert spans[1].words == "from (10, 10) to (20, 30)"
+    spans = regions("scan the forest between x=20 and x=80, y=10 to y=60")
+    assert [(s.words, s.explicit) for s in spans] == [
+        ("the forest", False),
+        ("between x=20 and x=80, y=10 to y=60", True),
+    ]
+    assert spans[1].region.bounds() == (20.0, 10.0, 80.0, 60.0)
+
+
+@pytest.mark.parametrize(
+    ("command", "words", "bounds"),
+    [
+        (
+            "search the forest between x = 50 and x = 120",
+            "the forest between x = 50 and x = 120",
+            (50.0, 0.0, 120.0, 100.0),
+        ),
+        ("the forest x from 10 to 20 now", "the forest x from 10 to 20", (10.0, 0.0, 20.0, 100.0)),
+        ("sweep the north field zone y 10-20", "the north field zone y 10-20", (200, 10, 300, 20)),
+        ("search forest 5 <= y <= 50", "forest 5 <= y <= 50", (0.0, 5.0, 100.0, 50.0)),
+    ],
+)
+def test_one_axis_after_a_named_region_takes_the_other_from_it(command, words, bounds):
+    s = one(command)
+    assert (s.words, s.explicit, s.name) == (words, True, None)
+    assert s.region.bounds() == tuple(map(float, bounds))
+
+
+def test_one_axis_needs_a_named_box_directly_before():
+    # after the words, or with other words between, or a named polygon: still an error
+    assert "y extent is missing" in str(error("x from 0 to 320 within the forest"))
+    assert "y extent is missing" in str(error("the forest, then x from 0 to 320"))
+    tri = {"lake": SearchRegion.polygon([(0, 0), (10, 0), (5, 8)])}
+    assert "y extent is missing" in str(error("the lake x from 1 to 2", named=tri))
+    # a half-given axis is not completed from the region
+    assert "upper x bound" in str(error("the forest x >= 50"))
 
 
 def test_keyword_names_are_explicit_when_coordinates_follow():
@@ -278,6 +371,16 @@ def test_keyword_names_are_explicit_when_coordinates_follow():
         "fly to (3, 4)",
         "track car 1 (the red one) in a circle",
         "fly at 15 m from 10 to 20",
+        "hover in a circle 20 m across",
+        "a circle ten metres wide",
+        "a circle 10 m wide",
+        "a 30 m diameter ring",
+        "a square 10 metres on a side",
+        "a 10 m wide line",
+        "fly 15 m high and track car 1",
+        "stay 20 m high until car 2 stops",
+        "head north-east 50 m",
+        "80 wide and 40 tall",
         "",
     ],
 )
@@ -324,6 +427,34 @@ def test_no_region(command):
         ("polygon (0,0), (2,2), (2,0), (0,2)", "polygon (0,0), (2,2), (2,0), (0,2)", "intersect"),
         ("go to (3, 4) and (5, 6)", "(3, 4) and (5, 6)", "two points"),
         ("hover at x = 10 and y = 20", "x = 10 and y = 20", "a point, not an extent"),
+        ("x = 10 to y = 20", "x = 10 to y = 20", "a point, not an extent"),
+        ("x = [320, 0], y = [0, 1]", "x = [320, 0], y = [0, 1]", "reversed"),
+        ("go to (3, 4) then (5, 6)", "(3, 4) then (5, 6)", "two points"),
+        (
+            "the area bounded by (0, 0) and (0, 5)",
+            "the area bounded by (0, 0) and (0, 5)",
+            "no area",
+        ),
+        ("bounded by (1, 1)", "bounded by (1, 1)", "at least 3"),
+        (
+            "from the south-west corner (9, 9) to the north-east corner (0, 0)",
+            "from the south-west corner (9, 9) to the north-east corner (0, 0)",
+            "do not match",
+        ),
+        (
+            "from the ne corner (0, 0) to (9, 9)",
+            "from the ne corner (0, 0) to (9, 9)",
+            "do not match",
+        ),
+        (
+            "from the south-west corner (0, 0) to the south-east corner (9, 9)",
+            "from the south-west corner (0, 0) to the south-east corner (9, 9)",
+            "not opposite corners",
+        ),
+        ("a 100 by 80 block at (5, 5)", "a 100 by 80 block at (5, 5)", "centre or its corner"),
+        ("an 80 wide and 40 tall box", "an 80 wide and 40 tall box", "where is this box"),
+        ("centre (6, 6), 80 wide", "centre (6, 6), 80 wide", "incomplete"),
+        ("from (0, 5) to (0.1 km, 0.2 km)", "from (0, 5) to (0.1 km, 0.2 km)", "unit of every"),
     ],
 )
 def test_errors_name_the_words(command, words, message):
@@ -363,6 +494,12 @@ BOX_NOTATIONS = [
     "{a} < x < {c}, {b} < y < {d}",
     "x >= {a} and x <= {c} and y >= {b} and y <= {d}",
     "[{a}, {c}] \u00d7 [{b}, {d}]{u}",
+    "x = [{a}, {c}], y = [{b}, {d}]{u}",
+    "x from {a} until {c}, y from {b} until {d}",
+    "between x = {a} and x = {c}, y = {b} to y = {d}",
+    "the area bounded by ({a}, {b}) and ({c}, {d})",
+    "from the south-west corner ({a}, {b}) to the north-east corner ({c}, {d})",
+    "from the top-right corner ({c}, {d}) to the bottom-left corner ({a}, {b})",
 ]
 
 
@@ -438,7 +575,8 @@ _PIECES = (
     "x y ( ) [ ] , - -- = <= >= < > .. : ; from to between and by the a box area circle "
     "radius diameter within of around centred at with polygon vertices corners square side "
     "origin starting where m km ft 0 1 -2 3.5 .5 1e3 1e999 nan inf 1,000 forest north field "
-    "whole everywhere car track \u2212 \u2264 \u00d7 \u2208"
+    "whole everywhere car track \u2212 \u2264 \u00d7 \u2208 until bounded by wide tall high "
+    "block south-west north-east sw ne upper-left search anywhere don't"
 ).split()
 
 

@@ -36,7 +36,7 @@ from lark.exceptions import LarkError, UnexpectedInput
 from lark.lexer import Lexer
 from pydantic import ValidationError
 
-from uavgent.intent import IntentError, SearchRegion, circle_region
+from uavgent.intent import BoxRegion, IntentError, SearchRegion, circle_region
 
 __all__ = ["GEOFENCE_NAME", "RegionSpan", "find_regions"]
 
@@ -81,6 +81,8 @@ _KEYWORDS: dict[str, str] = {
     "to": "TO",
     "through": "TO",
     "thru": "TO",
+    "until": "TO",
+    "till": "TO",
     "between": "BETWEEN",
     "and": "AND",
     "x": "X",
@@ -113,6 +115,12 @@ _KEYWORDS: dict[str, str] = {
     "area": "BOXWORD",
     "region": "BOXWORD",
     "zone": "BOXWORD",
+    "block": "BOXWORD",
+    "bounded": "BOUNDED",
+    "enclosed": "BOUNDED",
+    "wide": "WIDE",
+    "tall": "TALL",
+    "high": "TALL",
     "square": "SQUARE",
     "circle": "CIRCLE",
     "disc": "CIRCLE",
@@ -159,14 +167,24 @@ _OPS: dict[str, str] = {
     "-": "DASH",
     "&": "AND",
 }
+#: Named corners of a box -> (x side, y side): -1 the minimum (west, left, south, lower
+#: edge), +1 the maximum.
+_CORNER_SIDES: dict[str, tuple[int, int]] = {
+    **dict.fromkeys(("southwest", "sw", "lowerleft", "bottomleft"), (-1, -1)),
+    **dict.fromkeys(("southeast", "se", "lowerright", "bottomright"), (1, -1)),
+    **dict.fromkeys(("northwest", "nw", "upperleft", "topleft"), (-1, 1)),
+    **dict.fromkeys(("northeast", "ne", "upperright", "topright"), (1, 1)),
+}
 _SCAN = re.compile(
     r"(?P<num>(?:\d+(?:\.\d+)?|\.\d+)(?:e[-+]?\d+)?)"
+    r"|(?P<cname>(?<![a-z])(?:(?:south|north)[- ]?(?:west|east)|(?:lower|bottom|upper|top)"
+    r"[- ]?(?:left|right)|sw|se|nw|ne)(?![a-z]))"
     r"|(?P<word>[a-z]+)"
     r"|(?P<op><=|>=|=<|=>|\.\.|[()\[\],:;=<>&+-])"
     r"|(?P<other>\S)"
 )
 #: Tokens after which an adjacent "-" is a dash ("0-320", "(0,0)-(1,1)"), not a minus sign.
-_NOT_SIGN_AFTER = {"NUMBER", "RPAR", "RSQB", "WORD", "UNIT"} | set(_KEYWORDS.values())
+_NOT_SIGN_AFTER = {"NUMBER", "RPAR", "RSQB", "WORD", "UNIT", "CORNERNAME"} | set(_KEYWORDS.values())
 
 
 @dataclass(frozen=True)
@@ -191,6 +209,8 @@ def _tokens(text: str) -> list[_Tok]:
         s = m.group()
         if kind == "num":
             typ = "NUMBER"
+        elif kind == "cname":
+            typ = "CORNERNAME"
         elif kind == "word":
             if s in _NONFINITE:
                 typ = "NUMBER"
@@ -349,10 +369,23 @@ def _parse_at(toks: list[_Tok], i: int, text: str) -> tuple[int, Tree] | None:
 
 
 class _Reader:
-    """Builds the region of one parsed expression (``words``: its text, for errors)."""
+    """Builds the region of one parsed expression (``words``: its text, for errors).
 
-    def __init__(self, toks: list[_Tok], words: str, tree: Tree) -> None:
+    ``base`` is the bounds ``(x0, y0, x1, y1)`` of a named box written directly before
+    the expression ("the forest between x = 50 and x = 120"): an axis extent expression
+    that gives one axis only takes the other from it (``used_base`` is then True).
+    """
+
+    def __init__(
+        self,
+        toks: list[_Tok],
+        words: str,
+        tree: Tree,
+        base: tuple[float, float, float, float] | None = None,
+    ) -> None:
         self.words = words
+        self.base = base
+        self.used_base = False
         self.factor: dict[int, float] = {}  # id(num tree) -> metres per unit
         self._units(tree, toks[-1].text if toks[-1].type == "UNIT" else None)
 
@@ -366,7 +399,8 @@ class _Reader:
         A unit applies to its group: the number it follows, or the point / range / size /
         interval / extent it ends ("0 to 320 m", "100 by 80 m", "(2, 3) km"). A unit that
         ends the whole expression applies to every number without one. Numbers left
-        without a unit are metres, provided the expression uses no other unit.
+        without a unit are metres, provided the expression uses no other unit; a number
+        that is exactly 0 needs no unit (0 m = 0 km).
         """
         units: dict[int, str] = {}
         for node in tree.iter_subtrees():
@@ -390,7 +424,8 @@ class _Reader:
             if id(n) not in units and trailing is not None:
                 units[id(n)] = trailing
         used = {_UNITS[u] for u in units.values()}
-        if len(units) < len(all_nums) and used - {1.0}:
+        bare = [n for n in all_nums if id(n) not in units and float(n.children[0].value) != 0]
+        if bare and used - {1.0}:
             raise self.err(
                 "say the unit of every number (some have one, others none); "
                 "or put one unit at the end"
@@ -459,11 +494,47 @@ class _Reader:
     def _types(self, node: Tree) -> set[str]:
         return {c.type for c in node.children if isinstance(c, Token)}
 
-    def r_corners(self, node: Tree) -> SearchRegion:
+    def r_corner_list(self, node: Tree) -> SearchRegion:
         return self.from_points(self._points(node), two_is_box=True)
 
-    r_corner_list = r_corners
-    r_box_list = r_corners
+    r_box_list = r_corner_list
+    r_bounded = r_corner_list
+
+    def r_corners(self, node: Tree) -> SearchRegion:
+        pts: list[tuple[float, float]] = []
+        names: list[str | None] = []
+        for c in node.children:
+            if isinstance(c, Tree) and c.data == "point":
+                pts.append(self.point(c))
+                names.append(None)
+            elif isinstance(c, Tree) and c.data == "cpoint":
+                (p,) = (d for d in c.children if isinstance(d, Tree))
+                pts.append(self.point(p))
+                names.append(next(t.value for t in c.children if _is(t, "CORNERNAME")))
+        self.corner_names(pts, names)
+        return self.from_points(pts, two_is_box=True)
+
+    def corner_names(self, pts: list[tuple[float, float]], names: list[str | None]) -> None:
+        """Check named corners ("the south-west corner (0, 0)") against the coordinates.
+
+        Two named corners must be opposite ones; a named corner must lie on its side of the
+        other corner ("south-west": smaller x and smaller y).
+        """
+        sides = [None if n is None else _CORNER_SIDES[re.sub(r"[- ]", "", n)] for n in names]
+        a, b = sides
+        if a is not None and b is not None and a != (-b[0], -b[1]):
+            raise self.err(f"{names[0]!r} and {names[1]!r} are not opposite corners of a box")
+        for k, side in enumerate(sides):
+            if side is None:
+                continue
+            me, other = pts[k], pts[1 - k]
+            for ax in (0, 1):
+                d = me[ax] - other[ax]
+                if d != 0 and (d > 0) != (side[ax] > 0):
+                    raise self.err(
+                        f"the corner names do not match the coordinates ({names[k]!r} corner "
+                        f"({me[0]:g}, {me[1]:g}))"
+                    )
 
     def r_pairs(self, node: Tree) -> SearchRegion:
         raise self.err(
@@ -504,6 +575,11 @@ class _Reader:
                     if ax in table:
                         raise self.err(f"the {bound} {ax} bound is given twice")
                     table[ax] = v
+        missing = [ax for ax in ("x", "y") if ax not in lo and ax not in hi]
+        if len(missing) == 1 and self.base is not None:  # "the forest between x = a and x = b"
+            k = 0 if missing[0] == "x" else 1
+            lo[missing[0]], hi[missing[0]] = self.base[k], self.base[k + 2]
+            self.used_base = True
         for ax in ("x", "y"):
             if ax not in lo and ax not in hi:
                 raise self.err(f"the {ax} extent is missing")
@@ -552,8 +628,10 @@ class _Reader:
         return [(axes[0], None, v) if upper else (axes[0], v, None)]
 
     def _size(self, node: Tree) -> tuple[float, float]:
-        size = next(c for c in node.children if isinstance(c, Tree) and c.data == "size")
+        size = next(c for c in node.children if isinstance(c, Tree) and c.data in _SIZES)
         w, h = self._nums(size)
+        if size.data == "size_hw":  # "40 tall and 80 wide"
+            w, h = h, w
         if not (w > 0 and h > 0):
             raise self.err("a box's width and height must be > 0")
         return w, h
@@ -595,18 +673,33 @@ class _Reader:
 
 
 _INEQ = {"LT", "LE", "GT", "GE"}
+_SIZES = frozenset({"size", "size_hw"})
+#: Tokens that may introduce an axis-extent expression ("the area where ...").
+_INTRO = frozenset({"ART", "BOUNDING", "BOXWORD", "WHERE", "WITH", "SPANNING"})
 #: Nodes whose numbers share one unit ("0 to 320 m", "100 by 80 m", "x = 0 m and x = 5").
 _GROUPS = frozenset(
-    {"point", "interval", "range", "size", "product", "pair", "ext_pair", "ext_chain"}
+    {"point", "interval", "range", "size", "size_hw", "product", "pair", "ext_pair", "ext_chain"}
 )
+
+
+def _is(t: object, typ: str) -> bool:
+    return isinstance(t, Token) and t.type == typ
 
 
 # ------------------------------------------------------------------------------ names
 
 _WHOLE = re.compile(
-    r"(?<![a-z0-9_])(?:(?:the )?(?:whole|entire|full) (?:search |operating )?"
-    r"(?:area|map|region|zone|geofence)|everywhere|anywhere)(?![a-z0-9_])"
+    r"(?<![a-z0-9_])(?:the )?(?:whole|entire|full) (?:search |operating )?"
+    r"(?:area|map|region|zone|geofence)(?![a-z0-9_])"
 )
+#: "everywhere"/"anywhere" is the whole area only as the object of a search verb.
+_ANYWHERE = re.compile(
+    r"(?<![a-z0-9_])(?:search|scan|look|sweep|comb|explor|survey|check|hunt)[a-z]{0,3}"
+    r"(?: (?:around|about|round))? (?P<w>everywhere|anywhere)(?![a-z0-9_])"
+)
+#: A negation earlier in the clause: "don't search anywhere" is no region.
+_NEGATION = re.compile(r"(?<![a-z])(?:not|never|no|dont|cannot)(?![a-z])|n't(?![a-z])")
+_CLAUSE_END = re.compile(r"[.;:!?,]")
 _SUFFIX = ("area", "region", "zone")
 
 
@@ -622,6 +715,26 @@ def _name_pattern(key: str) -> re.Pattern[str] | None:
 
 def _free(spans: list[RegionSpan], a: int, b: int) -> bool:
     return all(b <= s.start or a >= s.end for s in spans)
+
+
+def _named_matches(text: str, named: Mapping[str, SearchRegion]) -> list[tuple[int, int, str]]:
+    """``(start, end, key)`` of every match of a named region's key, longest key first."""
+    out: list[tuple[int, int, str]] = []
+    for key in sorted(named, key=lambda k: (-len(k), k)):
+        rx = _name_pattern(key)
+        if rx is not None:
+            out.extend((m.start(), m.end(), key) for m in rx.finditer(text))
+    return out
+
+
+def _whole_area(text: str) -> Iterator[tuple[int, int]]:
+    """Spans ``(start, end)`` meaning the whole operating area (the geofence)."""
+    for m in _WHOLE.finditer(text):
+        yield m.start(), m.end()
+    for m in _ANYWHERE.finditer(text):
+        clause = _CLAUSE_END.split(text[: m.start()])[-1]
+        if _NEGATION.search(clause) is None:
+            yield m.start("w"), m.end("w")
 
 
 # ------------------------------------------------------------------------------ public
@@ -661,6 +774,7 @@ def find_regions(
     spans: list[RegionSpan] = []
     toks = _tokens(text)
     starts = _start_types()
+    names = _named_matches(text, named)
     i = 0
     while i < len(toks):
         if toks[i].type not in starts:
@@ -676,21 +790,34 @@ def find_regions(
         j, tree = found
         a, b = toks[i].start, toks[j - 1].end
         words = text[a:b]
-        region = _Reader(toks[i:j], words, tree).read(tree)
+        # a named box directly before ("the forest between x = 50 and x = 120") gives the
+        # axis the words leave out; its name may end in the expression's own introduction
+        # ("the north field zone y 10-20": "zone" starts the expression)
+        core = next((t.start for t in toks[i:j] if t.type not in _INTRO), a)
+        before = [
+            (s, key)
+            for s, e, key in names
+            if (text[e:a].strip() == "" if e <= a else e <= core)
+            and s < a
+            and isinstance(named[key], BoxRegion)
+            and s >= (spans[-1].end if spans else 0)
+        ]
+        base = named[before[0][1]].bounds() if before else None
+        reader = _Reader(toks[i:j], words, tree, base)
+        region = reader.read(tree)
+        if reader.used_base:
+            a = before[0][0]
+            words = text[a:b]
         spans.append(RegionSpan(a, b, region, True, None, words))
         i = j
-    for key in sorted(named, key=lambda k: (-len(k), k)):
-        rx = _name_pattern(key)
-        if rx is None:
-            continue
-        for m in rx.finditer(text):
-            if _free(spans, m.start(), m.end()):
-                spans.append(RegionSpan(m.start(), m.end(), named[key], False, key, m.group()))
-    for m in _WHOLE.finditer(text):
-        if not _free(spans, m.start(), m.end()):
+    for s, e, key in names:
+        if _free(spans, s, e):
+            spans.append(RegionSpan(s, e, named[key], False, key, text[s:e]))
+    for s, e in _whole_area(text):
+        if not _free(spans, s, e):
             continue
         if geofence is None:
-            raise _error("this scenario defines no geofence (no whole area)", m.group())
-        spans.append(RegionSpan(m.start(), m.end(), geofence, False, GEOFENCE_NAME, m.group()))
+            raise _error("this scenario defines no geofence (no whole area)", text[s:e])
+        spans.append(RegionSpan(s, e, geofence, False, GEOFENCE_NAME, text[s:e]))
     spans.sort(key=lambda s: s.start)
     return spans
