@@ -911,3 +911,21 @@ class TestFormationSize:
         cur = interpret("follow car 1 in a circle of radius 10 m", CARS_CTX)
         new = interpret("3 m apart", CARS_CTX, cur)
         assert new.formation_size is None and new.spacing == 3.0
+
+
+class TestSpacingFactors:
+    def test_double_and_halve(self):
+        cur = interpret("follow car 2 in a square 3 m apart", CARS_CTX)
+        assert interpret("double the spacing", CARS_CTX, cur).spacing == 6.0
+        assert interpret("halve the spacing", CARS_CTX, cur).spacing == 1.5
+        assert interpret("if the spacing could be doubled", CARS_CTX, cur).spacing == 6.0
+
+    def test_double_a_sized_formation_doubles_its_size(self):
+        cur = interpret("follow car 1 in a circle of radius 5 m", CARS_CTX)
+        new = interpret("double the spacing", CARS_CTX, cur)
+        assert new.formation_size.value_m == 10.0
+
+    def test_a_factor_and_a_value_together_are_refused(self):
+        cur = interpret("follow car 2 in a square 3 m apart", CARS_CTX)
+        with pytest.raises(IntentError, match="one spacing change"):
+            interpret("double the spacing, 4 m apart", CARS_CTX, cur)

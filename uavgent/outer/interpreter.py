@@ -142,6 +142,7 @@ from uavgent.outer.lexicon import (
     RX_SHIFT,
     RX_SIZES,
     RX_SPACING,
+    RX_SPACING_FACTOR,
     RX_SPACING_REL,
     RX_STOP,
     RX_SWAP,
@@ -625,6 +626,7 @@ class _Parse:
         self.unknown_region: str | None = None
         self.sizes: list[tuple[FormationSize, str]] = []
         self.shift: tuple[float, float, str] | None = None
+        self.spacing_factor: list[tuple[float, str]] = []  # "double the spacing"
         self.search_noun = False  # "the search zone is ..."
         self.together: set[int] = set()  # clauses that combine their targets
         self.individually = False
@@ -693,14 +695,14 @@ class _Parse:
             unsupported.append(m.group())
         for k, t in enumerate(doc.toks):
             w = t.src or t.text
+            if RX_BAD_NUMBER.match(t.text):
+                raise IntentError(f"{w!r} is not a number", [w])
+            if doc.claimed[k] or k in used:
+                continue
             if t.text in VAGUE_WORDS:
                 vague.append(w)
             elif t.text in UNSUPPORTED_WORDS:
                 unsupported.append(w)
-            elif RX_BAD_NUMBER.match(t.text):
-                raise IntentError(f"{w!r} is not a number", [w])
-            if doc.claimed[k] or k in used:
-                continue
             if t.text in EVEN_SPLIT_WORDS or (t.text in EDIT_WORDS and t.text in self.edit_words):
                 continue
             numeric = t.num is not None or t.ordinal is not None or t.text in UNIT_FACTOR
@@ -1209,6 +1211,12 @@ class _Parse:
             for m, a, b in doc.find(rx):
                 self.alt_abs.append(self._value(m, a, b))
                 doc.claim(a, b)
+        for rx in RX_SPACING_FACTOR:
+            for m, a, b in doc.find(rx):
+                f = m.group("f")
+                factor = 0.5 if f.startswith("halve") else 3.0 if f.startswith("trip") else 2.0
+                self.spacing_factor.append((factor, doc.words(a, b)))
+                doc.claim(a, b)
         for m, a, b in doc.find(RX_SPACING_REL):
             sign = (
                 -1.0
@@ -1426,11 +1434,17 @@ class _Parse:
     def _spacing(self, base: float) -> float:
         ab = self._single(self.spacing_abs, "spacing")
         rel = self._single(self.spacing_rel, "spacing change")
-        if ab and rel:
-            raise IntentError("give either a spacing or a spacing change", [ab.words, rel.words])
-        if not ab and not rel:
+        factors = self.spacing_factor
+        given = [x for x in (ab, rel) if x] + [w for _, w in factors]
+        if len(given) > 1 or len(factors) > 1:
+            words = [x.words if isinstance(x, _Value) else x for x in given]
+            raise IntentError("give either a spacing or one spacing change", words)
+        if not given:
             return base
-        value, words = (base + rel.value, rel.words) if rel else (ab.value, ab.words)
+        if factors:
+            value, words = base * factors[0][0], factors[0][1]
+        else:
+            value, words = (base + rel.value, rel.words) if rel else (ab.value, ab.words)
         problem = spacing_problem(value, self.ctx, words)
         if problem is not None:
             raise problem.error()
@@ -1882,7 +1896,7 @@ class _Parse:
 
     def _apply_params(self, data: dict, cur: Intent | None) -> bool:
         changed = False
-        if self.spacing_abs or self.spacing_rel:
+        if self.spacing_abs or self.spacing_rel or self.spacing_factor:
             data["spacing"] = self._spacing(data.get("spacing", 2.0))
             changed = True
         if self.alt_abs or self.alt_rel:
@@ -1901,8 +1915,16 @@ class _Parse:
         return changed
 
     def _apply_size(self, data: dict) -> bool:
-        """Set ``formation_size`` from the size words (a new spacing clears it)."""
+        """Set ``formation_size`` from the size words (a new spacing clears it; "double the
+        spacing" of a sized formation doubles its size)."""
         if not self.sizes:
+            size = data.get("formation_size")
+            if size and self.spacing_factor and not (self.spacing_abs or self.spacing_rel):
+                data["formation_size"] = {
+                    **dict(size),
+                    "value_m": dict(size)["value_m"] * self.spacing_factor[0][0],
+                }
+                return True
             if self.spacing_abs or self.spacing_rel:
                 data["formation_size"] = None  # a new spacing replaces a size
             return False

@@ -394,6 +394,14 @@ _SPACING_KW = (
     r"(?:drones|uavs|neighbours|neighbors|each drone|them|each other|agents))"
 )
 #: Relative spacing changes: "increase the spacing by 2 m".
+#: "if the spacing could be doubled": a spacing factor.
+RX_SPACING_FACTOR = [
+    _rx(
+        r"(?:the )?(?:spacing|separation|distance|gap)(?: between (?:the )?drones)?"
+        r" (?:could |should |can |must )?be (?P<f>doubled|halved|tripled)"
+    ),
+    _rx(r"(?P<f>double|halve|triple)(?: the)? (?:spacing|separation|distance|gap)"),
+]
 RX_SPACING_REL = _rx(
     rf"(?P<dir>increase|decrease|reduce|widen|raise|lower|tighten|expand|shrink)(?: the)?"
     rf" (?:spacing|separation|gap|distance)(?: between (?:the )?(?:drones|uavs))? by"
@@ -403,7 +411,7 @@ RX_SPACING_REL = _rx(
 RX_SPACING = [
     _rx(
         rf"{_SPACING_KW}(?: (?:of|at|to|is|=|:|be|should be|set to))* {_APPROX}(?P<v>{_N})"
-        rf"(?: (?P<u>{_U}))?"
+        rf"(?: (?P<u>{_U}))?(?: apart)?"
     ),
     _rx(
         rf"(?:spaced )?(?P<v>{_N}) (?P<u>{_U})(?: -)?(?: of)?"
