@@ -8,8 +8,13 @@ was given (the output of :func:`uavgent.outer.normalise.normalise`):
   ``region.lark`` (two corners, axis extents in words or maths, centre/corner and size,
   circles, polygons); read by a :mod:`lark` LALR parser;
 * **named** regions -- keys of the scenario's ``named`` regions ("the forest", "north
-  field area") and the whole operating area ("the whole area", "everywhere", "the entire
-  map" -> the geofence, ``name`` :data:`GEOFENCE_NAME`).
+  field area") and the whole operating area ("the whole area", "the entire map", and
+  "everywhere"/"anywhere" after a search verb with no negation: "search everywhere" but
+  not "don't go anywhere" -> the geofence, ``name`` :data:`GEOFENCE_NAME`).
+
+Extents of one axis written directly after a named box take the other axis from it:
+"the forest between x = 50 and x = 120" is one explicit span, x from the words and y
+from the forest.
 
 A command may hold both ("scan the forest between x = 20 and x = 120 and y = 0 and
 y = 50"): both spans are returned and the interpreter uses the explicit one (explicit
