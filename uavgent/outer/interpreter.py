@@ -1778,6 +1778,10 @@ class _Parse:
         return groups
 
     def _ref_groups(self, live, cur, mentions, *, edit: bool) -> list[dict]:
+        doc = self.doc
+        shaped = {doc.clause[sh.k] for sh in self.shapes}
+        if self.group_refs:  # "suspects split. group one circle, ...": context, not a subject
+            mentions = [m for m in mentions if not (m.collective and doc.clause[m.a] not in shaped)]
         subjects = [*self.group_refs, *mentions]
         subjects.sort(key=lambda s: s.a)
         distinct = _distinct_shapes(self.shapes)

@@ -22,8 +22,8 @@ COMMAND_WORDS: frozenset[str] = frozenset(
     """
     follow following track tracking pursue pursuit chase shadow escort tail search
     searching scan sweep explore survey patrol locate find hover hold position station
-    stop resume continue formation formations spacing altitude height metres meters metre
-    meter feet evenly equally balanced together individually separately respectively
+    stop resume continue formation formations spacing altitude height metres metre
+    feet evenly equally balanced together individually separately respectively
     group groups target targets cars vehicle vehicles suspects person missing forest lake
     circle circles square squares triangle triangles cross crosses sphere spheres cube
     cubes spiral spirals line lines grid grids wedge column lattice dragnet encircle ring
