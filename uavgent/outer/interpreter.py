@@ -52,12 +52,21 @@ targets ("car 7"), ambiguous ones ("the car" with three cars), unsupported shape
 (hexagon, star, ...), regions without area, search without a region, altitude/spacing
 outside the context limits, "group 4" with three groups, shape/group count mismatches.
 
-Typos: only shape words are corrected, and only for words of >= 5 letters that are not
-otherwise known, when their optimal-string-alignment (Damerau-Levenshtein) distance to a
-shape word is 1 ("circel", "sqaure", "triangel"; ``rapidfuzz.distance.OSA``). ``difflib``'s
-ratio with cutoff 0.85 rejects exactly these single transpositions of six-letter words
-(ratio 0.83), so the edit distance is used instead; a few real words at distance 1
-("across", "gross", "spinal", ...) are excluded.
+Every meaningful word is accounted for, or the command is refused (decision 019): a
+number, unit, ordinal, edit or negation word the passes did not place, a vague amount
+("a couple of metres", "big", "rooftop height") or an action the swarm does not have
+("land", "turn off collision avoidance") raises :class:`IntentError` naming it. A length
+with no spacing/altitude keyword is refused ("follow car 2, 8 m": spacing or altitude?)
+unless it directly follows a shape ("a circle 3 m"). Numbers come from
+:mod:`uavgent.outer.numbers` (exact, pint units, radio digit runs; ambiguous ones
+refused), regions from :mod:`uavgent.outer.regions` (a lark grammar; explicit
+coordinates beat a named region), misspelt command words are corrected by
+:mod:`uavgent.outer.typos`. Formation sizes ("a circle of radius 5 m", "10 m on a side")
+set :attr:`~uavgent.intent.Intent.formation_size`. Structure words: "together" (one
+combined group), "individually" / "each in its own", "the other two" / "the rest",
+"except" / "nothing on", "drop" / "forget" / "leave", "swap the formations of ...",
+"same formation" / "in that formation", "respectively" / "in that order"; call signs and
+radio words ("Rescue Two: ...", "..., over") carry no order.
 
 The word lists, tables and regular expressions are data in :mod:`uavgent.outer.lexicon`.
 
