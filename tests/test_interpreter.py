@@ -439,7 +439,6 @@ class TestNumbers:
         [
             ("1.5m apart", 1.5),
             ("three metres apart", 3.0),
-            ("in a circle three metres", 3.0),
             ("spacing of 4", 4.0),
             ("10 feet apart", 3.048),
             ("10 ft apart", 3.048),
@@ -456,11 +455,16 @@ class TestNumbers:
 
     @pytest.mark.parametrize(
         "text",
-        ["follow the cars three metres", "Follow car 2 in a grid, 8 m.", "track car 1, 5 m"],
+        [
+            "follow the cars three metres",
+            "Follow car 2 in a grid, 8 m.",
+            "track car 1, 5 m",
+            "follow the cars in a circle 3 m",  # spacing or radius?
+        ],
     )
     def test_a_bare_length_is_not_guessed(self, text):
         """Spacing or altitude? A length with no keyword is refused, not read as a spacing."""
-        with pytest.raises(IntentError, match="spacing or the altitude"):
+        with pytest.raises(IntentError, match="spacing, the altitude or the size"):
             interpret(text, CARS_CTX)
 
     @pytest.mark.parametrize(

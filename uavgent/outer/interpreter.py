@@ -673,6 +673,7 @@ class _Parse:
         blocked = TRACK_VERBS | SEARCH_VERBS | set(SHAPE_WORDS) | MEANINGFUL_WORDS
         blocked |= TARGET_NOUNS | set(self.ctx.regions) | EDIT_WORDS
         blocked |= {"leave", "drop", "forget", "remove", "release", "keep", "hold", "stop"}
+        blocked |= GROUP_NOUNS | GROUP_PLURALS
 
         def claim_if_no_order(ks: list[int]) -> None:
             words = {doc.toks[k].text for k in ks}
@@ -1057,6 +1058,8 @@ class _Parse:
         for k, t in enumerate(doc.toks):  # bare ordinals: "..., second a square, third a cross"
             if doc.claimed[k] or t.ordinal is None:
                 continue
+            if k > 0 and doc.toks[k - 1].text not in ("the", "and", ",", ";", "."):
+                continue  # "for a second", "first of all": not a reference
             if self.group_refs:
                 self.group_refs.append(_GroupRef(k, k + 1, t.src, t.ordinal - 1))
                 doc.claim(k, k + 1)
@@ -1258,9 +1261,9 @@ class _Parse:
                 doc.claim(a, b)
 
     def _lengths(self) -> None:
-        """Leftover 'N unit' lengths are the spacing (rule 6) unless a guard word is near."""
+        """A leftover 'N unit' length has no keyword: refused (which quantity is it?)."""
         doc = self.doc
-        for m, a, b in doc.find(RX_LENGTH):
+        for _m, a, b in doc.find(RX_LENGTH):
             near = {doc.toks[k].text for k in range(max(0, a - 2), min(len(doc), b + 2))}
             guard = near & GUARD_WORDS
             if guard:
@@ -1275,22 +1278,12 @@ class _Parse:
                     "altitude ('at 15 m altitude') can be set",
                     [w],
                 )
-            if not self._spacing_context(a, b):
-                w = doc.words(a, b)
-                raise IntentError(
-                    f"{w!r}: is it the spacing or the altitude? say '{w} apart' or 'at {w}'",
-                    [w],
-                )
-            self.spacing_abs.append(self._value(m, a, b))
-            doc.claim(a, b)
-
-    def _spacing_context(self, a: int, b: int) -> bool:
-        """A bare length reads as the spacing only right after a shape ("a circle 3 m")."""
-        doc = self.doc
-        k = a - 1
-        while k >= 0 and doc.toks[k].text in ("formation", "shape", "with", "of"):
-            k -= 1
-        return k >= 0 and doc.toks[k].text in SHAPE_WORDS
+            w = doc.words(a, b)
+            raise IntentError(
+                f"{w!r}: is it the spacing, the altitude or the size? say '{w} apart', "
+                f"'at {w}' or 'a radius of {w}'",
+                [w],
+            )
 
     # --------------------------------------------------------------- shapes
     def _shapes(self) -> None:
