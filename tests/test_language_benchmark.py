@@ -13,14 +13,13 @@ import argparse
 import importlib.util
 import json
 import sys
-import threading
 from collections.abc import Callable, Mapping
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
 from types import SimpleNamespace
-from typing import Any, ClassVar
+from typing import Any
 
 import pytest
+from scripted_llm import ScriptedLLM, scripted_llm_server
 
 from uavgent.backend import Backend
 from uavgent.intent import GroupSpec, Intent, IntentError, InterpretContext, SearchRegion
@@ -382,67 +381,10 @@ def test_errors_listing_on_hand_made_items(monkeypatch, capsys) -> None:
 
 
 # ------------------------------------------------------------- scripted LLM server
-MISREADING = {
-    "mode": "stationary",
-    "tracking": False,
-    "groups": [],
-    "formation": "line",
-    "even_split": False,
-    "spacing": 2.0,
-    "altitude": None,
-    "search_region": None,
-    "search_target": None,
-    "on_detect": None,
-    "hold_position": False,
-}
-
-
-class ScriptedLLM(BaseHTTPRequestHandler):
-    """An OpenAI-compatible server that reads every command as 'hold as a line'."""
-
-    answered: ClassVar[int] = 0
-
-    def log_message(self, *args) -> None:
-        pass
-
-    def _send(self, body: dict) -> None:
-        data = json.dumps(body).encode()
-        self.send_response(200)
-        self.send_header("Content-Type", "application/json")
-        self.send_header("Content-Length", str(len(data)))
-        self.end_headers()
-        self.wfile.write(data)
-
-    def do_GET(self) -> None:
-        self._send({"object": "list", "data": [{"id": "scripted", "owned_by": "me"}]})
-
-    def do_POST(self) -> None:
-        self.rfile.read(int(self.headers["Content-Length"]))
-        ScriptedLLM.answered += 1
-        message = {"role": "assistant", "content": json.dumps(MISREADING)}
-        self._send(
-            {
-                "id": "x",
-                "object": "chat.completion",
-                "created": 0,
-                "model": "scripted",
-                "choices": [{"index": 0, "finish_reason": "stop", "message": message}],
-                "usage": {"prompt_tokens": 1, "completion_tokens": 1, "total_tokens": 2},
-            }
-        )
-
-
 @pytest.fixture()
 def scripted_llm():
-    server = ThreadingHTTPServer(("127.0.0.1", 0), ScriptedLLM)
-    thread = threading.Thread(target=server.serve_forever, daemon=True)
-    thread.start()
-    ScriptedLLM.answered = 0
-    try:
-        yield f"http://127.0.0.1:{server.server_address[1]}/v1"
-    finally:
-        server.shutdown()
-        server.server_close()
+    with scripted_llm_server() as url:
+        yield url
 
 
 def test_openai_backend_runs_follow_ups(scripted_llm) -> None:
@@ -459,5 +401,5 @@ def test_openai_backend_runs_follow_ups(scripted_llm) -> None:
     ]
     row = lb.run_commands("openai", items, _args(base_url=scripted_llm, model="scripted"))
     _check_report(row, 3)
-    assert ScriptedLLM.answered >= 2
+    assert len(ScriptedLLM.answered) >= 2
     assert row["llm_calls"] >= 2 and row["fallback_rate"] is not None
