@@ -169,3 +169,41 @@ def test_search_polygon_must_match_its_bounds() -> None:
     item["expected"]["region"] = [0, 0, 900, 900]  # also leaves the geofence
     item["expected"].pop("polygon")
     assert cc.validate_item(item)
+
+
+# ------------------------------------------------------------ second development set
+@pytest.fixture(scope="module")
+def dev2() -> list[dict]:
+    return cc.load(cc.DEV2)
+
+
+def test_dev2_items_validate(dev2) -> None:
+    problems = {it.get("id"): cc.validate_item(it, prefix=cc.DEV2_PREFIX) for it in dev2}
+    problems = {k: v for k, v in problems.items() if v}
+    assert not problems, problems
+
+
+def test_dev2_as_a_whole(halves, dev2) -> None:
+    dev, test = halves
+    assert cc.validate_dev2(dev2, [*dev, *test, *cc.load(cc.REGRESSION)]) == []
+
+
+def test_dev2_kinds_refusals_and_follow_ups(dev2) -> None:
+    assert len(dev2) >= cc.MIN_DEV2
+    got = Counter(it["kind"] for it in dev2)
+    assert set(got) == {k.value for k in cc.Kind}
+    assert all(got[k.value] >= 5 for k in cc.Kind), got
+    refused = sum(it["expected"] == "error" for it in dev2)
+    assert 0.2 <= refused / len(dev2) <= 0.35, refused
+    for it in dev2:
+        if it["kind"] == cc.Kind.FOLLOWUP and it["expected"] != "error":
+            assert it.get("after"), it["id"]
+    assert {it.get("scenario") for it in dev2} - {None} == cc.SCENARIOS
+
+
+def test_dev2_rejects_a_repeated_text_and_a_wrong_prefix(halves, dev2) -> None:
+    dev, _ = halves
+    copied = {**dev2[0], "text": dev[0]["text"]}
+    assert any("repeats" in e for e in cc.validate_dev2([copied, *dev2[1:]], dev))
+    assert cc.validate_item(GOOD, prefix=cc.DEV2_PREFIX)  # 'chase-900' lacks 'dev2-'
+    assert any("duplicate text" in e for e in cc.validate_dev2([*dev2, dev2[0]]))

@@ -15,7 +15,11 @@ Checks
 * ids and (normalised) texts are unique, and no text repeats the regression set
   ``benchmarks/language_corpus.jsonl``;
 * the dev/test split is exactly :func:`split_items` of their union (seed :data:`SEED`),
-  both halves hold at least :data:`MIN_PER_SPLIT` items and every kind.
+  both halves hold at least :data:`MIN_PER_SPLIT` items and every kind;
+* the second development set ``dev2.jsonl`` (written later, not part of the split): the same
+  item checks with ids ``dev2-<kind>-<n>``, unique ids and texts, no text repeating dev, test
+  or the regression set, at least :data:`MIN_DEV2` items and every kind
+  (:func:`validate_dev2`).
 
 Usage::
 
@@ -49,12 +53,17 @@ from uavgent.intent import (
 HERE = Path(__file__).resolve().parent
 DEV = HERE / "dev.jsonl"
 TEST = HERE / "test.jsonl"
+DEV2 = HERE / "dev2.jsonl"
 REGRESSION = HERE.parent / "language_corpus.jsonl"
 
 #: Seed of the stratified dev/test split (do not change: the split is frozen).
 SEED = 20_240_612
 #: Fewest items a split may hold.
 MIN_PER_SPLIT = 200
+#: Id prefix of the second development set's items (``dev2-<kind>-<n>``).
+DEV2_PREFIX = "dev2-"
+#: Fewest items the second development set may hold.
+MIN_DEV2 = 200
 
 
 class Kind(StrEnum):
@@ -316,8 +325,8 @@ def expected_intent(exp: Mapping[str, Any], context: str) -> Intent:
     return intent
 
 
-def validate_item(item: Mapping[str, Any]) -> list[str]:
-    """Problems with one item (empty list: valid)."""
+def validate_item(item: Mapping[str, Any], prefix: str = "") -> list[str]:
+    """Problems with one item (empty list: valid); ids must read ``<prefix><kind>-<n>``."""
     errs: list[str] = []
     extra = set(item) - ITEM_KEYS
     if extra:
@@ -327,8 +336,8 @@ def validate_item(item: Mapping[str, Any]) -> list[str]:
             errs.append(f"missing {key!r}")
     if errs:
         return errs
-    if not isinstance(item["id"], str) or not item["id"].startswith(f"{item['kind']}-"):
-        errs.append("id must be a string '<kind>-<n>'")
+    if not isinstance(item["id"], str) or not item["id"].startswith(f"{prefix}{item['kind']}-"):
+        errs.append(f"id must be a string '{prefix}<kind>-<n>'")
     if item["kind"] not in {k.value for k in Kind}:
         errs.append(f"kind {item['kind']!r} not in {[k.value for k in Kind]}")
     if item["context"] not in CONTEXTS:
@@ -402,6 +411,45 @@ def validate_corpus(
     return errs
 
 
+def validate_dev2(
+    dev2: Sequence[Mapping[str, Any]], others: Sequence[Mapping[str, Any]] = ()
+) -> list[str]:
+    """Problems with the second development set; empty: valid.
+
+    ``others`` are the items whose texts dev2 must not repeat (dev, test and the regression
+    set). dev2 is not part of the seeded dev/test split.
+    """
+    errs: list[str] = []
+    for it in dev2:
+        errs += [f"{it.get('id', '?')}: {e}" for e in validate_item(it, prefix=DEV2_PREFIX)]
+    for what, key in (("id", _id), ("text", lambda it: normalise_text(str(it.get("text"))))):
+        counts = Counter(key(it) for it in dev2)
+        errs += [f"dev2: duplicate {what} {k!r}" for k, n in counts.items() if n > 1]
+    old = {normalise_text(str(it.get("text", ""))) for it in others}
+    errs += [
+        f"{_id(it)}: text repeats dev, test or the regression corpus"
+        for it in dev2
+        if normalise_text(str(it.get("text"))) in old
+    ]
+    if len(dev2) < MIN_DEV2:
+        errs.append(f"dev2 holds {len(dev2)} items (< {MIN_DEV2})")
+    missing = {k.value for k in Kind} - {it.get("kind") for it in dev2}
+    if missing:
+        errs.append(f"dev2 lacks kinds {sorted(missing)}")
+    return errs
+
+
+def dev2_table(dev2: Sequence[Mapping[str, Any]]) -> str:
+    """Markdown table: dev2 items (and must-refuse items) per kind."""
+    rows = ["| kind | dev2 | of which must refuse |", "|---|---:|---:|"]
+    for k in [*Kind, None]:
+        sel = [it for it in dev2 if k is None or it["kind"] == k.value]
+        r = sum(1 for it in sel if it["expected"] == "error")
+        name = f"`{k.value}`" if k is not None else "**all**"
+        rows.append(f"| {name} | {len(sel)} | {r} |")
+    return "\n".join(rows)
+
+
 def kind_table(dev: Sequence[Mapping[str, Any]], test: Sequence[Mapping[str, Any]]) -> str:
     """Markdown table: items (and must-refuse items) per kind and split."""
     rows = ["| kind | dev | test | total | of which must refuse |", "|---|---:|---:|---:|---:|"]
@@ -423,14 +471,25 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--table", action="store_true", help="print the per-kind table")
     args = ap.parse_args(argv)
     dev, test = load(DEV), load(TEST)
-    errs = validate_corpus(dev, test, load(REGRESSION) if REGRESSION.exists() else ())
+    regression = load(REGRESSION) if REGRESSION.exists() else []
+    errs = validate_corpus(dev, test, regression)
     for e in errs:
         print(e, file=sys.stderr)
     if args.table:
         print(kind_table(dev, test))
     verdict = "OK" if not errs else f"{len(errs)} problems"
     print(f"{len(dev)} dev + {len(test)} test items: {verdict}")
-    return 1 if errs else 0
+    errs2: list[str] = []
+    if DEV2.exists():
+        dev2 = load(DEV2)
+        errs2 = validate_dev2(dev2, [*dev, *test, *regression])
+        for e in errs2:
+            print(e, file=sys.stderr)
+        if args.table:
+            print(dev2_table(dev2))
+        verdict2 = "OK" if not errs2 else f"{len(errs2)} problems"
+        print(f"{len(dev2)} dev2 items: {verdict2}")
+    return 1 if errs or errs2 else 0
 
 
 if __name__ == "__main__":
