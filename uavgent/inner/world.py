@@ -8,6 +8,11 @@ Explicit Euler on ``dp~/dt = -k E_a E_a^T p~`` is stable only for ``k h λ_max <
 on the current graph and splits ``dt`` into ``ceil(k dt λ̄ / stability)`` sub-steps
 (``stability = 1`` keeps every sub-step monotone), so any user ``dt`` is stable.  The radius
 graph is recomputed exactly at every sub-step.
+
+When a separation distance, an altitude band or a geofence is set, the nominal velocity of each
+sub-step goes through the separation safety filter (:mod:`uavgent.inner.safety`): a per-drone
+control-barrier-function QP on local data that keeps every pair ``>= d_safe`` apart and every
+drone inside its band / box at every sub-step (no position is ever clamped).
 """
 
 from __future__ import annotations
@@ -23,9 +28,17 @@ from uavgent.inner.controller import saturate, swarm_control
 from uavgent.inner.disturbance import Disturbance, NoDisturbance
 from uavgent.inner.graph import RadiusGraph, degree_bound, radius_graph
 from uavgent.inner.references import AnchoredReferences
+from uavgent.inner.safety import SafetyParams, barrier_rate, safety_filter
 from uavgent.inner.targets import TargetScript
 
-__all__ = ["DroneLimits", "InnerLoop", "InnerLoopConfig", "StepInfo", "WorldState"]
+__all__ = [
+    "DroneLimits",
+    "InnerLoop",
+    "InnerLoopConfig",
+    "SafetyTotals",
+    "StepInfo",
+    "WorldState",
+]
 
 Backend = Literal["auto", "numpy", "numba"]
 _AUTO_NUMBA_MIN_DRONES = 400
@@ -33,18 +46,26 @@ _AUTO_NUMBA_MIN_DRONES = 400
 
 @dataclass(frozen=True)
 class DroneLimits:
-    """Physical limits of a drone; both off by default (the theory assumes none).
+    """Physical limits of a drone; all off by default (the theory assumes none).
 
     Attributes
     ----------
     max_speed : float or None
         Saturation of ``||u_i||`` in m/s.
     altitude_band : (float, float) or None
-        Allowed ``(z_min, z_max)`` in metres; positions are clamped into it.
+        Allowed ``(z_min, z_max)`` in metres, ``0 <= z_min < z_max``; kept by the safety
+        filter (a barrier on each wall), never by clamping positions.
+    d_safe : float or None
+        Least distance (m) between two drones, kept by the safety filter at every sub-step.
+        Scenario files default to 0.5 m; None: no separation constraint.
+    geofence : ((d,) floats, (d,) floats) or None
+        Lower and upper corners (m) of a box every drone stays in (safety filter).
     """
 
     max_speed: float | None = None
     altitude_band: tuple[float, float] | None = None
+    d_safe: float | None = None
+    geofence: tuple[tuple[float, ...], tuple[float, ...]] | None = None
 
     def __post_init__(self) -> None:
         if self.max_speed is not None and not (
@@ -53,11 +74,50 @@ class DroneLimits:
             raise ValueError(f"max_speed must be a positive number of m/s, got {self.max_speed}")
         if self.altitude_band is not None:
             lo, hi = self.altitude_band
-            if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+            if not (math.isfinite(lo) and math.isfinite(hi) and 0 <= lo < hi):
                 raise ValueError(
-                    f"altitude_band must be (z_min, z_max) with z_min < z_max, got "
+                    f"altitude_band must be (z_min, z_max) with 0 <= z_min < z_max (m), got "
                     f"{self.altitude_band}"
                 )
+        if self.d_safe is not None and not (math.isfinite(self.d_safe) and self.d_safe > 0):
+            raise ValueError(f"d_safe must be a positive number of metres, got {self.d_safe}")
+        if self.geofence is not None:
+            lo, hi = (np.asarray(c, dtype=float) for c in self.geofence)
+            if not (
+                lo.ndim == 1
+                and lo.shape == hi.shape
+                and 1 <= lo.size <= 3
+                and np.all(np.isfinite(lo) & np.isfinite(hi))
+                and np.all(lo < hi)
+            ):
+                raise ValueError(
+                    f"geofence must be (lower corner, upper corner) with lower < upper on "
+                    f"every axis (m), got {self.geofence}"
+                )
+
+    @property
+    def filtered(self) -> bool:
+        """Whether the safety filter has anything to enforce."""
+        return (
+            self.d_safe is not None or self.altitude_band is not None or self.geofence is not None
+        )
+
+    def walls(self, dim: int) -> tuple[np.ndarray, np.ndarray]:
+        """Lower and upper walls (3,) in metres (``∓inf`` where none) for ``dim``-D drones."""
+        lo, hi = np.full(3, -np.inf), np.full(3, np.inf)
+        if self.geofence is not None:
+            g_lo, g_hi = (np.asarray(c, dtype=float) for c in self.geofence)
+            if g_lo.size != dim:
+                raise ValueError(f"geofence is {g_lo.size}-D but the drones {dim}-D")
+            lo[:dim], hi[:dim] = g_lo, g_hi
+        if self.altitude_band is not None:
+            if dim < 3:
+                raise ValueError(f"an altitude band needs 3-D drones, got {dim}-D")
+            lo[2] = max(lo[2], self.altitude_band[0])
+            hi[2] = min(hi[2], self.altitude_band[1])
+            if not lo[2] < hi[2]:
+                raise ValueError("the altitude band and the geofence do not overlap")
+        return lo, hi
 
 
 @dataclass(frozen=True)
@@ -91,6 +151,10 @@ class InnerLoopConfig:
         targets.  Off by default: eq. 5 as written in the paper.
     max_substeps : int
         Refuse (with an error) a step needing more sub-steps than this.
+    safety_rate : float
+        Barrier rate ``α`` (1/s) of the safety filter: a pair (or wall) may close in at most
+        ``α`` times its barrier value; limited to ``1 / h`` per sub-step of ``h`` s, which
+        makes the filter exact in discrete time (:mod:`uavgent.inner.safety`).
     """
 
     radius: float = 10.0
@@ -103,9 +167,11 @@ class InnerLoopConfig:
     track_gps: bool = False
     feedforward: bool = False
     max_substeps: int = 100_000
+    safety_rate: float = 5.0
+    safety_swirl: float = 1.0
 
     def __post_init__(self) -> None:
-        for name in ("radius", "gain", "dt"):
+        for name in ("radius", "gain", "dt", "safety_rate"):
             v = getattr(self, name)
             if not (math.isfinite(v) and v > 0):
                 raise ValueError(f"{name} must be a positive finite number, got {v}")
@@ -176,6 +242,16 @@ class StepInfo:
     saturated : int
         Most drones whose input hit ``max_speed`` in one sub-step (the linear theory does
         not cover those).
+    min_separation : float
+        Least pair distance (m) at the start of every sub-step, among the pairs the safety
+        filter examined (``inf`` when none or no filter).
+    safety_interventions : int
+        Drone sub-steps whose velocity the safety filter changed.
+    max_correction : float
+        Largest per-drone change ``||u_i - u0_i||`` (m/s) made by the filter.
+    correction_norm : float
+        Largest stacked change ``||u - u0||`` (m/s) over the sub-steps: the filter's share
+        of the disturbance seen by the theory monitor.
     """
 
     substeps: int
@@ -183,6 +259,33 @@ class StepInfo:
     max_degree: int
     isolated: int
     saturated: int = 0
+    min_separation: float = math.inf
+    safety_interventions: int = 0
+    max_correction: float = 0.0
+    correction_norm: float = 0.0
+
+
+@dataclass
+class SafetyTotals:
+    """Running totals of the safety filter over the steps of an :class:`InnerLoop`.
+
+    Attributes
+    ----------
+    min_separation : float
+        True least pair distance (m) over every sub-step so far (exact whenever it is below
+        the filter's pair cutoff, ``>= 4 d_safe`` or ``r``).
+    interventions : int
+        Drone sub-steps the filter changed.
+    max_correction : float
+        Largest per-drone velocity change (m/s).
+    relaxed : int
+        Drone sub-steps whose QP had to be relaxed (conflicting constraints).
+    """
+
+    min_separation: float = math.inf
+    interventions: int = 0
+    max_correction: float = 0.0
+    relaxed: int = 0
 
 
 class InnerLoop:
@@ -209,6 +312,7 @@ class InnerLoop:
         self.targets = targets
         self.disturbance = disturbance or NoDisturbance()
         self.last_info = StepInfo(0, 0.0, 0, 0, 0)
+        self.safety = SafetyTotals()
         self._verlet = None
 
     # -- neighbour structure -------------------------------------------------------------
@@ -293,8 +397,21 @@ class InnerLoop:
                 f"lower dt or raise max_substeps"
             )
         h = cfg.dt / n_sub
-        band = cfg.limits.altitude_band
+        lim = cfg.limits
+        params = None
+        if lim.filtered:
+            lo, hi = lim.walls(dim)
+            params = SafetyParams(
+                lim.d_safe,
+                barrier_rate(cfg.safety_rate, h),
+                float(self.disturbance.bound),
+                lo,
+                hi,
+                cfg.radius,
+                cfg.safety_swirl,
+            )
         saturated = 0
+        min_sep, corrected, max_corr, corr_norm, relaxed = math.inf, 0, 0.0, 0.0, 0
         for s in range(n_sub):
             ts = t0 + s * h
             if s > 0:
@@ -306,10 +423,16 @@ class InnerLoop:
             if cfg.limits.max_speed is not None:
                 clipped = np.linalg.norm(u, axis=1) > cfg.limits.max_speed
                 saturated = max(saturated, int(np.count_nonzero(clipped)))
-            v = saturate(u, cfg.limits.max_speed) + self.disturbance.value(ts, p.shape[0], dim)
-            p += h * v
-            if band is not None:
-                np.clip(p[:, 2], band[0], band[1], out=p[:, 2])
+            v = saturate(u, cfg.limits.max_speed)
+            if params is not None:
+                res = safety_filter(p, v, params, cfg.limits.max_speed)
+                v = res.velocity
+                min_sep = min(min_sep, res.min_separation)
+                corrected += res.corrected
+                max_corr = max(max_corr, res.max_correction)
+                corr_norm = max(corr_norm, res.correction_norm)
+                relaxed += res.relaxed
+            p += h * (v + self.disturbance.value(ts, p.shape[0], dim))
         if not np.all(np.isfinite(p)):
             raise ValueError("drone positions became NaN/inf during the step")
         self.last_info = StepInfo(
@@ -318,7 +441,16 @@ class InnerLoop:
             int(degree.max()) if degree.size else 0,
             int(np.count_nonzero(degree == 0)),
             saturated,
+            min_sep,
+            corrected,
+            max_corr,
+            corr_norm,
         )
+        tot = self.safety
+        tot.min_separation = min(tot.min_separation, min_sep)
+        tot.interventions += corrected
+        tot.max_correction = max(tot.max_correction, max_corr)
+        tot.relaxed += relaxed
         t1 = t0 + cfg.dt
         return replace(
             state,

@@ -136,7 +136,11 @@ def run_metrics(
         "rejected_commands": len(mission.events.of_kind("command_rejected")),
         "mode": sup.intent.mode if sup.intent else None,
         "final": final_groups(sup, state),
-        "min_separation_m": _finite_or_none(min_separation_over(traj)),
+        "min_separation_m": _finite_or_none(
+            min(min_separation_over(traj), mission.loop.safety.min_separation)
+        ),
+        "safety_interventions": mission.loop.safety.interventions,
+        "max_safety_correction_mps": round(mission.loop.safety.max_correction, 4),
         "final_min_separation_m": _finite_or_none(min_separation(state.drone_positions)),
         "moments": [[name, round(t, 3)] for name, t in moments],
         "supervision": supervision_summary(mission),

@@ -235,6 +235,8 @@ Point3 = Annotated[tuple[Coord, Coord, Coord], _vector(3, "a 3-D point [x, y, z]
 Duration = _num(float, gt=0, le=MAX_DURATION, unit="s")
 TimeOfDay = _num(float, ge=0, le=MAX_DURATION, unit="s")
 Range = _num(float, gt=0, le=MAX_RANGE, unit="m")
+#: Default ``[inner] d_safe`` (m): the separation safety filter is on in every scenario file.
+DEFAULT_D_SAFE = 0.5
 Distance = _num(float, gt=0, le=MAX_COORD, unit="m")
 Tolerance = _num(float, gt=0, le=100, unit="spacings")
 Altitude = _num(float, ge=0, le=MAX_ALTITUDE, unit="m")
@@ -316,6 +318,9 @@ class InnerTable(_Table):
         ]
         | None
     ) = _default(DroneLimits, "altitude_band")
+    d_safe: Range = Field(
+        DEFAULT_D_SAFE, description="Least drone-drone distance kept by the safety filter (m)."
+    )
 
 
 class SupervisorTable(_Table):
@@ -581,7 +586,11 @@ def to_scenario(spec: ScenarioFile) -> Scenario:
         radius=spec.inner.radius,
         gain=spec.inner.gain,
         dt=spec.inner.dt,
-        limits=DroneLimits(max_speed=spec.inner.max_speed, altitude_band=spec.inner.altitude_band),
+        limits=DroneLimits(
+            max_speed=spec.inner.max_speed,
+            altitude_band=spec.inner.altitude_band,
+            d_safe=spec.inner.d_safe,
+        ),
         backend=spec.inner.backend,
         skin=spec.inner.skin,
         stability=spec.inner.stability,

@@ -6,6 +6,11 @@ Theorem 1 for ``t_{k+1}^-``, plus the checking-period guideline of the Corollary
 check it measures ``||e(t_{k+1}^-)||`` in the same edge coordinates and records whether the
 prediction held.  Intervals where the theorem's assumptions are broken (the graph changed,
 the references were changed between checks) are counted but not judged.
+
+The separation safety filter (:mod:`uavgent.inner.safety`) changes the eq. 5 input by a
+correction ``c(t)``; it enters the error dynamics exactly like the disturbance ``d_a``, so the
+interval's bound is judged with ``ν̄ + sup ||c||`` (the largest stacked correction measured
+in the interval, :meth:`BoundMonitor.add_correction`) and every closing record says so.
 """
 
 from __future__ import annotations
@@ -28,6 +33,10 @@ class _Interval:
     incidence: object
     bound: float
     ref_version: int
+    e_plus: float = 0.0
+    lam: float = 0.0
+    w_per_nu: float = 0.0
+    correction: float = 0.0
 
 
 @dataclass
@@ -57,6 +66,11 @@ class BoundMonitor:
     worst_ratio: float = 0.0
     lambdas: list = field(default_factory=list)
     last: dict = field(default_factory=dict)
+
+    def add_correction(self, norm: float) -> None:
+        """Record a stacked safety-filter correction ``||c||`` (m/s) in the open interval."""
+        if self._open is not None and norm > self._open.correction:
+            self._open.correction = float(norm)
 
     @staticmethod
     def _edge_set(graph: RadiusGraph) -> frozenset:
@@ -91,16 +105,24 @@ class BoundMonitor:
             return {"judged": False, "reason": ", ".join(reasons) + " in the interval"}
         e = theory.edge_error(iv.incidence, nodes, node_refs, graph.n_drones)
         actual = float(np.linalg.norm(e))
-        ratio = actual / iv.bound if iv.bound > 0 else (0.0 if actual == 0 else math.inf)
+        bound = iv.bound
+        if iv.correction > 0:  # the filter's correction is part of the disturbance
+            w_bar = iv.w_per_nu * (self.nu_bar + iv.correction)
+            bound = float(theory.iss_bound(self.check_period, iv.e_plus, w_bar, iv.lam, self.gain))
+        ratio = actual / bound if bound > 0 else (0.0 if actual == 0 else math.inf)
         self.judged += 1
-        held = actual <= iv.bound * (1 + 1e-6) + 1e-9
+        held = actual <= bound * (1 + 1e-6) + 1e-9
         self.violations += int(not held)
         self.worst_ratio = max(self.worst_ratio, ratio)
         return {
             "judged": True,
             "e_minus_m": round(actual, 5),
-            "bound_m": round(iv.bound, 5),
+            "bound_m": round(bound, 5),
             "held": held,
+            "safety_correction_mps": round(iv.correction, 5),
+            "disturbance": "d_a + safety-filter correction"
+            if iv.correction > 0
+            else "d_a (safety filter inactive)",
         }
 
     def open(
@@ -126,7 +148,14 @@ class BoundMonitor:
             period = float(theory.max_checking_period(delta_z, 0.0, lam, w_bar, e_plus, self.gain))
         except ValueError:
             period = 0.0
-        self._open = _Interval(t, self._edge_set(graph), inc, bound, ref_version)
+        w_per_nu = (
+            w_bar / self.nu_bar
+            if self.nu_bar > 0
+            else float(theory.w_bar_from_disturbance(graph, 1.0, actuated=True))
+        )
+        self._open = _Interval(
+            t, self._edge_set(graph), inc, bound, ref_version, e_plus, lam, w_per_nu
+        )
         self.lambdas.append(lam)
         self.last = {
             "lambda_k": round(lam, 6),
