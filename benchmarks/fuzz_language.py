@@ -2,7 +2,7 @@
 
 Every input goes through :class:`uavgent.outer.interpreter.RuleInterpreter` with a grounding
 context of ``benchmarks/language.py`` (``cars``, ``cars_live``, ``sar``), with or without a
-current intent built from a valid command. Four generators, all seeded:
+current intent built from a valid command. Five generators, all seeded:
 
 * ``number``: a random number (integer 0..999, up to 2 decimals, maybe negative) rendered in
   a supported format (digits, number words "twenty-five", "one point five", "two and a
@@ -16,9 +16,12 @@ current intent built from a valid command. Four generators, all seeded:
 * ``soup``: words of the interpreter's own vocabulary, numbers, punctuation and unicode
   minus/dashes/<=/in/times, joined at random.
 * ``mutation``: a real command of ``benchmarks/language/dev.jsonl`` or the regression
-  corpus ``benchmarks/language_corpus.jsonl`` (with its current intent) with characters
+  corpus ``benchmarks/language_corpus.jsonl`` (with its current intent; sometimes another
+  one, or none, or run together with a second command) with characters
   deleted/inserted/swapped, a number replaced by NaN/1e308/-0/"1,000"/..., a clause
   duplicated or a letter replaced by a unicode confusable.
+* ``edit``: short edit commands ("swap groups 1 and 3", "the third group forms a cross",
+  "drop group 0") whose group indices, names and counts often exceed the current intent.
 
 Every accepted intent must also pass :func:`uavgent.intent.check_intent` in its context (a
 violation is counted as ``invalid``). Any exception other than ``IntentError`` is a
@@ -179,10 +182,26 @@ def draw_number(rng: random.Random, *, wide: bool = False) -> Number:
     return Number(integer, frac, rng.random() < (0.25 if wide else 0.1))
 
 
+@dataclass(frozen=True)
+class Quantity:
+    """A number as written in a command: ``words``, its ``value`` and its ``unit`` spelling.
+
+    ``unit`` is a key of :data:`UNITS` (``""``: written without a unit).
+    """
+
+    words: str
+    value: Decimal
+    unit: str
+
+    def metres(self, implied: str = "") -> Decimal:
+        """The value in metres; a number without a unit takes ``implied`` (default metres)."""
+        return self.value * UNITS[self.unit or implied]
+
+
 def draw_quantity(
     rng: random.Random, unit: str | None = None, *, wide: bool = False, style: Style | None = None
-) -> tuple[str, Decimal]:
-    """(words, metres) of a random number in a random style, unit and hedge.
+) -> Quantity:
+    """A random number in a random style, unit and hedge.
 
     ``unit`` fixes the unit spelling (``""`` for a bare number), ``style`` the format;
     ``wide`` as in :func:`draw_number`.
@@ -196,11 +215,11 @@ def draw_quantity(
 
 def quantity_words(
     number: Number, style: Style, unit: str, hedge: str, rng: random.Random
-) -> tuple[str, Decimal]:
-    """(words, metres) of ``number`` in ``style`` with a unit spelling and hedge.
+) -> Quantity:
+    """``number`` written in ``style`` with a unit spelling (key of :data:`UNITS`) and hedge.
 
-    ``Style.HALF`` replaces the decimals of ``number`` by ``.5``; a unit of
-    :data:`UNITS` may be written against a digit ("5m").
+    ``Style.HALF`` replaces the decimals of ``number`` by ``.5``; a unit may be written
+    against a digit ("5m").
     """
     if style is Style.HALF:
         number = Number(number.integer, "5", number.negative)
@@ -208,7 +227,7 @@ def quantity_words(
     if unit:
         attach = unit in _ATTACHABLE and body[-1].isdigit() and rng.random() < 0.3
         body += unit if attach else " " + unit
-    return hedge + body, number.value * UNITS[unit]
+    return Quantity(hedge + body, number.value, unit)
 
 
 # ----------------------------------------------------------------------- roles
@@ -264,6 +283,26 @@ class NumberCase:
     current: Intent | None = None
 
 
+def search_case(
+    template: str, quantities: Sequence[Quantity], current: Intent | None = None
+) -> NumberCase:
+    """The search command of ``template`` with extents ``a, b`` (x) and ``c, d`` (y).
+
+    Units follow decision 016: a number without a unit takes the unit of its range ("from
+    10 to 100 ft"), else the unit that ends the expression ("x from 0 to 1, y from 1 to 0
+    cm": all centimetres), else metres (mixed units may be refused: any refusal passes).
+    """
+    a, b, c, d = quantities
+    trailing = d.unit
+    ext = []
+    for lo, hi in ((a, b), (c, d)):
+        implied = lo.unit or hi.unit or trailing
+        ext += sorted((lo.metres(implied), hi.metres(implied)))
+    text = template.format(a=a.words, b=b.words, c=c.words, d=d.words)
+    x0, x1, y0, y1 = (float(v) for v in ext)
+    return NumberCase(text, "sar", Role.SEARCH, (x0, x1, y0, y1), current)
+
+
 def number_case(rng: random.Random, currents: Sequence[tuple[str, Intent]] = ()) -> NumberCase:
     """A random :class:`NumberCase` (any role, template, format, unit and hedge).
 
@@ -276,23 +315,18 @@ def number_case(rng: random.Random, currents: Sequence[tuple[str, Intent]] = ())
     pool = [cur for ctx, cur in currents if ctx == context]
     current = rng.choice(pool) if pool and rng.random() < 0.5 else None
     if role is not Role.SEARCH:
-        words, metres = draw_quantity(rng)
-        return NumberCase(template.format(x=words), context, role, (float(metres),), current)
+        q = draw_quantity(rng)
+        return NumberCase(template.format(x=q.words), context, role, (float(q.metres()),), current)
     unit = rng.choice(list(UNITS))
     # digits for all four numbers half of the time, else one drawn style, else mixed
     draw = rng.random()
     style = Style.DIGITS if draw < 0.5 else rng.choice(list(Style)) if draw < 0.75 else None
     shared = bool(unit) and rng.random() < 0.3  # "x from 10 to 100 ft": ft for both
-    q = [
-        draw_quantity(rng, "" if shared and k in (0, 2) else unit, wide=True, style=style)
-        for k in range(4)
-    ]
+    units = [rng.choice(list(UNITS)) if rng.random() < 0.1 else unit for _ in range(4)]
     if shared:
-        q = [(w, m * UNITS[unit]) if k in (0, 2) else (w, m) for k, (w, m) in enumerate(q)]
-    (a, ma), (b, mb), (c, mc), (d, md) = q
-    expected = (min(ma, mb), max(ma, mb), min(mc, md), max(mc, md))
-    text = template.format(a=a, b=b, c=c, d=d)
-    return NumberCase(text, context, role, tuple(float(v) for v in expected), current)
+        units[0] = units[2] = ""
+    q = [draw_quantity(rng, u, wide=True, style=style) for u in units]
+    return search_case(template, q, current)
 
 
 def read_back(intent: Intent, role: Role) -> tuple[float, ...] | None:
@@ -398,6 +432,70 @@ def word_soup(rng: random.Random, max_words: int = 30) -> str:
     ]
     sep = rng.choice([" ", " ", " ", "", ", "])
     return sep.join(tokens)
+
+
+#: Edit phrases with slots: {g} a group reference, {t} a target, {s} a shape, {n} a count.
+EDIT_TEMPLATES = (
+    "swap {g} and {g}",
+    "swap the formations of {g} and {g}",
+    "{g} forms a {s}",
+    "{g} switch to a {s}",
+    "make {g} a {s} and {g} a {s}",
+    "drop {g}",
+    "stop tracking {t}",
+    "{g} stop, the others keep going",
+    "{t} in a {s}, {t} in a {s}",
+    "send {n} drones to {t}",
+    "{g} follows {t} instead",
+    "keep {g}, drop the rest",
+    "split {n} ways",
+    "resume {g}",
+    "merge {g} and {g}",
+    "{g}: {s}, {g}: {s}",
+    "same for {g}",
+    "double the spacing of {g}",
+)
+_GROUP_REFS = (
+    "group {k}",
+    "groups {k} and {k}",
+    "team {k}",
+    "the {o} group",
+    "the last group",
+    "the other group",
+    "group {w}",
+    "all groups",
+    "{t}'s group",
+)
+_TARGET_REFS = ("car {k}", "the {c} car", "the white van", "the missing person", "all cars", "it")
+_ORD = ("first", "second", "third", "fourth", "fifth", "zeroth", "tenth")
+_NUM_WORDS = ("zero", "one", "two", "three", "four", "five", "ten", "niner")
+_COLOURS = ("red", "blue", "white", "green")
+_SHAPES = ("circle", "square", "line", "grid", "cross", "triangle", "wedge", "sphere", "star")
+
+
+def edit_command(rng: random.Random) -> str:
+    """A random edit ("swap groups 1 and 3", "group 0 forms a circle"): indices, names and
+    counts often beyond what the current intent holds."""
+
+    def index() -> str:
+        return str(rng.choice([0, 1, 2, 3, 4, 7, 99, -1]))
+
+    def target() -> str:
+        return rng.choice(_TARGET_REFS).format(k=index(), c=rng.choice(_COLOURS))
+
+    def slot(m: re.Match[str]) -> str:
+        key = m.group(1)
+        if key == "g":
+            ref = rng.choice(_GROUP_REFS)
+            return ref.format(k=index(), o=rng.choice(_ORD), w=rng.choice(_NUM_WORDS), t=target())
+        if key == "t":
+            return target()
+        if key == "s":
+            return rng.choice(_SHAPES)
+        return rng.choice([index(), rng.choice(_NUM_WORDS)])
+
+    text = re.sub(r"\{(\w)\}", slot, rng.choice(EDIT_TEMPLATES))
+    return text if rng.random() < 0.7 else text[:1].upper() + text[1:] + rng.choice(".!?")
 
 
 # ----------------------------------------------------------------------- mutations
@@ -558,10 +656,17 @@ class Result:
     generator: str
     text: str
     context: str
-    has_current: bool
+    current: str | None
     verdict: Verdict
     seconds: float
     detail: str = ""
+
+
+def _words(current: Intent | None) -> str | None:
+    """The current intent as the command that built it (``raw_text``), or None."""
+    if current is None:
+        return None
+    return current.raw_text or current.model_dump_json(exclude_none=True)
 
 
 def run_one(
@@ -579,24 +684,24 @@ def run_one(
         intent = interpreter.interpret(text, ctx, current)
     except IntentError:
         dt = time.perf_counter() - t0
-        return Result(generator, text, context, current is not None, Verdict.REFUSED, dt)
+        return Result(generator, text, context, _words(current), Verdict.REFUSED, dt)
     except Exception as err:  # any other exception is the finding
         dt = time.perf_counter() - t0
         frames = traceback.extract_tb(err.__traceback__)
         where = "; ".join(f"{Path(f.filename).name}:{f.lineno} {f.name}" for f in frames[-3:])
         detail = f"{type(err).__name__}: {err} [{where}]"
-        return Result(generator, text, context, current is not None, Verdict.CRASH, dt, detail)
+        return Result(generator, text, context, _words(current), Verdict.CRASH, dt, detail)
     dt = time.perf_counter() - t0
     problems = check_intent(intent, ctx)
     if problems:
         detail = "; ".join(str(p) for p in problems)
-        return Result(generator, text, context, current is not None, Verdict.INVALID, dt, detail)
+        return Result(generator, text, context, _words(current), Verdict.INVALID, dt, detail)
     if case is not None:
         got = read_back(intent, case.role)
         if not same_values(got, case.expected):
             detail = f"{case.role.value}: read {got}, expected {case.expected}"
-            return Result(generator, text, context, current is not None, Verdict.WRONG, dt, detail)
-    return Result(generator, text, context, current is not None, Verdict.ACCEPTED, dt)
+            return Result(generator, text, context, _words(current), Verdict.WRONG, dt, detail)
+    return Result(generator, text, context, _words(current), Verdict.ACCEPTED, dt)
 
 
 @dataclass
@@ -620,15 +725,31 @@ class Fuzzer:
 
     def draw(self) -> tuple[str, str, str, Intent | None, NumberCase | None]:
         """(generator, text, context, current, number case or None)."""
-        gen = self.rng.choices(["number", "printable", "soup", "mutation"], (3, 2, 3, 4))[0]
+        kinds = ["number", "printable", "soup", "mutation", "edit"]
+        gen = self.rng.choices(kinds, (3, 2, 3, 4, 2))[0]
         if gen == "number":
             case = number_case(self.rng, self.currents)
             return gen, case.text, case.context, case.current, case
         if gen == "mutation":
             seed = self.rng.choice(self.seeds)
-            return gen, mutate(seed.text, self.rng), seed.context, seed.current, None
+            text, context, current = seed.text, seed.context, seed.current
+            if self.rng.random() < 0.15:  # two commands run together
+                text += (
+                    self.rng.choice([" ", ". ", ", then ", " and "])
+                    + self.rng.choice(self.seeds).text
+                )
+            if self.rng.random() < 0.25:  # another current intent (or none) of its kind
+                family = "sar" if context == "sar" else "cars"
+                pool = [(c, cur) for c, cur in self.currents if (c == "sar") == (family == "sar")]
+                context, current = self.rng.choice([*pool, (context, None)])
+            return gen, mutate(text, self.rng), context, current, None
         ctx, cur = self._context_and_current()
-        make: Callable[[random.Random], str] = printable_text if gen == "printable" else word_soup
+        makers: dict[str, Callable[[random.Random], str]] = {
+            "printable": printable_text,
+            "soup": word_soup,
+            "edit": edit_command,
+        }
+        make = makers[gen]
         return gen, make(self.rng), ctx, cur, None
 
 
@@ -659,7 +780,7 @@ def summary(results: list[Result], show: int = 5) -> dict[str, Any]:
     ms = [r.seconds * 1e3 for r in results]
     failures = {
         v.value: [
-            {"text": r.text, "context": r.context, "current": r.has_current, "detail": r.detail}
+            {"text": r.text, "context": r.context, "current": r.current, "detail": r.detail}
             for r in results
             if r.verdict is v
         ][:show]
@@ -687,7 +808,7 @@ def _print(report: dict[str, Any]) -> None:
     )
     for kind, items in report["first"].items():
         for it in items:
-            cur = " (with current intent)" if it["current"] else ""
+            cur = f", current: {it['current']!r}" if it["current"] else ""
             print(f"{kind.upper()} [{it['context']}{cur}] {it['text']!r}\n    {it['detail']}")
 
 

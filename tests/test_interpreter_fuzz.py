@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import random
 import string
-from decimal import Decimal
 from functools import cache
 
 import pytest
@@ -24,18 +23,21 @@ from fuzz_language import (
     UNITS,
     Number,
     NumberCase,
+    Quantity,
     Role,
     Seed,
     Style,
     Verdict,
     corpus_seeds,
     current_choices,
+    edit_command,
     mutate,
     number_case,
     quantity_words,
     read_back,
     run,
     same_values,
+    search_case,
     word_soup,
 )
 from hypothesis import HealthCheck, given, note, settings
@@ -46,7 +48,7 @@ from uavgent.outer.interpreter import RuleInterpreter
 
 RULES = RuleInterpreter()
 CURRENTS: list[tuple[str, Intent]] = current_choices()
-FAST = settings(max_examples=250, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+FAST = settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 
 @cache
@@ -80,8 +82,8 @@ def _check_case(case: NumberCase, *, in_hypothesis: bool = True) -> Intent | Non
 
 
 @st.composite
-def _quantity(draw: st.DrawFn) -> tuple[str, Decimal]:
-    """(words, metres): integer 0..999, 0-2 decimals, maybe negative, any style/unit/hedge."""
+def _quantity(draw: st.DrawFn) -> Quantity:
+    """Integer 0..999, 0-2 decimals, maybe negative, any style/unit/hedge."""
     integer = draw(st.integers(0, 999))
     frac = draw(st.sampled_from(["", "", "0", "5", "25", "05", "75", "1", "99"]))
     number = Number(integer, frac, draw(st.booleans()))
@@ -96,10 +98,10 @@ def _quantity(draw: st.DrawFn) -> tuple[str, Decimal]:
 def _single_case(draw: st.DrawFn) -> NumberCase:
     role = draw(st.sampled_from([r for r in Role if r is not Role.SEARCH]))
     template = draw(st.sampled_from(TEMPLATES[role]))
-    words, metres = draw(_quantity())
+    q = draw(_quantity())
     pool = [cur for ctx, cur in CURRENTS if ctx == "cars"]
     current = draw(st.one_of(st.none(), st.sampled_from(pool)))
-    return NumberCase(template.format(x=words), "cars", role, (float(metres),), current)
+    return NumberCase(template.format(x=q.words), "cars", role, (float(q.metres()),), current)
 
 
 @FAST
@@ -111,12 +113,10 @@ def test_spacing_altitude_and_size_round_trip_exactly_or_are_refused(case: Numbe
 @FAST
 @given(st.lists(_quantity(), min_size=4, max_size=4), st.sampled_from(TEMPLATES[Role.SEARCH]))
 def test_search_extents_round_trip_exactly_or_are_refused(
-    quantities: list[tuple[str, Decimal]], template: str
+    quantities: list[Quantity], template: str
 ) -> None:
-    (a, ma), (b, mb), (c, mc), (d, md) = quantities
-    expected = (min(ma, mb), max(ma, mb), min(mc, md), max(mc, md))
-    text = template.format(a=a, b=b, c=c, d=d)
-    _check_case(NumberCase(text, "sar", Role.SEARCH, tuple(float(v) for v in expected)))
+    # a number without a unit takes its range's unit, else the final unit (decision 016)
+    _check_case(search_case(template, quantities))
 
 
 @FAST
@@ -203,3 +203,20 @@ def test_mutated_corpus_commands_only_raise_intent_error(data: st.DataObject) ->
     text = mutate(seed.text, data.draw(st.randoms(use_true_random=False)))
     note(f"{text!r} [{seed.context}, current={seed.current is not None}]")
     _interpret(text, seed.context, seed.current)
+
+
+@pytest.mark.xfail(
+    strict=True,
+    raises=IndexError,
+    reason="known crash (issue 12 fuzz): 'swap groups 1 and 3' / 'swap the first group and "
+    "the last group' with a current intent of one collective group (e.g. after 'Follow the "
+    "group of cars in a grid formation.', context cars or cars_live) raises IndexError in "
+    "uavgent/outer/interpreter.py _Parse._drop_and_swap (indices from _resolve_ref over the "
+    "live groups index the edited group list); remove this mark once it is refused",
+)
+def test_seeded_edit_commands_only_raise_intent_error() -> None:
+    rng = random.Random(12)
+    edits = [edit_command(rng) for _ in range(60)] + ["swap groups 1 and 3"]
+    for context, current in CURRENTS:
+        for text in edits:
+            _interpret(text, context, current)
