@@ -206,3 +206,14 @@ def test_incremental_operator_edits_apply_to_live_groups():
     centre = r.target_positions[-1, 0, :2]
     radii = np.linalg.norm(p[car1, :2] - centre, axis=1)
     assert np.allclose(radii, circle_radius(8, 3.0), atol=0.5)  # the new spacing is flown
+
+
+@pytest.mark.parametrize(
+    "name", ["police-chase-1", "police-chase-2", "police-chase-3", "sar-1", "sar-2", "sar-3"]
+)
+def test_every_pair_keeps_d_safe_at_every_sub_step(runs, name):
+    """The separation filter (d_safe = 0.5 m by default) holds at every sub-step: the metric is
+    the true minimum computed in the loop (rounded to 0.1 mm)."""
+    m = runs(name).metrics
+    assert m["min_separation_m"] >= 0.5 - 1e-4
+    assert m["safety_interventions"] > 0

@@ -155,3 +155,26 @@ def test_numba_and_numpy_backends_agree(track_gps):
         states.append(run(loop, WorldState(0.0, p0, script.positions(0.0)), refs, 30))
         assert loop.last_info.substeps >= 1
     assert np.allclose(states[0].drone_positions, states[1].drone_positions, atol=1e-9)
+
+
+def test_safety_filter_off_leaves_eq5_untouched_and_on_reports_its_work():
+    """Without d_safe / band / geofence the step is plain eq. 5 (no totals); with them the
+    loop reports the true least distance and the filter's corrections."""
+    rng = np.random.default_rng(2)
+    p0 = rng.uniform(0, 6, (20, 3))
+    p0[:, 2] += 5.0
+    refs = AnchoredReferences.world(rng.uniform(0, 6, (20, 3)) + [0, 0, 5])
+    off = InnerLoop(InnerLoopConfig(radius=4.0, dt=0.05))
+    state = run(off, WorldState(0.0, p0, np.zeros((0, 3))), refs, 40)
+    assert off.safety.interventions == 0 and off.safety.min_separation == np.inf
+    on = InnerLoop(InnerLoopConfig(radius=4.0, dt=0.05, limits=DroneLimits(d_safe=0.8)))
+    least = np.inf
+    s = WorldState(0.0, p0, np.zeros((0, 3)))
+    for _ in range(40):
+        s = on.step(s, refs)
+        d = np.linalg.norm(s.drone_positions[:, None] - s.drone_positions[None], axis=2)
+        least = min(least, d[np.triu_indices(20, 1)].min())
+    assert on.safety.min_separation <= least + 1e-12
+    assert least >= 0.8 * (1 - 1e-9) or on.safety.relaxed > 0
+    assert on.last_info.correction_norm >= on.last_info.max_correction >= 0.0
+    assert state.n_drones == 20

@@ -16,9 +16,13 @@ with ``p_ij = p_i - p_j``, ``â_ij = p_ij / ||p_ij||``.  Derivation: for the sin
 each drone takes half, ``p_ij·(u_i - w_ij) ≥ -α h_ij / 4``, so only local data (own state,
 neighbours within ``r`` and their nominal velocities) is used and the two halves add up to the
 pair constraint for any velocity ``w_ij`` both drones agree on.  We take the pair's mean nominal
-velocity ``w_ij = (u0_i + u0_j) / 2``: a formation translating as a block is then not
-constrained at all (with ``w = 0`` the drone behind another would be held to a closing speed of
-``~α d / 4`` however fast the pair flies, which stalled the tracking scenarios).  ``δ`` is the known
+velocity ``w_ij = (u0_i + u0_j) / 2``, its component ``s = â_ij·w_ij`` clipped to
+``|s| <= α h_ij / (4 ||p_ij||)`` so that both halves keep a bound ``<= δ`` (then ``u = 0``
+satisfies every row of a safe pair when ``δ = 0``, and the QP is always feasible).  A formation
+translating as a block is then constrained only beyond a closing speed of
+``α h_ij / (2 ||p_ij||) - 2δ`` per drone (with ``w = 0`` half of that, which stalled the
+tracking scenarios; unclipped, crowded QPs became infeasible and their relaxation broke the
+pair sums).  ``δ`` is the known
 per-drone disturbance bound (assumption A3): ``p_ij·(d_i - d_j) ≥ -2 δ ||p_ij||`` is covered by
 the two margins ``δ ||p_ij||``.
 
@@ -258,13 +262,13 @@ def _solve_drone(u0, A, b, lo, hi, margin, x):
     (relaxed)."""
     if _project(u0, A, b, lo, hi, x) == _STATUS_OK:
         return 0
-    for k in range(lo, hi):
-        b[k] -= margin
-    if _project(u0, A, b, lo, hi, x) == _STATUS_OK:
+    al = A[lo:hi]
+    bl = b[lo:hi] - margin  # a copy: ``b`` is left as it was
+    if _project(u0, al, bl, 0, hi - lo, x) == _STATUS_OK:
         return 1
-    for k in range(lo, hi):
-        b[k] = min(b[k], 0.0)
-    _project(u0, A, b, lo, hi, x)
+    for k in range(hi - lo):
+        bl[k] = min(bl[k], 0.0)
+    _project(u0, al, bl, 0, hi - lo, x)
     return 1
 
 
@@ -328,6 +332,16 @@ def _pair_rows(
         a[tiny, 0] = 1.0
     b = -alpha * (dist * dist - d_safe * d_safe) / (4.0 * n) + margin
     return a, b
+
+
+def _shared_term(
+    a: np.ndarray, b: np.ndarray, margin: float, ui: np.ndarray, uj: np.ndarray
+) -> np.ndarray:
+    """``s = â·w`` (k,) of the pair's shared velocity ``w = (u0_i + u0_j) / 2``, clipped to
+    ``|s| <= -(b - δ)`` so that both halves ``b ± s`` stay ``<= δ`` (see the module doc)."""
+    s = (a * (0.5 * (ui + uj))).sum(axis=1)
+    room = np.maximum(margin - b, 0.0)
+    return np.clip(s, -room, room)
 
 
 def _box_rows(
@@ -416,7 +430,7 @@ def safety_filter(
         diff = p[i] - p[j]
         dist = np.sqrt((diff * diff).sum(axis=1))
         a, b = _pair_rows(diff, dist, ds or 0.0, params.alpha, params.margin)
-        aw = (a * (0.5 * (u0[i] + u0[j]))).sum(axis=1)  # shared pair velocity, see module doc
+        aw = _shared_term(a, b, params.margin, u0[i], u0[j])
         owner = np.concatenate([i, j, bo])
         indptr, A, B = _csr(
             owner, n, np.concatenate([a, -a, bn]), np.concatenate([b + aw, b - aw, bb])
@@ -454,12 +468,14 @@ def local_safe_velocity(
     own_position: np.ndarray,
     nominal: np.ndarray,
     neighbour_relative_positions: np.ndarray,
+    neighbour_nominals: np.ndarray | None = None,
     *,
     d_safe: float | None,
     alpha: float,
     margin: float = 0.0,
     lower: np.ndarray | None = None,
     upper: np.ndarray | None = None,
+    swirl: float = 0.0,
     solver: str = "active-set",
 ) -> np.ndarray:
     """One drone's filtered velocity from its local data only (what it runs on board).
@@ -472,10 +488,15 @@ def local_safe_velocity(
         ``u0_i``.
     neighbour_relative_positions : (k, d) float, metres
         ``p_j - p_i`` of the drones sensed within the radius.
+    neighbour_nominals : (k, d) float or None, m/s
+        Their nominal velocities ``u0_j`` (the pair's shared velocity is the mean); None:
+        all zero.
     d_safe, alpha, margin :
         As in :class:`SafetyParams` (m, 1/s, m/s).
     lower, upper : (d,) float or None
         Box walls (m); ``±inf`` where there is none.
+    swirl : float
+        Deadlock breaking, as in :class:`SafetyParams`.
     solver : {"active-set", "daqp"}
         The compiled dual active-set method, or DAQP through ``qpsolvers`` (reference).
 
@@ -492,6 +513,10 @@ def local_safe_velocity(
     if d_safe is None:
         diff, dist = diff[:0], dist[:0]
     a, b = _pair_rows(diff, dist, d_safe or 0.0, alpha, margin)
+    u0 = _pad(np.asarray(nominal, dtype=float)[None])[0]
+    if neighbour_nominals is not None and d_safe is not None:
+        un = _pad(np.asarray(neighbour_nominals, dtype=float).reshape(-1, dim))
+        b = b + _shared_term(a, b, margin, u0[None], un)
     lo = np.full(3, -np.inf)
     hi = np.full(3, np.inf)
     if lower is not None:
@@ -501,12 +526,13 @@ def local_safe_velocity(
     _, bn, bb = _box_rows(pp, lo, hi, alpha, margin)
     A = np.ascontiguousarray(np.concatenate([a, bn]))
     B = np.ascontiguousarray(np.concatenate([b, bb]))
-    u0 = _pad(np.asarray(nominal, dtype=float)[None])[0]
     if solver == "daqp":
+        if swirl != 0.0:
+            raise ValueError("the DAQP reference solves the plain QP only (swirl = 0)")
         x = _daqp_solve(u0, A, B, margin)
     elif solver == "active-set":
         x = np.empty(3)
-        _solve_drone(u0, A, B.copy(), 0, A.shape[0], margin, x)
+        _solve_swirl(u0, A, B.copy(), 0, A.shape[0], margin, float(swirl), x)
     else:
         raise ValueError(f"solver must be 'active-set' or 'daqp', got {solver!r}")
     return x[:dim]

@@ -167,7 +167,7 @@ class InnerLoopConfig:
     track_gps: bool = False
     feedforward: bool = False
     max_substeps: int = 100_000
-    safety_rate: float = 5.0
+    safety_rate: float = 10.0
     safety_swirl: float = 1.0
 
     def __post_init__(self) -> None:
