@@ -11,6 +11,10 @@ columns time the bare kernels:
     csr:   VerletList.candidates  ->  edge_error_control_csr  ->  p += dt * (u + d)
     fused: VerletList.control (cell-sorted list, build and control in one pass)
 
+    safety: the package's step with the separation safety filter on (``d_safe = 0.1 r``,
+           uavgent.inner.safety), reported as ``safety_cost_ratio`` = its step time over the
+           plain step's, measured in the same run
+
 ``csr`` is a baseline only: the caller-order candidate list and ``edge_error_control_csr`` are
 kept in the package for this column (the textbook Verlet-list layout the fused path is measured
 against, see docs/performance.md); the package itself steps on the fused path.
@@ -47,6 +51,7 @@ RADIUS = 1.0
 GAIN = 1.0
 DT = 0.01
 TARGET_DEGREE = 10.0
+SAFETY_D = 0.1 * RADIUS  # d_safe of the safety columns [m] (mean nearest neighbour ~0.4 r)
 DEFAULT_SIZES = (100, 1000, 2000, 10000, 100000)
 DENSE_MAX_BYTES = 4e9  # skip the dense baseline beyond this estimated working set
 DENSE_MAX_STEP_S = 10.0  # ... or when one dense step takes longer than this [s]
@@ -160,8 +165,11 @@ def make_world_stepper(
     disturbance: float = 0.0,
     skin: float | None = None,
     redraw_every: int = 100,
+    d_safe: float | None = None,
 ) -> Callable[[], None]:
     """One-step callable of the package's own step, ``uavgent.inner.world.InnerLoop.step``.
+
+    ``d_safe`` (m): turn the separation safety filter on.
 
     Same swarm, references and radius as :func:`make_fast_stepper`; everything the package
     does per step is timed: the exact radius graph (compiled Verlet list), eq. 5, the
@@ -169,12 +177,19 @@ def make_world_stepper(
     """
     from uavgent.inner.disturbance import NoDisturbance, RandomGusts
     from uavgent.inner.references import AnchoredReferences
-    from uavgent.inner.world import InnerLoop, InnerLoopConfig, WorldState
+    from uavgent.inner.world import DroneLimits, InnerLoop, InnerLoopConfig, WorldState
 
     p0, _ = initial_state(n, seed)
     refs = _References(n, seed, redraw_every)
     anchored = {id(r): AnchoredReferences.world(r) for r in refs._sets}
-    cfg = InnerLoopConfig(radius=RADIUS, gain=GAIN, dt=DT, backend="numba", skin=skin)
+    cfg = InnerLoopConfig(
+        radius=RADIUS,
+        gain=GAIN,
+        dt=DT,
+        backend="numba",
+        skin=skin,
+        limits=DroneLimits(d_safe=d_safe),
+    )
     dist = RandomGusts(disturbance, 1.0, seed) if disturbance else NoDisturbance()
     loop = InnerLoop(cfg, disturbance=dist)
     box = {"state": WorldState(0.0, p0, np.empty((0, 3)))}
@@ -184,6 +199,7 @@ def make_world_stepper(
 
     step.rebuilds = lambda: loop._verlet.rebuilds if loop._verlet else 0  # type: ignore[attr-defined]
     step.positions = lambda: box["state"].drone_positions  # type: ignore[attr-defined]
+    step.loop = loop  # type: ignore[attr-defined]
     return step
 
 
@@ -298,6 +314,15 @@ def run_size(n: int, args: argparse.Namespace) -> dict:
     res: dict = {"n": n}
     res.update(_measure(lambda: make_world_stepper(n, seed, **kw), args, n))
     res["peak_mem_mb"] = _peak_mb()
+    safe = _measure(lambda: make_world_stepper(n, seed, d_safe=SAFETY_D, **kw), args, n)
+    res["safety_steps_per_s"] = safe["steps_per_s"]
+    res["safety_ms_per_step"] = safe["ms_per_step"]
+    res["safety_cost_ratio"] = safe["ms_per_step"] / res["ms_per_step"]
+    probe = make_world_stepper(n, seed, d_safe=SAFETY_D, **kw)
+    for _ in range(20):
+        probe()
+    res["safety_interventions_per_step"] = probe.loop.safety.interventions / 20
+    res["safety_min_separation"] = probe.loop.safety.min_separation
     res["dense_steps_per_s"] = None
     res["ratio_vs_dense"] = None
     for name, mk in (
@@ -367,6 +392,9 @@ def print_table(rows: list[dict]) -> None:
         ("fused+adaptive steps/s", "adaptive_steps_per_s", ",.1f"),
         ("adapt. rebuilds", "adaptive_verlet_rebuilds", "d"),
         ("adapt. t/t(1k)", "adaptive_step_time_vs_1000", ".0f"),
+        ("safety steps/s", "safety_steps_per_s", ",.1f"),
+        ("safety cost x", "safety_cost_ratio", ".2f"),
+        ("safety fixes/step", "safety_interventions_per_step", ",.0f"),
         ("dense steps/s", "dense_steps_per_s", ",.2f"),
         ("x dense", "ratio_vs_dense", ",.1f"),
         ("csr x dense", "csr_ratio_vs_dense", ",.1f"),

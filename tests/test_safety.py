@@ -219,3 +219,15 @@ def test_one_sub_step_keeps_every_pair_and_wall(seed, n, speed, margin, h):
         assert np.all(q >= lo - 1e-9) and np.all(q <= hi + 1e-9)
     if pdist(p).min() <= res.cutoff:
         assert res.min_separation == pytest.approx(pdist(p).min())
+
+
+def test_compiled_and_vectorised_paths_agree():
+    rng = np.random.default_rng(9)
+    p = rng.uniform(0, 8, (600, 3))  # some pairs already inside d_safe
+    u0 = rng.normal(0, 4.0, p.shape)
+    prm = params(alpha=10.0, margin=0.1, lower=[-np.inf, -np.inf, 1.0], upper=INF3, radius=1.5)
+    a = safety_filter(p, u0, prm, compiled=False)
+    b = safety_filter(p, u0, prm, compiled=True)
+    assert a.corrected == b.corrected > 0 and a.cutoff == b.cutoff
+    assert a.min_separation == pytest.approx(b.min_separation, abs=1e-12)
+    np.testing.assert_allclose(a.velocity, b.velocity, atol=1e-9)

@@ -372,6 +372,116 @@ def _pairs(p: np.ndarray, cutoff: float) -> np.ndarray:
     return cKDTree(p).query_pairs(cutoff, output_type="ndarray").astype(np.int64, copy=False)
 
 
+@njit(cache=True, fastmath=False)
+def _compiled_rows(p, u0, order, start, count, buf, cut2, d_safe, alpha, margin, lower, upper):
+    """Compiled row builder (large swarms): pairs of a cell-sorted half list within
+    ``sqrt(cut2)``, their two halves (with the clipped shared term) and the box walls, in CSR
+    by owner.  Same rows as the vectorised path up to their order within a drone.  Returns
+    ``(indptr, A, B, least pair distance)``."""
+    n = p.shape[0]
+    nbox = 0
+    for c in range(3):
+        nbox += np.isfinite(lower[c]) + np.isfinite(upper[c])
+    indptr = np.zeros(n + 1, dtype=np.int64)
+    for s in range(n):
+        i = order[s]
+        for k in range(start[s], start[s] + count[s]):
+            j = order[buf[k]]
+            d2 = 0.0
+            for c in range(3):
+                x = p[i, c] - p[j, c]
+                d2 += x * x
+            if d2 <= cut2:
+                indptr[i + 1] += 1
+                indptr[j + 1] += 1
+    for i in range(n):
+        indptr[i + 1] += indptr[i] + nbox
+    m = indptr[n]
+    A = np.zeros((m, 3))
+    B = np.empty(m)
+    cur = indptr[:-1].copy()
+    least = np.inf
+    dd = d_safe * d_safe
+    for s in range(n):
+        i = order[s]
+        for k in range(start[s], start[s] + count[s]):
+            j = order[buf[k]]
+            d2 = 0.0
+            for c in range(3):
+                x = p[i, c] - p[j, c]
+                d2 += x * x
+            if d2 > cut2:
+                continue
+            dist = np.sqrt(d2)
+            least = min(least, dist)
+            lo_, hi_ = (i, j) if i < j else (j, i)
+            a = np.zeros(3)
+            if dist < 1e-9:
+                a[0] = 1.0
+            else:
+                for c in range(3):
+                    a[c] = (p[lo_, c] - p[hi_, c]) / dist
+            nn = max(dist, 1e-9)
+            b = -alpha * (d2 - dd) / (4.0 * nn) + margin
+            sh = 0.0
+            for c in range(3):
+                sh += a[c] * 0.5 * (u0[lo_, c] + u0[hi_, c])
+            room = max(margin - b, 0.0)
+            sh = min(max(sh, -room), room)
+            r = cur[lo_]
+            for c in range(3):
+                A[r, c] = a[c]
+            B[r] = b + sh
+            cur[lo_] += 1
+            r = cur[hi_]
+            for c in range(3):
+                A[r, c] = -a[c]
+            B[r] = b - sh
+            cur[hi_] += 1
+    for i in range(n):
+        r = cur[i]
+        for c in range(3):
+            if np.isfinite(lower[c]):
+                A[r, c] = 1.0
+                B[r] = -alpha * (p[i, c] - lower[c]) + margin
+                r += 1
+            if np.isfinite(upper[c]):
+                A[r, c] = -1.0
+                B[r] = -alpha * (upper[c] - p[i, c]) + margin
+                r += 1
+    return indptr, A, B, least
+
+
+#: Swarm size from which the compiled row builder (cell list + one numba pass) is used.
+COMPILED_MIN_DRONES = 400
+
+
+def _rows(p, u0, params, cutoff, compiled):
+    """``(indptr, A, B, least pair distance)`` of every drone's QP at ``cutoff`` (m)."""
+    n = p.shape[0]
+    ds = params.d_safe
+    if compiled:
+        from uavgent.inner.fast.kernels import build_sorted_candidates
+
+        if ds is None:
+            cutoff = 0.0
+        sc = build_sorted_candidates(p, cutoff)
+        return _compiled_rows(
+            p, u0, sc.order, sc.start, sc.count, sc.buf, cutoff * cutoff if ds else -1.0,
+            ds or 0.0, params.alpha, params.margin, params.lower, params.upper,
+        )  # fmt: skip
+    bo, bn, bb = _box_rows(p, params.lower, params.upper, params.alpha, params.margin)
+    pairs = _pairs(p, cutoff) if ds is not None else np.zeros((0, 2), dtype=np.int64)
+    i, j = pairs[:, 0], pairs[:, 1]
+    diff = p[i] - p[j]
+    dist = np.sqrt((diff * diff).sum(axis=1))
+    a, b = _pair_rows(diff, dist, ds or 0.0, params.alpha, params.margin)
+    aw = _shared_term(a, b, params.margin, u0[i], u0[j])
+    owner = np.concatenate([i, j, bo])
+    indptr, A, B = _csr(owner, n, np.concatenate([a, -a, bn]), np.concatenate([b + aw, b - aw, bb]))
+    return indptr, A, B, float(dist.min()) if dist.size else math.inf
+
+
 def _csr(owner: np.ndarray, n: int, *cols: np.ndarray) -> tuple[np.ndarray, ...]:
     """Rows sorted by owner (stable) and the CSR pointer (n+1,)."""
     order = np.argsort(owner, kind="stable")
@@ -394,6 +504,7 @@ def safety_filter(
     nominal: np.ndarray,
     params: SafetyParams,
     max_speed: float | None = None,
+    compiled: bool | None = None,
 ) -> SafetyResult:
     """Filter the nominal velocities of the whole swarm (every drone's QP at once).
 
@@ -406,6 +517,9 @@ def safety_filter(
     max_speed : float or None
         Speed limit (m/s) applied to the filtered velocity (a scaling towards 0, which keeps
         every constraint whose bound is ``<= 0``; the projection never lengthens ``u0`` then).
+    compiled : bool or None
+        Build the rows with the compiled cell list (:func:`_compiled_rows`) or with the
+        KD-tree and numpy; None: compiled from :data:`COMPILED_MIN_DRONES` drones up.
 
     Returns
     -------
@@ -416,25 +530,14 @@ def safety_filter(
     ds = params.d_safe
     u0_max = float(np.sqrt((u0 * u0).sum(axis=1).max())) if n else 0.0
     u_max = u0_max
-    bo, bn, bb = _box_rows(p, params.lower, params.upper, params.alpha, params.margin)
+    compiled = n >= COMPILED_MIN_DRONES if compiled is None else compiled
     floor = min(params.radius, 4.0 * ds) if ds is not None else 0.0
     cutoff = 0.0
     while True:
         if ds is not None:
             want = pair_cutoff(u_max + u0_max, ds, params.alpha, params.margin)
             cutoff = min(params.radius, max(want, floor, cutoff))
-            pairs = _pairs(p, cutoff)
-        else:
-            pairs = np.zeros((0, 2), dtype=np.int64)
-        i, j = pairs[:, 0], pairs[:, 1]
-        diff = p[i] - p[j]
-        dist = np.sqrt((diff * diff).sum(axis=1))
-        a, b = _pair_rows(diff, dist, ds or 0.0, params.alpha, params.margin)
-        aw = _shared_term(a, b, params.margin, u0[i], u0[j])
-        owner = np.concatenate([i, j, bo])
-        indptr, A, B = _csr(
-            owner, n, np.concatenate([a, -a, bn]), np.concatenate([b + aw, b - aw, bb])
-        )
+        indptr, A, B, least = _rows(p, u0, params, cutoff, compiled)
         u = np.empty_like(u0)
         relaxed = np.zeros(n, dtype=np.int64)
         fn = _filter_rows_parallel if n >= 32768 else _filter_rows_serial
@@ -458,7 +561,7 @@ def safety_filter(
         corrected=int(np.count_nonzero(corrected)),
         max_correction=float(dn.max()) if n else 0.0,
         correction_norm=float(np.sqrt((dn * dn).sum())),
-        min_separation=float(dist.min()) if dist.size else math.inf,
+        min_separation=float(least),
         cutoff=cutoff,
         relaxed=int(relaxed.sum()),
     )
