@@ -3,15 +3,18 @@
 from __future__ import annotations
 
 import itertools
+import tracemalloc
 
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
+from scipy.optimize import linear_sum_assignment
 from scipy.spatial.distance import cdist
 
-from uavgent.middle.assignment import assign_groups, assign_slots, balanced_group_sizes
+from uavgent.formations import formation_offsets
+from uavgent.middle.assignment import DENSE_LIMIT, assign_groups, assign_slots, balanced_group_sizes
 
 coord = st.floats(-100.0, 100.0, allow_nan=False, allow_infinity=False)
 
@@ -211,3 +214,56 @@ def test_assign_groups_float_whole_sizes_accepted():
 def test_assign_groups_validation(drones, centres, fragment, balanced):
     with pytest.raises(ValueError, match=fragment):
         assign_groups(drones, centres, balanced=balanced)
+
+
+# -- large swarms: no N x N matrix ------------------------------------------------------------
+class TestLargeSwarms:
+    """Above DENSE_LIMIT the solvers keep memory O(N k) / O(N G) and stay near-optimal."""
+
+    def test_near_formation_is_the_exact_optimum(self):
+        rng = np.random.default_rng(3)
+        n = DENSE_LIMIT + 500
+        q = formation_offsets("grid", n, 2.0, 10.0)
+        p = q + rng.normal(0, 0.3, q.shape)
+        perm = assign_slots(p, q)
+        assert sorted(perm.tolist()) == list(range(n))
+        d = cdist(p, q)
+        r, c = linear_sum_assignment(d)
+        assert np.linalg.norm(p - q[perm], axis=1).sum() == pytest.approx(d[r, c].sum())
+
+    def test_far_from_formation_is_near_optimal(self):
+        rng = np.random.default_rng(4)
+        n = DENSE_LIMIT + 500
+        q = formation_offsets("circle", n, 2.0, 10.0)
+        p = rng.uniform(-40, 40, (n, 3))
+        perm = assign_slots(p, q)
+        assert sorted(perm.tolist()) == list(range(n))
+        d = cdist(p, q)
+        r, c = linear_sum_assignment(d)
+        assert np.linalg.norm(p - q[perm], axis=1).sum() <= 1.05 * d[r, c].sum()
+
+    def test_groups_keep_capacities_and_are_near_optimal(self):
+        rng = np.random.default_rng(5)
+        n = DENSE_LIMIT + 301
+        centres = np.array([[0.0, 0, 0], [300, 0, 0], [0, 300, 0]])
+        p = rng.uniform(-100, 400, (n, 3))
+        lab = assign_groups(p, centres, balanced=True)
+        sizes = np.bincount(lab, minlength=3)
+        assert sorted(sizes.tolist()) == sorted(balanced_group_sizes(n, 3).tolist())
+        slots = np.repeat(np.arange(3), sizes)
+        d = cdist(p, centres[slots])
+        r, c = linear_sum_assignment(d)
+        assert np.linalg.norm(p - centres[lab], axis=1).sum() <= 1.02 * d[r, c].sum()
+
+    def test_100k_drones_without_an_n_by_n_matrix(self):
+        rng = np.random.default_rng(6)
+        n = 100_000
+        q = formation_offsets("grid", n, 2.0, 10.0)
+        p = q + rng.normal(0, 0.5, q.shape)
+        tracemalloc.start()
+        perm = assign_slots(p, q)
+        lab = assign_groups(p, np.array([[0.0, 0, 0], [50, 0, 0]]), balanced=True)
+        peak = tracemalloc.get_traced_memory()[1]
+        tracemalloc.stop()
+        assert np.unique(perm).size == n and np.bincount(lab).tolist() == [50_000, 50_000]
+        assert peak < 500e6  # an N x N float matrix would be 80 GB
