@@ -933,3 +933,32 @@ class TestSpacingFactors:
         cur = interpret("follow car 2 in a square 3 m apart", CARS_CTX)
         with pytest.raises(IntentError, match="one spacing change"):
             interpret("double the spacing, 4 m apart", CARS_CTX, cur)
+
+
+class TestSwapEdits:
+    PER_CAR = "Track the red car in a circle, the blue car in a square and the white van in a cross"
+
+    def test_swap_two_cars(self):
+        ctx = InterpretContext(
+            n_drones=24,
+            target_names=("car1", "car2", "car3"),
+            target_labels={"car1": "red car", "car2": "blue car", "car3": "white van"},
+        )
+        cur = interpret(self.PER_CAR, ctx)
+        new = interpret("swap the formations of car 1 and car 2", ctx, cur)
+        assert groups(new) == [
+            (("car1",), "square"),
+            (("car2",), "circle"),
+            (("car3",), "cross"),
+        ]
+
+    def test_swap_groups_of_one_collective_group_is_not_a_crash(self):
+        cur = interpret(PAPER_GRID, LIVE)
+        new = interpret("swap groups 1 and 3", LIVE, cur)  # same formation: no change
+        assert {g.formation for g in new.groups} == {"grid"}
+
+    @pytest.mark.parametrize("text", ["swap group 0 and group 1", "group 0 circle"])
+    def test_group_zero_is_refused(self, text):
+        cur = interpret(PAPER_GRID, LIVE)
+        with pytest.raises(IntentError, match="numbered from 1"):
+            interpret(text, LIVE, cur)

@@ -205,17 +205,9 @@ def test_mutated_corpus_commands_only_raise_intent_error(data: st.DataObject) ->
     _interpret(text, seed.context, seed.current)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=IndexError,
-    reason="known crash (issue 12 fuzz): 'swap groups 1 and 3' / 'swap the first group and "
-    "the last group' with a current intent of one collective group (e.g. after 'Follow the "
-    "group of cars in a grid formation.', context cars or cars_live) raises IndexError in "
-    "uavgent/outer/interpreter.py _Parse._drop_and_swap (indices from _resolve_ref over the "
-    "live groups index the edited group list); remove this mark once it is refused",
-)
 def test_seeded_edit_commands_only_raise_intent_error() -> None:
     rng = random.Random(12)
+    # "swap groups 1 and 3" with one collective group used to raise IndexError (found here)
     edits = [edit_command(rng) for _ in range(60)] + ["swap groups 1 and 3"]
     for context, current in CURRENTS:
         for text in edits:

@@ -896,6 +896,9 @@ class _Parse:
                 if doc.text(j) in ("number", "no", "#"):
                     j += 1
                 idx = _as_int(doc.toks[j].num) if doc.text(j) is not None else None
+                if idx is not None and idx < 1:
+                    w = doc.words(k, j + 1)
+                    raise IntentError(f"{w!r}: groups are numbered from 1", [w])
                 if idx is not None:
                     self.group_refs.append(_GroupRef(k, j + 1, doc.words(k, j + 1), idx - 1))
                     doc.claim(k, j + 1)
@@ -905,6 +908,8 @@ class _Parse:
                 j = k + 1
                 while j < n and doc.text(j) is not None:
                     idx = _as_int(doc.toks[j].num)
+                    if idx is not None and idx < 1:
+                        raise IntentError(f"'group {idx}': groups are numbered from 1", [f"{idx}"])
                     if idx is not None:
                         self.group_refs.append(_GroupRef(j, j + 1, f"group {idx}", idx - 1))
                     elif doc.text(j) not in (",", "and"):
@@ -1972,6 +1977,15 @@ class _Parse:
             # a collective group keeps its formation over the targets that stay
         if self.swap:
             subjects = [*self.group_refs, *self.mentions]
+            if self.group_refs:  # "groups 1 and 3": the live grouping, formations inherited
+                groups = [
+                    {
+                        "targets": list(names),
+                        "formation": self._inherit(cur, names)[0],
+                        "drones": self._inherit(cur, names)[1],
+                    }
+                    for names in live
+                ]
             if subjects:
                 idx = []
                 for x in sorted(subjects, key=lambda x: x.a):
@@ -1987,6 +2001,10 @@ class _Parse:
                     f"{self.swap!r}: say which two groups swap formations "
                     f"({len(groups)} groups are flying)",
                     [self.swap],
+                )
+            if any(not 0 <= i < len(groups) for i in idx):
+                raise IntentError(
+                    f"{self.swap!r}: there are only {len(groups)} groups", [self.swap]
                 )
             i, j = idx
             groups[i]["formation"], groups[j]["formation"] = (
