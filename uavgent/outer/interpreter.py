@@ -75,6 +75,7 @@ Deterministic and pure; typically 0.1-0.5 ms per command.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import math
 import re
@@ -380,13 +381,28 @@ def _corrector(ctx: InterpretContext) -> Callable[[str], str]:
         for w in _prepare(text).replace("_", " ").split()
         if w.isalpha()
     }
-    known = KNOWN_WORDS | frozenset(own)
+    known = KNOWN_WORDS | _pattern_words() | frozenset(own)
     vocabulary = sorted(COMMAND_WORDS | own | _label_colours(ctx))
 
     def correct(word: str) -> str:
         return correct_word(word, known, vocabulary)
 
     return correct
+
+
+@functools.cache
+def _pattern_words() -> frozenset[str]:
+    """Every word the lexicon's patterns spell out ("cease", "halt", "suspend", ...): real
+    command words, never "corrected" into another one ("cease" is not "chase")."""
+    import uavgent.outer.lexicon as lex
+
+    words: set[str] = set()
+    for value in vars(lex).values():
+        pats = value if isinstance(value, list | tuple) else [value]
+        for p in pats:
+            if isinstance(p, re.Pattern):
+                words.update(w for w in re.findall(r"[a-z]{3,}", p.pattern) if w.isalpha())
+    return frozenset(words)
 
 
 def _label_colours(ctx: InterpretContext) -> frozenset[str]:
@@ -584,10 +600,12 @@ class _Targets:
             return list(self.classes[noun])
         if noun in GENERIC_NOUNS:
             return list(self.names)
-        if noun == "vehicle":
-            return [n for c, ms in self.classes.items() if c in VEHICLE_NOUNS for n in ms]
+        if noun == "vehicle":  # each target once, even when a label names it again
+            ms = [n for c, m in self.classes.items() if c in VEHICLE_NOUNS for n in m]
+            return list(dict.fromkeys(ms))
         if noun in PERSON_NOUNS:
-            return [n for c, ms in self.classes.items() if c in PERSON_NOUNS for n in ms]
+            ms = [n for c, m in self.classes.items() if c in PERSON_NOUNS for n in m]
+            return list(dict.fromkeys(ms))
         if noun in TARGET_NOUNS:
             return []
         return None
