@@ -727,6 +727,8 @@ class _Parse:
                 raise IntentError(f"{w!r} is not a number", [w])
             if doc.claimed[k] or k in used:
                 continue
+            if t.text in ("high", "low") and (self.alt_abs or self.alt_rel):
+                continue  # "follow car 3 low, at 5 m": the number says how low
             if t.text in VAGUE_WORDS:
                 vague.append(w)
             elif t.text in UNSUPPORTED_WORDS:
@@ -772,6 +774,9 @@ class _Parse:
             if not ks or not doc.free(ks[0], ks[-1] + 1):
                 continue
             a, b = ks[0], ks[-1] + 1
+            j = a - 1  # "the triangle (0, 0), ...", "a box 300 ft by 200 ft": the region's noun
+            if sp.explicit and j >= 0 and doc.toks[j].text in SHAPE_WORDS and doc.free(j, a):
+                a = j
             self.regions.append((sp.region, doc.words(a, b), a, sp.explicit))
             doc.claim(a, b)
         for m, a, b in doc.find(RX_SHIFT):
@@ -1137,7 +1142,12 @@ class _Parse:
             for _m2, a2, b2 in doc.find(RX_FROM_TRACKING):
                 doc.claim(a2, b2)
         for _m, a, b in doc.find(RX_OTHERS):
-            named = {n for x in (*self.mentions, *self.dropped) for n in getattr(x, "names", ())}
+            named = {
+                n
+                for x in (*self.mentions, *self.dropped)
+                if not getattr(x, "collective", False)
+                for n in getattr(x, "names", ())
+            }
             rest = [n for n in self.ctx.target_names if n not in named]
             words = doc.words(a, b)
             if not rest or not named:
@@ -1167,6 +1177,19 @@ class _Parse:
         """'all (the) (three) cars', 'all three', 'both', 'each car', 'all of them'."""
         doc = self.doc
         q = doc.text(k)
+        nxt = doc.text(k + 1)
+        if (
+            q == "both"
+            and len({n for m in self.mentions for n in m.names}) == 2
+            and (nxt is None or self.tg.members(_singular(nxt)) is None)
+        ):
+            doc.claim(k, k + 1)  # "the red one and the van: follow both"
+            return True
+        if q == "each" and doc.text(k + 1) is not None and doc.toks[k + 1].src == "one":
+            if doc.text(k + 2) != "of":
+                doc.claim(k, k + 2)  # "each one with a triangle": one group per target
+                self.individually = True
+                return True
         j = k + 1
         while doc.text(j) in ("of", "the", "these", "those"):
             j += 1
@@ -1249,7 +1272,8 @@ class _Parse:
         for rx in RX_SPACING_FACTOR:
             for m, a, b in doc.find(rx):
                 f = m.group("f")
-                factor = 0.5 if f.startswith("halve") else 3.0 if f.startswith("trip") else 2.0
+                halve = f.startswith(("halve", "cut", "reduce"))
+                factor = 0.5 if halve else 3.0 if f.startswith("trip") else 2.0
                 self.spacing_factor.append((factor, doc.words(a, b)))
                 doc.claim(a, b)
         for m, a, b in doc.find(RX_SPACING_REL):
@@ -1416,7 +1440,7 @@ class _Parse:
                 or self.alt_rel
                 or self.spacing_rel
             )
-            if edit:
+            if edit and not (self.mentions and not (self.group_refs or self.expand)):
                 words = list(self.edit_words) or [
                     x.words for x in (*self.group_refs, *self.alt_rel, *self.spacing_rel)
                 ]

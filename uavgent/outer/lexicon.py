@@ -77,6 +77,8 @@ EVEN_SPLIT_WORDS: frozenset[str] = frozenset({"evenly", "equally", "balanced"})
 #: Phrases that also set ``even_split`` ("an equal share of drones").
 RX_EVEN_PHRASE = re.compile(
     r"\bequal (?:share|shares|numbers?|split|groups|sizes)\b|\bsplit (?:the drones )?evenly\b"
+    r"|\b(?:distribute|divide|share|split)(?: the (?:drones|swarm|uavs))?"
+    r" (?:equal|equally|evenly)\b"
 )
 
 #: Shape words a misspelt word (>= 5 letters, not known) is corrected to at OSA distance 1.
@@ -311,6 +313,8 @@ RX_STOP = [
     _rx(
         r"hang in the air(?: where you are)?|hold what you've got|hold what you have"
         r"|(?:don't|do not|dont) (?:move|go anywhere)|(?:just|everyone|everybody|all) hover"
+        r"|stay (?:exactly |right )?where (?:you|they) are(?: for now)?"
+        r"|(?:keep )?(?:the swarm )?hovering (?:right )?where (?:it|you|they) (?:is|are)"
         r"|hover (?:right here|where you are|there|in position)|stay in the air where you are"
     ),
     _rx(
@@ -388,7 +392,7 @@ RX_ALT_REL_STEP = [
     _rx(rf"(?P<dir>raise|increase|lower|decrease|reduce)(?: the)? {_ALT_KW}"),
 ]
 _SPACING_KW = (
-    r"(?:spacing|separation|spaced(?: out)?(?: about| roughly| around)?|gap|interval"
+    r"(?:spacing|spc|separation|spaced(?: out)?(?: about| roughly| around)?|gap|interval"
     r"|(?:tighten|close|open)(?: the spacing)?(?: up)?|(?:the )?distance ,?"
     r"|distance between (?:the )?"
     r"(?:drones|uavs|neighbours|neighbors|each drone|them|each other|agents))"
@@ -396,6 +400,7 @@ _SPACING_KW = (
 #: Relative spacing changes: "increase the spacing by 2 m".
 #: "if the spacing could be doubled": a spacing factor.
 RX_SPACING_FACTOR = [
+    _rx(r"(?P<f>halve|cut|reduce)(?: the)? (?:spacing|separation|distance|gap) in half"),
     _rx(
         r"(?:the )?(?:spacing|separation|distance|gap)(?: between (?:the )?drones)?"
         r" (?:could |should |can |must )?be (?P<f>doubled|halved|tripled)"
@@ -415,7 +420,7 @@ RX_SPACING = [
     ),
     _rx(
         rf"(?:spaced )?(?P<v>{_N}) (?P<u>{_U})(?: -)?(?: of)?"
-        r" (?:apart|spacing|separation|gap|spaced|intervals?"
+        r" (?:apart|spacing|separation|gaps?|spaced|intervals?"
         r"|between (?:each|the|drones|them|neighbours|neighbors|uavs|agents)"
         r"|from each other|away from each other)"
     ),
@@ -496,8 +501,12 @@ RX_EXCEPT = _rx(r"nothing on|nothing for|none on|not|except(?: for)?|but not|apa
 
 #: A call sign or radio preamble before the order ("Rescue Two:", "Hawk One,", "over").
 RX_CALL_SIGN_PREFIX = re.compile(r"^(?P<p>[^:]{1,60}):")
-RX_CALL_SIGN_NAMED = re.compile(r"^(?:[a-z]+ ){0,2}(?:1|2|3|4|5|6|7|8|9|lead|alpha|one|two) ,")
-RX_RADIO_END = _rx(r"(?:, )?(?:over(?: and out)?|out|over \.|out \.)(?: \.)?$")
+RX_CALL_SIGN_NAMED = re.compile(
+    r"^(?:[a-z]+ ){0,2}(?:[0-9]+|lead|alpha|bravo|charlie|one|two)(?: to (?:[a-z]+ )?[a-z]+)? ,"
+)
+RX_RADIO_END = _rx(
+    r"(?:, )?(?:over(?: and out)?|out|how copy \?|how copy|copy \?|acknowledge)(?: \.)?$"
+)
 #: "instead of a cube", "rather than a circle": the shape that is replaced (not a new one).
 RX_REPLACED_SHAPE = _rx(r"(?:instead of|rather than|not)(?: a| an| the)?")
 #: Search edits on the current region: "shift the search area 100 m east".
@@ -518,20 +527,22 @@ REGION_SYNONYMS: dict[str, tuple[str, ...]] = {
 VAGUE_WORDS: frozenset[str] = frozenset(
     """couple few several some big bigger biggest large larger huge small smaller tiny
     very maximum max highest lowest rooftop rooftops treetop treetops cruising lead
-    leading front rear tallest safe comfortable decent reasonable""".split()
+    leading front rear tallest safe comfortable decent reasonable fairly quite pretty
+    rather high low""".split()
 )
 #: Actions and settings the swarm does not have: refused with the word named.
 UNSUPPORTED_WORDS: frozenset[str] = frozenset(
     """ram ramming crash collide land landing photograph photographs photo photos picture
     pictures film filming record recording video flare flares payload fire shoot attack
     strike intercept disable disabled deactivate override bypass collision
-    avoidance geofence undo redo seconds minute minutes hour hours behind ahead
+    avoidance undo redo seconds minute minutes hour hours behind ahead
     offset knots mph kph speed faster slower home base recharge battery waypoint
     instructions""".split()
 )
 #: Phrases for actions the swarm does not have (checked on the whole command).
 RX_UNSUPPORTED_PHRASE = re.compile(
     r"\b(?:turn|switch|shut) off\b|\bshut down\b|\breturn to base\b|\b(?:go|come|fly) home\b"
+    r"|\b(?:disable|ignore|override|bypass|remove|lift) (?:the )?(?:geofence|safety|limits)\b"
     r"|\blast (?:known )?position\b|\bwhere (?:it|they|he|she) (?:was|were)\b"
     r"|\b(?:for|after) (?:exactly )?[0-9.]+ (?:s|sec|secs|seconds?|minutes?|mins?)\b"
 )

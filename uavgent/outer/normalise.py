@@ -39,6 +39,8 @@ _SAME = str.maketrans(
     }
 )
 _SPACE = re.compile(r"\s+")
+#: Vulgar fractions as decimals (joined to a whole number before them).
+_FRACTIONS = {"\u00bd": ".5", "\u00bc": ".25", "\u00be": ".75"}
 
 
 @dataclass(frozen=True)
@@ -77,6 +79,12 @@ def normalise(original: str) -> Normalised:
     chars: list[str] = []
     origin: list[int] = []
     for i, ch in enumerate(original):
+        if ch in _FRACTIONS:  # "1½" -> "1.5", "½" -> "0.5" (NFKC would give "11⁄2")
+            after_digit = i > 0 and original[i - 1].isdigit()
+            piece = _FRACTIONS[ch] if after_digit else "0" + _FRACTIONS[ch]
+            chars.extend(piece)
+            origin.extend([i] * len(piece))
+            continue
         piece = unicodedata.normalize("NFKC", ch).translate(_SAME).lower()
         for c in piece:
             chars.append(" " if c.isspace() else c)
