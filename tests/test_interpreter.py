@@ -962,3 +962,20 @@ class TestSwapEdits:
         cur = interpret(PAPER_GRID, LIVE)
         with pytest.raises(IntentError, match="numbered from 1"):
             interpret(text, LIVE, cur)
+
+
+class TestAddEdits:
+    def test_add_keeps_the_current_groups(self):
+        cur = interpret("Track car 1 in a circle.", CARS_CTX)
+        new = interpret("Add car 2 too.", CARS_CTX, cur)
+        assert groups(new) == [(("car1",), "circle"), (("car2",), "circle")]
+
+    def test_also_follow_with_its_own_shape(self):
+        cur = interpret("Track car 2 in a circle.", CARS_CTX)
+        new = interpret("Also follow car 3, but in a triangle.", CARS_CTX, cur)
+        assert groups(new) == [(("car2",), "circle"), (("car3",), "triangle")]
+
+    def test_adding_a_tracked_target_is_refused(self):
+        cur = interpret("Track car 1 in a circle.", CARS_CTX)
+        with pytest.raises(IntentError, match="already tracked"):
+            interpret("add car 1 as well", CARS_CTX, cur)

@@ -123,6 +123,7 @@ from uavgent.outer.lexicon import (
     PERSON_NOUNS,
     RAW,
     REGION_SYNONYMS,
+    RX_ADD,
     RX_ALT_ABS,
     RX_ALT_AT,
     RX_ALT_REL,
@@ -661,6 +662,7 @@ class _Parse:
         self.swap: str | None = None
         self.same: str | None = None
         self.respectively = False
+        self.add: str | None = None  # "add the blue car too"
         self._structural: list[bool] = []
 
     # ------------------------------------------------------------------ passes
@@ -1098,6 +1100,16 @@ class _Parse:
                 self._mention(k, k + 1, [name] if name else [], False)
         self.mentions.sort(key=lambda m: m.a)
         self.group_refs.sort(key=lambda g: g.a)
+        for k in range(2, len(doc)):  # "one grid each": one group per target
+            if doc.text(k) == "each" and doc.toks[k - 1].text in SHAPE_WORDS:
+                if doc.toks[k - 2].src == "one" or doc.toks[k - 2].text == "a":
+                    self.individually = True
+                    doc.claim(k, k + 1)
+                    doc.claim(k - 2, k - 1)
+        if self.mentions:
+            for _m, a, b in doc.find(RX_ADD):
+                self.add = self.add or doc.words(a, b)
+                doc.claim(a, b)
         for _m, a, b in doc.find(RX_ON_ITS_OWN):
             doc.claim(a, b)
         for _m, a, b in doc.find(RX_TOGETHER):
@@ -1411,6 +1423,8 @@ class _Parse:
             fresh = "search"  # "search zone is x from 0 to 100, ...": a search order
         if fresh == "search" and not self.regions and cur is not None and cur.mode == "search":
             fresh = None  # "fly the search at 15 m": an edit of the search in force
+        if self.add and cur is not None and cur.mode == "track" and self.stop is None:
+            return require_valid(self._added(cur), self.ctx)
         edit_only = self.dropped or self.swap
         if (edit_only or self.same) and self.stop is None:
             if cur is None:
@@ -1989,6 +2003,27 @@ class _Parse:
             raise IntentError(f"both a size ({w[0]}) and a spacing ({w[1]}): give one of them", w)
         data["formation_size"] = self.sizes[0][0]
         return True
+
+    def _added(self, cur: Intent) -> Intent:
+        """The current groups plus a group for each newly named target ("add the blue car
+        too": its shape, or the current formation); parameters as the command says."""
+        data = self._base(cur)
+        self._apply_params(data, cur)
+        alln = self.ctx.target_names
+        groups = [
+            {"targets": list(g.target_names(alln)), "formation": g.formation, "drones": g.drones}
+            for g in cur.groups
+        ]
+        tracked = {n for g in groups for n in g["targets"]}
+        shape = _only_shape(self.shapes, _SEVERAL_NAMED) or cur.formation
+        new = [n for m in self.mentions for n in m.names if n not in tracked]
+        if not new:
+            w = self.add
+            raise IntentError(f"{w!r}: every target named is already tracked", [w])
+        for name in dict.fromkeys(new):
+            groups.append({"targets": [name], "formation": shape})
+        data["groups"] = groups
+        return self._make(**data)
 
     def _drop_and_swap(self, data: dict, cur: Intent) -> bool:
         """Remove the dropped targets / groups; exchange two groups' formations."""

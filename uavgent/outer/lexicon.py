@@ -468,6 +468,8 @@ RX_INDIVIDUALLY = _rx(
     r"individually|separately|(?:each )?(?:in )?(?:its|their) own(?: (?:group|formation))?"
     r"|one (?:group )?each"
 )
+#: "add the blue car too", "also follow the van": new targets join the current groups.
+RX_ADD = _rx(r"add|also|too|as well|in addition|additionally|include")
 #: "on its own": the target before it is a group of its own (the default).
 RX_ON_ITS_OWN = _rx(r"on (?:its|their) own|by itself|alone")
 #: The targets no other mention names ("squares on the other two").
