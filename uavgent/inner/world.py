@@ -13,12 +13,21 @@ When a separation distance, an altitude band or a geofence is set, the nominal v
 sub-step goes through the separation safety filter (:mod:`uavgent.inner.safety`): a per-drone
 control-barrier-function QP on local data that keeps every pair ``>= d_safe`` apart and every
 drone inside its band / box at every sub-step (no position is ever clamped).
+
+Faults are part of the world (:class:`Faults`, carried by :class:`WorldState`): a failed drone
+neither moves with the swarm nor appears as anybody's neighbour (it descends to the ground),
+a frozen one stays where it is but is still sensed (the safety filter keeps the others apart
+from it), a drone with a communication loss hears no neighbour (its row and column of the
+graph are empty; it flies on its own reference by GPS), a hidden target is in no drone's
+graph.  :func:`sense` is what the sensors deliver to the supervisor: no state message from a
+failed drone, no estimate of a hidden target, Gaussian noise on the others' estimates.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
+from functools import partial
 from typing import Literal
 
 import numpy as np
@@ -32,16 +41,22 @@ from uavgent.inner.safety import SafetyParams, barrier_rate, safety_filter
 from uavgent.inner.targets import TargetScript
 
 __all__ = [
+    "FAIL_DESCENT_SPEED",
     "DroneLimits",
+    "Faults",
     "InnerLoop",
     "InnerLoopConfig",
+    "Readings",
     "SafetyTotals",
     "StepInfo",
     "WorldState",
+    "sense",
 ]
 
 Backend = Literal["auto", "numpy", "numba"]
 _AUTO_NUMBA_MIN_DRONES = 400
+FAIL_DESCENT_SPEED = 2.0
+"""Speed (m/s) at which a failed drone descends to the ground (z = 0)."""
 
 
 @dataclass(frozen=True)
@@ -188,6 +203,67 @@ def _frozen_points(x: np.ndarray, name: str) -> np.ndarray:
     return a
 
 
+def _mask(x: np.ndarray | None, n: int, name: str, dtype: type = bool) -> np.ndarray:
+    a = np.zeros(n, dtype=dtype) if x is None else np.asarray(x, dtype=dtype).copy()
+    if a.shape != (n,):
+        raise ValueError(f"{name} must have shape ({n},), got {a.shape}")
+    a.setflags(write=False)
+    return a
+
+
+@dataclass(frozen=True)
+class Faults:
+    """Faults in force in the world (scenario ``[[faults]]`` events applied by the run).
+
+    Attributes
+    ----------
+    failed : (Na,) bool
+        Drones that failed: no more state messages, not in any neighbour graph or safety
+        filter, descending at :data:`FAIL_DESCENT_SPEED` to ``z = 0``.
+    frozen : (Na,) bool
+        Drones stuck in place (velocity 0); still sensed and still reporting.
+    deaf : (Na,) bool
+        Drones with a communication loss: no neighbour edges either way; a GPS edge to their
+        own reference.
+    hidden : (Nb,) bool
+        Targets no sensor sees (no graph edges, no estimate).
+    noise_std : (Nb,) float
+        Standard deviation (m) of the Gaussian noise on each target's estimate.
+    """
+
+    failed: np.ndarray
+    frozen: np.ndarray
+    deaf: np.ndarray
+    hidden: np.ndarray
+    noise_std: np.ndarray
+
+    @classmethod
+    def none(cls, n_drones: int, n_targets: int) -> Faults:
+        """No fault for ``n_drones`` drones and ``n_targets`` targets."""
+        z = np.zeros(n_drones, dtype=bool)
+        return cls(z, z, z, np.zeros(n_targets, dtype=bool), np.zeros(n_targets))
+
+    def __post_init__(self) -> None:
+        na, nb = np.shape(self.failed)[0], np.shape(self.hidden)[0]
+        for name in ("failed", "frozen", "deaf"):
+            object.__setattr__(self, name, _mask(getattr(self, name), na, name))
+        object.__setattr__(self, "hidden", _mask(self.hidden, nb, "hidden"))
+        std = _mask(self.noise_std, nb, "noise_std", float)
+        if not np.all(np.isfinite(std) & (std >= 0)):
+            raise ValueError("noise_std must be finite and >= 0 (m)")
+        object.__setattr__(self, "noise_std", std)
+
+    @property
+    def linked(self) -> np.ndarray:
+        """(Na,) bool: drones in the neighbour graph (neither failed nor deaf)."""
+        return ~(self.failed | self.deaf)
+
+    @property
+    def still(self) -> np.ndarray:
+        """(Na,) bool: drones that do not fly (failed or frozen)."""
+        return self.failed | self.frozen
+
+
 @dataclass(frozen=True)
 class WorldState:
     """Immutable snapshot of the world.
@@ -199,12 +275,15 @@ class WorldState:
     drone_positions : (Na, d) float, metres
     target_positions : (Nb, d) float, metres
     step_count : int
+    faults : Faults or None
+        Faults in force; None: none (the paper's world).
     """
 
     t: float
     drone_positions: np.ndarray
     target_positions: np.ndarray
     step_count: int = 0
+    faults: Faults | None = None
 
     def __post_init__(self) -> None:
         p = _frozen_points(self.drone_positions, "drone_positions")
@@ -218,6 +297,12 @@ class WorldState:
             raise ValueError(f"targets are {q.shape[1]}-D but drones {p.shape[1]}-D")
         object.__setattr__(self, "drone_positions", p)
         object.__setattr__(self, "target_positions", q)
+        f = self.faults
+        if f is not None and (f.failed.size != p.shape[0] or f.hidden.size != q.shape[0]):
+            raise ValueError(
+                f"faults are for {f.failed.size} drones / {f.hidden.size} targets, the state "
+                f"has {p.shape[0]} / {q.shape[0]}"
+            )
 
     @property
     def n_drones(self) -> int:
@@ -226,6 +311,51 @@ class WorldState:
     @property
     def n_targets(self) -> int:
         return int(self.target_positions.shape[0])
+
+
+@dataclass(frozen=True)
+class Readings:
+    """What the sensors deliver to the supervisor at one instant.
+
+    Attributes
+    ----------
+    t : float
+        Time (s).
+    drone_positions : (Na, d) float, metres
+        Each drone's state message; NaN rows: no message (a failed drone).
+    target_positions : (Nb, d) float, metres
+        Target estimates (with the noise in force); NaN rows: no sensor sees the target.
+    """
+
+    t: float
+    drone_positions: np.ndarray
+    target_positions: np.ndarray
+
+    @property
+    def reported(self) -> np.ndarray:
+        """(Na,) bool: drones whose state message arrived."""
+        return np.all(np.isfinite(self.drone_positions), axis=1)
+
+    @property
+    def seen(self) -> np.ndarray:
+        """(Nb,) bool: targets some sensor sees."""
+        return np.all(np.isfinite(self.target_positions), axis=1)
+
+
+def sense(state: WorldState, rng: np.random.Generator) -> Readings:
+    """The sensors' readings of ``state``: messages of the drones that did not fail, estimates
+    of the targets that are not hidden, each with Gaussian noise of its ``noise_std`` (m)
+    drawn from ``rng`` (only for noisy targets, so a run without noise draws nothing)."""
+    p = np.array(state.drone_positions, dtype=float, copy=True)
+    q = np.array(state.target_positions, dtype=float, copy=True)
+    f = state.faults
+    if f is not None:
+        noisy = np.flatnonzero(f.noise_std > 0)
+        if noisy.size:
+            q[noisy] += rng.standard_normal((noisy.size, q.shape[1])) * f.noise_std[noisy, None]
+        p[f.failed] = np.nan
+        q[f.hidden] = np.nan
+    return Readings(float(state.t), p, q)
 
 
 @dataclass(frozen=True)
@@ -327,13 +457,39 @@ class InnerLoop:
         return references.gps_edges.astype(float)
 
     def graph(self, state: WorldState, references: AnchoredReferences) -> RadiusGraph:
-        """The radius graph (with virtual anchor edges) of ``state``."""
-        return radius_graph(
-            state.drone_positions,
-            state.target_positions,
-            self.config.radius,
-            anchored=self.anchor_weights(references) > 0,
-        )
+        """The radius graph (with virtual anchor edges) of ``state``; with faults, no edge
+        touches a failed or deaf drone or a hidden target, and deaf drones have a GPS edge."""
+        anchored = self.anchor_weights(references) > 0
+        f = state.faults
+        if f is None:
+            return radius_graph(
+                state.drone_positions, state.target_positions, self.config.radius, anchored
+            )
+        anchored = (anchored | f.deaf) & ~f.failed
+        g = radius_graph(state.drone_positions, state.target_positions, self.config.radius)
+        na = g.n_drones
+        i, j = g.edges[:, 0], g.edges[:, 1]
+        off = ~f.linked
+        cut = off[i] | np.where(j < na, off[np.minimum(j, na - 1)], f.hidden[np.maximum(j - na, 0)])
+        return replace(g, edges=g.edges[~cut], anchored=anchored)
+
+    def _fault_control(
+        self, p: np.ndarray, pr: np.ndarray, q: np.ndarray, anchor: np.ndarray, f: Faults
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`_control` with faults: eq. 5 on the linked drones and the visible targets
+        only; a deaf drone flies on its GPS edge to its own reference; a failed drone has no
+        input (its descent is added by :meth:`step`)."""
+        u = np.zeros_like(p)
+        degree = np.zeros(p.shape[0], dtype=np.int64)
+        drone_degree = np.zeros(p.shape[0], dtype=np.int64)
+        linked = np.flatnonzero(f.linked)
+        if linked.size:
+            uu, dd, ddd = self._control(p[linked], pr[linked], q[~f.hidden], anchor[linked])
+            u[linked], degree[linked], drone_degree[linked] = uu, dd, ddd
+        deaf = np.flatnonzero(f.deaf & ~f.failed)
+        u[deaf] = self.config.gain * (pr[deaf] - p[deaf])
+        degree[deaf] = 1
+        return u, degree, drone_degree
 
     def _control(
         self, p: np.ndarray, pr: np.ndarray, q: np.ndarray, anchor: np.ndarray
@@ -388,7 +544,12 @@ class InnerLoop:
         t0 = state.t
         q = state.target_positions
         pr = references.positions(q)
-        u, degree, drone_degree = self._control(p, pr, q, anchor)
+        f = state.faults
+        if f is not None and not (f.failed.any() or f.frozen.any() or f.deaf.any()):
+            if not f.hidden.any():
+                f = None  # only noise: a sensor matter, the dynamics are the paper's
+        control = self._control if f is None else partial(self._fault_control, f=f)
+        u, degree, drone_degree = control(p, pr, q, anchor)
         lam = degree_bound(degree, drone_degree)
         n_sub = max(1, math.ceil(cfg.gain * cfg.dt * lam / cfg.stability - 1e-12))
         if n_sub > cfg.max_substeps:
@@ -410,6 +571,10 @@ class InnerLoop:
                 cfg.radius,
                 cfg.safety_swirl,
             )
+        if f is not None:
+            flying = np.flatnonzero(~f.failed)
+            frozen, failed, still = f.frozen, f.failed, f.still
+            all_fly = flying.size == p.shape[0]
         saturated = 0
         min_sep, corrected, max_corr, corr_norm, relaxed = math.inf, 0, 0.0, 0.0, 0
         for s in range(n_sub):
@@ -417,22 +582,37 @@ class InnerLoop:
             if s > 0:
                 q = self.target_positions(ts, state)
                 pr = references.positions(q)
-                u, _, _ = self._control(p, pr, q, anchor)
+                u, _, _ = control(p, pr, q, anchor)
             if cfg.feedforward:
                 u = u + references.velocities(self.target_velocities(ts, state))
+            if f is not None:
+                u[still] = 0.0  # a frozen neighbour's nominal velocity is 0 in the filter
             if cfg.limits.max_speed is not None:
                 clipped = np.linalg.norm(u, axis=1) > cfg.limits.max_speed
                 saturated = max(saturated, int(np.count_nonzero(clipped)))
             v = saturate(u, cfg.limits.max_speed)
             if params is not None:
-                res = safety_filter(p, v, params, cfg.limits.max_speed)
-                v = res.velocity
+                if f is None or all_fly:
+                    res = safety_filter(p, v, params, cfg.limits.max_speed)
+                    v = res.velocity
+                else:  # failed drones are in nobody's filter
+                    res = safety_filter(p[flying], v[flying], params, cfg.limits.max_speed)
+                    v = np.zeros_like(v)
+                    v[flying] = res.velocity
                 min_sep = min(min_sep, res.min_separation)
                 corrected += res.corrected
                 max_corr = max(max_corr, res.max_correction)
                 corr_norm = max(corr_norm, res.correction_norm)
                 relaxed += res.relaxed
-            p += h * (v + self.disturbance.value(ts, p.shape[0], dim))
+            w = self.disturbance.value(ts, p.shape[0], dim)
+            if f is not None:
+                v[frozen] = 0.0
+                w = np.where(still[:, None], 0.0, w)
+                if dim == 3 and failed.any():
+                    v[failed, 2] = -FAIL_DESCENT_SPEED
+            p += h * (v + w)
+        if f is not None and dim == 3 and failed.any():
+            p[failed, 2] = np.maximum(p[failed, 2], 0.0)  # on the ground
         if not np.all(np.isfinite(p)):
             raise ValueError("drone positions became NaN/inf during the step")
         self.last_info = StepInfo(

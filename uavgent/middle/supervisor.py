@@ -9,7 +9,12 @@ references it hands to the inner loop, the target clustering with its cooldown, 
   ``t_k``: observe, ask a :class:`~uavgent.middle.verifier.Verifier` (which may answer
   later), and on *correct* re-ground, re-cluster, rebalance and re-plan;
 * :meth:`Supervisor.between_checks` -- every step between checks: local re-anchoring of
-  tracking drones (Phase II), search waypoints, scans and the rally at a detection.
+  tracking drones (Phase II), search waypoints, scans and the rally at a detection;
+* :meth:`Supervisor.observe` -- every step, when the run delivers sensor readings: the
+  heartbeat of every drone, the filtered target estimates, and the handling of a lost target
+  (tracked on its last estimate, searched for, re-acquired).  At a check, drones that stopped
+  reporting or are stuck are dropped from the plan and the rest re-form
+  (:mod:`uavgent.middle.faults`).
 
 It records every decision and its reason through an :class:`EventRecorder` and never
 touches the clock, the interpreter or the LLM call scheduling (those are the run loop's).
@@ -27,8 +32,19 @@ from uavgent.formations import formation_offsets
 from uavgent.inner.graph import RadiusGraph, is_anchored
 from uavgent.inner.reanchoring import local_reassignment
 from uavgent.inner.references import AnchoredReferences
-from uavgent.inner.world import WorldState
+from uavgent.inner.world import Faults, Readings, WorldState
 from uavgent.intent import Intent
+from uavgent.middle.faults import (
+    TargetTracks,
+    TrackStatus,
+    coast_references,
+    drone_errors,
+    lift_plan,
+    search_ring,
+    silent_drones,
+    stuck_drones,
+    update_tracks,
+)
 from uavgent.middle.plans import (
     OffsetsFn,
     Plan,
@@ -86,6 +102,14 @@ class SupervisorConfig:
         correction when it did not shrink since the previous check.
     default_altitude : float
         Altitude above the anchor when the intent gives none (m).
+    heartbeat_timeout : float or None
+        A drone whose last state message is this old (s) has failed; None: 2 check periods.
+    lost_track_time : float or None
+        How long (s) a lost target is tracked on its extrapolated last estimate before the
+        local search starts; None: 2 check periods.
+    lost_search_radius : float or None
+        Radius (m) of the ring searched round a lost target's last estimate; None: the
+        observation radius ``r``.
     """
 
     check_period: float = 5.0
@@ -95,6 +119,19 @@ class SupervisorConfig:
     formation_tolerance: float = 0.35
     stuck_tolerance: float = 1.0
     default_altitude: float = 10.0
+    heartbeat_timeout: float | None = None
+    lost_track_time: float | None = None
+    lost_search_radius: float | None = None
+
+    @property
+    def heartbeat(self) -> float:
+        """Heartbeat timeout in force (s)."""
+        return 2.0 * self.check_period if self.heartbeat_timeout is None else self.heartbeat_timeout
+
+    @property
+    def coast_time(self) -> float:
+        """Coasting time of a lost target in force (s)."""
+        return 2.0 * self.check_period if self.lost_track_time is None else self.lost_track_time
 
     def __post_init__(self) -> None:
         if not self.check_period > 0:
@@ -177,6 +214,15 @@ class Supervisor:
         self._awaiting: str | None = None
         self._split_time = np.inf
         self._next_scan = 0.0
+        # faults (only fed when the run delivers readings, see observe())
+        self.dropped: dict[int, str] = {}
+        self._last_report: np.ndarray | None = None
+        self._last_position = np.array(start, dtype=float, copy=True)
+        self.tracks: TargetTracks | None = None
+        self._track_refs: AnchoredReferences | None = None
+        self._coast_version = -1
+        self._errors: list[np.ndarray] = []
+        self._lost_since: dict[int, float] = {}
         # one planner / between-check step per mode, chosen once
         self._planners = {
             "track": self._plan_track,
@@ -278,34 +324,56 @@ class Supervisor:
                 )
             self.last_structure_change = state.t
             self.clusters = clusters
-        p, q = state.drone_positions, state.target_positions
-        self.plan = build_plan(
-            self.intent, self.clusters, p, q, self.names, self.config, self.formation
+        q = state.target_positions
+        self.plan = self._fit(
+            state,
+            lambda p: build_plan(
+                self.intent, self.clusters, p, q, self.names, self.config, self.formation
+            ),
         )
         return self.plan
 
     def _plan_stationary(self, state: WorldState, clusters) -> Plan:
-        intent, p = self.intent, state.drone_positions
+        intent = self.intent
         if intent.hold_position and self.plan is not None:
             self.plan = hold_plan(self.plan, state.target_positions)
         else:
             shape = (intent.groups[0].formation if intent.groups else None) or intent.formation
-            self.plan = world_plan(intent, p.mean(axis=0), shape, p, self.config, self.formation)
+            self.plan = self._fit(
+                state,
+                lambda p: world_plan(intent, p.mean(axis=0), shape, p, self.config, self.formation),
+            )
         self.clusters = ()
         return self.plan
 
     def _plan_search(self, state: WorldState, clusters) -> Plan | None:
         if self.detected is not None:
-            self.plan = rally_plan(
-                self.intent,
-                self.detected["location"],
-                state.drone_positions,
-                self.config,
-                self.formation,
+            self.plan = self._fit(
+                state,
+                lambda p: rally_plan(
+                    self.intent, self.detected["location"], p, self.config, self.formation
+                ),
             )
             return self.plan
         self._start_search(state)
         return None
+
+    def active_drones(self) -> np.ndarray:
+        """Indices of the drones still in the plan (not dropped as failed or stuck)."""
+        if not self.dropped:
+            return np.arange(self.n_drones)
+        return np.array([i for i in range(self.n_drones) if i not in self.dropped], dtype=int)
+
+    def _fit(self, state: WorldState, build: Callable[[np.ndarray], Plan]) -> Plan:
+        """``build(positions)`` on the drones still in the plan, lifted to the whole swarm
+        (dropped drones hold where they were last seen)."""
+        if not self.dropped:
+            return build(state.drone_positions)
+        active = self.active_drones()
+        if active.size == 0:
+            raise ValueError("no drone is left to fly the plan")
+        plan = build(state.drone_positions[active])
+        return lift_plan(plan, active, self.n_drones, state.drone_positions)
 
     def _rendezvous(self, state: WorldState) -> None:
         """GPS edge for tracking drones that observe no target, directly or via neighbours.
@@ -317,7 +385,13 @@ class Supervisor:
         if self.intent is None or self.intent.mode != "track":
             return
         base = self.refs.with_gps(None)
-        lost = ~is_anchored(self.graph(state, base))
+        if self.dropped:  # dropped drones anchor nobody
+            f = Faults.none(self.n_drones, len(self.names))
+            failed = np.zeros(self.n_drones, dtype=bool)
+            failed[list(self.dropped)] = True
+            f = Faults(failed, f.frozen, f.deaf, f.hidden, f.noise_std)
+            state = WorldState(state.t, state.drone_positions, state.target_positions, faults=f)
+        lost = ~is_anchored(self.graph(state, base)) & ~base.world_anchored
         before = self.refs.gps
         self.refs = base.with_gps(lost if lost.any() else None)
         was = np.flatnonzero(before) if before is not None else np.zeros(0, dtype=int)
@@ -343,8 +417,20 @@ class Supervisor:
             return None
         self.checks += 1
         t, intent = state.t, self.intent
+        lost_drones = self._drone_faults(state)
+        if lost_drones is not None:
+            return lost_drones
         if intent.mode == "search" and self.detected is None:
             return self._check_search(state)
+        lost = self._lost_tracked()
+        if lost:
+            d = Decision(
+                DecisionKind.DEFERRED,
+                f"{', '.join(lost)} lost: regrouping deferred until re-acquired",
+                {"lost": lost},
+            )
+            self._record_check(t, d)
+            return d
         clusters = self.clusters
         if intent.mode == "track":
             clusters = self._cluster(state)
@@ -419,7 +505,7 @@ class Supervisor:
     def _start_search(self, state: WorldState) -> None:
         intent = self.intent
         alt = intent.altitude if intent.altitude is not None else self.config.default_altitude
-        everyone = np.arange(self.n_drones)
+        everyone = self.active_drones()
         self.planner = SearchPlanner(
             intent.search_region, self.n_drones, alt, self.search_config, self.rng
         )
@@ -445,7 +531,7 @@ class Supervisor:
                 {"fraction_cleared": pl.fraction_cleared},
             )
         elif pl.expand():
-            everyone = np.arange(self.n_drones)
+            everyone = self.active_drones()
             pl.assign(everyone, state.drone_positions)
             self._set_waypoint_refs(everyone)
             reason = (
@@ -519,10 +605,12 @@ class Supervisor:
             return
         pl, p = self.planner, state.drone_positions
         done = np.flatnonzero(pl.arrived(p))
+        if self.dropped:
+            done = np.setdiff1d(done, list(self.dropped))
         scanning = done
         if state.t + 1e-9 >= self._next_scan:
             self._next_scan = state.t + self.search_config.scan_period
-            scanning = np.arange(p.shape[0])
+            scanning = self.active_drones()
         if scanning.size:
             if self._scan(state, scanning):
                 return
@@ -539,7 +627,10 @@ class Supervisor:
     def _scan(self, state: WorldState, drones: np.ndarray) -> bool:
         """Scan with ``drones``; on a detection rally the swarm and return True."""
         pl, p = self.planner, state.drone_positions
+        lost = self.tracks.lost if self.tracks is not None else np.zeros(len(self.names), bool)
         for k, name in enumerate(self.names):
+            if lost[k]:
+                continue  # no sensor sees it
             hits = drones[pl.scan(p[drones], state.target_positions[k])]
             if hits.size:
                 loc = state.target_positions[k].copy()
@@ -561,3 +652,209 @@ class Supervisor:
                 self._awaiting = "encircled"
                 return True
         return False
+
+    # -- faults --------------------------------------------------------------------------
+    def observe(self, readings: Readings) -> WorldState:
+        """Take the sensors' ``readings`` at one step; return the supervisor's view.
+
+        Updates the heartbeat of every drone and the target estimates (filtered; a lost
+        target coasts, then is held), and handles a lost tracked target: its group follows
+        the estimate, then searches a ring round it, and the plan is rebuilt when it is
+        re-acquired.  Every step of it is an event with its reason.
+
+        Returns
+        -------
+        WorldState
+            Last reported drone positions, estimated target positions (no faults field:
+            the supervisor is not told of faults).
+        """
+        t = readings.t
+        reported = readings.reported
+        if self._last_report is None:
+            self._last_report = np.full(self.n_drones, t)
+        self._last_report[reported] = t
+        self._last_position[reported] = readings.drone_positions[reported]
+        q = readings.target_positions
+        if self.tracks is None:
+            start = np.where(np.isfinite(q), q, 0.0)
+            self.tracks, changes = update_tracks(
+                TargetTracks.start(t, start), q, t, self.config.coast_time
+            )
+        else:
+            self.tracks, changes = update_tracks(self.tracks, q, t, self.config.coast_time)
+        view = WorldState(t, self._last_position, self.tracks.position)
+        for k, old, new in changes:
+            self._target_event(view, k, old, new)
+        if self.tracks.lost.any() and self.intent is not None and self.intent.mode == "track":
+            self._follow_estimates(view)
+        elif self._track_refs is not None:
+            self._track_refs = None
+            if self.intent is not None and self.intent.mode == "track":
+                self.replan(view, reason="targets re-acquired: tracking them again")
+        return view
+
+    def _target_event(self, state: WorldState, k: int, old: TrackStatus, new: TrackStatus) -> None:
+        name, tr, t = self.names[k], self.tracks, state.t
+        known = self._is_tracked(k) or (self.detected is not None)
+        if not known:
+            return
+        pos = np.round(tr.position[k], 2)
+        if new is TrackStatus.COASTING:
+            self.events.record(
+                t,
+                "target_lost",
+                target=name,
+                estimate=pos,
+                velocity=np.round(tr.velocity[k], 2),
+                reason=f"no sensor reports {name}: tracking its last estimate at its last "
+                f"velocity for {self.config.coast_time:g} s",
+            )
+        elif new is TrackStatus.SEARCHING:
+            self.events.record(
+                t,
+                "target_search",
+                target=name,
+                centre=pos,
+                radius_m=round(self._search_radius, 2),
+                reason=f"{name} not re-acquired for {self.config.coast_time:g} s: searching a "
+                f"ring of {self._search_radius:g} m round its last estimate",
+            )
+        else:
+            lost_for = t - (self._lost_since.get(k, t))
+            self.events.record(
+                t,
+                "target_reacquired",
+                target=name,
+                estimate=pos,
+                reason=f"{name} seen again after {lost_for:.1f} s",
+            )
+        if new is TrackStatus.COASTING:
+            self._lost_since[k] = t
+
+    @property
+    def _search_radius(self) -> float:
+        r = self.config.lost_search_radius
+        return self.radius if r is None else float(r)
+
+    def _is_tracked(self, k: int) -> bool:
+        if self.intent is None or self.intent.mode != "track":
+            return False
+        return k in tracked_targets(self.intent, self.names)
+
+    def _lost_tracked(self) -> list[str]:
+        """Names of the tracked targets no sensor sees now (track mode)."""
+        if self.tracks is None or self.intent is None or self.intent.mode != "track":
+            return []
+        return [self.names[k] for k in np.flatnonzero(self.tracks.lost) if self._is_tracked(k)]
+
+    def _follow_estimates(self, state: WorldState) -> None:
+        """Drones of a lost target's group: world references on its estimate (coasting) or
+        on a turning ring round it (searching), from the tracking references kept aside."""
+        if self._track_refs is None or self.ref_version != self._coast_version:
+            self._track_refs = self.refs  # the tracking references (a replan may renew them)
+        tr = self.tracks
+        refs, moved = coast_references(self._track_refs, tr.position, tr.lost)
+        searching = np.array([s is TrackStatus.SEARCHING for s in tr.status])
+        if moved.any() and searching.any():
+            base = self._track_refs
+            idx = np.asarray(base.anchor_index)
+            points = np.array(refs.world_points, copy=True)
+            offsets = np.array(refs.offsets, copy=True)
+            for s, members in enumerate(base.anchor_sets):
+                if not np.any(searching[list(members)]):
+                    continue
+                drones = np.flatnonzero(moved & (idx == s))
+                if drones.size == 0:
+                    continue
+                centre = tr.position[list(members)].mean(axis=0)
+                alt = float(np.mean(base.offsets[drones, 2]))
+                points[drones] = search_ring(
+                    np.array([centre[0], centre[1], centre[2]]),
+                    drones.size,
+                    self._search_radius,
+                    state.t,
+                    alt,
+                )
+                offsets[drones] = 0.0
+            refs = AnchoredReferences(offsets, refs.anchor_index, points, refs.anchor_sets)
+        self.refs = refs
+        self._coast_version = self.ref_version
+
+    def _drone_faults(self, state: WorldState) -> Decision | None:
+        """Drop drones that stopped reporting (heartbeat) or are stuck; re-form the rest."""
+        t = state.t
+        failed: list[int] = []
+        if self._last_report is not None:
+            failed = [
+                int(i)
+                for i in silent_drones(t, self._last_report, self.config.heartbeat, self.dropped)
+            ]
+        stuck = self._stuck(state, set(failed))
+        if not failed and not stuck:
+            return None
+        for i in failed:
+            age = t - self._last_report[i]
+            self.events.record(
+                t,
+                "drone_failed",
+                drone=i,
+                last_report_t=round(float(self._last_report[i]), 3),
+                reason=f"no state message for {age:.1f} s (heartbeat timeout "
+                f"{self.config.heartbeat:g} s)",
+            )
+            self.dropped[i] = "failed"
+        for i, err in stuck:
+            self.events.record(
+                t,
+                "drone_stuck",
+                drone=i,
+                error_m=round(err, 3),
+                reason=f"individual formation error {err:.1f} m not shrinking over the last checks",
+            )
+            self.dropped[i] = "stuck"
+        lost = sorted(failed + [i for i, _ in stuck])
+        left = self.active_drones()
+        reason = (
+            f"drones {lost} dropped ({len(left)} of {self.n_drones} left): rebalance and re-form"
+        )
+        self.corrections += 1
+        self._errors = [
+            np.where(np.isin(np.arange(self.n_drones), lost), np.nan, e) for e in self._errors
+        ]
+        if left.size == 0:
+            self.refs = AnchoredReferences.world(state.drone_positions)
+            self.plan = None
+        elif self.intent.mode == "search" and self.detected is None:
+            self._hold_dropped(state)
+            if self.planner is not None:
+                self.planner.assign(left, state.drone_positions)
+                self._set_waypoint_refs(left)
+        else:
+            self.replan(state, reason=reason, clusters=self.clusters or None)
+        self.events.record(t, "recovery", reason=reason, groups=self.group_summary())
+        if self._awaiting is None:
+            self._awaiting = "reformed"
+        d = Decision(DecisionKind.DRONE_LOST, reason, {"dropped": lost, "left": int(left.size)})
+        self._record_check(t, d)
+        return d
+
+    def _hold_dropped(self, state: WorldState) -> None:
+        rows = np.array(sorted(self.dropped), dtype=int)
+        held = AnchoredReferences.world(state.drone_positions)
+        self.refs = self.refs.replace_rows(rows, held)
+
+    def _stuck(self, state: WorldState, skip: set[int]) -> list[tuple[int, float]]:
+        """Drones of the plan with a large individual error that does not shrink."""
+        if self.plan is None or (self.intent.mode == "search" and self.detected is None):
+            return []
+        pr = self.refs.positions(state.target_positions)
+        groups = [g.drones for g in self.plan.groups]
+        err = drone_errors(state.drone_positions, pr, groups)
+        for i in list(self.dropped) + list(skip):
+            err[i] = np.nan
+        self._errors = [*self._errors[-2:], err]
+        tol = np.full(self.n_drones, np.inf)
+        for g, grp in enumerate(self.plan.groups):
+            tol[grp.drones] = self.config.stuck_tolerance * self.plan.group_spacing(g)
+        out = [(int(i), float(err[i])) for i in stuck_drones(self._errors, tol)]
+        return [(i, e) for i, e in out if i not in skip and i not in self.dropped]

@@ -46,6 +46,9 @@ class DecisionKind(StrEnum):
     """The search region is cleared without a detection: expand it."""
     REVISION_REQUESTED = "revision_requested"
     """An LLM verifier asks for a revision the numeric checks did not find."""
+    DRONE_LOST = "drone_lost"
+    """Drones failed (no state message) or are stuck: dropped from the plan, the rest re-form
+    (decided by the supervisor itself, :mod:`uavgent.middle.faults`)."""
 
     @property
     def needs_correction(self) -> bool:

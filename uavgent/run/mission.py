@@ -6,17 +6,23 @@ intent to the middle layer (:class:`~uavgent.middle.supervisor.Supervisor`: inte
 plan -> references); every Δt the supervisor checks the swarm (through the verifier) and
 the theory monitor judges the interval; the inner loop steps the world on the
 supervisor's references.  Each hop goes down once.  Everything is logged with its sim time.
+
+Faults (the scenario's ``[[faults]]``) are events of the world: at its time a fault changes the
+world's :class:`~uavgent.inner.world.Faults` (a ``fault`` event, ``source = "world"``, is
+logged for people); the supervisor is not told, it sees only the sensors' readings
+(:func:`~uavgent.inner.world.sense`) through :meth:`Supervisor.observe` and acts on its own
+view.  A scenario without faults runs exactly as before (no readings, no view).
 """
 
 from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from uavgent.inner.world import InnerLoop, WorldState
+from uavgent.inner.world import Faults, InnerLoop, WorldState, sense
 from uavgent.intent import IntentError, InterpretContext
 from uavgent.middle.plans import OffsetsFn
 from uavgent.middle.supervisor import CheckRequest, PlanError, Supervisor
@@ -26,7 +32,7 @@ from uavgent.outer.interpreter import RuleInterpreter
 from uavgent.run.calls import Call, CallScheduler, Clock, EventSink, Outcome
 from uavgent.run.events import EventLog
 from uavgent.run.report import run_metrics
-from uavgent.run.scenario import Scenario
+from uavgent.run.scenario import FaultEvent, FaultKind, Scenario
 from uavgent.theory.monitor import BoundMonitor
 
 __all__ = ["Clock", "EventSink", "Mission", "RunResult"]
@@ -114,6 +120,9 @@ class Mission:
         )
         self.skipped_checks = 0
         self._saturated = False
+        self._pending_faults = list(sc.faults)
+        self._active_faults: list[FaultEvent] = []
+        self._sensor_rng = np.random.default_rng([sc.seed, 13])
 
     def initial_state(self, t: float = 0.0) -> WorldState:
         """The world at sim time ``t`` (s) before anything flew: drones at their start,
@@ -194,14 +203,34 @@ class Mission:
         return True
 
     # -- middle layer --------------------------------------------------------------------
-    def check(self, state: WorldState) -> Decision | None:
-        """One supervision check at ``state.t`` (paper eq. 3), judged by the theory monitor."""
+    def check(self, state: WorldState, view: WorldState | None = None) -> Decision | None:
+        """One supervision check at ``state.t`` (paper eq. 3), judged by the theory monitor;
+        the supervisor decides on its ``view`` (its readings; default: ``state``)."""
         if self.supervisor.intent is None:
             return None
         self._theory(state, "close")
-        decision = self._check(state)
+        decision = self._check(state if view is None else view)
         self._theory(state, "open")
         return decision
+
+    # -- faults (events of the world) ----------------------------------------------------
+    def apply_faults(self, state: WorldState) -> WorldState:
+        """``state`` with the faults in force at ``state.t``: due ones start, elapsed ones end
+        (``fault`` / ``fault_end`` events, ``source = "world"``)."""
+        t, changed = state.t, False
+        while self._pending_faults and self._pending_faults[0].t <= t + 1e-9:
+            e = self._pending_faults.pop(0)
+            self._active_faults.append(e)
+            changed = True
+            self.events.record(t, "fault", source="world", **_fault_data(e, self.names))
+        for e in list(self._active_faults):
+            if e.duration is not None and t + 1e-9 >= e.t + e.duration:
+                self._active_faults.remove(e)
+                changed = True
+                self.events.record(t, "fault_end", source="world", **_fault_data(e, self.names))
+        if not changed:
+            return state
+        return replace(state, faults=world_faults(self._active_faults, state))
 
     def _check(self, state: WorldState) -> Decision | None:
         req = self.supervisor.begin_check(state)
@@ -269,7 +298,7 @@ class Mission:
         g = self.loop.graph(state, refs)
         q = state.target_positions
         pr = refs.positions(q)
-        gps = self.loop.anchor_weights(refs) > 0
+        gps = g.anchored  # the virtual anchor nodes of the graph (faults: none for failed)
         nodes = np.vstack([state.drone_positions, q, pr[gps]])
         node_refs = np.vstack([pr, q, pr[gps]])
         version = self.supervisor.ref_version
@@ -301,15 +330,20 @@ class Mission:
             drones=sc.n_drones,
             targets=list(self.names),
         )
+        faulty = bool(sc.faults)
         for k in range(n_steps + 1):
+            view = state
+            if faulty:
+                state = self.apply_faults(state)
+                view = sup.observe(sense(state, self._sensor_rng))
             if self.calls.pending:
-                self._resolve_due(state)
+                self._resolve_due(view)
             while cmds and cmds[0].t <= state.t + 1e-9:
-                self.command(state, cmds.pop(0).text)
+                self.command(view, cmds.pop(0).text)
             if k > 0:
-                sup.between_checks(state)
+                sup.between_checks(view)
                 if k % check_every == 0:
-                    self.check(state)
+                    self.check(state, view)
             if k % record_every == 0 or k == n_steps:
                 times.append(state.t)
                 ps.append(state.drone_positions.copy())
@@ -330,6 +364,11 @@ class Mission:
         moments = self.moments(state.t)
         wall = time.perf_counter() - wall0
         metrics = run_metrics(self, state, wall, np.asarray(ps), moments)
+        if faulty:
+            metrics["faults"] = {
+                "events": len(sc.faults),
+                "dropped": {str(i): why for i, why in sorted(sup.dropped.items())},
+            }
         self.events.record(state.t, "end", metrics=metrics)
         return RunResult(
             sc.name,
@@ -367,3 +406,32 @@ def _numeric_verifier(verifier: Verifier, config) -> RuleVerifier:
         if isinstance(v, RuleVerifier):
             return v
     return RuleVerifier(config)
+
+
+def world_faults(active: list[FaultEvent], state: WorldState) -> Faults:
+    """The world's fault masks for the ``active`` fault events (noise: the largest std)."""
+    f = Faults.none(state.n_drones, state.n_targets)
+    masks = {k: np.zeros(state.n_drones, dtype=bool) for k in ("fail", "freeze", "comm_loss")}
+    hidden = np.zeros(state.n_targets, dtype=bool)
+    std = np.array(f.noise_std, copy=True)
+    for e in active:
+        if e.kind in (FaultKind.FAIL, FaultKind.FREEZE, FaultKind.COMM_LOSS):
+            masks[e.kind.value][list(e.drones)] = True
+        elif e.kind is FaultKind.TARGET_LOST:
+            hidden[list(e.targets)] = True
+        else:
+            std[list(e.targets)] = np.maximum(std[list(e.targets)], e.std_m)
+    return Faults(masks["fail"], masks["freeze"], masks["comm_loss"], hidden, std)
+
+
+def _fault_data(e: FaultEvent, names: tuple[str, ...]) -> dict:
+    out: dict = {"fault": e.kind.value}
+    if e.drones:
+        out["drones"] = list(e.drones)
+    if e.targets:
+        out["targets"] = [names[k] for k in e.targets]
+    if e.duration is not None:
+        out["duration_s"] = e.duration
+    if e.kind is FaultKind.NOISE:
+        out["std_m"] = e.std_m
+    return out

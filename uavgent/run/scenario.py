@@ -73,6 +73,8 @@ __all__ = [
     "MAX_DURATION",
     "RESERVED_NAMES",
     "Command",
+    "FaultEvent",
+    "FaultKind",
     "Problem",
     "Scenario",
     "ScenarioError",
@@ -93,6 +95,8 @@ MAX_TARGETS = 1_000
 MAX_WAYPOINTS = 10_000
 """Most waypoints of one target."""
 MAX_COMMANDS = 10_000
+MAX_FAULTS = 1_000
+"""Most ``[[faults]]`` tables."""
 MAX_COORD = 1.0e5
 """Largest ``|x|``, ``|y|``, ``|z|`` of a point, and largest distance setting (m)."""
 MAX_RANGE = 1.0e4
@@ -333,6 +337,9 @@ class SupervisorTable(_Table):
     formation_tolerance: Tolerance = _default(SupervisorConfig, "formation_tolerance")
     stuck_tolerance: Tolerance = _default(SupervisorConfig, "stuck_tolerance")
     default_altitude: Altitude = _default(SupervisorConfig, "default_altitude")
+    heartbeat_timeout: Duration | None = _default(SupervisorConfig, "heartbeat_timeout")
+    lost_track_time: Duration | None = _default(SupervisorConfig, "lost_track_time")
+    lost_search_radius: Range | None = _default(SupervisorConfig, "lost_search_radius")
 
     @model_validator(mode="after")
     def _merge_below_split(self) -> SupervisorTable:
@@ -419,6 +426,94 @@ class CommandTable(_Table):
     ]
 
 
+class FaultKind(StrEnum):
+    """What a ``[[faults]]`` event does to the world (``docs/scenarios.md``)."""
+
+    FAIL = "fail"
+    """Drones stop reporting and fall out of the swarm (descend to the ground)."""
+    FREEZE = "freeze"
+    """Drones are stuck in place but still report."""
+    NOISE = "noise"
+    """Target estimates get Gaussian noise of ``std_m``."""
+    COMM_LOSS = "comm_loss"
+    """Drones hear no neighbours for ``duration`` s (they fly on their own reference)."""
+    TARGET_LOST = "target_lost"
+    """Targets leave every sensor for ``duration`` s."""
+
+
+DroneIndex = _num(int, ge=0, le=MAX_DRONES)
+
+
+class _DroneFault(_Table):
+    """Common keys of the faults that hit drones."""
+
+    t: TimeOfDay
+    drones: Annotated[list[DroneIndex], Field(min_length=1, max_length=MAX_DRONES)] | None = Field(
+        None, description="Drone indices (from 0)."
+    )
+    fraction: _num(float, gt=0, le=1) | None = Field(
+        None, description="Share of the drones, drawn with ``seed``."
+    )
+    seed: _num(int, ge=0) | None = Field(None, description="Seed of the draw (default: seed).")
+    window: _num(float, ge=0, le=MAX_DURATION, unit="s") = Field(
+        0.0, description="Each drone's fault at a seeded time in [t, t + window]."
+    )
+
+    @model_validator(mode="after")
+    def _which_drones(self) -> _DroneFault:
+        if (self.drones is None) == (self.fraction is None):
+            raise _At((), "give either drones = [indices] or fraction = share, not both/none")
+        if self.seed is not None and self.fraction is None:
+            raise _At(("seed",), "only used with fraction (it draws the drones)")
+        if self.drones is not None and len(set(self.drones)) != len(self.drones):
+            raise _At(("drones",), f"lists a drone twice, got {self.drones}")
+        return self
+
+
+class FailFault(_DroneFault):
+    """``kind = "fail"``."""
+
+    kind: Literal["fail"] = "fail"
+
+
+class FreezeFault(_DroneFault):
+    """``kind = "freeze"``."""
+
+    kind: Literal["freeze"] = "freeze"
+
+
+class CommLossFault(_DroneFault):
+    """``kind = "comm_loss"``."""
+
+    kind: Literal["comm_loss"] = "comm_loss"
+    duration: Duration
+
+
+class NoiseFault(_Table):
+    """``kind = "noise"``."""
+
+    kind: Literal["noise"] = "noise"
+    t: TimeOfDay
+    std_m: Range
+    targets: Annotated[list[TargetName], Field(min_length=1, max_length=MAX_TARGETS)] | None = None
+    duration: Duration | None = None
+
+
+class TargetLostFault(_Table):
+    """``kind = "target_lost"``."""
+
+    kind: Literal["target_lost"] = "target_lost"
+    t: TimeOfDay
+    targets: Annotated[list[TargetName], Field(min_length=1, max_length=MAX_TARGETS)]
+    duration: Duration
+
+
+AnyFault = Annotated[
+    FailFault | FreezeFault | CommLossFault | NoiseFault | TargetLostFault,
+    Field(discriminator="kind"),
+]
+
+
 class ScenarioFile(_Table):
     """A whole scenario file (the top-level TOML table)."""
 
@@ -439,6 +534,7 @@ class ScenarioFile(_Table):
     commands: Annotated[list[CommandTable], Field(max_length=MAX_COMMANDS)] = Field(
         default_factory=list
     )
+    faults: Annotated[list[AnyFault], Field(max_length=MAX_FAULTS)] = Field(default_factory=list)
 
     @property
     def target_names(self) -> tuple[str, ...]:
@@ -483,6 +579,7 @@ class ScenarioFile(_Table):
             if key in {r.lower() for r in self.regions}:
                 raise _At(("targets", i, "name"), f"{name!r} is also the name of a region")
             owners[key] = i
+        self._check_faults(owners)
         if inner.max_speed is not None and self.disturbance.bound >= inner.max_speed:
             raise _At(
                 ("disturbance",),
@@ -510,6 +607,33 @@ class ScenarioFile(_Table):
             )
         return self
 
+    def _check_faults(self, owners: dict[str, int]) -> None:
+        """Fault times within [0, duration], drone indices in range, targets that exist."""
+        n = self.drones.count
+        for i, f in enumerate(self.faults):
+            if f.t > self.duration:
+                raise _At(
+                    ("faults", i, "t"),
+                    f"must be within [0, duration = {self.duration:g}] s, got {f.t:g}",
+                )
+            if isinstance(f, _DroneFault):
+                if f.drones is not None and max(f.drones) >= n:
+                    raise _At(
+                        ("faults", i, "drones"),
+                        f"drone indices must be in [0, {n - 1}] ({n} drones), got {max(f.drones)}",
+                    )
+                if f.fraction is not None and round(f.fraction * n) < 1:
+                    raise _At(
+                        ("faults", i, "fraction"),
+                        f"{f.fraction:g} of {n} drones is no drone",
+                    )
+            for k, name in enumerate(getattr(f, "targets", None) or ()):
+                if name.lower() not in owners:
+                    raise _At(
+                        ("faults", i, "targets", k),
+                        f"no target named {name!r} (targets: {', '.join(self.target_names)})",
+                    )
+
 
 # ------------------------------------------------------------------------- the Scenario
 @dataclass(frozen=True)
@@ -518,6 +642,33 @@ class Command:
 
     t: float
     text: str
+
+
+@dataclass(frozen=True)
+class FaultEvent:
+    """A fault of the world at sim time ``t`` (s), from a ``[[faults]]`` table.
+
+    Attributes
+    ----------
+    t : float
+        Start (s).
+    kind : FaultKind
+    drones : tuple of int
+        Drones it hits (fail, freeze, comm_loss).
+    targets : tuple of int
+        Targets it hits (noise, target_lost).
+    duration : float or None
+        How long it lasts (s); None: to the end of the run.
+    std_m : float
+        Noise standard deviation (m), noise only.
+    """
+
+    t: float
+    kind: FaultKind
+    drones: tuple[int, ...] = ()
+    targets: tuple[int, ...] = ()
+    duration: float | None = None
+    std_m: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -538,6 +689,7 @@ class Scenario:
     regions: dict[str, SearchRegion]
     commands: tuple[Command, ...]
     target_labels: dict[str, str] = field(default_factory=dict)
+    faults: tuple[FaultEvent, ...] = ()
 
     @property
     def n_drones(self) -> int:
@@ -578,6 +730,39 @@ def _disturbance(spec: DisturbanceTable, seed: int) -> Disturbance:
     if not parts:
         return NoDisturbance()
     return parts[0] if len(parts) == 1 else Sum(tuple(parts))
+
+
+def fault_events(spec: ScenarioFile) -> tuple[FaultEvent, ...]:
+    """The ``[[faults]]`` tables as :class:`FaultEvent` s sorted by time: a ``fraction`` is
+    drawn (seeded) as ``round(fraction * count)`` drones; a ``window`` gives each drone its
+    own seeded time in ``[t, t + window]``."""
+    n = spec.drones.count
+    lower = {name.lower(): k for k, name in enumerate(spec.target_names)}
+    out: list[FaultEvent] = []
+    for i, f in enumerate(spec.faults):
+        kind = FaultKind(f.kind)
+        if isinstance(f, _DroneFault):
+            seed = spec.seed if f.seed is None else f.seed
+            rng = np.random.default_rng([seed, 17, i])
+            if f.drones is not None:
+                drones = np.asarray(f.drones, dtype=np.int64)
+            else:
+                k = round(f.fraction * n)
+                drones = np.sort(rng.choice(n, size=k, replace=False))
+            duration = getattr(f, "duration", None)
+            if f.window > 0:
+                times = f.t + rng.uniform(0.0, f.window, drones.size)
+                out += [
+                    FaultEvent(float(t), kind, (int(d),), duration=duration)
+                    for t, d in zip(times, drones, strict=True)
+                ]
+            else:
+                out.append(FaultEvent(f.t, kind, tuple(int(d) for d in drones), (), duration))
+        else:
+            names = f.targets if f.targets is not None else spec.target_names
+            targets = tuple(sorted({lower[name.lower()] for name in names}))
+            out.append(FaultEvent(f.t, kind, (), targets, f.duration, getattr(f, "std_m", 0.0)))
+    return tuple(sorted(out, key=lambda e: e.t))
 
 
 def to_scenario(spec: ScenarioFile) -> Scenario:
@@ -624,6 +809,7 @@ def to_scenario(spec: ScenarioFile) -> Scenario:
         regions=dict(spec.regions),
         commands=tuple(sorted((Command(c.t, c.text) for c in spec.commands), key=lambda c: c.t)),
         target_labels={p.name: p.label for p in paths if p.label},
+        faults=fault_events(spec),
     )
 
 
