@@ -7,7 +7,14 @@ import importlib
 
 import pytest
 
-MODULES = ["uavgent.intent", "uavgent.outer.base", "uavgent.middle.verifier"]
+MODULES = [
+    "uavgent.intent",
+    "uavgent.outer.base",
+    "uavgent.outer.corrections",
+    "uavgent.outer.normalise",
+    "uavgent.outer.typos",
+    "uavgent.middle.verifier",
+]
 
 
 @pytest.mark.parametrize("name", MODULES)

@@ -979,3 +979,31 @@ class TestAddEdits:
         cur = interpret("Track car 1 in a circle.", CARS_CTX)
         with pytest.raises(IntentError, match="already tracked"):
             interpret("add car 1 as well", CARS_CTX, cur)
+
+
+class TestSelfCorrections:
+    @pytest.mark.parametrize(
+        "text, field, value",
+        [
+            ("Follow car 1 at twenty metres. No wait, make that twenty-five.", "altitude", 25.0),
+            ("Follow car 2 at 19 m, correction, 29 m.", "altitude", 29.0),
+            ("Follow car 3, spacing 2.5 m, no, sorry, 3.5 m.", "spacing", 3.5),
+            (
+                "Follow car 2 in a triangle - actually, no, make that a spiral.",
+                "formation",
+                "spiral",
+            ),
+        ],
+    )
+    def test_the_later_value_replaces_the_earlier(self, text, field, value):
+        assert getattr(interpret(text, CARS_CTX), field) == value
+
+    def test_a_correction_with_nothing_to_replace_is_refused(self):
+        with pytest.raises(IntentError):
+            interpret("Follow car 2, no wait, make that the forest.", CARS_CTX)
+
+    def test_relative_altitude_down_words(self):
+        cur = interpret("Follow car 1 at 20 m altitude", CARS_CTX)
+        assert interpret("drop a little lower", CARS_CTX, cur).altitude == 15.0
+        assert interpret("climb another 10 m", CARS_CTX, cur).altitude == 30.0
+        assert interpret("descend another 5 m", CARS_CTX, cur).altitude == 15.0

@@ -101,12 +101,12 @@ from uavgent.intent import (
     spacing_problem,
 )
 from uavgent.outer.base import Interpreter
+from uavgent.outer.corrections import apply_corrections
 from uavgent.outer.lexicon import (
     ARTICLES,
     CLAUSE_PUNCT,
     CLAUSE_WORDS,
     COLORS,
-    DOWN_WORDS,
     DRONE_WORDS,
     EDIT_WORDS,
     ENUM_MARKERS,
@@ -406,6 +406,10 @@ def _pattern_words() -> frozenset[str]:
     return frozenset(words)
 
 
+#: A word of a relative altitude change that means down ("drop a little lower", "take it down").
+_RX_DOWN = re.compile(r"\b(?:lower|down|descend|drop|decrease|reduce)\b")
+
+
 def _label_colours(ctx: InterpretContext) -> frozenset[str]:
     """Colour words of the context's labels ("red car" -> "red")."""
     return frozenset(
@@ -632,7 +636,10 @@ class _Parse:
         self.raw = text
         self.ctx = ctx
         self.current = current
-        self.doc = _Doc(normalise(text).text, _corrector(ctx))
+        correct = _corrector(ctx)
+        prepared = apply_corrections(normalise(text).text, frozenset(SHAPE_WORDS))
+        prepared = re.sub(r"[a-z]+", lambda m: correct(m.group()), prepared)  # typos, regions too
+        self.doc = _Doc(prepared, correct)
         self.tg = _Targets.build(ctx)
         self.regions: list[tuple[SearchRegion, str, int, bool]] = []  # region, words, k, explicit
         self.expand: tuple[float, str] | None = None
@@ -697,6 +704,7 @@ class _Parse:
 
         def claim_if_no_order(ks: list[int]) -> None:
             words = {doc.toks[k].text for k in ks}
+            words |= {_singular(w) for w in words if w.isalpha()}
             if ks and len(ks) <= 10 and not words & blocked:
                 doc.claim(ks[0], ks[-1] + 1)
 
@@ -1090,9 +1098,15 @@ class _Parse:
                 continue
             if k > 0 and doc.toks[k - 1].text not in ("the", "and", ",", ";", "."):
                 continue  # "for a second", "first of all": not a reference
-            if self.group_refs:
-                self.group_refs.append(_GroupRef(k, k + 1, t.src, t.ordinal - 1))
-                doc.claim(k, k + 1)
+            groups_named = self.group_refs or any(
+                x.text in GROUP_NOUNS | GROUP_PLURALS for x in doc.toks
+            )
+            if groups_named:
+                end = (
+                    k + 2 if doc.text(k + 1) is not None and doc.toks[k + 1].src == "one" else k + 1
+                )
+                self.group_refs.append(_GroupRef(k, end, t.src, t.ordinal - 1))
+                doc.claim(k, end)
             elif self.mentions and len(self.ctx.target_names) > 1:
                 i = t.ordinal - 1
                 names = self.ctx.target_names
@@ -1307,13 +1321,13 @@ class _Parse:
         for rx in RX_ALT_REL:
             for m, a, b in doc.find(rx):
                 d = m.group("dir")
-                sign = -1.0 if re.fullmatch(DOWN_WORDS, d) else 1.0
+                sign = -1.0 if _RX_DOWN.search(d) else 1.0
                 self.alt_rel.append(self._value(m, a, b, rel_sign=sign))
                 doc.claim(a, b)
         for rx in RX_ALT_REL_STEP:
             for m, a, b in doc.find(rx):
                 d = m.group("dir").split()[-1]
-                sign = -1.0 if re.fullmatch(DOWN_WORDS, d) else 1.0
+                sign = -1.0 if _RX_DOWN.search(d) else 1.0
                 self.alt_rel.append(
                     _Value(sign * self.ctx.altitude_step, doc.words(a, b), a, relative=True)
                 )

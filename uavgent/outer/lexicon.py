@@ -374,6 +374,10 @@ DOWN_WORDS = r"lower|down|descend|drop|decrease|reduce|go down|move down|fly low
 #: Relative altitude changes with a value: "climb 5 m", "raise the altitude by 3".
 RX_ALT_REL = [
     _rx(
+        rf"(?P<dir>climb|ascend|rise|go up|take it up|move up|up|descend|drop|go down|take it down"
+        rf"|down|higher|lower)(?: by)? another (?P<v>{_N}) (?P<u>{_U})"
+    ),
+    _rx(
         rf"(?P<dir>climb|ascend|descend|rise|drop|go up|go down|move up|move down|fly higher"
         rf"|fly lower|higher|lower|up|down)(?: by)? (?P<v>{_N}) (?P<u>{_U})"
     ),
@@ -386,7 +390,8 @@ RX_ALT_REL = [
 #: Relative altitude changes without a value (one ``altitude_step``): "fly higher".
 RX_ALT_REL_STEP = [
     _rx(
-        r"(?P<dir>(?:fly |go |move )?(?:higher|lower)|climb|ascend|descend)"
+        r"(?P<dir>(?:fly |go |move |drop )?(?:a (?:little|bit) )?(?:higher|lower)|climb|ascend"
+        r"|descend)"
         r"(?! (?:the )?(?:spacing|separation|gap))"
     ),
     _rx(rf"(?P<dir>raise|increase|lower|decrease|reduce)(?: the)? {_ALT_KW}"),

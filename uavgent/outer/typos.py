@@ -22,7 +22,7 @@ COMMAND_WORDS: frozenset[str] = frozenset(
     """
     follow following track tracking pursue pursuit chase shadow escort tail search
     searching scan sweep explore survey patrol locate find hover hold position station
-    stop resume continue formation formations spacing altitude height metres metre
+    stop resume continue formation formations spacing altitude height metres
     feet evenly equally balanced together individually separately respectively
     group groups target targets cars vehicle vehicles suspects person missing forest lake
     circle circles square squares triangle triangles cross crosses sphere spheres cube

@@ -1,0 +1,79 @@
+"""Stage 1b of the outer pipeline: the operator's own corrections, applied to the text.
+
+"... at twenty metres. No wait, make that twenty-five", "..., two-point-five apart, no,
+sorry, three-point-five apart", "a triangle - actually, no, make that a spiral": the value
+after a correction marker replaces the last value of the same kind before it, and the
+marker is removed, so the later stages read one order. Only numbers (with their units)
+and shape words are replaced; a correction of anything else is left for the interpreter,
+which refuses the marker it cannot place.
+"""
+
+from __future__ import annotations
+
+import re
+
+from uavgent.intent import IntentError
+from uavgent.outer.numbers import find_quantities
+
+__all__ = ["apply_corrections"]
+
+#: A self-correction marker ("no wait, make that", "correction,", "no, sorry,").
+RX_CORRECTION = re.compile(
+    r"(?:(?<=[\s,.;:-])|^)(?:no wait|no,? sorry|sorry,? no|correction|actually,? no|i mean"
+    r"|scratch that|no,? make (?:that|it))(?:,)?(?: make (?:that|it))?(?:,)?\s+"
+)
+#: "3D" / "3-d" before a shape is a qualifier, not a number.
+RX_3D = re.compile(r"\b3 ?-?d (?=(?:cube|sphere|shape|formation|box)\b)")
+
+
+def apply_corrections(text: str, shape_words: frozenset[str]) -> str:
+    """``text`` (normalised) with each self-correction applied (see the module docstring).
+
+    >>> apply_corrections("at 20 m. no wait, make that 25.", frozenset())
+    'at 25 m. .'
+    >>> shapes = frozenset({"triangle", "spiral"})
+    >>> apply_corrections("in a triangle - actually, no, make that a spiral", shapes)
+    'in a spiral - '
+    """
+    text = RX_3D.sub("", text)
+    for _ in range(8):  # each pass applies the first correction left
+        m = RX_CORRECTION.search(text)
+        if m is None:
+            return text
+        before, after = text[: m.start()], text[m.end() :]
+        end = _clause_end(after)
+        new, rest = after[:end], after[end:]
+        replaced = _replace_number(before, new) or _replace_shape(before, new, shape_words)
+        if replaced is None:
+            return text  # nothing to replace: the interpreter refuses the marker
+        text = replaced + rest
+    return text
+
+
+def _clause_end(s: str) -> int:
+    m = re.search(r"\.(?!\d)|[;!?]|,(?! ?(?:m|metres?|meters?)\b)", s)
+    return m.start() if m else len(s)
+
+
+def _replace_number(before: str, new: str) -> str | None:
+    try:
+        olds, news = find_quantities(before), find_quantities(new)
+    except IntentError:
+        return None
+    if len(news) != 1 or not olds:
+        return None
+    old, q = olds[-1], news[0]
+    unit = q.unit or old.unit
+    value = f"{q.value:.12g}" + (" m" if unit else "")
+    return before[: old.start] + value + before[old.end :]
+
+
+def _replace_shape(before: str, new: str, shape_words: frozenset[str]) -> str | None:
+    new_shapes = [w for w in re.findall(r"[a-z]+", new) if w in shape_words]
+    if len(new_shapes) != 1:
+        return None
+    olds = [m for m in re.finditer(r"[a-z]+", before) if m.group() in shape_words]
+    if not olds:
+        return None
+    o = olds[-1]
+    return before[: o.start()] + new_shapes[0] + before[o.end() :]
