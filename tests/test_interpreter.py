@@ -1007,3 +1007,15 @@ class TestSelfCorrections:
         assert interpret("drop a little lower", CARS_CTX, cur).altitude == 15.0
         assert interpret("climb another 10 m", CARS_CTX, cur).altitude == 30.0
         assert interpret("descend another 5 m", CARS_CTX, cur).altitude == 15.0
+
+
+class TestMerge:
+    def test_merge_back_into_one_circle(self):
+        cur = interpret("Track car 1 in a circle, car 2 in a square and car 3 in a cross", CARS_CTX)
+        new = interpret("Merge back into a single circle around all three.", CARS_CTX, cur)
+        assert len(new.groups) == 1 and new.groups[0].all_targets
+        assert new.groups[0].formation == "circle"
+
+    def test_merge_without_groups_is_refused(self):
+        with pytest.raises(IntentError, match="no tracking groups"):
+            interpret("merge into one circle", CARS_CTX)

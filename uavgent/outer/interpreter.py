@@ -142,6 +142,7 @@ from uavgent.outer.lexicon import (
     RX_INDIVIDUALLY,
     RX_LENGTH,
     RX_LOOKFOR,
+    RX_MERGE,
     RX_ON_ITS_OWN,
     RX_OTHERS,
     RX_RADIO_END,
@@ -670,6 +671,7 @@ class _Parse:
         self.same: str | None = None
         self.respectively = False
         self.add: str | None = None  # "add the blue car too"
+        self.merge: str | None = None  # "merge back into a single circle"
         self._structural: list[bool] = []
 
     # ------------------------------------------------------------------ passes
@@ -1120,6 +1122,9 @@ class _Parse:
                     self.individually = True
                     doc.claim(k, k + 1)
                     doc.claim(k - 2, k - 1)
+        for _m, a, b in doc.find(RX_MERGE):
+            self.merge = self.merge or doc.words(a, b)
+            doc.claim(a, b)
         if self.mentions:
             for _m, a, b in doc.find(RX_ADD):
                 self.add = self.add or doc.words(a, b)
@@ -1437,6 +1442,8 @@ class _Parse:
             fresh = "search"  # "search zone is x from 0 to 100, ...": a search order
         if fresh == "search" and not self.regions and cur is not None and cur.mode == "search":
             fresh = None  # "fly the search at 15 m": an edit of the search in force
+        if self.merge and self.stop is None:
+            return require_valid(self._merged(cur), self.ctx)
         if self.add and cur is not None and cur.mode == "track" and self.stop is None:
             return require_valid(self._added(cur), self.ctx)
         edit_only = self.dropped or self.swap
@@ -2017,6 +2024,29 @@ class _Parse:
             raise IntentError(f"both a size ({w[0]}) and a spacing ({w[1]}): give one of them", w)
         data["formation_size"] = self.sizes[0][0]
         return True
+
+    def _merged(self, cur: Intent | None) -> Intent:
+        """One group over the tracked targets (or those named): "merge back into a single
+        circle around all three"."""
+        w = self.merge
+        if cur is None or cur.mode != "track":
+            raise IntentError(f"{w!r}: no tracking groups to merge", [w])
+        alln = self.ctx.target_names
+        names = [n for m in self.mentions for n in m.names] or [
+            n for g in cur.groups for n in g.target_names(alln)
+        ]
+        names = list(dict.fromkeys(names))
+        if len(names) < 2:
+            raise IntentError(f"{w!r}: only {len(names)} target to merge", [w])
+        data = self._base(cur)
+        self._apply_params(data, cur)
+        shape = _only_shape(self.shapes, _SEVERAL_NAMED) or cur.formation
+        if set(names) == set(alln):
+            data["groups"] = [{"all_targets": True, "formation": shape}]
+        else:
+            data["groups"] = [{"targets": names, "formation": shape}]
+        data["formation"] = shape
+        return self._make(**data)
 
     def _added(self, cur: Intent) -> Intent:
         """The current groups plus a group for each newly named target ("add the blue car

@@ -473,6 +473,11 @@ RX_INDIVIDUALLY = _rx(
     r"individually|separately|(?:each )?(?:in )?(?:its|their) own(?: (?:group|formation))?"
     r"|one (?:group )?each"
 )
+#: "merge back into a single circle", "regroup": the current targets become one group.
+RX_MERGE = _rx(
+    r"(?:merge|regroup|rejoin|reunite|combine|join up)(?: (?:back|again|together|up))?"
+    r"(?: (?:into|in|to|as))?"
+)
 #: "add the blue car too", "also follow the van": new targets join the current groups.
 RX_ADD = _rx(r"add|also|too|as well|in addition|additionally|include")
 #: "on its own": the target before it is a group of its own (the default).
