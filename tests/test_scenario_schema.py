@@ -102,7 +102,9 @@ def test_small_files_load_to_the_same_values(key):
 
 
 def test_six_builtins_are_fingerprinted():
-    assert {k.split("|")[0] for k in BUILTIN} == set(builtin_scenarios()) and len(BUILTIN) == 12
+    assert {k.split("|")[0] for k in BUILTIN} == set(builtin_scenarios()) and len(
+        BUILTIN
+    ) == 2 * len(builtin_scenarios())
 
 
 # ----------------------------------------------------------------------------- malformed files
@@ -390,6 +392,7 @@ def test_cli_runs_a_one_drone_file(tmp_path):
         app, ["run", str(write(tmp_path, data)), "--out", str(tmp_path), "--no-snapshots"]
     )
     assert res.exit_code == 0, res.output
+
     def strict(token):
         raise AssertionError(f"metrics.json is not strict JSON: {token}")
 

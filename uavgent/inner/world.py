@@ -325,11 +325,14 @@ class Readings:
         Each drone's state message; NaN rows: no message (a failed drone).
     target_positions : (Nb, d) float, metres
         Target estimates (with the noise in force); NaN rows: no sensor sees the target.
+    target_std : (Nb,) float, metres, or None
+        The accuracy each estimate comes with (a tracker reports its uncertainty); None: exact.
     """
 
     t: float
     drone_positions: np.ndarray
     target_positions: np.ndarray
+    target_std: np.ndarray | None = None
 
     @property
     def reported(self) -> np.ndarray:
@@ -355,6 +358,7 @@ def sense(state: WorldState, rng: np.random.Generator) -> Readings:
             q[noisy] += rng.standard_normal((noisy.size, q.shape[1])) * f.noise_std[noisy, None]
         p[f.failed] = np.nan
         q[f.hidden] = np.nan
+        return Readings(float(state.t), p, q, np.array(f.noise_std, copy=True))
     return Readings(float(state.t), p, q)
 
 

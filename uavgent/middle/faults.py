@@ -10,8 +10,9 @@ The supervisor is never told about a fault; it sees only what the sensors delive
   at its last velocity (:func:`coast_references`), then searched for on a ring around that
   estimate (:func:`search_ring`), then re-acquired when a sensor sees it again.
 
-Target estimates are smoothed by a constant-velocity alpha-beta filter (:func:`alpha_beta`)
-so that sensor noise neither moves the references nor triggers split/merge decisions.
+Noisy target estimates (the readings carry the accuracy the sensors report) are smoothed by a
+constant-velocity alpha-beta filter (:func:`alpha_beta`) so that sensor noise neither moves
+the references nor triggers split/merge decisions; exact ones are used as they are.
 Dropped drones leave the plan: a plan built on the remaining drones is lifted back to the
 whole swarm with :func:`lift_plan` (a dropped drone holds a world reference at its last
 reported position, which makes its edges to the others consistent).
@@ -115,11 +116,17 @@ def alpha_beta(
 
 
 def update_tracks(
-    tracks: TargetTracks, measured: np.ndarray, t: float, coast_time: float
+    tracks: TargetTracks,
+    measured: np.ndarray,
+    t: float,
+    coast_time: float,
+    std: np.ndarray | None = None,
 ) -> tuple[TargetTracks, list[tuple[int, TrackStatus, TrackStatus]]]:
     """Advance ``tracks`` to ``t`` (s) with the estimates ``measured`` (Nb, d), NaN rows: not
-    seen.  A seen target is filtered (:func:`alpha_beta`; a re-acquired one restarts on its
-    estimate), an unseen one coasts at its last velocity for ``coast_time`` s, then is held.
+    seen, of reported accuracy ``std`` (Nb,) m (None: exact).  A seen target with a noisy
+    estimate is filtered (:func:`alpha_beta`), an exact one is taken as it is (its velocity
+    by difference); a re-acquired one restarts on its estimate; an unseen one coasts at its
+    last velocity for ``coast_time`` s, then is held.
 
     Returns
     -------
@@ -135,8 +142,12 @@ def update_tracks(
     changes = []
     for k, old in enumerate(tracks.status):
         if seen[k]:
-            if old is TrackStatus.TRACKED:
+            if old is TrackStatus.TRACKED and std is not None and std[k] > 0:
                 pos[k], vel[k] = alpha_beta(pos[k], vel[k], measured[k], dt)
+            elif old is TrackStatus.TRACKED:
+                if dt > 0:
+                    vel[k] = (measured[k] - pos[k]) / dt
+                pos[k] = measured[k]
             else:
                 pos[k] = measured[k]
             last[k] = t

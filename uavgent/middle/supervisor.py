@@ -677,11 +677,10 @@ class Supervisor:
         q = readings.target_positions
         if self.tracks is None:
             start = np.where(np.isfinite(q), q, 0.0)
-            self.tracks, changes = update_tracks(
-                TargetTracks.start(t, start), q, t, self.config.coast_time
-            )
-        else:
-            self.tracks, changes = update_tracks(self.tracks, q, t, self.config.coast_time)
+            self.tracks = TargetTracks.start(t, start)
+        self.tracks, changes = update_tracks(
+            self.tracks, q, t, self.config.coast_time, readings.target_std
+        )
         view = WorldState(t, self._last_position, self.tracks.position)
         for k, old, new in changes:
             self._target_event(view, k, old, new)
@@ -695,7 +694,9 @@ class Supervisor:
 
     def _target_event(self, state: WorldState, k: int, old: TrackStatus, new: TrackStatus) -> None:
         name, tr, t = self.names[k], self.tracks, state.t
-        known = self._is_tracked(k) or (self.detected is not None)
+        known = self._is_tracked(k) or (
+            self.detected is not None and self.detected["target"] == name
+        )
         if not known:
             return
         pos = np.round(tr.position[k], 2)

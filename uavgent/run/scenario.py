@@ -459,16 +459,6 @@ class _DroneFault(_Table):
         0.0, description="Each drone's fault at a seeded time in [t, t + window]."
     )
 
-    @model_validator(mode="after")
-    def _which_drones(self) -> _DroneFault:
-        if (self.drones is None) == (self.fraction is None):
-            raise _At((), "give either drones = [indices] or fraction = share, not both/none")
-        if self.seed is not None and self.fraction is None:
-            raise _At(("seed",), "only used with fraction (it draws the drones)")
-        if self.drones is not None and len(set(self.drones)) != len(self.drones):
-            raise _At(("drones",), f"lists a drone twice, got {self.drones}")
-        return self
-
 
 class FailFault(_DroneFault):
     """``kind = "fail"``."""
@@ -617,6 +607,15 @@ class ScenarioFile(_Table):
                     f"must be within [0, duration = {self.duration:g}] s, got {f.t:g}",
                 )
             if isinstance(f, _DroneFault):
+                if (f.drones is None) == (f.fraction is None):
+                    raise _At(
+                        ("faults", i),
+                        "give either drones = [indices] or fraction = share, not both/none",
+                    )
+                if f.seed is not None and f.fraction is None:
+                    raise _At(("faults", i, "seed"), "only with fraction (it draws the drones)")
+                if f.drones is not None and len(set(f.drones)) != len(f.drones):
+                    raise _At(("faults", i, "drones"), f"lists a drone twice, got {f.drones}")
                 if f.drones is not None and max(f.drones) >= n:
                     raise _At(
                         ("faults", i, "drones"),
