@@ -3,7 +3,6 @@ to exactly the values of the loader before the schema (fixtures in tests/fixture
 
 from __future__ import annotations
 
-import copy
 import dataclasses
 import enum
 import json
@@ -14,6 +13,7 @@ from typing import Any
 import numpy as np
 import pytest
 import tomli_w
+from fuzz import DELETE, JUNK, key_paths, mutate
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from pydantic import BaseModel
@@ -35,12 +35,6 @@ FIXTURES = Path(__file__).parent / "fixtures"
 DOCS = Path(__file__).parent.parent / "docs" / "scenarios.md"
 
 
-class _Delete:
-    def __repr__(self) -> str:  # stable test ids across xdist workers
-        return "DELETE"
-
-
-DELETE = _Delete()
 NAN, INF = float("nan"), float("inf")
 
 
@@ -122,20 +116,6 @@ BASE: dict[str, Any] = {
     ],
     "commands": [{"t": 0.0, "text": "Follow car1."}, {"t": 50.0, "text": "Form a circle."}],
 }
-
-
-def mutate(data: dict, path: tuple, value: Any) -> dict:
-    """Copy of ``data`` with ``value`` at ``path`` (``DELETE`` removes the key)."""
-    out = copy.deepcopy(data)
-    cur = out
-    for key in path[:-1]:
-        cur = cur[key]
-    if value is DELETE:
-        if isinstance(cur, list) or path[-1] in cur:
-            del cur[path[-1]]
-    else:
-        cur[path[-1]] = value
-    return out
 
 
 def write(tmp_path: Path, data: dict, name: str = "scenario.toml") -> Path:
@@ -435,35 +415,11 @@ def test_command_length_limit_matches_the_interpreter():
 
 
 # ----------------------------------------------------------------------------- fuzz
-def _paths(obj: Any, prefix: tuple = ()) -> list[tuple]:
-    out = [prefix] if prefix else []
-    if isinstance(obj, dict):
-        for k, v in obj.items():
-            out += _paths(v, (*prefix, k))
-    elif isinstance(obj, list):
-        for i, v in enumerate(obj):
-            out += _paths(v, (*prefix, i))
-    return out
-
-
 VALID = [
     BASE,
     tomllib.loads(builtin_scenarios()["sar-3"].read_text()),
     tomllib.loads(builtin_scenarios()["police-chase-3"].read_text()),
 ]
-JUNK = st.one_of(
-    st.just(DELETE),
-    st.booleans(),
-    st.integers(min_value=-(2**63), max_value=2**63 - 1),
-    st.sampled_from([0, -1, 1, 2, 10**6, 10**12, 0.0, -0.0, 1e-12, 1e300, -1e300]),
-    st.floats(allow_nan=True, allow_infinity=True),
-    st.text(max_size=12),
-    st.sampled_from(["all", "", " ", "[drones]", "scatter", "box", "car1", "\x00", "é"]),
-    st.lists(st.one_of(st.floats(), st.integers(-5, 5), st.text(max_size=3)), max_size=4),
-    st.lists(st.lists(st.floats(-10, 10), min_size=2, max_size=4), max_size=3),
-    st.dictionaries(st.text(max_size=6), st.integers(-3, 3), max_size=3),
-    st.just([{"t": 1.0, "text": "x"}]),
-)
 
 
 @settings(
@@ -474,7 +430,7 @@ JUNK = st.one_of(
 @given(data=st.data())
 def test_fuzz_broken_files_load_or_raise_scenario_error(tmp_path, data):
     base = data.draw(st.sampled_from(VALID), label="base")
-    path = data.draw(st.sampled_from(_paths(base)), label="path")
+    path = data.draw(st.sampled_from(key_paths(base)), label="path")
     if data.draw(st.booleans(), label="unknown key instead"):
         parent = path[:-1] if path else ()
         target = base
