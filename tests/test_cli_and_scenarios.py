@@ -177,3 +177,20 @@ def test_unflyable_intent_is_rejected_and_previous_plan_kept():
     assert len(rej) == 1 and "sensing radius" in rej[0].data["reason"]
     assert r.metrics["mode"] == "search" and r.metrics["search"]["waypoint_reassignments"] > 0
     assert np.all(r.drone_positions[-1][:, 2] < 15.0)  # still searching at the old altitude
+
+
+@pytest.mark.parametrize(
+    "args, words",
+    [
+        (["run", "sar-1", "--llm-latency", "-1"], "--llm-latency"),
+        (["run", "sar-1", "--llm-timeout", "nan", "--llm", "openai"], "--llm-timeout"),
+        (["parse", "Follow car 1", "--llm", "gpt"], "--llm must be"),
+        (["run", "sar-1", "--llm", "openai", "--llm-base-url", "not a url"], "--llm-base-url"),
+        (["run", "sar-1", "--llm", "openai", "--llm-base-url", "http://[::1"], "--llm-base-url"),
+    ],
+)
+def test_bad_llm_options_are_one_line_errors(args, words, tmp_path):
+    res = runner.invoke(app, [*args, "--out", str(tmp_path)] if args[0] == "run" else args)
+    assert res.exit_code == 2, res.output
+    assert res.exception is None or isinstance(res.exception, SystemExit)
+    assert words in res.output

@@ -4,9 +4,9 @@ The same hypothesis strategies as the benchmark (broken scenario files, random `
 arguments, random ``parse`` texts), a few dozen examples each: a scenario file loads or
 raises ``ScenarioError``; the CLI exits 0, 1 or 2 with no traceback.
 
-The crashes the benchmark found and that are not fixed yet are :data:`KNOWN_CRASHES`: the
-fuzz tests let them pass, and ``test_known_crash_still_crashes`` pins one exact input of
-each as a strict xfail (it fails once the crash is fixed: then drop the entry).
+The crashes the benchmark found (unchecked LLM option values) are fixed;
+:data:`FOUND_CRASHES` keeps one exact input of each as a regression test: each is now a
+one-line error with exit code 2.
 """
 
 from __future__ import annotations
@@ -33,8 +33,8 @@ FUZZ = settings(
 )
 
 
-#: Crash signature -> one exact input (the CLI validates none of these values before use).
-KNOWN_CRASHES: dict[str, list[str]] = {
+#: Crash signature -> one exact input that crashed before the CLI validated the LLM options.
+FOUND_CRASHES: dict[str, list[str]] = {
     # --llm-latency < 0 or nan: LatencyModel raises in uavgent/run/calls.py
     "ValueError in calls.py": ["run", "tiny-one.toml", "--no-snapshots", "--llm-latency", "-1"],
     # parse does not check --llm (run does): make_interpreter raises in llm/backends.py
@@ -69,7 +69,7 @@ def test_fuzz_scenario_file_loads_or_is_refused(workspace: Path, raw: bytes) -> 
 @given(args=cli_args())
 def test_fuzz_cli_arguments_exit_0_1_2(workspace: Path, args: list[str]) -> None:
     verdict = check_cli(args, workspace)
-    assert verdict.outcome is not Outcome.CRASH or verdict.signature in KNOWN_CRASHES, verdict.why
+    assert verdict.outcome is not Outcome.CRASH, verdict.why
 
 
 @settings(FUZZ, max_examples=40)
@@ -87,9 +87,7 @@ def test_benchmark_counts_every_case() -> None:
         assert t.ok + t.refused + t.crashes == t.cases
 
 
-@pytest.mark.xfail(strict=True, reason="known CLI crash, not fixed yet (see KNOWN_CRASHES)")
-@pytest.mark.parametrize("signature", sorted(KNOWN_CRASHES))
-def test_known_crash_still_crashes(workspace: Path, signature: str) -> None:
-    verdict = check_cli(KNOWN_CRASHES[signature], workspace)
+@pytest.mark.parametrize("signature", sorted(FOUND_CRASHES))
+def test_found_crash_is_a_clear_error(workspace: Path, signature: str) -> None:
+    verdict = check_cli(FOUND_CRASHES[signature], workspace)
     assert verdict.outcome is not Outcome.CRASH, verdict.why
-    assert verdict.signature != signature

@@ -71,6 +71,32 @@ def scenarios() -> None:
 LLM_HELP = "interpreter/verifier backend: rules (embedded, default), embedded (SmolLM2), openai"
 
 
+def _llm_option_problem(
+    llm: str, base_url: str | None, timeout: float | None, latency: float | None = None
+) -> str | None:
+    """Why the LLM options cannot be used (one line), or None."""
+    import math
+    from urllib.parse import urlsplit
+
+    if llm not in ("rules", "embedded", "openai"):
+        return f"--llm must be rules, embedded or openai, not {llm!r}"
+    if timeout is not None and not (math.isfinite(timeout) and timeout > 0):
+        return f"--llm-timeout must be a finite number of seconds > 0, got {timeout}"
+    if latency is not None and not (math.isfinite(latency) and latency >= 0):
+        return f"--llm-latency must be a finite number of seconds >= 0, got {latency}"
+    if base_url is not None:
+        try:
+            parts = urlsplit(base_url)
+            port_ok = parts.port is None or parts.port > 0
+        except ValueError:
+            parts, port_ok = None, False
+        if parts is None or parts.scheme not in ("http", "https") or not parts.hostname:
+            return f"--llm-base-url must be an http(s) URL, got {base_url!r}"
+        if not port_ok:
+            return f"--llm-base-url has an invalid port: {base_url!r}"
+    return None
+
+
 def _llm_backends(llm: str, base_url, model, timeout, supervisor, sink, formations: bool):
     """(interpreter, verifier, formation generator) for ``--llm``; rules when unreachable."""
     from uavgent.middle.verifier import RuleVerifier
@@ -120,11 +146,12 @@ def run(
     from uavgent.run.mission import EventSink, Mission
     from uavgent.run.scenario import ScenarioError, load_scenario
 
-    if llm not in ("rules", "embedded", "openai"):
-        err_console.print(f"[red]error:[/red] --llm must be rules, embedded or openai, not {llm!r}")
+    problem = _llm_option_problem(llm, llm_base_url, llm_timeout, llm_latency)
+    if problem is not None:
+        _print_error(problem)
         raise typer.Exit(2)
     if clock not in ("lockstep", "realtime"):
-        err_console.print(f"[red]error:[/red] --clock must be lockstep or realtime, not {clock!r}")
+        _print_error(f"--clock must be lockstep or realtime, not {clock!r}")
         raise typer.Exit(2)
     try:
         sc = load_scenario(scenario, seed=seed)
@@ -278,6 +305,10 @@ def parse(
 
     if (text is None) == (batch is None):
         _print_error("give a command TEXT or --batch FILE (one of them)")
+        raise typer.Exit(2)
+    problem = _llm_option_problem(llm, llm_base_url, llm_timeout)
+    if problem is not None:
+        _print_error(problem)
         raise typer.Exit(2)
     try:
         sc = load_scenario(scenario)
