@@ -129,33 +129,22 @@ SIZE_ATTRS = ("size", "formation_size")
 #: Size kinds that name the same length (the full extent across a formation).
 _SIZE_SAME = {"width": "across", "diameter": "across"}
 
-CARS = ("car1", "car2", "car3")
-LABELS = {"car1": "red car", "car2": "blue car", "car3": "white van"}
-FOREST = SearchRegion.box(0, 0, 200, 150)
-LAKE = SearchRegion.box(250, 0, 350, 80)
 
-#: Grounding contexts; ``benchmarks/language/check_corpus.py`` holds an identical copy
-#: (``tests/test_language_benchmark.py`` checks they agree).
-CONTEXTS: dict[str, InterpretContext] = {
-    "cars": InterpretContext(
-        n_drones=24, target_names=CARS, target_labels=LABELS, altitude_band=(2.0, 60.0)
-    ),
-    "cars_live": InterpretContext(
-        n_drones=24,
-        target_names=CARS,
-        target_labels=LABELS,
-        altitude_band=(2.0, 60.0),
-        current_groups=(("car1",), ("car2",), ("car3",)),
-    ),
-    "sar": InterpretContext(
-        n_drones=8,
-        target_names=("person",),
-        target_labels={"person": "missing person"},
-        regions={"forest": FOREST, "lake": LAKE},
-        geofence=SearchRegion.box(-100, -100, 500, 300),
-        altitude_band=(0.5, 60.0),
-    ),
-}
+def _corpus_module():
+    """``benchmarks/language/check_corpus.py``: the corpus format and its grounding contexts
+    (loaded by path: this module's name shadows the ``language/`` folder)."""
+    path = Path(__file__).with_name("language") / "check_corpus.py"
+    spec = importlib.util.spec_from_file_location("uavgent_check_corpus", path)
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules.setdefault("uavgent_check_corpus", mod)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+_CORPUS = _corpus_module()
+CARS = _CORPUS.CARS
+#: Grounding contexts of every corpus (one definition, in the corpus validator).
+CONTEXTS: dict[str, InterpretContext] = _CORPUS.CONTEXTS
 _RULES = RuleInterpreter()
 _DRAGNET = (
     "Three suspects are attempting to escape. Form a circle like a coordinated police "

@@ -37,7 +37,6 @@ def _load(name: str, path: Path):
 
 
 lb = _load("language_benchmark", ROOT / "benchmarks" / "language.py")
-cc = _load("check_corpus", ROOT / "benchmarks" / "language" / "check_corpus.py")
 Out = lb.Outcome
 
 
@@ -98,12 +97,6 @@ NO_SIZE = lb.Capabilities(size=False, polygon=True)
 
 
 # --------------------------------------------------------------------------- tests
-def test_contexts_match_the_corpus_validator() -> None:
-    assert set(lb.CONTEXTS) == set(cc.CONTEXTS)
-    for name, ctx in lb.CONTEXTS.items():
-        assert ctx.model_dump() == cc.CONTEXTS[name].model_dump(), name
-
-
 def test_outcomes_of_hand_made_items_are_counted() -> None:
     circle1 = track("car1", formation="circle", altitude=10.0)
     fake = FakeInterpreter(

@@ -124,8 +124,8 @@ CARS = ("car1", "car2", "car3")
 LABELS = {"car1": "red car", "car2": "blue car", "car3": "white van"}
 FOREST = SearchRegion.box(0, 0, 200, 150)
 LAKE = SearchRegion.box(250, 0, 350, 80)
-#: The grounding contexts, identical to ``CONTEXTS`` in ``benchmarks/language.py`` (kept
-#: here so that validating the data needs no interpreter or LLM import).
+#: The grounding contexts (``benchmarks/language.py`` uses these; kept here so that
+#: validating the data needs no interpreter or LLM import).
 CONTEXTS: dict[str, InterpretContext] = {
     "cars": InterpretContext(
         n_drones=24, target_names=CARS, target_labels=LABELS, altitude_band=(2.0, 60.0)
