@@ -1,4 +1,4 @@
-"""Command line: ``uavgent scenarios | run | parse``."""
+"""Command line: ``uavgent scenarios | run | parse | serve | replay``."""
 
 from __future__ import annotations
 
@@ -140,6 +140,10 @@ def run(
     llm_latency: Annotated[
         float | None, typer.Option(help="realtime: fixed latency model in s (reproducible)")
     ] = None,
+    export: Annotated[
+        list[str] | None,
+        typer.Option(help="also write mcap, rerun, mp4 or all (repeatable; see `export`)"),
+    ] = None,
 ) -> None:
     """Run a scenario and write metrics.json, events.jsonl, trajectory.npz and snapshots."""
     from uavgent.run.events import EventLog
@@ -153,6 +157,7 @@ def run(
     if clock not in ("lockstep", "realtime"):
         _print_error(f"--clock must be lockstep or realtime, not {clock!r}")
         raise typer.Exit(2)
+    formats = _export_formats(export) if export else ()
     try:
         sc = load_scenario(scenario, seed=seed)
     except ScenarioError as exc:
@@ -190,14 +195,9 @@ def run(
         result = mission.run(progress=lambda f: bar.update(task, completed=f))
     events.close()
     (out / "metrics.json").write_text(json.dumps(result.metrics, indent=2, allow_nan=False))
-    np.savez_compressed(
-        out / "trajectory.npz",
-        times=result.times,
-        drone_positions=result.drone_positions,
-        target_positions=result.target_positions,
-        labels=result.labels,
-        target_names=np.asarray(sc.targets.names),
-    )
+    from uavgent.run.export.rundata import trajectory_arrays
+
+    np.savez_compressed(out / "trajectory.npz", **trajectory_arrays(result, sc.targets.names))
     pngs = []
     if snapshots:
         from uavgent.run.plotting import save_snapshots
@@ -212,6 +212,51 @@ def run(
         f"results in [bold]{out}[/bold]: metrics.json, events.jsonl, trajectory.npz"
         + (f", {len(pngs)} snapshots" if pngs else "")
     )
+    if formats:
+        _export(out, formats, out)
+
+
+def _export_formats(values: list[str]) -> tuple:
+    """The ``--export``/``--format`` names as formats; a bad name is a one-line error."""
+    from uavgent.run.export import ExportError, parse_formats
+
+    try:
+        return parse_formats(values)
+    except ExportError as exc:
+        _print_error(str(exc))
+        raise typer.Exit(2) from exc
+
+
+def _export(run_dir: Path, formats: tuple, out: Path) -> None:
+    from uavgent.run.export import ExportError, export_run
+
+    try:
+        with console.status(f"exporting {', '.join(f.value for f in formats)}"):
+            paths = export_run(run_dir, formats, out)
+    except ExportError as exc:
+        _print_error(str(exc))
+        raise typer.Exit(1) from exc
+    console.print("exported " + ", ".join(str(p) for p in paths))
+
+
+@app.command("export")
+def export_cmd(
+    run_dir: Annotated[Path, typer.Argument(help="a finished run directory (uavgent run --out)")],
+    format: Annotated[
+        list[str], typer.Option("--format", "-f", help="mcap, rerun, mp4 or all (repeatable)")
+    ] = ["all"],  # noqa: B006 (typer reads the default)
+    out: Annotated[Path | None, typer.Option(help="output directory (default: RUN_DIR)")] = None,
+) -> None:
+    """Write a finished run as run.mcap (Foxglove), run.rrd (Rerun) and/or run.mp4."""
+    formats = _export_formats(format)
+    if not run_dir.is_dir():
+        _print_error(f"{run_dir}: not a directory (a run directory of uavgent run --out)")
+        raise typer.Exit(1)
+    problem = _out_problem(out or run_dir)
+    if problem is not None:
+        _print_error(problem)
+        raise typer.Exit(2)
+    _export(run_dir, formats, out or run_dir)
 
 
 def _print_summary(m: dict) -> None:
@@ -341,6 +386,85 @@ def parse(
         raise typer.Exit(1)
     console.print(escape(record["readback"]), highlight=False, soft_wrap=True)
     console.print_json(json.dumps(record["intent"]))
+
+
+@app.command()
+def serve(
+    scenario: Annotated[
+        str, typer.Argument(help="built-in name or path to a TOML file (its world)")
+    ] = "police-chase-1",
+    port: Annotated[int, typer.Option(help="TCP port")] = 8000,
+    host: Annotated[str, typer.Option(help="address to bind; non-local: no authentication")] = (
+        "127.0.0.1"
+    ),
+    browser: Annotated[bool, typer.Option(help="open the page in a browser")] = True,
+    timeline: Annotated[bool, typer.Option(help="also run the scenario's timed commands")] = False,
+    seed: Annotated[int | None, typer.Option(help="override the scenario's seed")] = None,
+    speed: Annotated[str, typer.Option(help="1, 5, 20 or max (sim s per wall s)")] = "1",
+    paused: Annotated[bool, typer.Option(help="start paused")] = False,
+    llm: Annotated[str, typer.Option(help=LLM_HELP)] = "rules",
+    llm_base_url: Annotated[str | None, typer.Option(help="OpenAI-compatible URL")] = None,
+    llm_model: Annotated[str | None, typer.Option(help="model name")] = None,
+    llm_timeout: Annotated[float | None, typer.Option(help="seconds per LLM call")] = None,
+    clock: Annotated[str, typer.Option(help="lockstep or realtime (LLM calls)")] = "lockstep",
+) -> None:
+    """Operator console: a live mission in the browser (type commands, watch, see decisions)."""
+    from uavgent.console.app import ConsoleError, serve_live
+
+    problem = _llm_option_problem(llm, llm_base_url, llm_timeout)
+    if problem is not None:
+        _print_error(problem)
+        raise typer.Exit(2)
+
+    def backends(sc, sink):
+        return _llm_backends(llm, llm_base_url, llm_model, llm_timeout, sc.supervisor, sink, False)
+
+    try:
+        serve_live(
+            scenario,
+            seed=seed,
+            timeline=timeline,
+            host=host,
+            port=port,
+            open_browser=browser,
+            clock=clock,
+            speed=speed,
+            paused=paused,
+            backends=None if llm == "rules" else backends,
+            warn=lambda m: err_console.print("[yellow]warning:[/yellow] " + escape(m)),
+            say=lambda m: console.print(escape(m), highlight=False, soft_wrap=True),
+        )
+    except ConsoleError as exc:
+        _print_error(str(exc))
+        raise typer.Exit(2) from exc
+
+
+@app.command()
+def replay(
+    run_dir: Annotated[Path, typer.Argument(help="a directory written by `uavgent run`")],
+    port: Annotated[int, typer.Option(help="TCP port")] = 8000,
+    host: Annotated[str, typer.Option(help="address to bind; non-local: no authentication")] = (
+        "127.0.0.1"
+    ),
+    browser: Annotated[bool, typer.Option(help="open the page in a browser")] = True,
+    speed: Annotated[str, typer.Option(help="1, 5, 20 or max (sim s per wall s)")] = "1",
+) -> None:
+    """Open a finished run (trajectory + events) in the console, with a time slider."""
+    from uavgent.console.app import ConsoleError, serve_replay
+
+    try:
+        serve_replay(
+            run_dir,
+            host=host,
+            port=port,
+            open_browser=browser,
+            speed=speed,
+            warn=lambda m: err_console.print("[yellow]warning:[/yellow] " + escape(m)),
+            say=lambda m: console.print(escape(m), highlight=False, soft_wrap=True),
+        )
+    except ConsoleError as exc:
+        _print_error(str(exc))
+        raise typer.Exit(2) from exc
 
 
 def _batch_items(path: Path) -> list[dict]:

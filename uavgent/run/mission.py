@@ -52,6 +52,8 @@ class RunResult:
     metrics: dict
     moments: list[tuple[str, float]] = field(default_factory=list)
     regions: list[tuple[float, np.ndarray]] = field(default_factory=list)
+    reference_positions: np.ndarray | None = None
+    """(T, Na, 3) float, metres: each drone's reference at each recorded frame."""
 
 
 class Mission:
@@ -321,7 +323,7 @@ class Mission:
         check_every = max(1, round(sc.supervisor.check_period / dt))
         record_every = max(1, round(sc.record_period / dt))
         cmds = list(sc.commands)
-        times, ps, qs, labels = [], [], [], []
+        times, ps, qs, labels, prs = [], [], [], [], []
         self.events.record(
             0.0,
             "start",
@@ -349,6 +351,7 @@ class Mission:
                 ps.append(state.drone_positions.copy())
                 qs.append(state.target_positions.copy())
                 labels.append(sup.labels())
+                prs.append(sup.refs.positions(state.target_positions))
             if k == n_steps:
                 break
             state = self.loop.step(state, sup.refs)
@@ -381,6 +384,7 @@ class Mission:
             metrics,
             moments,
             sup.region_history,
+            np.asarray(prs),
         )
 
     def moments(self, t_end: float) -> list[tuple[str, float]]:
