@@ -9,9 +9,14 @@ import pytest
 
 MODULES = [
     "uavgent.intent",
+    "uavgent.outer.accounting",
+    "uavgent.outer.attach",
     "uavgent.outer.base",
+    "uavgent.outer.compose",
     "uavgent.outer.corrections",
     "uavgent.outer.normalise",
+    "uavgent.outer.spans",
+    "uavgent.outer.tokens",
     "uavgent.outer.typos",
     "uavgent.middle.verifier",
 ]

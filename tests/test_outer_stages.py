@@ -1,0 +1,267 @@
+"""Each stage of the outer-layer pipeline on its own: tokens -> spans -> accounting ->
+attachment -> composition (uavgent.outer.tokens / spans / accounting / attach / compose)."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pytest
+
+from uavgent.intent import Intent, IntentError, InterpretContext, SearchRegion
+from uavgent.outer.accounting import account
+from uavgent.outer.attach import (
+    clause_assign,
+    drone_attach,
+    enumeration,
+    groups_from_mentions,
+    inherit,
+    live_groups,
+    ref_groups,
+)
+from uavgent.outer.compose import compose
+from uavgent.outer.interpreter import interpret, read_spans
+from uavgent.outer.spans import Spans, find_spans
+from uavgent.outer.tokens import Doc, fold, is_plural, prepare_command, singular, tokenise
+
+CARS = ("car1", "car2", "car3")
+CTX = InterpretContext(n_drones=24, target_names=CARS)
+LABELLED = InterpretContext(
+    n_drones=24,
+    target_names=CARS,
+    target_labels={"car1": "red car", "car2": "blue car", "car3": "white van"},
+)
+LIVE = InterpretContext(
+    n_drones=24, target_names=CARS, current_groups=(("car1",), ("car2", "car3"))
+)
+FOREST = SearchRegion.box(0, 0, 200, 150)
+SAR = InterpretContext(n_drones=8, target_names=("person",), regions={"forest": FOREST})
+
+
+def spans(text: str, ctx: InterpretContext = CTX) -> Spans:
+    return find_spans(tokenise(text, ctx), ctx, raw=text)
+
+
+# -------------------------------------------------------------------- stage 2: tokens
+def test_tokens_numbers_units_and_typos():
+    doc = tokenise("Folow car two at ten feet", CTX)
+    texts = [t.text for t in doc.toks]
+    assert texts[:3] == ["follow", "car", "2"]
+    num = next(t for t in doc.toks if t.num is not None and t.text != "2")
+    assert num.num == pytest.approx(3.048)  # ten feet in metres
+    assert texts[-1] == "m"
+
+
+def test_tokens_ordinals_and_clauses():
+    doc = tokenise("the 2nd car in a circle, the third in a square", CTX)
+    ords = [t.ordinal for t in doc.toks if t.ordinal is not None]
+    assert ords == [2, 3]
+    comma = next(k for k, t in enumerate(doc.toks) if t.text == ",")
+    assert doc.clause[comma + 1] == doc.clause[0] + 1
+
+
+def test_tokens_bad_number_refused():
+    with pytest.raises(IntentError):
+        tokenise("follow car 2 at 1e308 m spacing", CTX)
+
+
+def test_doc_claims_hide_words_from_later_finders():
+    doc = Doc(fold("follow car 2"))
+    assert doc.free(0, 3)
+    doc.claim(1, 3)
+    assert doc.text(1) is None and doc.text(0) == "follow"
+    assert not doc.free(0, 2)
+    assert doc.words(0, 3) == "follow car 2"
+
+
+def test_prepare_command_applies_self_corrections():
+    text = prepare_command("car 2 in a circle, no wait, make that a square", CTX)
+    assert "square" in text and "circle" not in text and "wait" not in text
+
+
+def test_singular_and_plural():
+    assert singular("cars") == "car" and singular("boxes") == "box"
+    assert is_plural("squares") and not is_plural("grass")
+
+
+# --------------------------------------------------------------------- stage 3: spans
+def test_spans_targets_by_id_label_ordinal_colour():
+    assert [m.names for m in spans("follow car 2").mentions] == [("car2",)]
+    assert [m.names for m in spans("follow the white van", LABELLED).mentions] == [("car3",)]
+    assert [m.names for m in spans("follow the first car").mentions] == [("car1",)]
+    assert [m.names for m in spans("follow the blue one", LABELLED).mentions] == [("car2",)]
+    m = spans("track all three cars").mentions[0]
+    assert m.collective and m.all_targets and m.names == CARS
+
+
+def test_spans_count_mismatch_and_unknown_target_refused():
+    with pytest.raises(IntentError) as err:
+        spans("track the two cars")
+    assert "two" in str(err.value) or "2" in str(err.value)
+    with pytest.raises(IntentError) as err:
+        spans("follow car 7")
+    assert err.value.words == ["car 7"]
+
+
+def test_spans_numbers_by_role():
+    sp = spans("follow car 1 at 15 m altitude, 3 m apart")
+    assert [v.value for v in sp.alt_abs] == [15.0]
+    assert [v.value for v in sp.spacing_abs] == [3.0]
+    sp = spans("go 5 m higher and double the spacing")
+    assert [v.value for v in sp.alt_rel] == [5.0] and sp.alt_rel[0].relative
+    assert [x.factor for x in sp.spacing_factor] == [2.0]
+    assert sp.edit_words == () or "double" not in sp.edit_words
+
+
+def test_spans_formation_size_and_shapes():
+    sp = spans("car 1 in a circle of radius 5 m")
+    assert sp.sizes[0].size.kind.value == "radius" and sp.sizes[0].size.value_m == 5.0
+    assert [s.shape for s in spans("circle on car 1, squares on the others").shapes] == [
+        "circle",
+        "square",
+    ]
+    with pytest.raises(IntentError, match="hexagon"):
+        spans("follow car 1 in a hexagon")
+
+
+def test_spans_a_length_without_a_quantity_is_refused():
+    with pytest.raises(IntentError, match="spacing, the altitude or the size"):
+        spans("follow car 2 in a grid, then 8 m")
+
+
+def test_spans_regions_explicit_and_named():
+    sp = spans("search the forest between x=10 and 90, y 0 to 50", SAR)
+    explicit = [r for r in sp.regions if r.explicit]
+    assert explicit and explicit[0].region.bounds() == (10.0, 0.0, 90.0, 50.0)
+    named = spans("search the forest", SAR)
+    assert [r.explicit for r in named.regions] == [False]
+    assert named.search_k
+
+
+def test_spans_stop_resume_and_structure_words():
+    assert spans("stop following car 2").stop.kind == "track"
+    assert spans("resume the search", SAR).resume.kind == "search"
+    assert spans("car 1 and car 2 together in a circle").together
+    assert spans("each car in its own circle").individually
+    assert spans("swap the formations of groups 1 and 2").swap
+    sp = spans("drop car 3")
+    assert [m.names for m in sp.dropped] == [("car3",)] and not sp.mentions
+    sp = spans("track all cars except car 2 in a grid")
+    assert [m.names for m in sp.mentions] == [("car1", "car3")]
+
+
+def test_spans_are_frozen_and_record_unclaimed_words():
+    sp = spans("please follow car 2 thanks")
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        sp.even = True  # type: ignore[misc]
+    left = {sp.tokens[k].text for k in sp.unclaimed}
+    assert {"please", "thanks"} <= left and "car" not in left
+
+
+# ---------------------------------------------------------------- stage 4: accounting
+def test_accounting_refuses_unplaced_vague_and_unsupported_words():
+    with pytest.raises(IntentError) as err:
+        account(spans("follow car 2 in a circle, seven"))
+    assert err.value.words == ["seven"]
+    with pytest.raises(IntentError, match="exact value"):
+        account(spans("follow car 2 a couple of metres apart"))
+    with pytest.raises(IntentError, match="not something this swarm can do"):
+        account(spans("land next to car 2"))
+    account(spans("please follow car 2 in a circle, thanks"))  # nothing meaningful left
+
+
+# ---------------------------------------------------------------- stage 5: attachment
+def test_attach_clause_by_clause():
+    sp = spans("car 1 in a circle, car 2 and car 3 in a square")
+    assign = clause_assign(sp, CTX, list(sp.mentions))
+    assert [assign[i].shape for i in range(3)] == ["circle", "square", "square"]
+
+
+def test_attach_unattached_formation_refused():
+    sp = spans("a circle, car 1 in a square")
+    with pytest.raises(IntentError, match="not attached"):
+        clause_assign(sp, CTX, list(sp.mentions))
+
+
+def test_attach_respectively_and_together():
+    sp = spans("track cars 1, 2 and 3 in a circle, a square and a line respectively")
+    groups, _ = groups_from_mentions(sp, CTX, list(sp.mentions), None)
+    assert [g["formation"] for g in groups] == ["circle", "square", "line"]
+    sp = spans("car 1 and car 3 together in a circle, car 2 in a square")
+    groups, _ = groups_from_mentions(sp, CTX, list(sp.mentions), None)
+    assert sorted((tuple(g["targets"]), g["formation"]) for g in groups) == [
+        (("car1", "car3"), "circle"),
+        (("car2",), "square"),
+    ]
+
+
+def test_attach_enumeration_over_live_groups():
+    sp = spans("one group forms a circle, one a square, and one a cross")
+    enum = enumeration(sp, CTX)
+    assert [s.shape for s in enum] == ["circle", "square", "cross"]
+
+
+def test_attach_drone_counts_by_clause():
+    sp = spans("car 1 with 10 drones in a circle, car 2 with 6 drones in a line")
+    groups, sources = groups_from_mentions(sp, CTX, list(sp.mentions), None)
+    drone_attach(sp, CTX, groups, sources)
+    assert [g["drones"] for g in groups] == [10, 6]
+
+
+def test_attach_group_refs_use_live_groups_and_inherit_formations():
+    cur = interpret("car 1 in a circle, car 2 and car 3 together in a square", LIVE)
+    assert live_groups(LIVE, cur) == [("car1",), ("car2", "car3")]
+    assert inherit(LIVE, cur, ("car2", "car3")) == ("square", None)
+    sp = spans("group 2 a line", LIVE)
+    groups = ref_groups(sp, LIVE, live_groups(LIVE, cur), cur, [], edit=True)
+    assert [(g["targets"], g["formation"]) for g in groups] == [
+        (["car1"], "circle"),
+        (["car2", "car3"], "line"),
+    ]
+
+
+# --------------------------------------------------------------- stage 6: composition
+def _compose(text: str, cur: Intent | None = None, ctx: InterpretContext = CTX) -> Intent:
+    return compose(read_spans(text, ctx), ctx, cur)
+
+
+def test_compose_fresh_edit_stop_resume():
+    first = _compose("follow car 2 in a V at 3 m spacing")
+    assert first.mode == "track" and first.spacing == 3.0
+    edit = _compose("now a circle", first)
+    assert edit.groups[0].formation == "circle" and edit.spacing == 3.0  # only that changed
+    stop = _compose("hold position", edit)
+    assert stop.mode == "stationary" and stop.hold_position and stop.groups == edit.groups
+    again = _compose("resume", stop)
+    assert again.mode == "track" and not again.hold_position
+    fresh = _compose("track car 1", edit)
+    assert fresh.spacing == 2.0  # a mode verb starts from the defaults
+
+
+def test_compose_edits_need_a_current_intent_and_must_change_something():
+    with pytest.raises(IntentError, match="there is none"):
+        _compose("double the spacing")
+    cur = _compose("follow car 2 in a circle")
+    with pytest.raises(IntentError, match="nothing to change"):
+        _compose("please", cur)
+
+
+def test_compose_drop_add_merge_swap():
+    cur = _compose("car 1 in a circle, car 2 in a square, car 3 in a line")
+    dropped = _compose("drop car 3", cur)
+    assert [g.targets for g in dropped.groups] == [["car1"], ["car2"]]
+    added = _compose("add car 3 as well", dropped)
+    assert [g.targets for g in added.groups][-1] == ["car3"]
+    swapped = _compose("swap the formations of car 1 and car 2", cur)
+    assert [g.formation for g in swapped.groups] == ["square", "circle", "line"]
+    merged = _compose("merge back into a single circle", cur)
+    assert len(merged.groups) == 1 and merged.groups[0].all_targets
+
+
+def test_compose_explicit_coordinates_beat_a_named_region():
+    got = _compose("search the forest between x = 10 and x = 90, y 0 to 50", ctx=SAR)
+    assert got.search_region.bounds() == (10.0, 0.0, 90.0, 50.0)
+
+
+def test_pipeline_equals_interpret():
+    for text in ("follow car 2 in a V", "track the cars in a grid, evenly", "stop"):
+        assert _compose(text) == interpret(text, CTX)

@@ -1,0 +1,86 @@
+"""Outer layer, stage 4: account for every meaningful word, or refuse (decision 019).
+
+After the span finders (:mod:`uavgent.outer.spans`) have read a command, every number,
+unit, ordinal and every word that changes what the swarm does
+(:data:`~uavgent.outer.lexicon.MEANINGFUL_WORDS`) must have been read by one of them;
+vague amounts (:data:`~uavgent.outer.lexicon.VAGUE_WORDS`: "a couple of metres", "big")
+and actions the swarm does not have (:data:`~uavgent.outer.lexicon.UNSUPPORTED_WORDS`:
+"land", "turn off collision avoidance") are refused wherever they stand. A misreading is
+worse than a refusal.
+
+>>> from uavgent.intent import IntentError, InterpretContext
+>>> from uavgent.outer.spans import find_spans
+>>> from uavgent.outer.tokens import tokenise
+>>> ctx = InterpretContext(n_drones=24, target_names=("car1", "car2"))
+>>> try:
+...     account(find_spans(tokenise("follow car 2 in a circle, seven", ctx), ctx))
+... except IntentError as err:
+...     print(err.words)
+['seven']
+"""
+
+from __future__ import annotations
+
+from uavgent.intent import IntentError
+from uavgent.outer.lexicon import (
+    EDIT_WORDS,
+    EVEN_SPLIT_WORDS,
+    MEANINGFUL_WORDS,
+    RX_BAD_NUMBER,
+    RX_UNSUPPORTED_PHRASE,
+    UNIT_FACTOR,
+    UNIT_NAMES_UNSUPPORTED,
+    UNSUPPORTED_WORDS,
+    VAGUE_WORDS,
+)
+from uavgent.outer.spans import Spans
+
+__all__ = ["account"]
+
+
+def account(sp: Spans) -> None:
+    """Refuse a command whose meaningful words were not all placed.
+
+    Raises
+    ------
+    IntentError
+        Naming the unsupported action, the vague amount or the words no span placed.
+    """
+    used = set(sp.enum_markers) | set(range(len(sp.tokens))).difference(sp.unclaimed)
+    vague, unsupported, unplaced = [], [], []
+    m = RX_UNSUPPORTED_PHRASE.search(sp.prepared)
+    if m:
+        unsupported.append(m.group())
+    for k, t in enumerate(sp.tokens):
+        w = t.src or t.text
+        if RX_BAD_NUMBER.match(t.text):
+            raise IntentError(f"{w!r} is not a number", [w])
+        if k in used:
+            continue
+        if t.text in ("high", "low") and (sp.alt_abs or sp.alt_rel):
+            continue  # "follow car 3 low, at 5 m": the number says how low
+        if t.text in VAGUE_WORDS:
+            vague.append(w)
+        elif t.text in UNSUPPORTED_WORDS:
+            unsupported.append(w)
+        if t.text in EVEN_SPLIT_WORDS or (t.text in EDIT_WORDS and t.text in sp.edit_words):
+            continue
+        numeric = t.num is not None or t.ordinal is not None or t.text in UNIT_FACTOR
+        if numeric or t.text in MEANINGFUL_WORDS or t.text in UNIT_NAMES_UNSUPPORTED:
+            unplaced.append(w)
+    if unsupported:
+        raise IntentError(
+            f"{', '.join(map(repr, unsupported))}: not something this swarm can do", unsupported
+        )
+    if vague:
+        raise IntentError(
+            f"{', '.join(map(repr, vague))} cannot be grounded to an exact value or "
+            "target; say it with a number or a name",
+            vague,
+        )
+    if unplaced:
+        raise IntentError(
+            f"could not place {', '.join(map(repr, unplaced))} in the command; "
+            "rephrase so that each number and word has one meaning",
+            unplaced,
+        )

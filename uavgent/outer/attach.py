@@ -1,0 +1,382 @@
+"""Outer layer, stage 5: attachment.
+
+Which formation, number of drones and targets belong together. The typed spans of a command
+(:class:`~uavgent.outer.spans.Spans`) name targets, groups and formations; this stage
+decides the groups they make:
+
+* clause by clause (:func:`clause_assign`): "car 1 in a circle, car 2 in a square";
+* as an enumeration (:func:`enumeration`): "one group a circle, one a square, one a cross"
+  over the live groups in order;
+* "respectively" / "in that order": formations to targets in order of mention;
+* "together": the targets of a clause form one group (:func:`combined`);
+* "N drones" counts to the group whose words share its clause (:func:`drone_attach`);
+* group references ("group 2", "the second group") to the live groups of the swarm
+  (:func:`live_groups`, :func:`ref_groups`), formations inherited from the current intent
+  where the command does not change them (:func:`inherit`).
+
+Groups are plain dicts ready for :class:`~uavgent.intent.GroupSpec` (``targets`` or
+``all_targets``, ``formation``, ``drones``). Errors name the words at fault: a formation
+attached to nothing, a group with two formations, a count of formations that does not match
+the groups.
+
+>>> from uavgent.intent import InterpretContext
+>>> from uavgent.outer.spans import find_spans
+>>> from uavgent.outer.tokens import tokenise
+>>> ctx = InterpretContext(n_drones=24, target_names=("car1", "car2", "car3"))
+>>> sp = find_spans(tokenise("car 1 in a circle, car 2 in a square", ctx), ctx)
+>>> groups, _ = groups_from_mentions(sp, ctx, list(sp.mentions), None)
+>>> [(g["targets"], g["formation"]) for g in groups]
+[(['car1'], 'circle'), (['car2'], 'square')]
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import replace
+
+from uavgent.intent import Intent, IntentError, InterpretContext
+from uavgent.outer.spans import (
+    SEVERAL_NAMED,
+    GroupMention,
+    ShapeMention,
+    Spans,
+    TargetMention,
+    distinct_shapes,
+    only_shape,
+)
+
+__all__ = [
+    "clause_assign",
+    "combined",
+    "drone_attach",
+    "enum_groups",
+    "enumeration",
+    "groups_from_mentions",
+    "inherit",
+    "live_groups",
+    "one_shape",
+    "ref_groups",
+    "resolve_ref",
+    "track_groups",
+]
+
+
+def live_groups(ctx: InterpretContext, cur: Intent | None) -> list[tuple[str, ...]]:
+    if ctx.current_groups:
+        return [tuple(g) for g in ctx.current_groups]
+    if cur is not None and cur.groups and not any(g.all_targets for g in cur.groups):
+        return [tuple(g.targets) for g in cur.groups]
+    return [(n,) for n in ctx.target_names]
+
+
+def enumeration(sp: Spans, ctx: InterpretContext) -> list[ShapeMention] | None:
+    """'one group forms a circle, one a square, and one a cross' -> shapes in order."""
+    if len(sp.shapes) < 2 or not sp.enum_markers or sp.group_refs:
+        return None
+    if any(not m.collective for m in sp.mentions):
+        return None
+    first = sp.enum_markers[0]
+    if first > sp.shapes[0].k or len(sp.enum_markers) < 2:
+        return None
+    bounds = [*sp.enum_markers, len(sp.tokens)]
+    out: list[ShapeMention] = []
+    for lo, hi in itertools.pairwise(bounds):
+        seg = [s for s in sp.shapes if lo <= s.k < hi]
+        only_shape(seg, "one group is given several formations")
+        if seg:
+            out.append(seg[0])
+    return out
+
+
+def clause_assign(sp: Spans, ctx: InterpretContext, subjects: list) -> dict[int, ShapeMention]:
+    """Attach shapes to subjects (mentions / group refs) clause by clause."""
+    by_clause: dict[int, tuple[list[int], list[ShapeMention]]] = {}
+    for i, s in enumerate(subjects):
+        by_clause.setdefault(sp.clause[s.a], ([], []))[0].append(i)
+    for sh in sp.shapes:
+        by_clause.setdefault(sp.clause[sh.k], ([], []))[1].append(sh)
+    assign: dict[int, ShapeMention] = {}
+    pending: list[int] = []
+    for c in sorted(by_clause):
+        subs, shs = by_clause[c]
+        only_shape(shs, "several formations for the same group(s)")
+        pending += subs
+        if shs:
+            if not pending:
+                raise IntentError(
+                    f"formation {shs[0].words!r} is not attached to any group or target",
+                    [shs[0].words],
+                )
+            for i in pending:
+                assign[i] = shs[0]
+            pending = []
+    if pending:
+        words = [subjects[i].words for i in pending]
+        raise IntentError(
+            f"no formation given for {', '.join(words)} (several formations were named)",
+            words,
+        )
+    return assign
+
+
+def resolve_ref(ref: GroupMention, live: list[tuple[str, ...]]) -> list[int]:
+    if ref.index is None:
+        return list(range(len(live)))
+    idx = ref.index if ref.index >= 0 else len(live) - 1
+    if not live:
+        raise IntentError(f"{ref.words!r}: there are no groups", [ref.words])
+    if not 0 <= idx < len(live):
+        raise IntentError(
+            f"{ref.words!r}: there are only {len(live)} groups (group 1..{len(live)})",
+            [ref.words],
+        )
+    return [idx]
+
+
+def drone_attach(
+    sp: Spans, ctx: InterpretContext, groups: list[dict], sources: list[list[int]]
+) -> None:
+    """Attach 'N drones' counts to the groups whose source tokens share its clause."""
+    for n, words, pos, is_all in sp.drones:
+        if is_all:
+            continue
+        c = sp.clause[pos]
+        hits = [i for i, src in enumerate(sources) if any(sp.clause[s] == c for s in src)]
+        if not hits:
+            if len(groups) == 1:
+                hits = [0]
+            else:
+                raise IntentError(
+                    f"{words!r}: say which group gets these drones"
+                    if groups
+                    else f"{words!r}: drone counts need a target group",
+                    [words],
+                )
+        for i in hits:
+            groups[i]["drones"] = n
+
+
+def groups_from_mentions(
+    sp: Spans, ctx: InterpretContext, mentions: list[TargetMention], default: str | None
+) -> tuple[list[dict], list[list[int]]]:
+    """Fresh groups (one per target, or one collective) with formations."""
+    if not mentions:
+        return [], []
+    distinct = distinct_shapes(sp.shapes)
+    if sp.individually:
+        mentions = [replace(m, collective=False, all_targets=False) for m in mentions]
+    names_in_order = list(dict.fromkeys(n for m in mentions for n in m.names))
+    if sp.respectively and len(sp.shapes) > 1:
+        if len(sp.shapes) != len(names_in_order):
+            raise IntentError(
+                f"{len(sp.shapes)} formations for {len(names_in_order)} targets "
+                f"({', '.join(names_in_order)})",
+                [sh.words for sh in sp.shapes],
+            )
+        groups = [
+            {"targets": [n], "formation": sh.shape}
+            for n, sh in zip(names_in_order, sp.shapes, strict=True)
+        ]
+        return groups, [[m.a] for m in mentions for _ in m.names][: len(groups)]
+    if len(distinct) <= 1:
+        shape_of = {i: None for i in range(len(mentions))}
+        assigned: dict[int, ShapeMention] = {}
+    else:
+        assigned = clause_assign(sp, ctx, mentions)
+        shape_of = {i: sh.shape for i, sh in assigned.items()}
+    single = distinct[0] if len(distinct) == 1 else default
+    if sp.together:
+        return combined(sp, ctx, mentions, assigned, single)
+    collective = [m for m in mentions if m.collective]
+    if collective and len(distinct) <= 1:
+        names = tuple(dict.fromkeys(n for m in mentions for n in m.names))
+        if set(names) == set(ctx.target_names):
+            return [{"all_targets": True, "formation": single}], [[m.a for m in mentions]]
+        return [{"targets": list(names), "formation": single}], [[m.a for m in mentions]]
+    groups: dict[str, dict] = {}
+    sources: dict[str, list[int]] = {}
+    for i, m in enumerate(mentions):
+        shape = shape_of.get(i) or single
+        for name in m.names:
+            g = groups.get(name)
+            if g is not None and g["formation"] != shape:
+                raise IntentError(
+                    f"{name} is given two formations ({g['formation']}, {shape})", [m.words]
+                )
+            groups[name] = {"targets": [name], "formation": shape}
+            sources.setdefault(name, []).append(m.a)
+    return list(groups.values()), list(sources.values())
+
+
+def combined(
+    sp: Spans,
+    ctx: InterpretContext,
+    mentions: list[TargetMention],
+    assigned: dict[int, ShapeMention],
+    single: str | None,
+) -> tuple[list[dict], list[list[int]]]:
+    """Groups when 'together' combines targets: the mentions that share a shape in a
+    'together' clause (or all of them, with one shape) form one group."""
+    by_shape: dict[int, list[int]] = {}
+    for i in range(len(mentions)):
+        sh = assigned.get(i)
+        key = id(sh) if sh is not None else -1
+        by_shape.setdefault(key, []).append(i)
+    groups, sources = [], []
+    for key, idx in by_shape.items():
+        sh = assigned.get(idx[0])
+        clauses = {sp.clause[mentions[i].a] for i in idx}
+        if sh is not None:
+            clauses.add(sp.clause[sh.k])
+        names = list(dict.fromkeys(n for i in idx for n in mentions[i].names))
+        shape = sh.shape if sh is not None else single
+        if clauses & sp.together or (key == -1 and len(by_shape) == 1):
+            if set(names) == set(ctx.target_names) and len(by_shape) == 1:
+                groups.append({"all_targets": True, "formation": shape})
+            else:
+                groups.append({"targets": names, "formation": shape})
+            sources.append([mentions[i].a for i in idx])
+        else:
+            for n in names:
+                groups.append({"targets": [n], "formation": shape})
+                sources.append([mentions[i].a for i in idx if n in mentions[i].names])
+    return groups, sources
+
+
+def track_groups(
+    sp: Spans, ctx: InterpretContext, cur: Intent | None, mentions: list[TargetMention]
+) -> list[dict]:
+    """Groups of a fresh command; ``cur`` only serves 'track them' (no target named)."""
+    enum = enumeration(sp, ctx)
+    if enum is not None:
+        return enum_groups(sp, ctx, enum, live_groups(ctx, None), None)
+    if sp.group_refs:
+        return ref_groups(sp, ctx, live_groups(ctx, cur), None, mentions, edit=False)
+    if mentions:
+        groups, sources = groups_from_mentions(sp, ctx, mentions, None)
+        drone_attach(sp, ctx, groups, sources)
+        return groups
+    names = ctx.target_names
+    if not names:
+        verb = track_words(sp, ctx)
+        raise IntentError("there are no targets to track in this scenario", [verb])
+    shape = one_shape(sp, ctx)
+    if len(names) == 1:
+        groups = [{"targets": [names[0]], "formation": shape}]
+    elif cur is not None and cur.groups:
+        groups = [{**g.model_dump(), "formation": shape or g.formation} for g in cur.groups]
+    else:
+        verb = track_words(sp, ctx)
+        raise IntentError(
+            f"which target(s)? known targets: {', '.join(names)} (or say 'all the targets')",
+            [verb],
+        )
+    drone_attach(sp, ctx, groups, [[0]] * len(groups))
+    return groups
+
+
+def track_words(sp: Spans, ctx: InterpretContext) -> str:
+    if sp.track_k:
+        return sp.tokens[sp.track_k[0]].src
+    if sp.resume is not None:
+        return sp.words(sp.resume[0], sp.resume[1])
+    return "track"
+
+
+def inherit(
+    ctx: InterpretContext, cur: Intent | None, names: tuple[str, ...]
+) -> tuple[str | None, int | None]:
+    if cur is None:
+        return None, None
+    alln = ctx.target_names
+    for g in cur.groups:
+        gn = g.target_names(alln)
+        if names and set(names) <= set(gn):
+            return g.formation, (g.drones if set(gn) == set(names) else None)
+    for g in cur.groups:
+        if names and names[0] in g.target_names(alln):
+            return g.formation, None
+    return cur.formation, None
+
+
+def enum_groups(
+    sp: Spans, ctx: InterpretContext, enum: list[ShapeMention], live, cur: Intent | None
+) -> list[dict]:
+    if len(enum) != len(live):
+        raise IntentError(
+            f"{len(enum)} formations given for {len(live)} groups "
+            f"({'; '.join(','.join(g) for g in live) or 'none'})",
+            [s.words for s in enum],
+        )
+    groups = []
+    for s, names in zip(enum, live, strict=True):
+        _, drones = inherit(ctx, cur, names)
+        groups.append({"targets": list(names), "formation": s.shape, "drones": drones})
+    drone_attach(sp, ctx, groups, [[s.k] for s in enum])
+    return groups
+
+
+def ref_groups(sp: Spans, ctx: InterpretContext, live, cur, mentions, *, edit: bool) -> list[dict]:
+    shaped = {sp.clause[sh.k] for sh in sp.shapes}
+    if sp.group_refs:  # "suspects split. group one circle, ...": context, not a subject
+        mentions = [m for m in mentions if not (m.collective and sp.clause[m.a] not in shaped)]
+    subjects = [*sp.group_refs, *mentions]
+    subjects.sort(key=lambda s: s.a)
+    distinct = distinct_shapes(sp.shapes)
+    if len(distinct) == 1:
+        assign = {i: sp.shapes[0] for i in range(len(subjects))}
+    elif len(distinct) > 1:
+        assign = clause_assign(sp, ctx, subjects)
+    else:
+        assign = {}
+    # start from the live groups with inherited formations (edits) or nothing (fresh)
+    slots: dict[int, dict] = {}
+    srcs: dict[int, list[int]] = {}
+    if edit:
+        for i, names in enumerate(live):
+            form, drones = inherit(ctx, cur, names)
+            slots[i] = {"targets": list(names), "formation": form, "drones": drones}
+            srcs[i] = []
+    extra: list[dict] = []
+    extra_src: list[list[int]] = []
+    for i, s in enumerate(subjects):
+        shape = assign[i].shape if i in assign else None
+        if isinstance(s, GroupMention):
+            idxs = resolve_ref(s, live)
+        else:
+            idxs = []
+            for name in s.names:
+                hit = [j for j, g in enumerate(live) if name in g]
+                if hit:
+                    idxs += hit
+                else:
+                    extra.append({"targets": [name], "formation": shape})
+                    extra_src.append([s.a])
+        for j in dict.fromkeys(idxs):
+            if j not in slots:
+                form, drones = inherit(ctx, cur, live[j])
+                slots[j] = {"targets": list(live[j]), "formation": form, "drones": drones}
+                srcs[j] = []
+            if shape is not None:
+                prev = slots[j].get("_set")
+                if prev is not None and prev != shape:
+                    raise IntentError(
+                        f"group {j + 1} is given two formations ({prev}, {shape})",
+                        [s.words],
+                    )
+                slots[j]["formation"] = shape
+                slots[j]["_set"] = shape
+            srcs[j].append(s.a)
+    order = sorted(slots)
+    groups = [{k: v for k, v in slots[j].items() if k != "_set"} for j in order] + extra
+    sources = [srcs[j] for j in order] + extra_src
+    drone_attach(sp, ctx, groups, sources)
+    return groups
+
+
+# --------------------------------------------------------------- intents
+
+
+def one_shape(sp: Spans, ctx: InterpretContext) -> str | None:
+    """The single formation named (None if none); several distinct -> IntentError."""
+    return only_shape(sp.shapes, f"{SEVERAL_NAMED} (e.g. 'car 1 in a circle, car 2 in a square')")

@@ -1,0 +1,608 @@
+"""Outer layer, stage 6: composition against the current intent.
+
+:func:`compose` turns a command's typed, attached spans into an :class:`~uavgent.intent.Intent`,
+deciding in this order:
+
+* **merge** ("merge back into a single circle over all three") and **add** ("add the blue
+  car too") edit the current tracking groups;
+* **drop / swap / same** ("drop car 3", "swap the formations of groups 1 and 3", "the same
+  formation") are edits and need a current intent;
+* a **stop** phrase ("stop", "hold position", "stop tracking car 2") with no new mode verb:
+  stationary and holding, groups kept (or only the named target dropped);
+* a **resume** phrase ("resume", "track them again") restores track or search mode;
+* a **mode verb** (track / search words) gives a FRESH intent from defaults;
+* otherwise, with a current intent, an **edit**: the current intent with only what the
+  command mentions changed; an edit that changes nothing is refused;
+* otherwise (no current intent): edit words are refused (nothing to edit), target
+  mentions give a track command, parameters alone a stationary one.
+
+Parameters are composed here too: spacing (absolute, relative, factor), altitude (absolute
+or relative, within the context's band), the formation size, the search region (explicit
+coordinates beat a named region; shift and expansion), the search target and the formation
+on detection. The result is checked in its context (:func:`~uavgent.intent.require_valid`).
+
+>>> from uavgent.intent import InterpretContext
+>>> from uavgent.outer.spans import find_spans
+>>> from uavgent.outer.tokens import tokenise
+>>> ctx = InterpretContext(n_drones=24, target_names=("car1", "car2", "car3"))
+>>> first = compose(find_spans(tokenise("follow car 2 in a V", ctx), ctx), ctx, None)
+>>> edit = compose(find_spans(tokenise("now a circle", ctx), ctx), ctx, first)
+>>> edit.mode, [(g.targets, g.formation) for g in edit.groups]
+('track', [(['car2'], 'circle')])
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+from pydantic import ValidationError
+
+from uavgent.intent import (
+    Intent,
+    IntentError,
+    InterpretContext,
+    SearchRegion,
+    altitude_problem,
+    geofence_problem,
+    require_valid,
+    spacing_problem,
+)
+from uavgent.outer.attach import (
+    drone_attach,
+    enum_groups,
+    enumeration,
+    groups_from_mentions,
+    inherit,
+    live_groups,
+    one_shape,
+    ref_groups,
+    resolve_ref,
+    track_groups,
+)
+from uavgent.outer.lexicon import ARTICLES, CLAUSE_PUNCT, SEARCH_TARGET_STOP
+from uavgent.outer.spans import (
+    SEVERAL_NAMED,
+    SEVERAL_ON_DETECT,
+    GroupMention,
+    Length,
+    Spans,
+    only_shape,
+)
+
+__all__ = ["compose"]
+
+
+def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
+    fresh = "search" if sp.search_k else ("track" if sp.track_k else None)
+    if fresh is None and sp.search_noun and sp.regions and not sp.track_k:
+        fresh = "search"  # "search zone is x from 0 to 100, ...": a search order
+    if fresh == "search" and not sp.regions and cur is not None and cur.mode == "search":
+        fresh = None  # "fly the search at 15 m": an edit of the search in force
+    if sp.merge and sp.stop is None:
+        return require_valid(_merged(sp, ctx, cur), ctx)
+    if sp.add and cur is not None and cur.mode == "track" and sp.stop is None:
+        return require_valid(_added(sp, ctx, cur), ctx)
+    edit_only = sp.dropped or sp.swap
+    if (edit_only or sp.same) and sp.stop is None:
+        if cur is None:
+            w = sp.swap or sp.same or sp.dropped[0].words
+            raise IntentError(f"{w!r}: there is no current intent to change", [w])
+        if not (fresh == "search" and cur.mode != "search"):
+            return require_valid(_edit(sp, ctx, cur), ctx)
+    if sp.stop is not None and fresh is None:
+        intent = _stopped(sp, ctx, cur)
+    elif sp.resume is not None and fresh is None:
+        if cur is None:
+            if sp.resume[2] is None:
+                w = sp.words(sp.resume[0], sp.resume[1])
+                raise IntentError(f"{w!r}: there is no current intent to resume", [w])
+            intent = _fresh(sp, ctx, cur, sp.resume[2])
+        else:
+            intent = _resumed(sp, ctx, cur)
+    elif fresh is not None:
+        intent = _fresh(sp, ctx, cur, fresh)
+    elif cur is not None:
+        intent = _edit(sp, ctx, cur)
+    else:
+        changes = (*sp.group_refs, *sp.alt_rel, *sp.spacing_rel, *sp.spacing_factor)
+        edit = sp.edit_words or sp.expand or changes
+        if edit and not (sp.mentions and not (sp.group_refs or sp.expand)):
+            words = list(sp.edit_words) or [x.words for x in changes]
+            if sp.expand:
+                words.append(sp.expand[1])
+            raise IntentError("this command edits the current intent, but there is none", words)
+        if sp.mentions or enumeration(sp, ctx) is not None:
+            intent = _fresh(sp, ctx, cur, "track")
+        elif sp.shapes or sp.alt_abs or sp.spacing_abs or sp.even or sp.regions or sp.drones:
+            intent = _fresh(sp, ctx, cur, "stationary")
+        else:
+            w = " ".join(sp.raw.split())[:80]
+            raise IntentError(f"could not understand the command {w!r}", [w.lower()])
+    return require_valid(intent, ctx)
+
+
+def _make(sp: Spans, ctx: InterpretContext, **data) -> Intent:
+    data.setdefault("raw_text", sp.raw)
+    try:
+        return Intent.model_validate(data)
+    except ValidationError as exc:
+        errs = "; ".join(e["msg"] for e in exc.errors())
+        raise IntentError(f"the command does not give a valid intent: {errs}", []) from None
+
+
+# ----------------------------------------------------------- parameters
+def _single(sp: Spans, ctx: InterpretContext, values: list[Length], what: str) -> Length | None:
+    if not values:
+        return None
+    distinct = {round(v.value, 9) for v in values}
+    if len(distinct) > 1:
+        raise IntentError(f"conflicting {what} values", [v.words for v in values])
+    return values[0]
+
+
+def _spacing(sp: Spans, ctx: InterpretContext, base: float) -> float:
+    ab = _single(sp, ctx, sp.spacing_abs, "spacing")
+    rel = _single(sp, ctx, sp.spacing_rel, "spacing change")
+    factors = sp.spacing_factor
+    given = [x for x in (ab, rel) if x] + [w for _, w in factors]
+    if len(given) > 1 or len(factors) > 1:
+        words = [x.words if isinstance(x, Length) else x for x in given]
+        raise IntentError("give either a spacing or one spacing change", words)
+    if not given:
+        return base
+    if factors:
+        value, words = base * factors[0][0], factors[0][1]
+    else:
+        value, words = (base + rel.value, rel.words) if rel else (ab.value, ab.words)
+    problem = spacing_problem(value, ctx, words)
+    if problem is not None:
+        raise problem.error()
+    return value
+
+
+def _altitude(sp: Spans, ctx: InterpretContext, base: float | None) -> float | None:
+    ab = _single(sp, ctx, sp.alt_abs, "altitude")
+    rel = _single(sp, ctx, sp.alt_rel, "altitude change")
+    if ab and rel:
+        raise IntentError("give either an altitude or an altitude change", [ab.words, rel.words])
+    if not ab and not rel:
+        return base
+    if ab:
+        value, words = ab.value, ab.words
+    else:
+        start = base if base is not None else ctx.default_altitude
+        value, words = start + rel.value, rel.words
+    problem = altitude_problem(value, ctx, words)
+    if problem is not None:
+        raise problem.error()
+    return value
+
+
+def _region(sp: Spans, ctx: InterpretContext, base: SearchRegion | None) -> SearchRegion | None:
+    region = base
+    if sp.regions:
+        explicit = [r for r in sp.regions if r[3]]
+        chosen = explicit or sp.regions  # explicit coordinates beat a named region
+        distinct = {r.model_dump_json() for r, _, _, _ in chosen}
+        if len(distinct) > 1:
+            raise IntentError("more than one search region given", [w for _, w, _, _ in chosen])
+        region, words, _, _ = chosen[0]
+    else:
+        words = ""
+    if sp.shift is not None:
+        if region is None:
+            w = sp.shift[2]
+            raise IntentError(f"{w!r}: there is no search region to move", [w])
+        v = region.vertices_array() + np.array(sp.shift[:2])
+        region = (
+            SearchRegion.polygon(v)
+            if region.kind != "box"
+            else SearchRegion.box(*v.min(axis=0), *v.max(axis=0))
+        )
+        words = sp.shift[2]
+    if sp.expand is not None:
+        if region is None:
+            raise IntentError(
+                f"{sp.expand[1]!r}: there is no search region to expand", [sp.expand[1]]
+            )
+        region = region.expanded(sp.expand[0])
+        words = sp.expand[1]
+    if region is not None and region is not base:
+        problem = geofence_problem(region, ctx, words)
+        if problem is not None:
+            raise problem.error()
+    return region
+
+
+def _search_target(sp: Spans, ctx: InterpretContext) -> str | None:
+    if not sp.search_k:
+        return None
+    s = min(sp.search_k)
+    toks = sp.tokens
+    for k in range(s + 1, len(toks)):
+        w = toks[k].text
+        if w in CLAUSE_PUNCT:
+            break
+        if w == "for" or (
+            k == s + 1
+            and toks[s].text
+            in ("find", "locate", "look", "hunt", "looking", "hunting", "locating", "finding")
+        ):
+            j = k + 1 if w == "for" else k
+            while j < len(toks) and toks[j].text in ARTICLES | {"any", "some"}:
+                j += 1
+            out = []
+            while j < len(toks) and len(out) < 6:
+                t = toks[j].text
+                if (
+                    not (t.isalpha() or (toks[j].num is not None and out))
+                    or t in SEARCH_TARGET_STOP
+                    or sp.structural[j]
+                ):
+                    break
+                out.append(t)
+                j += 1
+            if out:
+                return " ".join(out)
+            if w == "for":
+                break
+    names = [n for m in sp.mentions for n in m.names]
+    if len(set(names)) == 1:
+        return ctx.target_labels.get(names[0], names[0])
+    return None
+
+
+# ---------------------------------------------------------------- groups
+
+
+def _fresh(sp: Spans, ctx: InterpretContext, cur: Intent | None, mode: str) -> Intent:
+    stop_clause = sp.clause[sp.stop[0]] if sp.stop else None
+    mentions = [m for m in sp.mentions if sp.clause[m.a] != stop_clause]
+    stopped = {n for m in sp.mentions if sp.clause[m.a] == stop_clause for n in m.names}
+    both = sorted(stopped & {n for m in mentions for n in m.names})
+    if both:
+        raise IntentError(
+            f"contradictory orders for {', '.join(both)}: follow and stop following",
+            [m.words for m in sp.mentions if set(m.names) & set(both)],
+        )
+    data: dict = {"mode": mode, "even_split": sp.even}
+    data["spacing"] = _spacing(sp, ctx, 2.0)
+    data["altitude"] = _altitude(sp, ctx, None)
+    _apply_size(sp, ctx, data)
+    if mode == "search":
+        region = _region(sp, ctx, None)
+        if region is None:
+            if sp.unknown_region:
+                w = sp.unknown_region
+                known = ", ".join(ctx.regions) or "none"
+                raise IntentError(
+                    f"unknown search region {w!r}; named regions: {known} (or give "
+                    "coordinates, e.g. 'x from 0 to 200 and y from 0 to 100')",
+                    [w],
+                )
+            if sp.search_k:
+                verb = sp.tokens[sp.search_k[0]].src
+            else:  # 'resume the search' without a current intent
+                verb = sp.words(sp.resume[0], sp.resume[1]) if sp.resume else ""
+            raise IntentError(
+                "a search needs a region: name one "
+                f"({', '.join(ctx.regions) or 'none defined'}) or give coordinates",
+                [verb],
+            )
+        data["search_region"] = region
+        data["on_detect"] = only_shape(sp.shapes, SEVERAL_ON_DETECT) or "circle"
+        data["search_target"] = _search_target(sp, ctx)
+        if sp.drones:
+            for _n, words, _pos, is_all in sp.drones:
+                if not is_all:
+                    raise IntentError(f"{words!r}: drone counts need a target group", [words])
+        return _make(sp, ctx, **data)
+    data["search_region"] = _region(sp, ctx, None)
+    if mode == "track" or mentions or sp.group_refs:
+        data["groups"] = track_groups(sp, ctx, cur, mentions)
+    else:
+        drone_attach(sp, ctx, [], [])
+    first = sp.shapes[0].shape if sp.shapes else "grid"
+    data["formation"] = first if data.get("groups") else (one_shape(sp, ctx) or "grid")
+    return _make(sp, ctx, **data)
+
+
+def _base(sp: Spans, ctx: InterpretContext, cur: Intent) -> dict:
+    data = cur.model_dump()
+    data["raw_text"] = sp.raw
+    return data
+
+
+def _apply_params(sp: Spans, ctx: InterpretContext, data: dict, cur: Intent | None) -> bool:
+    changed = False
+    if sp.spacing_abs or sp.spacing_rel or sp.spacing_factor:
+        data["spacing"] = _spacing(sp, ctx, data.get("spacing", 2.0))
+        changed = True
+    if sp.alt_abs or sp.alt_rel:
+        data["altitude"] = _altitude(sp, ctx, data.get("altitude"))
+        changed = True
+    changed |= _apply_size(sp, ctx, data)
+    if sp.even and not data.get("even_split"):
+        data["even_split"] = True
+        changed = True
+    elif sp.even:
+        changed = True
+    if sp.regions or sp.expand or sp.shift:
+        base = cur.search_region if cur is not None else None
+        data["search_region"] = _region(sp, ctx, base)
+        changed = True
+    return changed
+
+
+def _apply_size(sp: Spans, ctx: InterpretContext, data: dict) -> bool:
+    """Set ``formation_size`` from the size words (a new spacing clears it; "double the
+    spacing" of a sized formation doubles its size)."""
+    if not sp.sizes:
+        size = data.get("formation_size")
+        if size and sp.spacing_factor and not (sp.spacing_abs or sp.spacing_rel):
+            data["formation_size"] = {
+                **dict(size),
+                "value_m": dict(size)["value_m"] * sp.spacing_factor[0][0],
+            }
+            return True
+        if sp.spacing_abs or sp.spacing_rel:
+            data["formation_size"] = None  # a new spacing replaces a size
+        return False
+    if len({(z.kind, z.value_m) for z, _ in sp.sizes}) > 1:
+        words = [w for _, w in sp.sizes]
+        raise IntentError(f"several formation sizes: {', '.join(words)}", words)
+    if sp.spacing_abs:
+        w = [sp.sizes[0][1], sp.spacing_abs[0].words]
+        raise IntentError(f"both a size ({w[0]}) and a spacing ({w[1]}): give one of them", w)
+    data["formation_size"] = sp.sizes[0][0]
+    return True
+
+
+def _merged(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
+    """One group over the tracked targets (or those named): "merge back into a single
+    circle around all three"."""
+    w = sp.merge
+    if cur is None or cur.mode != "track":
+        raise IntentError(f"{w!r}: no tracking groups to merge", [w])
+    alln = ctx.target_names
+    names = [n for m in sp.mentions for n in m.names] or [
+        n for g in cur.groups for n in g.target_names(alln)
+    ]
+    names = list(dict.fromkeys(names))
+    if len(names) < 2:
+        raise IntentError(f"{w!r}: only {len(names)} target to merge", [w])
+    data = _base(sp, ctx, cur)
+    _apply_params(sp, ctx, data, cur)
+    shape = only_shape(sp.shapes, SEVERAL_NAMED) or cur.formation
+    if set(names) == set(alln):
+        data["groups"] = [{"all_targets": True, "formation": shape}]
+    else:
+        data["groups"] = [{"targets": names, "formation": shape}]
+    data["formation"] = shape
+    return _make(sp, ctx, **data)
+
+
+def _added(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
+    """The current groups plus a group for each newly named target ("add the blue car
+    too": its shape, or the current formation); parameters as the command says."""
+    data = _base(sp, ctx, cur)
+    _apply_params(sp, ctx, data, cur)
+    alln = ctx.target_names
+    groups = [
+        {"targets": list(g.target_names(alln)), "formation": g.formation, "drones": g.drones}
+        for g in cur.groups
+    ]
+    tracked = {n for g in groups for n in g["targets"]}
+    shape = only_shape(sp.shapes, SEVERAL_NAMED) or cur.formation
+    new = [n for m in sp.mentions for n in m.names if n not in tracked]
+    if not new:
+        w = sp.add
+        raise IntentError(f"{w!r}: every target named is already tracked", [w])
+    for name in dict.fromkeys(new):
+        groups.append({"targets": [name], "formation": shape})
+    data["groups"] = groups
+    return _make(sp, ctx, **data)
+
+
+def _drop_and_swap(sp: Spans, ctx: InterpretContext, data: dict, cur: Intent) -> tuple[bool, Spans]:
+    """Remove the dropped targets / groups; exchange two groups' formations.
+
+    Returns whether ``data`` changed and the spans left to apply (the targets and groups
+    this step used are removed)."""
+    if not (sp.dropped or sp.swap):
+        return False, sp
+    alln = ctx.target_names
+    live = live_groups(ctx, cur)
+    groups = [
+        {"targets": list(g.target_names(alln)), "formation": g.formation, "drones": g.drones}
+        for g in cur.groups
+    ]
+    if sp.dropped:
+        gone: set[str] = set()
+        for x in sp.dropped:
+            names = (
+                [n for j in resolve_ref(x, live) for n in live[j]]
+                if isinstance(x, GroupMention)
+                else list(x.names)
+            )
+            missing = [n for n in names if not any(n in g["targets"] for g in groups)]
+            if missing:
+                raise IntentError(f"{x.words!r}: {', '.join(missing)} is not tracked", [x.words])
+            gone |= set(names)
+        groups = [{**g, "targets": [n for n in g["targets"] if n not in gone]} for g in groups]
+        groups = [g for g in groups if g["targets"]]
+        # a collective group keeps its formation over the targets that stay
+    if sp.swap:
+        subjects = [*sp.group_refs, *sp.mentions]
+        if sp.group_refs:  # "groups 1 and 3": the live grouping, formations inherited
+            groups = [
+                {
+                    "targets": list(names),
+                    "formation": inherit(ctx, cur, names)[0],
+                    "drones": inherit(ctx, cur, names)[1],
+                }
+                for names in live
+            ]
+        if subjects:
+            idx = []
+            for x in sorted(subjects, key=lambda x: x.a):
+                if isinstance(x, GroupMention):
+                    idx += resolve_ref(x, live)
+                else:
+                    idx += [i for i, g in enumerate(groups) if set(x.names) & set(g["targets"])]
+            idx = list(dict.fromkeys(idx))
+        else:
+            idx = list(range(len(groups)))
+        if len(idx) != 2:
+            raise IntentError(
+                f"{sp.swap!r}: say which two groups swap formations "
+                f"({len(groups)} groups are flying)",
+                [sp.swap],
+            )
+        if any(not 0 <= i < len(groups) for i in idx):
+            raise IntentError(f"{sp.swap!r}: there are only {len(groups)} groups", [sp.swap])
+        i, j = idx
+        groups[i]["formation"], groups[j]["formation"] = (
+            groups[j]["formation"],
+            groups[i]["formation"],
+        )
+        sp = replace(sp, group_refs=(), mentions=())
+    keep = {n for g in groups for n in g["targets"]}
+    for m in sp.mentions:  # "keep the other two", "follow car 3 instead"
+        for name in m.names:
+            if name not in keep:
+                shape = only_shape(sp.shapes, SEVERAL_NAMED) or cur.formation
+                groups.append({"targets": [name], "formation": shape})
+                keep.add(name)
+    sp = replace(sp, mentions=())
+    if len(groups) == 1 and set(groups[0]["targets"]) == set(alln) and cur.groups[0].all_targets:
+        groups = [{"all_targets": True, "formation": groups[0]["formation"]}]
+    data["groups"] = groups
+    return True, sp
+
+
+def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
+    data = _base(sp, ctx, cur)
+    changed = _apply_params(sp, ctx, data, cur)
+    dropped, sp = _drop_and_swap(sp, ctx, data, cur)
+    changed |= dropped
+    changed |= sp.same is not None
+    mentions = sp.mentions
+    if cur.mode == "search":
+        if sp.shapes:
+            data["on_detect"] = only_shape(sp.shapes, SEVERAL_ON_DETECT)
+            changed = True
+    else:
+        enum = enumeration(sp, ctx)
+        live = live_groups(ctx, cur)
+        if enum is not None:
+            data["groups"] = enum_groups(sp, ctx, enum, live, cur)
+            data["formation"] = enum[0].shape
+            changed = True
+        elif sp.together and mentions and not sp.group_refs:
+            groups, sources = groups_from_mentions(sp, ctx, mentions, cur.formation)
+            drone_attach(sp, ctx, groups, sources)
+            data["groups"] = groups
+            changed = True
+        elif sp.group_refs or (mentions and sp.shapes):
+            data["groups"] = ref_groups(sp, ctx, live, cur, mentions, edit=True)
+            changed = True
+        elif mentions:  # retarget: the new targets, current formation
+            groups, sources = groups_from_mentions(sp, ctx, mentions, cur.formation)
+            drone_attach(sp, ctx, groups, sources)
+            data["groups"] = groups
+            changed = True
+        elif sp.shapes:
+            shape = only_shape(
+                sp.shapes, f"{SEVERAL_NAMED} (e.g. 'group 1 circle, group 2 square')"
+            )
+            data["formation"] = shape
+            data["groups"] = [{**g, "formation": shape} for g in data["groups"]]
+            changed = True
+        if sp.drones and not (mentions or sp.group_refs or enum):
+            groups = [dict(g) for g in data["groups"]]
+            drone_attach(sp, ctx, groups, [[]] * len(groups))
+            data["groups"] = groups
+            changed = True
+    if not changed:
+        w = " ".join(sp.raw.split())[:80]
+        raise IntentError(f"nothing to change in {w!r}", [w.lower()])
+    if data["mode"] == "track" and not data["groups"]:
+        raise IntentError("the edit leaves no group to track", [])
+    return _make(sp, ctx, **data)
+
+
+def _stopped(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
+    a, _b, _kind = sp.stop
+    data = _base(sp, ctx, cur) if cur is not None else {"mode": "stationary", "raw_text": sp.raw}
+    stop_clause = sp.clause[a]
+    in_stop = [m for m in sp.mentions if sp.clause[m.a] == stop_clause]
+    partial = [m for m in in_stop if not m.collective]
+    if partial and cur is not None and cur.mode == "track":
+        alln = ctx.target_names
+        drop = {n for m in partial for n in m.names}
+        tracked = {n for g in cur.groups for n in g.target_names(alln)}
+        missing = [m.words for m in partial if not set(m.names) <= tracked]
+        if missing:
+            raise IntentError(f"{', '.join(missing)} is not being tracked", missing)
+        groups = []
+        for g in cur.groups:
+            names = [n for n in g.target_names(alln) if n not in drop]
+            if names:
+                keep = g.drones if len(names) == len(g.target_names(alln)) else None
+                groups.append({"targets": names, "formation": g.formation, "drones": keep})
+        data["groups"] = groups
+        if groups:
+            _apply_shape_edit(sp, ctx, data)
+            _apply_params(sp, ctx, data, cur)
+            return _make(sp, ctx, **data)
+    data["mode"] = "stationary"
+    data["tracking"] = False
+    data["hold_position"] = True
+    _apply_shape_edit(sp, ctx, data)
+    _apply_params(sp, ctx, data, cur)
+    return _make(sp, ctx, **data)
+
+
+def _apply_shape_edit(sp: Spans, ctx: InterpretContext, data: dict) -> None:
+    if not sp.shapes:
+        return
+    shape = only_shape(sp.shapes, SEVERAL_NAMED)
+    data["formation"] = shape
+    data["groups"] = [{**dict(g), "formation": shape} for g in data.get("groups", [])]
+
+
+def _resumed(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
+    assert cur is not None
+    data = _base(sp, ctx, cur)
+    mode = sp.resume[2]
+    if mode is None:
+        if cur.groups:
+            mode = "track"
+        elif cur.search_region is not None:
+            mode = "search"
+        else:
+            w = sp.words(sp.resume[0], sp.resume[1])
+            raise IntentError(f"{w!r}: nothing to resume", [w])
+    data["mode"] = mode
+    data["tracking"] = mode == "track"
+    data["hold_position"] = False
+    _apply_params(sp, ctx, data, cur)
+    if mode == "track":
+        if sp.mentions:
+            groups, sources = groups_from_mentions(sp, ctx, sp.mentions, cur.formation)
+            drone_attach(sp, ctx, groups, sources)
+            data["groups"] = groups
+        else:
+            _apply_shape_edit(sp, ctx, data)
+        if not data["groups"]:
+            w = sp.words(sp.resume[0], sp.resume[1])
+            raise IntentError(f"{w!r}: no targets to resume tracking", [w])
+    else:
+        if data.get("search_region") is None:
+            w = sp.words(sp.resume[0], sp.resume[1])
+            raise IntentError(f"{w!r}: no search region to resume", [w])
+        if sp.shapes:
+            data["on_detect"] = sp.shapes[0].shape
+    return _make(sp, ctx, **data)

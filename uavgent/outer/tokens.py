@@ -1,0 +1,378 @@
+"""Outer layer, stage 2: tokens.
+
+The normalised command (stage 1, :mod:`uavgent.outer.normalise`) becomes a list of
+:class:`Token`: numbers from the numbers stage (:func:`uavgent.outer.numbers.find_quantities`,
+exact, with units in metres, or an :class:`~uavgent.intent.IntentError`), words
+typo-corrected against the lexicon and the context's own names
+(:func:`uavgent.outer.typos.correct_word`, rapidfuzz), ordinals as ``"ordN"`` and unit words
+as ``m``/``ft``/``km``/``cm``. :class:`Doc` is the tokenised command the span finders of
+stage 3 (:mod:`uavgent.outer.spans`) read, with the claim mask that stops two finders
+reading the same words.
+
+>>> from uavgent.intent import InterpretContext
+>>> doc = tokenise("Folow car two at 3 m", InterpretContext(n_drones=4, target_names=("car2",)))
+>>> [t.text for t in doc.toks]
+['follow', 'car', '2', 'at', '3', 'm']
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+import re
+import unicodedata
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, replace
+
+from uavgent.intent import InterpretContext
+from uavgent.outer.corrections import apply_corrections
+from uavgent.outer.lexicon import (
+    CLAUSE_PUNCT,
+    CLAUSE_WORDS,
+    COLORS,
+    IRREGULAR_SINGULAR,
+    KNOWN_WORDS,
+    NUMERIC,
+    ORDINALS,
+    RAW,
+    SHAPE_WORDS,
+    SMALL,
+    TENS,
+    TRANS,
+    UNIT_WORDS,
+)
+from uavgent.outer.normalise import normalise
+from uavgent.outer.numbers import find_quantities
+from uavgent.outer.typos import COMMAND_WORDS, correct_word
+
+__all__ = [
+    "Doc",
+    "Token",
+    "as_int",
+    "fold",
+    "is_plural",
+    "name_tokens",
+    "prepare_command",
+    "singular",
+    "tokenise",
+]
+
+
+@dataclass(frozen=True, slots=True)
+class Token:
+    """One word, number, ordinal or unit of a command."""
+
+    text: str  # normalised text (numbers as digits, units as m/ft/km/cm, ordinals "ordN")
+    start: int  # span in the prepared (lower-case) command
+    end: int
+    num: float | None = None
+    ordinal: int | None = None
+    src: str = ""  # first original word ("one" for a "1" written as a word)
+
+
+def number_text(v: float) -> str:
+    if math.isfinite(v) and v == int(v) and abs(v) < 1e15:
+        return str(int(v))
+    return repr(float(v))
+
+
+def as_int(v: float | None) -> int | None:
+    if v is None or not math.isfinite(v) or v != int(v) or abs(v) > 1e6:
+        return None
+    return int(v)
+
+
+def raw_tokens(s: str) -> list[Token]:
+    out: list[Token] = []
+    for m in RAW.finditer(s):
+        t = m.group()
+        if NUMERIC.fullmatch(t):
+            out.append(Token(t, m.start(), m.end(), num=float(t), src=t))
+        else:
+            out.append(Token(t, m.start(), m.end(), src=t))
+    # "1st", "2nd", "3rd", "4th": an integer directly followed by an ordinal suffix
+    merged: list[Token] = []
+    i = 0
+    while i < len(out):
+        t = out[i]
+        if (
+            t.num is not None
+            and i + 1 < len(out)
+            and out[i + 1].start == t.end
+            and out[i + 1].text in ("st", "nd", "rd", "th")
+            and as_int(t.num) is not None
+            and t.num > 0
+        ):
+            k = int(t.num)
+            merged.append(Token(f"ord{k}", t.start, out[i + 1].end, ordinal=k, src=t.text))
+            i += 2
+            continue
+        merged.append(t)
+        i += 1
+    return merged
+
+
+def read_number(toks: list[Token], i: int) -> tuple[float | None, int]:
+    """Parse a number written with words/digits starting at ``toks[i]``."""
+    n = len(toks)
+    w = toks[i].text
+    if w == "half" and i + 1 < n and toks[i + 1].text in ("a", "an"):
+        return 0.5, i + 2
+    j = i
+    total, current = 0.0, 0.0
+    last: str | None = None
+    if w in ("a", "an") and i + 1 < n and toks[i + 1].text in ("dozen", "hundred", "thousand"):
+        current, last, j = 1.0, "a", i + 1
+    consumed = False
+    while j < n:
+        t = toks[j]
+        w = t.text
+        if t.num is not None and last is None:
+            current, last = t.num, "unit"
+        elif w in SMALL and (last is None or (last == "tens" and SMALL[w] < 10)):
+            current += SMALL[w]
+            last = "unit"
+        elif w in SMALL and last in ("scale", "thousand"):
+            current += SMALL[w]
+            last = "unit"
+        elif w in TENS and last in (None, "scale", "thousand"):
+            current += TENS[w]
+            last = "tens"
+        elif w == "hundred" and last in ("unit", "a") and current < 100:
+            current = max(current, 1.0) * 100.0
+            last = "scale"
+        elif w == "thousand" and last in ("unit", "tens", "scale", "a"):
+            total += max(current, 1.0) * 1000.0
+            current, last = 0.0, "thousand"
+        elif w == "dozen" and last in ("unit", "a"):
+            current = max(current, 1.0) * 12.0
+            last = "dozen"
+        elif (
+            w == "and"
+            and last in ("unit", "tens", "dozen")
+            and j + 2 < n
+            and toks[j + 1].text in ("a", "an")
+            and toks[j + 2].text == "half"
+        ):
+            current += 0.5
+            j += 3
+            consumed = True
+            break
+        elif (
+            w == "and"
+            and last in ("scale", "thousand")
+            and j + 1 < n
+            and (toks[j + 1].text in SMALL or toks[j + 1].text in TENS)
+        ):
+            j += 1
+            continue
+        elif w == "-" and last == "tens" and j + 1 < n and SMALL.get(toks[j + 1].text, 99) < 10:
+            j += 1
+            continue
+        else:
+            break
+        consumed = True
+        j += 1
+    if not consumed or last == "a":
+        return None, i
+    return total + current, j
+
+
+def command_tokens(s: str, correct: Callable[[str], str]) -> list[Token]:
+    """Tokens of a normalised command: numbers from the numbers stage
+    (:func:`uavgent.outer.numbers.find_quantities`: exact, with units in metres, or an
+    IntentError), words typo-corrected, ordinals and unit words as in :func:`word_tokens`."""
+    out: list[Token] = []
+    pos = 0
+
+    def words(a: int, b: int) -> None:
+        for t in word_tokens(s[a:b], correct, numbers=False):
+            out.append(replace(t, start=t.start + a, end=t.end + a))
+
+    for q in find_quantities(s):
+        words(pos, q.start)
+        out.append(Token(number_text(q.value), q.start, q.end, num=q.value, src=q.words))
+        if q.unit is not None:
+            out.append(Token("m", q.end, q.end, src=""))
+        elif q.words.endswith(("%", "percent", "per cent")):
+            out.append(Token("%", q.end, q.end, src=""))
+        pos = q.end
+    words(pos, len(s))
+    return out
+
+
+def word_tokens(
+    s: str, correct: Callable[[str], str] | None = None, *, numbers: bool = True
+) -> list[Token]:
+    raw = raw_tokens(s)
+    if correct is not None:  # misspelt words -> command words (src keeps the original)
+        raw = [
+            Token(correct(t.text), t.start, t.end, t.num, t.ordinal, t.src)
+            if t.num is None and t.text.isalpha()
+            else t
+            for t in raw
+        ]
+    out: list[Token] = []
+    i = 0
+    while i < len(raw):
+        t = raw[i]
+        val, j = read_number(raw, i) if numbers else (None, i)
+        if val is not None and j > i:
+            out.append(Token(number_text(val), t.start, raw[j - 1].end, num=val, src=t.src))
+            i = j
+            continue
+        if t.text in ORDINALS:
+            k = ORDINALS[t.text]
+            out.append(Token(f"ord{k}", t.start, t.end, ordinal=k, src=t.text))
+        elif t.text in UNIT_WORDS:
+            out.append(Token(UNIT_WORDS[t.text], t.start, t.end, src=t.text))
+        else:
+            out.append(t)
+        i += 1
+    return out
+
+
+def fold(text: str) -> str:
+    return unicodedata.normalize("NFKC", text).translate(TRANS).lower()
+
+
+def corrector(ctx: InterpretContext) -> Callable[[str], str]:
+    """Typo correction against the command words and this context's names and labels."""
+    own = {
+        w
+        for text in (*ctx.target_names, *ctx.target_labels.values(), *ctx.regions)
+        for w in fold(text).replace("_", " ").split()
+        if w.isalpha()
+    }
+    known = KNOWN_WORDS | pattern_words() | frozenset(own)
+    vocabulary = sorted(COMMAND_WORDS | own | label_colours(ctx))
+
+    def correct(word: str) -> str:
+        return correct_word(word, known, vocabulary)
+
+    return correct
+
+
+@functools.cache
+def pattern_words() -> frozenset[str]:
+    """Every word the lexicon's patterns spell out ("cease", "halt", "suspend", ...): real
+    command words, never "corrected" into another one ("cease" is not "chase")."""
+    import uavgent.outer.lexicon as lex
+
+    words: set[str] = set()
+    for value in vars(lex).values():
+        pats = value if isinstance(value, list | tuple) else [value]
+        for p in pats:
+            if isinstance(p, re.Pattern):
+                words.update(w for w in re.findall(r"[a-z]{3,}", p.pattern) if w.isalpha())
+    return frozenset(words)
+
+
+def label_colours(ctx: InterpretContext) -> frozenset[str]:
+    """Colour words of the context's labels ("red car" -> "red")."""
+    return frozenset(
+        w for label in ctx.target_labels.values() for w in fold(label).split() if w in COLORS
+    )
+
+
+def name_tokens(name: str) -> tuple[str, ...]:
+    """Word/number tokens of a target, label or region name ("car_1" -> ("car", "1"))."""
+    return tuple(t.text for t in word_tokens(fold(name)) if t.num is not None or t.text.isalpha())
+
+
+def singular(w: str) -> str:
+    if w in IRREGULAR_SINGULAR:
+        return IRREGULAR_SINGULAR[w]
+    if len(w) > 4 and w.endswith(("ches", "shes", "sses", "xes")):
+        return w[:-2]
+    if len(w) > 3 and w.endswith("s") and not w.endswith("ss"):
+        return w[:-1]
+    return w
+
+
+def is_plural(w: str) -> bool:
+    return singular(w) != w
+
+
+class Doc:
+    """Tokenised command with a claim mask and regex search on a masked view."""
+
+    def __init__(self, prepared: str, correct: Callable[[str], str] | None = None) -> None:
+        self.s = prepared
+        self.toks = word_tokens(prepared) if correct is None else command_tokens(prepared, correct)
+        self.claimed = [False] * len(self.toks)
+        self.starts: dict[int, int] = {}
+        self.ends: dict[int, int] = {}
+        pos = 0
+        for k, t in enumerate(self.toks):
+            self.starts[pos] = k
+            pos += len(t.text)
+            self.ends[pos] = k
+            pos += 1
+        self._view: str | None = None
+        clause, self.clause = 0, []
+        for t in self.toks:
+            if t.text in CLAUSE_PUNCT or t.text in CLAUSE_WORDS:
+                clause += 1
+            self.clause.append(clause)
+
+    def __len__(self) -> int:
+        return len(self.toks)
+
+    @property
+    def view(self) -> str:
+        if self._view is None:
+            self._view = " ".join(
+                "\x00" * len(t.text) if c else t.text
+                for t, c in zip(self.toks, self.claimed, strict=True)
+            )
+        return self._view
+
+    def claim(self, a: int, b: int) -> None:
+        for k in range(a, b):
+            self.claimed[k] = True
+        self._view = None
+
+    def free(self, a: int, b: int) -> bool:
+        return not any(self.claimed[a:b])
+
+    def text(self, k: int) -> str | None:
+        """Token text if it exists and is unclaimed."""
+        if 0 <= k < len(self.toks) and not self.claimed[k]:
+            return self.toks[k].text
+        return None
+
+    def words(self, a: int, b: int) -> str:
+        if a >= b:
+            return ""
+        return " ".join(self.s[self.toks[a].start : self.toks[b - 1].end].split())
+
+    def span(self, m: re.Match[str], group: int | str = 0) -> tuple[int, int]:
+        return self.starts[m.start(group)], self.ends[m.end(group)] + 1
+
+    def find(self, rx: re.Pattern[str]) -> Iterator[tuple[re.Match[str], int, int]]:
+        for m in list(rx.finditer(self.view)):
+            a, b = self.starts.get(m.start()), self.ends.get(m.end())
+            if a is None or b is None or not self.free(a, b + 1):
+                continue
+            yield m, a, b + 1
+
+
+def prepare_command(text: str, ctx: InterpretContext) -> str:
+    """Stages 1-2 on the text: normalised (:func:`~uavgent.outer.normalise.normalise`),
+    self-corrections applied (:func:`~uavgent.outer.corrections.apply_corrections`: "a
+    circle, no, a square" -> "a square") and misspelt words corrected (regions too)."""
+    correct = corrector(ctx)
+    prepared = apply_corrections(normalise(text).text, frozenset(SHAPE_WORDS))
+    return re.sub(r"[a-z]+", lambda m: correct(m.group()), prepared)
+
+
+def tokenise(text: str, ctx: InterpretContext) -> Doc:
+    """The command ``text`` as a :class:`Doc` of corrected tokens (stages 1-2).
+
+    Raises
+    ------
+    IntentError
+        A number that cannot be read exactly (non-finite, out of range, ambiguous range).
+    """
+    return Doc(prepare_command(text, ctx), corrector(ctx))
