@@ -259,6 +259,80 @@ def export_cmd(
     _export(run_dir, formats, out or run_dir)
 
 
+@app.command()
+def sweep(
+    scenario: Annotated[str, typer.Argument(help="built-in name or path to a TOML file")],
+    seeds: Annotated[int, typer.Option(help="runs per parameter combination (seeds 0..N-1)")],
+    out: Annotated[Path, typer.Option(help="output directory")],
+    param: Annotated[
+        list[str] | None,
+        typer.Option(help="scenario key=v1,v2 (TOML values; repeatable): every combination"),
+    ] = None,
+    engine: Annotated[str, typer.Option(help="ray, dask or local (default: measured)")] = "",
+    address: Annotated[
+        str | None, typer.Option(help="an existing cluster (ray://... or a dask scheduler)")
+    ] = None,
+    workers: Annotated[
+        int | None, typer.Option(help="workers of a local cluster (default: cores)")
+    ] = None,
+    first_seed: Annotated[int, typer.Option(help="first seed")] = 0,
+    vary: Annotated[
+        str, typer.Option(help="scenario (seed only) or targets-in-region (also the targets)")
+    ] = "scenario",
+    plots: Annotated[bool, typer.Option(help="write PNG plots into the report")] = True,
+) -> None:
+    """Monte-Carlo sweep: every --param combination x seed of SCENARIO on Ray or Dask; writes
+    results.csv, summary.json, plots and report.html."""
+    from uavgent.run.sweep import DEFAULT_ENGINE, SweepError, SweepSpec, run_sweep
+
+    try:
+        spec = SweepSpec.build(scenario, seeds, param or [], vary, first_seed=first_seed)
+    except SweepError as exc:
+        _print_error(str(exc))
+        raise typer.Exit(2) from exc
+    problem = _out_problem(out)
+    if problem is not None:
+        _print_error(problem)
+        raise typer.Exit(2)
+    n = len(spec.tasks())
+    failed = 0
+    with Progress(
+        TextColumn(f"[bold]sweep {escape(scenario)}[/bold]"),
+        BarColumn(),
+        TextColumn("{task.completed}/{task.total} runs"),
+        TextColumn("{task.fields[failed]} failed"),
+        TimeElapsedColumn(),
+        console=console,
+    ) as bar:
+        task = bar.add_task("sweep", total=n, failed=0)
+
+        def progress(done: int, total: int, row: dict) -> None:
+            nonlocal failed
+            failed += bool(row.get("error"))
+            bar.update(task, completed=done, failed=failed)
+
+        try:
+            summary = run_sweep(
+                spec,
+                out,
+                engine or DEFAULT_ENGINE,
+                workers=workers,
+                address=address,
+                progress=progress,
+                plots=plots,
+            )
+        except SweepError as exc:
+            _print_error(str(exc))
+            raise typer.Exit(2) from exc
+    head = summary["sweep"]
+    console.print(
+        f"{head['runs']} runs ({head['failed']} failed) on {head['engine']} "
+        f"({head['workers']} workers) in {head['wall_time_s']:.1f} s "
+        f"(engine start-up {head['engine_startup_s']:.1f} s); "
+        f"results in [bold]{out}[/bold]: " + ", ".join(summary["files"])
+    )
+
+
 def _print_summary(m: dict) -> None:
     console.print(
         f"[bold]{m['scenario']}[/bold] seed {m['seed']}: {m['drones']} drones, "
