@@ -255,10 +255,10 @@ class LiveSession:
             interp, verif, form = self._backends(sc, sink)
         clock = self.config.clock
         mission = Mission(sc, interp, verif, clock=clock, sink=sink, formation=form)
-        self._attach(mission)
+        self.attach(mission)
         return mission
 
-    def _attach(self, mission: Mission) -> None:
+    def attach(self, mission: Mission) -> None:
         """Hook ``mission``'s step boundary and publish its hello (a new epoch)."""
         self._mission = mission
         self._cursor = 0
