@@ -565,7 +565,7 @@ def execute(
         raise SweepError(f"--workers must be >= 1, got {workers}")
     if address and engine is Engine.LOCAL:
         raise SweepError("--address needs --engine ray or dask")
-    workers = workers or default_workers()
+    workers = 1 if engine is Engine.LOCAL else workers or default_workers()
     progress = progress or (lambda n, total, row: None)
     t0 = time.perf_counter()
     if engine is Engine.LOCAL:
