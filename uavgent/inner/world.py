@@ -4,10 +4,14 @@ Drones are disturbed single integrators ``dp_i/dt = sat(u_i) + d_i`` (eq. 6) dri
 edge-error law on the radius graph (eq. 5); targets follow their scripts (eq. 7).
 
 Explicit Euler on ``dp~/dt = -k E_a E_a^T p~`` is stable only for ``k h λ_max < 2``, and
-``λ_max`` grows with node degree.  Each step therefore bounds ``λ_max`` by Gershgorin's theorem
-on the current graph and splits ``dt`` into ``ceil(k dt λ̄ / stability)`` sub-steps
-(``stability = 1`` keeps every sub-step monotone), so any user ``dt`` is stable.  The radius
-graph is recomputed exactly at every sub-step.
+``λ_max`` grows with node degree.  The radius graph is recomputed exactly at every sub-step, and
+at every sub-step its Gershgorin bound ``λ̄ >= λ_max`` sets the size of that sub-step: the
+rest of the step is split into ``ceil(k · rest · λ̄ / stability)`` equal parts and the first
+is taken (:func:`substep_count`), so ``k h λ_max <= stability`` holds at *every* sub-step, also
+when the swarm closes into a denser graph within the step (``stability = 1`` keeps every
+sub-step monotone).  The sizes taken are reported (:attr:`StepInfo.substep_sizes`): the theory
+monitor's bound is the one exact for this discretisation
+(:class:`uavgent.theory.bounds.DiscreteBound`).
 
 When a separation distance, an altitude band or a geofence is set, the nominal velocity of each
 sub-step goes through the separation safety filter (:mod:`uavgent.inner.safety`): a per-drone
@@ -25,8 +29,10 @@ failed drone, no estimate of a hidden target, Gaussian noise on the others' esti
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass, field, replace
+from enum import StrEnum
 from functools import partial
 from typing import Literal
 
@@ -46,14 +52,36 @@ __all__ = [
     "Faults",
     "InnerLoop",
     "InnerLoopConfig",
+    "Integrator",
     "Readings",
     "SafetyTotals",
     "StepInfo",
     "WorldState",
+    "degree_signature",
+    "edge_signature",
+    "hold_pieces",
+    "largest_stable_gain",
     "sense",
+    "substep_count",
 ]
 
 Backend = Literal["auto", "numpy", "numba"]
+
+
+class Integrator(StrEnum):
+    """How the inner loop turns eq. 5 into motion.
+
+    * ``SUBSTEP``: explicit Euler, sub-stepped until stable at every sub-step -- an idealised
+      continuous-time controller (any ``dt`` is stable);
+    * ``ZOH``: each drone computes eq. 5 at ``control_rate`` Hz and holds it (zero-order hold);
+      the single-integrator physics under the held input is exact.  A real drone: with many
+      neighbours the loop is stiff and unstable once ``k λ_max / control_rate >= 2``.
+    """
+
+    SUBSTEP = "substep"
+    ZOH = "zoh"
+
+
 _AUTO_NUMBA_MIN_DRONES = 400
 FAIL_DESCENT_SPEED = 2.0
 """Speed (m/s) at which a failed drone descends to the ground (z = 0)."""
@@ -166,6 +194,11 @@ class InnerLoopConfig:
         targets.  Off by default: eq. 5 as written in the paper.
     max_substeps : int
         Refuse (with an error) a step needing more sub-steps than this.
+    integrator : Integrator
+        ``substep`` (default: explicit Euler, stable sub-steps) or ``zoh`` (eq. 5 sampled at
+        ``control_rate`` and held).
+    control_rate : float
+        Rate (Hz) at which each drone computes its control under ``zoh``.
     safety_rate : float
         Barrier rate ``α`` (1/s) of the safety filter: a pair (or wall) may close in at most
         ``α`` times its barrier value; limited to ``1 / h`` per sub-step of ``h`` s, which
@@ -184,8 +217,20 @@ class InnerLoopConfig:
     max_substeps: int = 100_000
     safety_rate: float = 10.0
     safety_swirl: float = 1.0
+    integrator: Integrator = Integrator.SUBSTEP
+    control_rate: float = 50.0
 
     def __post_init__(self) -> None:
+        try:
+            object.__setattr__(self, "integrator", Integrator(self.integrator))
+        except ValueError:
+            raise ValueError(
+                f"integrator must be 'substep' or 'zoh', got {self.integrator!r}"
+            ) from None
+        if not (math.isfinite(self.control_rate) and self.control_rate > 0):
+            raise ValueError(
+                f"control_rate must be a positive number of Hz, got {self.control_rate}"
+            )
         for name in ("radius", "gain", "dt", "safety_rate"):
             v = getattr(self, name)
             if not (math.isfinite(v) and v > 0):
@@ -386,6 +431,21 @@ class StepInfo:
     correction_norm : float
         Largest stacked change ``||u - u0||`` (m/s) over the sub-steps: the filter's share
         of the disturbance seen by the theory monitor.
+    substep_sizes : tuple of float
+        Size (s) of every sub-step taken, in order (they sum to ``dt``).
+    graph_signature : int
+        Signature of the neighbour graph at the first sub-step (:func:`edge_signature` on the
+        numpy backend, :func:`degree_signature` on the compiled one).
+    graph_changed : bool
+        Whether the graph of a later sub-step had another signature: the edge set changed
+        inside the step.
+    clamped : int
+        Drones in the graph whose position was clamped outside the dynamics (the ground).
+    frozen_linked : int
+        Frozen drones still in the graph: their velocity is not eq. 5's.
+    continues_hold : bool
+        Zero-order hold: the first piece flies on the input held from the previous step (the
+        step did not start at a control instant); the others begin a new hold each.
     """
 
     substeps: int
@@ -397,6 +457,95 @@ class StepInfo:
     safety_interventions: int = 0
     max_correction: float = 0.0
     correction_norm: float = 0.0
+    substep_sizes: tuple[float, ...] = ()
+    graph_signature: int = 0
+    graph_changed: bool = False
+    clamped: int = 0
+    frozen_linked: int = 0
+    continues_hold: bool = False
+
+
+@dataclass
+class _StepTally:
+    """What one step gathers as it goes (private to :meth:`InnerLoop.step`)."""
+
+    isolated: int = 0
+    lam: float = 0.0
+    max_degree: int = 0
+    changed: bool = False
+    saturated: int = 0
+    min_sep: float = math.inf
+    corrected: int = 0
+    max_corr: float = 0.0
+    corr_norm: float = 0.0
+    relaxed: int = 0
+    sizes: list = field(default_factory=list)
+
+    def see(self, degree: np.ndarray, drone_degree: np.ndarray) -> float:
+        """Record a sub-step's degrees; returns its Gershgorin bound ``λ̄``."""
+        lam = degree_bound(degree, drone_degree)
+        self.lam = max(self.lam, lam)
+        self.max_degree = max(self.max_degree, int(degree.max()) if degree.size else 0)
+        return lam
+
+    def add_filter(self, res) -> None:
+        """Record one safety-filter result."""
+        self.min_sep = min(self.min_sep, res.min_separation)
+        self.corrected += res.corrected
+        self.max_corr = max(self.max_corr, res.max_correction)
+        self.corr_norm = max(self.corr_norm, res.correction_norm)
+        self.relaxed += res.relaxed
+
+
+def hold_pieces(t0: float, dt: float, period: float) -> tuple[tuple[float, float, bool], ...]:
+    """Pieces ``(start, length, new_hold)`` of the step ``[t0, t0 + dt)`` (s) cut at the
+    control instants ``m · period``; ``new_hold``: the piece starts at a control instant."""
+    x = t0 / period
+    m = round(x)
+    on_grid = abs(x - m) <= 1e-6
+    if not on_grid:
+        m = math.floor(x)
+    t1 = t0 + dt
+    cuts = [t0]
+    j = m + 1
+    while j * period < t1 - 1e-9 * period:
+        cuts.append(j * period)
+        j += 1
+    cuts.append(t1)
+    return tuple((a, b - a, i > 0 or on_grid) for i, (a, b) in enumerate(itertools.pairwise(cuts)))
+
+
+def largest_stable_gain(lam_max: float, control_rate: float) -> float:
+    """Largest gain (1/s) with ``k λ_max / control_rate < 2``: the zero-order-hold loop of eq. 5
+    is stable exactly below it (``inf`` for ``λ_max = 0``)."""
+    return math.inf if lam_max <= 0 else 2.0 * control_rate / lam_max
+
+
+def substep_count(gain: float, duration: float, lam_bound: float, stability: float) -> int:
+    """Sub-steps ``ceil(k · duration · λ̄ / stability)`` (>= 1) that keep ``k h λ̄ <= stability``.
+
+    Parameters
+    ----------
+    gain : 1/s;  duration : s (the rest of the step);  lam_bound : Gershgorin ``λ̄`` (-)
+    stability : largest ``k h λ̄`` allowed (< 2 for explicit Euler)
+    """
+    return max(1, math.ceil(gain * duration * lam_bound / stability - 1e-12))
+
+
+def edge_signature(graph: RadiusGraph) -> int:
+    """Exact signature of a graph's edge set (sensed and virtual anchor edges), order-free."""
+    e = graph.all_edges()
+    codes = np.sort(e[:, 0] * (graph.n_nodes + 1) + e[:, 1])
+    return hash((graph.n_nodes, codes.tobytes()))
+
+
+def degree_signature(degree: np.ndarray, drone_degree: np.ndarray) -> int:
+    """Signature of the per-drone degree counts: changes whenever an edge is lost or gained
+    by some drone, unless another edge of the same kind appears at the same drone in the same
+    sub-step (the compiled backend does not list edges)."""
+    d = np.ascontiguousarray(degree, dtype=np.int64)
+    dd = np.ascontiguousarray(drone_degree, dtype=np.int64)
+    return hash((d.tobytes(), dd.tobytes()))
 
 
 @dataclass
@@ -448,6 +597,16 @@ class InnerLoop:
         self.last_info = StepInfo(0, 0.0, 0, 0, 0)
         self.safety = SafetyTotals()
         self._verlet = None
+        self._held: np.ndarray | None = None  # the zero-order hold's input (Na, d), m/s
+
+    def planned_step(self, graph: RadiusGraph) -> float:
+        """The (sub-)step (s) the loop takes on ``graph``: the control period under ``zoh``,
+        else ``dt`` over :func:`substep_count` on the graph's Gershgorin bound."""
+        cfg = self.config
+        if cfg.integrator is Integrator.ZOH:
+            return 1.0 / cfg.control_rate
+        lam = degree_bound(*graph.degrees())
+        return cfg.dt / substep_count(cfg.gain, cfg.dt, lam, cfg.stability)
 
     # -- neighbour structure -------------------------------------------------------------
     def _use_numba(self, n_drones: int) -> bool:
@@ -479,7 +638,7 @@ class InnerLoop:
 
     def _fault_control(
         self, p: np.ndarray, pr: np.ndarray, q: np.ndarray, anchor: np.ndarray, f: Faults
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
         """:meth:`_control` with faults: eq. 5 on the linked drones and the visible targets
         only; a deaf drone flies on its GPS edge to its own reference; a failed drone has no
         input (its descent is added by :meth:`step`)."""
@@ -487,18 +646,20 @@ class InnerLoop:
         degree = np.zeros(p.shape[0], dtype=np.int64)
         drone_degree = np.zeros(p.shape[0], dtype=np.int64)
         linked = np.flatnonzero(f.linked)
+        sig = 0
         if linked.size:
-            uu, dd, ddd = self._control(p[linked], pr[linked], q[~f.hidden], anchor[linked])
+            uu, dd, ddd, sig = self._control(p[linked], pr[linked], q[~f.hidden], anchor[linked])
             u[linked], degree[linked], drone_degree[linked] = uu, dd, ddd
         deaf = np.flatnonzero(f.deaf & ~f.failed)
         u[deaf] = self.config.gain * (pr[deaf] - p[deaf])
         degree[deaf] = 1
-        return u, degree, drone_degree
+        return u, degree, drone_degree, sig
 
     def _control(
         self, p: np.ndarray, pr: np.ndarray, q: np.ndarray, anchor: np.ndarray
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Control ``u`` (Na, d), degree and drone degree (Na,) at positions ``p``, ``q``."""
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
+        """Control ``u`` (Na, d), degree and drone degree (Na,) at positions ``p``, ``q``, and
+        the graph's signature (:func:`edge_signature`; :func:`degree_signature` when compiled)."""
         cfg = self.config
         if self._use_numba(p.shape[0]):
             from uavgent.inner.fast.neighbours import VerletList
@@ -513,10 +674,11 @@ class InnerLoop:
                 cfg.gain,
                 anchor,
             )
-            return u, degree + (anchor > 0), drone_degree
+            degree = degree + (anchor > 0)
+            return u, degree, drone_degree, degree_signature(degree, drone_degree)
         g = radius_graph(p, q, cfg.radius, anchored=anchor > 0)
         degree, drone_degree = g.degrees()
-        return swarm_control(p, pr, g, gain=cfg.gain), degree, drone_degree
+        return swarm_control(p, pr, g, gain=cfg.gain), degree, drone_degree, edge_signature(g)
 
     # -- stepping ------------------------------------------------------------------------
     def target_positions(self, t: float, state: WorldState) -> np.ndarray:
@@ -553,88 +715,125 @@ class InnerLoop:
             if not f.hidden.any():
                 f = None  # only noise: a sensor matter, the dynamics are the paper's
         control = self._control if f is None else partial(self._fault_control, f=f)
-        u, degree, drone_degree = control(p, pr, q, anchor)
-        lam = degree_bound(degree, drone_degree)
-        n_sub = max(1, math.ceil(cfg.gain * cfg.dt * lam / cfg.stability - 1e-12))
-        if n_sub > cfg.max_substeps:
-            raise ValueError(
-                f"dt = {cfg.dt} s needs {n_sub} sub-steps (λ̄ = {lam:.0f}); "
-                f"lower dt or raise max_substeps"
-            )
-        h = cfg.dt / n_sub
+        u, degree, drone_degree, sig0 = control(p, pr, q, anchor)
         lim = cfg.limits
-        params = None
-        if lim.filtered:
-            lo, hi = lim.walls(dim)
+        walls = lim.walls(dim) if lim.filtered else None
+        acc = _StepTally(isolated=int(np.count_nonzero(degree == 0)))
+
+        def commanded(u: np.ndarray, ts: float, h: float) -> np.ndarray:
+            """Velocity (Na, d) the drones fly for ``h`` s from ``ts``: eq. 5 (plus
+            feed-forward), saturated, through the safety filter (barrier exact for ``h``)."""
+            if cfg.feedforward:
+                u = u + references.velocities(self.target_velocities(ts, state))
+            if f is not None:
+                u[f.still] = 0.0  # a frozen neighbour's nominal velocity is 0 in the filter
+            if lim.max_speed is not None:
+                clipped = np.linalg.norm(u, axis=1) > lim.max_speed
+                acc.saturated = max(acc.saturated, int(np.count_nonzero(clipped)))
+            v = saturate(u, lim.max_speed)
+            if walls is None:
+                return v
             params = SafetyParams(
                 lim.d_safe,
                 barrier_rate(cfg.safety_rate, h),
                 float(self.disturbance.bound),
-                lo,
-                hi,
+                walls[0],
+                walls[1],
                 cfg.radius,
                 cfg.safety_swirl,
             )
-        if f is not None:
-            flying = np.flatnonzero(~f.failed)
-            frozen, failed, still = f.frozen, f.failed, f.still
-            all_fly = flying.size == p.shape[0]
-        saturated = 0
-        min_sep, corrected, max_corr, corr_norm, relaxed = math.inf, 0, 0.0, 0.0, 0
-        for s in range(n_sub):
-            ts = t0 + s * h
-            if s > 0:
-                q = self.target_positions(ts, state)
-                pr = references.positions(q)
-                u, _, _ = control(p, pr, q, anchor)
-            if cfg.feedforward:
-                u = u + references.velocities(self.target_velocities(ts, state))
-            if f is not None:
-                u[still] = 0.0  # a frozen neighbour's nominal velocity is 0 in the filter
-            if cfg.limits.max_speed is not None:
-                clipped = np.linalg.norm(u, axis=1) > cfg.limits.max_speed
-                saturated = max(saturated, int(np.count_nonzero(clipped)))
-            v = saturate(u, cfg.limits.max_speed)
-            if params is not None:
-                if f is None or all_fly:
-                    res = safety_filter(p, v, params, cfg.limits.max_speed)
-                    v = res.velocity
-                else:  # failed drones are in nobody's filter
-                    res = safety_filter(p[flying], v[flying], params, cfg.limits.max_speed)
-                    v = np.zeros_like(v)
-                    v[flying] = res.velocity
-                min_sep = min(min_sep, res.min_separation)
-                corrected += res.corrected
-                max_corr = max(max_corr, res.max_correction)
-                corr_norm = max(corr_norm, res.correction_norm)
-                relaxed += res.relaxed
+            if f is None or not f.failed.any():
+                res = safety_filter(p, v, params, lim.max_speed)
+                v = res.velocity
+            else:  # failed drones are in nobody's filter
+                flying = np.flatnonzero(~f.failed)
+                res = safety_filter(p[flying], v[flying], params, lim.max_speed)
+                v = np.zeros_like(v)
+                v[flying] = res.velocity
+            acc.add_filter(res)
+            return v
+
+        def fly(v: np.ndarray, ts: float, h: float) -> None:
+            """Integrate ``h`` s from ``ts`` under velocity ``v`` and the disturbance."""
             w = self.disturbance.value(ts, p.shape[0], dim)
             if f is not None:
-                v[frozen] = 0.0
-                w = np.where(still[:, None], 0.0, w)
-                if dim == 3 and failed.any():
-                    v[failed, 2] = -FAIL_DESCENT_SPEED
-            p += h * (v + w)
-        if f is not None and dim == 3 and failed.any():
-            p[failed, 2] = np.maximum(p[failed, 2], 0.0)  # on the ground
+                v = v.copy()
+                v[f.frozen] = 0.0
+                w = np.where(f.still[:, None], 0.0, w)
+                if dim == 3 and f.failed.any():
+                    v[f.failed, 2] = -FAIL_DESCENT_SPEED
+            p[...] += h * (v + w)
+            acc.sizes.append(h)
+
+        def sense_graph(ts: float) -> tuple[np.ndarray, float]:
+            """Control at ``ts`` on the graph there; records its degrees and signature."""
+            q = self.target_positions(ts, state)
+            u, degree, drone_degree, sig = control(p, references.positions(q), q, anchor)
+            acc.changed |= sig != sig0
+            return u, acc.see(degree, drone_degree)
+
+        acc.see(degree, drone_degree)
+        continues = False
+        if cfg.integrator is Integrator.ZOH:
+            pieces = hold_pieces(t0, cfg.dt, 1.0 / cfg.control_rate)
+            continues = not pieces[0][2] and self._held is not None
+            for i, (ts, h, new) in enumerate(pieces):
+                if new or self._held is None or self._held.shape != p.shape:
+                    uu = u if i == 0 else sense_graph(ts)[0]
+                    self._held = commanded(uu, ts, 1.0 / cfg.control_rate)
+                fly(self._held, ts, h)
+        else:
+            # the current plan: `left` equal sub-steps of `h` from `start`; re-planned over
+            # the rest of the step when a sub-step's graph needs more (a denser graph)
+            start, h, left, done = t0, cfg.dt, 0, 0
+            ts, lam = t0, degree_bound(degree, drone_degree)
+            while True:
+                if acc.sizes:
+                    u, lam = sense_graph(ts)
+                rest = cfg.dt if not acc.sizes else left * h
+                need = substep_count(cfg.gain, rest, lam, cfg.stability)
+                if need > left:  # also the first plan: ceil(k dt λ̄ / stability) sub-steps
+                    start, h, left, done = ts, rest / need, need, 0
+                    if len(acc.sizes) + need > cfg.max_substeps:
+                        raise ValueError(
+                            f"dt = {cfg.dt} s needs {len(acc.sizes) + need} sub-steps "
+                            f"(λ̄ = {lam:.0f}); lower dt or raise max_substeps"
+                        )
+                fly(commanded(u, ts, h), ts, h)
+                done += 1
+                left -= 1
+                if left == 0:
+                    break
+                ts = start + done * h
+        clamped = 0
+        if f is not None and dim == 3 and f.failed.any():
+            low = f.failed & (p[:, 2] < 0.0)
+            clamped = int(np.count_nonzero(low & f.linked))  # failed drones are never linked
+            p[low, 2] = 0.0  # on the ground
         if not np.all(np.isfinite(p)):
             raise ValueError("drone positions became NaN/inf during the step")
         self.last_info = StepInfo(
-            n_sub,
-            lam,
-            int(degree.max()) if degree.size else 0,
-            int(np.count_nonzero(degree == 0)),
-            saturated,
-            min_sep,
-            corrected,
-            max_corr,
-            corr_norm,
+            len(acc.sizes),
+            acc.lam,
+            acc.max_degree,
+            acc.isolated,
+            acc.saturated,
+            acc.min_sep,
+            acc.corrected,
+            acc.max_corr,
+            acc.corr_norm,
+            tuple(acc.sizes),
+            sig0,
+            acc.changed,
+            clamped,
+            0 if f is None else int(np.count_nonzero(f.frozen & f.linked)),
+            continues,
         )
         tot = self.safety
-        tot.min_separation = min(tot.min_separation, min_sep)
-        tot.interventions += corrected
-        tot.max_correction = max(tot.max_correction, max_corr)
-        tot.relaxed += relaxed
+        tot.min_separation = min(tot.min_separation, acc.min_sep)
+        tot.interventions += acc.corrected
+        tot.max_correction = max(tot.max_correction, acc.max_corr)
+        tot.relaxed += acc.relaxed
         t1 = t0 + cfg.dt
         return replace(
             state,

@@ -356,7 +356,7 @@ class Mission:
                 break
             state = self.loop.step(state, sup.refs)
             self._saturated |= self.loop.last_info.saturated > 0
-            self.monitor.add_correction(self.loop.last_info.correction_norm)
+            self.monitor.add_step(self.loop.last_info)
             if progress is not None and k % 50 == 0:
                 progress(k / n_steps)
         for c in self.calls.cancel_all():

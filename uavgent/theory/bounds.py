@@ -26,17 +26,21 @@ from scipy.sparse.csgraph import connected_components as _cc
 from uavgent.inner.graph import RadiusGraph, drone_incidence, incidence_matrix
 
 __all__ = [
+    "DiscreteBound",
     "HorizonBound",
     "edge_error",
     "eta_infinity",
     "eta_max",
     "eta_sequence_bound",
+    "euler_contraction",
+    "euler_iss_bound",
     "horizon_bound",
     "is_feasible",
     "iss_bound",
     "iss_bound_integral",
     "jump",
     "lambda_k",
+    "lambda_max",
     "lambda_node",
     "long_run_bound",
     "max_checking_period",
@@ -468,6 +472,136 @@ def node_iss_bound(t, p0: float, nu_bar: float, lam: float, gain: float = 1.0, t
     return iss_bound(t, p0, nu_bar, lam, gain=gain, t0=t0)
 
 
+# --------------------------------------------------------------------------------------------
+# the bound exact for what is simulated: explicit Euler / zero-order hold
+# --------------------------------------------------------------------------------------------
+
+
+def lambda_max(e_a: RadiusGraph | np.ndarray | sp.spmatrix, *, dense_max: int = DENSE_MAX) -> float:
+    """Largest eigenvalue ``λ_max(E_a E_a^T) = ||E_a||_2^2`` (dimensionless).
+
+    With :func:`lambda_k` it brackets the spectrum of ``L^a_e`` on ``range(E_a^T)``; the
+    explicit-Euler step ``I - k h L^a_e`` is a contraction there iff ``k h λ_max < 2``.
+    """
+    if isinstance(e_a, RadiusGraph):
+        e_a = drone_incidence(e_a)
+    return spectral_norm(e_a, dense_max=dense_max) ** 2
+
+
+def euler_contraction(h, lam, lam_max, gain: float = 1.0):
+    """Norm ``ρ(h) = max(|1 - k h λ_k|, |1 - k h λ_max|)`` of one step ``I - k h L^a_e``.
+
+    One explicit-Euler sub-step of ``h`` s of eq. 5, or one hold period ``h`` of the
+    zero-order-hold (sampled-data) controller, maps ``e`` by ``I - k h L^a_e`` on
+    ``range(E_a^T)``, whose eigenvalues lie in ``[λ_k, λ_max]``.  ``ρ < 1`` iff
+    ``k h λ_max < 2``; for ``k h λ_max <= 1`` it is ``1 - k h λ_k <= e^{-k h λ_k}``.
+
+    Parameters
+    ----------
+    h : float or (n,) array, seconds (>= 0)
+    lam, lam_max : ``λ_k <= λ_max`` (dimensionless), see :func:`lambda_k`, :func:`lambda_max`
+    gain : 1/s
+    """
+    r = _rate(lam, gain)
+    top = _rate(lam_max, gain)
+    if np.any(top < r * (1 - 1e-12)):
+        raise ValueError(f"lam_max ({lam_max!r}) must be >= lam ({lam!r})")
+    h = _nonneg("h", h)
+    return _scalar_or_array(np.maximum(np.abs(1.0 - h * r), np.abs(1.0 - h * top)))
+
+
+@dataclass(frozen=True)
+class DiscreteBound:
+    """The ISS bound of a discrete loop, as the two gains of ``||e|| <= P ||e_0|| + S w̄``.
+
+    Each *hold* of ``h_i`` s -- one explicit-Euler sub-step of eq. 5, or one period of the
+    zero-order-hold controller (input computed at its start, held; a single integrator's
+    physics under a held input is exact) -- maps ``e_{i+1} = (I - k h_i L^a_e) e_i + h_i w_i``
+    with ``||w_i|| <= w̄`` (``w_i``: the mean input over the hold).  Hence, with ``ρ`` of
+    :func:`euler_contraction`, ``P = Π ρ(h_i)`` and ``S = Σ_i h_i Π_{j>i} ρ(h_j)`` (s).  A hold
+    still open after ``τ`` s contributes ``ρ(τ)`` and ``τ`` the same way (the error moves
+    linearly inside a hold).  This is the bound exact for what is simulated; as ``h -> 0`` it
+    tends to Theorem 1's ``e^{-kλt}``, ``(1 - e^{-kλt})/(kλ)`` (:func:`iss_bound`).
+
+    Attributes
+    ----------
+    decay, forcing : float
+        ``P`` (dimensionless) and ``S`` (s) of the completed holds.
+    hold : float
+        Length (s) of the hold still open (0: none).
+    elapsed : float
+        Time covered (s).
+    steps : int
+        Holds begun.
+    """
+
+    decay: float = 1.0
+    forcing: float = 0.0
+    hold: float = 0.0
+    elapsed: float = 0.0
+    steps: int = 0
+
+    def then(
+        self, h, lam: float, lam_max: float, gain: float = 1.0, *, continues: bool = False
+    ) -> DiscreteBound:
+        """The gains after further pieces ``h`` (float or (n,) array, s), each beginning a
+        new hold except the first when ``continues`` (it extends the open hold)."""
+        hs = np.atleast_1d(_nonneg("h", h)).ravel()
+        p, s, tau, steps = self.decay, self.forcing, self.hold, self.steps
+        for i, hi in enumerate(hs.tolist()):
+            if i == 0 and continues and tau > 0:
+                tau += hi
+                continue
+            if tau > 0:
+                r = float(euler_contraction(tau, lam, lam_max, gain))
+                p, s = p * r, r * s + tau
+            tau, steps = hi, steps + 1
+        return DiscreteBound(p, s, tau, self.elapsed + float(hs.sum()), steps)
+
+    def gains(self, lam: float, lam_max: float, gain: float = 1.0) -> tuple[float, float]:
+        """``(P, S)`` with the open hold folded in."""
+        if self.hold <= 0:
+            return self.decay, self.forcing
+        r = float(euler_contraction(self.hold, lam, lam_max, gain))
+        return self.decay * r, r * self.forcing + self.hold
+
+    def bound(
+        self, e0: float, w_bar: float, lam: float, lam_max: float, gain: float = 1.0
+    ) -> float:
+        """``P ||e_0|| + S w̄`` (metres) for ``e0`` (m) and ``w_bar`` (m/s)."""
+        p, s = self.gains(lam, lam_max, gain)
+        return p * float(_nonneg("e0", e0)) + s * float(_nonneg("w_bar", w_bar))
+
+
+def euler_iss_bound(h, e0: float, w_bar: float, lam: float, lam_max: float, gain: float = 1.0):
+    """ISS bound after each of the steps ``h`` (s) of the explicit-Euler / sampled-data loop.
+
+    For uniform steps with ``k h λ_max <= 1`` it is the closed form
+    ``(1 - k h λ)^n e_0 + w̄/(kλ) (1 - (1 - k h λ)^n)`` per mode, the worst mode being
+    ``λ = λ_k``; in general see :class:`DiscreteBound`.  Tends to :func:`iss_bound` as
+    ``h -> 0`` (from above: ``1 - x <= e^{-x}`` makes the forcing term larger).
+
+    Parameters
+    ----------
+    h : float or (n,) array — step sizes (s)
+    e0 : m — ``||e(t_k^+)||``;  w_bar : m/s — bound on the step-mean ``||w||``
+    lam, lam_max, gain : see :func:`euler_contraction`
+
+    Returns
+    -------
+    (n,) float, metres — the bound after steps ``1 .. n``
+    """
+    hs = np.atleast_1d(_nonneg("h", h)).ravel()
+    rho = np.atleast_1d(euler_contraction(hs, lam, lam_max, gain))
+    e = float(_nonneg("e0", e0))
+    w = float(_nonneg("w_bar", w_bar))
+    out = np.empty(hs.size)
+    for i in range(hs.size):
+        e = rho[i] * e + hs[i] * w
+        out[i] = e
+    return out
+
+
 def _phi1(x: np.ndarray) -> np.ndarray:
     """``(1 - e^{-x}) / x`` with the limit 1 at 0."""
     small = x < 1e-8
@@ -587,8 +721,16 @@ def eta_max(delta_z, delta_t, eps_z, lam, w_bar, gain: float = 1.0):
     dt = _nonneg("delta_t", delta_t)
     ez = _nonneg("eps_z", eps_z)
     w = _nonneg("w_bar", w_bar)
-    growth = np.exp(r * dt)
-    return _scalar_or_array(growth * (dz - ez) - (w / r) * np.expm1(r * dt))
+    # Where e^{x} overflows, e^{x}(δ - ε) - w̄/r (e^{x} - 1) is inf - inf (or 0 * inf) = NaN;
+    # it equals e^{x} A + w̄/r with A = δ - ε - w̄/r, whose limit is ±inf by the sign of A
+    # (exactly w̄/r for A = 0).  The first form is kept elsewhere: exact at Δt = 0.
+    ss = w / r
+    a = dz - ez - ss
+    x = r * dt
+    with np.errstate(over="ignore", invalid="ignore"):
+        val = np.exp(x) * (dz - ez) - ss * np.expm1(x)
+    limit = np.where(a > 0, np.inf, np.where(a < 0, -np.inf, ss))
+    return _scalar_or_array(np.where(np.isfinite(val), val, limit))
 
 
 def is_feasible(delta_z, delta_t, eps_z, lam, w_bar, gain: float = 1.0):

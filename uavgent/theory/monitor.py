@@ -1,16 +1,32 @@
 """Live check of the paper's guarantees during a run.
 
-At every supervision time ``t_k`` the monitor computes, on the current radius graph, ``λ_k``,
-the post-check edge error ``||e(t_k^+)||``, the input bound ``w̄`` and the ISS prediction of
-Theorem 1 for ``t_{k+1}^-``, plus the checking-period guideline of the Corollary.  At the next
-check it measures ``||e(t_{k+1}^-)||`` in the same edge coordinates and records whether the
-prediction held.  Intervals where the theorem's assumptions are broken (the graph changed,
-the references were changed between checks) are counted but not judged.
+At every supervision time ``t_k`` the monitor computes, on the current radius graph, ``λ_k``
+and ``λ_max``, the post-check edge error ``||e(t_k^+)||``, the input bound ``w̄`` and the
+predicted error at ``t_{k+1}^-``, plus the checking-period guideline of the Corollary.  At the
+next check it measures ``||e(t_{k+1}^-)||`` in the same edge coordinates and records whether the
+prediction held.
+
+Which bound is judged
+---------------------
+The world is a discrete loop: explicit-Euler sub-steps of eq. 5 (``integrator = "substep"``)
+or a controller sampled at ``control_rate`` with a zero-order hold, both of which map the edge
+error by ``I - k h L^a_e`` per (sub-)step ``h``.  The judged bound is the one *exact* for that
+loop, :class:`~uavgent.theory.bounds.DiscreteBound` folded over the sizes the world reports
+(:attr:`uavgent.inner.world.StepInfo.substep_sizes`, fed through :meth:`BoundMonitor.add_step`).
+Theorem 1's continuous-time bound (:func:`~uavgent.theory.bounds.iss_bound`) is its
+``h -> 0`` limit; it is recorded beside it (``continuous_bound_m``) and its violations are
+counted separately (``continuous_violations``) for comparison — it is *not* a valid bound for
+the simulated loop (the forcing term of Euler is larger by up to ``kh / (1 - e^{-kh})``).
+
+Intervals where the theorem's assumptions are broken are counted but not judged: the graph
+changed at any sub-step inside the interval (signatures reported by the world), the references
+were changed between checks, a drone's input hit its speed limit, a drone of the graph was
+frozen, or a drone of the graph had its position clamped.
 
 The separation safety filter (:mod:`uavgent.inner.safety`) changes the eq. 5 input by a
 correction ``c(t)``; it enters the error dynamics exactly like the disturbance ``d_a``, so the
 interval's bound is judged with ``ν̄ + sup ||c||`` (the largest stacked correction measured
-in the interval, :meth:`BoundMonitor.add_correction`) and every closing record says so.
+in the interval) and every closing record says so.
 """
 
 from __future__ import annotations
@@ -23,7 +39,62 @@ import numpy as np
 from uavgent.inner.graph import RadiusGraph, incidence_matrix
 from uavgent.theory import bounds as theory
 
-__all__ = ["BoundMonitor"]
+__all__ = ["BoundMonitor", "IntervalPrediction", "node_arrays"]
+
+_REL, _ABS = 1e-9, 1e-9
+"""Float slack of a judged bound (relative, metres)."""
+
+
+def _finite(x: float, digits: int) -> float | None:
+    """``x`` rounded, or None where it is not finite (records stay strict JSON)."""
+    return round(float(x), digits) if math.isfinite(x) else None
+
+
+def node_arrays(
+    graph: RadiusGraph,
+    drone_positions: np.ndarray,
+    target_positions: np.ndarray,
+    drone_refs: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Node positions and references ``(N, d)`` of ``graph``'s incidence rows (metres).
+
+    Rows: drones, targets, one virtual anchor per GPS-anchored drone placed at its reference
+    (so its edge error is the drone's own reference error).  Targets and anchors are their own
+    references (``p^r_b = p_b``).
+    """
+    gps = np.asarray(graph.anchored, dtype=bool)
+    p = np.asarray(drone_positions, dtype=float)
+    q = np.asarray(target_positions, dtype=float).reshape(-1, p.shape[1])
+    pr = np.asarray(drone_refs, dtype=float)
+    nodes = np.vstack([p, q, pr[gps]])
+    refs = np.vstack([pr, q, pr[gps]])
+    return nodes, refs
+
+
+@dataclass(frozen=True)
+class IntervalPrediction:
+    """What is known at ``t_k`` about the interval that starts there (metres, seconds).
+
+    Attributes
+    ----------
+    lam, lam_max : float
+        ``λ_k`` and ``λ_max`` of ``L^a_e`` on the graph at ``t_k`` (dimensionless).
+    e_plus : float
+        ``||e(t_k^+)||`` (m).
+    w_bar : float
+        Input bound ``||E_a|| ν̄`` (m/s), safety filter not included.
+    w_per_nu : float
+        ``||E_a||`` (dimensionless): ``w̄`` per m/s of node input.
+    n_edges : int
+        Edges of the graph (sensed and virtual anchors).
+    """
+
+    lam: float
+    lam_max: float
+    e_plus: float
+    w_bar: float
+    w_per_nu: float
+    n_edges: int
 
 
 @dataclass
@@ -31,12 +102,15 @@ class _Interval:
     t: float
     edges: frozenset
     incidence: object
-    bound: float
     ref_version: int
-    e_plus: float = 0.0
-    lam: float = 0.0
-    w_per_nu: float = 0.0
+    pred: IntervalPrediction
+    discrete: theory.DiscreteBound = field(default_factory=theory.DiscreteBound)
+    signature: int | None = None
+    graph_changed: bool = False
     correction: float = 0.0
+    saturated: bool = False
+    clamped: bool = False
+    frozen: bool = False
 
 
 @dataclass
@@ -48,34 +122,112 @@ class BoundMonitor:
     gain : float
         Controller gain ``k`` (1/s).
     check_period : float
-        ``Δt`` (s).
+        ``Δt`` (s) used for the guideline when :meth:`open` is given no period.
     nu_bar : float
         Bound on the stacked node input ``||ṗ^r_a - d_a||`` (m/s).
     tolerance : float
-        Edge tolerance ``δ_z`` per edge for the checking-period guideline (m).
+        Edge tolerance ``δ_z`` per edge for the checking-period guideline (m), used when
+        :meth:`open` is given no ``delta_z``.
+    step : float
+        Step size (s) the prediction made at :meth:`open` assumes (the world's sub-step or
+        control period); the judged bound uses the sizes actually taken.
     """
 
     gain: float
     check_period: float
     nu_bar: float
     tolerance: float
+    step: float = 0.0
     _open: _Interval | None = None
     judged: int = 0
     violations: int = 0
+    continuous_violations: int = 0
     skipped: int = 0
     worst_ratio: float = 0.0
+    worst_continuous_ratio: float = 0.0
+    ratios: list = field(default_factory=list)
     lambdas: list = field(default_factory=list)
+    history: list = field(default_factory=list)
     last: dict = field(default_factory=dict)
+
+    # -- the open interval ---------------------------------------------------------------
+    @property
+    def is_open(self) -> bool:
+        """Whether an interval is being monitored."""
+        return self._open is not None
 
     def add_correction(self, norm: float) -> None:
         """Record a stacked safety-filter correction ``||c||`` (m/s) in the open interval."""
         if self._open is not None and norm > self._open.correction:
             self._open.correction = float(norm)
 
+    def add_step(self, info) -> None:
+        """Fold one world step into the open interval.
+
+        ``info`` is the world's :class:`~uavgent.inner.world.StepInfo`: its sub-step sizes
+        advance the discrete bound; its graph signatures, speed-limit, clamp, frozen-drone
+        and safety-correction counts mark the assumptions of the interval.
+        """
+        iv = self._open
+        if iv is None:
+            return
+        p = iv.pred
+        sizes = info.substep_sizes or ()
+        if sizes:
+            iv.discrete = iv.discrete.then(
+                np.asarray(sizes),
+                p.lam,
+                p.lam_max,
+                self.gain,
+                continues=bool(getattr(info, "continues_hold", False)),
+            )
+        if iv.signature is None:
+            iv.signature = info.graph_signature
+        iv.graph_changed |= bool(info.graph_changed) or info.graph_signature != iv.signature
+        iv.saturated |= info.saturated > 0
+        iv.clamped |= info.clamped > 0
+        iv.frozen |= info.frozen_linked > 0
+        self.add_correction(info.correction_norm)
+
+    def w_bar_now(self) -> float:
+        """Input bound of the open interval (m/s), the safety filter's correction included."""
+        iv = self._open
+        if iv is None:
+            raise ValueError("no interval is open")
+        if iv.correction > 0:
+            return iv.pred.w_per_nu * (self.nu_bar + iv.correction)
+        return iv.pred.w_bar
+
+    def bound_now(self) -> float:
+        """The judged (discrete) bound on ``||e||`` after the steps folded so far (m)."""
+        iv = self._open
+        if iv is None:
+            raise ValueError("no interval is open")
+        p = iv.pred
+        return iv.discrete.bound(p.e_plus, self.w_bar_now(), p.lam, p.lam_max, self.gain)
+
+    def continuous_bound_now(self) -> float:
+        """Theorem 1's bound after the time folded so far (m), for comparison."""
+        iv = self._open
+        if iv is None:
+            raise ValueError("no interval is open")
+        p = iv.pred
+        return float(
+            theory.iss_bound(iv.discrete.elapsed, p.e_plus, self.w_bar_now(), p.lam, self.gain)
+        )
+
+    def error_now(self, nodes: np.ndarray, node_refs: np.ndarray, n_drones: int) -> float:
+        """``||e||`` (m) now in the open interval's edge coordinates."""
+        iv = self._open
+        if iv is None:
+            raise ValueError("no interval is open")
+        return float(np.linalg.norm(theory.edge_error(iv.incidence, nodes, node_refs, n_drones)))
+
     @staticmethod
     def _edge_set(graph: RadiusGraph) -> frozenset:
         return frozenset(map(tuple, graph.all_edges().tolist()))
 
+    # -- judging -------------------------------------------------------------------------
     def close(
         self,
         graph: RadiusGraph,
@@ -83,11 +235,13 @@ class BoundMonitor:
         node_refs: np.ndarray,
         ref_version: int,
         saturated: bool = False,
+        clamped: bool = False,
     ) -> dict | None:
         """Measure ``||e(t_{k+1}^-)||`` against the prediction made at ``t_k``.
 
         ``saturated``: some drone's input hit its speed limit during the interval, outside
-        the linear dynamics the theorem is about.
+        the linear dynamics the theorem is about; ``clamped``: some drone of the graph had
+        its position clamped (both are also taken from the steps given to :meth:`add_step`).
         """
         iv = self._open
         self._open = None
@@ -96,34 +250,78 @@ class BoundMonitor:
         reasons = []
         if iv.ref_version != ref_version:
             reasons.append("references changed")
-        if self._edge_set(graph) != iv.edges:
+        if iv.graph_changed or self._edge_set(graph) != iv.edges:
             reasons.append("graph changed")
-        if saturated:
+        if saturated or iv.saturated:
             reasons.append("speed limit active")
+        if clamped or iv.clamped:
+            reasons.append("positions clamped")
+        if iv.frozen:
+            reasons.append("frozen drone in the graph")
+        if iv.discrete.steps == 0:
+            reasons.append("no world step folded (add_step)")
         if reasons:
             self.skipped += 1
             return {"judged": False, "reason": ", ".join(reasons) + " in the interval"}
-        e = theory.edge_error(iv.incidence, nodes, node_refs, graph.n_drones)
-        actual = float(np.linalg.norm(e))
-        bound = iv.bound
-        if iv.correction > 0:  # the filter's correction is part of the disturbance
-            w_bar = iv.w_per_nu * (self.nu_bar + iv.correction)
-            bound = float(theory.iss_bound(self.check_period, iv.e_plus, w_bar, iv.lam, self.gain))
+        p = iv.pred
+        actual = float(
+            np.linalg.norm(theory.edge_error(iv.incidence, nodes, node_refs, graph.n_drones))
+        )
+        w_bar = self._w_bar(iv)
+        bound = iv.discrete.bound(p.e_plus, w_bar, p.lam, p.lam_max, self.gain)
+        cont = float(theory.iss_bound(iv.discrete.elapsed, p.e_plus, w_bar, p.lam, self.gain))
         ratio = actual / bound if bound > 0 else (0.0 if actual == 0 else math.inf)
+        cratio = actual / cont if cont > 0 else (0.0 if actual == 0 else math.inf)
+        held = actual <= bound * (1 + _REL) + _ABS
         self.judged += 1
-        held = actual <= bound * (1 + 1e-6) + 1e-9
         self.violations += int(not held)
+        self.continuous_violations += int(not actual <= cont * (1 + _REL) + _ABS)
         self.worst_ratio = max(self.worst_ratio, ratio)
+        self.worst_continuous_ratio = max(self.worst_continuous_ratio, cratio)
+        self.ratios.append(ratio)
+        self.history.append(
+            {
+                "t0": round(iv.t, 4),
+                "t1": round(iv.t + iv.discrete.elapsed, 4),
+                "e_plus_m": p.e_plus,
+                "e_minus_m": actual,
+                "bound_m": bound,
+                "continuous_bound_m": cont,
+            }
+        )
         return {
             "judged": True,
             "e_minus_m": round(actual, 5),
             "bound_m": round(bound, 5),
+            "bound": "discrete (exact for the simulated sub-steps / zero-order hold)",
+            "continuous_bound_m": round(cont, 5),
             "held": held,
+            "steps": iv.discrete.steps,
             "safety_correction_mps": round(iv.correction, 5),
             "disturbance": "d_a + safety-filter correction"
             if iv.correction > 0
             else "d_a (safety filter inactive)",
         }
+
+    def _w_bar(self, iv: _Interval) -> float:
+        if iv.correction > 0:  # the filter's correction is part of the disturbance
+            return iv.pred.w_per_nu * (self.nu_bar + iv.correction)
+        return iv.pred.w_bar
+
+    def predict(
+        self, graph: RadiusGraph, nodes: np.ndarray, node_refs: np.ndarray
+    ) -> IntervalPrediction | None:
+        """``λ_k``, ``λ_max``, ``||e^+||`` and ``w̄`` of the graph now (None: no edges)."""
+        if graph.n_edges == 0:
+            return None
+        inc = incidence_matrix(graph)
+        lam = theory.lambda_k(graph)
+        lam_max = max(theory.lambda_max(graph), lam)
+        e_plus = float(np.linalg.norm(theory.edge_error(inc, nodes, node_refs, graph.n_drones)))
+        w_per_nu = float(theory.w_bar_from_disturbance(graph, 1.0, actuated=True))
+        return IntervalPrediction(
+            lam, lam_max, e_plus, w_per_nu * self.nu_bar, w_per_nu, int(inc.shape[1])
+        )
 
     def open(
         self,
@@ -132,52 +330,74 @@ class BoundMonitor:
         nodes: np.ndarray,
         node_refs: np.ndarray,
         ref_version: int,
+        *,
+        period: float | None = None,
+        delta_z: float | None = None,
+        eps_z: float = 0.0,
+        step: float | None = None,
     ) -> dict:
-        """Prediction for ``[t_k, t_k + Δt)`` from the post-check state."""
-        if graph.n_edges == 0:
+        """Prediction for ``[t_k, t_k + Δt)`` from the post-check state.
+
+        ``period`` (s) is the checking period of this interval (default ``check_period``);
+        ``delta_z`` and ``eps_z`` (m, stacked over the edges) the edge tolerance and the
+        grounding error of the guideline (default ``tolerance · sqrt(m)`` and 0); ``step``
+        (s) the (sub-)step the world will take on this graph (default ``self.step``), for the
+        prediction only.
+        """
+        period = self.check_period if period is None else float(period)
+        if step is not None:
+            self.step = float(step)
+        pred = self.predict(graph, nodes, node_refs)
+        if pred is None:
             self._open = None
-            return {"lambda_k": None, "reason": "no edges"}
+            self.last = {"lambda_k": None, "reason": "no edges"}
+            return self.last
         inc = incidence_matrix(graph)
-        lam = theory.lambda_k(graph)
-        e_plus = float(np.linalg.norm(theory.edge_error(inc, nodes, node_refs, graph.n_drones)))
-        w_bar = theory.w_bar_from_disturbance(graph, self.nu_bar, actuated=True)
-        bound = float(theory.iss_bound(self.check_period, e_plus, w_bar, lam, self.gain))
-        delta_z = self.tolerance * math.sqrt(graph.n_edges)
-        eta = float(theory.eta_max(delta_z, self.check_period, 0.0, lam, w_bar, self.gain))
+        lam, w_bar, e_plus = pred.lam, pred.w_bar, pred.e_plus
+        if delta_z is None:
+            delta_z = self.tolerance * math.sqrt(pred.n_edges)
+        h = self.step if self.step > 0 else period
+        n = max(1, round(period / h))
+        expected = theory.DiscreteBound().then(np.full(n, period / n), lam, pred.lam_max, self.gain)
+        stable = self.gain * (period / n) * pred.lam_max < 2.0
+        cont = float(theory.iss_bound(period, e_plus, w_bar, lam, self.gain))
+        eta = float(theory.eta_max(delta_z, period, eps_z, lam, w_bar, self.gain))
         try:
-            period = float(theory.max_checking_period(delta_z, 0.0, lam, w_bar, e_plus, self.gain))
+            best = float(theory.max_checking_period(delta_z, eps_z, lam, w_bar, e_plus, self.gain))
         except ValueError:
-            period = 0.0
-        w_per_nu = (
-            w_bar / self.nu_bar
-            if self.nu_bar > 0
-            else float(theory.w_bar_from_disturbance(graph, 1.0, actuated=True))
-        )
-        self._open = _Interval(
-            t, self._edge_set(graph), inc, bound, ref_version, e_plus, lam, w_per_nu
-        )
+            best = 0.0
+        self._open = _Interval(t, self._edge_set(graph), inc, ref_version, pred)
         self.lambdas.append(lam)
         self.last = {
             "lambda_k": round(lam, 6),
+            "lambda_max": round(pred.lam_max, 6),
             "e_plus_m": round(e_plus, 5),
             "w_bar": round(w_bar, 5),
-            "predicted_e_minus_m": round(bound, 5),
-            "delta_z_m": round(delta_z, 4),
-            "eta_max_m": round(eta, 5),
-            "feasible": bool(
-                theory.is_feasible(delta_z, self.check_period, 0.0, lam, w_bar, self.gain)
+            "period_s": round(period, 4),
+            "predicted_e_minus_m": _finite(
+                expected.bound(e_plus, w_bar, lam, pred.lam_max, self.gain), 5
             ),
-            "max_checking_period_s": None if math.isinf(period) else round(period, 4),
+            "continuous_predicted_e_minus_m": round(cont, 5),
+            "delta_z_m": round(delta_z, 4),
+            "eps_z_m": round(eps_z, 4),
+            "eta_max_m": _finite(eta, 5),
+            "feasible": bool(theory.is_feasible(delta_z, period, eps_z, lam, w_bar, self.gain)),
+            "max_checking_period_s": None if math.isinf(best) else round(best, 4),
+            "stable_step": bool(stable),
         }
         return self.last
 
     def summary(self) -> dict:
-        """Counts over the run: judged intervals, violations, worst actual/bound ratio."""
+        """Counts over the run: judged intervals, violations, worst and median ratios."""
         return {
+            "bound": "discrete (exact for the simulated loop); continuous = Theorem 1",
             "intervals_judged": self.judged,
             "intervals_skipped": self.skipped,
             "bound_violations": self.violations,
             "worst_ratio": round(self.worst_ratio, 5),
+            "median_ratio": round(float(np.median(self.ratios)), 5) if self.ratios else None,
+            "continuous_violations": self.continuous_violations,
+            "worst_continuous_ratio": round(self.worst_continuous_ratio, 5),
             "lambda_k_min": round(min(self.lambdas), 6) if self.lambdas else None,
             "lambda_k_last": round(self.lambdas[-1], 6) if self.lambdas else None,
             "last": self.last,
