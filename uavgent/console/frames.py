@@ -186,12 +186,12 @@ def live_frame(
     state: WorldState,
     *,
     with_graph: bool,
-    last_close: dict[str, Any] | None = None,
+    metrics: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
     """The frame of ``state``: drones, their colour labels, targets, references, metrics,
     the search region with its cells and cleared mask, the detection, and (``with_graph``)
     the radius graph's sensed edges ``[i0, j0, i1, j1, ...]`` (``j >= Na``: target
-    ``j - Na``).  ``last_close``: the data of the last ``theory_close`` event."""
+    ``j - Na``).  ``metrics``: :func:`live_metrics` (computed now when None)."""
     sup = mission.supervisor
     q = state.target_positions
     refs = sup.refs.positions(q)
@@ -202,7 +202,7 @@ def live_frame(
         "groups": sup.labels().tolist(),
         "targets": flat(q),
         "refs": flat(refs),
-        "metrics": live_metrics(mission, state, last_close),
+        "metrics": live_metrics(mission, state) if metrics is None else metrics,
     }
     if state.faults is not None and np.any(state.faults.failed):
         frame["failed"] = np.flatnonzero(state.faults.failed).tolist()

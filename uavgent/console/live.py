@@ -27,7 +27,7 @@ from typing import Any
 
 from pydantic import BaseModel
 
-from uavgent.console.frames import live_frame, log_entry
+from uavgent.console.frames import live_frame, live_metrics, log_entry
 from uavgent.console.protocol import (
     CommandMsg,
     ConfirmMsg,
@@ -53,6 +53,8 @@ Backends = Callable[[Scenario, EventSink], tuple[Any, Any, Any]]
 
 #: sim seconds a live mission may run (it runs until the operator stops it)
 LIVE_DURATION_S = 1.0e6
+#: shortest wall time (s) between two computations of the live metrics
+METRICS_PERIOD_S = 0.25
 #: when the sim falls this far behind wall time (s), it stops trying to catch up
 MAX_LAG_S = 0.25
 
@@ -170,6 +172,7 @@ class LiveSession:
         self.paused = config.paused
         self.speed = config.speed
         self.graph = False
+        self._warmed = False
         self.error: str | None = None
         # per mission (reset by _attach)
         self._mission: Mission | None = None
@@ -185,6 +188,8 @@ class LiveSession:
         self._anchor = (0.0, 0.0)
         self._rate = (0.0, 0.0, 0.0)
         self._ended = False
+        self._metrics: dict[str, Any] | None = None
+        self._metrics_due = 0.0
 
     # -- readers (any thread) ------------------------------------------------------------
     def view(self) -> SessionView:
@@ -255,8 +260,21 @@ class LiveSession:
             interp, verif, form = self._backends(sc, sink)
         clock = self.config.clock
         mission = Mission(sc, interp, verif, clock=clock, sink=sink, formation=form)
+        self._warm_up(mission)
         self.attach(mission)
         return mission
+
+    def _warm_up(self, mission: Mission) -> None:
+        """Interpret a throw-away command once with the embedded rules (their first call
+        builds the unit registry and grammars, seconds the operator's first command would
+        otherwise wait); nothing is applied or logged.  Never done with an LLM."""
+        if self._warmed or not mission.interpreter.backend.is_rules:
+            return
+        self._warmed = True
+        try:
+            read(mission.interpreter, "hold at 10 m", mission.context(), None)
+        except IntentError:
+            pass
 
     def attach(self, mission: Mission) -> None:
         """Hook ``mission``'s step boundary and publish its hello (a new epoch)."""
@@ -269,6 +287,8 @@ class LiveSession:
         self._pending = {}
         self._view = None
         self._ended = False
+        self._metrics = None
+        self._metrics_due = 0.0
         self._last_state = mission.initial_state()
         sc = mission.scenario
         real_step = mission.loop.step
@@ -417,7 +437,7 @@ class LiveSession:
         if len(calls) > n_calls:
             reply["latency_ms"] = round(1000.0 * sum(calls[n_calls:]), 2)
         self._reply(reply)
-        self._next_publish = 0.0
+        self._next_publish = self._metrics_due = 0.0
 
     def _preview(self, msg: CommandMsg, mission: Mission, view: WorldState) -> None:
         """Confirm mode: interpret only (the read-back the operator confirms or cancels)."""
@@ -494,8 +514,14 @@ class LiveSession:
             self._pub.replies.append(reply)
 
     def _publish(self, mission: Mission, state: WorldState) -> None:
-        frame = live_frame(mission, state, with_graph=self.graph, last_close=self._last_close)
         now = time.monotonic()
+        if self._metrics is None or now >= self._metrics_due:
+            # the group RMSEs solve an assignment per group: at most ~5 % of the sim thread
+            self._metrics = live_metrics(mission, state, self._last_close)
+            self._metrics["t"] = round(state.t, 3)
+            cost = time.monotonic() - now
+            self._metrics_due = now + max(METRICS_PERIOD_S, 20.0 * cost)
+        frame = live_frame(mission, state, with_graph=self.graph, metrics=self._metrics)
         w0, t0, rate = self._rate
         if now - w0 >= 1.0:
             rate = (state.t - t0) / (now - w0) if w0 > 0 else 0.0

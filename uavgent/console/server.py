@@ -11,6 +11,7 @@ own thread and never waits on a tab.
 from __future__ import annotations
 
 import asyncio
+import hashlib
 import ipaddress
 import json
 import threading
@@ -77,6 +78,15 @@ def _fastapi():
     return fastapi
 
 
+def _page(static) -> str:
+    """index.html with a content hash on each asset's URL (a new bundle is never stale)."""
+    page = (static / "index.html").read_text(encoding="utf-8")
+    for name in ("console.js", "console.css"):
+        digest = hashlib.sha256((static / name).read_bytes()).hexdigest()[:12]
+        page = page.replace(f"/static/{name}", f"/static/{name}?v={digest}")
+    return page
+
+
 async def _send(ws, message: dict[str, Any]) -> None:
     await ws.send_text(json.dumps(message, allow_nan=False, separators=(",", ":")))
 
@@ -130,7 +140,7 @@ def create_app(session: Session, rate_hz: float = 20.0):
 
     app = fastapi.FastAPI(title="uavgent console", docs_url=None, redoc_url=None)
     static = _static_dir()
-    page = (static / "index.html").read_text(encoding="utf-8")
+    page = _page(static)
     app.mount("/static", StaticFiles(directory=str(static)), name="static")
 
     @app.get("/favicon.ico", include_in_schema=False)

@@ -59,9 +59,23 @@ scene.add(new THREE.HemisphereLight(0xffffff, 0x334455, 2.2));
 const sun = new THREE.DirectionalLight(0xffffff, 1.4);
 sun.position.set(100, -60, 200);
 scene.add(sun);
-const grid = new THREE.GridHelper(2000, 100, 0x3d4c5c, 0x26313d);
-grid.rotation.x = Math.PI / 2;
-scene.add(grid);
+function groundGrid(half, step) {
+  // lines of the ground plane z = 0 every `step` metres; every fifth one brighter
+  const minor = [], major = [];
+  for (let v = -half, k = 0; v <= half; v += step, k++) {
+    (k % 5 === 0 ? major : minor).push(v, -half, 0, v, half, 0, -half, v, 0, half, v, 0);
+  }
+  const group = new THREE.Group();
+  for (const [pts, color] of [[minor, 0x1e262f], [major, 0x36424f]]) {
+    const g = new THREE.BufferGeometry();
+    g.setAttribute("position", new THREE.Float32BufferAttribute(pts, 3));
+    group.add(new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color })));
+  }
+  return group;
+}
+const ground = groundGrid(2000, 20);
+scene.add(ground);
+stats.ground = ground;
 scene.add(new THREE.AxesHelper(10));
 
 function resize() {
@@ -222,6 +236,22 @@ function applyFrame(f) {
   applyRegion(f);
   applyDetection(f);
   if (!fitted) fitView(f);
+  else if ($("follow").checked) follow(f);
+}
+
+function centroid(f) {
+  const p = f.drones, n = p.length / 3;
+  const c = new THREE.Vector3();
+  for (let i = 0; i < n; i++) c.x += p[3 * i], c.y += p[3 * i + 1], c.z += p[3 * i + 2];
+  return n ? c.multiplyScalar(1 / n) : c;
+}
+
+function follow(f) {
+  // keep the swarm's centroid in view: move target and camera together (orbit is kept)
+  if (!controls) return;
+  const shift = centroid(f).sub(controls.target).multiplyScalar(0.15);
+  controls.target.add(shift);
+  camera.position.add(shift);
 }
 
 function applyRegion(f) {
@@ -275,14 +305,15 @@ function applyDetection(f) {
 
 let fitted = false;
 function fitView(f) {
-  const pts = [...f.drones, ...f.targets];
+  // the swarm (the targets only when there is no swarm)
+  const pts = f.drones.length ? f.drones : f.targets;
   if (!pts.length) return;
   const box = new THREE.Box3();
   for (let i = 0; i < pts.length; i += 3) box.expandByPoint(new THREE.Vector3(pts[i], pts[i + 1], pts[i + 2]));
   const c = box.getCenter(new THREE.Vector3());
   const size = Math.max(box.getSize(new THREE.Vector3()).length(), 40);
   if (controls) controls.target.copy(c);
-  camera.position.set(c.x - 0.7 * size, c.y - 0.9 * size, c.z + 0.7 * size);
+  camera.position.set(c.x - 0.45 * size, c.y - 0.6 * size, c.z + 0.5 * size);
   camera.lookAt(c);
   fitted = true;
 }
@@ -508,6 +539,7 @@ function renderMetrics(f) {
   const t = el("table");
   const row = (k, v) => { const r = el("tr"); r.append(el("th", null, k), el("td", null, v)); t.append(r); };
   row("mode", m.mode || "–");
+  if (m.t !== undefined) row("metrics at", `t = ${fmt(m.t, 2)} s`);
   row("checks / corrections", `${m.checks ?? 0} / ${m.corrections ?? 0}`);
   row("min separation", `${fmt(m.min_separation_m, 2)} m`);
   row("bound ratio (last / worst)", `${fmt(m.bound_ratio)} / ${fmt(m.worst_bound_ratio)}` +
@@ -575,7 +607,11 @@ function updateCount() {
 }
 $("log-filter").addEventListener("input", () => { shown = -1; refilter(); });
 $("log-category").addEventListener("change", () => { shown = -1; refilter(); });
-for (const id of ["show-refs", "show-cells"]) $(id).onchange = () => interp.cur && applyFrame(interp.cur);
+$("show-refs").onchange = () => { if (world.refs) world.refs.visible = $("show-refs").checked; };
+$("show-cells").onchange = () => { if (world.cells) world.cells.visible = $("show-cells").checked; };
+$("show-trails").onchange = () => {
+  for (const tr of world.trails) tr.line.visible = $("show-trails").checked;
+};
 
 resize();
 connect();
