@@ -83,6 +83,8 @@ def measure(url: str, fps_js: str, frames_js: str | None, pid: int | None, secon
             "fps_median": statistics.median(fps),
             "fps_samples": fps,
             "page_kib": round(sum(sizes) / 1024, 1),
+            "js_ms_per_draw": page.evaluate("window.__console && window.__console.drawMs"),
+            "js_ms_per_state_frame": page.evaluate("window.__console && window.__console.frameMs"),
         }
         if frames_js:
             out["state_frames_per_s"] = round((page.evaluate(frames_js) - f0) / wall, 1)

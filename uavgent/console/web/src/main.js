@@ -320,6 +320,7 @@ function fitView(f) {
 $("fit").onclick = () => { fitted = false; if (interp.cur) fitView(interp.cur); };
 
 let fpsFrames = 0, fpsStart = performance.now();
+const ema = (avg, x) => (avg === undefined ? x : 0.9 * avg + 0.1 * x);
 function animate() {
   requestAnimationFrame(animate);
   const now = performance.now();
@@ -329,6 +330,7 @@ function animate() {
   }
   if (controls) controls.update();
   if (renderer) { renderer.render(scene, camera); labels.render(scene, camera); }
+  stats.drawMs = ema(stats.drawMs, performance.now() - now);
   fpsFrames++;
   if (now - fpsStart >= 1000) {
     stats.fps = Math.round((fpsFrames * 1000) / (now - fpsStart));
@@ -353,10 +355,12 @@ function connect() {
   const proto = location.protocol === "https:" ? "wss" : "ws";
   ws = new WebSocket(`${proto}://${location.host}/ws`);
   ws.onmessage = (ev) => {
+    const t0 = performance.now();
     stats.messages++;
     const msg = JSON.parse(ev.data);
     const fn = handlers[msg.type];
     if (fn) fn(msg);
+    if (msg.type === "frame") stats.frameMs = ema(stats.frameMs, performance.now() - t0);
   };
   ws.onclose = () => { setStatus("offline"); setTimeout(connect, 1000); };
   ws.onopen = () => setStatus(paused ? "paused" : "live");
