@@ -345,6 +345,18 @@ def test_one_axis_needs_a_named_box_directly_before():
     assert "upper x bound" in str(error("the forest x >= 50"))
 
 
+def test_one_axis_restricts_the_one_named_box_earlier_in_the_command():
+    # "search the lake, but only between y = 20 and y = 60": the named box gives the x extent
+    named = {"forest": FOREST}
+    spans = find_regions("search the forest, but only between y = 20 and y = 60", named)
+    explicit = [s for s in spans if s.explicit]
+    assert explicit[0].region.bounds() == (FOREST.bounds()[0], 20.0, FOREST.bounds()[2], 60.0)
+    assert explicit[0].words == "between y = 20 and y = 60"  # the words between stay free
+    # two different named boxes before it: which one? still an error
+    two = {"forest": FOREST, "field": FIELD}
+    assert "y extent is missing" in str(error("the forest or the field, x from 0 to 9", named=two))
+
+
 def test_keyword_names_are_explicit_when_coordinates_follow():
     named = {"square": FOREST, "box": FIELD}
     assert one("search the square", named=named).name == "square"

@@ -36,6 +36,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
+import shapely
 from pydantic import ValidationError
 
 from uavgent.intent import (
@@ -201,6 +202,11 @@ def _region(sp: Spans, ctx: InterpretContext, base: SearchRegion | None) -> Sear
             else SearchRegion.box(*v.min(axis=0), *v.max(axis=0))
         )
         words = sp.shift[2]
+    if sp.half is not None:
+        if region is None:
+            w = sp.half.words
+            raise IntentError(f"{w!r}: half of which search region?", [w])
+        region, words = half_of(region, sp.half.side), sp.half.words
     if sp.expand is not None:
         if region is None:
             raise IntentError(
@@ -213,6 +219,29 @@ def _region(sp: Spans, ctx: InterpretContext, base: SearchRegion | None) -> Sear
         if problem is not None:
             raise problem.error()
     return region
+
+
+def half_of(region: SearchRegion, side: str) -> SearchRegion:
+    """The ``side`` ("north" / "south" / "east" / "west") half of ``region``'s bounding box,
+    intersected with the region (a box stays a box).
+
+    >>> half_of(SearchRegion.box(0, 0, 200, 150), "north").bounds()
+    (0.0, 75.0, 200.0, 150.0)
+    """
+    x0, y0, x1, y1 = region.bounds()
+    xm, ym = (x0 + x1) / 2.0, (y0 + y1) / 2.0
+    keep = {
+        "north": (x0, ym, x1, y1),
+        "south": (x0, y0, x1, ym),
+        "east": (xm, y0, x1, y1),
+        "west": (x0, y0, xm, y1),
+    }[side]
+    if region.kind == "box":
+        return SearchRegion.box(*keep)
+    part = shapely.intersection(region.geometry(), shapely.box(*keep))
+    if not isinstance(part, shapely.Polygon) or part.is_empty:
+        return SearchRegion.box(*keep)  # pragma: no cover - a half of a simple polygon
+    return SearchRegion.polygon(np.asarray(part.exterior.coords)[:-1])
 
 
 def _search_target(sp: Spans, ctx: InterpretContext) -> str | None:
@@ -328,7 +357,7 @@ def _apply_params(sp: Spans, ctx: InterpretContext, data: dict, cur: Intent | No
         changed = True
     elif sp.even:
         changed = True
-    if sp.regions or sp.expand or sp.shift:
+    if sp.regions or sp.expand or sp.shift or sp.half:
         base = cur.search_region if cur is not None else None
         data["search_region"] = _region(sp, ctx, base)
         changed = True
@@ -501,6 +530,11 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
             data["formation"] = enum[0].shape
             changed = True
         elif sp.together and mentions and not sp.group_refs:
+            groups, sources = groups_from_mentions(sp, ctx, mentions, cur.formation)
+            drone_attach(sp, ctx, groups, sources)
+            data["groups"] = groups
+            changed = True
+        elif sp.respectively and len(sp.shapes) > 1 and mentions and not sp.group_refs:
             groups, sources = groups_from_mentions(sp, ctx, mentions, cur.formation)
             drone_attach(sp, ctx, groups, sources)
             data["groups"] = groups

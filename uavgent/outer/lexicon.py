@@ -203,6 +203,11 @@ DRONE_WORDS = frozenset(
     """drone drones uav uavs quadcopter quadcopters quadrotor quadrotors agent agents robot
     robots copter copters you""".split()
 )
+#: Shape words that are verbs ("surround them with a cube"): the action, not the shape, when
+#: a formation noun follows in the same clause.
+SHAPE_VERBS = frozenset(
+    {"surround", "surrounds", "encircle", "encircles", "encircled", "encircling"}
+)
 #: Nouns of a group reference ("group 2", "the second team").
 GROUP_NOUNS = frozenset({"group", "team", "squad", "subgroup", "subswarm"})
 #: Plural group nouns ("groups 1 and 3", "all groups").
@@ -336,6 +341,7 @@ RX_RESUME = [
         rf" (?P<v>{_RESUME_VERBS})(?: again)?"
     ),
     _rx(rf"(?:start )?(?P<v>{_RESUME_VERBS}) again"),
+    _rx(r"pick (?:them|it|him|her|the targets?|the cars?) (?:back )?up(?: again)?(?! from)"),
     _rx(r"resume|continue|carry on"),
 ]
 #: "look for" / "hunt for" (a search verb of two words).
@@ -354,6 +360,12 @@ RX_ALT_ABS = [
     _rx(
         rf"(?P<v>{_N}) (?P<u>{_U})(?: (?:of|in))? (?:altitude|height|elevation|high|up|agl"
         r"|aloft|above|overhead|in the air)"
+        r"(?: (?:the )?(?:ground|water|surface|sea level|terrain|trees|road|street))?"
+    ),
+    _rx(rf"(?:high|hight|heigh) (?:is|be|=|:) {_APPROX}(?P<v>{_N})(?: (?P<u>{_U}))?"),
+    _rx(
+        rf"(?P<v>{_N}) (?P<u>{_U}) (?:over|above)(?: (?:the )?(?:ground|water|surface|sea level"
+        r"|terrain|trees|road|street)|(?= \x00))"
     ),
 ]
 _NOT_SPACING = (
@@ -386,6 +398,10 @@ RX_ALT_REL = [
         rf" (?P<v>{_N})(?: (?P<u>{_U}))?"
     ),
     _rx(rf"(?P<v>{_N}) (?P<u>{_U}) (?P<dir>higher|lower|up|down)"),
+    _rx(
+        rf"(?:more |go )?(?P<dir>higher|more high|lower|more low|up|down) ,? (?P<v>{_N})"
+        rf" (?P<u>{_U})(?: more| extra)?"
+    ),
 ]
 #: Relative altitude changes without a value (one ``altitude_step``): "fly higher".
 RX_ALT_REL_STEP = [
@@ -411,6 +427,10 @@ RX_SPACING_FACTOR = [
         r" (?:could |should |can |must )?be (?P<f>doubled|halved|tripled)"
     ),
     _rx(r"(?P<f>double|halve|triple)(?: the)? (?:spacing|separation|distance|gap)"),
+    _rx(
+        r"(?:the )?(?:spacing|separation|gap)(?: -| :| ,)? (?:make it )?(?P<f>twice|half|three"
+        r" times|double|triple) (?:what it is(?: now)?|the current(?: one)?|as (?:much|wide|big))"
+    ),
 ]
 RX_SPACING_REL = _rx(
     rf"(?P<dir>increase|decrease|reduce|widen|raise|lower|tighten|expand|shrink)(?: the)?"
@@ -488,6 +508,14 @@ RX_OTHERS = _rx(
     r"|(?:everything|everyone|everybody) else|(?:the )?remaining(?: (?:2|cars|targets|ones))?"
     r"|(?:the )?2 others"
 )
+#: "leave the others alone", "the rest stay as they are": no change for the others.
+RX_OTHERS_UNCHANGED = _rx(
+    r"(?:leave|keep) (?:the others|the other (?:groups?|ones|cars|targets|2)|the rest|everything"
+    r" else|everyone else)(?: (?:alone|as (?:they are|is|before)|unchanged|the same|be))?"
+    r"|(?:the others|the rest|everything else|everyone else|the other groups?)"
+    r" (?:stay|stays|remain|remains|keep|keeps)(?: (?:as (?:they are|it is|is|before)"
+    r"|unchanged|the same|their formations?))?"
+)
 #: Verbs that drop the targets or groups after them from the current intent.
 RX_DROP = _rx(
     r"drop|forget(?: about)?|leave|remove|release|let go(?: of)?|take away|take off"
@@ -526,6 +554,22 @@ RX_SHIFT = _rx(
     rf"(?:shift|move|slide)(?: the)?(?: search)?(?: area| region| zone)?(?: by)? (?P<v>{_N})"
     rf" (?P<u>{_U})(?: to the)? (?P<dir>east|west|north|south)(?:wards?)?"
 )
+#: Half of the search region: "the northern half (of the forest)", "only the east half".
+RX_HALF = _rx(
+    r"(?:only )?(?:the )?(?P<dir>north|south|east|west|northern|southern|eastern|western|upper"
+    r"|lower|top|bottom|left|right) half(?: of)?(?: it| the search(?: area| region)?)?"
+)
+#: Direction word of :data:`RX_HALF` -> the half it keeps.
+HALF_SIDES: dict[str, str] = {
+    **{d: d for d in ("north", "south", "east", "west")},
+    **{d + "ern": d for d in ("north", "south", "east", "west")},
+    "upper": "north",
+    "top": "north",
+    "lower": "south",
+    "bottom": "south",
+    "left": "west",
+    "right": "east",
+}
 #: Named regions also known by another word in the same scenario ("the woods").
 REGION_SYNONYMS: dict[str, tuple[str, ...]] = {
     "forest": ("woods", "woodland", "wood", "the woods", "trees"),

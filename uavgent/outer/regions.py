@@ -243,6 +243,11 @@ def _tokens(text: str) -> list[_Tok]:
             out.append(_Tok("NUMBER", t.text + nxt.text, t.start, nxt.end))
             i += 2
             continue
+        if t.text in ("point", "location", "position") and nxt is not None and nxt.text == "(":
+            if out and out[-1].type == "ART":  # "around the point (300, 40)": the point
+                out.pop()
+            i += 1
+            continue
         out.append(t if t.text != "+" else _Tok("OTHER", "+", t.start, t.end))
         i += 1
     return out
@@ -694,8 +699,9 @@ def _is(t: object, typ: str) -> bool:
 # ------------------------------------------------------------------------------ names
 
 _WHOLE = re.compile(
-    r"(?<![a-z0-9_])(?:the )?(?:whole|entire|full) (?:search |operating )?"
-    r"(?:area|map|region|zone|geofence)(?![a-z0-9_])"
+    r"(?<![a-z0-9_])(?:(?:anywhere |everywhere )?(?:inside |within |in )?(?:the )?geofence"
+    r"(?: area| region| zone)?|(?:the )?(?:whole|entire|full) (?:search |operating )?"
+    r"(?:area|map|region|zone|geofence))(?![a-z0-9_])"
 )
 #: "everywhere"/"anywhere" is the whole area only as the object of a search verb.
 _ANYWHERE = re.compile(
@@ -705,6 +711,9 @@ _ANYWHERE = re.compile(
 #: A negation earlier in the clause: "don't search anywhere" is no region.
 _NEGATION = re.compile(r"(?<![a-z])(?:not|never|no|dont|cannot)(?![a-z])|n't(?![a-z])")
 _CLAUSE_END = re.compile(r"[.;:!?,]")
+#: Words between a named region and a one-axis extent that make the extent another area
+#: ("the forest, then x from 0 to 320"), not a restriction of the region.
+_SEQUENCE = re.compile(r"(?<![a-z])(?:then|after|afterwards|next|also|and|or)(?![a-z])")
 _SUFFIX = ("area", "region", "zone")
 
 
@@ -807,10 +816,22 @@ def find_regions(
             and isinstance(named[key], BoxRegion)
             and s >= (spans[-1].end if spans else 0)
         ]
+        adjacent = bool(before)
+        if not before:  # "search the lake, but only between y = 20 and y = 60"
+            earlier = [
+                (s, key)
+                for s, e, key in names
+                if e <= a
+                and not _SEQUENCE.search(text[e:a])
+                and isinstance(named[key], BoxRegion)
+                and s >= (spans[-1].end if spans else 0)
+            ]
+            if len({named[key].bounds() for _, key in earlier}) == 1:
+                before = earlier[-1:]
         base = named[before[0][1]].bounds() if before else None
         reader = _Reader(toks[i:j], words, tree, base)
         region = reader.read(tree)
-        if reader.used_base:
+        if reader.used_base and adjacent:
             a = before[0][0]
             words = text[a:b]
         spans.append(RegionSpan(a, b, region, True, None, words))

@@ -52,6 +52,7 @@ from uavgent.outer.lexicon import (
     GROUP_NOUNS,
     GROUP_PLURALS,
     GUARD_WORDS,
+    HALF_SIDES,
     KNOWN_WORDS,
     MEANINGFUL_WORDS,
     NUMERIC,
@@ -72,12 +73,14 @@ from uavgent.outer.lexicon import (
     RX_EXCEPT,
     RX_EXPAND,
     RX_FROM_TRACKING,
+    RX_HALF,
     RX_INDIVIDUALLY,
     RX_LENGTH,
     RX_LOOKFOR,
     RX_MERGE,
     RX_ON_ITS_OWN,
     RX_OTHERS,
+    RX_OTHERS_UNCHANGED,
     RX_RADIO_END,
     RX_REPLACED_SHAPE,
     RX_RESPECTIVELY,
@@ -94,6 +97,7 @@ from uavgent.outer.lexicon import (
     RX_TOGETHER,
     RX_UNKNOWN_REGION,
     SEARCH_VERBS,
+    SHAPE_VERBS,
     SHAPE_WORDS,
     TARGET_NOUNS,
     TRACK_VERBS,
@@ -300,6 +304,13 @@ class Expansion(NamedTuple):
     words: str
 
 
+class Half(NamedTuple):
+    """Keep one half of the search region: ``side`` "north" / "south" / "east" / "west"."""
+
+    side: str
+    words: str
+
+
 class Factor(NamedTuple):
     """Scale the spacing by ``factor`` ("double the spacing")."""
 
@@ -315,6 +326,7 @@ class _Found:
     regions: list[RegionMention] = field(default_factory=list)
     expand: Expansion | None = None
     shift: Shift | None = None
+    half: Half | None = None
     stop: Phrase | None = None
     resume: Phrase | None = None
     track_k: list[int] = field(default_factory=list)
@@ -364,6 +376,7 @@ class Spans:
     regions: tuple[RegionMention, ...] = ()
     expand: Expansion | None = None
     shift: Shift | None = None
+    half: Half | None = None
     stop: Phrase | None = None
     resume: Phrase | None = None
     track_k: tuple[int, ...] = ()
@@ -455,6 +468,12 @@ def _regions(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
         if sp.explicit and j >= 0 and doc.toks[j].text in SHAPE_WORDS and doc.free(j, a):
             a = j
         f.regions.append(RegionMention(sp.region, doc.words(a, b), a, sp.explicit))
+        doc.claim(a, b)
+    for m, a, b in doc.find(RX_HALF):
+        words = doc.words(a, b)
+        if f.half is not None:
+            raise IntentError(f"two halves of the region: {f.half.words!r}, {words!r}", [words])
+        f.half = Half(HALF_SIDES[m.group("dir")], words)
         doc.claim(a, b)
     for m, a, b in doc.find(RX_SHIFT):
         d = float(m.group("v")) * _unit(m)
@@ -802,6 +821,9 @@ def _structure(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
                 f.individually = True
                 doc.claim(k, k + 1)
                 doc.claim(k - 2, k - 1)
+    if f.group_refs or f.mentions:  # "group 2 a circle, leave the others alone"
+        for _m, a, b in doc.find(RX_OTHERS_UNCHANGED):
+            doc.claim(a, b)
     for _m, a, b in doc.find(RX_MERGE):
         f.merge = f.merge or doc.words(a, b)
         doc.claim(a, b)
@@ -989,8 +1011,8 @@ def _numbers(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
     for rx in RX_SPACING_FACTOR:
         for m, a, b in doc.find(rx):
             verb = m.group("f")
-            halve = verb.startswith(("halve", "cut", "reduce"))
-            factor = 0.5 if halve else 3.0 if verb.startswith("trip") else 2.0
+            halve = verb.startswith(("halve", "half", "cut", "reduce"))
+            factor = 0.5 if halve else 3.0 if verb.startswith(("trip", "three")) else 2.0
             f.spacing_factor.append(Factor(factor, doc.words(a, b)))
             doc.claim(a, b)
     for m, a, b in doc.find(RX_SPACING_REL):
@@ -1081,7 +1103,15 @@ def _shapes(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
 
 
 def _replaced_shapes(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
-    """ "a circle instead of a cube": the shape after 'instead of' is the old one."""
+    """ "a circle instead of a cube": the shape after 'instead of' is the old one;
+    "surround them with a cube": the verb is the action, the noun the formation."""
+    verbs = [
+        sh
+        for sh in f.shapes
+        if doc.toks[sh.k].text in SHAPE_VERBS
+        and any(o.k > sh.k and doc.clause[o.k] == doc.clause[sh.k] for o in f.shapes)
+    ]
+    f.shapes = [sh for sh in f.shapes if sh not in verbs]
     for _m, a, b in doc.find(RX_REPLACED_SHAPE):
         old = [sh for sh in f.shapes if sh.k == b]
         if old:
@@ -1107,8 +1137,8 @@ def _misc_words(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
         w = t.text
         if w in EVEN_SPLIT_WORDS:
             f.even = True
-        if w in EDIT_WORDS:
-            f.edit_words.append(w)
+        if w in EDIT_WORDS and not (w == "set" and doc.text(k + 1) == "up"):
+            f.edit_words.append(w)  # "set up a grid" creates, "set the spacing" edits
         if w == "make" and k + 1 < len(doc) and doc.toks[k + 1].text not in ("a", "an"):
             f.edit_words.append(w)
         if (t.num == 1 and t.src == "one") or w in ENUM_MARKERS:
