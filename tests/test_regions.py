@@ -354,7 +354,7 @@ def test_one_axis_restricts_the_one_named_box_earlier_in_the_command():
     assert explicit[0].words == "between y = 20 and y = 60"  # the words between stay free
     # two different named boxes before it: which one? still an error
     two = {"forest": FOREST, "field": FIELD}
-    assert "y extent is missing" in str(error("the forest or the field, x from 0 to 9", named=two))
+    assert "y extent is missing" in str(error("the forest, the field: x from 0 to 9", named=two))
 
 
 def test_keyword_names_are_explicit_when_coordinates_follow():
