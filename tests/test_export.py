@@ -256,3 +256,18 @@ def test_export_cli_to_another_directory(tmp_path, run_dir):
     assert res.exit_code == 0, res.output
     assert (tmp_path / "o" / "run.mcap").stat().st_size > 0
     assert not (tmp_path / "o" / "run.rrd").exists()
+
+
+def test_a_missing_extra_is_named(run_dir, monkeypatch):
+    import importlib.util
+
+    real = importlib.util.find_spec
+    monkeypatch.setattr(
+        importlib.util, "find_spec", lambda name, *a: None if name == "rerun" else real(name, *a)
+    )
+    from uavgent.run.export import export_run
+
+    with pytest.raises(
+        ExportError, match=r"rerun export needs rerun-sdk: pip install 'uavgent\[exports\]'"
+    ):
+        export_run(run_dir, [ExportFormat.RERUN])

@@ -253,3 +253,11 @@ def test_sweep_cli_in_process_and_its_errors(tmp_path):
     assert res.output.count("\n") == 1 and "did you mean 'strategy'" in res.output
     res = runner.invoke(app, [*args[:-3], "--engine", "spark", "--out", str(tmp_path)])
     assert res.exit_code == 2 and "--engine must be one of ray, dask, local" in res.output
+
+
+@pytest.mark.parametrize("module", ["uavgent.run.sweep", "uavgent.run.sweep_report"])
+def test_docstring_examples(module):
+    import doctest
+    import importlib
+
+    assert doctest.testmod(importlib.import_module(module)).failed == 0

@@ -8,6 +8,7 @@ import csv
 import html
 import json
 import math
+import os
 import platform
 from collections.abc import Sequence
 from pathlib import Path
@@ -312,7 +313,10 @@ def write_outputs(
             "engine_startup_s": round(er.startup_s, 3),
             "engine_run_s": round(er.run_s, 3),
             "wall_time_s": round(wall, 3),
-            "machine": f"{platform.node()} ({platform.machine()}, {platform.python_version()})",
+            "machine": (
+                f"{platform.node()}: {os.cpu_count()} cores, {platform.machine()}, "
+                f"Python {platform.python_version()}"
+            ),
         },
         "groups": summarise(rows, groups),
     }
