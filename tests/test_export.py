@@ -160,7 +160,6 @@ def test_rrd_verifies_with_the_rerun_cli(run_dir):
         capture_output=True,
         text=True,
         timeout=120,
-        env={"RERUN_ANALYTICS": "false", "PATH": ""},
     )
     assert res.returncode == 0, res.stderr[-2000:]
     assert "verified without error" in res.stdout + res.stderr
@@ -242,6 +241,9 @@ def test_export_cli_errors_are_one_line(tmp_path, run_dir):
     assert res.output.strip().count("\n") == 0 and "not a directory" in res.output
     res = runner.invoke(app, ["export", str(run_dir), "--format", "gif"])
     assert res.exit_code == 2 and "unknown export format 'gif'" in res.output
+    res = runner.invoke(app, ["run", "sar-1", "--out", str(tmp_path / "r"), "--export", "gif"])
+    assert res.exit_code == 2 and "unknown export format 'gif'" in res.output
+    assert not (tmp_path / "r").exists()  # checked before anything runs
     (tmp_path / "bad").mkdir()
     (tmp_path / "bad" / "metrics.json").write_text("{}")
     (tmp_path / "bad" / "events.jsonl").write_text("")

@@ -201,11 +201,11 @@ def _plot_coverage(
     for k, g in enumerate(groups):
         col = colours[k % len(colours)]
         for n, c in enumerate(curves[g]):
-            ax.step(c[:, 0], 100 * c[:, 1], where="post", color=col, alpha=0.25, lw=0.8,
+            ax.plot(c[:, 0], 100 * c[:, 1], color=col, alpha=0.4, lw=0.9,
                     label=_short(g) if n == 0 else None)  # fmt: skip
     ax.set_xlabel("sim time (s)")
     ax.set_ylabel("area cleared (%)")
-    ax.set_title("search coverage per run")
+    ax.set_title("search coverage per run (at each check, until detection)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
