@@ -179,6 +179,21 @@ def test_live_console(browser, tmp_path: Path) -> None:
         rej = page.locator("[data-testid=log] .row[data-kind=command_rejected]").first
         rej.wait_for(timeout=WAIT_MS)
 
+        # confirm mode: read back first, applied only on "execute"
+        page.get_by_test_id("confirm-mode").check()
+        cmd.fill("Track car 2 in a line.")
+        cmd.press("Enter")
+        page.wait_for_selector("[data-testid=result][data-state=confirm]", timeout=WAIT_MS)
+        assert "line" in result.locator(".readback").inner_text()
+        assert srv.state()["frame"]["metrics"]["groups"][0]["formation"] == "circle"
+        page.get_by_test_id("cancel").click()
+        page.wait_for_selector("[data-testid=result]:has-text('cancelled')", timeout=WAIT_MS)
+        cmd.fill("Track car 2 in a circle at 3 m spacing.")
+        cmd.press("Enter")
+        page.get_by_test_id("confirm").click()
+        page.wait_for_selector("[data-testid=result][data-state=ok]", timeout=WAIT_MS)
+        page.get_by_test_id("confirm-mode").uncheck()
+
         # the log filter
         page.get_by_test_id("log-category").select_option("interpretation")
         kinds = page.locator("[data-testid=log] .row").evaluate_all(

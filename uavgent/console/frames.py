@@ -75,6 +75,7 @@ _CATEGORY = {
     "detection": Category.DETECTION,
     "theory_open": Category.THEORY,
     "theory_close": Category.THEORY,
+    "check_period": Category.THEORY,
     "console": Category.CONSOLE,
 }
 

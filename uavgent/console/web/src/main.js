@@ -60,21 +60,29 @@ const sun = new THREE.DirectionalLight(0xffffff, 1.4);
 sun.position.set(100, -60, 200);
 scene.add(sun);
 function groundGrid(half, step) {
-  // lines of the ground plane z = 0 every `step` metres; every fifth one brighter
+  // lines of the ground plane z = 0 every `step` metres, every fifth one brighter; made of
+  // `step`-long pieces (software rasterisers drop long lines that cross the near plane)
   const minor = [], major = [];
   for (let v = -half, k = 0; v <= half; v += step, k++) {
-    (k % 5 === 0 ? major : minor).push(v, -half, 0, v, half, 0, -half, v, 0, half, v, 0);
+    const out = k % 5 === 0 ? major : minor;
+    for (let u = -half; u < half; u += step) {
+      out.push(v, u, 0, v, u + step, 0, u, v, 0, u + step, v, 0);
+    }
   }
   const group = new THREE.Group();
-  for (const [pts, color] of [[minor, 0x1e262f], [major, 0x36424f]]) {
+  for (const [pts, color] of [[minor, 0x222b35], [major, 0x3a4755]]) {
     const g = new THREE.BufferGeometry();
     g.setAttribute("position", new THREE.Float32BufferAttribute(pts, 3));
     group.add(new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color })));
   }
   return group;
 }
-const ground = groundGrid(2000, 20);
+// a 400 m patch of ground grid kept under the view's centre (snapped to 50 m: lines stay put)
+const ground = groundGrid(200, 10);
 scene.add(ground);
+function moveGround(target) {
+  ground.position.set(Math.round(target.x / 50) * 50, Math.round(target.y / 50) * 50, 0);
+}
 stats.ground = ground;
 scene.add(new THREE.AxesHelper(10));
 
@@ -328,7 +336,7 @@ function animate() {
     const alpha = interp.prev ? Math.min((now - interp.at) / interp.period, 1) : 1;
     setDrones(interp.cur.drones, alpha);
   }
-  if (controls) controls.update();
+  if (controls) { controls.update(); moveGround(controls.target); }
   if (renderer) { renderer.render(scene, camera); labels.render(scene, camera); }
   stats.drawMs = ema(stats.drawMs, performance.now() - now);
   fpsFrames++;
@@ -406,12 +414,15 @@ const handlers = {
     if (replay) refilter();
   },
   log(msg) {
+    const box = $("log");
+    const stick = box.scrollTop + box.clientHeight >= box.scrollHeight - 30;
     for (const e of msg.entries) {
       rows.push(e);
       if (passes(e)) appendRow(e);
     }
     trimLog();
     updateCount();
+    if (stick) box.scrollTop = box.scrollHeight;
   },
   result(r) {
     if (!sent.has(r.id)) return;
@@ -585,10 +596,7 @@ function appendRow(e) {
     const open = r.querySelector("pre");
     if (open) open.remove(); else r.append(el("pre", null, JSON.stringify(e.data, null, 1)));
   };
-  const box = $("log");
-  const stick = box.scrollTop + box.clientHeight >= box.scrollHeight - 30;
-  box.append(r);
-  if (stick) box.scrollTop = box.scrollHeight;
+  $("log").append(r);
 }
 
 function trimLog() {
@@ -604,6 +612,7 @@ function refilter() {
   for (const e of rows) if (passes(e)) appendRow(e);
   trimLog();
   updateCount();
+  $("log").scrollTop = $("log").scrollHeight;
 }
 function updateCount() {
   shown = $("log").childElementCount;
