@@ -382,6 +382,8 @@ def test_replay_frames_seek_and_counts(run_dir: Path) -> None:
     k = int(np.searchsorted(rec.times, 10.0 + 1e-9) - 1)
     assert f10["drones"] == flat(rec.drones[k]) and f10["t"] == pytest.approx(10.0)
     assert f0["metrics"]["checks"] == 0 and f10["metrics"]["checks"] >= 1
+    if rec.refs is not None:  # runs record each drone's reference
+        assert f10["refs"] == flat(rec.refs[k])
     s.start()
     try:
         s.submit(SeekMsg(type="seek", t=15.0))
@@ -415,3 +417,58 @@ def test_replay_of_a_broken_directory(tmp_path: Path) -> None:
     (tmp_path / "events.jsonl").write_text('{"t": 0, "kind": "start"}\nnot json\n')
     with pytest.raises(ReplayError, match=re.escape("events.jsonl:2: not JSON")):
         load_run(tmp_path)
+
+
+# -- with an LLM (a scripted OpenAI-compatible server) -----------------------------------
+@pytest.mark.parametrize("clock", ["lockstep", "realtime"])
+def test_llm_backends_in_the_console(clock: str) -> None:
+    from scripted_llm import scripted_llm_server
+
+    from uavgent.cli import _llm_backends
+    from uavgent.run.calls import Clock
+
+    with scripted_llm_server() as url:
+
+        def backends(sc, sink):
+            return _llm_backends("openai", url, None, 10.0, sc.supervisor, sink, False)
+
+        s = LiveSession(LiveConfig("police-chase-1", speed=Speed.X5, clock=Clock(clock)), backends)
+        s.start()
+        try:
+            wait_for(lambda: s.view().frame, "the first frame")
+            assert s.view().hello["interpreter"] != "rules"
+            s.submit(msg(type="command", id="l1", text="Track car 2 in a circle."))
+            r = reply_to(s, "l1")
+            if clock == "realtime":
+                assert r["pending"] is True  # the answer arrives in the log, sim time later
+            else:
+                assert r["ok"] is True and r["source"] == "rules"  # the misreading overruled
+
+            def interpreted():
+                rows = s.view().log
+                return [e for e in rows if e["kind"] == "interpretation"] and rows
+
+            rows = wait_for(interpreted, "the interpretation")
+            kinds = {e["kind"] for e in rows}
+            assert "interpretation_conflict" in kinds
+            got = next(e for e in rows if e["kind"] == "interpretation")
+            assert got["latency_ms"] is not None and got["source"] == "rules"
+            if clock == "realtime":
+                assert {"llm_request", "llm_response"} <= kinds
+        finally:
+            s.stop()
+
+
+def test_serve_warns_for_a_non_local_host(monkeypatch) -> None:
+    import uavgent.console.app as console_app
+
+    served = []
+    monkeypatch.setattr(console_app, "_serve", lambda s, h, p, o: served.append((s.mode, h, p, o)))
+    port = free_port()
+    res = CliRunner().invoke(app, ["serve", "--host", "0.0.0.0", "--port", str(port)])
+    assert res.exit_code == 0, res.output
+    assert "no authentication" in res.output
+    assert served == [("live", "0.0.0.0", port, True)]
+    served.clear()
+    res = CliRunner().invoke(app, ["serve", "--port", str(port), "--no-browser"])
+    assert "warning" not in res.output and served == [("live", "127.0.0.1", port, False)]

@@ -32,6 +32,13 @@ def _print_error(message: str) -> None:
     )
 
 
+def _print_warning(message: str) -> None:
+    """``warning: message`` as one line on stderr, printed literally."""
+    err_console.print(
+        "[yellow]warning:[/yellow] " + escape(message), soft_wrap=True, emoji=False, highlight=False
+    )
+
+
 def _out_problem(out: Path) -> str | None:
     """Why results cannot be written to the directory ``out`` (created if need be), or None."""
     if out.exists() and not out.is_dir():
@@ -507,7 +514,7 @@ def serve(
             speed=speed,
             paused=paused,
             backends=None if llm == "rules" else backends,
-            warn=lambda m: err_console.print("[yellow]warning:[/yellow] " + escape(m)),
+            warn=_print_warning,
             say=lambda m: console.print(escape(m), highlight=False, soft_wrap=True),
         )
     except ConsoleError as exc:
@@ -535,7 +542,7 @@ def replay(
             port=port,
             open_browser=browser,
             speed=speed,
-            warn=lambda m: err_console.print("[yellow]warning:[/yellow] " + escape(m)),
+            warn=_print_warning,
             say=lambda m: console.print(escape(m), highlight=False, soft_wrap=True),
         )
     except ConsoleError as exc:

@@ -45,7 +45,9 @@ class ReplayError(ValueError):
 @dataclass(frozen=True)
 class RunRecord:
     """A finished run: ``times`` (T,) s, ``drones`` (T, Na, 3) m, ``targets`` (T, Nb, 3) m,
-    ``labels`` (T, Na), target ``names``, ``events`` (dicts in time order), ``metrics``."""
+    ``labels`` (T, Na), target ``names``, ``events`` (dicts in time order), ``metrics``;
+    where the run recorded them, the references ``refs`` (T, Na, 3) m and the search
+    ``regions`` in force from each time on, ``(t, (M, 2) outline)``."""
 
     name: str
     seed: int | None
@@ -56,6 +58,8 @@ class RunRecord:
     names: tuple[str, ...]
     events: list[dict[str, Any]]
     metrics: dict[str, Any]
+    refs: np.ndarray | None = None
+    regions: tuple[tuple[float, np.ndarray], ...] = ()
 
 
 def load_run(run_dir: str | Path) -> RunRecord:
@@ -77,6 +81,8 @@ def load_run(run_dir: str | Path) -> RunRecord:
                 raise ReplayError(f"{traj}: missing arrays {', '.join(missing)}")
             arrays = {k: np.asarray(z[k]) for k in _KEYS}
             names = tuple(str(n) for n in z["target_names"]) if "target_names" in z else ()
+            refs = np.asarray(z["reference_positions"]) if "reference_positions" in z else None
+            regions = _regions(z)
     except FileNotFoundError:
         raise ReplayError(f"{d}: no trajectory.npz (is this a run directory?)") from None
     except (OSError, ValueError) as exc:
@@ -96,6 +102,8 @@ def load_run(run_dir: str | Path) -> RunRecord:
     )
     if not ok:
         raise ReplayError(f"{traj}: arrays of inconsistent shapes")
+    if refs is not None and refs.shape != p.shape:
+        refs = None  # an older or foreign file: replay without references
     if not names:
         names = tuple(f"target{k + 1}" for k in range(q.shape[1]))
     events = _read_events(d / "events.jsonl")
@@ -108,7 +116,18 @@ def load_run(run_dir: str | Path) -> RunRecord:
     start = next((e for e in events if e["kind"] == "start"), {})
     name = str(metrics.get("scenario") or start.get("scenario") or d.name)
     seed = metrics.get("seed", start.get("seed"))
-    return RunRecord(name, seed, t, p, q, lab, names, events, metrics)
+    return RunRecord(name, seed, t, p, q, lab, names, events, metrics, refs, regions)
+
+
+def _regions(z) -> tuple[tuple[float, np.ndarray], ...]:
+    if "region_times" not in z or "region_vertices" not in z:
+        return ()
+    times, verts = np.asarray(z["region_times"]), np.asarray(z["region_vertices"])
+    if verts.ndim != 3 or verts.shape[0] != times.size:
+        return ()
+    return tuple(
+        (float(t), v[np.isfinite(v).all(axis=1)]) for t, v in zip(times, verts, strict=True)
+    )
 
 
 def _read_events(path: Path) -> list[dict[str, Any]]:
@@ -212,6 +231,11 @@ class ReplaySession:
         r = self.record
         k = int(np.clip(np.searchsorted(r.times, t + 1e-9, side="right") - 1, 0, r.times.size - 1))
         f = replay_frame(r.times[k], r.drones[k], r.targets[k], r.labels[k], r.events)
+        if r.refs is not None:
+            f["refs"] = flat(r.refs[k])
+        shown = [v for t0, v in r.regions if t0 <= r.times[k] + 1e-9]
+        if shown and len(shown[-1]):
+            f["region"] = {"outline": np.round(shown[-1], 2).tolist(), "cells": []}
         return f | {
             "paused": self.paused,
             "speed": self.speed.value,

@@ -276,8 +276,9 @@ function applyRegion(f) {
     world.outline = new THREE.LineLoop(new THREE.BufferGeometry().setFromPoints(pts),
       new THREE.LineBasicMaterial({ color: 0xffd23f }));
     scene.add(world.outline);
-    const c = f.region.cells, s = f.region.cell_size * 0.92;
-    world.cells = new THREE.InstancedMesh(new THREE.PlaneGeometry(s, s),
+    const c = f.region.cells, s = (f.region.cell_size || 1) * 0.92;
+    world.cells = null;
+    if (c.length) world.cells = new THREE.InstancedMesh(new THREE.PlaneGeometry(s, s),
       new THREE.MeshBasicMaterial({ transparent: true, opacity: 0.28, depthWrite: false }),
       c.length / 2);
     for (let i = 0; i < c.length / 2; i++) {
@@ -286,7 +287,7 @@ function applyRegion(f) {
       world.cells.setMatrixAt(i, tmp.matrix);
       world.cells.setColorAt(i, tmpColor.setHex(0x39424d));
     }
-    scene.add(world.cells);
+    if (world.cells) scene.add(world.cells);
     world.cellsKey = key;
   }
   if (f.cleared && world.cells) {
@@ -296,7 +297,7 @@ function applyRegion(f) {
     world.cells.instanceColor.needsUpdate = true;
   }
   world.outline.visible = true;
-  world.cells.visible = show;
+  if (world.cells) world.cells.visible = show;
 }
 
 function applyDetection(f) {
