@@ -265,3 +265,126 @@ def test_compose_explicit_coordinates_beat_a_named_region():
 def test_pipeline_equals_interpret():
     for text in ("follow car 2 in a V", "track the cars in a grid, evenly", "stop"):
         assert _compose(text) == interpret(text, CTX)
+
+
+# ------------------------------------------------ phenomena added on the pipeline stages
+SAR_CTX = InterpretContext(
+    n_drones=8,
+    target_names=("person",),
+    regions={"forest": FOREST, "lake": SearchRegion.box(250, 0, 350, 80)},
+    geofence=SearchRegion.box(-100, -100, 500, 300),
+)
+
+
+@pytest.mark.parametrize(
+    ("text", "bounds"),
+    [
+        ("Search the eastern half of the forest.", (100.0, 0.0, 200.0, 150.0)),
+        ("sweep the top half of the lake", (250.0, 40.0, 350.0, 80.0)),
+        ("Search the lake, but only between y = 20 and y = 60.", (250.0, 20.0, 350.0, 60.0)),
+        (
+            "scan the area bounded by x = 50, x = 150, y = 25 and y = 125",
+            (50.0, 25.0, 150.0, 125.0),
+        ),
+        ("look for the person anywhere inside the geofence", (-100.0, -100.0, 500.0, 300.0)),
+    ],
+)
+def test_region_phrasings(text, bounds):
+    assert interpret(text, SAR_CTX).search_region.bounds() == pytest.approx(bounds)
+
+
+def test_half_of_the_current_region_and_of_nothing():
+    cur = interpret("Search the forest for the missing person.", SAR_CTX)
+    half = interpret("Only the northern half, please.", SAR_CTX, cur)
+    assert half.search_region.bounds() == (0.0, 75.0, 200.0, 150.0)
+    with pytest.raises(IntentError, match="half of which"):
+        interpret("search the northern half", SAR_CTX)
+
+
+def test_circle_around_the_point():
+    region = interpret("Comb a 25 m radius around the point (300, 40).", SAR_CTX).search_region
+    x0, y0, x1, y1 = region.bounds()
+    assert (x0 + x1) / 2 == pytest.approx(300) and (y0 + y1) / 2 == pytest.approx(40)
+    assert x1 - x0 == pytest.approx(50, rel=0.01)
+
+
+def test_target_self_correction():
+    got = interpret("Follow the van, no, not van, the red car, in the line form.", LABELLED)
+    assert [g.targets for g in got.groups] == [["car1"]]
+    # a correction after a list is ambiguous (which one is retracted?): refused
+    with pytest.raises(IntentError):
+        interpret("track car 2 and car 3, no car 1", CTX)
+
+
+def test_short_colour_typos_before_a_vehicle_noun():
+    got = interpret("track the rde car and the whtie van in sqaures", LABELLED)
+    assert [g.targets for g in got.groups] == [["car1"], ["car3"]]
+    assert interpret("folow the blu car", LABELLED).groups[0].targets == ["car2"]
+
+
+def test_a_list_announced_by_a_collective_mention():
+    got = interpret(
+        "Two targets to follow: a cross for the blue car, a square for the red car", LABELLED
+    )
+    assert sorted((g.targets[0], g.formation) for g in got.groups) == [
+        ("car1", "square"),
+        ("car2", "cross"),
+    ]
+    got = interpret("Track all three - the van in a square, the others in circles.", LABELLED)
+    assert sorted((g.targets[0], g.formation) for g in got.groups) == [
+        ("car1", "circle"),
+        ("car2", "circle"),
+        ("car3", "square"),
+    ]
+    with pytest.raises(IntentError, match="announces 2 targets but 1"):
+        interpret("Two targets to follow: car 1 in a circle.", CTX)
+
+
+def test_radio_digit_pairs_in_radio_procedure_only():
+    assert interpret("Eagle Two, follow car 1 at four-fife metres, over.", CTX).altitude == 45.0
+    got = interpret("Base to swarm, track car 2 at one-niner metres. Over.", CTX)
+    assert got.altitude == 19.0
+    with pytest.raises(IntentError, match="range"):
+        interpret("track car 1 at one-two metres", CTX)  # 1-2 m or 12 m? refused
+
+
+@pytest.mark.parametrize(
+    ("after", "text", "check"),
+    [
+        (None, "Set up a grid 6 m apart and hover at 30 m.", lambda i: i.altitude == 30.0),
+        (
+            "follow the cars in a grid",
+            "Spacing - twice what it is now.",
+            lambda i: i.spacing == 4.0,
+        ),
+        ("follow the cars in a grid", "Spacing: half what it is now.", lambda i: i.spacing == 1.0),
+        (
+            "follow the cars in a grid",
+            "Make the drones more high, ten meter more.",
+            lambda i: i.altitude == 20.0,
+        ),
+        (
+            "follow the cars in a grid",
+            "Group two: circle. Leave the others alone.",
+            lambda i: [g.formation for g in i.groups] == ["grid", "circle", "grid"],
+        ),
+        (
+            "follow the cars in a grid",
+            "Circle, square, cross - cars 1, 2 and 3, in that order.",
+            lambda i: [g.formation for g in i.groups] == ["circle", "square", "cross"],
+        ),
+        ("track the cars in a circle", "stop tracking", None),
+    ],
+)
+def test_everyday_edits(after, text, check):
+    cur = interpret(after, CTX) if after else None
+    got = interpret(text, CTX, cur)
+    if check is not None:
+        assert check(got), got
+    if text == "stop tracking":
+        assert interpret("OK, pick them up again.", CTX, got).mode == "track"
+
+
+def test_shape_verb_before_a_formation_noun_is_the_action():
+    got = interpret("Find the person in the forest, then surround them with a cube.", SAR_CTX)
+    assert got.on_detect == "cube"

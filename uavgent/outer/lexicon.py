@@ -449,6 +449,7 @@ RX_SPACING = [
         r"|between (?:each|the|drones|them|neighbours|neighbors|uavs|agents)"
         r"|from each other|away from each other)"
     ),
+    _rx(rf"(?:spaced )?{_APPROX}(?P<v>{_N}) (?:apart|from each other)"),  # metres by default
 ]
 #: Any leftover length "N unit" (a spacing unless a guard word is near).
 RX_LENGTH = _rx(rf"(?P<v>{_N}) (?P<u>{_U})")
@@ -536,13 +537,21 @@ RX_SAME = _rx(
 )
 #: Shapes listed in the order of the targets.
 RX_RESPECTIVELY = _rx(r"respectively|in (?:that|this|the same) order|in order")
+#: A correction of a target: "follow the van, no, (not the van,) the red car" -> the red car.
+#: (Claimed target words show as NUL characters in the finders' view.)
+RX_TARGET_CORRECTION = re.compile(
+    r"(?<!\S)(?:, )?(?:no wait|no sorry|no|sorry|i mean|correction|or rather|rather)(?: ,)?"
+    r"(?: not(?: \x00+)+(?: ,)?)?(?= (?:the |a |an )?\x00)"
+)
 #: "nothing on car 3", "not car 2", "except car 1": the next target is left out.
 RX_EXCEPT = _rx(r"nothing on|nothing for|none on|not|except(?: for)?|but not|apart from")
 
 #: A call sign or radio preamble before the order ("Rescue Two:", "Hawk One,", "over").
 RX_CALL_SIGN_PREFIX = re.compile(r"^(?P<p>[^:]{1,60}):")
 RX_CALL_SIGN_NAMED = re.compile(
-    r"^(?:[a-z]+ ){0,2}(?:[0-9]+|lead|alpha|bravo|charlie|one|two)(?: to (?:[a-z]+ )?[a-z]+)? ,"
+    r"^(?:(?:[a-z]+ ){0,2}(?:[0-9]+|lead|alpha|bravo|charlie|one|two)(?: to (?:[a-z]+ )?[a-z]+)?"
+    r"|[a-z]+(?: [0-9]+)? to (?:the )?(?:swarm|all units|all drones|all stations|[a-z]+ [0-9]+))"
+    r" ,"
 )
 RX_RADIO_END = _rx(
     r"(?:, )?(?:over(?: and out)?|out|how copy \?|how copy|copy \?|acknowledge)(?: \.)?$"

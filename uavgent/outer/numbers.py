@@ -153,6 +153,13 @@ _RADIO_CONTEXT = frozenset(
     "level radius diameter width side angels climb descend car veh vehicle target unit group "
     "drone uav number callsign id".split()
 )
+#: A command in radio procedure ("..., over.", "Base to swarm, ...", "niner"/"fife"): there a
+#: hyphenated pair of digit words before a unit ("one-two metres") is one number read digit
+#: by digit, not a range (a range is said "one to two").
+_RADIO_STYLE = re.compile(
+    r"(?:^|[.!?;] )\s*[a-z]+(?: [a-z0-9]+)? to [a-z]+(?: [a-z0-9]+)?\s*,"
+    r"|(?<![a-z])(?:over|over and out|out)\s*[.!]?\s*$|(?<![a-z])(?:niner|fife)(?![a-z])"
+)
 #: Words after which "a,b" outside brackets is a coordinate pair.
 _COORDINATE_WORDS = frozenset(
     "coordinates coordinate coords position point location waypoint xy".split()
@@ -272,6 +279,7 @@ class _Reader:
 
     def __init__(self, text: str) -> None:
         self.text = text
+        self.radio_style = _RADIO_STYLE.search(text) is not None
         self.toks = _tokenise(text)
         depth, self.depth = 0, []
         for t in self.toks:
@@ -774,7 +782,8 @@ class _Reader:
         run = [self.toks[j].text for j in range(found.first, found.last + 1)]
         digits = [_DIGIT_WORDS[w] for w in run if w in _DIGIT_WORDS]
         consecutive = len(digits) == 2 and digits[1] == digits[0] + 1
-        if consecutive and found.metres_per is not None:
+        radio = self.radio_style and not spaced
+        if consecutive and found.metres_per is not None and not radio:
             raise self._fail(
                 "'{w}': a range or one number read digit by digit? give one value in digits",
                 found.first,

@@ -94,6 +94,7 @@ from uavgent.outer.lexicon import (
     RX_SPACING_REL,
     RX_STOP,
     RX_SWAP,
+    RX_TARGET_CORRECTION,
     RX_TOGETHER,
     RX_UNKNOWN_REGION,
     SEARCH_VERBS,
@@ -311,6 +312,16 @@ class Half(NamedTuple):
     words: str
 
 
+class Preview(NamedTuple):
+    """A collective mention that introduces a list of targets ("two targets to follow:")."""
+
+    a: int
+    b: int
+    words: str
+    count: int | None
+    mention: TargetMention | None = None
+
+
 class Factor(NamedTuple):
     """Scale the spacing by ``factor`` ("double the spacing")."""
 
@@ -333,6 +344,7 @@ class _Found:
     search_k: list[int] = field(default_factory=list)
     mentions: list[TargetMention] = field(default_factory=list)
     group_refs: list[GroupMention] = field(default_factory=list)
+    previews: list[Preview] = field(default_factory=list)
     alt_abs: list[Length] = field(default_factory=list)
     alt_rel: list[Length] = field(default_factory=list)
     spacing_abs: list[Length] = field(default_factory=list)
@@ -385,6 +397,8 @@ class Spans:
     """Token indices of search verbs."""
     mentions: tuple[TargetMention, ...] = ()
     group_refs: tuple[GroupMention, ...] = ()
+    previews: tuple[Preview, ...] = ()
+    """Collective mentions that introduce a list of targets (resolved into the list)."""
     alt_abs: tuple[Length, ...] = ()
     alt_rel: tuple[Length, ...] = ()
     spacing_abs: tuple[Length, ...] = ()
@@ -594,6 +608,9 @@ def _mention(
         _fail(f"unknown target {words!r}; known targets: {known}", words, lenient)
         return
     if count is not None and count != len(names):
+        if collective and _introduces(doc, b):  # "two targets to follow: ..." names them next
+            f.previews.append(Preview(a, b, words, count))
+            return
         _fail(
             f"{words!r} names {count} targets but {len(names)} match ({', '.join(names)})",
             words,
@@ -601,9 +618,34 @@ def _mention(
         )
         return
     all_t = collective and set(names) == set(ctx.target_names) and not each
-    f.mentions.append(
-        TargetMention(a, b, words, names, all_targets=all_t, each=each, collective=collective)
-    )
+    mention = TargetMention(a, b, words, names, all_targets=all_t, each=each, collective=collective)
+    if collective and _introduces(doc, b):  # "track all three - the van in a square, ..."
+        f.previews.append(Preview(a, b, words, count, mention))
+    f.mentions.append(mention)
+
+
+def _introduces(doc: Doc, b: int) -> bool:
+    """The words after token ``b`` introduce a list: ":" or "-" within two words
+    ("two targets to follow: ...", "all three - the van ...")."""
+    return any(k < len(doc) and doc.toks[k].text in (":", "-") for k in range(b, b + 3))
+
+
+def _resolve_previews(f: _Found) -> None:
+    """A collective mention that introduces a list ("all three - the van in a square, the
+    others in circles") is replaced by the targets the list names; a count it gave must
+    match them ("two targets to follow: ... the blue car, ... the red car")."""
+    for p in f.previews:
+        later = [m for m in f.mentions if m.a >= p.b and m is not p.mention]
+        names = list(dict.fromkeys(n for m in later for n in m.names))
+        if p.mention is not None and not later:
+            continue  # nothing listed after it: the collective mention stands
+        if p.count is not None and p.count != len(names):
+            raise IntentError(
+                f"{p.words!r} announces {p.count} targets but {len(names)} are named"
+                + (f" ({', '.join(names)})" if names else ""),
+                [p.words],
+            )
+        f.mentions = [m for m in f.mentions if m is not p.mention]
 
 
 def _article_start(doc: Doc, k: int) -> int:
@@ -821,6 +863,19 @@ def _structure(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
                 f.individually = True
                 doc.claim(k, k + 1)
                 doc.claim(k - 2, k - 1)
+    for m_ in list(RX_TARGET_CORRECTION.finditer(doc.view)):  # "the van, no, the red car"
+        a, b = doc.starts.get(m_.start()), doc.ends.get(m_.end())
+        if a is None or b is None:
+            continue
+        b += 1
+        before = [m for m in f.mentions if m.b <= a]
+        inside = [m for m in f.mentions if a <= m.a and m.b <= b]
+        after = [m for m in f.mentions if m.a >= b]
+        gap = after[0].a - b if after else -1
+        listed = len(before) > 1 and before[-1].a - before[-2].b <= 1  # "car 2 and car 3, no"
+        if before and (gap == 0 or (gap == 1 and doc.toks[b].text in ARTICLES)) and not listed:
+            f.mentions = [m for m in f.mentions if m is not before[-1] and m not in inside]
+            doc.claim(a, b)  # the marker and the retracted words
     if f.group_refs or f.mentions:  # "group 2 a circle, leave the others alone"
         for _m, a, b in doc.find(RX_OTHERS_UNCHANGED):
             doc.claim(a, b)
@@ -886,6 +941,7 @@ def _structure(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
         doc.claim(a, b)
         f.mentions.append(TargetMention(a, b, words, tuple(rest), collective=True))
         f.mentions.sort(key=lambda m: m.a)
+    _resolve_previews(f)
 
 
 def _match_seq(doc: Doc, k: int, table) -> tuple[int, str] | None:

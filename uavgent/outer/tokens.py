@@ -24,6 +24,8 @@ import unicodedata
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, replace
 
+from rapidfuzz.distance import OSA
+
 from uavgent.intent import InterpretContext
 from uavgent.outer.corrections import apply_corrections
 from uavgent.outer.lexicon import (
@@ -358,13 +360,39 @@ class Doc:
             yield m, a, b + 1
 
 
+#: A three-letter word before a vehicle noun: a colour with a typo ("the rde car")?
+_RX_SHORT_BEFORE_NOUN = re.compile(
+    r"(?<![a-z])(?P<w>[a-z]{3})(?= (?:car|cars|van|vans|truck|sedan|suv|vehicle|bike|one)\b)"
+)
+
+
+def correct_colours(text: str, ctx: InterpretContext) -> str:
+    """Three-letter misspellings of the context's label colours before a vehicle noun
+    ("rde car", "blu van") corrected, when exactly one colour is one edit away; a known
+    word is never changed ("the red car", "one car", "two vans")."""
+    colours = sorted(label_colours(ctx))
+    if not colours:
+        return text
+    known = KNOWN_WORDS | pattern_words()
+
+    def fix(m: re.Match[str]) -> str:
+        w = m.group("w")
+        if w in known or w in colours:
+            return w
+        near = [c for c in colours if OSA.distance(w, c, score_cutoff=1) == 1]
+        return near[0] if len(near) == 1 else w
+
+    return _RX_SHORT_BEFORE_NOUN.sub(fix, text)
+
+
 def prepare_command(text: str, ctx: InterpretContext) -> str:
     """Stages 1-2 on the text: normalised (:func:`~uavgent.outer.normalise.normalise`),
     self-corrections applied (:func:`~uavgent.outer.corrections.apply_corrections`: "a
     circle, no, a square" -> "a square") and misspelt words corrected (regions too)."""
     correct = corrector(ctx)
     prepared = apply_corrections(normalise(text).text, frozenset(SHAPE_WORDS))
-    return re.sub(r"[a-z]+", lambda m: correct(m.group()), prepared)
+    prepared = re.sub(r"[a-z]+", lambda m: correct(m.group()), prepared)
+    return correct_colours(prepared, ctx)
 
 
 def tokenise(text: str, ctx: InterpretContext) -> Doc:
