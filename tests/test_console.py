@@ -352,10 +352,10 @@ def test_cli_errors_are_one_line(args: list[str], words: str) -> None:
 
 # -- replay ------------------------------------------------------------------------------
 def short_run(tmp: Path) -> Path:
-    """A 20 s police-chase-1 run written by ``uavgent run`` (the grid command only)."""
+    """A 12 s police-chase-1 run written by ``uavgent run`` (the grid command only)."""
     src = load_scenario("police-chase-1")
     text = Path(__file__).parents[1].joinpath("uavgent/scenarios/police-chase-1.toml").read_text()
-    text = text.replace("duration = 100.0", "duration = 20.0").split("[[commands]]")
+    text = text.replace("duration = 100.0", "duration = 12.0").split("[[commands]]")
     toml = tmp / "short.toml"
     toml.write_text(text[0] + "[[commands]]" + text[1])
     out = tmp / "run"
@@ -375,7 +375,7 @@ def test_replay_frames_seek_and_counts(run_dir: Path) -> None:
     assert rec.drones.shape[1:] == (24, 3) and rec.names == ("car1", "car2", "car3")
     s = ReplaySession(rec, paused=True)
     v = s.view()
-    assert v.hello["mode"] == "replay" and v.hello["duration_s"] == pytest.approx(20.0)
+    assert v.hello["mode"] == "replay" and v.hello["duration_s"] == pytest.approx(12.0)
     assert len(v.hello["target_trajectory"]["positions"]) == 3
     assert any(e["kind"] == "interpretation" for e in v.log)
     f0, f10 = s.frame_at(0.0), s.frame_at(10.0)
@@ -386,8 +386,8 @@ def test_replay_frames_seek_and_counts(run_dir: Path) -> None:
         assert f10["refs"] == flat(rec.refs[k])
     s.start()
     try:
-        s.submit(SeekMsg(type="seek", t=15.0))
-        wait_for(lambda: s.view().frame["t"] == pytest.approx(15.0), "the seek")
+        s.submit(SeekMsg(type="seek", t=11.0))
+        wait_for(lambda: s.view().frame["t"] == pytest.approx(11.0), "the seek")
         s.submit(SpeedMsg(type="speed", value=Speed.MAX))
         s.submit(msg(type="resume"))
         wait_for(lambda: s.view().frame["ended"], "the end of the replay")

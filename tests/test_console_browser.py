@@ -145,6 +145,9 @@ def test_live_console(browser, tmp_path: Path) -> None:
         # the 3-D view draws: drones, cars, grid differ from the background
         assert drawn_fraction(canvas_pixels(page)) > 0.002
 
+        page.get_by_test_id("speed").select_option("5")
+        wait_state(srv, lambda s: s["frame"]["speed"] == 5, "speed x5")
+
         cmd = page.get_by_test_id("command")
         cmd.fill("Track car 2 in a circle.")
         cmd.press("Enter")
@@ -210,8 +213,6 @@ def test_live_console(browser, tmp_path: Path) -> None:
         assert srv.state()["frame"]["t"] == t_paused
         page.get_by_test_id("pause").click()
         wait_state(srv, lambda s: s["frame"]["t"] > t_paused + 0.5, "sim time after resume")
-        page.get_by_test_id("speed").select_option("5")
-        wait_state(srv, lambda s: s["frame"]["speed"] == 5, "speed x5")
 
         page.wait_for_timeout(500)
         assert drawn_fraction(canvas_pixels(page)) > 0.002
@@ -229,28 +230,31 @@ def test_live_console(browser, tmp_path: Path) -> None:
 def test_replay_console(browser, tmp_path: Path) -> None:
     run = short_run(tmp_path)
     events = [json.loads(x) for x in (run / "events.jsonl").read_text().splitlines()]
-    srv = Served(["replay", str(run), "--speed", "5"], tmp_path / "replay.log")
+    srv = Served(["replay", str(run), "--paused"], tmp_path / "replay.log")
     try:
         page = browser.new_page(viewport={"width": 1400, "height": 850})
         page.goto(srv.url)
         page.wait_for_function("window.__console && window.__console.frames > 3", timeout=WAIT_MS)
         assert page.get_by_test_id("command").is_disabled()
-        page.get_by_test_id("pause").click()  # hold the player, then drive the slider
+        assert srv.state()["frame"]["t"] == 0.0 and srv.state()["frame"]["paused"]
+        page.get_by_test_id("pause").click()  # play ...
+        wait_state(srv, lambda s: s["frame"]["t"] > 0.5, "the replay playing")
+        page.get_by_test_id("pause").click()  # ... pause, then drive the slider
         wait_state(srv, lambda s: s["frame"]["paused"], "paused")
         page.get_by_test_id("slider").evaluate(
-            "s => { s.value = 12; s.dispatchEvent(new Event('input')); "
+            "s => { s.value = 8; s.dispatchEvent(new Event('input')); "
             "s.dispatchEvent(new Event('change')); }"
         )
-        st = wait_state(srv, lambda s: abs(s["frame"]["t"] - 12.0) < 1e-6, "the seek to 12 s")
-        page.wait_for_function("window.__console.t === 12", timeout=WAIT_MS)
-        assert "t = 12.00 s" in page.get_by_test_id("clock").inner_text()
+        st = wait_state(srv, lambda s: abs(s["frame"]["t"] - 8.0) < 1e-6, "the seek to 8 s")
+        page.wait_for_function("window.__console.t === 8", timeout=WAIT_MS)
+        assert "t = 8.00 s" in page.get_by_test_id("clock").inner_text()
         # the log shows what had happened by then, and nothing later
         ts = page.locator("[data-testid=log] .row .t").all_inner_texts()
-        assert ts and max(map(float, ts)) <= 12.0
-        assert len(ts) == sum(e["t"] <= 12.0 + 1e-9 for e in events)
+        assert ts and max(map(float, ts)) <= 8.0
+        assert len(ts) == sum(e["t"] <= 8.0 + 1e-9 for e in events)
         # the frame is the recorded one
         with np.load(run / "trajectory.npz") as z:
-            k = int(np.searchsorted(z["times"], 12.0 + 1e-9) - 1)
+            k = int(np.searchsorted(z["times"], 8.0 + 1e-9) - 1)
             want = np.round(z["drone_positions"][k], 2).ravel()
         np.testing.assert_allclose(st["frame"]["drones"], want, atol=1e-9)
         assert drawn_fraction(canvas_pixels(page)) > 0.002

@@ -531,6 +531,7 @@ def replay(
     ),
     browser: Annotated[bool, typer.Option(help="open the page in a browser")] = True,
     speed: Annotated[str, typer.Option(help="1, 5, 20 or max (sim s per wall s)")] = "1",
+    paused: Annotated[bool, typer.Option(help="start paused at t = 0")] = False,
 ) -> None:
     """Open a finished run (trajectory + events) in the console, with a time slider."""
     from uavgent.console.app import ConsoleError, serve_replay
@@ -542,6 +543,7 @@ def replay(
             port=port,
             open_browser=browser,
             speed=speed,
+            paused=paused,
             warn=_print_warning,
             say=lambda m: console.print(escape(m), highlight=False, soft_wrap=True),
         )

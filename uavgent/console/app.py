@@ -106,6 +106,7 @@ def serve_replay(
     port: int = 8000,
     open_browser: bool = True,
     speed: str = "1",
+    paused: bool = False,
     warn: Say = print,
     say: Say = print,
 ) -> None:
@@ -122,7 +123,7 @@ def serve_replay(
         raise ConsoleError(str(exc)) from exc
     sp = _speed(speed)
     _check_address(host, port, warn)
-    session = ReplaySession(record, speed=sp)
+    session = ReplaySession(record, speed=sp, paused=paused)
     say(f"uavgent console (replay of {record.name}): {_url(host, port)}  (Ctrl-C stops)")
     _serve(session, host, port, open_browser)
 
