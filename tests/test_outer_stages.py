@@ -388,3 +388,26 @@ def test_everyday_edits(after, text, check):
 def test_shape_verb_before_a_formation_noun_is_the_action():
     got = interpret("Find the person in the forest, then surround them with a cube.", SAR_CTX)
     assert got.on_detect == "cube"
+
+
+def test_counted_mention_with_colours_in_apposition():
+    got = interpret(
+        "Track the two cars, red and blue, in one combined grid, and the van in a circle.", LABELLED
+    )
+    assert sorted((tuple(g.targets), g.formation) for g in got.groups) == [
+        (("car1", "car2"), "grid"),
+        (("car3",), "circle"),
+    ]
+
+
+def test_joined_label_words_and_group_shape_letters():
+    assert interpret("Track the whitevan in a circle", LABELLED).groups[0].targets == ["car3"]
+    cur = interpret("follow the cars in a grid", CTX)
+    got = interpret("group 1 circle, group 2 square, group 3 v", LIVE_ALL, cur)
+    assert [g.formation for g in got.groups] == ["circle", "square", "v"]
+    assert interpret("lower to 8 m", CTX, cur).altitude == 8.0
+
+
+LIVE_ALL = InterpretContext(
+    n_drones=24, target_names=CARS, current_groups=(("car1",), ("car2",), ("car3",))
+)

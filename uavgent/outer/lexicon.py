@@ -375,6 +375,7 @@ _NOT_SPACING = (
 #: Absolute altitudes after a flight verb: "fly at 20 m" (not a spacing).
 RX_ALT_VERB = _rx(
     r"(?:fly|flying|flies|hover|hovering|climb|climbing|ascend|ascending|descend|descending"
+    r"|lower|raise|come down|come up"
     r"|go|going|rise|drop|cruise|cruising|stay|staying|operate|operating|move|remain|hold"
     rf"|holding|maintain)(?: (?:up|down))? (?:at|to) (?:(?:an|a) )?{_APPROX}(?P<v>{_N})"
     rf"(?>(?: (?P<u>{_U}))?){_NOT_SPACING}"

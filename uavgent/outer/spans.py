@@ -226,6 +226,8 @@ class TargetTable:
             if not toks:
                 continue
             t.labels[toks] = name
+            if len(toks) > 1 and all(w.isalpha() for w in toks):
+                t.labels.setdefault(("".join(toks),), name)  # "whitevan"
             t.labelled.add(name)
             alpha = [w for w in toks if w.isalpha()]
             if alpha:
@@ -608,6 +610,11 @@ def _mention(
         _fail(f"unknown target {words!r}; known targets: {known}", words, lenient)
         return
     if count is not None and count != len(names):
+        picked = _apposition(doc, ctx, b, names)
+        if picked is not None and len(picked[1]) == count:  # "the two cars, red and blue,"
+            doc.claim(b, picked[0])
+            f.mentions.append(TargetMention(a, picked[0], words, picked[1], collective=True))
+            return
         if collective and _introduces(doc, b):  # "two targets to follow: ..." names them next
             f.previews.append(Preview(a, b, words, count))
             return
@@ -622,6 +629,31 @@ def _mention(
     if collective and _introduces(doc, b):  # "track all three - the van in a square, ..."
         f.previews.append(Preview(a, b, words, count, mention))
     f.mentions.append(mention)
+
+
+def _apposition(
+    doc: Doc, ctx: InterpretContext, b: int, names: tuple[str, ...]
+) -> tuple[int, tuple[str, ...]] | None:
+    """ "the two cars, red and blue, ...": colours after a counted mention (from token
+    ``b``) that pick one labelled target each among ``names``; ``(end token, picked)``."""
+    if doc.text(b) != ",":
+        return None
+    picked: list[str] = []
+    k = b + 1
+    while k < len(doc) and doc.text(k) is not None:
+        w = doc.toks[k].text
+        if w in COLORS:
+            hit = [n for n in names if w in ctx.target_labels.get(n, "").lower().split()]
+            if len(hit) != 1:
+                return None
+            picked.append(hit[0])
+        elif w not in ("and", ","):
+            break
+        k += 1
+    if len(picked) < 2:
+        return None
+    end = k if doc.toks[k - 1].text != "," else k - 1
+    return end, tuple(dict.fromkeys(picked))
 
 
 def _introduces(doc: Doc, b: int) -> bool:
@@ -1136,7 +1168,8 @@ def _shapes(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
         if w == "figure" and nxt in ("8", "eight"):
             _unsupported("figure eight")
         if w in ("v", "x", "plus"):
-            if shape_ctx_prev or shape_ctx_next:
+            after_group = k > 0 and doc.claimed[k - 1] and (nxt in CLAUSE_PUNCT or k + 1 == n)
+            if shape_ctx_prev or shape_ctx_next or (after_group and _names_group(f, k)):
                 _add_shape(doc, f, k, "v" if w == "v" else "cross", w)
             continue
         if w == "single" and nxt == "file":
@@ -1156,6 +1189,11 @@ def _shapes(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
                         _unsupported(w)
                     _add_shape(doc, f, k, SHAPE_WORDS[cand], w)
                     break
+
+
+def _names_group(f: _Found, k: int) -> bool:
+    """A group or target reference ends right before token ``k`` ("group 3 v")."""
+    return any(x.b == k for x in (*f.group_refs, *f.mentions))
 
 
 def _replaced_shapes(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
