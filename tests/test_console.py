@@ -472,3 +472,23 @@ def test_serve_warns_for_a_non_local_host(monkeypatch) -> None:
     served.clear()
     res = CliRunner().invoke(app, ["serve", "--port", str(port), "--no-browser"])
     assert "warning" not in res.output and served == [("live", "127.0.0.1", port, False)]
+
+
+def test_a_failure_inside_the_mission_is_shown_and_reset_recovers(live: LiveSession) -> None:
+    epoch = live.view().epoch
+    mission = live._mission
+
+    def broken(*args):
+        raise RuntimeError("sensor bus on fire")
+
+    mission.supervisor.between_checks = broken  # the next pass fails inside Mission.run
+    f = wait_for(lambda: (f := live.view().frame)["ended"] and f, "the failure")
+    rows = [e["summary"] for e in live.view().log if e["kind"] == "console"]
+    assert any("RuntimeError: sensor bus on fire" in r for r in rows)
+    live.submit(msg(type="command", id="x", text="Track car 1."))
+    assert "sensor bus on fire" in reply_to(live, "x")["error"]
+    live.submit(msg(type="reset", seed=None))
+    wait_for(
+        lambda: (v := live.view()).epoch > epoch and v.frame and not v.frame["ended"], "a reset"
+    )
+    assert f["t"] >= 0

@@ -242,9 +242,20 @@ class LiveSession:
                 if self._idle_until_reset():
                     return
             except _Reset:
+                mission.calls.cancel_all()  # LLM calls in flight are not waited for
                 continue
             except _Stop:
+                mission.calls.cancel_all()
                 return
+            except Exception as exc:  # a failure inside the mission: shown, not a dead page
+                mission.calls.cancel_all()
+                self.error = f"the mission stopped: {type(exc).__name__}: {exc}"
+                self._console_log(self._state_t(), self.error)
+                self._ended = True
+                self._publish(mission, self._last_state)
+                if self._idle_until_reset():
+                    return
+                self.error = None
 
     def _build(self) -> Mission:
         sc = load_scenario(self.config.scenario, seed=self.seed)
