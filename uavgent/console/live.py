@@ -174,7 +174,7 @@ class LiveSession:
         self.graph = False
         self._warmed = False
         self.error: str | None = None
-        # per mission (reset by _attach)
+        # per mission (reset by attach)
         self._mission: Mission | None = None
         self._cursor = 0
         self._latency: dict[str, collections.deque] = {}
@@ -227,6 +227,7 @@ class LiveSession:
         while not self._stopping.is_set():
             try:
                 mission = self._build()
+                self.error = None
             except Exception as exc:  # a backend that cannot start: said on the page
                 self.error = f"cannot start the mission: {type(exc).__name__}: {exc}"
                 self._console_log(0.0, self.error)
@@ -255,7 +256,6 @@ class LiveSession:
                 self._publish(mission, self._last_state)
                 if self._idle_until_reset():
                     return
-                self.error = None
 
     def _build(self) -> Mission:
         sc = load_scenario(self.config.scenario, seed=self.seed)
