@@ -382,6 +382,7 @@ def test_replay_frames_seek_and_counts(run_dir: Path) -> None:
     k = int(np.searchsorted(rec.times, 10.0 + 1e-9) - 1)
     assert f10["drones"] == flat(rec.drones[k]) and f10["t"] == pytest.approx(10.0)
     assert f0["metrics"]["checks"] == 0 and f10["metrics"]["checks"] >= 1
+    assert f10["metrics"]["mode"] == "track"
     if rec.refs is not None:  # runs record each drone's reference
         assert f10["refs"] == flat(rec.refs[k])
     s.start()

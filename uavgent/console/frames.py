@@ -232,15 +232,17 @@ def replay_frame(
     events: Iterable[dict[str, Any]],
 ) -> dict[str, Any]:
     """A frame of a recorded run at time ``t`` (s): positions ``(Na, 3)`` / ``(Nb, 3)``,
-    ``labels`` ``(Na,)``; checks, corrections and the last judged bound ratio up to ``t``
-    from the run's ``events`` (dicts of ``events.jsonl``, in time order)."""
+    ``labels`` ``(Na,)``; checks, corrections, the last judged bound ratio and the mode in
+    force up to ``t`` from the run's ``events`` (dicts of ``events.jsonl``, in time order)."""
     checks = corrections = 0
-    ratio = worst = None
+    ratio = worst = mode = None
     for e in events:
         if e["t"] > t + 1e-9:
             break
         checks += e["kind"] == "check"
         corrections += e["kind"] == "correction"
+        if e["kind"] == "interpretation" and isinstance(e.get("intent"), dict):
+            mode = e["intent"].get("mode", mode)
         if e["kind"] == "theory_close" and e.get("judged") and e.get("bound_m"):
             ratio = _finite(e["e_minus_m"] / e["bound_m"])
             worst = ratio if worst is None or (ratio or 0) > worst else worst
@@ -257,5 +259,6 @@ def replay_frame(
             "corrections": corrections,
             "bound_ratio": ratio,
             "worst_bound_ratio": worst,
+            "mode": mode,
         },
     }
