@@ -31,6 +31,8 @@ __all__ = [
 
 #: rows per ``log`` message (a long log reaches a new tab in pieces)
 LOG_CHUNK = 250
+#: a tab that joins a live session gets this many of the latest rows (a replay: all)
+NEW_TAB_ROWS = 5000
 EXTRA_HINT = 'the console needs the "console" extra: pip install "uavgent[console]"'
 
 
@@ -96,7 +98,8 @@ async def _sender(ws, session: Session, period: float) -> None:
     while True:
         v = session.view()
         if v.epoch != epoch:
-            epoch, log_at, reply_at, frame_no = v.epoch, 0, len(v.replies), -1
+            first = max(0, len(v.log) - NEW_TAB_ROWS) if session.mode == "live" else 0
+            epoch, log_at, reply_at, frame_no = v.epoch, first, len(v.replies), -1
             await _send(ws, v.hello)
         if reply_at < len(v.replies):
             for r in v.replies[reply_at:]:
