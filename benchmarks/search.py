@@ -2,7 +2,9 @@
 
 Each seed draws the person uniformly in the scenario's first region (``--vary
 targets-in-region``) and searches for 400 s without expanding the region, once per strategy;
-the runs go to the sweep engine (``uavgent sweep``'s, Dask by default).  Equivalent to::
+the runs go to the sweep engine (``uavgent sweep``'s, Dask by default).  Each seed also draws
+the drone starts and gusts (the loop this replaced kept seed 0's; decision 028).
+Equivalent to::
 
     uavgent sweep sar-1 --seeds 50 --vary targets-in-region --out runs/search-sweep \\
         --param search.strategy=coverage,random --param search.max_expansions=0 \\

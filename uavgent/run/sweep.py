@@ -214,14 +214,20 @@ class SweepSpec:
     params : tuple of (key, values)
         Every combination of the values is run for every seed.
     variation : Variation
+    table : dict
+        The scenario's TOML table, before the overrides.
+    source : str
+        Where it was read (for messages).
+
+    Build it with :meth:`build`, which checks everything.
     """
 
     scenario: str
     seeds: tuple[int, ...]
     params: tuple[tuple[str, tuple[Any, ...]], ...] = ()
     variation: Variation = Variation.SCENARIO
-    _data: dict = field(default_factory=dict, repr=False, compare=False)
-    _src: str = field(default="", repr=False, compare=False)
+    table: dict = field(default_factory=dict, repr=False, compare=False)
+    source: str = field(default="", repr=False, compare=False)
 
     @classmethod
     def build(
@@ -292,11 +298,17 @@ class SweepSpec:
         out = []
         for c, combo in enumerate(self.combinations()):
             group = group_label(combo)
-            data = _with_overrides(self._data, combo)
+            data = _with_overrides(self.table, combo)
             for seed in self.seeds:
                 out.append(
                     RunTask(
-                        f"c{c:03d}-s{seed:05d}", group, seed, combo, data, self._src, self.variation
+                        f"c{c:03d}-s{seed:05d}",
+                        group,
+                        seed,
+                        combo,
+                        data,
+                        self.source,
+                        self.variation,
                     )
                 )
         return out
