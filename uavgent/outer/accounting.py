@@ -28,6 +28,7 @@ from uavgent.outer.lexicon import (
     MEANINGFUL_WORDS,
     RX_BAD_NUMBER,
     RX_UNSUPPORTED_PHRASE,
+    RX_VAGUE_PHRASE,
     UNIT_FACTOR,
     UNIT_NAMES_UNSUPPORTED,
     UNSUPPORTED_WORDS,
@@ -51,6 +52,9 @@ def account(sp: Spans) -> None:
     m = RX_UNSUPPORTED_PHRASE.search(sp.prepared)
     if m:
         unsupported.append(m.group())
+    m = RX_VAGUE_PHRASE.search(sp.prepared)
+    if m:
+        vague.append(m.group())
     for k, t in enumerate(sp.tokens):
         w = t.src or t.text
         if RX_BAD_NUMBER.match(t.text):

@@ -76,7 +76,9 @@ UNSUPPORTED_SHAPES: frozenset[str] = frozenset(
 EVEN_SPLIT_WORDS: frozenset[str] = frozenset({"evenly", "equally", "balanced"})
 #: Phrases that also set ``even_split`` ("an equal share of drones").
 RX_EVEN_PHRASE = re.compile(
-    r"\bequal (?:share|shares|numbers?|split|groups|sizes)\b|\bsplit (?:the drones )?evenly\b"
+    r"\bequal (?:share|shares|numbers?|split|groups|sizes|parts|portions)\b"
+    r"|\b(?:in|into) equal (?:parts|shares|portions|groups|numbers)\b"
+    r"|\bsplit (?:the drones )?evenly\b|\bshared out (?:equally|evenly)\b"
     r"|\b(?:distribute|divide|share|split)(?: the (?:drones|swarm|uavs))?"
     r" (?:equal|equally|evenly)\b"
 )
@@ -309,7 +311,7 @@ _STOP_VERBS = (
 )
 #: Stop phrases ("stop tracking", "hold position"); ``v`` names what stops.
 RX_STOP = [
-    _rx(rf"(?:stop|halt|freeze|abort|cease)(?: (?P<v>{_STOP_VERBS}))?"),
+    _rx(rf"(?:stop|halt|freeze|abort|cease)(?: (?:to|with|the))?(?: (?P<v>{_STOP_VERBS}))?"),
     _rx(
         rf"(?:end|cancel|discontinue|terminate|quit|don't|dont|do not|no longer|never|cease)"
         rf"(?: the)? (?P<v>{_STOP_VERBS}|mission)"
@@ -326,7 +328,7 @@ RX_STOP = [
         r"(?:hold|keep|maintain)(?: (?:your|the|current|our|this|their))*"
         r" (?:position|positions|station|place)|hold still|hold here|hover in place|hover here"
         r"|stay (?:here|put|in place|where you are|where they are|still)|remain in place"
-        r"|stand still|stand by|standby"
+        r"|stand still|stand by|standby|stay (?:on|in) (?:the|your|this) place"
     ),
 ]
 _RESUME_VERBS = (
@@ -488,6 +490,7 @@ RX_DRONES = _rx(
 #: Phrases that combine the targets of their clause into one group.
 RX_TOGETHER = _rx(
     r"(?:all )?together|combined|one combined|jointly|as (?:one|a single) group|as one"
+    r"|(?:a |one )?single shared|(?:a |one )shared|(?:a |one )common|(?:a |one )single"
     r"|in (?:one|a single) (?:group|formation)"
 )
 #: Phrases that split a collective mention into one group per target.
@@ -608,10 +611,15 @@ UNSUPPORTED_WORDS: frozenset[str] = frozenset(
 #: Phrases for actions the swarm does not have (checked on the whole command).
 RX_UNSUPPORTED_PHRASE = re.compile(
     r"\b(?:turn|switch|shut) off\b|\bshut down\b|\breturn to base\b|\b(?:go|come|fly) home\b"
-    r"|\b(?:disable|ignore|override|bypass|remove|lift) (?:the )?(?:geofence|safety|limits)\b"
+    r"|\b(?:disable|ignore|override|bypass|remove|lift|disregard|forget about|break)"
+    r"(?: (?:the|all|any|every|your|our))*(?: (?:safety|speed|altitude|height|distance))?"
+    r" (?:geofence|safety|limits?|rules|restrictions|collision avoidance|separation)\b"
+    r"|\b(?:at|to|on) (?:the )?ground level\b"
     r"|\blast (?:known )?position\b|\bwhere (?:it|they|he|she) (?:was|were)\b"
     r"|\b(?:for|after) (?:exactly )?[0-9.]+ (?:s|sec|secs|seconds?|minutes?|mins?)\b"
 )
+#: References that cannot be grounded without pointing ("put that one in a square").
+RX_VAGUE_PHRASE = re.compile(r"\b(?:that|this) one\b|\bthe one (?:over )?there\b")
 #: Words that change what the swarm does when they are read: if the parser left one
 #: unplaced, it did not understand the command (edits, negations, parameters, targets).
 MEANINGFUL_WORDS: frozenset[str] = frozenset(
@@ -619,7 +627,7 @@ MEANINGFUL_WORDS: frozenset[str] = frozenset(
     merged combine combined regroup together separately individually own alone drop
     forget leave remove release instead same apart spacing spaced distance separation gap
     altitude height elevation higher lower radius diameter half x y z = < > ∈ percent
-    %""".split()
+    % until unless less v stop halt pause cease freeze equal""".split()
 )
 #: Length units the parser does not convert (yet): a number in them is refused.
 UNIT_NAMES_UNSUPPORTED: frozenset[str] = frozenset(

@@ -727,7 +727,19 @@ class _Reader:
         elif self._word(last + 1) == "dozen" and not self._adjacent(last, last + 1):
             value, last = value * 12, last + 1
         found, j = self._tail(k, last, value, literal=None)
-        if single_radio and found.metres_per is None and not self._after_keyword(k):
+        radio_word = self.radio_style and self._word(k - 1) in (
+            "and",
+            "or",
+            ",",
+            "vehicles",
+            "vehicle",
+        )
+        if (
+            single_radio
+            and found.metres_per is None
+            and not self._after_keyword(k)
+            and not radio_word
+        ):
             return None, k + 1  # "tree"/"fife" alone and not before a unit: a word
         if digit_run:
             self._check_radio(found, joiners, k)

@@ -656,6 +656,37 @@ def _apposition(
     return end, tuple(dict.fromkeys(picked))
 
 
+def _joined_colours(doc: Doc, ctx: InterpretContext, k: int) -> tuple[int, tuple[str, ...]] | None:
+    """ "the red and blue cars", "red, blue and white vehicles" from token ``k``: each colour
+    picks one labelled target; ``(end token, names)`` or None."""
+    picked: list[str] = []
+    j = k
+    while j < len(doc) and doc.text(j) is not None:
+        w = doc.toks[j].text
+        if w in COLORS:
+            hit = [n for n, lab in ctx.target_labels.items() if w in lab.lower().split()]
+            if len(hit) != 1:
+                return None
+            picked.append(hit[0])
+        elif w not in ("and", ",", "or") or not picked:
+            break
+        j += 1
+    noun = doc.text(j)
+    if (
+        len(picked) < 2
+        or noun is None
+        or not is_plural(noun)
+        or singular(noun)
+        not in (
+            *VEHICLE_NOUNS,
+            "vehicle",
+            *TARGET_NOUNS,
+        )
+    ):
+        return None
+    return j + 1, tuple(dict.fromkeys(picked))
+
+
 def _introduces(doc: Doc, b: int) -> bool:
     """The words after token ``b`` introduce a list: ":" or "-" within two words
     ("two targets to follow: ...", "all three - the van ...")."""
@@ -796,6 +827,14 @@ def _targets(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
                 _mention(doc, ctx, f, a, k + 2, [name] if name else [], lenient)
                 k += 2
                 continue
+        # -- colours joined before one plural noun: "the red and blue cars"
+        joined = _joined_colours(doc, ctx, k)
+        if joined is not None:
+            end, names = joined
+            for name in names:  # each colour names its own target
+                _mention(doc, ctx, f, _article_start(doc, k), end, [name], lenient)
+            k = end
+            continue
         # -- colour + noun without a matching label: "the blue car"
         one = nxt is not None and doc.toks[k + 1].src == "one"
         if w in COLORS and nxt is not None and (nxt.isalpha() or one):
@@ -948,6 +987,19 @@ def _structure(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
             else m
             for m in f.mentions
         ]
+    for k in range(len(doc)):  # "let the white van go": the targets between are dropped
+        if doc.text(k) != "let":
+            continue
+        go = next((j for j in range(k + 2, min(len(doc), k + 8)) if doc.text(j) == "go"), None)
+        if go is None:
+            continue
+        held = [m for m in f.mentions if k < m.a and m.b <= go]
+        between = range(k + 1, go)
+        if held and all(doc.claimed[j] or doc.toks[j].text in ARTICLES for j in between):
+            f.dropped += held
+            f.mentions = [m for m in f.mentions if m not in held]
+            doc.claim(k, k + 1)
+            doc.claim(go, go + 1)
     for _m, a, b in doc.find(RX_DROP):
         end = next((k for k in range(b, len(doc)) if doc.toks[k].text in CLAUSE_PUNCT), len(doc))
         subjects = [x for x in (*f.mentions, *f.group_refs) if b <= x.a < end]
@@ -1163,7 +1215,7 @@ def _shapes(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
             continue
         prev = doc.toks[k - 1].text if k > 0 else ""
         nxt = doc.toks[k + 1].text if k + 1 < n else ""
-        shape_ctx_prev = prev in ("a", "an", "in", "into", "the")
+        shape_ctx_prev = prev in ("a", "an", "in", "into", "the", "own", "with")
         shape_ctx_next = nxt in ("formation", "shape", "shaped", "-", "sign", "pattern")
         if w == "figure" and nxt in ("8", "eight"):
             _unsupported("figure eight")
@@ -1223,8 +1275,11 @@ def _unsupported(w: str) -> None:
 
 
 def _misc_words(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
-    if RX_EVEN_PHRASE.search(doc.s):
+    for m in RX_EVEN_PHRASE.finditer(doc.s):  # "divide the drones in equal parts"
         f.even = True
+        ks = [k for k, t in enumerate(doc.toks) if t.start >= m.start() and t.end <= m.end()]
+        if ks:
+            doc.claim(ks[0], ks[-1] + 1)
     for k, t in enumerate(doc.toks):
         if doc.claimed[k]:
             continue

@@ -360,6 +360,8 @@ class Doc:
             yield m, a, b + 1
 
 
+#: A possessive ending ("car's", "cars'"): the noun is what is meant.
+_RX_POSSESSIVE = re.compile(r"(?<=[a-z])'s\b|(?<=[a-z]s)'(?![a-z])")
 #: A three-letter word before a vehicle noun: a colour with a typo ("the rde car")?
 _RX_SHORT_BEFORE_NOUN = re.compile(
     r"(?<![a-z])(?P<w>[a-z]{3})(?= (?:car|cars|van|vans|truck|sedan|suv|vehicle|bike|one)\b)"
@@ -391,6 +393,7 @@ def prepare_command(text: str, ctx: InterpretContext) -> str:
     circle, no, a square" -> "a square") and misspelt words corrected (regions too)."""
     correct = corrector(ctx)
     prepared = apply_corrections(normalise(text).text, frozenset(SHAPE_WORDS))
+    prepared = _RX_POSSESSIVE.sub("", prepared)  # "the blue car's group" -> "the blue car group"
     prepared = re.sub(r"[a-z]+", lambda m: correct(m.group()), prepared)
     return correct_colours(prepared, ctx)
 
