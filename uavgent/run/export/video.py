@@ -1,7 +1,8 @@
 """``run.mp4``: the whole run as a top-down animation (matplotlib, encoded by ffmpeg).
 
 Drones in their group colours, targets with their trails, the search region's outline and
-the formation references; the caption shows the sim time, the command in force and the
+the formation references, over the whole scene and in a close-up that follows each target
+(the first three); the caption shows the sim time, the command in force and the
 decision (and reason) of the latest supervision check.  H.264, yuv420p, ``fps`` frames per
 second, ``speed`` sim seconds per video second.
 """
@@ -34,16 +35,19 @@ class VideoOptions:
         Length of the target trails (sim seconds).
     size_px : (int, int)
         Width and height of the video (even numbers, as yuv420p needs).
+    close_up_m : float
+        Half width of the close-up panels (m).
     """
 
     fps: int = 20
     speed: float = 10.0
     trail_s: float = 30.0
     size_px: tuple[int, int] = (960, 720)
+    close_up_m: float = 15.0
 
     def __post_init__(self) -> None:
-        if self.fps < 1 or not self.speed > 0 or self.trail_s < 0:
-            raise ValueError("fps must be >= 1, speed > 0 and trail_s >= 0")
+        if self.fps < 1 or not self.speed > 0 or self.trail_s < 0 or not self.close_up_m > 0:
+            raise ValueError("fps must be >= 1, speed > 0, trail_s >= 0 and close_up_m > 0")
         if any(v <= 0 or v % 2 for v in self.size_px):
             raise ValueError(f"size_px must be positive even numbers, got {self.size_px}")
 
@@ -104,8 +108,60 @@ def _limits(run: RunData) -> tuple[float, float, float, float]:
     return centre[0] - half, centre[0] + half, centre[1] - half, centre[1] + half
 
 
+CLOSE_UPS = 3
+TARGET_RGB = (0.15, 0.15, 0.15)
+"""At most this many close-up panels, one per target (the first ones)."""
+
+
+class _Panel:
+    """The artists of one map panel (overview or a close-up on one target)."""
+
+    def __init__(self, ax, run: RunData, *, close_up: bool) -> None:
+        self.ax, self.run = ax, run
+        nb = len(run.target_names)
+        ax.set_aspect("equal", adjustable="box")
+        ax.grid(alpha=0.3)
+        ax.tick_params(labelsize=7 if close_up else 8)
+        self.refs = ax.scatter([], [], s=18 if close_up else 8, marker="x", alpha=0.5, zorder=2)
+        self.drones = ax.scatter(
+            [], [], s=40 if close_up else 14, edgecolors="k", linewidths=0.4, zorder=3
+        )
+        self.targets = ax.scatter(
+            [], [], s=30 if close_up else 60, marker="s", c=[TARGET_RGB], alpha=0.8, zorder=4
+        )
+        self.trails = [ax.plot([], [], lw=1.0, color=TARGET_RGB, alpha=0.5)[0] for _ in range(nb)]
+        self.names = [ax.text(0, 0, name, fontsize=8, zorder=5) for name in run.target_names]
+        (self.region,) = ax.plot([], [], color=(0.1, 0.5, 0.1), lw=1.0, ls="--")
+
+    def update(self, k: int, k0: int, t: float) -> None:
+        """Draw frame ``k`` (trails from frame ``k0``) at sim time ``t`` (s)."""
+        run = self.run
+        p, q, lab = run.drone_positions[k], run.target_positions[k], run.labels[k]
+        cols = [group_colour(int(g)) for g in lab]
+        self.drones.set_offsets(p[:, :2])
+        self.drones.set_facecolors(cols)
+        if run.reference_positions is not None:
+            self.refs.set_offsets(run.reference_positions[k][:, :2])
+            self.refs.set_color(cols)
+        if q.shape[0]:
+            self.targets.set_offsets(q[:, :2])
+            for j, (trail, name) in enumerate(zip(self.trails, self.names, strict=True)):
+                trail.set_data(
+                    run.target_positions[k0 : k + 1, j, 0], run.target_positions[k0 : k + 1, j, 1]
+                )
+                name.set_position((q[j, 0] + 1.0, q[j, 1] + 1.0))
+        outline = run.region_at(t)
+        if outline is not None and len(outline):
+            ring = np.vstack([outline, outline[:1]])
+            self.region.set_data(ring[:, 0], ring[:, 1])
+
+
 def write_mp4(run: RunData, path: str | Path, opts: VideoOptions | None = None) -> Path:
-    """Render ``run`` as an mp4 at ``path`` (overwritten); returns the path."""
+    """Render ``run`` as an mp4 at ``path`` (overwritten); returns the path.
+
+    Left: the whole scene (fixed view); right: a close-up (``close_up_m`` half width) that
+    follows each of the first ``CLOSE_UPS`` targets, where the formations can be seen.
+    """
     import matplotlib
 
     matplotlib.use("Agg")
@@ -117,50 +173,36 @@ def write_mp4(run: RunData, path: str | Path, opts: VideoOptions | None = None) 
     matplotlib.rcParams["animation.ffmpeg_path"] = find_ffmpeg()
     dpi = 100
     fig = plt.figure(figsize=(opts.size_px[0] / dpi, opts.size_px[1] / dpi), dpi=dpi)
-    ax = fig.add_axes((0.07, 0.07, 0.9, 0.72))
+    n_close = min(CLOSE_UPS, len(run.target_names))
+    width = 0.6 if n_close else 0.88
+    overview = fig.add_axes((0.07, 0.07, width, 0.74))
     x0, x1, y0, y1 = _limits(run)
-    ax.set_xlim(x0, x1)
-    ax.set_ylim(y0, y1)
-    ax.set_aspect("equal", adjustable="box")
-    ax.set_xlabel("east x (m)")
-    ax.set_ylabel("north y (m)")
-    ax.grid(alpha=0.3)
+    overview.set_xlim(x0, x1)
+    overview.set_ylim(y0, y1)
+    overview.set_xlabel("east x (m)")
+    overview.set_ylabel("north y (m)")
+    panels = [_Panel(overview, run, close_up=False)]
+    h = 0.74 / max(n_close, 1)
+    for j in range(n_close):
+        ax = fig.add_axes((0.72, 0.07 + (n_close - 1 - j) * h + 0.02, 0.26, h - 0.05))
+        ax.set_title(f"close-up: {run.target_names[j]}", fontsize=8, pad=2)
+        panels.append(_Panel(ax, run, close_up=True))
     text = fig.text(0.02, 0.985, "", va="top", ha="left", family="monospace", fontsize=10)
-    refs = ax.scatter([], [], s=14, marker="x", alpha=0.5, zorder=2)
-    drones = ax.scatter([], [], s=30, edgecolors="k", linewidths=0.4, zorder=3)
-    nb = len(run.target_names)
-    targets = ax.scatter([], [], s=90, marker="s", c=[(0.1, 0.7, 0.2)], edgecolors="k", zorder=4)
-    trails = [ax.plot([], [], lw=1.2, color=(0.1, 0.6, 0.2), alpha=0.7)[0] for _ in range(nb)]
-    names = [ax.text(0, 0, name, fontsize=8, zorder=5) for name in run.target_names]
-    (region,) = ax.plot([], [], color=(0.1, 0.5, 0.1), lw=1.0, ls="--")
     writer = FFMpegWriter(
         fps=opts.fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p", "-preset", "veryfast"]
     )
     try:
         with writer.saving(fig, str(path), dpi):
             for t in video_times(run, opts):
-                k = run.frame_of(float(t))
-                p, q, lab = run.drone_positions[k], run.target_positions[k], run.labels[k]
-                cols = [group_colour(int(g)) for g in lab]
-                drones.set_offsets(p[:, :2])
-                drones.set_facecolors(cols)
-                if run.reference_positions is not None:
-                    refs.set_offsets(run.reference_positions[k][:, :2])
-                    refs.set_color(cols)
-                if nb:
-                    targets.set_offsets(q[:, :2])
-                    k0 = run.frame_of(float(t) - opts.trail_s)
-                    for j in range(nb):
-                        trails[j].set_data(
-                            run.target_positions[k0 : k + 1, j, 0],
-                            run.target_positions[k0 : k + 1, j, 1],
-                        )
-                        names[j].set_position((q[j, 0] + 1.0, q[j, 1] + 1.0))
-                outline = run.region_at(float(t))
-                if outline is not None and len(outline):
-                    ring = np.vstack([outline, outline[:1]])
-                    region.set_data(ring[:, 0], ring[:, 1])
-                text.set_text(caption(run, float(t)))
+                t = float(t)
+                k, k0 = run.frame_of(t), run.frame_of(t - opts.trail_s)
+                for panel in panels:
+                    panel.update(k, k0, t)
+                for j, panel in enumerate(panels[1:]):
+                    cx, cy = run.target_positions[k, j, :2]
+                    panel.ax.set_xlim(cx - opts.close_up_m, cx + opts.close_up_m)
+                    panel.ax.set_ylim(cy - opts.close_up_m, cy + opts.close_up_m)
+                text.set_text(caption(run, t))
                 writer.grab_frame()
     except (OSError, RuntimeError, ValueError) as exc:
         raise ExportError(f"{path}: ffmpeg failed: {exc}") from exc
