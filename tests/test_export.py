@@ -28,9 +28,7 @@ from uavgent.run.scenario import builtin_scenarios
 DURATION_S = 40.0
 
 
-@pytest.fixture(scope="module")
-def run_dir(tmp_path_factory) -> Path:
-    root = tmp_path_factory.mktemp("export")
+def _make_run(root: Path) -> Path:
     text = builtin_scenarios()["sar-1"].read_text()
     assert "duration = 150.0" in text
     scenario = root / "sar-short.toml"
@@ -41,6 +39,24 @@ def run_dir(tmp_path_factory) -> Path:
     )
     assert res.exit_code == 0, res.output
     return out
+
+
+@pytest.fixture(scope="module")
+def run_dir(tmp_path_factory, request) -> Path:
+    """The exported run, made once per test session (shared by the xdist workers)."""
+    worker = getattr(request.config, "workerinput", None)
+    if worker is None:
+        return _make_run(tmp_path_factory.mktemp("export"))
+    import fcntl
+
+    root = tmp_path_factory.getbasetemp().parent / "export-run"  # this session's, all workers
+    root.mkdir(exist_ok=True)
+    with open(root / "lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not (root / "done").exists():
+            _make_run(root)
+            (root / "done").touch()
+    return root / "run"
 
 
 @pytest.fixture(scope="module")
