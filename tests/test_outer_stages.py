@@ -462,3 +462,70 @@ def test_equal_parts_and_own_v():
     assert [g.formation for g in got.groups] == ["v", "v", "v"] and got.even_split
     stop = interpret("Stop to follow, stay on the place.", CTX, interpret("track the cars", CTX))
     assert stop.mode == "stationary" and stop.hold_position
+
+
+@pytest.mark.parametrize(
+    ("after", "text", "check"),
+    [
+        (
+            None,
+            "Track the first two cars, one square per car, drones split evenly between them.",
+            lambda i: [g.targets for g in i.groups] == [["car1"], ["car2"]] and i.even_split,
+        ),
+        (
+            None,
+            "The van and the red car: circles; the blue car: a cube. Track all three.",
+            lambda i: (
+                sorted((g.targets[0], g.formation) for g in i.groups)
+                == [("car1", "circle"), ("car2", "cube"), ("car3", "circle")]
+            ),
+        ),
+        (
+            "Follow the group of cars in a grid formation.",
+            "Give the van a cross and put both cars in triangles.",
+            lambda i: (
+                sorted((g.targets[0], g.formation) for g in i.groups)
+                == [("car1", "triangle"), ("car2", "triangle"), ("car3", "cross")]
+            ),
+        ),
+        (
+            "track the cars in a circle",
+            "Disengage from all three targets now.",
+            lambda i: i.mode == "stationary" and i.hold_position,
+        ),
+        (
+            "Track car 2 in a square 3 m apart.",
+            "Add a metre to the spacing.",
+            lambda i: i.spacing == 4.0,
+        ),
+        (
+            "Track each car in a square.",
+            "Put them all back into one big square.",
+            lambda i: len(i.groups) == 1 and i.groups[0].all_targets,
+        ),
+        (
+            "track the cars in a circle",
+            "Pause. Keep hovering until I say otherwise.",
+            lambda i: i.mode == "stationary" and i.hold_position,
+        ),
+        (
+            None,
+            "the drones make a line over the van and follow it, no, not line, make a triangle.",
+            lambda i: i.groups[0].formation == "triangle",
+        ),
+        (
+            None,
+            "Track all three suspect vehicles as one group in a grid",
+            lambda i: len(i.groups) == 1 and i.groups[0].all_targets,
+        ),
+        (
+            None,
+            "Base, all drones on the white van, cross, separation four metres, out.",
+            lambda i: i.groups[0].targets == ["car3"] and i.spacing == 4.0,
+        ),
+    ],
+)
+def test_dev3_phrasings(after, text, check):
+    cur = interpret(after, LABELLED) if after else None
+    got = interpret(text, LABELLED, cur)
+    assert check(got), got

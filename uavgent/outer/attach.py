@@ -178,6 +178,14 @@ def groups_from_mentions(
             for n, sh in zip(names_in_order, sp.shapes, strict=True)
         ]
         return groups, [[m.a] for m in mentions for _ in m.names][: len(groups)]
+    if len(distinct) > 1:  # "... the blue car: a cube. Track all three.": a summary
+        named = {n for m in mentions if not m.collective for n in m.names}
+        shaped = {sp.clause[sh.k] for sh in sp.shapes}
+        mentions = [
+            m
+            for m in mentions
+            if not (m.collective and set(m.names) <= named and sp.clause[m.a] not in shaped)
+        ]
     if len(distinct) <= 1:
         shape_of = {i: None for i in range(len(mentions))}
         assigned: dict[int, ShapeMention] = {}
@@ -325,6 +333,8 @@ def ref_groups(sp: Spans, ctx: InterpretContext, live, cur, mentions, *, edit: b
     distinct = distinct_shapes(sp.shapes)
     if len(distinct) == 1:
         assign = {i: sp.shapes[0] for i in range(len(subjects))}
+    elif sp.respectively and len(sp.shapes) == len(subjects):  # "groups 1, 2 and 3: ..."
+        assign = dict(enumerate(sp.shapes))
     elif len(distinct) > 1:
         assign = clause_assign(sp, ctx, subjects)
     else:

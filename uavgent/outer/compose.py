@@ -562,6 +562,14 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
     if not changed:
         w = " ".join(sp.raw.split())[:80]
         raise IntentError(f"nothing to change in {w!r}", [w.lower()])
+    if data["mode"] == "track" and not data["groups"] and sp.dropped and not sp.mentions:
+        # "disengage from all three targets": nothing left to follow -> hold where they are
+        data.update(
+            mode="stationary",
+            tracking=False,
+            hold_position=True,
+            groups=_base(sp, ctx, cur)["groups"],
+        )
     if data["mode"] == "track" and not data["groups"]:
         raise IntentError("the edit leaves no group to track", [])
     return _make(sp, ctx, **data)

@@ -20,10 +20,14 @@ __all__ = ["apply_corrections"]
 #: A self-correction marker ("no wait, make that", "correction,", "no, sorry,").
 RX_CORRECTION = re.compile(
     r"(?:(?<=[\s,.;:-])|^)(?:no wait|no,? sorry|sorry,? no|correction|actually,? no|i mean"
-    r"|scratch that|no,? make (?:that|it))(?:,)?(?: make (?:that|it))?(?:,)?\s+"
+    r"|scratch that|no,? make (?:that|it)"
+    r"|no,? not (?:a |an |the )?[a-z]+,?(?: make(?: it| that)?)?)"
+    r"(?:,)?(?: make (?:that|it))?(?:,)?\s+"
 )
 #: "3D" / "3-d" before a shape is a qualifier, not a number.
-RX_3D = re.compile(r"\b3 ?-?d (?=(?:cube|sphere|shape|formation|box)\b)")
+RX_3D = re.compile(
+    r"\b(?:3 ?-?d|(?:3|three)[ -]?dimensional) (?=(?:cube|sphere|shape|formation|box)\b)"
+)
 
 
 def apply_corrections(text: str, shape_words: frozenset[str]) -> str:

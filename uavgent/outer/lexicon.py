@@ -203,7 +203,7 @@ COLORS = frozenset(
 #: Words for the drones themselves ("all 8 drones" is not a target mention).
 DRONE_WORDS = frozenset(
     """drone drones uav uavs quadcopter quadcopters quadrotor quadrotors agent agents robot
-    robots copter copters you""".split()
+    robots copter copters you birds""".split()
 )
 #: Shape words that are verbs ("surround them with a cube"): the action, not the shape, when
 #: a formation noun follows in the same clause.
@@ -311,7 +311,7 @@ _STOP_VERBS = (
 )
 #: Stop phrases ("stop tracking", "hold position"); ``v`` names what stops.
 RX_STOP = [
-    _rx(rf"(?:stop|halt|freeze|abort|cease)(?: (?:to|with|the))?(?: (?P<v>{_STOP_VERBS}))?"),
+    _rx(rf"(?:stop|halt|freeze|abort|cease|pause)(?: (?:to|with|the))?(?: (?P<v>{_STOP_VERBS}))?"),
     _rx(
         rf"(?:end|cancel|discontinue|terminate|quit|don't|dont|do not|no longer|never|cease)"
         rf"(?: the)? (?P<v>{_STOP_VERBS}|mission)"
@@ -323,6 +323,8 @@ RX_STOP = [
         r"|stay (?:exactly |right )?where (?:you|they) are(?: for now)?"
         r"|(?:keep )?(?:the swarm )?hovering (?:right )?where (?:it|you|they) (?:is|are)"
         r"|hover (?:right here|where you are|there|in position)|stay in the air where you are"
+        r"|(?:hover|park|wait|stay|stop)(?: (?:the swarm|them|everyone|the drones))?"
+        r"(?: in the air)? (?:right )?where (?:it|you|they) (?:is|are)"
     ),
     _rx(
         r"(?:hold|keep|maintain)(?: (?:your|the|current|our|this|their))*"
@@ -364,7 +366,7 @@ RX_ALT_ABS = [
         r"|aloft|above|overhead|in the air)"
         r"(?: (?:the )?(?:ground|water|surface|sea level|terrain|trees|road|street))?"
     ),
-    _rx(rf"(?:high|hight|heigh) (?:is|be|=|:) {_APPROX}(?P<v>{_N})(?: (?P<u>{_U}))?"),
+    _rx(rf"(?:high|hight|heigh)(?: is| be| =| :)? {_APPROX}(?P<v>{_N})(?: (?P<u>{_U}))?"),
     _rx(
         rf"(?P<v>{_N}) (?P<u>{_U}) (?:over|above)(?: (?:the )?(?:ground|water|surface|sea level"
         r"|terrain|trees|road|street)|(?= \x00))"
@@ -378,6 +380,7 @@ _NOT_SPACING = (
 RX_ALT_VERB = _rx(
     r"(?:fly|flying|flies|hover|hovering|climb|climbing|ascend|ascending|descend|descending"
     r"|lower|raise|come down|come up"
+    r"|bring (?:them |it |the swarm |the drones |everyone )?(?:down|up)"
     r"|go|going|rise|drop|cruise|cruising|stay|staying|operate|operating|move|remain|hold"
     rf"|holding|maintain)(?: (?:up|down))? (?:at|to) (?:(?:an|a) )?{_APPROX}(?P<v>{_N})"
     rf"(?>(?: (?P<u>{_U}))?){_NOT_SPACING}"
@@ -419,7 +422,7 @@ _SPACING_KW = (
     r"(?:spacing|spc|separation|spaced(?: out)?(?: about| roughly| around)?|gap|interval"
     r"|(?:tighten|close|open)(?: the spacing)?(?: up)?|(?:the )?distance ,?"
     r"|distance between (?:the )?"
-    r"(?:drones|uavs|neighbours|neighbors|each drone|them|each other|agents))"
+    r"(?:drones|drone|uavs|neighbours|neighbors|each drone|them|each other|agents))"
 )
 #: Relative spacing changes: "increase the spacing by 2 m".
 #: "if the spacing could be doubled": a spacing factor.
@@ -439,6 +442,11 @@ RX_SPACING_REL = _rx(
     rf"(?P<dir>increase|decrease|reduce|widen|raise|lower|tighten|expand|shrink)(?: the)?"
     rf" (?:spacing|separation|gap|distance)(?: between (?:the )?(?:drones|uavs))? by"
     rf" (?P<v>{_N})(?: (?P<u>{_U}))?"
+)
+#: "add a metre to the spacing", "take 50 cm off the gap".
+RX_SPACING_ADD = _rx(
+    rf"(?P<dir>add|take) (?P<v>{_N})(?: (?P<u>{_U}))? (?:to|off|from)(?: the)?"
+    r" (?:spacing|separation|gap|distance)(?: between (?:the )?(?:drones|uavs))?"
 )
 #: Absolute spacings: "spacing of 3 m", "3 m apart".
 RX_SPACING = [
@@ -502,6 +510,8 @@ RX_INDIVIDUALLY = _rx(
 RX_MERGE = _rx(
     r"(?:merge|regroup|rejoin|reunite|combine|join up)(?: (?:back|again|together|up))?"
     r"(?: (?:into|in|to|as))?"
+    r"|(?:put )?(?:them |everyone |the drones )?(?:all )?back (?:into|in|to) (?:one|1)"
+    r"(?: big| single)?"
 )
 #: "add the blue car too", "also follow the van": new targets join the current groups.
 RX_ADD = _rx(r"add|also|too|as well|in addition|additionally|include")
@@ -531,7 +541,7 @@ RX_FROM_TRACKING = _rx(r"from (?:tracking|following|the pursuit|the chase)")
 #: Exchange the formations of two groups.
 RX_SWAP = _rx(
     r"(?:swap|switch|exchange|trade)(?: around)?(?: the)? (?:formations|shapes)"
-    r"(?: of| between| for)?"
+    r"(?: of| between| for)?(?: (?:the 2|both|them)(?= [.!?,]|$))?"
     r"|(?:swap|exchange)"
 )
 #: Keep what the current intent does ("same formation", "in that formation", "same but").
@@ -554,11 +564,19 @@ RX_EXCEPT = _rx(r"nothing on|nothing for|none on|not|except(?: for)?|but not|apa
 RX_CALL_SIGN_PREFIX = re.compile(r"^(?P<p>[^:]{1,60}):")
 RX_CALL_SIGN_NAMED = re.compile(
     r"^(?:(?:[a-z]+ ){0,2}(?:[0-9]+|lead|alpha|bravo|charlie|one|two)(?: to (?:[a-z]+ )?[a-z]+)?"
+    r"|(?:base|control|ground|command|tower|dispatch|hq|swarm)(?: [0-9]+)?"
+    r"(?: , this is [a-z]+(?: [0-9]+)?)?"
     r"|[a-z]+(?: [0-9]+)? to (?:the )?(?:swarm|all units|all drones|all stations|[a-z]+ [0-9]+))"
     r" ,"
 )
 RX_RADIO_END = _rx(
-    r"(?:, )?(?:over(?: and out)?|out|how copy \?|how copy|copy \?|acknowledge)(?: \.)?$"
+    r"(?:, )?(?:all (?:birds|units|stations|drones) , )?(?:over(?: and out)?|out|how copy \?"
+    r"|how copy|copy \?|acknowledge)(?: \.)?$"
+)
+#: Courtesy and waiting words that change nothing ("until I say otherwise", "no rush").
+RX_NO_ORDER = _rx(
+    r"until (?:i say (?:otherwise|so)|further notice|told otherwise|i tell you(?: otherwise)?)"
+    r"|(?:and )?wait for (?:orders|instructions|further orders)|no rush"
 )
 #: "instead of a cube", "rather than a circle": the shape that is replaced (not a new one).
 RX_REPLACED_SHAPE = _rx(r"(?:instead of|rather than|not)(?: a| an| the)?")

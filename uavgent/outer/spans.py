@@ -78,6 +78,7 @@ from uavgent.outer.lexicon import (
     RX_LENGTH,
     RX_LOOKFOR,
     RX_MERGE,
+    RX_NO_ORDER,
     RX_ON_ITS_OWN,
     RX_OTHERS,
     RX_OTHERS_UNCHANGED,
@@ -90,6 +91,7 @@ from uavgent.outer.lexicon import (
     RX_SHIFT,
     RX_SIZES,
     RX_SPACING,
+    RX_SPACING_ADD,
     RX_SPACING_FACTOR,
     RX_SPACING_REL,
     RX_STOP,
@@ -457,8 +459,9 @@ def _radio(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
         claim_if_no_order([k for k, t in enumerate(doc.toks) if t.end <= m.end()])
     for _m, a, b in doc.find(RX_CALL_SIGN_NAMED):
         claim_if_no_order(list(range(a, b)))
-    for _m, a, b in doc.find(RX_RADIO_END):
-        doc.claim(a, b)
+    for rx in (RX_RADIO_END, RX_NO_ORDER):
+        for _m, a, b in doc.find(rx):
+            doc.claim(a, b)
 
 
 def _unit(m: re.Match[str], group: str = "u") -> float:
@@ -609,6 +612,11 @@ def _mention(
         known = ", ".join(ctx.target_names) or "none"
         _fail(f"unknown target {words!r}; known targets: {known}", words, lenient)
         return
+    if count is not None and count != len(names):
+        named = {n for m in f.mentions if not m.collective for n in m.names}
+        rest = tuple(n for n in names if n not in named)
+        if collective and named and len(rest) == count:  # "the van a cross, both cars ..."
+            names = rest
     if count is not None and count != len(names):
         picked = _apposition(doc, ctx, b, names)
         if picked is not None and len(picked[1]) == count:  # "the two cars, red and blue,"
@@ -816,6 +824,17 @@ def _targets(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
                     doc.claim(k, nums[-1][1] + 1)
                     k = nums[-1][1] + 1
                     continue
+        # -- "the first two cars", "the last 2 targets"
+        if (w == "ord1" or w == "last") and nxt is not None and doc.toks[k + 1].num is not None:
+            noun = doc.text(k + 2)
+            count = as_int(doc.toks[k + 1].num)
+            nm = tg.members(singular(noun)) if noun and is_plural(noun) else None
+            if nm is not None and count is not None and 1 <= count <= len(nm):
+                ordered = tg.ordered(singular(noun), nm)
+                pick = ordered[:count] if w == "ord1" else ordered[-count:]
+                _mention(doc, ctx, f, _article_start(doc, k), k + 3, pick, lenient, collective=True)
+                k += 3
+                continue
         # -- ordinal + noun: "the first car", "the last target"
         if (w.startswith("ord") or w == "last") and nxt is not None and nxt.isalpha():
             nm = tg.members(singular(nxt))
@@ -886,6 +905,12 @@ def _targets(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
                 _mention(doc, ctx, f, k, j + 1, nm, lenient, collective=True, count=cnt)
                 k = j + 1
                 continue
+        # -- "one square per car": one group per target
+        if members is not None and not is_plural(w) and doc.text(k - 1) == "per":
+            f.individually = True
+            doc.claim(k - 1, k + 1)
+            k += 1
+            continue
         # -- bare nouns
         if members is not None:
             a = _article_start(doc, k)
@@ -1077,6 +1102,15 @@ def _quantifier(doc: Doc, ctx: InterpretContext, f: _Found, k: int, lenient: boo
         j += 1
     nw = doc.text(j)
     each = q in ("each", "every")
+    after = doc.text(j + 1)
+    if (  # "all three suspect vehicles": an adjective noun before the plural noun
+        nw is not None
+        and not is_plural(nw)
+        and after is not None
+        and is_plural(after)
+        and f.tg.members(singular(after)) is not None
+    ):
+        j, nw = j + 1, after
     if nw is not None and nw.isalpha() and nw not in DRONE_WORDS:
         nm = f.tg.members(singular(nw))
         if nm is not None and (each or is_plural(nw) or q == "both"):
@@ -1155,6 +1189,10 @@ def _numbers(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
             factor = 0.5 if halve else 3.0 if verb.startswith(("trip", "three")) else 2.0
             f.spacing_factor.append(Factor(factor, doc.words(a, b)))
             doc.claim(a, b)
+    for m, a, b in doc.find(RX_SPACING_ADD):
+        sign = -1.0 if m.group("dir") == "take" else 1.0
+        f.spacing_rel.append(_value(doc, m, a, b, rel_sign=sign))
+        doc.claim(a, b)
     for m, a, b in doc.find(RX_SPACING_REL):
         sign = (
             -1.0 if m.group("dir") in ("decrease", "reduce", "lower", "tighten", "shrink") else 1.0
