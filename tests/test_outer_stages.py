@@ -529,3 +529,14 @@ def test_dev3_phrasings(after, text, check):
     cur = interpret(after, LABELLED) if after else None
     got = interpret(text, LABELLED, cur)
     assert check(got), got
+
+
+def test_altitude_factors():
+    cur = interpret("Track car 3 in a v at 20 m.", CTX)
+    assert interpret("Halve the altitude.", CTX, cur).altitude == 10.0
+    with pytest.raises(IntentError, match="outside the allowed band"):
+        interpret("double the altitude", CTX, interpret("Track car 3 at 70 m", CTX))
+    with pytest.raises(IntentError, match="there is none"):
+        interpret("double the height", CTX)
+    with pytest.raises(IntentError, match="one altitude change"):
+        interpret("halve the altitude and climb 5 m", CTX, cur)

@@ -106,7 +106,13 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     elif cur is not None:
         intent = _edit(sp, ctx, cur)
     else:
-        changes = (*sp.group_refs, *sp.alt_rel, *sp.spacing_rel, *sp.spacing_factor)
+        changes = (
+            *sp.group_refs,
+            *sp.alt_rel,
+            *sp.alt_factor,
+            *sp.spacing_rel,
+            *sp.spacing_factor,
+        )
         edit = sp.edit_words or sp.expand or changes
         if edit and not (sp.mentions and not (sp.group_refs or sp.expand)):
             words = list(sp.edit_words) or [x.words for x in changes]
@@ -165,11 +171,15 @@ def _spacing(sp: Spans, ctx: InterpretContext, base: float) -> float:
 def _altitude(sp: Spans, ctx: InterpretContext, base: float | None) -> float | None:
     ab = _single(sp, ctx, sp.alt_abs, "altitude")
     rel = _single(sp, ctx, sp.alt_rel, "altitude change")
-    if ab and rel:
-        raise IntentError("give either an altitude or an altitude change", [ab.words, rel.words])
-    if not ab and not rel:
+    given = [x.words for x in (ab, rel) if x] + [x.words for x in sp.alt_factor]
+    if len(given) > 1:
+        raise IntentError("give either an altitude or one altitude change", given)
+    if not given:
         return base
-    if ab:
+    if sp.alt_factor:
+        start = base if base is not None else ctx.default_altitude
+        value, words = start * sp.alt_factor[0].factor, sp.alt_factor[0].words
+    elif ab:
         value, words = ab.value, ab.words
     else:
         start = base if base is not None else ctx.default_altitude
@@ -348,7 +358,7 @@ def _apply_params(sp: Spans, ctx: InterpretContext, data: dict, cur: Intent | No
     if sp.spacing_abs or sp.spacing_rel or sp.spacing_factor:
         data["spacing"] = _spacing(sp, ctx, data.get("spacing", 2.0))
         changed = True
-    if sp.alt_abs or sp.alt_rel:
+    if sp.alt_abs or sp.alt_rel or sp.alt_factor:
         data["altitude"] = _altitude(sp, ctx, data.get("altitude"))
         changed = True
     changed |= _apply_size(sp, ctx, data)

@@ -409,6 +409,11 @@ RX_ALT_REL = [
         rf" (?P<u>{_U})(?: more| extra)?"
     ),
 ]
+#: Altitude factors: "halve the altitude", "double the height".
+RX_ALT_FACTOR = _rx(
+    r"(?P<f>halve|double|triple)(?: the| our| your)? (?:altitude|height|elevation|flying height)"
+    r"|(?:the )?(?:altitude|height) (?:could |should |can |must )?be (?P<g>halved|doubled|tripled)"
+)
 #: Relative altitude changes without a value (one ``altitude_step``): "fly higher".
 RX_ALT_REL_STEP = [
     _rx(

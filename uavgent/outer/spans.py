@@ -61,6 +61,7 @@ from uavgent.outer.lexicon import (
     RX_ADD,
     RX_ALT_ABS,
     RX_ALT_AT,
+    RX_ALT_FACTOR,
     RX_ALT_REL,
     RX_ALT_REL_STEP,
     RX_ALT_VERB,
@@ -354,6 +355,7 @@ class _Found:
     spacing_abs: list[Length] = field(default_factory=list)
     spacing_rel: list[Length] = field(default_factory=list)
     spacing_factor: list[Factor] = field(default_factory=list)
+    alt_factor: list[Factor] = field(default_factory=list)
     drones: list[DroneCount] = field(default_factory=list)
     sizes: list[SizeMention] = field(default_factory=list)
     shapes: list[ShapeMention] = field(default_factory=list)
@@ -408,6 +410,8 @@ class Spans:
     spacing_abs: tuple[Length, ...] = ()
     spacing_rel: tuple[Length, ...] = ()
     spacing_factor: tuple[Factor, ...] = ()
+    alt_factor: tuple[Factor, ...] = ()
+    """ "halve the altitude": a factor on the current (or default) altitude."""
     drones: tuple[DroneCount, ...] = ()
     sizes: tuple[SizeMention, ...] = ()
     shapes: tuple[ShapeMention, ...] = ()
@@ -1189,6 +1193,11 @@ def _numbers(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
             factor = 0.5 if halve else 3.0 if verb.startswith(("trip", "three")) else 2.0
             f.spacing_factor.append(Factor(factor, doc.words(a, b)))
             doc.claim(a, b)
+    for m, a, b in doc.find(RX_ALT_FACTOR):
+        verb = m.group("f") or m.group("g")
+        factor = 0.5 if verb.startswith("halve") else 3.0 if verb.startswith("trip") else 2.0
+        f.alt_factor.append(Factor(factor, doc.words(a, b)))
+        doc.claim(a, b)
     for m, a, b in doc.find(RX_SPACING_ADD):
         sign = -1.0 if m.group("dir") == "take" else 1.0
         f.spacing_rel.append(_value(doc, m, a, b, rel_sign=sign))
