@@ -540,3 +540,11 @@ def test_altitude_factors():
         interpret("double the height", CTX)
     with pytest.raises(IntentError, match="one altitude change"):
         interpret("halve the altitude and climb 5 m", CTX, cur)
+
+
+def test_one_axis_restricts_the_current_search_region():
+    cur = interpret("Search the lake for the missing person.", SAR_CTX)
+    got = interpret("Restrict it to x between 280 and 330.", SAR_CTX, cur)
+    assert got.search_region.bounds() == (280.0, 0.0, 330.0, 80.0)
+    with pytest.raises(IntentError, match="y extent is missing"):
+        interpret("search x between 280 and 330", SAR_CTX)  # no region to restrict

@@ -113,7 +113,7 @@ __all__ = [
 MAX_COMMAND_CHARS = 2000
 
 
-def read_spans(text: str, context: InterpretContext) -> Spans:
+def read_spans(text: str, context: InterpretContext, current: Intent | None = None) -> Spans:
     """Stages 1-4: the command ``text`` read into typed spans, every meaningful word placed.
 
     Raises
@@ -122,7 +122,8 @@ def read_spans(text: str, context: InterpretContext) -> Spans:
         A number, region, target or formation that cannot be read exactly, or words that
         no span placed (their ``words`` name them).
     """
-    spans = find_spans(tokenise(text, context), context, raw=text)
+    region = current.search_region if current is not None else None
+    spans = find_spans(tokenise(text, context), context, raw=text, current_region=region)
     account(spans)
     return spans
 
@@ -169,7 +170,7 @@ class RuleInterpreter:
             :class:`Intent`.
         """
         check_command_input(text, context, current)
-        return compose(read_spans(text, context), context, current)
+        return compose(read_spans(text, context, current), context, current)
 
 
 _DEFAULT = RuleInterpreter()

@@ -757,7 +757,10 @@ def _whole_area(text: str) -> Iterator[tuple[int, int]]:
 
 
 def find_regions(
-    text: str, named: Mapping[str, SearchRegion], geofence: SearchRegion | None = None
+    text: str,
+    named: Mapping[str, SearchRegion],
+    geofence: SearchRegion | None = None,
+    current: SearchRegion | None = None,
 ) -> list[RegionSpan]:
     """Every region expression of ``text``, left to right, non-overlapping.
 
@@ -770,6 +773,9 @@ def find_regions(
         with an optional "the" before and "area"/"region"/"zone" after.
     geofence : SearchRegion, optional
         What "the whole area" / "everywhere" / "the entire map" means.
+    current : SearchRegion, optional
+        The search region in force: a one-axis extent with no named box in the command
+        ("restrict it to x between 280 and 330") takes the other axis from it.
 
     Returns
     -------
@@ -831,6 +837,8 @@ def find_regions(
             if len({named[key].bounds() for _, key in earlier}) == 1:
                 before = earlier[-1:]
         base = named[before[0][1]].bounds() if before else None
+        if base is None and current is not None:
+            base = current.bounds()
         reader = _Reader(toks[i:j], words, tree, base)
         region = reader.read(tree)
         if reader.used_base and adjacent:

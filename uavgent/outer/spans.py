@@ -339,6 +339,7 @@ class _Found:
     """What the finders have read so far (private to :func:`find_spans`)."""
 
     tg: TargetTable
+    current_region: SearchRegion | None = None
     regions: list[RegionMention] = field(default_factory=list)
     expand: Expansion | None = None
     shift: Shift | None = None
@@ -482,7 +483,7 @@ def _regions(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
         if key in named:
             for w in words:
                 named.setdefault(w, named[key])
-    for sp in find_regions(doc.s, named, ctx.geofence):
+    for sp in find_regions(doc.s, named, ctx.geofence, f.current_region):
         ks = [k for k, t in enumerate(doc.toks) if t.start >= sp.start and t.end <= sp.end]
         if not ks or not doc.free(ks[0], ks[-1] + 1):
             continue
@@ -1357,9 +1358,15 @@ _FINDERS = (
 )
 
 
-def find_spans(doc: Doc, ctx: InterpretContext, raw: str | None = None) -> Spans:
+def find_spans(
+    doc: Doc,
+    ctx: InterpretContext,
+    raw: str | None = None,
+    current_region: SearchRegion | None = None,
+) -> Spans:
     """Read the tokenised command ``doc`` into typed :class:`Spans` (stage 3).
 
+    ``current_region`` is the search region in force (a one-axis extent restricts it).
     ``doc``'s claim mask is filled in (tokens a finder read); ``raw`` is the operator's
     text (default: the prepared text).
 
@@ -1370,7 +1377,7 @@ def find_spans(doc: Doc, ctx: InterpretContext, raw: str | None = None) -> Spans
         formations, a region, number or size that cannot be read exactly, a length with no
         quantity ("follow car 2, 8 m").
     """
-    f = _Found(TargetTable.build(ctx))
+    f = _Found(TargetTable.build(ctx), current_region)
     for finder in _FINDERS_BEFORE_MODE:
         finder(doc, ctx, f)
     f.structural = list(doc.claimed)
@@ -1378,7 +1385,7 @@ def find_spans(doc: Doc, ctx: InterpretContext, raw: str | None = None) -> Spans
         finder(doc, ctx, f)
     values = {}
     for fl in fields(_Found):
-        if fl.name == "tg":
+        if fl.name in ("tg", "current_region"):
             continue
         v = getattr(f, fl.name)
         values[fl.name] = (
