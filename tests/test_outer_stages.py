@@ -548,3 +548,17 @@ def test_one_axis_restricts_the_current_search_region():
     assert got.search_region.bounds() == (280.0, 0.0, 330.0, 80.0)
     with pytest.raises(IntentError, match="y extent is missing"):
         interpret("search x between 280 and 330", SAR_CTX)  # no region to restrict
+
+
+def test_counted_points_and_covered_squares():
+    got = interpret(
+        "Search inside the four points (210, 0), (360, 0), (360, 90), (230, 70).", SAR_CTX
+    )
+    assert len(got.search_region.vertices_array()) == 4
+    with pytest.raises(IntentError, match="three"):  # the count does not match the points
+        interpret(
+            "Search inside the three points (210, 0), (360, 0), (360, 90), (230, 70)", SAR_CTX
+        )
+    got = interpret("Cover a square 80 m on a side centred at (200, 100).", SAR_CTX)
+    assert got.mode == "search" and got.search_region.bounds() == (160.0, 60.0, 240.0, 140.0)
+    assert interpret("Cover the white van with a circle", LABELLED).mode == "track"

@@ -61,7 +61,7 @@ from uavgent.outer.attach import (
     resolve_ref,
     track_groups,
 )
-from uavgent.outer.lexicon import ARTICLES, CLAUSE_PUNCT, SEARCH_TARGET_STOP
+from uavgent.outer.lexicon import AREA_VERBS, ARTICLES, CLAUSE_PUNCT, SEARCH_TARGET_STOP
 from uavgent.outer.spans import (
     SEVERAL_NAMED,
     SEVERAL_ON_DETECT,
@@ -78,6 +78,9 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     fresh = "search" if sp.search_k else ("track" if sp.track_k else None)
     if fresh is None and sp.search_noun and sp.regions and not sp.track_k:
         fresh = "search"  # "search zone is x from 0 to 100, ...": a search order
+    covers = any(t.text in AREA_VERBS for t in sp.tokens)
+    if fresh is None and covers and sp.regions and not (sp.track_k or sp.mentions):
+        fresh = "search"  # "cover a square 80 m on a side centred at (200, 100)"
     if fresh == "search" and not sp.regions and cur is not None and cur.mode == "search":
         fresh = None  # "fly the search at 15 m": an edit of the search in force
     if sp.merge and sp.stop is None:

@@ -113,6 +113,8 @@ TRACK_VERBS = frozenset(
     shadows shadowing shadowed dragnet""".split()
 )
 #: Words that make a command a fresh ``search`` command (search wins over track).
+#: Verbs that search when their object is an area, not a target ("cover a square ...").
+AREA_VERBS = frozenset({"cover", "covering", "canvass", "canvas", "grid-search"})
 SEARCH_VERBS = frozenset(
     """search searches searching searched scan scans scanning scanned explore explores
     exploring explored exploration patrol patrols patrolling patrolled sweep sweeps

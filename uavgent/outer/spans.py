@@ -493,6 +493,14 @@ def _regions(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
             a = j
         f.regions.append(RegionMention(sp.region, doc.words(a, b), a, sp.explicit))
         doc.claim(a, b)
+    for k in range(len(doc) - 2):  # "inside the four points (210, 0), ...": their count
+        t = doc.toks[k]
+        if doc.claimed[k] or t.num is None or doc.toks[k + 1].text not in ("points", "corners"):
+            continue
+        after = [r for r in f.regions if r.k in (k + 1, k + 2)]
+        n = len(after[0].region.vertices_array()) if after else None
+        if n is not None and as_int(t.num) == n:
+            doc.claim(_article_start(doc, k), k + 2)
     for m, a, b in doc.find(RX_HALF):
         words = doc.words(a, b)
         if f.half is not None:
