@@ -225,7 +225,18 @@ def summarise(results: list[RunResult]) -> dict:
     """Totals over runs: steps judged, violations, worst and median actual / bound."""
     judged = [r for r in results if r.judged_steps > 0]
     medians = [r.median_ratio for r in judged]
+    by = {}
+    for kind in INTEGRATORS:
+        rs = [r for r in results if r.integrator == kind]
+        by[kind] = {
+            "runs": len(rs),
+            "violations": int(sum(r.violations for r in rs)),
+            "continuous_violations": int(sum(r.continuous_violations for r in rs)),
+            "runs_with_continuous_violations": int(sum(r.continuous_violations > 0 for r in rs)),
+            "worst_continuous_ratio": max((r.worst_continuous_ratio for r in rs), default=0.0),
+        }
     return {
+        "by_integrator": by,
         "runs": len(results),
         "runs_judged": len(judged),
         "steps_judged": int(sum(r.judged_steps for r in results)),
@@ -269,6 +280,12 @@ def main(argv: list[str] | None = None) -> int:
             f"{s['runs_with_continuous_violations']} runs, worst actual/bound "
             f"{s['worst_continuous_ratio']:.4f}"
         )
+        for kind, b in s["by_integrator"].items():
+            print(
+                f"  {kind}: {b['runs']} runs, {b['violations']} violations; continuous bound "
+                f"violated in {b['runs_with_continuous_violations']} runs "
+                f"(worst {b['worst_continuous_ratio']:.4f})"
+            )
     return 1 if s["violations"] else 0
 
 

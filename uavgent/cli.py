@@ -151,11 +151,15 @@ def run(
         list[str] | None,
         typer.Option(help="also write mcap, rerun, mp4 or all (repeatable; see `export`)"),
     ] = None,
+    check_period: Annotated[
+        str | None,
+        typer.Option(help="'auto' (chosen from the bound at each check) or seconds"),
+    ] = None,
 ) -> None:
     """Run a scenario and write metrics.json, events.jsonl, trajectory.npz and snapshots."""
     from uavgent.run.events import EventLog
     from uavgent.run.mission import EventSink, Mission
-    from uavgent.run.scenario import ScenarioError, load_scenario
+    from uavgent.run.scenario import ScenarioError, load_scenario, with_check_period
 
     problem = _llm_option_problem(llm, llm_base_url, llm_timeout, llm_latency)
     if problem is not None:
@@ -167,6 +171,8 @@ def run(
     formats = _export_formats(export) if export else ()
     try:
         sc = load_scenario(scenario, seed=seed)
+        if check_period is not None:
+            sc = with_check_period(sc, check_period)
     except ScenarioError as exc:
         _print_error(str(exc))
         raise typer.Exit(2) from exc
@@ -210,7 +216,18 @@ def run(
         from uavgent.run.plotting import save_snapshots
 
         pngs = save_snapshots(result, out, sc.targets.names)
+        from uavgent.run.plotting import save_theory_plot
+
+        periods = [(c.t, c.period) for c in mission.supervisor.schedules]
+        pngs.append(save_theory_plot(out / "theory.png", mission.monitor.history, periods, sc.name))
     _print_summary(result.metrics)
+    for ev in result.events.of_kind("stiffness_warning"):
+        d = ev.data
+        err_console.print(
+            f"[yellow]warning[/yellow] at t={ev.t:.1f} s: {d['reason']} "
+            f"(gain x λ_max / rate = {d['k_h_lambda_max']:g} >= 2); largest stable gain "
+            f"{d['largest_stable_gain']:g} 1/s"
+        )
     for ev in result.events.of_kind("command_rejected"):
         err_console.print(
             f"[yellow]rejected command[/yellow] at t={ev.t:.1f} s: {ev.data['reason']}"

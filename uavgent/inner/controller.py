@@ -10,6 +10,16 @@ anchor by GPS (a virtual target placed at its reference point).
 
 Two forms compute the same number: :func:`local_control` from one drone's local data only
 (the code a drone would run on board), and :func:`swarm_control` for the whole swarm at once.
+
+Degree-normalised option (off by default; the paper's law is the default): ``u_i`` divided by
+``1 + deg_i`` (``deg_i``: neighbours, targets and the GPS anchor included).  Stacked
+``u_a = k D^{-1} E_a e`` with ``D = I + diag(deg)``, so the edge error obeys
+``ė = -k E_a^T D^{-1} E_a e + w``: the same theory with the symmetric edge Laplacian
+``E_a^T D^{-1} E_a`` (:func:`uavgent.theory.bounds.lambda_k` of ``D^{-1/2} E_a``).  Its largest
+eigenvalue is below 2 whatever the density (Gershgorin on ``D^{-1} E_a E_a^T``: row sums
+``(deg_i + drone_deg_i) / (1 + deg_i) < 2``), so a controller sampled at rate ``f`` is stable
+for every gain ``k < f`` -- where eq. 5 itself needs ``k < 2 f / λ_max`` and ``λ_max`` grows
+with the number of neighbours.
 """
 
 from __future__ import annotations
@@ -18,7 +28,13 @@ import numpy as np
 
 from uavgent.inner.graph import RadiusGraph
 
-__all__ = ["local_control", "saturate", "swarm_control"]
+__all__ = [
+    "degree_normalise",
+    "local_control",
+    "normalised_degree_bound",
+    "saturate",
+    "swarm_control",
+]
 
 
 def local_control(
@@ -29,6 +45,7 @@ def local_control(
     *,
     gain: float = 1.0,
     anchor_weight: float = 0.0,
+    normalise: bool = False,
 ) -> np.ndarray:
     """Control input of one drone from local data (eq. 5).
 
@@ -46,6 +63,8 @@ def local_control(
         Controller gain ``k`` (1/s).
     anchor_weight : float
         1.0 when the drone observes a world-frame anchor (virtual GPS edge), else 0.0.
+    normalise : bool
+        Divide by ``1 + deg_i`` (``deg_i = k + anchor_weight``): the degree-normalised law.
 
     Returns
     -------
@@ -60,7 +79,8 @@ def local_control(
             f"{rel.shape[0]} neighbour positions but {refs.shape[0]} neighbour references"
         )
     edge_terms = rel - (refs - r)
-    return gain * (edge_terms.sum(axis=0) + anchor_weight * (r - p))
+    scale = 1.0 / (1.0 + rel.shape[0] + anchor_weight) if normalise else 1.0
+    return gain * scale * (edge_terms.sum(axis=0) + anchor_weight * (r - p))
 
 
 def swarm_control(
@@ -69,6 +89,7 @@ def swarm_control(
     graph: RadiusGraph,
     *,
     gain: float = 1.0,
+    normalise: bool = False,
 ) -> np.ndarray:
     """Control inputs of all drones at once (eq. 5 stacked, ``u_a = k E_a e``).
 
@@ -82,6 +103,8 @@ def swarm_control(
         Edges at the current instant.
     gain : float
         Controller gain ``k`` (1/s).
+    normalise : bool
+        The degree-normalised law ``u_a = k D^{-1} E_a e`` (module docstring).
 
     Returns
     -------
@@ -102,7 +125,24 @@ def swarm_control(
             + np.bincount(ti, weights=err[ti, axis], minlength=na)
         )
     u += graph.anchored[:, None] * err
+    if normalise:
+        u = degree_normalise(u, graph.degrees()[0])
     return gain * u
+
+
+def degree_normalise(u: np.ndarray, degree: np.ndarray) -> np.ndarray:
+    """``u_i / (1 + deg_i)`` for every row of ``u`` (N, d); ``degree`` (N,) counts all of a
+    drone's neighbours (drones, targets, the GPS anchor)."""
+    return u / (1.0 + np.asarray(degree, dtype=float))[:, None]
+
+
+def normalised_degree_bound(degree: np.ndarray, drone_degree: np.ndarray) -> float:
+    """Gershgorin bound ``max_i (deg_i + drone_deg_i) / (1 + deg_i) < 2`` on the largest
+    eigenvalue of ``D^{-1} E_a E_a^T`` (the degree-normalised law); 0 for no drones."""
+    if not np.size(degree):
+        return 0.0
+    d = np.asarray(degree, dtype=float)
+    return float(np.max((d + np.asarray(drone_degree, dtype=float)) / (1.0 + d)))
 
 
 def saturate(u: np.ndarray, max_speed: float | None) -> np.ndarray:

@@ -39,7 +39,12 @@ from typing import Literal
 import numpy as np
 
 from uavgent._arrays import as_points
-from uavgent.inner.controller import saturate, swarm_control
+from uavgent.inner.controller import (
+    degree_normalise,
+    normalised_degree_bound,
+    saturate,
+    swarm_control,
+)
 from uavgent.inner.disturbance import Disturbance, NoDisturbance
 from uavgent.inner.graph import RadiusGraph, degree_bound, radius_graph
 from uavgent.inner.references import AnchoredReferences
@@ -199,6 +204,9 @@ class InnerLoopConfig:
         ``control_rate`` and held).
     control_rate : float
         Rate (Hz) at which each drone computes its control under ``zoh``.
+    degree_normalised : bool
+        Divide each drone's eq. 5 input by ``1 + deg_i`` (:mod:`uavgent.inner.controller`):
+        stable at any density for ``k < control_rate``.  Off: the paper's law.
     safety_rate : float
         Barrier rate ``α`` (1/s) of the safety filter: a pair (or wall) may close in at most
         ``α`` times its barrier value; limited to ``1 / h`` per sub-step of ``h`` s, which
@@ -219,6 +227,7 @@ class InnerLoopConfig:
     safety_swirl: float = 1.0
     integrator: Integrator = Integrator.SUBSTEP
     control_rate: float = 50.0
+    degree_normalised: bool = False
 
     def __post_init__(self) -> None:
         try:
@@ -481,9 +490,13 @@ class _StepTally:
     relaxed: int = 0
     sizes: list = field(default_factory=list)
 
+    normalised: bool = False
+
     def see(self, degree: np.ndarray, drone_degree: np.ndarray) -> float:
-        """Record a sub-step's degrees; returns its Gershgorin bound ``λ̄``."""
-        lam = degree_bound(degree, drone_degree)
+        """Record a sub-step's degrees; returns its Gershgorin bound ``λ̄`` (of the
+        degree-normalised law's matrix when ``normalised``)."""
+        bound = normalised_degree_bound if self.normalised else degree_bound
+        lam = bound(degree, drone_degree)
         self.lam = max(self.lam, lam)
         self.max_degree = max(self.max_degree, int(degree.max()) if degree.size else 0)
         return lam
@@ -605,7 +618,8 @@ class InnerLoop:
         cfg = self.config
         if cfg.integrator is Integrator.ZOH:
             return 1.0 / cfg.control_rate
-        lam = degree_bound(*graph.degrees())
+        bound = normalised_degree_bound if cfg.degree_normalised else degree_bound
+        lam = bound(*graph.degrees())
         return cfg.dt / substep_count(cfg.gain, cfg.dt, lam, cfg.stability)
 
     # -- neighbour structure -------------------------------------------------------------
@@ -675,10 +689,13 @@ class InnerLoop:
                 anchor,
             )
             degree = degree + (anchor > 0)
+            if cfg.degree_normalised:
+                u = degree_normalise(u, degree)
             return u, degree, drone_degree, degree_signature(degree, drone_degree)
         g = radius_graph(p, q, cfg.radius, anchored=anchor > 0)
         degree, drone_degree = g.degrees()
-        return swarm_control(p, pr, g, gain=cfg.gain), degree, drone_degree, edge_signature(g)
+        u = swarm_control(p, pr, g, gain=cfg.gain, normalise=cfg.degree_normalised)
+        return u, degree, drone_degree, edge_signature(g)
 
     # -- stepping ------------------------------------------------------------------------
     def target_positions(self, t: float, state: WorldState) -> np.ndarray:
@@ -718,7 +735,9 @@ class InnerLoop:
         u, degree, drone_degree, sig0 = control(p, pr, q, anchor)
         lim = cfg.limits
         walls = lim.walls(dim) if lim.filtered else None
-        acc = _StepTally(isolated=int(np.count_nonzero(degree == 0)))
+        acc = _StepTally(
+            isolated=int(np.count_nonzero(degree == 0)), normalised=cfg.degree_normalised
+        )
 
         def commanded(u: np.ndarray, ts: float, h: float) -> np.ndarray:
             """Velocity (Na, d) the drones fly for ``h`` s from ``ts``: eq. 5 (plus
@@ -786,7 +805,7 @@ class InnerLoop:
             # the current plan: `left` equal sub-steps of `h` from `start`; re-planned over
             # the rest of the step when a sub-step's graph needs more (a denser graph)
             start, h, left, done = t0, cfg.dt, 0, 0
-            ts, lam = t0, degree_bound(degree, drone_degree)
+            ts, lam = t0, acc.lam
             while True:
                 if acc.sizes:
                     u, lam = sense_graph(ts)

@@ -22,8 +22,10 @@ touches the clock, the interpreter or the LLM call scheduling (those are the run
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from enum import StrEnum
 from typing import Protocol
 
 import numpy as np
@@ -57,10 +59,13 @@ from uavgent.middle.plans import (
 )
 from uavgent.middle.search import SearchConfig, SearchPlanner
 from uavgent.middle.verifier import Decision, DecisionKind, Observation
+from uavgent.theory.bounds import discrete_max_checking_period
 
 __all__ = [
     "FORMED_TOLERANCE",
+    "CheckPeriodSource",
     "CheckRequest",
+    "CheckSchedule",
     "EventRecorder",
     "PlanError",
     "Supervisor",
@@ -79,6 +84,40 @@ class EventRecorder(Protocol):
 
 class PlanError(ValueError):
     """A valid intent this swarm cannot fly (e.g. a search altitude above the sensing range)."""
+
+
+class CheckPeriodSource(StrEnum):
+    """Where the period to the next check comes from."""
+
+    FIXED = "fixed"
+    THEORY = "theory"
+
+
+@dataclass(frozen=True)
+class CheckSchedule:
+    """The period chosen at a check and what it was chosen from (metres, seconds).
+
+    Attributes
+    ----------
+    t : float
+        Time of the check (s).
+    period : float
+        Seconds to the next check.
+    source : CheckPeriodSource
+    feasible : bool or None
+        Whether some period met the tolerance (None: not computed, fixed or no edges).
+    raw : float or None
+        The largest feasible period before clamping (``inf``: any period; None: not computed).
+    inputs : dict
+        ``λ_k``, ``λ_max``, ``||e(t_k^+)||``, ``w̄``, ``δ_z``, ``ε_z``, gain, step.
+    """
+
+    t: float
+    period: float
+    source: CheckPeriodSource
+    feasible: bool | None = None
+    raw: float | None = None
+    inputs: dict = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -110,6 +149,13 @@ class SupervisorConfig:
     lost_search_radius : float or None
         Radius (m) of the ring searched round a lost target's last estimate; None: the
         observation radius ``r``.
+    period_source : CheckPeriodSource
+        ``FIXED``: every check ``check_period`` after the last; ``THEORY`` (scenario
+        ``check_period = "auto"``): each check chooses the next period from the bound
+        (:meth:`Supervisor.schedule_check`); ``check_period`` is then the period used when
+        there is nothing to compute it from (no intent, no edges).
+    min_check_period, max_check_period : float
+        Clamp (s) of a theory-chosen period; an infeasible tolerance checks at the minimum.
     """
 
     check_period: float = 5.0
@@ -122,6 +168,9 @@ class SupervisorConfig:
     heartbeat_timeout: float | None = None
     lost_track_time: float | None = None
     lost_search_radius: float | None = None
+    period_source: CheckPeriodSource = CheckPeriodSource.FIXED
+    min_check_period: float = 2.0
+    max_check_period: float = 5.0
 
     @property
     def heartbeat(self) -> float:
@@ -136,6 +185,12 @@ class SupervisorConfig:
     def __post_init__(self) -> None:
         if not self.check_period > 0:
             raise ValueError(f"check_period must be > 0 s, got {self.check_period}")
+        object.__setattr__(self, "period_source", CheckPeriodSource(self.period_source))
+        if not 0 < self.min_check_period <= self.max_check_period:
+            raise ValueError(
+                f"need 0 < min_check_period <= max_check_period, got {self.min_check_period} "
+                f"and {self.max_check_period} s"
+            )
         if not 0 < self.merge_distance < self.split_distance:
             raise ValueError("need 0 < merge_distance < split_distance")
 
@@ -208,6 +263,7 @@ class Supervisor:
         self.detected: dict | None = None
         self.checks = 0
         self.corrections = 0
+        self.schedules: list[CheckSchedule] = []
         self.coverage: list[list[float]] = []
         self.milestones: list[tuple[str, float]] = []
         self.region_history: list[tuple[float, np.ndarray]] = []
@@ -222,6 +278,7 @@ class Supervisor:
         self._track_refs: AnchoredReferences | None = None
         self._coast_version = -1
         self._errors: list[np.ndarray] = []
+        self._error_t = -np.inf
         self._lost_since: dict[int, float] = {}
         # one planner / between-check step per mode, chosen once
         self._planners = {
@@ -500,6 +557,100 @@ class Supervisor:
                 self.events.record(t, "formed", moment=self._awaiting, rmse_m=rmse)
                 self._awaiting = None
         return decision
+
+    # -- check scheduling ----------------------------------------------------------------
+    def _tolerance_spacing(self) -> float:
+        """The smallest spacing (m) of the plan's groups (the intent's without a plan)."""
+        plan = self.plan
+        if plan is not None:
+            sizes = [plan.group_spacing(g) for g, grp in enumerate(plan.groups) if grp.drones.size]
+            if sizes:
+                return float(min(sizes))
+        return float(self.intent.spacing) if self.intent is not None else 2.0
+
+    def grounding_tolerances(self, n_edges: int) -> tuple[float, float]:
+        """Edge tolerance ``δ_z`` and grounding error ``ε_z`` (m, stacked over ``n_edges``).
+
+        From the tolerances the verifier holds the intent to, per edge in units of the
+        spacing ``s``: a reference whose shape is off by more than ``formation_tolerance · s``
+        is corrected at a check, so the enforced reference is within ``ε = formation_tolerance
+        · s`` of the intent (the grounding error, Corollary LLM_accuracy); a formation off by
+        more than ``stuck_tolerance · s`` and not converging is corrected, so that is the
+        tolerance ``δ`` the drones must meet by the next check.  Stacked: ``· sqrt(m)``.
+        """
+        c = self._tolerance_spacing() * math.sqrt(max(int(n_edges), 1))
+        return self.config.stuck_tolerance * c, self.config.formation_tolerance * c
+
+    def schedule_check(self, t: float, prediction, gain: float, step: float) -> CheckSchedule:
+        """Choose the period to the next check at the check at ``t`` (s) and record it.
+
+        ``FIXED``: ``check_period``.  ``THEORY``: the largest period for which the bound
+        exact for the simulated loop (steps of ``step`` s, gain ``gain`` 1/s) keeps the
+        formation within ``δ_z`` of the intent at the next check, from the interval's
+        ``prediction`` (:class:`~uavgent.theory.monitor.IntervalPrediction`: ``λ_k``,
+        ``λ_max``, ``||e(t_k^+)||``, ``w̄``, edges; None when the graph has no edge) and
+        :meth:`grounding_tolerances`, clamped to ``[min_check_period, max_check_period]``.
+        No feasible period: a ``check_period_infeasible`` event and the minimum.  Every
+        choice is a ``check_period`` event with its inputs.
+        """
+        cfg = self.config
+        if cfg.period_source is CheckPeriodSource.FIXED:
+            sched = CheckSchedule(t, cfg.check_period, CheckPeriodSource.FIXED)
+            self.schedules.append(sched)
+            return sched
+        lo, hi = cfg.min_check_period, cfg.max_check_period
+        if prediction is None or self.intent is None:
+            sched = CheckSchedule(t, min(max(cfg.check_period, lo), hi), CheckPeriodSource.THEORY)
+            self.schedules.append(sched)
+            self.events.record(t, "check_period", period_s=sched.period, reason="no edges")
+            return sched
+        p = prediction
+        dz, ez = self.grounding_tolerances(p.n_edges)
+        inputs = {
+            "lambda_k": round(p.lam, 6),
+            "lambda_max": round(p.lam_max, 6),
+            "e_plus_m": round(p.e_plus, 5),
+            "w_bar": round(p.w_bar, 5),
+            "delta_z_m": round(dz, 4),
+            "eps_z_m": round(ez, 4),
+            "gain": gain,
+            "step_s": round(step, 6),
+        }
+        try:
+            raw = discrete_max_checking_period(
+                dz, ez, p.lam, p.lam_max, p.w_bar, p.e_plus, step, gain, horizon=hi
+            )
+            feasible = True
+        except ValueError as err:
+            raw, feasible = 0.0, False
+            self.events.record(t, "check_period_infeasible", reason=str(err), period_s=lo, **inputs)
+        period = min(max(raw, lo), hi)
+        sched = CheckSchedule(t, period, CheckPeriodSource.THEORY, feasible, raw, inputs)
+        self.schedules.append(sched)
+        self.events.record(
+            t,
+            "check_period",
+            period_s=round(period, 4),
+            unclamped_s=None if math.isinf(raw) else round(raw, 4),
+            feasible=feasible,
+            **inputs,
+        )
+        return sched
+
+    def check_period_summary(self) -> dict:
+        """``{"source", "min_s", "max_s", "mean_s"}`` over the periods chosen (s)."""
+        cfg = self.config
+        periods = [s.period for s in self.schedules] or [cfg.check_period]
+        return {
+            "source": cfg.period_source.value,
+            "min_s": round(min(periods), 4),
+            "max_s": round(max(periods), 4),
+            "mean_s": round(float(np.mean(periods)), 4),
+            "infeasible": sum(s.feasible is False for s in self.schedules),
+            "clamp_s": [cfg.min_check_period, cfg.max_check_period]
+            if cfg.period_source is CheckPeriodSource.THEORY
+            else None,
+        }
 
     # -- search --------------------------------------------------------------------------
     def _start_search(self, state: WorldState) -> None:
@@ -853,6 +1004,11 @@ class Supervisor:
         err = drone_errors(state.drone_positions, pr, groups)
         for i in list(self.dropped) + list(skip):
             err[i] = np.nan
+        # "not shrinking over the last checks" means checks check_period apart: with
+        # theory-chosen (shorter) periods, the history keeps one sample per check_period
+        if self._errors and state.t - self._error_t < self.config.check_period - 1e-9:
+            return []
+        self._error_t = state.t
         self._errors = [*self._errors[-2:], err]
         tol = np.full(self.n_drones, np.inf)
         for g, grp in enumerate(self.plan.groups):

@@ -22,17 +22,26 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from uavgent.inner.world import Faults, InnerLoop, WorldState, sense
+from uavgent.inner.world import (
+    Faults,
+    InnerLoop,
+    Integrator,
+    WorldState,
+    largest_stable_gain,
+    sense,
+)
 from uavgent.intent import IntentError, InterpretContext
 from uavgent.middle.plans import OffsetsFn
 from uavgent.middle.supervisor import CheckRequest, PlanError, Supervisor
-from uavgent.middle.verifier import Decision, RuleVerifier, Verifier
+from uavgent.middle.verifier import Decision, DecisionKind, RuleVerifier, Verifier
 from uavgent.outer.base import Interpretation, Interpreter, read
 from uavgent.outer.interpreter import RuleInterpreter
 from uavgent.run.calls import Call, CallScheduler, Clock, EventSink, Outcome
 from uavgent.run.events import EventLog
 from uavgent.run.report import run_metrics
 from uavgent.run.scenario import FaultEvent, FaultKind, Scenario
+from uavgent.theory import bounds as theory
+from uavgent.theory.horizon import HorizonEstimator
 from uavgent.theory.monitor import BoundMonitor
 
 __all__ = ["Clock", "EventSink", "Mission", "RunResult"]
@@ -118,10 +127,17 @@ class Mission:
         if not sc.inner.feedforward:
             nu_bar += sc.targets.max_speed() * np.sqrt(na)
         self.monitor = BoundMonitor(
-            sc.inner.gain, sc.supervisor.check_period, float(nu_bar), tolerance=0.5
+            sc.inner.gain,
+            sc.supervisor.check_period,
+            float(nu_bar),
+            tolerance=0.5,
+            normalised=sc.inner.degree_normalised,
         )
         self.skipped_checks = 0
         self._saturated = False
+        self._period = sc.supervisor.check_period
+        self._verdict: tuple[bool, bool] | None = None
+        self.horizon = HorizonEstimator()
         self._pending_faults = list(sc.faults)
         self._active_faults: list[FaultEvent] = []
         self._sensor_rng = np.random.default_rng([sc.seed, 13])
@@ -184,6 +200,7 @@ class Mission:
         )
         try:
             self.supervisor.apply_intent(state, interp.intent, reason=f"command: {text}")
+            self.check_stiffness(state, f"the plan of: {text}")
         except PlanError as err:
             fall_back = getattr(self.interpreter, "fall_back", None)
             if not interp.backend.is_rules and fall_back is not None:
@@ -211,9 +228,31 @@ class Mission:
         if self.supervisor.intent is None:
             return None
         self._theory(state, "close")
+        self._verdict = None
         decision = self._check(state if view is None else view)
         self._theory(state, "open")
+        if self._verdict is not None:  # the horizon chain: truth, flag, gap repaired
+            wrong, flagged = self._verdict
+            gap = self.monitor.last_jump if wrong and flagged else 0.0
+            self.horizon.record(wrong, flagged, gap)
         return decision
+
+    def horizon_report(self) -> dict:
+        """The horizon-wide bound from the run's own checks (:mod:`uavgent.theory.horizon`)."""
+        mon, sup = self.monitor, self.supervisor
+        periods = [s.period for s in sup.schedules] or [sup.config.check_period]
+        return self.horizon.report(
+            lam=min(mon.lambdas) if mon.lambdas else None,
+            w_bar=max(mon.w_bars, default=0.0),
+            j_bar=max(mon.jumps, default=0.0),
+            delta_t=float(np.mean(periods)),
+            eta0=mon.e_pluses[0] if mon.e_pluses else 0.0,
+            eps_c=max(mon.eps_zs, default=0.0),
+            eps_w=None,
+            gain=self.loop.config.gain,
+            judged=mon.judged,
+            intervals=mon.judged + mon.skipped,
+        )
 
     # -- faults (events of the world) ----------------------------------------------------
     def apply_faults(self, state: WorldState) -> WorldState:
@@ -260,6 +299,8 @@ class Mission:
             )
             # the embedded numeric verifier decides when another verifier failed outright
             decision = self._rule_verifier.verify(*_verify_args(req))
+        truth = RuleVerifier(self.scenario.supervisor).verify(*_verify_args(req))
+        self._verdict = (truth.kind in _WRONG_REFERENCE, bool(decision.correct))
         return self.supervisor.conclude_check(state, decision, req)
 
     # -- background calls ----------------------------------------------------------------
@@ -294,6 +335,34 @@ class Mission:
         )
 
     # -- theory --------------------------------------------------------------------------
+    def check_stiffness(self, state: WorldState, what: str) -> dict | None:
+        """Under a zero-order hold, warn (``stiffness_warning`` event) when eq. 5 at the
+        control rate is unstable on the graph of the drones at their references (the formation
+        about to be flown): ``k λ_max / control_rate >= 2``; names the largest stable gain."""
+        cfg = self.loop.config
+        if cfg.integrator is not Integrator.ZOH:
+            return None
+        q = state.target_positions
+        at_refs = replace(state, drone_positions=self.supervisor.refs.positions(q))
+        g = self.loop.graph(at_refs, self.supervisor.refs)
+        if g.n_edges == 0:
+            return None
+        lam_max = theory.lambda_max(theory.law_incidence(g, normalised=cfg.degree_normalised))
+        x = cfg.gain * lam_max / cfg.control_rate
+        if x < 2.0:
+            return None
+        data = {
+            "reason": f"eq. 5 at {cfg.control_rate:g} Hz is unstable on {what}",
+            "lambda_max": round(lam_max, 4),
+            "gain": cfg.gain,
+            "control_rate_hz": cfg.control_rate,
+            "k_h_lambda_max": round(x, 4),
+            "largest_stable_gain": round(largest_stable_gain(lam_max, cfg.control_rate), 6),
+            "max_degree": int(g.degrees()[0].max()),
+        }
+        self.events.record(state.t, "stiffness_warning", **data)
+        return data
+
     def _theory(self, state: WorldState, stage: str) -> None:
         """Close (judge) or open the monitored interval at a check."""
         refs = self.supervisor.refs
@@ -308,7 +377,21 @@ class Mission:
             res = self.monitor.close(g, nodes, node_refs, version, self._saturated)
         else:
             self._saturated = False
-            res = self.monitor.open(state.t, g, nodes, node_refs, version)
+            pred, step = self.monitor.predict(g, nodes, node_refs), self.loop.planned_step(g)
+            sched = self.supervisor.schedule_check(state.t, pred, self.loop.config.gain, step)
+            self._period = sched.period
+            tol = self.supervisor.grounding_tolerances(g.n_edges) if pred is not None else None
+            res = self.monitor.open(
+                state.t,
+                g,
+                nodes,
+                node_refs,
+                version,
+                period=sched.period,
+                delta_z=None if tol is None else tol[0],
+                eps_z=0.0 if tol is None else tol[1],
+                step=step,
+            )
         if res is not None:
             self.events.record(state.t, f"theory_{stage}", **res)
 
@@ -320,7 +403,7 @@ class Mission:
         state = self.initial_state()
         dt = sc.inner.dt
         n_steps = round(sc.duration / dt)
-        check_every = max(1, round(sc.supervisor.check_period / dt))
+        next_check = max(1, round(sc.supervisor.check_period / dt))  # step of the next check
         record_every = max(1, round(sc.record_period / dt))
         cmds = list(sc.commands)
         times, ps, qs, labels, prs = [], [], [], [], []
@@ -332,6 +415,7 @@ class Mission:
             drones=sc.n_drones,
             targets=list(self.names),
         )
+        self.check_stiffness(state, "the start positions")
         faulty = bool(sc.faults)
         for k in range(n_steps + 1):
             view = state
@@ -344,8 +428,10 @@ class Mission:
                 self.command(view, cmds.pop(0).text)
             if k > 0:
                 sup.between_checks(view)
-                if k % check_every == 0:
+                if k >= next_check:
+                    self._period = sc.supervisor.check_period  # unless the check chooses one
                     self.check(state, view)
+                    next_check = k + max(1, round(self._period / dt))
             if k % record_every == 0 or k == n_steps:
                 times.append(state.t)
                 ps.append(state.drone_positions.copy())
@@ -397,6 +483,10 @@ class Mission:
         out = [("start", 0.0)]
         out += [(name, t - shift.get(name, 0.0)) for name, t in self.supervisor.milestones]
         return [*out, ("end", t_end)]
+
+
+_WRONG_REFERENCE = frozenset({DecisionKind.GROUPING, DecisionKind.BALANCE, DecisionKind.DISTORTED})
+"""Findings of the truth judgement (a fresh rule verifier) that make a reference wrong."""
 
 
 def _verify_args(req: CheckRequest) -> tuple:

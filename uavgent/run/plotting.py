@@ -10,7 +10,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-__all__ = ["save_snapshot", "save_snapshots"]
+__all__ = ["save_snapshot", "save_snapshots", "save_theory_plot"]
 
 _COLOURS = plt.get_cmap("tab10").colors
 
@@ -136,3 +136,50 @@ def save_snapshots(result, out_dir: str | Path, target_names: tuple[str, ...]) -
                     )
                 )
     return written
+
+
+def save_theory_plot(
+    path: str | Path, intervals: list[dict], periods: list[tuple[float, float]], title: str = ""
+) -> Path:
+    """Write the run's theory plot (PNG): per judged interval the measured ``||e(t_{k+1}^-)||``
+    against the monitor's bound (and Theorem 1's continuous bound), and the checking period
+    ``Δt`` chosen at each check over time.
+
+    Parameters
+    ----------
+    intervals : list of dict
+        :attr:`uavgent.theory.monitor.BoundMonitor.history` rows (``t0``, ``t1``,
+        ``e_minus_m``, ``bound_m``, ``continuous_bound_m``; metres, seconds).
+    periods : list of (t, Δt)
+        Check times (s) and the period chosen there (s).
+    """
+    path = Path(path)
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(8, 6), sharex=True, constrained_layout=True)
+    if intervals:
+        t1 = np.array([r["t1"] for r in intervals])
+        ax1.semilogy(t1, [r["bound_m"] for r in intervals], "v", color="tab:red", label="bound")
+        ax1.semilogy(
+            t1,
+            [r["continuous_bound_m"] for r in intervals],
+            "_",
+            color="tab:gray",
+            markersize=12,
+            label="Theorem 1 (continuous)",
+        )
+        ax1.semilogy(
+            t1, [max(r["e_minus_m"], 1e-12) for r in intervals], "o", label="measured ||e||"
+        )
+        ax1.legend(loc="best", fontsize=8)
+    else:
+        ax1.text(0.5, 0.5, "no judged interval", ha="center", transform=ax1.transAxes)
+    ax1.set_ylabel("||e(t_{k+1}^-)|| (m)")
+    ax1.set_title(title or "edge error against the bound, per judged interval")
+    if periods:
+        t, dt = np.array(periods, dtype=float).T
+        ax2.step(t, dt, where="post")
+        ax2.plot(t, dt, ".", color="tab:blue")
+    ax2.set_xlabel("t (s)")
+    ax2.set_ylabel("Δt (s)")
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path

@@ -95,6 +95,7 @@ def supervision_summary(mission: Mission) -> dict:
         "interpreter": _backend_name(mission.interpreter),
         "verifier": _backend_name(mission.verifier),
         "skipped_checks": mission.skipped_checks,
+        "check_period": mission.supervisor.check_period_summary(),
         "calls": mission.calls.summary(),
     }
     for role, backend in (("interpreter", mission.interpreter), ("verifier", mission.verifier)):
@@ -144,7 +145,7 @@ def run_metrics(
         "final_min_separation_m": _finite_or_none(min_separation(state.drone_positions)),
         "moments": [[name, round(t, 3)] for name, t in moments],
         "supervision": supervision_summary(mission),
-        "theory": mission.monitor.summary(),
+        "theory": {**mission.monitor.summary(), "horizon": mission.horizon_report()},
     }
     search = search_report(sup, state)
     if search is not None:

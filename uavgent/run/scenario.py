@@ -66,7 +66,7 @@ from uavgent.inner.targets import TargetScript, WaypointPath
 from uavgent.inner.world import DroneLimits, InnerLoopConfig
 from uavgent.intent import AnyRegion, SearchRegion
 from uavgent.middle.search import SearchConfig
-from uavgent.middle.supervisor import SupervisorConfig
+from uavgent.middle.supervisor import CheckPeriodSource, SupervisorConfig
 
 __all__ = [
     "MAX_DRONES",
@@ -84,11 +84,14 @@ __all__ = [
     "load_scenario",
     "parse_scenario",
     "to_scenario",
+    "with_check_period",
 ]
 
 # ------------------------------------------------------------------------- documented limits
 MAX_DURATION = 3600.0
 """Longest simulated time of a scenario (s)."""
+MAX_CONTROL_RATE = 10_000.0
+"""Highest ``[inner] control_rate`` (Hz)."""
 MAX_DRONES = 100_000
 """Most drones in a scenario."""
 MAX_TARGETS = 1_000
@@ -237,6 +240,10 @@ Text = Annotated[str, Field(max_length=10_000), _explain("a string of at most 10
 Coord = _num(float, ge=-MAX_COORD, le=MAX_COORD, unit="m")
 Point3 = Annotated[tuple[Coord, Coord, Coord], _vector(3, "a 3-D point [x, y, z] (m)")]
 Duration = _num(float, gt=0, le=MAX_DURATION, unit="s")
+CheckPeriod = Annotated[
+    Annotated[float, Field(gt=0, le=MAX_DURATION)] | Literal["auto"],
+    _explain(f"a finite number > 0 and <= {MAX_DURATION:g} (s), or 'auto'"),
+]
 TimeOfDay = _num(float, ge=0, le=MAX_DURATION, unit="s")
 Range = _num(float, gt=0, le=MAX_RANGE, unit="m")
 #: Default ``[inner] d_safe`` (m): the separation safety filter is on in every scenario file.
@@ -313,6 +320,11 @@ class InnerTable(_Table):
     skin: Range | None = _default(InnerLoopConfig, "skin")
     stability: _num(float, gt=0, lt=2) = _default(InnerLoopConfig, "stability")
     max_substeps: _num(int, ge=1, le=MAX_SUBSTEPS) = _default(InnerLoopConfig, "max_substeps")
+    integrator: _choice("substep", "zoh") = _default(InnerLoopConfig, "integrator").value
+    control_rate: _num(float, gt=0, le=MAX_CONTROL_RATE, unit="Hz") = _default(
+        InnerLoopConfig, "control_rate"
+    )
+    degree_normalised: Flag = _default(InnerLoopConfig, "degree_normalised")
     max_speed: TargetSpeed | None = _default(DroneLimits, "max_speed")
     altitude_band: (
         Annotated[
@@ -330,7 +342,9 @@ class InnerTable(_Table):
 class SupervisorTable(_Table):
     """``[supervisor]``: :class:`uavgent.middle.supervisor.SupervisorConfig`."""
 
-    check_period: Duration = _default(SupervisorConfig, "check_period")
+    check_period: CheckPeriod = _default(SupervisorConfig, "check_period")
+    min_check_period: Duration = _default(SupervisorConfig, "min_check_period")
+    max_check_period: Duration = _default(SupervisorConfig, "max_check_period")
     split_distance: Distance = _default(SupervisorConfig, "split_distance")
     merge_distance: Distance = _default(SupervisorConfig, "merge_distance")
     cooldown: TimeOfDay = _default(SupervisorConfig, "cooldown")
@@ -341,8 +355,20 @@ class SupervisorTable(_Table):
     lost_track_time: Duration | None = _default(SupervisorConfig, "lost_track_time")
     lost_search_radius: Range | None = _default(SupervisorConfig, "lost_search_radius")
 
+    @property
+    def least_period(self) -> float:
+        """The shortest time (s) between two checks: ``check_period``, or the minimum of the
+        clamp with ``"auto"``."""
+        return self.min_check_period if self.check_period == "auto" else self.check_period
+
     @model_validator(mode="after")
     def _merge_below_split(self) -> SupervisorTable:
+        if not self.min_check_period <= self.max_check_period:
+            raise _At(
+                ("min_check_period",),
+                f"must be <= max_check_period ({self.max_check_period:g} s), "
+                f"got {self.min_check_period:g}",
+            )
         if not self.merge_distance < self.split_distance:
             raise _At(
                 ("merge_distance",),
@@ -534,10 +560,11 @@ class ScenarioFile(_Table):
     @model_validator(mode="after")
     def _consistent(self) -> ScenarioFile:
         inner, sup = self.inner, self.supervisor
-        if inner.dt > sup.check_period:
+        if inner.dt > sup.least_period:
+            key = "min_check_period" if sup.check_period == "auto" else "check_period"
             raise _At(
                 ("inner", "dt"),
-                f"must be <= supervisor.check_period ({sup.check_period:g} s), got {inner.dt:g}",
+                f"must be <= supervisor.{key} ({sup.least_period:g} s), got {inner.dt:g}",
             )
         for key in ("record_period", "duration"):
             if getattr(self, key) < inner.dt:
@@ -764,6 +791,52 @@ def fault_events(spec: ScenarioFile) -> tuple[FaultEvent, ...]:
     return tuple(sorted(out, key=lambda e: e.t))
 
 
+def supervisor_config(table: SupervisorTable) -> SupervisorConfig:
+    """The :class:`SupervisorConfig` of a ``[supervisor]`` table (``check_period = "auto"``:
+    theory-chosen periods, the default ``check_period`` where none can be computed)."""
+    data = table.model_dump()
+    if data["check_period"] == "auto":
+        data["check_period"] = _default(SupervisorConfig, "check_period")
+        data["period_source"] = CheckPeriodSource.THEORY
+    return SupervisorConfig(**data)
+
+
+def with_check_period(sc: Scenario, value: str) -> Scenario:
+    """``sc`` with ``supervisor.check_period`` set from a command-line value: ``"auto"``
+    (theory-chosen, :class:`CheckPeriodSource`) or seconds in ``[inner.dt, MAX_DURATION]``.
+
+    Raises
+    ------
+    ScenarioError
+        One line naming the bad value.
+    """
+    sup = sc.supervisor
+    if value.strip().lower() == "auto":
+        if sup.min_check_period < sc.inner.dt:
+            raise ScenarioError(
+                f"--check-period auto: min_check_period {sup.min_check_period:g} s is below "
+                f"inner.dt {sc.inner.dt:g} s"
+            )
+        return dataclasses.replace(
+            sc, supervisor=dataclasses.replace(sup, period_source=CheckPeriodSource.THEORY)
+        )
+    try:
+        period = float(value)
+    except ValueError:
+        period = math.nan
+    if not (math.isfinite(period) and sc.inner.dt <= period <= MAX_DURATION):
+        raise ScenarioError(
+            f"--check-period must be 'auto' or seconds in [inner.dt = {sc.inner.dt:g}, "
+            f"{MAX_DURATION:g}], got {value!r}"
+        )
+    return dataclasses.replace(
+        sc,
+        supervisor=dataclasses.replace(
+            sup, check_period=period, period_source=CheckPeriodSource.FIXED
+        ),
+    )
+
+
 def to_scenario(spec: ScenarioFile) -> Scenario:
     """The :class:`Scenario` of a validated file."""
     inner = InnerLoopConfig(
@@ -781,6 +854,9 @@ def to_scenario(spec: ScenarioFile) -> Scenario:
         track_gps=spec.inner.track_gps,
         feedforward=spec.inner.feedforward,
         max_substeps=spec.inner.max_substeps,
+        integrator=spec.inner.integrator,
+        control_rate=spec.inner.control_rate,
+        degree_normalised=spec.inner.degree_normalised,
     )
     paths = tuple(
         WaypointPath.create(
@@ -802,7 +878,7 @@ def to_scenario(spec: ScenarioFile) -> Scenario:
         drone_start=drone_start_positions(spec.drones, spec.seed),
         targets=TargetScript(paths),
         inner=inner,
-        supervisor=SupervisorConfig(**spec.supervisor.model_dump()),
+        supervisor=supervisor_config(spec.supervisor),
         search=SearchConfig(**spec.search.model_dump()),
         disturbance=_disturbance(spec.disturbance, spec.seed),
         regions=dict(spec.regions),

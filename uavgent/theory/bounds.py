@@ -28,6 +28,7 @@ from uavgent.inner.graph import RadiusGraph, drone_incidence, incidence_matrix
 __all__ = [
     "DiscreteBound",
     "HorizonBound",
+    "discrete_max_checking_period",
     "edge_error",
     "eta_infinity",
     "eta_max",
@@ -42,6 +43,7 @@ __all__ = [
     "lambda_k",
     "lambda_max",
     "lambda_node",
+    "law_incidence",
     "long_run_bound",
     "max_checking_period",
     "mean_wrong_probability",
@@ -488,6 +490,21 @@ def lambda_max(e_a: RadiusGraph | np.ndarray | sp.spmatrix, *, dense_max: int = 
     return spectral_norm(e_a, dense_max=dense_max) ** 2
 
 
+def law_incidence(graph: RadiusGraph, *, normalised: bool = False) -> sp.csr_matrix:
+    """The matrix whose Gram ``M^T M`` is the closed loop's edge Laplacian (Na, m).
+
+    ``E_a`` for eq. 5 (``L^a_e = E_a^T E_a``); ``D^{-1/2} E_a`` with ``D = I + diag(deg)`` for
+    the degree-normalised law (``ė = -k E_a^T D^{-1} E_a e + w``), whose :func:`lambda_k` and
+    :func:`lambda_max` are then the rates of that law.  The input bound ``w̄ = ||E_a|| ν̄`` is
+    the same for both (the node input is not scaled).
+    """
+    ea = drone_incidence(graph)
+    if not normalised:
+        return ea
+    degree = graph.degrees()[0]
+    return sp.diags(1.0 / np.sqrt(1.0 + degree)) @ ea
+
+
 def euler_contraction(h, lam, lam_max, gain: float = 1.0):
     """Norm ``ρ(h) = max(|1 - k h λ_k|, |1 - k h λ_max|)`` of one step ``I - k h L^a_e``.
 
@@ -780,6 +797,67 @@ def max_checking_period(
         f"infeasible: no checking period reaches ||e(t_k^+)|| = {eta:g} m with δ_z = {dz:g} m, "
         f"ε_z = {ez:g} m, w̄/(kλ) = {ss:g} m (need η <= δ_z - ε_z = {dz - ez:g} m)"
     )
+
+
+def discrete_max_checking_period(
+    delta_z: float,
+    eps_z: float,
+    lam: float,
+    lam_max: float,
+    w_bar: float,
+    eta: float,
+    step: float,
+    gain: float = 1.0,
+    *,
+    horizon: float = 3600.0,
+) -> float:
+    """Largest period ``Δt = n h`` (s, whole steps) for which the *discrete* bound of
+    :class:`DiscreteBound` keeps ``||z(t_{k+1}^-) - z*|| <= δ_z`` from ``||e(t_k^+)|| = η``.
+
+    The Corollary for the loop actually simulated (steps of ``h = step`` s, see
+    :func:`euler_contraction`): need ``ρ^n η + S_n w̄ + ε_z <= δ_z`` with
+    ``S_n = h (1 - ρ^n)/(1 - ρ)``.  For ``ρ < 1`` this is :func:`max_checking_period` with the
+    rate ``-ln ρ / h`` and the steady level ``w̄ h / (1 - ρ)`` (``= w̄/(kλ)`` when
+    ``ρ = 1 - k h λ``), rounded down to whole steps; for ``ρ >= 1`` (an unstable step) the
+    steps are counted.  Returns ``inf`` when every period works (capped by nothing) and
+    raises :class:`ValueError` when not even one step does (or ``η > δ_z - ε_z``).
+    ``horizon`` (s) caps the count for ``ρ >= 1``.
+    """
+    h = float(_positive("step", step))
+    dz = float(_positive("delta_z", delta_z))
+    ez = float(_nonneg("eps_z", eps_z))
+    w = float(_nonneg("w_bar", w_bar))
+    eta = float(_nonneg("eta", eta))
+    rho = float(euler_contraction(h, lam, lam_max, gain))
+    room = dz - ez
+    if eta > room:
+        raise ValueError(
+            f"infeasible: ||e(t_k^+)|| = {eta:g} m exceeds δ_z - ε_z = {room:g} m "
+            f"(δ_z = {dz:g} m, ε_z = {ez:g} m)"
+        )
+    if rho < 1.0:
+        level = w * h / (1.0 - rho)
+        if room >= level:
+            return np.inf
+        if rho == 0.0:  # dead-beat step: the bound is w̄ h after every step
+            if w * h <= room:
+                return np.inf
+            raise ValueError(f"infeasible: one step of {h:g} s already adds {w * h:g} m")
+        n = np.log((level - eta) / (level - room)) / -np.log(rho)
+        n = int(np.floor(n + 1e-9))
+    else:
+        n, e, limit = 0, eta, int(horizon / h)
+        while n < limit:
+            e = rho * e + h * w
+            if e > room:
+                break
+            n += 1
+    if n < 1:
+        raise ValueError(
+            f"infeasible: one step of {h:g} s from ||e|| = {eta:g} m already exceeds "
+            f"δ_z - ε_z = {room:g} m (ρ = {rho:.4g}, w̄ = {w:g} m/s)"
+        )
+    return n * h
 
 
 # --------------------------------------------------------------------------------------------

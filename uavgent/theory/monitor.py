@@ -131,6 +131,9 @@ class BoundMonitor:
     step : float
         Step size (s) the prediction made at :meth:`open` assumes (the world's sub-step or
         control period); the judged bound uses the sizes actually taken.
+    normalised : bool
+        The drones fly the degree-normalised law: rates from ``D^{-1/2} E_a``
+        (:func:`uavgent.theory.bounds.law_incidence`).
     """
 
     gain: float
@@ -138,6 +141,7 @@ class BoundMonitor:
     nu_bar: float
     tolerance: float
     step: float = 0.0
+    normalised: bool = False
     _open: _Interval | None = None
     judged: int = 0
     violations: int = 0
@@ -149,6 +153,12 @@ class BoundMonitor:
     lambdas: list = field(default_factory=list)
     history: list = field(default_factory=list)
     last: dict = field(default_factory=dict)
+    jumps: list = field(default_factory=list)
+    w_bars: list = field(default_factory=list)
+    eps_zs: list = field(default_factory=list)
+    e_pluses: list = field(default_factory=list)
+    last_jump: float = 0.0
+    _closed: tuple | None = None
 
     # -- the open interval ---------------------------------------------------------------
     @property
@@ -247,10 +257,17 @@ class BoundMonitor:
         self._open = None
         if iv is None:
             return None
+        same_nodes = iv.incidence.shape[0] == np.shape(nodes)[0]
+        e_vec = (
+            theory.edge_error(iv.incidence, nodes, node_refs, graph.n_drones)
+            if same_nodes
+            else None
+        )
+        self._closed = None if e_vec is None else (iv.edges, e_vec)
         reasons = []
         if iv.ref_version != ref_version:
             reasons.append("references changed")
-        if iv.graph_changed or self._edge_set(graph) != iv.edges:
+        if e_vec is None or iv.graph_changed or self._edge_set(graph) != iv.edges:
             reasons.append("graph changed")
         if saturated or iv.saturated:
             reasons.append("speed limit active")
@@ -264,9 +281,7 @@ class BoundMonitor:
             self.skipped += 1
             return {"judged": False, "reason": ", ".join(reasons) + " in the interval"}
         p = iv.pred
-        actual = float(
-            np.linalg.norm(theory.edge_error(iv.incidence, nodes, node_refs, graph.n_drones))
-        )
+        actual = float(np.linalg.norm(e_vec))
         w_bar = self._w_bar(iv)
         bound = iv.discrete.bound(p.e_plus, w_bar, p.lam, p.lam_max, self.gain)
         cont = float(theory.iss_bound(iv.discrete.elapsed, p.e_plus, w_bar, p.lam, self.gain))
@@ -315,8 +330,9 @@ class BoundMonitor:
         if graph.n_edges == 0:
             return None
         inc = incidence_matrix(graph)
-        lam = theory.lambda_k(graph)
-        lam_max = max(theory.lambda_max(graph), lam)
+        law = theory.law_incidence(graph, normalised=self.normalised)
+        lam = theory.lambda_k(law)
+        lam_max = max(theory.lambda_max(law), lam)
         e_plus = float(np.linalg.norm(theory.edge_error(inc, nodes, node_refs, graph.n_drones)))
         w_per_nu = float(theory.w_bar_from_disturbance(graph, 1.0, actuated=True))
         return IntervalPrediction(
@@ -366,7 +382,18 @@ class BoundMonitor:
             best = float(theory.max_checking_period(delta_z, eps_z, lam, w_bar, e_plus, self.gain))
         except ValueError:
             best = 0.0
-        self._open = _Interval(t, self._edge_set(graph), inc, ref_version, pred)
+        edges = self._edge_set(graph)
+        self._open = _Interval(t, edges, inc, ref_version, pred)
+        self.last_jump = 0.0
+        if self._closed is not None and self._closed[0] == edges:
+            # same edge coordinates across t_k: ||Δz^r_k|| = ||e(t_k^+) - e(t_k^-)|| (eq. jump)
+            e_now = theory.edge_error(inc, nodes, node_refs, graph.n_drones)
+            self.last_jump = float(np.linalg.norm(e_now - self._closed[1]))
+            self.jumps.append(self.last_jump)
+        self._closed = None
+        self.w_bars.append(w_bar)
+        self.eps_zs.append(float(eps_z))
+        self.e_pluses.append(e_plus)
         self.lambdas.append(lam)
         self.last = {
             "lambda_k": round(lam, 6),
@@ -384,6 +411,9 @@ class BoundMonitor:
             "feasible": bool(theory.is_feasible(delta_z, period, eps_z, lam, w_bar, self.gain)),
             "max_checking_period_s": None if math.isinf(best) else round(best, 4),
             "stable_step": bool(stable),
+            "largest_stable_gain": None
+            if stable
+            else round(2.0 / ((period / n) * pred.lam_max), 6),
         }
         return self.last
 
