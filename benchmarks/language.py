@@ -7,7 +7,8 @@ the commands of one corpus and scores each against its expected intent:
 * ``--corpus regression`` (default): the 162-command regression set
   ``benchmarks/language_corpus.jsonl`` (``expected.reject`` for must-refuse commands,
   ``current`` names a preset intent built by the rules);
-* ``--corpus dev`` / ``test``: the halves of the measurement corpus of issue 12
+* ``--corpus dev`` / ``test``: the halves of the measurement corpus of issue 12;
+  ``dev2`` / ``dev3``: the later, independently written development sets
   (``benchmarks/language/``, format in its README: ``expected`` is ``"error"`` for
   must-refuse commands, ``after`` lists previous commands replayed through the same
   backend, each result the current intent of the next). ``test`` is scored only at the
@@ -32,7 +33,7 @@ miss rate) to evaluate :func:`uavgent.theory.bounds.long_run_bound` and
 
 Usage::
 
-    python benchmarks/language.py [--corpus regression|dev|test|PATH]
+    python benchmarks/language.py [--corpus regression|dev|dev2|dev3|test|PATH]
         [--backends rules,embedded,openai] [--limit N] [--errors N]
         [--base-url URL --model NAME] [--timeout S] [--threads N] [--states N]
         [--skip-verifier] [--json]
@@ -81,6 +82,8 @@ CORPUS = HERE / "language_corpus.jsonl"
 CORPORA: dict[str, Path] = {
     "regression": CORPUS,
     "dev": HERE / "language" / "dev.jsonl",
+    "dev2": HERE / "language" / "dev2.jsonl",
+    "dev3": HERE / "language" / "dev3.jsonl",
     "test": HERE / "language" / "test.jsonl",
 }
 TEST_BANNER = "\n".join(
@@ -258,7 +261,7 @@ def load_items(path: Path = CORPUS) -> list[Item]:
 
 
 def resolve_corpus(name: str) -> Path:
-    """``regression`` / ``dev`` / ``test`` or a path -> the corpus file."""
+    """``regression`` / ``dev`` / ``dev2`` / ``dev3`` / ``test`` or a path -> the file."""
     return CORPORA.get(name, Path(name))
 
 
