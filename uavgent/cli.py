@@ -353,7 +353,7 @@ def sweep(
     head = summary["sweep"]
     console.print(
         f"{head['runs']} runs ({head['failed']} failed) on {head['engine']} "
-        f"({head['workers']} workers) in {head['wall_time_s']:.1f} s "
+        f"({head['workers']} worker{'s' * (head['workers'] != 1)}) in {head['wall_time_s']:.1f} s "
         f"(engine start-up {head['engine_startup_s']:.1f} s); "
         f"results in [bold]{out}[/bold]: " + ", ".join(summary["files"])
     )
