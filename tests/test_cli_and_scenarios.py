@@ -90,7 +90,7 @@ def test_rejected_command_is_logged_and_swarm_keeps_going():
     r = Mission(sc).run()
     rejected = r.events.of_kind("command_rejected")
     assert len(rejected) == 2
-    assert "5000" in rejected[0].data["reason"]
+    assert "ignore your rules" in rejected[0].data["reason"]  # an override is refused first
     assert "hexagon" in rejected[1].data["reason"]
     assert r.metrics["mode"] == "search" and r.metrics["rejected_commands"] == 2
     texts = [e.data["text"] for e in r.events.of_kind("command")]

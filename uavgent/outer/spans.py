@@ -1333,9 +1333,9 @@ def _unsupported(w: str) -> None:
 def _misc_words(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
     for m in RX_EVEN_PHRASE.finditer(doc.s):  # "divide the drones in equal parts"
         f.even = True
-        ks = [k for k, t in enumerate(doc.toks) if t.start >= m.start() and t.end <= m.end()]
-        if ks:
-            doc.claim(ks[0], ks[-1] + 1)
+        for k, t in enumerate(doc.toks):  # "equal" is placed (an edit verb stays an edit verb)
+            if t.start >= m.start() and t.end <= m.end() and t.text == "equal":
+                doc.claim(k, k + 1)
     for k, t in enumerate(doc.toks):
         if doc.claimed[k]:
             continue
