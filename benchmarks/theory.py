@@ -77,6 +77,8 @@ class RunResult:
     median_ratio: float
     continuous_violations: int
     worst_continuous_ratio: float
+    per_mode_violations: int = 0
+    median_per_mode_ratio: float = 0.0
 
 
 def slowest_mode_wind(e_a, n_drones: int, dim: int, speed: float) -> np.ndarray:
@@ -181,7 +183,8 @@ def run_one(seed: int, steps: int = 40) -> RunResult:
     mon = BoundMonitor(gain, steps * dt, nu_bar, tolerance=0.5)
     nodes, nrefs = node_arrays(g, state.drone_positions, state.target_positions, pr0)
     rec = mon.open(0.0, g, nodes, nrefs, 0)
-    ratios, cratios = [], []
+    ratios, cratios, pratios = [], [], []
+    pviol = 0
     violations = cviol = judged = 0
     if rec.get("lambda_k") is not None:
         edges0 = BoundMonitor._edge_set(g)
@@ -199,6 +202,11 @@ def run_one(seed: int, steps: int = 40) -> RunResult:
                 ratios.append(actual / bound)
             if cont >= _FLOOR:
                 cratios.append(actual / cont)
+            pm = mon.per_mode_bound_now()
+            if pm is not None:
+                pviol += int(actual > pm * (1 + 1e-9) + _SLACK)
+                if pm >= _FLOOR:
+                    pratios.append(actual / pm)
             judged += 1
             violations += int(actual > bound * (1 + 1e-9) + _SLACK)
             cviol += int(actual > cont * (1 + 1e-9) + _SLACK)
@@ -218,6 +226,8 @@ def run_one(seed: int, steps: int = 40) -> RunResult:
         float(np.median(ratios)) if ratios else 0.0,
         cviol,
         max(cratios, default=0.0),
+        pviol,
+        float(np.median(pratios)) if pratios else 0.0,
     )
 
 
@@ -235,7 +245,12 @@ def summarise(results: list[RunResult]) -> dict:
             "runs_with_continuous_violations": int(sum(r.continuous_violations > 0 for r in rs)),
             "worst_continuous_ratio": max((r.worst_continuous_ratio for r in rs), default=0.0),
         }
+    pm = [r.median_per_mode_ratio for r in judged if r.median_per_mode_ratio > 0]
     return {
+        "per_mode": {
+            "violations": int(sum(r.per_mode_violations for r in results)),
+            "median_ratio": float(np.median(pm)) if pm else None,
+        },
         "by_integrator": by,
         "runs": len(results),
         "runs_judged": len(judged),
@@ -280,13 +295,18 @@ def main(argv: list[str] | None = None) -> int:
             f"{s['runs_with_continuous_violations']} runs, worst actual/bound "
             f"{s['worst_continuous_ratio']:.4f}"
         )
+        pm = s["per_mode"]
+        print(
+            f"per-mode option (tighter): {pm['violations']} violations, median actual/bound "
+            f"{pm['median_ratio']:.4f}"
+        )
         for kind, b in s["by_integrator"].items():
             print(
                 f"  {kind}: {b['runs']} runs, {b['violations']} violations; continuous bound "
                 f"violated in {b['runs_with_continuous_violations']} runs "
                 f"(worst {b['worst_continuous_ratio']:.4f})"
             )
-    return 1 if s["violations"] else 0
+    return 1 if s["violations"] or s["per_mode"]["violations"] else 0
 
 
 if __name__ == "__main__":

@@ -31,6 +31,9 @@ def test_bound_holds_at_every_step_of_a_slice(bench):
     assert {k[0] for k in kinds} == {"substep", "zoh"}
     assert {k[1] for k in kinds} == set(bench.DISTURBANCES)
     assert 0.0 < s["median_ratio"] < s["worst_ratio"] <= 1.0
+    # the per-mode option is a valid bound too, and tighter
+    assert s["per_mode"]["violations"] == 0
+    assert s["per_mode"]["median_ratio"] > s["median_ratio"]
 
 
 def test_cli_json(bench, capsys):

@@ -234,3 +234,25 @@ def test_world_reports_a_graph_change_inside_a_step():
     ref2 = np.array([[0.0, 0.0, 10.0], [5.0, 0.0, 10.0]])
     loop.step(WorldState(0.0, start, np.zeros((0, 3))), AnchoredReferences.world(ref2))
     assert loop.last_info.graph_changed is True
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    modes=st.lists(st.floats(0.05, 40.0), min_size=1, max_size=12),
+    gain=st.floats(0.2, 3.0),
+    hs=st.lists(st.floats(0.001, 0.5), min_size=1, max_size=30),
+)
+def test_per_mode_forcing_is_tighter_and_is_the_exact_worst_case_per_step(modes, gain, hs):
+    """Per step, the input map ``h Φ E_a^T`` has norm ``max_μ sqrt(μ) Π ρ_μ``: summed it never
+    exceeds the discrete bound's ``sqrt(λ_max) S``, and equals it for a single mode."""
+    m = np.array(modes)
+    lam, lam_max = float(m.min()), float(m.max())
+    modal = th.ModalForcing(m, gain)
+    modal.add(np.array(hs))
+    disc = th.DiscreteBound().then(np.array(hs), lam, lam_max, gain)
+    _, s = disc.gains(lam, lam_max, gain)
+    assert modal.gain_s() <= math.sqrt(lam_max) * s * (1 + 1e-9) + 1e-12
+    single = th.ModalForcing(np.array([lam]), gain)
+    single.add(np.array(hs))
+    d1 = th.DiscreteBound().then(np.array(hs), lam, lam, gain)
+    assert single.gain_s() == pytest.approx(math.sqrt(lam) * d1.gains(lam, lam, gain)[1])

@@ -16,7 +16,7 @@ Conventions
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.sparse as sp
@@ -28,6 +28,7 @@ from uavgent.inner.graph import RadiusGraph, drone_incidence, incidence_matrix
 __all__ = [
     "DiscreteBound",
     "HorizonBound",
+    "ModalForcing",
     "discrete_max_checking_period",
     "edge_error",
     "eta_infinity",
@@ -49,6 +50,7 @@ __all__ = [
     "mean_wrong_probability",
     "node_error",
     "node_iss_bound",
+    "positive_modes",
     "post_jump_bound",
     "spectral_norm",
     "stationary_wrong_probability",
@@ -588,6 +590,72 @@ class DiscreteBound:
         """``P ||e_0|| + S w̄`` (metres) for ``e0`` (m) and ``w_bar`` (m/s)."""
         p, s = self.gains(lam, lam_max, gain)
         return p * float(_nonneg("e0", e0)) + s * float(_nonneg("w_bar", w_bar))
+
+
+@dataclass
+class ModalForcing:
+    """Per-mode forcing term, tighter than :class:`DiscreteBound`'s ``S w̄`` (option).
+
+    ``w = E_a^T ν`` puts a node input along eigenvector ``u_μ`` of ``E_a E_a^T`` into the edge
+    mode ``μ`` with gain ``sqrt(μ)``, so each step's input map ``h Φ E_a^T`` has norm
+    ``max_μ sqrt(μ) Π ρ_μ`` (``ρ_μ(h) = |1 - k h μ|``) instead of ``sqrt(λ_max) Π ρ(h)`` -- the
+    largest amplification is no longer paired with the slowest decay.  The forcing bound is
+    ``ν̄ Σ_i h_i max_μ sqrt(μ) Π_{j>i} ρ_μ(h_j)`` (triangle inequality over the steps: valid for
+    any input sequence with ``||ν_i|| <= ν̄``).  Valid for eq. 5 (not the degree-normalised
+    law, whose Laplacian and input map do not share eigenvectors).  Cost ``O(steps × modes)``
+    per step; mutable accumulator used by the monitor.
+
+    Parameters
+    ----------
+    modes : (M,) float — the positive eigenvalues of ``E_a E_a^T``
+    gain : 1/s
+    """
+
+    modes: np.ndarray
+    gain: float = 1.0
+    _rows: list = field(default_factory=list)
+    _hold: float = 0.0
+
+    def __post_init__(self) -> None:
+        self.modes = np.asarray(_positive("modes", self.modes), dtype=float).ravel()
+        self._root = np.sqrt(self.modes)
+
+    def _rho(self, h: float) -> np.ndarray:
+        return np.abs(1.0 - self.gain * h * self.modes)
+
+    def add(self, h, *, continues: bool = False) -> None:
+        """Fold pieces ``h`` (s); the first extends the open hold when ``continues``."""
+        for i, hi in enumerate(np.atleast_1d(_nonneg("h", h)).ravel().tolist()):
+            if i == 0 and continues and self._hold > 0:
+                self._hold += hi
+                continue
+            self._close_hold()
+            self._hold = hi
+
+    def _close_hold(self) -> None:
+        if self._hold <= 0:
+            return
+        r = self._rho(self._hold)
+        self._rows = [row * r for row in self._rows]
+        self._rows.append(np.full(self.modes.size, self._hold))
+        self._hold = 0.0
+
+    def gain_s(self) -> float:
+        """``Σ_i h_i max_μ sqrt(μ) Π ρ_μ`` (s): the forcing per m/s of ``ν̄``."""
+        r = self._rho(self._hold) if self._hold > 0 else np.ones(self.modes.size)
+        total = sum(float(np.max(self._root * row * r)) for row in self._rows)
+        return total + self._hold * float(self._root.max())
+
+
+def positive_modes(m: np.ndarray | sp.spmatrix, *, dense_max: int = DENSE_MAX) -> np.ndarray | None:
+    """Positive eigenvalues of ``M M^T`` (dense, ``M`` with at most ``dense_max`` rows; None
+    above: the per-mode option is skipped for large swarms)."""
+    a = sp.csr_matrix(_as_matrix(m))
+    if a.shape[0] > dense_max or a.shape[1] == 0:
+        return None
+    ev = np.linalg.eigvalsh((a @ a.T).toarray())
+    top = ev[-1] if ev.size else 0.0
+    return ev[ev > 1e-9 * max(top, np.finfo(float).tiny)]
 
 
 def euler_iss_bound(h, e0: float, w_bar: float, lam: float, lam_max: float, gain: float = 1.0):

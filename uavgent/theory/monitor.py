@@ -111,6 +111,7 @@ class _Interval:
     saturated: bool = False
     clamped: bool = False
     frozen: bool = False
+    modal: theory.ModalForcing | None = None
 
 
 @dataclass
@@ -154,6 +155,8 @@ class BoundMonitor:
     history: list = field(default_factory=list)
     last: dict = field(default_factory=dict)
     jumps: list = field(default_factory=list)
+    per_mode_ratios: list = field(default_factory=list)
+    per_mode_violations: int = 0
     w_bars: list = field(default_factory=list)
     eps_zs: list = field(default_factory=list)
     e_pluses: list = field(default_factory=list)
@@ -191,6 +194,10 @@ class BoundMonitor:
                 self.gain,
                 continues=bool(getattr(info, "continues_hold", False)),
             )
+            if iv.modal is not None:
+                iv.modal.add(
+                    np.asarray(sizes), continues=bool(getattr(info, "continues_hold", False))
+                )
         if iv.signature is None:
             iv.signature = info.graph_signature
         iv.graph_changed |= bool(info.graph_changed) or info.graph_signature != iv.signature
@@ -215,6 +222,21 @@ class BoundMonitor:
             raise ValueError("no interval is open")
         p = iv.pred
         return iv.discrete.bound(p.e_plus, self.w_bar_now(), p.lam, p.lam_max, self.gain)
+
+    def per_mode_bound_now(self) -> float | None:
+        """The per-mode option's bound after the steps folded so far (m); None where it is
+        not computed (degree-normalised law, more than ``DENSE_MAX`` drones)."""
+        iv = self._open
+        if iv is None:
+            raise ValueError("no interval is open")
+        return self._per_mode(iv)
+
+    def _per_mode(self, iv: _Interval) -> float | None:
+        if iv.modal is None:
+            return None
+        p = iv.pred
+        decay, _ = iv.discrete.gains(p.lam, p.lam_max, self.gain)
+        return decay * p.e_plus + iv.modal.gain_s() * (self.nu_bar + iv.correction)
 
     def continuous_bound_now(self) -> float:
         """Theorem 1's bound after the time folded so far (m), for comparison."""
@@ -294,6 +316,10 @@ class BoundMonitor:
         self.worst_ratio = max(self.worst_ratio, ratio)
         self.worst_continuous_ratio = max(self.worst_continuous_ratio, cratio)
         self.ratios.append(ratio)
+        modal = self._per_mode(iv)
+        if modal is not None:
+            self.per_mode_ratios.append(actual / modal if modal > 0 else 0.0)
+            self.per_mode_violations += int(not actual <= modal * (1 + _REL) + _ABS)
         self.history.append(
             {
                 "t0": round(iv.t, 4),
@@ -310,6 +336,7 @@ class BoundMonitor:
             "bound_m": round(bound, 5),
             "bound": "discrete (exact for the simulated sub-steps / zero-order hold)",
             "continuous_bound_m": round(cont, 5),
+            "per_mode_bound_m": None if modal is None else round(modal, 5),
             "held": held,
             "steps": iv.discrete.steps,
             "safety_correction_mps": round(iv.correction, 5),
@@ -383,7 +410,9 @@ class BoundMonitor:
         except ValueError:
             best = 0.0
         edges = self._edge_set(graph)
-        self._open = _Interval(t, edges, inc, ref_version, pred)
+        modes = None if self.normalised else theory.positive_modes(theory.law_incidence(graph))
+        modal = None if modes is None or modes.size == 0 else theory.ModalForcing(modes, self.gain)
+        self._open = _Interval(t, edges, inc, ref_version, pred, modal=modal)
         self.last_jump = 0.0
         if self._closed is not None and self._closed[0] == edges:
             # same edge coordinates across t_k: ||Δz^r_k|| = ||e(t_k^+) - e(t_k^-)|| (eq. jump)
@@ -426,6 +455,14 @@ class BoundMonitor:
             "bound_violations": self.violations,
             "worst_ratio": round(self.worst_ratio, 5),
             "median_ratio": round(float(np.median(self.ratios)), 5) if self.ratios else None,
+            "per_mode": {
+                "intervals": len(self.per_mode_ratios),
+                "violations": self.per_mode_violations,
+                "median_ratio": round(float(np.median(self.per_mode_ratios)), 5)
+                if self.per_mode_ratios
+                else None,
+                "worst_ratio": round(max(self.per_mode_ratios, default=0.0), 5),
+            },
             "continuous_violations": self.continuous_violations,
             "worst_continuous_ratio": round(self.worst_continuous_ratio, 5),
             "lambda_k_min": round(min(self.lambdas), 6) if self.lambdas else None,
