@@ -413,7 +413,7 @@ def test_replay_of_a_broken_directory(tmp_path: Path) -> None:
         target_positions=z[:, :1],
         labels=np.zeros((2, 4)),
     )
-    with pytest.raises(ReplayError, match=re.escape("no events.jsonl")):
+    with pytest.raises(ReplayError, match=re.escape("events.jsonl: missing")):
         load_run(tmp_path)
     (tmp_path / "events.jsonl").write_text('{"t": 0, "kind": "start"}\nnot json\n')
     with pytest.raises(ReplayError, match=re.escape("events.jsonl:2: not JSON")):

@@ -31,7 +31,7 @@ from uavgent.console.protocol import (
     Speed,
     SpeedMsg,
 )
-from uavgent.run.events import Event
+from uavgent.run.events import Event, EventLogError, read_event_log
 
 __all__ = ["ReplayError", "ReplaySession", "RunRecord", "load_run"]
 
@@ -131,21 +131,10 @@ def _regions(z) -> tuple[tuple[float, np.ndarray], ...]:
 
 
 def _read_events(path: Path) -> list[dict[str, Any]]:
-    if not path.is_file():
-        raise ReplayError(f"{path.parent}: no events.jsonl (is this a run directory?)")
-    out = []
-    for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
-        if not line.strip():
-            continue
-        try:
-            e = json.loads(line)
-        except json.JSONDecodeError as exc:
-            raise ReplayError(f"{path}:{n}: not JSON ({exc.msg})") from None
-        if not isinstance(e, dict) or "t" not in e or "kind" not in e:
-            raise ReplayError(f"{path}:{n}: an event needs 't' and 'kind'")
-        out.append(e)
-    out.sort(key=lambda e: e["t"])
-    return out
+    try:
+        return read_event_log(path)
+    except EventLogError as exc:
+        raise ReplayError(str(exc)) from None
 
 
 def _row(seq: int, e: dict[str, Any]) -> dict[str, Any]:

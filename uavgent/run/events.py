@@ -14,7 +14,42 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["Event", "EventLog"]
+__all__ = ["Event", "EventLog", "EventLogError", "read_event_log"]
+
+
+class EventLogError(ValueError):
+    """An ``events.jsonl`` that cannot be read (one line naming the file and the problem)."""
+
+
+def read_event_log(path: str | Path) -> list[dict[str, Any]]:
+    """The events of a run's ``events.jsonl``, in time order.
+
+    Raises
+    ------
+    EventLogError
+        Missing or unreadable file, a line that is not JSON, or an event without a
+        numeric ``t`` and a ``kind``.
+    """
+    path = Path(path)
+    try:
+        lines = path.read_text(encoding="utf-8").splitlines()
+    except FileNotFoundError:
+        raise EventLogError(f"{path}: missing (not a finished run directory?)") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise EventLogError(f"{path}: cannot read: {exc}") from None
+    events = []
+    for n, line in enumerate(lines, 1):
+        if not line.strip():
+            continue
+        try:
+            ev = json.loads(line)
+        except json.JSONDecodeError as exc:
+            raise EventLogError(f"{path}:{n}: not JSON ({exc.msg})") from None
+        if not (isinstance(ev, dict) and isinstance(ev.get("t"), int | float) and "kind" in ev):
+            raise EventLogError(f"{path}:{n}: not an event (needs 't' and 'kind')")
+        events.append(ev)
+    events.sort(key=lambda e: e["t"])
+    return events
 
 
 def _jsonable(value: Any) -> Any:

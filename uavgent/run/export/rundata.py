@@ -12,6 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
+from uavgent.run.events import EventLogError, read_event_log
+
 __all__ = [
     "ExportError",
     "RunData",
@@ -163,23 +165,9 @@ def _read_json(path: Path) -> dict:
 
 def _read_events(path: Path) -> tuple[dict, ...]:
     try:
-        lines = path.read_text(encoding="utf-8").splitlines()
-    except FileNotFoundError as exc:
-        raise ExportError(f"{path}: missing (not a finished run directory?)") from exc
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ExportError(f"{path}: cannot read: {exc}") from exc
-    events = []
-    for n, line in enumerate(lines, 1):
-        if not line.strip():
-            continue
-        try:
-            ev = json.loads(line)
-        except json.JSONDecodeError as exc:
-            raise ExportError(f"{path}:{n}: not JSON ({exc.msg})") from exc
-        if not (isinstance(ev, dict) and isinstance(ev.get("t"), int | float) and "kind" in ev):
-            raise ExportError(f"{path}:{n}: not an event (needs 't' and 'kind')")
-        events.append(ev)
-    return tuple(events)
+        return tuple(read_event_log(path))
+    except EventLogError as exc:
+        raise ExportError(str(exc)) from None
 
 
 def _regions(npz) -> tuple[tuple[float, np.ndarray], ...]:
