@@ -562,3 +562,16 @@ def test_counted_points_and_covered_squares():
     got = interpret("Cover a square 80 m on a side centred at (200, 100).", SAR_CTX)
     assert got.mode == "search" and got.search_region.bounds() == (160.0, 60.0, 240.0, 140.0)
     assert interpret("Cover the white van with a circle", LABELLED).mode == "track"
+
+
+def test_leave_alone_and_single_file():
+    cur = interpret("Track car 1 and car 2 in circles.", CTX)
+    got = interpret("put car 2 in a square, leave car 1 alone", CTX, cur)
+    assert [(g.targets, g.formation) for g in got.groups] == [
+        (["car1"], "circle"),
+        (["car2"], "square"),
+    ]
+    assert [g.targets for g in interpret("leave car 1", CTX, cur).groups] == [["car2"]]
+    with pytest.raises(IntentError, match="nothing to change"):
+        interpret("leave car 1 alone", CTX, cur)
+    assert interpret("follow car 2 in a single file", CTX).groups[0].formation == "line"

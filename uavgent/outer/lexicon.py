@@ -505,7 +505,7 @@ RX_DRONES = _rx(
 #: Phrases that combine the targets of their clause into one group.
 RX_TOGETHER = _rx(
     r"(?:all )?together|combined|one combined|jointly|as (?:one|a single) group|as one"
-    r"|(?:a |one )?single shared|(?:a |one )shared|(?:a |one )common|(?:a |one )single"
+    r"|(?:a |one )?single shared|(?:a |one )shared|(?:a |one )common|(?:a |one )single(?! file)"
     r"|in (?:one|a single) (?:group|formation)"
 )
 #: Phrases that split a collective mention into one group per target.

@@ -1025,6 +1025,29 @@ def _structure(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
             else m
             for m in f.mentions
         ]
+    for k in range(len(doc)):  # "leave car 1 alone": car 1 keeps what it has (no change)
+        if doc.text(k) not in ("leave", "keep"):
+            continue
+        end = next(
+            (
+                j
+                for j in range(k + 2, min(len(doc), k + 8))
+                if doc.toks[j].text in ("alone", "unchanged", "untouched")
+                or (doc.text(j) == "as" and doc.text(j + 1) in ("is", "it", "they", "before"))
+            ),
+            None,
+        )
+        if end is None:
+            continue
+        kept = [m for m in f.mentions if k < m.a and m.b <= end]
+        between = range(k + 1, end)
+        if kept and all(doc.claimed[j] or doc.toks[j].text in ARTICLES for j in between):
+            f.mentions = [m for m in f.mentions if m not in kept]
+            doc.claim(k, k + 1)
+            stop = end + 1
+            while stop < len(doc) and doc.text(stop) in ("is", "it", "they", "are", "before"):
+                stop += 1
+            doc.claim(end, stop)
     for k in range(len(doc)):  # "let the white van go": the targets between are dropped
         if doc.text(k) != "let":
             continue
