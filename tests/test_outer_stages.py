@@ -575,3 +575,17 @@ def test_leave_alone_and_single_file():
     with pytest.raises(IntentError, match="nothing to change"):
         interpret("leave car 1 alone", CTX, cur)
     assert interpret("follow car 2 in a single file", CTX).groups[0].formation == "line"
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "track car 1 and car 2 as one group in a circle",
+        "track car 1 and car 2 in one formation, a circle",
+        "Put car 1 and car 2 under one common circle",
+    ],
+)
+def test_one_group_phrases_with_the_word_one(text):
+    # "one" is read as the number 1 by the tokens stage: the structure words must see both
+    got = interpret(text, CTX)
+    assert [(g.targets, g.formation) for g in got.groups] == [(["car1", "car2"], "circle")]

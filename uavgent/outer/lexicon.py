@@ -292,7 +292,7 @@ RX_UNKNOWN_REGION = _rx(
     r"(?P<w>(?:the|this|that|a) [a-z]+)"
 )
 _DET_SUBJ = (
-    r"(?: (?:it|they|he|she|someone|anyone|you|we|one|a drone|any drone|the drones|drones"
+    r"(?: (?:it|they|he|she|someone|anyone|you|we|one|1|a drone|any drone|the drones|drones"
     r"|the (?:target|person|victim|hiker|suspect|car)))?"
 )
 _DET_VERB = (
@@ -442,7 +442,8 @@ RX_SPACING_FACTOR = [
     _rx(r"(?P<f>double|halve|triple)(?: the)? (?:spacing|separation|distance|gap)"),
     _rx(
         r"(?:the )?(?:spacing|separation|gap)(?: -| :| ,)? (?:make it )?(?P<f>twice|half|three"
-        r" times|double|triple) (?:what it is(?: now)?|the current(?: one)?|as (?:much|wide|big))"
+        r" times|double|triple) (?:what it is(?: now)?|the current(?: one| 1)?"
+        r"|as (?:much|wide|big))"
     ),
 ]
 RX_SPACING_REL = _rx(
@@ -504,14 +505,15 @@ RX_DRONES = _rx(
 
 #: Phrases that combine the targets of their clause into one group.
 RX_TOGETHER = _rx(
-    r"(?:all )?together|combined|one combined|jointly|as (?:one|a single) group|as one"
-    r"|(?:a |one )?single shared|(?:a |one )shared|(?:a |one )common|(?:a |one )single(?! file)"
-    r"|in (?:one|a single) (?:group|formation)"
+    r"(?:all )?together|combined|(?:one|1) combined|jointly|as (?:one|1|a single) group"
+    r"|as (?:one|1)|(?:a |one |1 )?single shared|(?:a |one |1 )shared|(?:a |one |1 )common"
+    r"|(?:a |one |1 )single(?! file)"
+    r"|in (?:one|1|a single) (?:group|formation)"
 )
 #: Phrases that split a collective mention into one group per target.
 RX_INDIVIDUALLY = _rx(
     r"individually|separately|(?:each )?(?:in )?(?:its|their) own(?: (?:group|formation))?"
-    r"|one (?:group )?each"
+    r"|(?:one|1) (?:group )?each"
 )
 #: "merge back into a single circle", "regroup": the current targets become one group.
 RX_MERGE = _rx(
