@@ -22,19 +22,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from console_fps import CHROMIUM, FLAGS  # Debian's chromium and its offline launch flags
 from test_console import short_run
 
-CHROMIUM = "/usr/bin/chromium"
-FLAGS = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-]
 REQUIRED = os.environ.get("UAVGENT_REQUIRE_BROWSER") == "1"
 WAIT_MS = 60_000  # upper bound on any wait (never asserted as a duration)
 BACKGROUND = np.array([13, 17, 23])  # the view's clear colour, #0d1117

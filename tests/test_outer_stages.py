@@ -109,7 +109,7 @@ def test_spans_numbers_by_role():
     sp = spans("go 5 m higher and double the spacing")
     assert [v.value for v in sp.alt_rel] == [5.0] and sp.alt_rel[0].relative
     assert [x.factor for x in sp.spacing_factor] == [2.0]
-    assert sp.edit_words == () or "double" not in sp.edit_words
+    assert sp.edit_words == ()  # "double the spacing" is a factor, not an edit word
 
 
 def test_spans_formation_size_and_shapes():
@@ -589,3 +589,16 @@ def test_one_group_phrases_with_the_word_one(text):
     # "one" is read as the number 1 by the tokens stage: the structure words must see both
     got = interpret(text, CTX)
     assert [(g.targets, g.formation) for g in got.groups] == [(["car1", "car2"], "circle")]
+
+
+def test_half_of_a_concave_region_in_two_pieces_is_refused():
+    u_shape = (
+        "search the polygon (0, 0), (90, 0), (90, 90), (60, 90), (60, 30), (30, 30), (30, 90),"
+        " (0, 90)"
+    )
+    assert interpret(u_shape, SAR_CTX).search_region.kind == "polygon"
+    got = interpret(u_shape + ", southern half", SAR_CTX)  # one piece: the bottom of the U
+    assert got.search_region.bounds() == pytest.approx((0.0, 0.0, 90.0, 45.0))
+    with pytest.raises(IntentError, match="not one piece") as err:
+        interpret(u_shape + ", northern half", SAR_CTX)  # the two arms of the U
+    assert err.value.words == ["northern half"]

@@ -220,6 +220,8 @@ def _region(sp: Spans, ctx: InterpretContext, base: SearchRegion | None) -> Sear
             w = sp.half.words
             raise IntentError(f"{w!r}: half of which search region?", [w])
         region, words = half_of(region, sp.half.side), sp.half.words
+        if region is None:
+            raise IntentError(f"{words!r}: that half of the region is not one piece", [words])
     if sp.expand is not None:
         if region is None:
             raise IntentError(
@@ -234,9 +236,10 @@ def _region(sp: Spans, ctx: InterpretContext, base: SearchRegion | None) -> Sear
     return region
 
 
-def half_of(region: SearchRegion, side: str) -> SearchRegion:
+def half_of(region: SearchRegion, side: str) -> SearchRegion | None:
     """The ``side`` ("north" / "south" / "east" / "west") half of ``region``'s bounding box,
-    intersected with the region (a box stays a box).
+    intersected with the region (a box stays a box); None when that is not one piece (a
+    concave region cut in two).
 
     >>> half_of(SearchRegion.box(0, 0, 200, 150), "north").bounds()
     (0.0, 75.0, 200.0, 150.0)
@@ -253,7 +256,7 @@ def half_of(region: SearchRegion, side: str) -> SearchRegion:
         return SearchRegion.box(*keep)
     part = shapely.intersection(region.geometry(), shapely.box(*keep))
     if not isinstance(part, shapely.Polygon) or part.is_empty:
-        return SearchRegion.box(*keep)  # pragma: no cover - a half of a simple polygon
+        return None
     return SearchRegion.polygon(np.asarray(part.exterior.coords)[:-1])
 
 

@@ -652,6 +652,11 @@ def _mention(
     f.mentions.append(mention)
 
 
+def _coloured(ctx: InterpretContext, colour: str) -> list[str]:
+    """The targets whose label holds the word ``colour`` ("red" -> car1 of "red car")."""
+    return [n for n, lab in ctx.target_labels.items() if colour in lab.lower().split()]
+
+
 def _apposition(
     doc: Doc, ctx: InterpretContext, b: int, names: tuple[str, ...]
 ) -> tuple[int, tuple[str, ...]] | None:
@@ -664,7 +669,7 @@ def _apposition(
     while k < len(doc) and doc.text(k) is not None:
         w = doc.toks[k].text
         if w in COLORS:
-            hit = [n for n in names if w in ctx.target_labels.get(n, "").lower().split()]
+            hit = [n for n in _coloured(ctx, w) if n in names]
             if len(hit) != 1:
                 return None
             picked.append(hit[0])
@@ -685,7 +690,7 @@ def _joined_colours(doc: Doc, ctx: InterpretContext, k: int) -> tuple[int, tuple
     while j < len(doc) and doc.text(j) is not None:
         w = doc.toks[j].text
         if w in COLORS:
-            hit = [n for n, lab in ctx.target_labels.items() if w in lab.lower().split()]
+            hit = _coloured(ctx, w)
             if len(hit) != 1:
                 return None
             picked.append(hit[0])
@@ -874,7 +879,7 @@ def _targets(doc: Doc, ctx: InterpretContext, f: _Found) -> None:
             nm = tg.members(noun) if not one else None
             if one or (nm is not None and noun in VEHICLE_NOUNS):
                 # "the red one", "the red sedan", "the blue vehicle": the colour picks
-                coloured = [n for n, lab in ctx.target_labels.items() if w in lab.lower().split()]
+                coloured = _coloured(ctx, w)
                 if len(coloured) == 1 and (one or not nm or coloured[0] in nm):
                     _mention(doc, ctx, f, _article_start(doc, k), k + 2, coloured, lenient)
                     k += 2
