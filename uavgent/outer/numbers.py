@@ -198,8 +198,15 @@ _LENGTHS = frozenset(
 
 @functools.cache
 def _registry() -> pint.UnitRegistry:
-    """pint's registry with exact (Decimal) conversion factors; built once."""
-    return pint.UnitRegistry(non_int_type=Decimal)
+    """pint's registry with exact (Decimal) conversion factors; built once.
+
+    pint's own definition cache (the user cache directory) makes a process start ~15x faster
+    (0.53 s -> 0.04 s); where that directory cannot be written the registry is parsed afresh.
+    """
+    try:
+        return pint.UnitRegistry(non_int_type=Decimal, cache_folder=":auto:")
+    except OSError:
+        return pint.UnitRegistry(non_int_type=Decimal)
 
 
 @functools.lru_cache(maxsize=4096)

@@ -1,0 +1,285 @@
+"""Stage 3 finders for phrases: radio procedure, search regions (the region grammar of
+:mod:`uavgent.outer.regions`) and their edits, detection clauses, stop/resume phrases, mode
+verbs, formation words (plurals and replacements) and the remaining edit/even-split words.
+"""
+
+from __future__ import annotations
+
+import math
+
+from rapidfuzz.distance import OSA
+
+from uavgent.formations import FORMATIONS
+from uavgent.intent import IntentError, InterpretContext
+from uavgent.outer.lexicon import (
+    CLAUSE_PUNCT,
+    EDIT_WORDS,
+    ENUM_MARKERS,
+    EVEN_SPLIT_WORDS,
+    GROUP_NOUNS,
+    GROUP_PLURALS,
+    HALF_SIDES,
+    KNOWN_WORDS,
+    MEANINGFUL_WORDS,
+    REGION_SYNONYMS,
+    RX_CALL_SIGN_NAMED,
+    RX_CALL_SIGN_PREFIX,
+    RX_DETECT,
+    RX_EVEN_PHRASE,
+    RX_EXPAND,
+    RX_HALF,
+    RX_LOOKFOR,
+    RX_NO_ORDER,
+    RX_RADIO_END,
+    RX_REPLACED_SHAPE,
+    RX_RESUME,
+    RX_SEARCH_NOUN,
+    RX_SHIFT,
+    RX_STOP,
+    RX_UNKNOWN_REGION,
+    SEARCH_VERBS,
+    SHAPE_VERBS,
+    SHAPE_WORDS,
+    TARGET_NOUNS,
+    TRACK_VERBS,
+    TYPO_TARGETS,
+    UNSUPPORTED_SHAPES,
+)
+from uavgent.outer.regions import find_regions
+from uavgent.outer.spans.mentions import (
+    Expansion,
+    Found,
+    Half,
+    Phrase,
+    RegionMention,
+    ShapeMention,
+    Shift,
+    article_start,
+)
+from uavgent.outer.spans.quantities import unit_metres
+from uavgent.outer.tokens import Doc, as_int, singular
+
+
+def find_radio(doc: Doc, ctx: InterpretContext, f: Found) -> None:
+    """Call signs and radio words carry no order: "Rescue Two: ...", "Hawk One, ...",
+    "... over." are claimed (a prefix that names a verb, shape, target, parameter or
+    edit is kept)."""
+    blocked = TRACK_VERBS | SEARCH_VERBS | set(SHAPE_WORDS) | MEANINGFUL_WORDS
+    blocked |= TARGET_NOUNS | set(ctx.regions) | EDIT_WORDS
+    blocked |= {"leave", "drop", "forget", "remove", "release", "keep", "hold", "stop"}
+    blocked |= GROUP_NOUNS | GROUP_PLURALS
+
+    def claim_if_no_order(ks: list[int]) -> None:
+        words = {doc.toks[k].text for k in ks}
+        words |= {singular(w) for w in words if w.isalpha()}
+        if ks and len(ks) <= 10 and not words & blocked:
+            doc.claim(ks[0], ks[-1] + 1)
+
+    m = RX_CALL_SIGN_PREFIX.match(doc.s)
+    if m:
+        claim_if_no_order([k for k, t in enumerate(doc.toks) if t.end <= m.end()])
+    for _m, a, b in doc.find(RX_CALL_SIGN_NAMED):
+        claim_if_no_order(list(range(a, b)))
+    for rx in (RX_RADIO_END, RX_NO_ORDER):
+        for _m, a, b in doc.find(rx):
+            doc.claim(a, b)
+
+
+def find_region_spans(doc: Doc, ctx: InterpretContext, f: Found) -> None:
+    """Search regions from the region stage (:func:`uavgent.outer.regions.find_regions`:
+    named regions, boxes, extents, centre and size, circles, polygons; an IntentError
+    for one that cannot be read exactly); then region expansion words."""
+    named = dict(ctx.regions)
+    for key, words in REGION_SYNONYMS.items():
+        if key in named:
+            for w in words:
+                named.setdefault(w, named[key])
+    for sp in find_regions(doc.s, named, ctx.geofence, f.current_region):
+        ks = [k for k, t in enumerate(doc.toks) if t.start >= sp.start and t.end <= sp.end]
+        if not ks or not doc.free(ks[0], ks[-1] + 1):
+            continue
+        a, b = ks[0], ks[-1] + 1
+        j = a - 1  # "the triangle (0, 0), ...", "a box 300 ft by 200 ft": the region's noun
+        if sp.explicit and j >= 0 and doc.toks[j].text in SHAPE_WORDS and doc.free(j, a):
+            a = j
+        f.regions.append(RegionMention(sp.region, doc.words(a, b), a, sp.explicit))
+        doc.claim(a, b)
+    for k in range(len(doc) - 2):  # "inside the four points (210, 0), ...": their count
+        t = doc.toks[k]
+        if doc.claimed[k] or t.num is None or doc.toks[k + 1].text not in ("points", "corners"):
+            continue
+        after = [r for r in f.regions if r.k in (k + 1, k + 2)]
+        n = len(after[0].region.vertices_array()) if after else None
+        if n is not None and as_int(t.num) == n:
+            doc.claim(article_start(doc, k), k + 2)
+    for m, a, b in doc.find(RX_HALF):
+        words = doc.words(a, b)
+        if f.half is not None:
+            raise IntentError(f"two halves of the region: {f.half.words!r}, {words!r}", [words])
+        f.half = Half(HALF_SIDES[m.group("dir")], words)
+        doc.claim(a, b)
+    for m, a, b in doc.find(RX_SHIFT):
+        d = float(m.group("v")) * unit_metres(m)
+        dx, dy = {"east": (d, 0), "west": (-d, 0), "north": (0, d), "south": (0, -d)}[
+            m.group("dir")
+        ]
+        f.shift = Shift(dx, dy, doc.words(a, b))
+        doc.claim(a, b)
+    for m, a, b in doc.find(RX_EXPAND):
+        verb = m.group("verb")
+        if f.regions and m.group("v") is None and m.group("t") is None:
+            doc.claim(a, b)  # "expand the search to x 0 to 300, ...": the new region
+            continue
+        if m.group("v") is not None:
+            v = float(m.group("v"))
+            factor = 1.0 + v / 100.0 if m.group("pct") else v
+        elif m.group("t") is not None:
+            factor = float(m.group("t"))
+        elif verb == "double":
+            factor = 2.0
+        elif verb == "triple":
+            factor = 3.0
+        else:
+            w = doc.words(a, b)
+            raise IntentError(f"{w!r}: say by how much (e.g. 'by 50%' or 'by a factor of 2')", [w])
+        if not math.isfinite(factor) or factor <= 0.0 or factor > 100.0:
+            w = doc.words(a, b)
+            raise IntentError(f"{w!r}: expansion factor must be in (0, 100]", [w])
+        f.expand = Expansion(factor, doc.words(a, b))
+        doc.claim(a, b)
+
+
+def find_detection_and_nouns(doc: Doc, ctx: InterpretContext, f: Found) -> None:
+    for rx in (RX_SEARCH_NOUN, RX_DETECT):
+        for _m, a, b in doc.find(rx):
+            doc.claim(a, b)
+            if rx is RX_SEARCH_NOUN:
+                f.search_noun = True
+
+
+def find_stop_resume(doc: Doc, ctx: InterpretContext, f: Found) -> None:
+    for rx in RX_STOP:
+        for m, a, b in doc.find(rx):
+            v = m.groupdict().get("v")
+            kind = None
+            if v:
+                if any(w in v for w in ("track", "follow", "chas", "pursu", "escort", "shad")):
+                    kind = "track"
+                elif any(w in v for w in ("search", "scan", "explor", "patrol", "sweep")):
+                    kind = "search"
+            if f.stop is None:
+                f.stop = Phrase(a, b, kind)
+            doc.claim(a, b)
+    for rx in RX_RESUME:
+        for m, a, b in doc.find(rx):
+            v = m.groupdict().get("v") or ""
+            kind = None
+            if any(w in v for w in ("track", "follow", "chas", "pursu", "escort", "shad")):
+                kind = "track"
+            elif v:
+                kind = "search"
+            if f.resume is None:
+                f.resume = Phrase(a, b, kind)
+            doc.claim(a, b)
+
+
+def find_mode_verbs(doc: Doc, ctx: InterpretContext, f: Found) -> None:
+    for _m, a, b in doc.find(RX_LOOKFOR):
+        f.search_k.append(a)
+        doc.claim(a, b)
+    for k, t in enumerate(doc.toks):
+        if doc.claimed[k]:
+            continue
+        if t.text in SEARCH_VERBS:
+            f.search_k.append(k)
+        elif t.text in TRACK_VERBS:
+            f.track_k.append(k)
+    for m, _a, _b in doc.find(RX_UNKNOWN_REGION):
+        f.unknown_region = m.group("w")
+
+
+def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
+    n = len(doc)
+    for k in range(n):
+        w = doc.text(k)
+        if w is None or not w.isalpha():
+            continue
+        prev = doc.toks[k - 1].text if k > 0 else ""
+        nxt = doc.toks[k + 1].text if k + 1 < n else ""
+        shape_ctx_prev = prev in ("a", "an", "in", "into", "the", "own", "with")
+        shape_ctx_next = nxt in ("formation", "shape", "shaped", "-", "sign", "pattern")
+        if w == "figure" and nxt in ("8", "eight"):
+            _unsupported("figure eight")
+        if w in ("v", "x", "plus"):
+            after_group = k > 0 and doc.claimed[k - 1] and (nxt in CLAUSE_PUNCT or k + 1 == n)
+            if shape_ctx_prev or shape_ctx_next or (after_group and _names_group(f, k)):
+                _add_shape(doc, f, k, "v" if w == "v" else "cross", w)
+            continue
+        if w == "single" and nxt == "file":
+            _add_shape(doc, f, k, "line", "single file")
+            continue
+        if w == "line" and nxt == "of" and k + 2 < n and doc.toks[k + 2].text == "sight":
+            continue
+        if w in SHAPE_WORDS:
+            _add_shape(doc, f, k, SHAPE_WORDS[w], w)
+            continue
+        if w in UNSUPPORTED_SHAPES:
+            _unsupported(w)
+        if len(w) >= 5 and w not in KNOWN_WORDS:
+            for cand in TYPO_TARGETS:
+                if OSA.distance(w, cand, score_cutoff=1) == 1:
+                    if cand in UNSUPPORTED_SHAPES:
+                        _unsupported(w)
+                    _add_shape(doc, f, k, SHAPE_WORDS[cand], w)
+                    break
+
+
+def _names_group(f: Found, k: int) -> bool:
+    """A group or target reference ends right before token ``k`` ("group 3 v")."""
+    return any(x.b == k for x in (*f.group_refs, *f.mentions))
+
+
+def find_replaced_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
+    """ "a circle instead of a cube": the shape after 'instead of' is the old one;
+    "surround them with a cube": the verb is the action, the noun the formation."""
+    verbs = [
+        sh
+        for sh in f.shapes
+        if doc.toks[sh.k].text in SHAPE_VERBS
+        and any(o.k > sh.k and doc.clause[o.k] == doc.clause[sh.k] for o in f.shapes)
+    ]
+    f.shapes = [sh for sh in f.shapes if sh not in verbs]
+    for _m, a, b in doc.find(RX_REPLACED_SHAPE):
+        old = [sh for sh in f.shapes if sh.k == b]
+        if old:
+            doc.claim(a, b)
+            f.shapes = [sh for sh in f.shapes if sh is not old[0]]
+
+
+def _add_shape(doc: Doc, f: Found, k: int, shape: str, words: str) -> None:
+    f.shapes.append(ShapeMention(k, shape, words))
+    doc.claim(k, k + 1)
+
+
+def _unsupported(w: str) -> None:
+    raise IntentError(f"unsupported formation {w!r}; valid shapes: {', '.join(FORMATIONS)}", [w])
+
+
+def find_misc_words(doc: Doc, ctx: InterpretContext, f: Found) -> None:
+    for m in RX_EVEN_PHRASE.finditer(doc.s):  # "divide the drones in equal parts"
+        f.even = True
+        for k, t in enumerate(doc.toks):  # "equal" is placed (an edit verb stays an edit verb)
+            if t.start >= m.start() and t.end <= m.end() and t.text == "equal":
+                doc.claim(k, k + 1)
+    for k, t in enumerate(doc.toks):
+        if doc.claimed[k]:
+            continue
+        w = t.text
+        if w in EVEN_SPLIT_WORDS:
+            f.even = True
+        if w in EDIT_WORDS and not (w == "set" and doc.text(k + 1) == "up"):
+            f.edit_words.append(w)  # "set up a grid" creates, "set the spacing" edits
+        if w == "make" and k + 1 < len(doc) and doc.toks[k + 1].text not in ("a", "an"):
+            f.edit_words.append(w)
+        if (t.num == 1 and t.src == "one") or w in ENUM_MARKERS:
+            f.enum_markers.append(k)

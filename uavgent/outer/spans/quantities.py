@@ -1,0 +1,150 @@
+"""Stage 3 finders for quantities: drone counts, formation sizes (radius, side, width,
+diameter), altitudes and spacings with their units, signs, relative changes and factors, and
+leftover lengths whose quantity is unclear (refused).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+
+from uavgent.intent import FormationSize, IntentError, InterpretContext
+from uavgent.outer.lexicon import (
+    GUARD_WORDS,
+    RX_ALT_ABS,
+    RX_ALT_AT,
+    RX_ALT_FACTOR,
+    RX_ALT_REL,
+    RX_ALT_REL_STEP,
+    RX_ALT_VERB,
+    RX_DRONES,
+    RX_LENGTH,
+    RX_SIZES,
+    RX_SPACING,
+    RX_SPACING_ADD,
+    RX_SPACING_FACTOR,
+    RX_SPACING_REL,
+    SHAPE_WORDS,
+    UNIT_FACTOR,
+)
+from uavgent.outer.spans.mentions import DroneCount, Factor, Found, Length, SizeMention
+from uavgent.outer.tokens import Doc, as_int
+
+#: A word of a relative altitude change that means down ("drop a little lower", "take it down").
+_RX_DOWN = re.compile(r"\b(?:lower|down|descend|drop|decrease|reduce)\b")
+
+
+def unit_metres(m: re.Match[str], group: str = "u") -> float:
+    u = m.groupdict().get(group)
+    return UNIT_FACTOR[u] if u else 1.0
+
+
+def find_drone_counts(doc: Doc, ctx: InterpretContext, f: Found) -> None:
+    for m, a, b in doc.find(RX_DRONES):
+        w = doc.words(a, b)
+        n = as_int(float(m.group("v")))
+        if n is None or n < 1:
+            raise IntentError(f"{w!r}: the number of drones must be a whole number >= 1", [w])
+        if n > ctx.n_drones:
+            raise IntentError(f"{w!r}: the swarm has only {ctx.n_drones} drones", [w])
+        f.drones.append(DroneCount(n, w, a, bool(m.group("all"))))
+        doc.claim(a, b)
+
+
+def _value(doc: Doc, m: re.Match[str], a: int, b: int, *, rel_sign: float = 0.0) -> Length:
+    v = float(m.group("v")) * unit_metres(m)
+    va = doc.span(m, "v")[0]
+    vb = doc.span(m, "u")[1] if m.groupdict().get("u") else doc.span(m, "v")[1]
+    words = doc.words(va, vb)
+    if rel_sign:
+        return Length(rel_sign * v, doc.words(a, b), a, relative=True)
+    return Length(v, words, a)
+
+
+def find_sizes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
+    """Formation sizes ("a circle 10 m wide", "radius twenty metres", "10 m on a side")."""
+    for kind, patterns in RX_SIZES.items():
+        for rx in patterns:
+            for m, a, b in doc.find(rx):
+                if not m.group("u") and not any(
+                    doc.toks[k].text in SHAPE_WORDS for k in range(max(0, a - 3), a)
+                ):
+                    continue  # a bare number is a size only right after a shape
+                v = _value(doc, m, a, b).value
+                words = doc.words(a, b)
+                if not (math.isfinite(v) and 0 < v <= 10_000):
+                    raise IntentError(f"{words!r}: a formation size must be > 0 m", [words])
+                f.sizes.append(SizeMention(FormationSize(kind=kind, value_m=v), words))
+                doc.claim(a, b)
+
+
+def find_numbers(doc: Doc, ctx: InterpretContext, f: Found) -> None:
+    for rx in RX_ALT_ABS:
+        for m, a, b in doc.find(rx):
+            f.alt_abs.append(_value(doc, m, a, b))
+            doc.claim(a, b)
+    for rx in RX_SPACING_FACTOR:
+        for m, a, b in doc.find(rx):
+            verb = m.group("f")
+            halve = verb.startswith(("halve", "half", "cut", "reduce"))
+            factor = 0.5 if halve else 3.0 if verb.startswith(("trip", "three")) else 2.0
+            f.spacing_factor.append(Factor(factor, doc.words(a, b)))
+            doc.claim(a, b)
+    for m, a, b in doc.find(RX_ALT_FACTOR):
+        verb = m.group("f") or m.group("g")
+        factor = 0.5 if verb.startswith("halve") else 3.0 if verb.startswith("trip") else 2.0
+        f.alt_factor.append(Factor(factor, doc.words(a, b)))
+        doc.claim(a, b)
+    for m, a, b in doc.find(RX_SPACING_ADD):
+        sign = -1.0 if m.group("dir") == "take" else 1.0
+        f.spacing_rel.append(_value(doc, m, a, b, rel_sign=sign))
+        doc.claim(a, b)
+    for m, a, b in doc.find(RX_SPACING_REL):
+        sign = (
+            -1.0 if m.group("dir") in ("decrease", "reduce", "lower", "tighten", "shrink") else 1.0
+        )
+        f.spacing_rel.append(_value(doc, m, a, b, rel_sign=sign))
+        doc.claim(a, b)
+    for rx in RX_SPACING:
+        for m, a, b in doc.find(rx):
+            f.spacing_abs.append(_value(doc, m, a, b))
+            doc.claim(a, b)
+    for rx in (RX_ALT_VERB, RX_ALT_AT):
+        for m, a, b in doc.find(rx):
+            f.alt_abs.append(_value(doc, m, a, b))
+            doc.claim(a, b)
+    for rx in RX_ALT_REL:
+        for m, a, b in doc.find(rx):
+            d = m.group("dir")
+            sign = -1.0 if _RX_DOWN.search(d) else 1.0
+            f.alt_rel.append(_value(doc, m, a, b, rel_sign=sign))
+            doc.claim(a, b)
+    for rx in RX_ALT_REL_STEP:
+        for m, a, b in doc.find(rx):
+            d = m.group("dir").split()[-1]
+            sign = -1.0 if _RX_DOWN.search(d) else 1.0
+            f.alt_rel.append(Length(sign * ctx.altitude_step, doc.words(a, b), a, relative=True))
+            doc.claim(a, b)
+
+
+def find_lengths(doc: Doc, ctx: InterpretContext, f: Found) -> None:
+    """A leftover 'N unit' length has no keyword: refused (which quantity is it?)."""
+    for _m, a, b in doc.find(RX_LENGTH):
+        near = {doc.toks[k].text for k in range(max(0, a - 2), min(len(doc), b + 2))}
+        guard = near & GUARD_WORDS
+        if guard:
+            ks = [
+                k for k in range(max(0, a - 2), min(len(doc), b + 2)) if doc.toks[k].text in guard
+            ]
+            w = doc.words(min(a, *ks), max(b, max(ks) + 1))
+            raise IntentError(
+                f"cannot ground the distance in {w!r}: only spacing ('3 m apart') and "
+                "altitude ('at 15 m altitude') can be set",
+                [w],
+            )
+        w = doc.words(a, b)
+        raise IntentError(
+            f"{w!r}: is it the spacing, the altitude or the size? say '{w} apart', "
+            f"'at {w}' or 'a radius of {w}'",
+            [w],
+        )

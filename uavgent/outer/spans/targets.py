@@ -1,0 +1,633 @@
+"""Stage 3 finders for targets and groups: ids, labels, colours, vehicle words, ordinals,
+quantifiers ("both", "all three", "the other two"), group references, corrections,
+appositions, previews of a list, and the structure words that say how targets are grouped
+(together, individually, the others, except, drop, swap, same, respectively, add, merge).
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from uavgent.intent import IntentError, InterpretContext
+from uavgent.outer.lexicon import (
+    ARTICLES,
+    CLAUSE_PUNCT,
+    COLORS,
+    DRONE_WORDS,
+    GENERIC_NOUNS,
+    GROUP_NOUNS,
+    GROUP_PLURALS,
+    RX_ADD,
+    RX_DROP,
+    RX_EXCEPT,
+    RX_FROM_TRACKING,
+    RX_INDIVIDUALLY,
+    RX_MERGE,
+    RX_ON_ITS_OWN,
+    RX_OTHERS,
+    RX_OTHERS_UNCHANGED,
+    RX_RESPECTIVELY,
+    RX_SAME,
+    RX_SWAP,
+    RX_TARGET_CORRECTION,
+    RX_TOGETHER,
+    SHAPE_WORDS,
+    TARGET_NOUNS,
+    TRACK_VERBS,
+    UNIT_FACTOR,
+    VEHICLE_NOUNS,
+)
+from uavgent.outer.spans.mentions import (
+    Found,
+    GroupMention,
+    Preview,
+    TargetMention,
+    article_start,
+    fail,
+)
+from uavgent.outer.tokens import Doc, as_int, is_plural, singular
+
+
+def read_mention(
+    doc: Doc,
+    ctx: InterpretContext,
+    f: Found,
+    a,
+    b,
+    names,
+    lenient,
+    *,
+    each=False,
+    collective=False,
+    count=None,
+):
+    words = doc.words(a, b)
+    doc.claim(a, b)
+    names = tuple(dict.fromkeys(names))
+    if not names:
+        known = ", ".join(ctx.target_names) or "none"
+        fail(f"unknown target {words!r}; known targets: {known}", words, lenient)
+        return
+    if count is not None and count != len(names):
+        named = {n for m in f.mentions if not m.collective for n in m.names}
+        rest = tuple(n for n in names if n not in named)
+        if collective and named and len(rest) == count:  # "the van a cross, both cars ..."
+            names = rest
+    if count is not None and count != len(names):
+        picked = _apposition(doc, ctx, b, names)
+        if picked is not None and len(picked[1]) == count:  # "the two cars, red and blue,"
+            doc.claim(b, picked[0])
+            f.mentions.append(TargetMention(a, picked[0], words, picked[1], collective=True))
+            return
+        if collective and _introduces(doc, b):  # "two targets to follow: ..." names them next
+            f.previews.append(Preview(a, b, words, count))
+            return
+        fail(
+            f"{words!r} names {count} targets but {len(names)} match ({', '.join(names)})",
+            words,
+            lenient,
+        )
+        return
+    all_t = collective and set(names) == set(ctx.target_names) and not each
+    mention = TargetMention(a, b, words, names, all_targets=all_t, each=each, collective=collective)
+    if collective and _introduces(doc, b):  # "track all three - the van in a square, ..."
+        f.previews.append(Preview(a, b, words, count, mention))
+    f.mentions.append(mention)
+
+
+def _coloured(ctx: InterpretContext, colour: str) -> list[str]:
+    """The targets whose label holds the word ``colour`` ("red" -> car1 of "red car")."""
+    return [n for n, lab in ctx.target_labels.items() if colour in lab.lower().split()]
+
+
+def _apposition(
+    doc: Doc, ctx: InterpretContext, b: int, names: tuple[str, ...]
+) -> tuple[int, tuple[str, ...]] | None:
+    """ "the two cars, red and blue, ...": colours after a counted mention (from token
+    ``b``) that pick one labelled target each among ``names``; ``(end token, picked)``."""
+    if doc.text(b) != ",":
+        return None
+    picked: list[str] = []
+    k = b + 1
+    while k < len(doc) and doc.text(k) is not None:
+        w = doc.toks[k].text
+        if w in COLORS:
+            hit = [n for n in _coloured(ctx, w) if n in names]
+            if len(hit) != 1:
+                return None
+            picked.append(hit[0])
+        elif w not in ("and", ","):
+            break
+        k += 1
+    if len(picked) < 2:
+        return None
+    end = k if doc.toks[k - 1].text != "," else k - 1
+    return end, tuple(dict.fromkeys(picked))
+
+
+def _joined_colours(doc: Doc, ctx: InterpretContext, k: int) -> tuple[int, tuple[str, ...]] | None:
+    """ "the red and blue cars", "red, blue and white vehicles" from token ``k``: each colour
+    picks one labelled target; ``(end token, names)`` or None."""
+    picked: list[str] = []
+    j = k
+    while j < len(doc) and doc.text(j) is not None:
+        w = doc.toks[j].text
+        if w in COLORS:
+            hit = _coloured(ctx, w)
+            if len(hit) != 1:
+                return None
+            picked.append(hit[0])
+        elif w not in ("and", ",", "or") or not picked:
+            break
+        j += 1
+    noun = doc.text(j)
+    if (
+        len(picked) < 2
+        or noun is None
+        or not is_plural(noun)
+        or singular(noun)
+        not in (
+            *VEHICLE_NOUNS,
+            "vehicle",
+            *TARGET_NOUNS,
+        )
+    ):
+        return None
+    return j + 1, tuple(dict.fromkeys(picked))
+
+
+def _introduces(doc: Doc, b: int) -> bool:
+    """The words after token ``b`` introduce a list: ":" or "-" within two words
+    ("two targets to follow: ...", "all three - the van ...")."""
+    return any(k < len(doc) and doc.toks[k].text in (":", "-") for k in range(b, b + 3))
+
+
+def resolve_previews(f: Found) -> None:
+    """A collective mention that introduces a list ("all three - the van in a square, the
+    others in circles") is replaced by the targets the list names; a count it gave must
+    match them ("two targets to follow: ... the blue car, ... the red car")."""
+    for p in f.previews:
+        later = [m for m in f.mentions if m.a >= p.b and m is not p.mention]
+        names = list(dict.fromkeys(n for m in later for n in m.names))
+        if p.mention is not None and not later:
+            continue  # nothing listed after it: the collective mention stands
+        if p.count is not None and p.count != len(names):
+            raise IntentError(
+                f"{p.words!r} announces {p.count} targets but {len(names)} are named"
+                + (f" ({', '.join(names)})" if names else ""),
+                [p.words],
+            )
+        f.mentions = [m for m in f.mentions if m is not p.mention]
+
+
+def find_targets(doc: Doc, ctx: InterpretContext, f: Found) -> None:
+    tg = f.tg
+    lenient = bool(f.search_k) and not f.track_k
+    n = len(doc)
+    labels = sorted(tg.labels.items(), key=lambda p: -len(p[0]))
+    seqs = sorted(tg.seqs.items(), key=lambda p: -len(p[0]))
+    k = 0
+    while k < n:
+        w = doc.text(k)
+        if w is None:
+            k += 1
+            continue
+        nxt = doc.text(k + 1)
+        # -- group references: "group 2", "the second group", "all groups"
+        if w in GROUP_NOUNS:
+            j = k + 1
+            if doc.text(j) in ("number", "no", "#"):
+                j += 1
+            idx = as_int(doc.toks[j].num) if doc.text(j) is not None else None
+            if idx is not None and idx < 1:
+                w = doc.words(k, j + 1)
+                raise IntentError(f"{w!r}: groups are numbered from 1", [w])
+            if idx is not None:
+                f.group_refs.append(GroupMention(k, j + 1, doc.words(k, j + 1), idx - 1))
+                doc.claim(k, j + 1)
+                k = j + 1
+                continue
+        if w in GROUP_PLURALS and nxt is not None and doc.toks[k + 1].num is not None:
+            j = k + 1
+            while j < n and doc.text(j) is not None:
+                idx = as_int(doc.toks[j].num)
+                if idx is not None and idx < 1:
+                    raise IntentError(f"'group {idx}': groups are numbered from 1", [f"{idx}"])
+                if idx is not None:
+                    f.group_refs.append(GroupMention(j, j + 1, f"group {idx}", idx - 1))
+                elif doc.text(j) not in (",", "and"):
+                    break
+                j += 1
+            doc.claim(k, j)
+            k = j
+            continue
+        if (w.startswith("ord") or w == "last") and nxt in GROUP_NOUNS:
+            idx = doc.toks[k].ordinal
+            a = article_start(doc, k)
+            f.group_refs.append(
+                GroupMention(a, k + 2, doc.words(a, k + 2), (idx - 1) if idx else -1)
+            )
+            doc.claim(a, k + 2)
+            k += 2
+            continue
+        if w in ("all", "every", "each", "both") and (
+            nxt in GROUP_NOUNS
+            or nxt in GROUP_PLURALS
+            or (nxt in ("the", "of") and doc.text(k + 2) in GROUP_PLURALS)
+        ):
+            j = k + 1
+            while doc.text(j) in ("the", "of"):
+                j += 1
+            f.group_refs.append(GroupMention(k, j + 1, doc.words(k, j + 1), None))
+            doc.claim(k, j + 1)
+            k = j + 1
+            continue
+        # -- labels and exact names
+        hit = _match_seq(doc, k, labels) or _match_seq(doc, k, seqs)
+        if hit is not None:
+            L, name = hit
+            read_mention(doc, ctx, f, k, k + L, [name], lenient)
+            k += L
+            continue
+        sing = singular(w) if w.isalpha() else w
+        members = tg.members(sing) if w.isalpha() else None
+        # -- noun + number(s): "car 7", "target 2", "cars 1 and 2"
+        if members is not None:
+            j = k + 1
+            if doc.text(j) in ("number", "no", "#"):
+                j += 1
+            if (
+                doc.text(j) is not None
+                and doc.toks[j].num is not None
+                and doc.text(j + 1) not in UNIT_FACTOR
+            ):
+                nums: list[tuple[int, int]] = []
+                jj = j
+                while jj < n and doc.text(jj) is not None:
+                    idx = as_int(doc.toks[jj].num)
+                    if idx is not None:
+                        nums.append((idx, jj))
+                        if not is_plural(w):
+                            break
+                    elif doc.text(jj) not in (",", "and") or not is_plural(w):
+                        break
+                    jj += 1
+                if nums:
+                    for idx, pos in nums:
+                        a0 = k if pos == nums[0][1] else pos
+                        name = _resolve_index(doc, ctx, f, sing, idx, members)
+                        words_a = k if len(nums) == 1 else a0
+                        read_mention(doc, ctx, f, words_a, pos + 1, [name] if name else [], lenient)
+                    doc.claim(k, nums[-1][1] + 1)
+                    k = nums[-1][1] + 1
+                    continue
+        # -- "the first two cars", "the last 2 targets"
+        if (w == "ord1" or w == "last") and nxt is not None and doc.toks[k + 1].num is not None:
+            noun = doc.text(k + 2)
+            count = as_int(doc.toks[k + 1].num)
+            nm = tg.members(singular(noun)) if noun and is_plural(noun) else None
+            if nm is not None and count is not None and 1 <= count <= len(nm):
+                ordered = tg.ordered(singular(noun), nm)
+                pick = ordered[:count] if w == "ord1" else ordered[-count:]
+                read_mention(
+                    doc, ctx, f, article_start(doc, k), k + 3, pick, lenient, collective=True
+                )
+                k += 3
+                continue
+        # -- ordinal + noun: "the first car", "the last target"
+        if (w.startswith("ord") or w == "last") and nxt is not None and nxt.isalpha():
+            nm = tg.members(singular(nxt))
+            if nm is not None:
+                ordered = tg.ordered(singular(nxt), nm)
+                i = (doc.toks[k].ordinal or 0) - 1 if w != "last" else len(ordered) - 1
+                a = article_start(doc, k)
+                name = ordered[i] if 0 <= i < len(ordered) else None
+                read_mention(doc, ctx, f, a, k + 2, [name] if name else [], lenient)
+                k += 2
+                continue
+        # -- colours joined before one plural noun: "the red and blue cars"
+        joined = _joined_colours(doc, ctx, k)
+        if joined is not None:
+            end, names = joined
+            for name in names:  # each colour names its own target
+                read_mention(doc, ctx, f, article_start(doc, k), end, [name], lenient)
+            k = end
+            continue
+        # -- colour + noun without a matching label: "the blue car"
+        one = nxt is not None and doc.toks[k + 1].src == "one"
+        if w in COLORS and nxt is not None and (nxt.isalpha() or one):
+            noun = "one" if one else singular(nxt)
+            nm = tg.members(noun) if not one else None
+            if one or (nm is not None and noun in VEHICLE_NOUNS):
+                # "the red one", "the red sedan", "the blue vehicle": the colour picks
+                coloured = _coloured(ctx, w)
+                if len(coloured) == 1 and (one or not nm or coloured[0] in nm):
+                    read_mention(doc, ctx, f, article_start(doc, k), k + 2, coloured, lenient)
+                    k += 2
+                    continue
+            if nm is not None:
+                a = article_start(doc, k)
+                ok = len(nm) == 1 and nm[0] not in tg.labelled
+                read_mention(doc, ctx, f, a, k + 2, nm if ok else [], lenient)
+                k += 2
+                continue
+        # -- quantifiers
+        if w in ("all", "both", "each", "every"):
+            if _quantifier(doc, ctx, f, k, lenient):
+                k += 1
+                continue
+        if w == "convoy":  # "everyone" means the drones, not the targets
+            read_mention(
+                doc,
+                ctx,
+                f,
+                article_start(doc, k),
+                k + 1,
+                ctx.target_names,
+                lenient,
+                collective=True,
+            )
+            k += 1
+            continue
+        # -- number (+ one adjective) + plural noun: "three suspects", "three escaping cars"
+        if doc.toks[k].num is not None and nxt is not None and nxt.isalpha():
+            j = k + 1
+            noun = nxt
+            if not is_plural(noun) or f.tg.members(singular(noun)) is None:
+                after = doc.text(k + 2)
+                if after is not None and after.isalpha() and is_plural(after):
+                    j, noun = k + 2, after
+            nm = tg.members(singular(noun)) if is_plural(noun) else None
+            cnt = as_int(doc.toks[k].num)
+            if nm is not None and cnt is not None:
+                nm = tg.ordered(singular(noun), nm)
+                read_mention(doc, ctx, f, k, j + 1, nm, lenient, collective=True, count=cnt)
+                k = j + 1
+                continue
+        # -- "one square per car": one group per target
+        if members is not None and not is_plural(w) and doc.text(k - 1) == "per":
+            f.individually = True
+            doc.claim(k - 1, k + 1)
+            k += 1
+            continue
+        # -- bare nouns
+        if members is not None:
+            a = article_start(doc, k)
+            if is_plural(w):
+                read_mention(
+                    doc, ctx, f, a, k + 1, tg.ordered(sing, members), lenient, collective=True
+                )
+            elif len(members) == 1:
+                read_mention(doc, ctx, f, a, k + 1, members, lenient)
+            elif members:
+                words = doc.words(a, k + 1)
+                doc.claim(a, k + 1)
+                fail(
+                    f"{words!r} is ambiguous: it could be {', '.join(members)}",
+                    words,
+                    lenient,
+                )
+            else:
+                read_mention(doc, ctx, f, a, k + 1, [], lenient)
+            k += 1
+            continue
+        k += 1
+
+
+def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
+    """Words that shape the groups: together, individually, the others, except, drop,
+    swap, same, respectively (each claimed where it is read)."""
+    for k, t in enumerate(doc.toks):  # bare ordinals: "..., second a square, third a cross"
+        if doc.claimed[k] or t.ordinal is None:
+            continue
+        if k > 0 and doc.toks[k - 1].text not in ("the", "and", ",", ";", "."):
+            continue  # "for a second", "first of all": not a reference
+        groups_named = f.group_refs or any(x.text in GROUP_NOUNS | GROUP_PLURALS for x in doc.toks)
+        if groups_named:
+            end = k + 2 if doc.text(k + 1) is not None and doc.toks[k + 1].src == "one" else k + 1
+            f.group_refs.append(GroupMention(k, end, t.src, t.ordinal - 1))
+            doc.claim(k, end)
+        elif f.mentions and len(ctx.target_names) > 1:
+            i = t.ordinal - 1
+            names = ctx.target_names
+            name = names[i] if 0 <= i < len(names) else None
+            read_mention(doc, ctx, f, k, k + 1, [name] if name else [], False)
+    f.mentions.sort(key=lambda m: m.a)
+    f.group_refs.sort(key=lambda g: g.a)
+    for k in range(2, len(doc)):  # "one grid each": one group per target
+        if doc.text(k) == "each" and doc.toks[k - 1].text in SHAPE_WORDS:
+            if doc.toks[k - 2].src == "one" or doc.toks[k - 2].text == "a":
+                f.individually = True
+                doc.claim(k, k + 1)
+                doc.claim(k - 2, k - 1)
+    for m_ in list(RX_TARGET_CORRECTION.finditer(doc.view)):  # "the van, no, the red car"
+        a, b = doc.starts.get(m_.start()), doc.ends.get(m_.end())
+        if a is None or b is None:
+            continue
+        b += 1
+        before = [m for m in f.mentions if m.b <= a]
+        inside = [m for m in f.mentions if a <= m.a and m.b <= b]
+        after = [m for m in f.mentions if m.a >= b]
+        gap = after[0].a - b if after else -1
+        listed = len(before) > 1 and before[-1].a - before[-2].b <= 1  # "car 2 and car 3, no"
+        if before and (gap == 0 or (gap == 1 and doc.toks[b].text in ARTICLES)) and not listed:
+            f.mentions = [m for m in f.mentions if m is not before[-1] and m not in inside]
+            doc.claim(a, b)  # the marker and the retracted words
+    if f.group_refs or f.mentions:  # "group 2 a circle, leave the others alone"
+        for _m, a, b in doc.find(RX_OTHERS_UNCHANGED):
+            doc.claim(a, b)
+    for _m, a, b in doc.find(RX_MERGE):
+        f.merge = f.merge or doc.words(a, b)
+        doc.claim(a, b)
+    if f.mentions:
+        for _m, a, b in doc.find(RX_ADD):
+            f.add = f.add or doc.words(a, b)
+            doc.claim(a, b)
+    for _m, a, b in doc.find(RX_ON_ITS_OWN):
+        doc.claim(a, b)
+    for _m, a, b in doc.find(RX_TOGETHER):
+        f.together.add(doc.clause[a])
+        doc.claim(a, b)
+    for _m, a, b in doc.find(RX_INDIVIDUALLY):
+        f.individually = True
+        doc.claim(a, b)
+    for _m, a, b in doc.find(RX_RESPECTIVELY):
+        f.respectively = True
+        doc.claim(a, b)
+    for _m, a, b in doc.find(RX_SAME):
+        f.same = f.same or doc.words(a, b)
+        doc.claim(a, b)
+    for _m, a, b in doc.find(RX_SWAP):
+        f.swap = f.swap or doc.words(a, b)
+        doc.claim(a, b)
+    for _m, a, b in doc.find(RX_EXCEPT):
+        nxt = [m for m in f.mentions if m.a in (b, b + 1)]
+        if not nxt:
+            continue  # a "not" elsewhere is left for the accountability check
+        doc.claim(a, b)
+        out = set(nxt[0].names)
+        f.mentions = [m for m in f.mentions if m is not nxt[0]]
+        f.mentions = [
+            replace(m, names=tuple(n for n in m.names if n not in out), all_targets=False)
+            if m.collective
+            else m
+            for m in f.mentions
+        ]
+    for k in range(len(doc)):  # "leave car 1 alone": car 1 keeps what it has (no change)
+        if doc.text(k) not in ("leave", "keep"):
+            continue
+        end = next(
+            (
+                j
+                for j in range(k + 2, min(len(doc), k + 8))
+                if doc.toks[j].text in ("alone", "unchanged", "untouched")
+                or (doc.text(j) == "as" and doc.text(j + 1) in ("is", "it", "they", "before"))
+            ),
+            None,
+        )
+        if end is None:
+            continue
+        kept = [m for m in f.mentions if k < m.a and m.b <= end]
+        between = range(k + 1, end)
+        if kept and all(doc.claimed[j] or doc.toks[j].text in ARTICLES for j in between):
+            f.mentions = [m for m in f.mentions if m not in kept]
+            doc.claim(k, k + 1)
+            stop = end + 1
+            while stop < len(doc) and doc.text(stop) in ("is", "it", "they", "are", "before"):
+                stop += 1
+            doc.claim(end, stop)
+    for k in range(len(doc)):  # "let the white van go": the targets between are dropped
+        if doc.text(k) != "let":
+            continue
+        go = next((j for j in range(k + 2, min(len(doc), k + 8)) if doc.text(j) == "go"), None)
+        if go is None:
+            continue
+        held = [m for m in f.mentions if k < m.a and m.b <= go]
+        between = range(k + 1, go)
+        if held and all(doc.claimed[j] or doc.toks[j].text in ARTICLES for j in between):
+            f.dropped += held
+            f.mentions = [m for m in f.mentions if m not in held]
+            doc.claim(k, k + 1)
+            doc.claim(go, go + 1)
+    for _m, a, b in doc.find(RX_DROP):
+        end = next((k for k in range(b, len(doc)) if doc.toks[k].text in CLAUSE_PUNCT), len(doc))
+        subjects = [x for x in (*f.mentions, *f.group_refs) if b <= x.a < end]
+        if not subjects:
+            continue
+        doc.claim(a, b)
+        f.dropped += subjects
+        f.mentions = [m for m in f.mentions if m not in subjects]
+        f.group_refs = [g for g in f.group_refs if g not in subjects]
+        for _m2, a2, b2 in doc.find(RX_FROM_TRACKING):
+            doc.claim(a2, b2)
+    for _m, a, b in doc.find(RX_OTHERS):
+        named = {
+            n
+            for x in (*f.mentions, *f.dropped)
+            if not getattr(x, "collective", False)
+            for n in getattr(x, "names", ())
+        }
+        rest = [n for n in ctx.target_names if n not in named]
+        words = doc.words(a, b)
+        if not rest or not named:
+            raise IntentError(f"{words!r}: no other targets to refer to", [words])
+        doc.claim(a, b)
+        f.mentions.append(TargetMention(a, b, words, tuple(rest), collective=True))
+        f.mentions.sort(key=lambda m: m.a)
+    resolve_previews(f)
+
+
+def _match_seq(doc: Doc, k: int, table) -> tuple[int, str] | None:
+    for seq, name in table:
+        L = len(seq)
+        if k + L <= len(doc) and doc.free(k, k + L):
+            if tuple(t.text for t in doc.toks[k : k + L]) == seq:
+                return L, name
+    return None
+
+
+def _resolve_index(
+    doc: Doc, ctx: InterpretContext, f: Found, noun: str, idx: int, members: list[str]
+) -> str | None:
+    if (noun, idx) in f.tg.by_index:
+        return f.tg.by_index[(noun, idx)]
+    if noun in GENERIC_NOUNS or (noun == "vehicle" and members):
+        pool = list(ctx.target_names) if noun in GENERIC_NOUNS else members
+        return pool[idx - 1] if 1 <= idx <= len(pool) else None
+    return None
+
+
+def _quantifier(doc: Doc, ctx: InterpretContext, f: Found, k: int, lenient: bool) -> bool:
+    """'all (the) (three) cars', 'all three', 'both', 'each car', 'all of them'."""
+    q = doc.text(k)
+    nxt = doc.text(k + 1)
+    if (
+        q == "both"
+        and len({n for m in f.mentions for n in m.names}) == 2
+        and (nxt is None or f.tg.members(singular(nxt)) is None)
+    ):
+        doc.claim(k, k + 1)  # "the red one and the van: follow both"
+        return True
+    if q == "each" and doc.text(k + 1) is not None and doc.toks[k + 1].src == "one":
+        if doc.text(k + 2) != "of":
+            doc.claim(k, k + 2)  # "each one with a triangle": one group per target
+            f.individually = True
+            return True
+    j = k + 1
+    while doc.text(j) in ("of", "the", "these", "those"):
+        j += 1
+    count = None
+    if doc.text(j) is not None and doc.toks[j].src == "one" and doc.text(j + 1) == "of":
+        j += 2  # "every one of them", "each one of the cars"
+        while doc.text(j) in ("the", "these", "those"):
+            j += 1
+    elif doc.text(j) is not None and doc.toks[j].num is not None:
+        count = as_int(doc.toks[j].num)
+        j += 1
+    nw = doc.text(j)
+    each = q in ("each", "every")
+    after = doc.text(j + 1)
+    if (  # "all three suspect vehicles": an adjective noun before the plural noun
+        nw is not None
+        and not is_plural(nw)
+        and after is not None
+        and is_plural(after)
+        and f.tg.members(singular(after)) is not None
+    ):
+        j, nw = j + 1, after
+    if nw is not None and nw.isalpha() and nw not in DRONE_WORDS:
+        nm = f.tg.members(singular(nw))
+        if nm is not None and (each or is_plural(nw) or q == "both"):
+            nm = f.tg.ordered(singular(nw), nm)
+            if q == "both" and count is None:
+                count = 2
+            read_mention(
+                doc, ctx, f, k, j + 1, nm, lenient, each=each, collective=not each, count=count
+            )
+            return True
+    if nw in ("them", "one") or (nw is None and count is None and j > k + 1):
+        if q == "both" and count is None:
+            count = 2
+        read_mention(
+            doc,
+            ctx,
+            f,
+            k,
+            j + 1 if nw else j,
+            ctx.target_names,
+            lenient,
+            each=each,
+            collective=not each,
+            count=count,
+        )
+        return True
+    if count is not None and (nw is None or nw not in DRONE_WORDS):
+        read_mention(doc, ctx, f, k, j, ctx.target_names, lenient, collective=True, count=count)
+        return True
+    if q == "both" and (nw is None or nw not in DRONE_WORDS):
+        read_mention(doc, ctx, f, k, k + 1, ctx.target_names, lenient, collective=True, count=2)
+        return True
+    if q == "all" and k > 0 and doc.toks[k - 1].text in TRACK_VERBS:
+        read_mention(doc, ctx, f, k, k + 1, ctx.target_names, lenient, collective=True)
+        return True
+    return False
