@@ -6,6 +6,7 @@ from __future__ import annotations
 import csv
 import json
 import math
+import os
 
 import numpy as np
 import pytest
@@ -261,3 +262,33 @@ def test_docstring_examples(module):
     import importlib
 
     assert doctest.testmod(importlib.import_module(module)).failed == 0
+
+
+def test_sweep_on_an_existing_dask_cluster_by_address(tmp_path):
+    """``--address``: the sweep runs on a scheduler someone else started (here, on 127.0.0.1)."""
+    pytest.importorskip("distributed")
+    from dask.distributed import LocalCluster
+
+    with LocalCluster(
+        n_workers=2,
+        threads_per_worker=1,
+        processes=True,
+        host="127.0.0.1",
+        dashboard_address=None,
+        silence_logs=40,
+    ) as cluster:
+        spec = SweepSpec.build("sar-1", 2, PARAMS)
+        summary = run_sweep(
+            spec, tmp_path, Engine.DASK, workers=2, address=cluster.scheduler_address
+        )
+        assert summary["sweep"]["address"] == cluster.scheduler_address
+    _check_outputs(tmp_path, summary, "dask")
+    rows = list(csv.DictReader(open(tmp_path / "results.csv", encoding="utf-8")))
+    pids = {r["worker"].rsplit(":", 1)[-1] for r in rows if r["worker"]}
+    assert pids and str(os.getpid()) not in pids  # ran in the cluster's worker processes
+
+
+def test_address_needs_a_distributed_engine(tmp_path):
+    spec = SweepSpec.build("sar-1", 1, [SHORT])
+    with pytest.raises(SweepError, match="--address needs --engine ray or dask"):
+        run_sweep(spec, tmp_path, Engine.LOCAL, workers=1, address="127.0.0.1:8786")
