@@ -528,6 +528,15 @@ def hold_pieces(t0: float, dt: float, period: float) -> tuple[tuple[float, float
     return tuple((a, b - a, i > 0 or on_grid) for i, (a, b) in enumerate(itertools.pairwise(cuts)))
 
 
+def _dynamic_faults(f: Faults | None) -> Faults | None:
+    """``f`` where a fault changes the dynamics; None for none or noise only (a sensor
+    matter: the dynamics are the paper's)."""
+    if f is not None and not (f.failed.any() or f.frozen.any() or f.deaf.any()):
+        if not f.hidden.any():
+            return None
+    return f
+
+
 def largest_stable_gain(lam_max: float, control_rate: float) -> float:
     """Largest gain (1/s) with ``k λ_max / control_rate < 2``: the zero-order-hold loop of eq. 5
     is stable exactly below it (``inf`` for ``λ_max = 0``)."""
@@ -596,6 +605,10 @@ class InnerLoop:
     targets : TargetScript or None
         Target motion; None keeps targets where the state has them.
     disturbance : Disturbance or None
+    fast : bool
+        Let :meth:`step` take the compiled small-swarm kernel where it applies
+        (:meth:`fast_path_reason`); False: always the general path (same numbers, slower).
+        The environment variable ``UAVGENT_FAST_STEP=0`` switches it off everywhere.
     """
 
     def __init__(
@@ -603,6 +616,8 @@ class InnerLoop:
         config: InnerLoopConfig,
         targets: TargetScript | None = None,
         disturbance: Disturbance | None = None,
+        *,
+        fast: bool = True,
     ) -> None:
         self.config = config
         self.targets = targets
@@ -611,6 +626,27 @@ class InnerLoop:
         self.safety = SafetyTotals()
         self._verlet = None
         self._held: np.ndarray | None = None  # the zero-order hold's input (Na, d), m/s
+        self._small = None  # the small-swarm kernel's arrays (uavgent.inner.fast.step)
+        self.fast = fast
+
+    def small_step_plan(self):
+        """The small-swarm kernel's plan (:class:`uavgent.inner.fast.step.SmallStepPlan`),
+        built on first use (it also loads the compiled kernel)."""
+        if self._small is None:
+            from uavgent.inner.fast.step import SmallStepPlan
+
+            self._small = SmallStepPlan(self.config, self.targets, self.disturbance)
+        return self._small
+
+    def fast_path_reason(self, state: WorldState) -> str | None:
+        """Why :meth:`step` would take the general path on ``state``; None: the compiled
+        small-swarm kernel (:mod:`uavgent.inner.fast.step`).  The dispatch rule itself is
+        :meth:`SmallStepPlan.reason <uavgent.inner.fast.step.SmallStepPlan.reason>`."""
+        if not self.fast:
+            return "fast path switched off (InnerLoop(fast=False))"
+        return self.small_step_plan().reason(
+            state, _dynamic_faults(state.faults) is not None, self._use_numba(state.n_drones)
+        )
 
     def planned_step(self, graph: RadiusGraph) -> float:
         """The (sub-)step (s) the loop takes on ``graph``: the control period under ``zoh``,
@@ -698,6 +734,63 @@ class InnerLoop:
         return u, degree, drone_degree, edge_signature(g)
 
     # -- stepping ------------------------------------------------------------------------
+    def _small_step(
+        self, state: WorldState, references: AnchoredReferences
+    ) -> WorldState | None:
+        """:meth:`step` by the compiled small-swarm kernel (same numbers as the general
+        path); None where the kernel hands the step back (a sub-step buffer or gust knot it
+        lacks)."""
+        from uavgent.inner.fast import step as fs
+
+        plan = self.small_step_plan()
+        cfg = self.config
+        p = np.array(state.drone_positions, dtype=float, order="C", copy=True)
+        status = plan.run(p, state.target_positions, state.t, references)
+        st = plan.stats
+        if status == fs.STATUS_SUBSTEPS:
+            raise ValueError(
+                f"dt = {cfg.dt} s needs {int(st[fs.S_NEED])} sub-steps "
+                f"(λ̄ = {st[fs.S_LAM_ERR]:.0f}); lower dt or raise max_substeps"
+            )
+        if status == fs.STATUS_NONFINITE:
+            raise ValueError("drone positions became NaN/inf during the step")
+        if status != fs.STATUS_OK:
+            return None
+        ns = int(st[fs.S_NSIZES])
+        m = int(st[fs.S_NCODES])
+        n_nodes = state.n_drones + state.n_targets + int(np.count_nonzero(plan.anchored))
+        sig0 = hash((n_nodes, plan.codes0[:m].tobytes()))
+        info = StepInfo(
+            ns,
+            float(st[fs.S_LAM]),
+            int(st[fs.S_MAX_DEGREE]),
+            int(st[fs.S_ISOLATED]),
+            int(st[fs.S_SATURATED]),
+            float(st[fs.S_MIN_SEP]),
+            int(st[fs.S_CORRECTED]),
+            float(st[fs.S_MAX_CORR]),
+            float(st[fs.S_CORR_NORM]),
+            tuple(plan.sizes[:ns].tolist()),
+            sig0,
+            bool(st[fs.S_CHANGED]),
+            0,
+            0,
+            False,
+        )
+        self.last_info = info
+        tot = self.safety
+        tot.min_separation = min(tot.min_separation, info.min_separation)
+        tot.interventions += info.safety_interventions
+        tot.max_correction = max(tot.max_correction, info.max_correction)
+        tot.relaxed += int(st[fs.S_RELAXED])
+        return replace(
+            state,
+            t=state.t + cfg.dt,
+            drone_positions=p,
+            target_positions=plan.q_end.copy(),
+            step_count=state.step_count + 1,
+        )
+
     def target_positions(self, t: float, state: WorldState) -> np.ndarray:
         """Target positions (Nb, d) at time ``t`` (s)."""
         if self.targets is None:
@@ -721,16 +814,17 @@ class InnerLoop:
         cfg = self.config
         if references.n_drones != state.n_drones:
             raise ValueError(f"{references.n_drones} references for {state.n_drones} drones")
+        if self.fast and self.fast_path_reason(state) is None:
+            out = self._small_step(state, references)
+            if out is not None:
+                return out
         anchor = self.anchor_weights(references)
         p = np.array(state.drone_positions, dtype=float, copy=True)
         dim = p.shape[1]
         t0 = state.t
         q = state.target_positions
         pr = references.positions(q)
-        f = state.faults
-        if f is not None and not (f.failed.any() or f.frozen.any() or f.deaf.any()):
-            if not f.hidden.any():
-                f = None  # only noise: a sensor matter, the dynamics are the paper's
+        f = _dynamic_faults(state.faults)
         control = self._control if f is None else partial(self._fault_control, f=f)
         u, degree, drone_degree, sig0 = control(p, pr, q, anchor)
         lim = cfg.limits
