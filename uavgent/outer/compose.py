@@ -33,6 +33,7 @@ on detection. The result is checked in its context (:func:`~uavgent.intent.requi
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import replace
 
 import numpy as np
@@ -88,7 +89,8 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     if sp.add and cur is not None and cur.mode == "track" and sp.stop is None:
         return require_valid(_added(sp, ctx, cur), ctx)
     edit_only = sp.dropped or sp.swap
-    if (edit_only or sp.same) and sp.stop is None:
+    # "resume, same as before": the resume says what changes, "same" confirms the rest
+    if (edit_only or (sp.same and sp.resume is None)) and sp.stop is None:
         if cur is None:
             w = sp.swap or sp.same or sp.dropped[0].words
             raise IntentError(f"{w!r}: there is no current intent to change", [w])
@@ -219,9 +221,11 @@ def _region(sp: Spans, ctx: InterpretContext, base: SearchRegion | None) -> Sear
         if region is None:
             w = sp.half.words
             raise IntentError(f"{w!r}: half of which search region?", [w])
-        region, words = half_of(region, sp.half.side), sp.half.words
-        if region is None:
-            raise IntentError(f"{words!r}: that half of the region is not one piece", [words])
+        words = sp.half.words
+        for side in sp.half.sides:  # a quarter: two halvings
+            region = half_of(region, side)
+            if region is None:
+                raise IntentError(f"{words!r}: that part of the region is not one piece", [words])
     if sp.expand is not None:
         if region is None:
             raise IntentError(
@@ -423,9 +427,29 @@ def _merged(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     if set(names) == set(alln):
         data["groups"] = [{"all_targets": True, "formation": shape}]
     else:
-        data["groups"] = [{"targets": names, "formation": shape}]
+        merged = {"targets": names, "formation": shape}
+        data["groups"] = [*_other_groups(cur, ctx, names), merged]
     data["formation"] = shape
     return _make(sp, ctx, **data)
+
+
+def _other_groups(cur: Intent, ctx: InterpretContext, names: Sequence[str]) -> list[dict]:
+    """The current groups without the targets ``names`` (which an edit regroups): "merge
+    car 2 and car 3 into one line" leaves car 1's group as it is. Empty when ``names`` are
+    not all tracked now (the edit then says what to track)."""
+    alln = ctx.target_names
+    tracked = {n for g in cur.groups for n in g.target_names(alln)}
+    if cur.mode != "track" or not set(names) <= tracked:
+        return []
+    out = []
+    for g in cur.groups:
+        left = [n for n in g.target_names(alln) if n not in names]
+        if left:
+            same = len(left) == len(g.target_names(alln))
+            out.append(
+                {"targets": left, "formation": g.formation, "drones": g.drones if same else None}
+            )
+    return out
 
 
 def _added(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
@@ -548,7 +572,9 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
         elif sp.together and mentions and not sp.group_refs:
             groups, sources = groups_from_mentions(sp, ctx, mentions, cur.formation)
             drone_attach(sp, ctx, groups, sources)
-            data["groups"] = groups
+            named = [n for g in groups for n in g.get("targets") or ()]
+            whole = any(g.get("all_targets") for g in groups)
+            data["groups"] = [*([] if whole else _other_groups(cur, ctx, named)), *groups]
             changed = True
         elif sp.respectively and len(sp.shapes) > 1 and mentions and not sp.group_refs:
             groups, sources = groups_from_mentions(sp, ctx, mentions, cur.formation)

@@ -343,7 +343,8 @@ _RESUME_VERBS = (
 #: Resume phrases ("resume tracking", "track them again").
 RX_RESUME = [
     _rx(
-        rf"(?:resume|continue|restart|keep|keep on|carry on|go back to|return to)(?: the)?"
+        r"(?:resume|continue|restart|keep|keep on|carry on|(?:go |get )?back to|return to)"
+        r"(?: the)?"
         rf" (?P<v>{_RESUME_VERBS})(?: again)?"
     ),
     _rx(rf"(?:start )?(?P<v>{_RESUME_VERBS}) again"),
@@ -556,7 +557,8 @@ RX_SWAP = _rx(
 #: Keep what the current intent does ("same formation", "in that formation", "same but").
 RX_SAME = _rx(
     r"(?:in )?(?:that|the same|same) (?:formation|shape|pattern|approach)(?: as before)?"
-    r"(?: otherwise)?|(?:the )?same(?: thing)?(?: but| as before| again)?|as before"
+    r"(?: otherwise)?|(?:the )?same (?:area|region|zone|place|box)(?: as before)?"
+    r"|(?:the )?same(?: thing)?(?: but| as before| again)?|as before"
 )
 #: Shapes listed in the order of the targets.
 RX_RESPECTIVELY = _rx(r"respectively|in (?:that|this|the same) order|in order")
@@ -567,7 +569,9 @@ RX_TARGET_CORRECTION = re.compile(
     r"(?: not(?: \x00+)+(?: ,)?)?(?= (?:the |a |an )?\x00)"
 )
 #: "nothing on car 3", "not car 2", "except car 1": the next target is left out.
-RX_EXCEPT = _rx(r"nothing on|nothing for|none on|not|except(?: for)?|but not|apart from")
+RX_EXCEPT = _rx(
+    r"nothing on|nothing for|none on|not|except(?: for)?|but not|apart from|other than|save|but"
+)
 
 #: A call sign or radio preamble before the order ("Rescue Two:", "Hawk One,", "over").
 RX_CALL_SIGN_PREFIX = re.compile(r"^(?P<p>[^:]{1,60}):")
@@ -610,6 +614,28 @@ HALF_SIDES: dict[str, str] = {
     "left": "west",
     "right": "east",
 }
+#: A quarter of the search region: "the north-east quarter (of the forest)", "the NW quarter".
+RX_QUARTER = _rx(
+    r"(?:only )?(?:the )?(?:(?P<ns>north|south|upper|lower|top|bottom)(?: - | )?"
+    r"(?P<ew>east|west|left|right)(?:ern)?|(?P<abbr>ne|nw|se|sw)) quarter"
+    r"(?: of)?(?: it| the search(?: area| region)?)?"
+)
+#: Abbreviated compass quarters of :data:`RX_QUARTER`.
+QUARTER_ABBREVIATIONS: dict[str, tuple[str, str]] = {
+    "ne": ("north", "east"),
+    "nw": ("north", "west"),
+    "se": ("south", "east"),
+    "sw": ("south", "west"),
+}
+#: A part of a region whose size the words do not give ("the north-east corner of the forest",
+#: "the southern edge of the lake", "the east end"): refused, never the whole region.
+RX_REGION_PART = _rx(
+    r"(?:the )?(?:(?:north|south)(?: - | )?(?:east|west)(?:ern)?|north|south|east|west|northern"
+    r"|southern|eastern|western|upper|lower|top|bottom|left|right|far|middle|central|centre"
+    r"|center|ne|nw|se|sw|first|second|third|last|other) (?:corner|edge|side|end|part|section"
+    r"|portion|third|strip|tip|bit|sector|border|fringe|margin|rim|shore|bank|quadrant)s?"
+    r"(?= of\b)"
+)
 #: Named regions also known by another word in the same scenario ("the woods").
 REGION_SYNONYMS: dict[str, tuple[str, ...]] = {
     "forest": ("woods", "woodland", "wood", "the woods", "trees"),

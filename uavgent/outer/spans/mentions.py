@@ -203,9 +203,11 @@ class Expansion(NamedTuple):
 
 
 class Half(NamedTuple):
-    """Keep one half of the search region: ``side`` "north" / "south" / "east" / "west"."""
+    """Keep one half or one quarter of the search region: ``sides`` holds one ("north" /
+    "south" / "east" / "west") or two ("north", "east": the north-east quarter) sides, each
+    halving the region."""
 
-    side: str
+    sides: tuple[str, ...]
     words: str
 
 

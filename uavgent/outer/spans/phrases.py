@@ -21,6 +21,7 @@ from uavgent.outer.lexicon import (
     HALF_SIDES,
     KNOWN_WORDS,
     MEANINGFUL_WORDS,
+    QUARTER_ABBREVIATIONS,
     REGION_SYNONYMS,
     RX_CALL_SIGN_NAMED,
     RX_CALL_SIGN_PREFIX,
@@ -30,7 +31,9 @@ from uavgent.outer.lexicon import (
     RX_HALF,
     RX_LOOKFOR,
     RX_NO_ORDER,
+    RX_QUARTER,
     RX_RADIO_END,
+    RX_REGION_PART,
     RX_REPLACED_SHAPE,
     RX_RESUME,
     RX_SEARCH_NOUN,
@@ -116,8 +119,25 @@ def find_region_spans(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         words = doc.words(a, b)
         if f.half is not None:
             raise IntentError(f"two halves of the region: {f.half.words!r}, {words!r}", [words])
-        f.half = Half(HALF_SIDES[m.group("dir")], words)
+        f.half = Half((HALF_SIDES[m.group("dir")],), words)
         doc.claim(a, b)
+    for m, a, b in doc.find(RX_QUARTER):
+        words = doc.words(a, b)
+        if f.half is not None:
+            raise IntentError(f"two parts of the region: {f.half.words!r}, {words!r}", [words])
+        if m.group("abbr"):
+            sides = QUARTER_ABBREVIATIONS[m.group("abbr")]
+        else:
+            sides = (HALF_SIDES[m.group("ns")], HALF_SIDES[m.group("ew")])
+        f.half = Half(sides, words)
+        doc.claim(a, b)
+    for _, a, b in doc.find(RX_REGION_PART):
+        words = doc.words(a, b)
+        raise IntentError(
+            f"{words!r}: how large is that part of the region? give its coordinates "
+            "(or say 'the northern half', 'the north-east quarter')",
+            [words],
+        )
     for m, a, b in doc.find(RX_SHIFT):
         d = float(m.group("v")) * unit_metres(m)
         dx, dy = {"east": (d, 0), "west": (-d, 0), "north": (0, d), "south": (0, -d)}[

@@ -460,16 +460,20 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     for _m, a, b in doc.find(RX_SWAP):
         f.swap = f.swap or doc.words(a, b)
         doc.claim(a, b)
-    for _m, a, b in doc.find(RX_EXCEPT):
+    for m_, a, b in doc.find(RX_EXCEPT):
         nxt = [m for m in f.mentions if m.a in (b, b + 1)]
         if not nxt:
             continue  # a "not" elsewhere is left for the accountability check
+        # a mention of several targets before it ("every car", "all three") loses them
+        wider = [m for m in f.mentions if m.b <= a and (m.collective or len(m.names) > 1)]
+        if m_.group(0) == "but" and not wider:
+            continue  # "car 1 in a circle but car 2 in a square": not an exception
         doc.claim(a, b)
         out = set(nxt[0].names)
         f.mentions = [m for m in f.mentions if m is not nxt[0]]
         f.mentions = [
             replace(m, names=tuple(n for n in m.names if n not in out), all_targets=False)
-            if m.collective
+            if m in wider
             else m
             for m in f.mentions
         ]
