@@ -16,6 +16,7 @@ Conventions
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -529,6 +530,27 @@ def euler_contraction(h, lam, lam_max, gain: float = 1.0):
     return _scalar_or_array(np.maximum(np.abs(1.0 - h * r), np.abs(1.0 - h * top)))
 
 
+def _contraction_rates(lam, lam_max, gain) -> tuple[float, float]:
+    """``(k λ_k, k λ_max)`` (1/s) validated as :func:`euler_contraction` does: ``ρ(h)`` is
+    then ``max(|1 - h r|, |1 - h top|)`` in plain float arithmetic (the same numbers)."""
+    r = _rate(lam, gain)
+    top = _rate(lam_max, gain)
+    if np.any(top < r * (1 - 1e-12)):
+        raise ValueError(f"lam_max ({lam_max!r}) must be >= lam ({lam!r})")
+    return float(r), float(top)
+
+
+def _numpy_sum(xs) -> float:
+    """``float(np.sum(xs))`` of a short sequence of floats: numpy adds fewer than 8 numbers
+    left to right (pairwise summation above)."""
+    if len(xs) < 8:
+        acc = 0.0
+        for x in xs:
+            acc += x
+        return acc
+    return float(np.sum(np.asarray(xs, dtype=float)))
+
+
 @dataclass(frozen=True)
 class DiscreteBound:
     """The ISS bound of a discrete loop, as the two gains of ``||e|| <= P ||e_0|| + S w̄``.
@@ -566,16 +588,30 @@ class DiscreteBound:
         """The gains after further pieces ``h`` (float or (n,) array, s), each beginning a
         new hold except the first when ``continues`` (it extends the open hold)."""
         hs = np.atleast_1d(_nonneg("h", h)).ravel()
-        p, s, tau, steps = self.decay, self.forcing, self.hold, self.steps
-        for i, hi in enumerate(hs.tolist()):
-            if i == 0 and continues and tau > 0:
-                tau += hi
-                continue
-            if tau > 0:
-                r = float(euler_contraction(tau, lam, lam_max, gain))
-                p, s = p * r, r * s + tau
-            tau, steps = hi, steps + 1
-        return DiscreteBound(p, s, tau, self.elapsed + float(hs.sum()), steps)
+        return self.fold(((hs.tolist(), continues),), lam, lam_max, gain)
+
+    def fold(self, pieces, lam: float, lam_max: float, gain: float = 1.0) -> DiscreteBound:
+        """:meth:`then` applied to each ``(sizes, continues)`` of ``pieces`` in turn (the same
+        arithmetic, without the per-call numpy overhead: the monitor folds a whole interval's
+        steps at once).  ``sizes`` is a sequence of floats (s)."""
+        p, s, tau, steps, elapsed = self.decay, self.forcing, self.hold, self.steps, self.elapsed
+        rates = None
+        for sizes, continues in pieces:
+            for hi in sizes:
+                if not (math.isfinite(hi) and hi >= 0):
+                    raise ValueError(f"h must be a finite number >= 0, got {sizes!r}")
+            for i, hi in enumerate(sizes):
+                if i == 0 and continues and tau > 0:
+                    tau += hi
+                    continue
+                if tau > 0:
+                    if rates is None:
+                        rates = _contraction_rates(lam, lam_max, gain)
+                    r = max(abs(1.0 - tau * rates[0]), abs(1.0 - tau * rates[1]))
+                    p, s = p * r, r * s + tau
+                tau, steps = hi, steps + 1
+            elapsed = elapsed + _numpy_sum(sizes)
+        return DiscreteBound(p, s, tau, elapsed, steps)
 
     def gains(self, lam: float, lam_max: float, gain: float = 1.0) -> tuple[float, float]:
         """``(P, S)`` with the open hold folded in."""
@@ -613,37 +649,53 @@ class ModalForcing:
 
     modes: np.ndarray
     gain: float = 1.0
-    _rows: list = field(default_factory=list)
     _hold: float = 0.0
+    _closed: list = field(default_factory=list)
 
     def __post_init__(self) -> None:
         self.modes = np.asarray(_positive("modes", self.modes), dtype=float).ravel()
         self._root = np.sqrt(self.modes)
+        self._table = np.zeros((0, self.modes.size))
 
     def _rho(self, h: float) -> np.ndarray:
         return np.abs(1.0 - self.gain * h * self.modes)
 
     def add(self, h, *, continues: bool = False) -> None:
         """Fold pieces ``h`` (s); the first extends the open hold when ``continues``."""
-        for i, hi in enumerate(np.atleast_1d(_nonneg("h", h)).ravel().tolist()):
-            if i == 0 and continues and self._hold > 0:
-                self._hold += hi
-                continue
-            self._close_hold()
-            self._hold = hi
+        self.add_many(((np.atleast_1d(_nonneg("h", h)).ravel().tolist(), continues),))
 
-    def _close_hold(self) -> None:
-        if self._hold <= 0:
-            return
-        r = self._rho(self._hold)
-        self._rows = [row * r for row in self._rows]
-        self._rows.append(np.full(self.modes.size, self._hold))
-        self._hold = 0.0
+    def add_many(self, pieces) -> None:
+        """:meth:`add` for each ``(sizes, continues)`` of ``pieces`` (sizes: floats, s)."""
+        for sizes, continues in pieces:
+            for i, hi in enumerate(sizes):
+                if not (math.isfinite(hi) and hi >= 0):
+                    raise ValueError(f"h must be a finite number >= 0, got {sizes!r}")
+                if i == 0 and continues and self._hold > 0:
+                    self._hold += hi
+                    continue
+                if self._hold > 0:
+                    self._closed.append(self._hold)
+                self._hold = hi
+
+    def _rows(self) -> np.ndarray:
+        """(holds, M): row ``i`` is ``h_i Π_{j>i} ρ_μ(h_j)`` over the closed holds, folded
+        in the order they closed (each row multiplied by the later ``ρ`` in turn)."""
+        if self._closed:
+            old = self._table.shape[0]
+            table = np.empty((old + len(self._closed), self.modes.size))
+            table[:old] = self._table
+            for j, h in enumerate(self._closed):
+                table[: old + j] *= self._rho(h)
+                table[old + j] = h
+            self._table = table
+            self._closed = []
+        return self._table
 
     def gain_s(self) -> float:
         """``Σ_i h_i max_μ sqrt(μ) Π ρ_μ`` (s): the forcing per m/s of ``ν̄``."""
         r = self._rho(self._hold) if self._hold > 0 else np.ones(self.modes.size)
-        total = sum(float(np.max(self._root * row * r)) for row in self._rows)
+        rows = self._rows()
+        total = sum(np.max(self._root * rows * r, axis=1).tolist()) if rows.size else 0
         return total + self._hold * float(self._root.max())
 
 

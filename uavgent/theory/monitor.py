@@ -112,6 +112,17 @@ class _Interval:
     clamped: bool = False
     frozen: bool = False
     modal: theory.ModalForcing | None = None
+    pending: list = field(default_factory=list)  # (sizes, continues) not yet folded
+
+    def flush(self, gain: float) -> None:
+        """Fold the steps given since the last flush into the bounds (the same arithmetic
+        as folding each at once: :meth:`DiscreteBound.fold`, :meth:`ModalForcing.add_many`)."""
+        if self.pending:
+            p = self.pred
+            self.discrete = self.discrete.fold(self.pending, p.lam, p.lam_max, gain)
+            if self.modal is not None:
+                self.modal.add_many(self.pending)
+            self.pending = []
 
 
 @dataclass
@@ -184,20 +195,11 @@ class BoundMonitor:
         iv = self._open
         if iv is None:
             return
-        p = iv.pred
         sizes = info.substep_sizes or ()
-        if sizes:
-            iv.discrete = iv.discrete.then(
-                np.asarray(sizes),
-                p.lam,
-                p.lam_max,
-                self.gain,
-                continues=bool(getattr(info, "continues_hold", False)),
+        if sizes:  # folded when the bound is next needed (_Interval.flush)
+            iv.pending.append(
+                (tuple(map(float, sizes)), bool(getattr(info, "continues_hold", False)))
             )
-            if iv.modal is not None:
-                iv.modal.add(
-                    np.asarray(sizes), continues=bool(getattr(info, "continues_hold", False))
-                )
         if iv.signature is None:
             iv.signature = info.graph_signature
         iv.graph_changed |= bool(info.graph_changed) or info.graph_signature != iv.signature
@@ -220,6 +222,7 @@ class BoundMonitor:
         iv = self._open
         if iv is None:
             raise ValueError("no interval is open")
+        iv.flush(self.gain)
         p = iv.pred
         return iv.discrete.bound(p.e_plus, self.w_bar_now(), p.lam, p.lam_max, self.gain)
 
@@ -234,6 +237,7 @@ class BoundMonitor:
     def _per_mode(self, iv: _Interval) -> float | None:
         if iv.modal is None:
             return None
+        iv.flush(self.gain)
         p = iv.pred
         decay, _ = iv.discrete.gains(p.lam, p.lam_max, self.gain)
         return decay * p.e_plus + iv.modal.gain_s() * (self.nu_bar + iv.correction)
@@ -243,6 +247,7 @@ class BoundMonitor:
         iv = self._open
         if iv is None:
             raise ValueError("no interval is open")
+        iv.flush(self.gain)
         p = iv.pred
         return float(
             theory.iss_bound(iv.discrete.elapsed, p.e_plus, self.w_bar_now(), p.lam, self.gain)
@@ -279,6 +284,7 @@ class BoundMonitor:
         self._open = None
         if iv is None:
             return None
+        iv.flush(self.gain)
         same_nodes = iv.incidence.shape[0] == np.shape(nodes)[0]
         e_vec = (
             theory.edge_error(iv.incidence, nodes, node_refs, graph.n_drones)
