@@ -638,6 +638,13 @@ class InnerLoop:
             self._small = SmallStepPlan(self.config, self.targets, self.disturbance)
         return self._small
 
+    def prepare(self, state: WorldState, references: AnchoredReferences) -> None:
+        """Load the compiled small-swarm kernel now (numba's first call costs ~0.3 s) by
+        running it once on a copy of ``state``; nothing of this loop or ``state`` changes."""
+        if self.fast and self.fast_path_reason(state) is None:
+            p = np.array(state.drone_positions, dtype=float, order="C", copy=True)
+            self.small_step_plan().run(p, state.target_positions, state.t, references)
+
     def fast_path_reason(self, state: WorldState) -> str | None:
         """Why :meth:`step` would take the general path on ``state``; None: the compiled
         small-swarm kernel (:mod:`uavgent.inner.fast.step`).  The dispatch rule itself is

@@ -141,6 +141,7 @@ class Mission:
         self._pending_faults = list(sc.faults)
         self._active_faults: list[FaultEvent] = []
         self._sensor_rng = np.random.default_rng([sc.seed, 13])
+        self.loop.prepare(self.initial_state(), self.supervisor.refs)  # compiled kernel loaded
 
     def initial_state(self, t: float = 0.0) -> WorldState:
         """The world at sim time ``t`` (s) before anything flew: drones at their start,
