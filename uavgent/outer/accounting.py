@@ -39,8 +39,11 @@ from uavgent.outer.spans import Spans
 __all__ = ["account"]
 
 
-def account(sp: Spans) -> None:
+def account(sp: Spans, colours: frozenset[str] = frozenset()) -> None:
     """Refuse a command whose meaningful words were not all placed.
+
+    ``colours`` are the colours of the targets' labels: one left unplaced picks a target
+    the reading lost ("follow the red or blue cars").
 
     Raises
     ------
@@ -70,7 +73,8 @@ def account(sp: Spans) -> None:
         if t.text in EVEN_SPLIT_WORDS or (t.text in EDIT_WORDS and t.text in sp.edit_words):
             continue
         numeric = t.num is not None or t.ordinal is not None or t.text in UNIT_FACTOR
-        if numeric or t.text in MEANINGFUL_WORDS or t.text in UNIT_NAMES_UNSUPPORTED:
+        meaningful = t.text in MEANINGFUL_WORDS or t.text in colours
+        if numeric or meaningful or t.text in UNIT_NAMES_UNSUPPORTED:
             unplaced.append(w)
     if unsupported:
         raise IntentError(

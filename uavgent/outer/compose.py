@@ -84,6 +84,13 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
         fresh = "search"  # "cover a square 80 m on a side centred at (200, 100)"
     if fresh == "search" and not sp.regions and cur is not None and cur.mode == "search":
         fresh = None  # "fly the search at 15 m": an edit of the search in force
+    also = next((t.text for t in sp.tokens if t.text in ("also", "too", "additionally")), None)
+    if fresh == "search" and also and sp.regions and cur is not None and cur.mode == "search":
+        raise IntentError(
+            f"{also!r}: a search covers one region at a time; give one region that covers "
+            "both, or say which one replaces the other",
+            [also],
+        )
     if sp.merge and sp.stop is None:
         return require_valid(_merged(sp, ctx, cur), ctx)
     if sp.add and cur is not None and cur.mode == "track" and sp.stop is None:

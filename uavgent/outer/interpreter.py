@@ -97,7 +97,7 @@ from uavgent.outer.base import Interpreter
 from uavgent.outer.compose import compose
 from uavgent.outer.lexicon import EVEN_SPLIT_WORDS, SHAPE_WORDS, UNSUPPORTED_SHAPES
 from uavgent.outer.spans import Spans, find_spans
-from uavgent.outer.tokens import tokenise
+from uavgent.outer.tokens import label_colours, tokenise
 
 __all__ = [
     "EVEN_SPLIT_WORDS",
@@ -124,7 +124,7 @@ def read_spans(text: str, context: InterpretContext, current: Intent | None = No
     """
     region = current.search_region if current is not None else None
     spans = find_spans(tokenise(text, context), context, raw=text, current_region=region)
-    account(spans)
+    account(spans, label_colours(context))
     return spans
 
 

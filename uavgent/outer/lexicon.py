@@ -614,6 +614,12 @@ HALF_SIDES: dict[str, str] = {
     "left": "west",
     "right": "east",
 }
+#: Search patterns that are the swarm's own coverage strips ("a grid search", "lawnmower sweep").
+COVERAGE_PATTERNS = frozenset({"grid", "lawnmower", "boustrophedon", "parallel", "strip"})
+#: Search patterns the swarm does not fly ("a spiral search"): refused, never a formation.
+OTHER_SEARCH_PATTERNS = frozenset(
+    {"spiral", "sector", "square", "ladder", "contour", "zigzag", "circular", "radial", "star"}
+)
 #: A quarter of the search region: "the north-east quarter (of the forest)", "the NW quarter".
 RX_QUARTER = _rx(
     r"(?:only )?(?:the )?(?:(?P<ns>north|south|upper|lower|top|bottom)(?: - | )?"
@@ -659,7 +665,7 @@ UNSUPPORTED_WORDS: frozenset[str] = frozenset(
     strike intercept disable disabled deactivate override bypass collision
     avoidance undo redo seconds minute minutes hour hours behind ahead
     offset knots mph kph speed faster slower home base recharge battery waypoint
-    instructions""".split()
+    instructions dive dives diving swoop kamikaze smash hit tackle crowd crowds""".split()
 )
 #: Phrases for actions the swarm does not have (checked on the whole command).
 RX_UNSUPPORTED_PHRASE = re.compile(
@@ -670,9 +676,15 @@ RX_UNSUPPORTED_PHRASE = re.compile(
     r"|\b(?:at|to|on) (?:the )?ground level\b"
     r"|\blast (?:known )?position\b|\bwhere (?:it|they|he|she) (?:was|were)\b"
     r"|\b(?:for|after) (?:exactly )?[0-9.]+ (?:s|sec|secs|seconds?|minutes?|mins?)\b"
+    r"|\binto (?:the |a |an )?(?:[a-z]+ )?(?:car|cars|van|vans|vehicles?|trucks?|targets?"
+    r"|people|person|them|him|her|it)\b"
 )
 #: References that cannot be grounded without pointing ("put that one in a square").
-RX_VAGUE_PHRASE = re.compile(r"\b(?:that|this) one\b|\bthe one (?:over )?there\b")
+RX_VAGUE_PHRASE = re.compile(
+    r"\b(?:that|this) one\b|\bthe one (?:over )?there\b"
+    r"|\b(?:search|searching|scan|scanning|look|looking|sweep|explore|comb|patrol)(?: [a-z]+){0,2}"
+    r" (?:near|nearby|close to|next to|beside|in the vicinity of)\b"
+)
 #: Words that change what the swarm does when they are read: if the parser left one
 #: unplaced, it did not understand the command (edits, negations, parameters, targets).
 MEANINGFUL_WORDS: frozenset[str] = frozenset(
@@ -680,7 +692,7 @@ MEANINGFUL_WORDS: frozenset[str] = frozenset(
     merged combine combined regroup together separately individually own alone drop
     forget leave remove release instead same apart spacing spaced distance separation gap
     altitude height elevation higher lower radius diameter half x y z = < > ∈ percent
-    % until unless less v stop halt pause cease freeze equal""".split()
+    % until unless less v stop halt pause cease freeze equal either or""".split()
 )
 #: Length units the parser does not convert (yet): a number in them is refused.
 UNIT_NAMES_UNSUPPORTED: frozenset[str] = frozenset(

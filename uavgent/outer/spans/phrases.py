@@ -13,6 +13,7 @@ from uavgent.formations import FORMATIONS
 from uavgent.intent import IntentError, InterpretContext
 from uavgent.outer.lexicon import (
     CLAUSE_PUNCT,
+    COVERAGE_PATTERNS,
     EDIT_WORDS,
     ENUM_MARKERS,
     EVEN_SPLIT_WORDS,
@@ -21,6 +22,7 @@ from uavgent.outer.lexicon import (
     HALF_SIDES,
     KNOWN_WORDS,
     MEANINGFUL_WORDS,
+    OTHER_SEARCH_PATTERNS,
     QUARTER_ABBREVIATIONS,
     REGION_SYNONYMS,
     RX_CALL_SIGN_NAMED,
@@ -230,6 +232,16 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         shape_ctx_next = nxt in ("formation", "shape", "shaped", "-", "sign", "pattern")
         if w == "figure" and nxt in ("8", "eight"):
             _unsupported("figure eight")
+        pattern = _search_pattern(doc, k)
+        if pattern is not None:  # "a grid search": how to search, not a formation
+            if w not in COVERAGE_PATTERNS:
+                raise IntentError(
+                    f"{pattern!r}: the swarm searches in parallel strips (a grid or "
+                    "lawnmower search); other search patterns are not supported",
+                    [pattern],
+                )
+            doc.claim(k, k + 2 if nxt == "-" else k + 1)
+            continue
         if w in ("v", "x", "plus"):
             after_group = k > 0 and doc.claimed[k - 1] and (nxt in CLAUSE_PUNCT or k + 1 == n)
             if shape_ctx_prev or shape_ctx_next or (after_group and _names_group(f, k)):
@@ -252,6 +264,50 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                         _unsupported(w)
                     _add_shape(doc, f, k, SHAPE_WORDS[cand], w)
                     break
+    _unknown_shape(doc, f)
+
+
+#: Everyday nouns after "in a" that are not formations ("in a hurry", "in a moment").
+_NOT_SHAPES = frozenset(
+    "hurry moment minute second while bit sec jiffy rush flash row minute instant way sec"
+    .split()
+)
+
+
+def _unknown_shape(doc: Doc, f: Found) -> None:
+    """Refuse a formation slot holding an unknown word ("track car 2 in a squircle") when
+    the command names no formation: never the default formation in its place."""
+    if f.shapes:
+        return
+    for k in range(2, len(doc)):
+        w = doc.text(k)
+        if (
+            w is None
+            or not w.isalpha()
+            or len(w) < 4
+            or w in KNOWN_WORDS
+            or w in _NOT_SHAPES
+            or doc.toks[k - 1].text not in ("a", "an")
+            or doc.toks[k - 2].text not in ("in", "as", "into", "form", "make", "fly")
+        ):
+            continue
+        nxt = doc.toks[k + 1].text if k + 1 < len(doc) else None
+        if nxt is None or nxt in CLAUSE_PUNCT or nxt in ("formation", "shape", "pattern"):
+            raise IntentError(
+                f"unknown formation {w!r}; known formations: {', '.join(FORMATIONS)}", [w]
+            )
+
+
+def _search_pattern(doc: Doc, k: int) -> str | None:
+    """ "grid search", "spiral-search", "sector sweep": the words of a search pattern named
+    at token ``k``, or None."""
+    w = doc.text(k)
+    if w not in COVERAGE_PATTERNS and w not in OTHER_SEARCH_PATTERNS:
+        return None
+    j = k + 2 if doc.text(k + 1) == "-" else k + 1
+    if doc.text(j) not in ("search", "searching", "sweep", "sweeping"):
+        return None
+    return doc.words(k, j + 1)
 
 
 def _names_group(f: Found, k: int) -> bool:

@@ -129,6 +129,7 @@ def _joined_colours(doc: Doc, ctx: InterpretContext, k: int) -> tuple[int, tuple
     """ "the red and blue cars", "red, blue and white vehicles" from token ``k``: each colour
     picks one labelled target; ``(end token, names)`` or None."""
     picked: list[str] = []
+    repeated = False  # "the red and the white car": an article per colour, a singular noun
     j = k
     while j < len(doc) and doc.text(j) is not None:
         w = doc.toks[j].text
@@ -137,14 +138,16 @@ def _joined_colours(doc: Doc, ctx: InterpretContext, k: int) -> tuple[int, tuple
             if len(hit) != 1:
                 return None
             picked.append(hit[0])
-        elif w not in ("and", ",", "or") or not picked:
+        elif w == "the" and picked and doc.toks[j - 1].text in ("and", ","):
+            repeated = True
+        elif w not in ("and", ",") or not picked:
             break
         j += 1
     noun = doc.text(j)
     if (
         len(picked) < 2
         or noun is None
-        or not is_plural(noun)
+        or not (is_plural(noun) or repeated)
         or singular(noun)
         not in (
             *VEHICLE_NOUNS,
