@@ -358,6 +358,20 @@ class WorldState:
                 f"has {p.shape[0]} / {q.shape[0]}"
             )
 
+    def _successor(self, t: float, p: np.ndarray, q: np.ndarray) -> WorldState:
+        """The next state at ``t`` (s) with positions ``p`` (Na, d) and ``q`` (Nb, d): new
+        float arrays this state hands over (frozen here, not copied) that the caller has
+        checked finite and of this state's shapes -- the validation of a new state, done."""
+        p.setflags(write=False)
+        q.setflags(write=False)
+        new = object.__new__(WorldState)
+        object.__setattr__(new, "t", t)
+        object.__setattr__(new, "drone_positions", p)
+        object.__setattr__(new, "target_positions", q)
+        object.__setattr__(new, "step_count", self.step_count + 1)
+        object.__setattr__(new, "faults", self.faults)
+        return new
+
     @property
     def n_drones(self) -> int:
         return int(self.drone_positions.shape[0])
@@ -790,13 +804,7 @@ class InnerLoop:
         tot.interventions += info.safety_interventions
         tot.max_correction = max(tot.max_correction, info.max_correction)
         tot.relaxed += int(st[fs.S_RELAXED])
-        return replace(
-            state,
-            t=state.t + cfg.dt,
-            drone_positions=p,
-            target_positions=plan.q_end.copy(),
-            step_count=state.step_count + 1,
-        )
+        return state._successor(state.t + cfg.dt, p, plan.q_end.copy())
 
     def target_positions(self, t: float, state: WorldState) -> np.ndarray:
         """Target positions (Nb, d) at time ``t`` (s)."""

@@ -392,6 +392,7 @@ class Mission:
                 delta_z=None if tol is None else tol[0],
                 eps_z=0.0 if tol is None else tol[1],
                 step=step,
+                prediction=pred,
             )
         if res is not None:
             self.events.record(state.t, f"theory_{stage}", **res)

@@ -384,6 +384,7 @@ class BoundMonitor:
         delta_z: float | None = None,
         eps_z: float = 0.0,
         step: float | None = None,
+        prediction: IntervalPrediction | None = None,
     ) -> dict:
         """Prediction for ``[t_k, t_k + Δt)`` from the post-check state.
 
@@ -391,12 +392,13 @@ class BoundMonitor:
         ``delta_z`` and ``eps_z`` (m, stacked over the edges) the edge tolerance and the
         grounding error of the guideline (default ``tolerance · sqrt(m)`` and 0); ``step``
         (s) the (sub-)step the world will take on this graph (default ``self.step``), for the
-        prediction only.
+        prediction only; ``prediction`` is :meth:`predict` of the same arguments when the
+        caller has it already (it is not computed twice).
         """
         period = self.check_period if period is None else float(period)
         if step is not None:
             self.step = float(step)
-        pred = self.predict(graph, nodes, node_refs)
+        pred = self.predict(graph, nodes, node_refs) if prediction is None else prediction
         if pred is None:
             self._open = None
             self.last = {"lambda_k": None, "reason": "no edges"}

@@ -694,6 +694,7 @@ class SmallStepPlan:
         self.stats = np.empty(N_STATS)
         self._n = self._nb = -1
         self._refs: tuple | None = None
+        self._args_key: tuple | None = None
 
     @staticmethod
     def _why_not(config, targets, parts) -> str | None:
@@ -781,42 +782,54 @@ class SmallStepPlan:
         return arrays
 
     def _gust_knots(self, t0: float, n: int) -> tuple[np.ndarray, np.ndarray]:
+        """First knot index (G,) and knots (G, K, n, 3) of the gust parts for the step from
+        ``t0`` (s): every knot a sub-step of it can interpolate between (cached)."""
         g = self.gusts
         if not g.parts:
-            return np.zeros(0, np.int64), np.zeros((0, 2, n, 3))
+            return self._no_gusts
         dt = self.config.dt
-        k0 = np.floor(t0 / g.times).astype(np.int64)
-        k1 = np.floor((t0 + dt) / g.times).astype(np.int64)
-        kk = int((k1 - k0).max()) + 2
-        key = (tuple(k0.tolist()), kk, n)
+        k0 = tuple(math.floor(t0 / ct) for ct in self._gust_times)
+        kk = max(math.floor((t0 + dt) / ct) - k for ct, k in zip(self._gust_times, k0)) + 2
+        key = (k0, kk, n)
         if self._gust_key != key:
             knots = np.empty((len(g.parts), kk, n, 3))
             for gi, part in enumerate(g.parts):
                 for j in range(kk):
-                    knots[gi, j] = part._knot(int(k0[gi]) + j, n, 3)
+                    knots[gi, j] = part._knot(k0[gi] + j, n, 3)
             self._gust_key = key
-            self._gust_arrays = (k0, knots)
+            self._gust_arrays = (np.asarray(k0, dtype=np.int64), knots)
         return self._gust_arrays  # type: ignore[return-value]
 
     def run(self, p: np.ndarray, q0: np.ndarray, t0: float, references) -> int:
         """Advance ``p`` (Na, 3, C-contiguous float, modified in place) by one step from
         ``t0`` (s) with the targets at ``q0`` (Nb, 3); returns the kernel's status."""
-        cfg = self.config
         n, nb = p.shape[0], q0.shape[0]
+        key = (references, n, nb)
+        old = self._args_key
+        if old is None or old[0] is not references or old[1:] != key[1:]:
+            self._bind(references, n, nb)
+            self._args_key = key
+        gk0, gknots = self._gust_knots(t0, n)
+        return small_step(p, q0, float(t0), *self._head, gk0, gknots, *self._tail)
+
+    def _bind(self, references, n: int, nb: int) -> None:
+        """The kernel's arguments that do not change from step to step."""
+        cfg = self.config
         self._buffers(n, nb)
         offsets, world, idx, sptr, sidx, anch, cent = self._references(references, nb)
         self.anchored = anch
         work = (*self.work[:9], cent, *self.work[10:])
-        gk0, gknots = self._gust_knots(t0, n)
         lo, hi = self.walls
-        return small_step(
-            p, np.ascontiguousarray(q0, dtype=float), float(t0), float(cfg.dt),
-            float(cfg.gain), float(cfg.radius), float(cfg.stability), anch,
+        self._no_gusts = (np.zeros(0, np.int64), np.zeros((0, 2, n, 3)))
+        self._gust_times = [float(ct) for ct in self.gusts.times]
+        self._head = (
+            float(cfg.dt), float(cfg.gain), float(cfg.radius), float(cfg.stability), anch,
             offsets, world, idx, sptr, sidx,
             self.kptr, self.kt, self.kp, self.has_script, bool(cfg.feedforward),
             self.max_speed, self.filtered, self.d_safe, float(cfg.safety_rate), self.margin,
             lo, hi, float(cfg.safety_swirl),
-            self.wkind, self.wconst, self.gusts.times, gk0, gknots,
-            self.sizes, int(cfg.max_substeps), self.stats, self.codes0, self.q_end,
-            work, self.fb,
+            self.wkind, self.wconst, self.gusts.times,
+        )  # fmt: skip
+        self._tail = (
+            self.sizes, int(cfg.max_substeps), self.stats, self.codes0, self.q_end, work, self.fb,
         )  # fmt: skip
