@@ -362,7 +362,8 @@ _ALT_KW = r"(?:altitude|height|elevation|alt|agl|the high)"
 RX_ALT_ABS = [
     _rx(
         rf"(?:(?:an|the|a) )?{_ALT_KW}(?: (?:of|at|to|is|=|:|level|above ground|agl|be|set"
-        rf"|should be))* {_APPROX}(?P<v>{_N})(?: (?P<u>{_U}))?"
+        rf"|should be|setpoint|set point|z|h|keep))* {_APPROX}(?P<v>{_N})(?: (?P<u>{_U}))?"
+        r"(?: agl| above ground(?: level)?)?"
     ),
     _rx(
         rf"(?P<v>{_N}) (?P<u>{_U})(?: (?:of|in))? (?:altitude|height|elevation|high|up|agl"
@@ -428,7 +429,7 @@ RX_ALT_REL_STEP = [
 ]
 _SPACING_KW = (
     r"(?:spacing|spc|separation|spaced(?: out)?(?: about| roughly| around)?|gap|interval"
-    r"|(?:tighten|close|open)(?: the spacing)?(?: up)?|(?:the )?distance ,?"
+    r"|(?:tighten|close|open)(?: the spacing)?(?: up)?|(?:the )?distance(?: ,)?"
     r"|distance between (?:the )?"
     r"(?:drones|drone|uavs|neighbours|neighbors|each drone|them|each other|agents))"
 )
@@ -460,15 +461,19 @@ RX_SPACING_ADD = _rx(
 #: Absolute spacings: "spacing of 3 m", "3 m apart".
 RX_SPACING = [
     _rx(
-        rf"{_SPACING_KW}(?: (?:of|at|to|is|=|:|be|should be|set to))* {_APPROX}(?P<v>{_N})"
+        rf"{_SPACING_KW}(?: (?:of|at|to|is|=|:|be|should be|set to|keep|d|setpoint))*"
+        rf" {_APPROX}(?P<v>{_N})"
         rf"(?: (?P<u>{_U}))?(?: apart)?"
     ),
     _rx(
         rf"(?:spaced )?(?P<v>{_N}) (?P<u>{_U})(?: -)?(?: of)?"
         r" (?:apart|spacing|separation|gaps?|spaced|intervals?"
         r"|between (?:each|the|drones|them|neighbours|neighbors|uavs|agents)"
-        r"|from each other|away from each other)"
+        r"|from each other|away from each other"
+        r"|(?:of )?(?:distance|space|room) (?:between|from) (?:each other|them|the drones|drones))"
     ),
+    # "4 meter between" at the end of a clause (non-native: "with triangle, 4 meter between")
+    _rx(rf"(?P<v>{_N}) (?P<u>{_U}) between(?= [,.;!?]| *$)"),
     _rx(rf"(?:spaced )?{_APPROX}(?P<v>{_N}) (?:apart|from each other)"),  # metres by default
 ]
 #: Any leftover length "N unit" (a spacing unless a guard word is near).
@@ -692,7 +697,7 @@ MEANINGFUL_WORDS: frozenset[str] = frozenset(
     merged combine combined regroup together separately individually own alone drop
     forget leave remove release instead same apart spacing spaced distance separation gap
     altitude height elevation higher lower radius diameter half x y z = < > ∈ percent
-    % until unless less v stop halt pause cease freeze equal either or""".split()
+    % ^ until unless less v stop halt pause cease freeze equal either or""".split()
 )
 #: Length units the parser does not convert (yet): a number in them is refused.
 UNIT_NAMES_UNSUPPORTED: frozenset[str] = frozenset(

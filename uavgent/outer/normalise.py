@@ -70,6 +70,14 @@ class Normalised:
         return " ".join(self.original[a:b].split())
 
 
+#: Superscript digits and sign (an exponent).
+_SUPERSCRIPTS = dict(zip("⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺", "0123456789-+", strict=True))
+#: "a x 10^b" (x, ×, ·, *, with or without spaces) after the symbols are unified.
+_RX_TIMES_TEN = re.compile(
+    r"(?<![0-9.])(?:(?P<a>[0-9]+(?:\.[0-9]+)?) ?[x*·] ?)?10 ?\^ ?(?P<e>[-+]?[0-9]+)(?![0-9.])"
+)
+
+
 def normalise(original: str) -> Normalised:
     """Canonical form of a command (see :class:`Normalised`).
 
@@ -82,6 +90,12 @@ def normalise(original: str) -> Normalised:
         if ch in _FRACTIONS:  # "1½" -> "1.5", "½" -> "0.5" (NFKC would give "11⁄2")
             after_digit = i > 0 and original[i - 1].isdigit()
             piece = _FRACTIONS[ch] if after_digit else "0" + _FRACTIONS[ch]
+            chars.extend(piece)
+            origin.extend([i] * len(piece))
+            continue
+        if ch in _SUPERSCRIPTS:  # "10²" -> "10^2" (NFKC would give "102")
+            first = i == 0 or original[i - 1] not in _SUPERSCRIPTS
+            piece = ("^" if first else "") + _SUPERSCRIPTS[ch]
             chars.extend(piece)
             origin.extend([i] * len(piece))
             continue
@@ -100,4 +114,11 @@ def normalise(original: str) -> Normalised:
     if text and text[-1] == " ":
         text.pop()
         keep.pop()
-    return Normalised("".join(text), original, tuple(keep))
+    out, kept = "".join(text), list(keep)
+    # "2 x 10^1", "3·10^-2": scientific notation as the literal the number reader knows
+    for m in reversed(list(_RX_TIMES_TEN.finditer(out))):
+        lit = f"{m.group('a') or 1}e{m.group('e')}"
+        a, b = m.span()
+        out = out[:a] + lit + out[b:]
+        kept[a:b] = [kept[a]] * (len(lit) - 1) + [kept[b - 1]]
+    return Normalised(out, original, tuple(kept))
