@@ -787,8 +787,8 @@ class TestErrors:
     def test_several_shapes_unattached(self):
         e = err("form a circle and a square")
         assert e.words == ["circle", "square"]
-        e = err("follow car 1 in a circle or a square")
-        assert e.words == ["circle", "square"]
+        e = err("follow car 1 in a circle or a square")  # a choice is never made for them
+        assert e.words == ["or"]
 
     def test_ungroundable_distance(self):
         # a grid has no radius: the size is read, and refused for the shape it is given to

@@ -20,6 +20,7 @@ __all__ = ["apply_corrections"]
 #: A self-correction marker ("no wait, make that", "correction,", "no, sorry,").
 RX_CORRECTION = re.compile(
     r"(?:(?<=[\s,.;:-])|^)(?:no wait|no,? sorry|sorry,? no|correction|actually,? no|i mean"
+    r"|(?:no,? )?(?:i meant|i want to say|i wanted to say)"
     r"|scratch that|no,? make (?:that|it)"
     r"|no,? not (?:a |an |the )?[a-z]+,?(?: make(?: it| that)?)?)"
     r"(?:,)?(?: make (?:that|it))?(?:,)?\s+"
@@ -50,8 +51,15 @@ def apply_corrections(text: str, shape_words: frozenset[str]) -> str:
         replaced = _replace_number(before, new) or _replace_shape(before, new, shape_words)
         if replaced is None:
             return text  # nothing to replace: the interpreter refuses the marker
-        text = replaced + rest
+        # "..., actually, scratch that, a triangle is better -- and keep them at 20 m": the
+        # order that goes on after the corrected value is kept, never dropped
+        more = _RX_GOES_ON.search(new)
+        text = replaced + (new[more.start() :] if more else "") + rest
     return text
+
+
+#: A conjunction after a corrected value: what follows is more of the order.
+_RX_GOES_ON = re.compile(r"\b(?:and|then|also|plus)\b")
 
 
 def _clause_end(s: str) -> int:

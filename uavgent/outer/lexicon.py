@@ -555,7 +555,8 @@ RX_DROP = _rx(
 RX_FROM_TRACKING = _rx(r"from (?:tracking|following|the pursuit|the chase)")
 #: Exchange the formations of two groups.
 RX_SWAP = _rx(
-    r"(?:swap|switch|exchange|trade)(?: around)?(?: the)? (?:formations|shapes)"
+    r"(?:swap|switch|exchange|trade)(?: around)?(?: the| those| these| their)?(?: 2)?"
+    r" (?:formations|shapes)"
     r"(?: of| between| for)?(?: (?:the 2|both|them)(?= [.!?,]|$))?"
     r"|(?:swap|exchange)"
 )
@@ -619,6 +620,15 @@ HALF_SIDES: dict[str, str] = {
     "left": "west",
     "right": "east",
 }
+#: Courtesy and hedging formulas that change nothing ("if it's not too much trouble", "no
+#: rush", "on second thought"): placed, so their "not"/"no" is not read as a negation.
+RX_COURTESY = _rx(
+    r"if (?:it|that|this)(?: is| would be)? (?:not too much|no|not any|not a|not much)"
+    r" (?:trouble|problem|bother)(?: for you)?"
+    r"|if (?:it|that)(?: is)? not too much to ask|(?:there is )?no (?:rush|hurry)"
+    r"|(?:it|that)(?: is)? (?:no|not a) (?:trouble|problem)|no problem|not a problem"
+    r"|on (?:a )?(?:second|ord2) thoughts?|thinking about it again"
+)
 #: Search patterns that are the swarm's own coverage strips ("a grid search", "lawnmower sweep").
 COVERAGE_PATTERNS = frozenset({"grid", "lawnmower", "boustrophedon", "parallel", "strip"})
 #: Search patterns the swarm does not fly ("a spiral search"): refused, never a formation.

@@ -11,10 +11,11 @@ The finders run in a fixed order and *claim* the tokens they read, so a later fi
 read the same words again (a region's numbers are not a spacing; "stop following car 2"
 is a stop phrase before it is a mode verb):
 
-regions -> detection clauses / "search area" nouns -> stop/resume -> mode verbs -> drone
-counts -> formation sizes -> keyword numbers (altitude, spacing) -> targets and group
-references -> structure words -> leftover lengths (refused: which quantity?) -> formation
-words -> replaced formations ("instead of a cube") -> even-split / edit / enumeration words.
+courtesy formulas -> radio procedure -> regions -> detection clauses / "search area"
+nouns -> stop/resume -> mode verbs -> drone counts -> formation sizes -> keyword numbers
+(altitude, spacing) -> targets and group references -> structure words -> leftover lengths
+(refused: which quantity?) -> formation words -> replaced formations ("instead of a cube")
+-> even-split / edit / enumeration words.
 
 The claim mask is the only state the finders share; each finder's result is a typed
 field of :class:`Spans`. What the spans *mean* together is decided by the attachment
@@ -47,6 +48,7 @@ from uavgent.outer.spans.mentions import (
     only_shape,
 )
 from uavgent.outer.spans.phrases import (
+    find_courtesy,
     find_detection_and_nouns,
     find_misc_words,
     find_mode_verbs,
@@ -74,7 +76,13 @@ __all__ = [
 ]
 
 #: The finders, in claiming order (see the module docstring).
-_FINDERS_BEFORE_MODE = (find_radio, find_region_spans, find_detection_and_nouns, find_stop_resume)
+_FINDERS_BEFORE_MODE = (
+    find_courtesy,
+    find_radio,
+    find_region_spans,
+    find_detection_and_nouns,
+    find_stop_resume,
+)
 
 
 _FINDERS = (

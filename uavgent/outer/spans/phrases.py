@@ -27,6 +27,7 @@ from uavgent.outer.lexicon import (
     REGION_SYNONYMS,
     RX_CALL_SIGN_NAMED,
     RX_CALL_SIGN_PREFIX,
+    RX_COURTESY,
     RX_DETECT,
     RX_EVEN_PHRASE,
     RX_EXPAND,
@@ -63,6 +64,12 @@ from uavgent.outer.spans.mentions import (
 )
 from uavgent.outer.spans.quantities import unit_metres
 from uavgent.outer.tokens import Doc, as_int, singular
+
+
+def find_courtesy(doc: Doc, ctx: InterpretContext, f: Found) -> None:
+    """Courtesy formulas are placed first: they change nothing (:data:`RX_COURTESY`)."""
+    for _, a, b in doc.find(RX_COURTESY):
+        doc.claim(a, b)
 
 
 def find_radio(doc: Doc, ctx: InterpretContext, f: Found) -> None:
@@ -269,8 +276,7 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
 
 #: Everyday nouns after "in a" that are not formations ("in a hurry", "in a moment").
 _NOT_SHAPES = frozenset(
-    "hurry moment minute second while bit sec jiffy rush flash row minute instant way sec"
-    .split()
+    "hurry moment minute second while bit sec jiffy rush flash row instant way".split()
 )
 
 

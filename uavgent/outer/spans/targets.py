@@ -564,6 +564,19 @@ def _resolve_index(
     return None
 
 
+def _names_a_pair(doc: Doc, k: int) -> bool:
+    """Tokens from ``k`` name two targets one by one ("the red car and the van", "the red
+    and blue cars", "car 1 and car 3"), not a collective ("both cars", "both of them")."""
+    j = k + 1 if doc.text(k) == "the" else k
+    w = doc.text(j)
+    if w is None:
+        return False
+    numbered = j + 1 < len(doc) and doc.toks[j + 1].num is not None and not is_plural(w)
+    if not (w in COLORS or numbered or (doc.toks[j].num is None and w in VEHICLE_NOUNS)):
+        return False
+    return any(doc.text(i) == "and" for i in range(j + 1, min(len(doc), j + 5)))
+
+
 def _quantifier(doc: Doc, ctx: InterpretContext, f: Found, k: int, lenient: bool) -> bool:
     """'all (the) (three) cars', 'all three', 'both', 'each car', 'all of them'."""
     q = doc.text(k)
@@ -574,6 +587,9 @@ def _quantifier(doc: Doc, ctx: InterpretContext, f: Found, k: int, lenient: bool
         and (nxt is None or f.tg.members(singular(nxt)) is None)
     ):
         doc.claim(k, k + 1)  # "the red one and the van: follow both"
+        return True
+    if q == "both" and _names_a_pair(doc, k + 1):
+        doc.claim(k, k + 1)  # "both the red car and the van": the pair it announces
         return True
     if q == "each" and doc.text(k + 1) is not None and doc.toks[k + 1].src == "one":
         if doc.text(k + 2) != "of":
