@@ -173,6 +173,7 @@ class BoundMonitor:
     e_pluses: list = field(default_factory=list)
     last_jump: float = 0.0
     _closed: tuple | None = None
+    _cache: tuple | None = field(default=None, repr=False, compare=False)
 
     # -- the open interval ---------------------------------------------------------------
     @property
@@ -263,6 +264,19 @@ class BoundMonitor:
     @staticmethod
     def _edge_set(graph: RadiusGraph) -> frozenset:
         return frozenset(map(tuple, graph.all_edges().tolist()))
+
+    def _matrices(self, graph: RadiusGraph) -> tuple:
+        """``(E, E_a, law incidence, edge set)`` of ``graph``, kept for the last graph seen
+        (a check computes them for one graph in :meth:`predict`, :meth:`open` and
+        :meth:`close`; graphs are immutable)."""
+        c = self._cache
+        if c is not None and c[0] is graph:
+            return c[1]
+        inc = incidence_matrix(graph)
+        ea = inc.tocsr()[: graph.n_drones]  # uavgent.inner.graph.drone_incidence
+        law = theory.law_incidence(graph, normalised=True) if self.normalised else ea
+        self._cache = (graph, (inc, ea, law, self._edge_set(graph)))
+        return self._cache[1]
 
     # -- judging -------------------------------------------------------------------------
     def close(
@@ -362,12 +376,14 @@ class BoundMonitor:
         """``λ_k``, ``λ_max``, ``||e^+||`` and ``w̄`` of the graph now (None: no edges)."""
         if graph.n_edges == 0:
             return None
-        inc = incidence_matrix(graph)
-        law = theory.law_incidence(graph, normalised=self.normalised)
+        inc, ea, law, _ = self._matrices(graph)
         lam = theory.lambda_k(law)
-        lam_max = max(theory.lambda_max(law), lam)
+        # lambda_max(law) = ||law||², w̄ per ν = ||E_a|| (w_bar_from_disturbance, actuated):
+        # one spectral norm when law is E_a itself
+        norm_law = theory.spectral_norm(law)
+        lam_max = max(norm_law**2, lam)
         e_plus = float(np.linalg.norm(theory.edge_error(inc, nodes, node_refs, graph.n_drones)))
-        w_per_nu = float(theory.w_bar_from_disturbance(graph, 1.0, actuated=True))
+        w_per_nu = (theory.spectral_norm(ea) if self.normalised else norm_law) * 1.0
         return IntervalPrediction(
             lam, lam_max, e_plus, w_per_nu * self.nu_bar, w_per_nu, int(inc.shape[1])
         )
@@ -403,7 +419,7 @@ class BoundMonitor:
             self._open = None
             self.last = {"lambda_k": None, "reason": "no edges"}
             return self.last
-        inc = incidence_matrix(graph)
+        inc, _, law, _ = self._matrices(graph)
         lam, w_bar, e_plus = pred.lam, pred.w_bar, pred.e_plus
         if delta_z is None:
             delta_z = self.tolerance * math.sqrt(pred.n_edges)
@@ -417,8 +433,8 @@ class BoundMonitor:
             best = float(theory.max_checking_period(delta_z, eps_z, lam, w_bar, e_plus, self.gain))
         except ValueError:
             best = 0.0
-        edges = self._edge_set(graph)
-        modes = None if self.normalised else theory.positive_modes(theory.law_incidence(graph))
+        edges = self._matrices(graph)[3]
+        modes = None if self.normalised else theory.positive_modes(law)
         modal = None if modes is None or modes.size == 0 else theory.ModalForcing(modes, self.gain)
         self._open = _Interval(t, edges, inc, ref_version, pred, modal=modal)
         self.last_jump = 0.0
