@@ -80,11 +80,23 @@ def _replace_number(before: str, new: str) -> str | None:
     return before[: old.start] + value + before[old.end :]
 
 
+#: "v" is a formation only after a formation slot ("with v", "a v", "formation v").
+_RX_V_SLOT = re.compile(r"(?:\ba|\ban|\bwith|\bin|\bformation|\bmake(?: it)?)\s+$")
+
+
+def _shape_words(text: str, shape_words: frozenset[str]) -> list[re.Match[str]]:
+    return [
+        m
+        for m in re.finditer(r"[a-z]+", text)
+        if m.group() in shape_words or (m.group() == "v" and _RX_V_SLOT.search(text[: m.start()]))
+    ]
+
+
 def _replace_shape(before: str, new: str, shape_words: frozenset[str]) -> str | None:
-    new_shapes = [w for w in re.findall(r"[a-z]+", new) if w in shape_words]
+    new_shapes = [m.group() for m in _shape_words(new, shape_words)]
     if len(new_shapes) != 1:
         return None
-    olds = [m for m in re.finditer(r"[a-z]+", before) if m.group() in shape_words]
+    olds = _shape_words(before, shape_words)
     if not olds:
         return None
     o = olds[-1]

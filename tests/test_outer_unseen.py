@@ -1,0 +1,190 @@
+"""Outer layer: phenomena found on the independent development sets dev4/dev5 (issue 12).
+
+Each test states what an operator meant; a misreading found there is tested as a refusal
+or as the right reading, never as the old silent answer.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from uavgent.intent import Intent, IntentError, InterpretContext, SearchRegion
+from uavgent.outer.interpreter import interpret
+from uavgent.outer.normalise import normalise
+
+CARS = ("car1", "car2", "car3")
+LABELLED = InterpretContext(
+    n_drones=24,
+    target_names=CARS,
+    target_labels={"car1": "red car", "car2": "blue car", "car3": "white van"},
+)
+SAR = InterpretContext(
+    n_drones=8,
+    target_names=("person",),
+    target_labels={"person": "missing person"},
+    regions={"forest": SearchRegion.box(0, 0, 200, 150), "lake": SearchRegion.box(250, 0, 350, 80)},
+)
+
+
+def read(text: str, ctx: InterpretContext = LABELLED, *after: str) -> Intent:
+    cur = None
+    for a in after:
+        cur = interpret(a, ctx, cur)
+    return interpret(text, ctx, cur)
+
+
+def refused(text: str, ctx: InterpretContext = LABELLED, *after: str) -> IntentError:
+    with pytest.raises(IntentError) as ei:
+        read(text, ctx, *after)
+    return ei.value
+
+
+def groups(i: Intent) -> set[tuple[tuple[str, ...], str]]:
+    return {(tuple(g.target_names(CARS)), g.formation) for g in i.groups}
+
+
+# ----------------------------------------------------------------------- regions
+def test_a_quarter_of_a_region_and_an_unsized_part_refused():
+    i = read("Search the north-east quarter of the forest, please.", SAR)
+    assert i.search_region.bounds() == (100, 75, 200, 150)
+    assert read("search the SW quarter of the lake", SAR).search_region.bounds() == (
+        250,
+        0,
+        300,
+        40,
+    )
+    for text in ("Search the north-east corner of the forest.", "search the east edge of it"):
+        e = refused(text, SAR)
+        assert "how large is that part" in str(e)
+
+
+def test_grid_search_is_the_search_pattern_not_the_detection_formation():
+    i = read("Grid-search a 60 × 40 m box centred on (100, 70)", SAR)
+    assert i.on_detect == "circle" and i.search_region.bounds() == (70, 50, 130, 90)
+    assert read("grid search the lake, cube when found", SAR).on_detect == "cube"
+    assert refused("do a spiral search of the forest", SAR).words == ["spiral search"]
+
+
+def test_search_near_a_region_and_a_second_region_are_refused():
+    assert "search near" in refused("Search near the lake.", SAR).words
+    e = refused("also search the lake", SAR, "Search the forest for the missing person.")
+    assert e.words == ["also"] and "one region at a time" in str(e)
+    # a person "near the lake" in a report is not the region
+    text = "A walker was seen near the lake. Search the lake and circle them when found."
+    assert read(text, SAR).search_region.bounds() == (250, 0, 350, 80)
+
+
+# ----------------------------------------------------------------------- targets
+def test_exceptions_remove_a_target_from_every_car():
+    i = read("Follow every car except the van, in a line, 4 m spacing.")
+    assert groups(i) == {(("car1",), "line"), (("car2",), "line")}
+    i = read("follow all the cars but the van in a line")
+    assert {n for g in i.groups for n in g.target_names(CARS)} == {"car1", "car2"}
+    # "but" between two orders is not an exception
+    i = read("track car 1 in a circle but car 2 in a square")
+    assert groups(i) == {(("car1",), "circle"), (("car2",), "square")}
+
+
+def test_joined_colours_with_an_article_each_and_pairs_after_both():
+    i = read("The red and the white car follow together, one formation of line.")
+    assert groups(i) == {(("car1", "car3"), "line")}
+    i = read("Triangles on both the red car and the van, three metres apart")
+    assert groups(i) == {(("car1",), "triangle"), (("car3",), "triangle")} and i.spacing == 3
+    assert len(read("circles for both the red and blue cars, and a grid for the van").groups) == 3
+    assert "both cars" in refused("follow both cars").words[0]  # three cars: which two?
+
+
+def test_a_choice_between_targets_or_shapes_is_refused():
+    assert "either" in refused("Follow either the red or the blue car in a square.").words
+    e = refused("follow the red or blue cars")
+    assert "red" in e.words and "or" in e.words  # the red car was silently lost before
+
+
+def test_ramming_and_diving_are_refused():
+    assert "not something this swarm can do" in str(refused("Dive into the crowd near the van."))
+    e = refused("Drive the drones into the red car to stop it.")
+    assert e.words == ["into the red car"]
+
+
+# ------------------------------------------------------------------------ shapes
+def test_an_unknown_formation_word_is_refused_not_the_default():
+    e = refused("track car 2 in a squircle")
+    assert e.words == ["squircle"] and "unknown formation" in str(e)
+    assert read("track car 2 in a hurry").groups[0].formation == "grid"
+
+
+# ------------------------------------------------------------------------- edits
+def test_merging_two_of_three_groups_keeps_the_third():
+    three = "Track car 1 in a circle, car 2 in a square and car 3 in a line."
+    for text in ("put car 2 and car 3 together in one line", "merge car 2 and car 3 into one line"):
+        assert groups(read(text, LABELLED, three)) == {
+            (("car1",), "circle"),
+            (("car2", "car3"), "line"),
+        }
+    i = read("everyone back on all three cars together, grid", LABELLED, three)
+    assert i.groups[0].all_targets and len(i.groups) == 1
+
+
+def test_resume_with_same_as_before_resumes():
+    i = read("resume, same as before", LABELLED, "Track car 3 in a line, 4 m apart.", "Stop.")
+    assert i.mode == "track" and groups(i) == {(("car3",), "line")} and i.spacing == 4
+    after = ("Search the forest for the missing person.", "Stop and hold position.")
+    i = read("back to searching, same area", SAR, *after)
+    assert i.mode == "search" and i.search_region.bounds() == (0, 0, 200, 150)
+
+
+def test_swap_those_two_shapes():
+    i = read(
+        "can you swap those two shapes?", LABELLED, "Track car 1 in a circle and car 2 in a square."
+    )
+    assert groups(i) == {(("car1",), "square"), (("car2",), "circle")}
+
+
+def test_a_hold_that_names_a_shape_or_height_forms_it_where_the_swarm_is():
+    text = "Hold station as a V, altitude setpoint 12 m, inter-agent spacing 2.5 m."
+    i = read(text, LABELLED, "track car 1 in a circle")
+    assert i.mode == "stationary" and not i.hold_position
+    assert (i.formation, i.altitude, i.spacing) == ("v", 12, 2.5)
+    assert read("stop and hold", LABELLED, "track car 1 in a circle").hold_position
+
+
+# ------------------------------------------------------------------------ numbers
+def test_times_ten_notation_is_read_exactly_and_bare_powers_refused():
+    assert normalise("altitude 2×10¹ m").text == "altitude 2e1 m"
+    assert normalise("3·10^-2 m").text == "3e-2 m"
+    assert read("follow car 1 at 2 x 10^1 m").altitude == 20
+    assert read("follow car 1 at 10² m").altitude == 100  # not 102
+    assert "outside the allowed band" in str(refused("follow car 1 at 10³ m"))
+    assert "^" in refused("follow car 1 in a circle, 5^2 m apart").words
+
+
+@pytest.mark.parametrize(
+    "text, spacing",
+    [
+        ("For car one a circle, for car three a cross, the distance 2.5 meter for both.", 2.5),
+        ("Follow the blue car with a circle, 3 metres distance between each other.", 3),
+        ("Follow car 2 with a triangle, 4 meter between.", 4),
+        ("follow car 2, inter-agent spacing d = 3.0 m", 3),
+    ],
+)
+def test_spacing_phrases(text, spacing):
+    assert read(text).spacing == spacing
+
+
+# ------------------------------------------------------------ courtesy, corrections
+def test_courtesy_formulas_are_not_negations():
+    text = "If it's not too much trouble, could the drones follow the blue car? A circle, please."
+    assert groups(read(text)) == {(("car2",), "circle")}
+    text = "Please, if it's no trouble: track the white van in a V."
+    assert groups(read(text)) == {(("car3",), "v")}
+
+
+def test_a_correction_keeps_the_order_that_goes_on_after_it():
+    text = (
+        "Put a square around the blue car -- actually, scratch that, a triangle is better "
+        "-- and keep them at 20 metres altitude, please."
+    )
+    i = read(text)
+    assert groups(i) == {(("car2",), "triangle")} and i.altitude == 20
+    i = read("Follow car 2 with V, no, I want to say with triangle, 4 meter between.")
+    assert groups(i) == {(("car2",), "triangle")} and i.spacing == 4
