@@ -56,6 +56,7 @@ import numpy as np
 from numba import njit, prange
 
 __all__ = [
+    "FUSED_PARALLEL_THRESHOLD",
     "PARALLEL_THRESHOLD",
     "SortedCandidates",
     "build_and_control_sorted",
@@ -71,6 +72,11 @@ __all__ = [
 #: variable ``UAVGENT_PARALLEL_THRESHOLD`` (a huge value keeps everything serial).
 PARALLEL_THRESHOLD = int(os.environ.get("UAVGENT_PARALLEL_THRESHOLD", "32768"))
 
+#: Nodes from which :func:`build_and_control_sorted` (a Verlet rebuild fused with the control
+#: law, one parallel region per phase) runs its ``prange`` variant.  Environment variable
+#: ``UAVGENT_FUSED_PARALLEL_THRESHOLD``.
+FUSED_PARALLEL_THRESHOLD = int(os.environ.get("UAVGENT_FUSED_PARALLEL_THRESHOLD", str(PARALLEL_THRESHOLD)))
+
 # numba's OpenMP worker threads spin while waiting by default.  On a small machine shared with
 # other jobs (2 cores here) a spinning or descheduled worker stalls every parallel region and
 # made parallel steps 2-5x *slower* than serial; passive waiting keeps the parallel kernels at
@@ -84,6 +90,9 @@ os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 _MAX_CELLS_PER_DIM = 1 << 20
 _MASK = (1 << 20) - 1
 _CHUNK = 512  # sorted nodes per work item of the search (fixed => deterministic output)
+_BLOCK = 4  # nodes per unrolled block of the dense search (see _scan_runs)
+_PAD = _BLOCK  # NaN padding nodes after the sorted positions (read by a block's tail)
+_SLACK = 1024  # extra stores per chunk region sized from a per-node hint (see _build_control)
 _FIB = np.uint64(0x9E3779B97F4A7C15)  # Fibonacci hashing multiplier
 
 
@@ -348,55 +357,108 @@ def _chunk_bound(cidx, m, slin, start, nd, dense, hbits):
 
 
 @njit(cache=True, fastmath=False, inline="always")
-def _search_row(s, ps, slin, start, nd, dense, hbits, cut2, w, buf, runs, cells):
-    """Forward neighbours (``d2 <= cut2``) of sorted node ``s`` written to ``buf[w:]``.
+def _scan_runs(s, ps, runs, nrun, cut2, w, buf):
+    """Forward neighbours (``d2 <= cut2``) of sorted node ``s`` in the ranges ``runs`` (dense).
 
-    Stores are branch-free (always store, advance on a hit), so the unpredictable distance test
-    costs no branch mispredictions; ``buf`` has room for one store per test.  Returns the new
-    write position (uint64).
+    Each range is scanned in fixed blocks of :data:`_BLOCK` nodes (unrolled, tail lanes masked
+    by ``t < end``): the ranges are short (~2-10 nodes) and of random length, and a loop per
+    node and range whose exit is mispredicted cost more than the distance tests themselves
+    (blocks of 4 halved the search time at 10^4 nodes, decision 030).  Reads up to
+    ``_BLOCK - 1`` nodes past a range, so ``ps`` carries :data:`_PAD` padding nodes.  Stores
+    are branch-free (always store, advance on a hit); ``buf`` has room for one store per test
+    plus :data:`_BLOCK` slack.  Returns the new write position (uint64).
     """
     x = ps[3 * s]
     y = ps[3 * s + 1]
     z = ps[3 * s + 2]
-    if dense:
-        nrun = _fwd_runs_dense(s, slin, start, nd, runs)
-        for q in range(nrun):
-            # unsigned indices on a flat array: no negative-index wraparound code in the
-            # hottest loop of the module (~15 % faster)
-            for t in range(np.uint64(runs[2 * q]), np.uint64(runs[2 * q + 1])):
+    for q in range(nrun):
+        # unsigned indices on a flat array: no negative-index wraparound code in the
+        # hottest loop of the module
+        r1 = np.uint64(runs[2 * q + 1])
+        t0 = np.uint64(runs[2 * q])
+        while t0 < r1:
+            for j in range(_BLOCK):
+                t = t0 + np.uint64(j)
                 k = np.uint64(3) * t
                 dx = ps[k] - x
                 dy = ps[k + np.uint64(1)] - y
                 dz = ps[k + np.uint64(2)] - z
                 buf[w] = t
-                w += np.uint64(dx * dx + dy * dy + dz * dz <= cut2)
-    else:
-        ncell = _fwd_cells_hash(s, slin, nd, hbits, cells)
-        for q in range(ncell):
-            lc = cells[q, 1]
-            for t in range(start[cells[q, 0]], start[cells[q, 0] + 1]):
-                # a bucket may hold nodes of other (colliding) cells: keep only this cell,
-                # and in the own cell (q == 0) only later nodes
-                if slin[t] != lc or (q == 0 and t <= s):
-                    continue
-                dx = ps[3 * t] - x
-                dy = ps[3 * t + 1] - y
-                dz = ps[3 * t + 2] - z
-                buf[w] = t
-                w += np.uint64(dx * dx + dy * dy + dz * dz <= cut2)
+                w += np.uint64((dx * dx + dy * dy + dz * dz <= cut2) & (t < r1))
+            t0 += np.uint64(_BLOCK)
     return w
+
+
+@njit(cache=True, fastmath=False, inline="always")
+def _hash_row(s, ps, slin, start, nd, hbits, cut2, w, buf, cells):
+    """Forward neighbours (``d2 <= cut2``) of sorted node ``s`` on the hashed grid, written to
+    ``buf[w:]`` (branch-free stores); returns the new write position (uint64)."""
+    x = ps[3 * s]
+    y = ps[3 * s + 1]
+    z = ps[3 * s + 2]
+    ncell = _fwd_cells_hash(s, slin, nd, hbits, cells)
+    for q in range(ncell):
+        lc = cells[q, 1]
+        for t in range(start[cells[q, 0]], start[cells[q, 0] + 1]):
+            # a bucket may hold nodes of other (colliding) cells: keep only this cell,
+            # and in the own cell (q == 0) only later nodes
+            if slin[t] != lc or (q == 0 and t <= s):
+                continue
+            dx = ps[3 * t] - x
+            dy = ps[3 * t + 1] - y
+            dz = ps[3 * t + 2] - z
+            buf[w] = t
+            w += np.uint64(dx * dx + dy * dy + dz * dz <= cut2)
+    return w
+
+
+@njit(cache=True, fastmath=False)
+def _search_rows_into(lo, hi, ps, slin, start, nd, dense, hbits, cut2, wcur, buf, fstart, nf):
+    """Forward lists of sorted rows ``lo .. hi``; row ``s`` is appended at ``wcur[s // _CHUNK]``
+    (its chunk's region of ``buf``).  The dense and hashed grids have separate loops: one loop
+    with both row kinds compiled to a search twice as slow."""
+    runs = np.empty(10, dtype=np.int64)
+    cells = np.empty((14, 2), dtype=np.int64)
+    if dense:
+        prev = np.int64(-1)
+        nrun = np.int64(0)
+        for s in range(lo, hi):
+            if slin[s] != prev:  # the ranges but the own one depend on the cell only
+                prev = slin[s]
+                nrun = _fwd_runs_dense(s, slin, start, nd, runs)
+            runs[0] = s + 1
+            c = s // _CHUNK
+            w0 = wcur[c]
+            w = _scan_runs(s, ps, runs, nrun, cut2, np.uint64(w0), buf)
+            fstart[s] = w0
+            nf[s] = np.int64(w) - w0
+            wcur[c] = np.int64(w)
+    else:
+        for s in range(lo, hi):
+            c = s // _CHUNK
+            w0 = wcur[c]
+            w = _hash_row(s, ps, slin, start, nd, hbits, cut2, np.uint64(w0), buf, cells)
+            fstart[s] = w0
+            nf[s] = np.int64(w) - w0
+            wcur[c] = np.int64(w)
 
 
 @njit(cache=True, fastmath=False)
 def _chunk_search(cidx, m, ps, slin, start, nd, dense, hbits, cut2, w0, buf, fstart, nf):
     """Forward lists of the sorted nodes of chunk ``cidx``, written from ``buf[w0]`` on."""
-    runs = np.empty(10, dtype=np.int64)
-    cells = np.empty((14, 2), dtype=np.int64)
-    w = np.uint64(w0)
-    for s in range(cidx * _CHUNK, min(m, (cidx + 1) * _CHUNK)):
-        fstart[s] = np.int64(w)
-        w = _search_row(s, ps, slin, start, nd, dense, hbits, cut2, w, buf, runs, cells)
-        nf[s] = np.int64(w) - fstart[s]
+    wcur = np.empty(cidx + 1, dtype=np.int64)
+    wcur[cidx] = w0
+    lo = cidx * _CHUNK
+    _search_rows_into(lo, min(m, lo + _CHUNK), ps, slin, start, nd, dense, hbits, cut2, wcur,
+                      buf, fstart, nf)  # fmt: skip
+
+
+@njit(cache=True, fastmath=False)
+def _padded_positions(m):
+    """Flat (3 (m + _PAD),) buffer for sorted positions, the padding nodes NaN (never hit)."""
+    ps = np.empty(3 * (m + _PAD))
+    ps[3 * m :] = np.nan
+    return ps
 
 
 @njit(cache=True, fastmath=False)
@@ -435,12 +497,12 @@ def _sorted_candidates(pos, cutoff):
     both variants (work items are whole chunks, so the output does not depend on threads)."""
     m = pos.shape[0]
     order, start, slin, nd, dense, hbits, finite = _bin_nodes(pos, cutoff)
-    ps = np.empty(3 * m)
+    ps = _padded_positions(m)
     nchunk = (m + _CHUNK - 1) // _CHUNK
     ub = np.zeros(nchunk + 1, dtype=np.int64)
     for c in prange(nchunk):
         _gather_rows(c * _CHUNK, min(m, (c + 1) * _CHUNK), pos, order, ps)
-        ub[c + 1] = _chunk_bound(c, m, slin, start, nd, dense, hbits)
+        ub[c + 1] = _chunk_bound(c, m, slin, start, nd, dense, hbits) + _BLOCK
     for c in range(nchunk):
         ub[c + 1] += ub[c]
     buf = np.empty(ub[nchunk] + 1, dtype=np.int32)
@@ -822,69 +884,177 @@ def _sorted_control(pa, pr, pb, order, fstart, nf, buf, slabs, radius, gain, aw)
 _SORTED_CONTROL = _serial_and_parallel(_sorted_control)
 
 
+@njit(cache=True, fastmath=False, inline="always")
+def _accumulate(s, T, A, D, hits, h0, h1):
+    """Both ends of the edges ``(s, hits[h0:h1])``: ``A[s] += T[t]``, ``A[t] += T[s]``, degrees
+    (the same operations in the same order as the second pass of :func:`_pair_row`)."""
+    t0 = T[s, 0]
+    t1 = T[s, 1]
+    t2 = T[s, 2]
+    t3 = T[s, 3]
+    ax = 0.0
+    ay = 0.0
+    az = 0.0
+    ad = 0.0
+    for h in range(h0, h1):
+        t = hits[h]
+        ax += T[t, 0]
+        ay += T[t, 1]
+        az += T[t, 2]
+        ad += T[t, 3]
+        A[t, 0] += t0
+        A[t, 1] += t1
+        A[t, 2] += t2
+        A[t, 3] += t3
+        D[t] += 1
+    A[s, 0] += ax
+    A[s, 1] += ay
+    A[s, 2] += az
+    A[s, 3] += ad
+    D[s] += h1 - h0
+
+
 @njit(cache=True, fastmath=False)
-def _search_rows(lo, hi, ps, slin, start, nd, dense, hbits, cut2, wcur, buf, fstart, nf):
-    """Forward lists of sorted rows ``lo .. hi``; row ``s`` is appended to its chunk's region."""
-    runs = np.empty(10, dtype=np.int64)
-    cells = np.empty((14, 2), dtype=np.int64)
+def _accumulate_rows(lo, hi, T, fstart, nf, buf, A, D):
+    """:func:`_accumulate` for the rows ``lo .. hi`` of a list whose candidates are all edges
+    (cutoff = radius): :func:`_half_pairs` without its second distance test."""
     for s in range(lo, hi):
-        c = s // _CHUNK
-        w0 = wcur[c]
-        w = _search_row(s, ps, slin, start, nd, dense, hbits, cut2, np.uint64(w0), buf, runs, cells)
-        fstart[s] = w0
-        nf[s] = np.int64(w) - w0
-        wcur[c] = np.int64(w)
+        _accumulate(s, T, A, D, buf, fstart[s], fstart[s] + nf[s])
 
 
 @njit(cache=True, fastmath=False)
-def _build_control_serial(pos, pr, na, cutoff, radius, gain, aw):
-    """Rebuild the sorted half list *and* evaluate the law on it in one pass (serial).
-
-    Used when a Verlet rebuild coincides with a control evaluation: every forward row is
-    searched and its edges accumulated right away, reusing the sorted positions and the fresh
-    row while they are in cache.  Rows are visited in the slab order of ``_sorted_control``
-    (each chunk keeps its own region of ``buf``), so the list has the same rows as
-    ``_sorted_candidates`` (possibly at other offsets) and ``(u, degree, drone_degree)`` are
-    bitwise equal to building and then calling the control kernels.  ``pos`` = drones, then
-    targets.
-    """
-    m = pos.shape[0]
-    order, start, slin, nd, dense, hbits, finite = _bin_nodes(pos, cutoff)
-    ps = np.empty(3 * m)
-    T = np.empty((m, 4))
-    for s in range(m):
+def _gather_sorted(lo, hi, pos, pr, na, order, ps, T):
+    """Sorted rows ``lo .. hi``: flat positions ``ps`` and ``T = (p - p^r, 1)`` (0 for targets)."""
+    for s in range(lo, hi):
         o = order[s]
         for k in range(3):
             ps[3 * s + k] = pos[o, k]
             T[s, k] = pos[o, k] - pr[o, k] if o < na else 0.0
         T[s, 3] = 1.0 if o < na else 0.0
+
+
+@njit(cache=True, fastmath=False)
+def _bounded_search(lo, hi, ps, slin, start, nd, dense, hbits, cut2, w0, end, buf, fstart, nf):
+    """Forward lists of rows ``lo .. hi`` appended from ``buf[w0]`` on, as
+    :func:`_search_rows_into`, but checking before each row that its stores fit below ``end``
+    (a row makes at most its number of tests plus :data:`_BLOCK` stores).  Returns False as
+    soon as one does not (the rows are then incomplete)."""
+    runs = np.empty(10, dtype=np.int64)
+    cells = np.empty((14, 2), dtype=np.int64)
+    w = np.uint64(w0)
+    uend = np.uint64(end)
+    if dense:
+        prev = np.int64(-1)
+        nrun = np.int64(0)
+        rest = np.int64(0)
+        for s in range(lo, hi):
+            if slin[s] != prev:
+                prev = slin[s]
+                nrun = _fwd_runs_dense(s, slin, start, nd, runs)
+                rest = np.int64(_BLOCK) - 1
+                for q in range(1, nrun):
+                    rest += runs[2 * q + 1] - runs[2 * q]
+            if w + np.uint64(runs[1] - s + rest) > uend:
+                return False
+            runs[0] = s + 1
+            fstart[s] = np.int64(w)
+            w1 = _scan_runs(s, ps, runs, nrun, cut2, w, buf)
+            nf[s] = np.int64(w1 - w)
+            w = w1
+        return True
+    for s in range(lo, hi):
+        ncell = _fwd_cells_hash(s, slin, nd, hbits, cells)
+        need = _BLOCK
+        for q in range(ncell):
+            need += start[cells[q, 0] + 1] - start[cells[q, 0]]
+        if w + np.uint64(need) > uend:
+            return False
+        fstart[s] = np.int64(w)
+        w1 = _hash_row(s, ps, slin, start, nd, hbits, cut2, w, buf, cells)
+        nf[s] = np.int64(w1 - w)
+        w = w1
+    return True
+
+
+def _build_control(pos, pr, na, cutoff, radius, gain, aw, per_node):
+    """Rebuild the sorted half list *and* evaluate the law on it (one body, serial/parallel).
+
+    Used when a Verlet rebuild coincides with a control evaluation.  Steps: bin and sort the
+    nodes (serial), gather the sorted state (per chunk), search every row (per chunk, rows are
+    independent; chunk ``c`` writes its own region of ``buf``), accumulate the edges (even
+    slabs, then odd slabs, as :func:`_sorted_control`; without the second distance test when
+    ``radius >= cutoff``, where every candidate is an edge), finish the rows (per chunk).  The
+    list has the same rows as :func:`_sorted_candidates` (possibly at other offsets) and
+    ``(u, degree, drone_degree)`` are bitwise equal to building and then calling the control
+    kernels, in either variant.
+
+    ``per_node`` > 0: size each chunk's region as ``per_node`` stores per row plus slack instead
+    of counting the tests first (a pass over all cells); a chunk that runs out of room makes
+    the search run again with counted regions (same result).  ``pos`` = drones, then targets.
+    """
+    m = pos.shape[0]
+    order, start, slin, nd, dense, hbits, finite = _bin_nodes(pos, cutoff)
+    ps = _padded_positions(m)
+    T = np.empty((m, 4))
     nchunk = (m + _CHUNK - 1) // _CHUNK
     ub = np.zeros(nchunk + 1, dtype=np.int64)
+    counted = per_node <= 0
+    for c in prange(nchunk):
+        lo = c * _CHUNK
+        hi = min(m, lo + _CHUNK)
+        _gather_sorted(lo, hi, pos, pr, na, order, ps, T)
+        if counted:
+            ub[c + 1] = _chunk_bound(c, m, slin, start, nd, dense, hbits) + _BLOCK
+        else:
+            ub[c + 1] = per_node * (hi - lo) + _SLACK
     for c in range(nchunk):
-        ub[c + 1] = ub[c] + _chunk_bound(c, m, slin, start, nd, dense, hbits)
-    buf = np.empty(ub[nchunk] + 1, dtype=np.int32)
+        ub[c + 1] += ub[c]
     fstart = np.empty(m, dtype=np.int64)
     nf = np.empty(m, dtype=np.int64)
+    cut2 = cutoff * cutoff
+    ok = np.ones(nchunk, dtype=np.bool_)
+    buf = np.empty(ub[nchunk] + 1, dtype=np.int32)
+    for c in prange(nchunk):
+        lo = c * _CHUNK
+        ok[c] = _bounded_search(
+            lo, min(m, lo + _CHUNK), ps, slin, start, nd, dense, hbits, cut2, ub[c], ub[c + 1],
+            buf, fstart, nf,
+        )  # fmt: skip
+    if not ok.all():  # a region was too small: count the tests and search again
+        for c in prange(nchunk):
+            ub[c + 1] = _chunk_bound(c, m, slin, start, nd, dense, hbits) + _BLOCK
+        for c in range(nchunk):
+            ub[c + 1] += ub[c]
+        buf = np.empty(ub[nchunk] + 1, dtype=np.int32)
+        for c in prange(nchunk):
+            lo = c * _CHUNK
+            _bounded_search(
+                lo, min(m, lo + _CHUNK), ps, slin, start, nd, dense, hbits, cut2, ub[c],
+                ub[c + 1], buf, fstart, nf,
+            )  # fmt: skip
     slabs = _make_slabs(start, nd, dense, m)
-    wcur = ub[:nchunk].copy()  # per-chunk write cursors (rows of a chunk stay in s order)
     A = np.zeros((m, 4))
     D = np.zeros(m, dtype=np.int64)
-    cut2 = cutoff * cutoff
     r2 = radius * radius
+    exact = r2 >= cut2
     ns = slabs.shape[0] - 1
     for phase in range(2):
-        for q in range(phase, ns, 2):
-            # search a slab, then accumulate its edges while its rows are still in cache
-            # (two tight loops: interleaving them per row makes the compiled search slower)
-            lo = slabs[q]
-            hi = slabs[q + 1]
-            _search_rows(lo, hi, ps, slin, start, nd, dense, hbits, cut2, wcur, buf, fstart, nf)
-            _half_pairs(lo, hi, ps, T, fstart, nf, buf, r2, A, D)
+        for q in prange((ns - phase + 1) // 2):
+            k = phase + 2 * q
+            if exact:
+                _accumulate_rows(slabs[k], slabs[k + 1], T, fstart, nf, buf, A, D)
+            else:
+                _half_pairs(slabs[k], slabs[k + 1], ps, T, fstart, nf, buf, r2, A, D)
     u = np.empty((na, 3))
     deg = np.empty(na, dtype=np.int64)
     ddeg = np.empty(na, dtype=np.int64)
-    _finish_rows(0, m, na, order, T, A, D, gain, aw, u, deg, ddeg)
+    for c in prange(nchunk):
+        lo = c * _CHUNK
+        _finish_rows(lo, min(m, lo + _CHUNK), na, order, T, A, D, gain, aw, u, deg, ddeg)
     return order, fstart, nf, buf, slabs, dense, finite, u, deg, ddeg
+
+
+_BUILD_CONTROL = _serial_and_parallel(_build_control)
 
 
 def build_and_control_sorted(
@@ -895,6 +1065,8 @@ def build_and_control_sorted(
     radius: float,
     gain: float,
     anchor_weight: np.ndarray | float,
+    *,
+    per_node_hint: int = 0,
 ) -> tuple[SortedCandidates, np.ndarray, np.ndarray, np.ndarray]:
     """:func:`build_sorted_candidates` followed by :func:`edge_error_control_sorted`, fused.
 
@@ -910,28 +1082,32 @@ def build_and_control_sorted(
         Candidate cutoff [m] (``>= radius`` for the list to be useful later).
     radius, gain, anchor_weight
         As in :func:`edge_error_control_sorted`.
+    per_node_hint : int
+        Expected candidates per node (e.g. from the last build), used to size the list's
+        buffer without counting the tests first; ``0`` counts them.  Only speed depends on
+        it: a buffer found too small is re-sized and the search re-run.
 
     Returns
     -------
     sc : SortedCandidates
     u : (Na, 3) float64, degree : (Na,) int64, drone_degree : (Na,) int64
-        Bitwise equal to the unfused calls.  Above :data:`PARALLEL_THRESHOLD` nodes the two
-        parallel kernels are called instead (the fused pass is serial).
+        Bitwise equal to the unfused calls.  From :data:`FUSED_PARALLEL_THRESHOLD` nodes the
+        parallel variant runs (same result).
     """
     pos = _pad3(positions, "positions")
     na = int(n_drones)
     pr = _pad3(drone_ref, "drone_ref")
     if pr.shape[0] != na or not 0 <= na <= pos.shape[0]:
         raise ValueError("drone_ref must have n_drones rows and n_drones <= len(positions)")
+    if pos.shape[0] >= 2**31 - 1:
+        raise ValueError("at most 2**31 - 2 nodes are supported")
     w = _weights(anchor_weight, na)
-    if pos.shape[0] >= PARALLEL_THRESHOLD:
-        sc = build_sorted_candidates(pos, cutoff)
-        u, deg, ddeg = edge_error_control_sorted(pos[:na], pr, pos[na:], sc, radius, gain, w)
-        return sc, u, deg, ddeg
     cutoff = float(cutoff)
     if not cutoff >= 0.0:
         raise ValueError(f"cutoff must be >= 0, got {cutoff}")
-    out = _build_control_serial(pos, pr, na, cutoff, float(radius), float(gain), w)
+    hint = max(int(per_node_hint), 0)
+    fn = _BUILD_CONTROL.pick(pos.shape[0] >= FUSED_PARALLEL_THRESHOLD)
+    out = fn(pos, pr, na, cutoff, float(radius), float(gain), w, hint)
     order, fstart, nf, buf, slabs, dense, finite, u, deg, ddeg = out
     if not finite:
         raise ValueError("positions must be finite")

@@ -46,40 +46,77 @@ __all__ = ["VerletList"]
 _EPS = float(np.finfo(np.float64).eps)
 
 
-@njit(cache=True, fastmath=False)
-def _sum_displacement(p, last, off, acc):
-    amax = 0.0
+@njit(cache=True, fastmath={"reassoc"})
+def _sum_displacement(p, last, off):
+    """``sum_k Δp_k`` over the rows of ``p`` (3 floats).  Reassociation is allowed (vectorised
+    sums): the reuse test is exact for *any* common vector ``c`` (module docstring), so ``c``
+    needs no particular rounding; a NaN still propagates into the sums."""
+    sx = 0.0
+    sy = 0.0
+    sz = 0.0
     for k in range(p.shape[0]):
-        for d in range(3):
-            x = p[k, d]
-            acc[d] += x - last[off + k, d]
-            amax = max(amax, abs(x))
-    return amax
+        sx += p[k, 0] - last[off + k, 0]
+        sy += p[k, 1] - last[off + k, 1]
+        sz += p[k, 2] - last[off + k, 2]
+    return sx, sy, sz
+
+
+@njit(cache=True, fastmath=False, inline="always")
+def _dev2(p, last, off, k, cx, cy, cz):
+    dx = p[k, 0] - last[off + k, 0] - cx
+    dy = p[k, 1] - last[off + k, 1] - cy
+    dz = p[k, 2] - last[off + k, 2] - cz
+    return dx * dx + dy * dy + dz * dz
 
 
 @njit(cache=True, fastmath=False)
-def _max_deviation2(p, last, off, c, dmax):
-    for k in range(p.shape[0]):
-        dx = p[k, 0] - last[off + k, 0] - c[0]
-        dy = p[k, 1] - last[off + k, 1] - c[1]
-        dz = p[k, 2] - last[off + k, 2] - c[2]
-        d2 = dx * dx + dy * dy + dz * dz
-        if not (d2 <= dmax):  # NaN propagates => rebuild
-            dmax = d2
-    return dmax
+def _max_deviation2(p, last, off, cx, cy, cz):
+    """``max_k ||Δp_k - c||^2`` over the rows of ``p``; NaN if any term is NaN.  Four running
+    maxima (a single one is a compare-select chain, ~3x slower)."""
+    m0 = 0.0
+    m1 = 0.0
+    m2 = 0.0
+    m3 = 0.0
+    bad = False
+    n = p.shape[0]
+    k = 0
+    while k + 4 <= n:
+        d0 = _dev2(p, last, off, k, cx, cy, cz)
+        d1 = _dev2(p, last, off, k + 1, cx, cy, cz)
+        d2 = _dev2(p, last, off, k + 2, cx, cy, cz)
+        d3 = _dev2(p, last, off, k + 3, cx, cy, cz)
+        bad |= (d0 != d0) | (d1 != d1) | (d2 != d2) | (d3 != d3)
+        m0 = max(m0, d0)
+        m1 = max(m1, d1)
+        m2 = max(m2, d2)
+        m3 = max(m3, d3)
+        k += 4
+    while k < n:
+        d0 = _dev2(p, last, off, k, cx, cy, cz)
+        bad |= d0 != d0
+        m0 = max(m0, d0)
+        k += 1
+    return np.nan if bad else max(max(m0, m1), max(m2, m3))
 
 
 @njit(cache=True, fastmath=False)
 def _max_relative_displacement(pa, pb, last):
-    """``(max_k ||Δp_k - mean(Δp)||, max |coordinate| now)`` over drones then targets."""
+    """``(max_k ||Δp_k - c||, max_k |Δp_k - c|_inf + |c|_inf)`` over drones then targets, with
+    ``c`` the mean displacement.  The second value bounds how far any coordinate moved (for
+    the rounding tolerance).  NaN displacement if a position is NaN (the caller rebuilds)."""
     na = pa.shape[0]
     m = na + pb.shape[0]
-    c = np.zeros(3)
-    amax = max(_sum_displacement(pa, last, 0, c), _sum_displacement(pb, last, na, c))
-    if m > 0:
-        c /= m
-    dmax = _max_deviation2(pb, last, na, c, _max_deviation2(pa, last, 0, c, 0.0))
-    return np.sqrt(dmax), amax
+    ax, ay, az = _sum_displacement(pa, last, 0)
+    bx, by, bz = _sum_displacement(pb, last, na)
+    n = max(m, 1)
+    cx = (ax + bx) / n
+    cy = (ay + by) / n
+    cz = (az + bz) / n
+    da = _max_deviation2(pa, last, 0, cx, cy, cz)
+    db = _max_deviation2(pb, last, na, cx, cy, cz)
+    dmax = np.nan if (da != da or db != db) else max(da, db)
+    dev = np.sqrt(dmax)
+    return dev, dev + max(abs(cx), abs(cy), abs(cz))
 
 
 class VerletList:
@@ -153,6 +190,7 @@ class VerletList:
         self._calls_since_build = 0
         self._rate: float | None = None  # smoothed growth of 2 max|dp - mean| per call [m]
         self._sorted: SortedCandidates | None = None
+        self._density = 0.0  # candidate pairs per node per cutoff^3 at the last build
         self._caller: tuple[np.ndarray, np.ndarray] | None = None
 
     @property
@@ -197,10 +235,11 @@ class VerletList:
             or pb.shape[0] != self._n_targets
         ):
             return True
-        dev, amax = _max_relative_displacement(pa, pb, self.last_build_positions)
+        dev, moved = _max_relative_displacement(pa, pb, self.last_build_positions)
         self.last_displacement = float(dev)
         self._calls_since_build += count
-        tol = 32.0 * _EPS * (amax + self._amax_build + self.cutoff)
+        # |coordinates now| <= |at the build| + how far they moved: a bound on the magnitudes
+        tol = 32.0 * _EPS * (2.0 * self._amax_build + moved + self.cutoff)
         return not (2.0 * dev + tol <= self.skin)
 
     def _start_rebuild(self, pa: np.ndarray, pb: np.ndarray) -> np.ndarray | None:
@@ -223,6 +262,14 @@ class VerletList:
         self._n_targets = allpos.shape[0] - na
         self.last_displacement = 0.0
         self.rebuilds += 1
+        if allpos.shape[0] and self.cutoff > 0.0:
+            self._density = sc.n_pairs / (allpos.shape[0] * self.cutoff**3)
+
+    def _per_node_hint(self) -> int:
+        """Expected stores per node of the next build (sizes its buffer; speed only)."""
+        if self._density <= 0.0:
+            return 0  # unknown: the kernel counts
+        return int(1.25 * self._density * self.cutoff**3) + 4
 
     def _update(self, pa: np.ndarray, pb: np.ndarray) -> bool:
         """Rebuild the sorted list if needed; returns whether it was rebuilt."""
@@ -309,7 +356,7 @@ class VerletList:
         else:  # rebuild and evaluate in one pass (same result as the two calls)
             sc, u, deg, ddeg = build_and_control_sorted(
                 allpos, drone_references, pa.shape[0], self.cutoff, self.radius, gain,
-                anchor_weight,
+                anchor_weight, per_node_hint=self._per_node_hint(),
             )  # fmt: skip
             self._commit(allpos, sc, pa.shape[0])
         return _unpad(u, drone_positions), deg, ddeg
