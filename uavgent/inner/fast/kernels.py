@@ -75,7 +75,9 @@ PARALLEL_THRESHOLD = int(os.environ.get("UAVGENT_PARALLEL_THRESHOLD", "32768"))
 #: Nodes from which :func:`build_and_control_sorted` (a Verlet rebuild fused with the control
 #: law, one parallel region per phase) runs its ``prange`` variant.  Environment variable
 #: ``UAVGENT_FUSED_PARALLEL_THRESHOLD``.
-FUSED_PARALLEL_THRESHOLD = int(os.environ.get("UAVGENT_FUSED_PARALLEL_THRESHOLD", str(PARALLEL_THRESHOLD)))
+FUSED_PARALLEL_THRESHOLD = int(
+    os.environ.get("UAVGENT_FUSED_PARALLEL_THRESHOLD", str(PARALLEL_THRESHOLD))
+)
 
 # numba's OpenMP worker threads spin while waiting by default.  On a small machine shared with
 # other jobs (2 cores here) a spinning or descheduled worker stalls every parallel region and
