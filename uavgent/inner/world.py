@@ -767,42 +767,42 @@ class InnerLoop:
         cfg = self.config
         p = np.array(state.drone_positions, dtype=float, order="C", copy=True)
         status = plan.run(p, state.target_positions, state.t, references)
-        st = plan.stats
-        if status == fs.STATUS_SUBSTEPS:
-            raise ValueError(
-                f"dt = {cfg.dt} s needs {int(st[fs.S_NEED])} sub-steps "
-                f"(λ̄ = {st[fs.S_LAM_ERR]:.0f}); lower dt or raise max_substeps"
-            )
-        if status == fs.STATUS_NONFINITE:
-            raise ValueError("drone positions became NaN/inf during the step")
         if status != fs.STATUS_OK:
+            st = plan.stats
+            if status == fs.STATUS_SUBSTEPS:
+                raise ValueError(
+                    f"dt = {cfg.dt} s needs {int(st[fs.S_NEED])} sub-steps "
+                    f"(λ̄ = {st[fs.S_LAM_ERR]:.0f}); lower dt or raise max_substeps"
+                )
+            if status == fs.STATUS_NONFINITE:
+                raise ValueError("drone positions became NaN/inf during the step")
             return None
+        st = plan.stats.tolist()
         ns = int(st[fs.S_NSIZES])
-        m = int(st[fs.S_NCODES])
-        n_nodes = state.n_drones + state.n_targets + int(np.count_nonzero(plan.anchored))
-        sig0 = hash((n_nodes, plan.codes0[:m].tobytes()))
         info = StepInfo(
             ns,
-            float(st[fs.S_LAM]),
+            st[fs.S_LAM],
             int(st[fs.S_MAX_DEGREE]),
             int(st[fs.S_ISOLATED]),
             int(st[fs.S_SATURATED]),
-            float(st[fs.S_MIN_SEP]),
+            st[fs.S_MIN_SEP],
             int(st[fs.S_CORRECTED]),
-            float(st[fs.S_MAX_CORR]),
-            float(st[fs.S_CORR_NORM]),
+            st[fs.S_MAX_CORR],
+            st[fs.S_CORR_NORM],
             tuple(plan.sizes[:ns].tolist()),
-            sig0,
-            bool(st[fs.S_CHANGED]),
+            hash((plan.n_nodes, plan.codes0[: int(st[fs.S_NCODES])].tobytes())),
+            st[fs.S_CHANGED] != 0.0,
             0,
             0,
             False,
         )
         self.last_info = info
         tot = self.safety
-        tot.min_separation = min(tot.min_separation, info.min_separation)
+        if info.min_separation < tot.min_separation:
+            tot.min_separation = info.min_separation
         tot.interventions += info.safety_interventions
-        tot.max_correction = max(tot.max_correction, info.max_correction)
+        if info.max_correction > tot.max_correction:
+            tot.max_correction = info.max_correction
         tot.relaxed += int(st[fs.S_RELAXED])
         return state._successor(state.t + cfg.dt, p, plan.q_end.copy())
 

@@ -201,6 +201,7 @@ def _control(p, pr, q, anch, gain, r2, u, err, acc_b, acc_c, degree, ddeg, codes
         degree[i] = 0
         ddeg[i] = 0
     m = 0
+    v = 0
     for i in range(na):  # edges in (i, j) order, as the sorted edge list
         for j in range(i + 1, na):
             x0 = p[i, 0] - p[j, 0]
@@ -225,18 +226,16 @@ def _control(p, pr, q, anch, gain, r2, u, err, acc_b, acc_c, degree, ddeg, codes
                 degree[i] += 1
                 codes[m] = i * nn + na + b
                 m += 1
-    v = 0
+        if anch[i]:  # the virtual anchor node na + nb + v: the largest neighbour of i
+            codes[m] = i * nn + na + nb + v
+            m += 1
+            v += 1
     for i in range(na):
         g = 1.0 if anch[i] else 0.0
         for a in range(3):
             u[i, a] = gain * (((u[i, a] - acc_b[i, a]) + acc_c[i, a]) + g * err[i, a])
         degree[i] += ddeg[i] + anch[i]
-        if anch[i]:
-            codes[m] = i * nn + na + nb + v
-            m += 1
-            v += 1
-    codes[:m].sort()
-    return m
+    return m  # codes[:m] ascending: (i, j) order with j < nn
 
 
 @njit(cache=True, fastmath=False)
@@ -818,6 +817,7 @@ class SmallStepPlan:
         self._buffers(n, nb)
         offsets, world, idx, sptr, sidx, anch, cent = self._references(references, nb)
         self.anchored = anch
+        self.n_nodes = n + nb + int(np.count_nonzero(anch))  # edge_signature's node count
         work = (*self.work[:9], cent, *self.work[10:])
         lo, hi = self.walls
         self._no_gusts = (np.zeros(0, np.int64), np.zeros((0, 2, n, 3)))
