@@ -32,6 +32,7 @@ in the interval) and every closing record says so.
 from __future__ import annotations
 
 import math
+from collections import OrderedDict
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -43,6 +44,9 @@ __all__ = ["BoundMonitor", "IntervalPrediction", "node_arrays"]
 
 _REL, _ABS = 1e-9, 1e-9
 """Float slack of a judged bound (relative, metres)."""
+
+_CACHED_GRAPHS = 16
+"""Edge sets whose matrices and spectra the monitor keeps (:meth:`BoundMonitor._matrices`)."""
 
 
 def _finite(x: float, digits: int) -> float | None:
@@ -173,7 +177,7 @@ class BoundMonitor:
     e_pluses: list = field(default_factory=list)
     last_jump: float = 0.0
     _closed: tuple | None = None
-    _cache: tuple | None = field(default=None, repr=False, compare=False)
+    _cache: OrderedDict | None = field(default=None, repr=False, compare=False)
 
     # -- the open interval ---------------------------------------------------------------
     @property
@@ -265,18 +269,40 @@ class BoundMonitor:
     def _edge_set(graph: RadiusGraph) -> frozenset:
         return frozenset(map(tuple, graph.all_edges().tolist()))
 
-    def _matrices(self, graph: RadiusGraph) -> tuple:
-        """``(E, E_a, law incidence, edge set)`` of ``graph``, kept for the last graph seen
-        (a check computes them for one graph in :meth:`predict`, :meth:`open` and
-        :meth:`close`; graphs are immutable)."""
-        c = self._cache
-        if c is not None and c[0] is graph:
-            return c[1]
+    def _matrices(self, graph: RadiusGraph) -> dict:
+        """What the monitor derives from ``graph``'s edge set alone: ``E`` (``inc``),
+        ``E_a`` (``ea``), the law's incidence (``law``), the edge set (``edges``), and, filled
+        in when first asked, ``λ_k``, the spectral norms and the positive modes.  Kept for the
+        last :data:`_CACHED_GRAPHS` edge sets: a formation flies the same graph over many
+        checks, and these are functions of the edge set (the same numbers every time)."""
+        key = (graph.n_drones, graph.n_targets, graph.all_edges().tobytes())
+        cache = self._cache
+        if cache is None:
+            cache = self._cache = OrderedDict()
+        entry = cache.get(key)
+        if entry is not None:
+            cache.move_to_end(key)
+            return entry
         inc = incidence_matrix(graph)
         ea = inc.tocsr()[: graph.n_drones]  # uavgent.inner.graph.drone_incidence
         law = theory.law_incidence(graph, normalised=True) if self.normalised else ea
-        self._cache = (graph, (inc, ea, law, self._edge_set(graph)))
-        return self._cache[1]
+        entry = {"inc": inc, "ea": ea, "law": law, "edges": self._edge_set(graph)}
+        cache[key] = entry
+        if len(cache) > _CACHED_GRAPHS:
+            cache.popitem(last=False)
+        return entry
+
+    def _spectrum(self, graph: RadiusGraph) -> tuple[dict, float, float, float]:
+        """``(matrices, λ_k, ||law||, ||E_a||)`` of ``graph`` (cached with its edge set)."""
+        mx = self._matrices(graph)
+        if "lam" not in mx:
+            lam = theory.lambda_k(mx["law"])
+            # lambda_max(law) = ||law||², w̄ per ν = ||E_a|| (w_bar_from_disturbance, actuated):
+            # one spectral norm when the law is E_a itself
+            norm_law = theory.spectral_norm(mx["law"])
+            norm_ea = theory.spectral_norm(mx["ea"]) if self.normalised else norm_law
+            mx.update(lam=lam, norm_law=norm_law, norm_ea=norm_ea)
+        return mx, mx["lam"], mx["norm_law"], mx["norm_ea"]
 
     # -- judging -------------------------------------------------------------------------
     def close(
@@ -376,14 +402,11 @@ class BoundMonitor:
         """``λ_k``, ``λ_max``, ``||e^+||`` and ``w̄`` of the graph now (None: no edges)."""
         if graph.n_edges == 0:
             return None
-        inc, ea, law, _ = self._matrices(graph)
-        lam = theory.lambda_k(law)
-        # lambda_max(law) = ||law||², w̄ per ν = ||E_a|| (w_bar_from_disturbance, actuated):
-        # one spectral norm when law is E_a itself
-        norm_law = theory.spectral_norm(law)
+        mx, lam, norm_law, norm_ea = self._spectrum(graph)
+        inc = mx["inc"]
         lam_max = max(norm_law**2, lam)
         e_plus = float(np.linalg.norm(theory.edge_error(inc, nodes, node_refs, graph.n_drones)))
-        w_per_nu = (theory.spectral_norm(ea) if self.normalised else norm_law) * 1.0
+        w_per_nu = norm_ea * 1.0
         return IntervalPrediction(
             lam, lam_max, e_plus, w_per_nu * self.nu_bar, w_per_nu, int(inc.shape[1])
         )
@@ -419,7 +442,8 @@ class BoundMonitor:
             self._open = None
             self.last = {"lambda_k": None, "reason": "no edges"}
             return self.last
-        inc, _, law, _ = self._matrices(graph)
+        mx = self._matrices(graph)
+        inc = mx["inc"]
         lam, w_bar, e_plus = pred.lam, pred.w_bar, pred.e_plus
         if delta_z is None:
             delta_z = self.tolerance * math.sqrt(pred.n_edges)
@@ -433,8 +457,11 @@ class BoundMonitor:
             best = float(theory.max_checking_period(delta_z, eps_z, lam, w_bar, e_plus, self.gain))
         except ValueError:
             best = 0.0
-        edges = self._matrices(graph)[3]
-        modes = None if self.normalised else theory.positive_modes(law)
+        edges = mx["edges"]
+        if "modes" not in mx and not self.normalised:
+            mx["modes"] = theory.positive_modes(mx["law"])
+        modes = None if self.normalised else mx["modes"]
+        modes = None if modes is None else modes.copy()
         modal = None if modes is None or modes.size == 0 else theory.ModalForcing(modes, self.gain)
         self._open = _Interval(t, edges, inc, ref_version, pred, modal=modal)
         self.last_jump = 0.0
