@@ -514,14 +514,20 @@ def small_step(
     kptr, kt, kp, has_script, feedforward,
     max_speed, filtered, d_safe, rate, margin, lower, upper, swirl,
     wkind, wconst, gct, gk0, gknots,
-    sizes, max_substeps, stats, codes0, q_end, work, fb,
+    sizes, max_substeps, stats, codes0, q_end,
+    u, err, acc_b, acc_c, pr, v, w, q, qv, cent, rv, codes, degree, ddeg,
+    f_u0, f_indptr, f_a, f_b, f_pi, f_pj, f_pdist, f_cnt, f_cur, f_relaxed, f_dn, f_x, f_out,
 ):  # fmt: skip
     """One :meth:`InnerLoop.step` of the substep integrator, no faults, 3-D: ``p`` (Na, 3) is
     advanced in place by ``dt`` s; ``sizes`` receives the sub-step sizes, ``stats`` the tally
     (``S_*`` indices), ``codes0`` the first sub-step's sorted edge codes, ``q_end`` the
-    targets at ``t0 + dt``.  Returns a status (``STATUS_*``)."""
+    targets at ``t0 + dt``; the other arrays are work space (:meth:`SmallStepPlan._buffers`;
+    separate arguments, not tuples: numba types plain arrays faster at each call).  Returns a
+    status (``STATUS_*``)."""
     na = p.shape[0]
-    u, err, acc_b, acc_c, pr, v, w, q, qv, cent, rv, codes, degree, ddeg = work
+    fb = (
+        f_u0, f_indptr, f_a, f_b, f_pi, f_pj, f_pdist, f_cnt, f_cur, f_relaxed, f_dn, f_x, f_out,
+    )  # fmt: skip
     r2 = radius * radius
     for k in range(N_STATS):
         stats[k] = 0.0
@@ -831,5 +837,6 @@ class SmallStepPlan:
             self.wkind, self.wconst, self.gusts.times,
         )  # fmt: skip
         self._tail = (
-            self.sizes, int(cfg.max_substeps), self.stats, self.codes0, self.q_end, work, self.fb,
+            self.sizes, int(cfg.max_substeps), self.stats, self.codes0, self.q_end, *work,
+            *self.fb,
         )  # fmt: skip
