@@ -9,8 +9,11 @@ sim s per wall s (= × real time), the whole-process wall seconds (start-up and 
 included) and the fast/general ratio.  Every fast run's metrics, events and trajectory must
 equal the general run's (wall-clock fields aside): the benchmark says so, or stops.
 
+``--before DIR`` adds a third column: the same runs on another checkout of the package (e.g.
+``git archive <commit> | tar -x -C DIR``), put first on ``PYTHONPATH``, same interpreter.
+
 Usage: python benchmarks/scenario_speed.py [--scenarios police-chase-1 ...] [--repeat 3]
-       [--json]
+       [--before DIR] [--json]
 """
 
 from __future__ import annotations
@@ -41,9 +44,12 @@ def _strip(x):
     return x
 
 
-def run_once(scenario: str, fast: bool, out: Path) -> dict:
-    """One ``uavgent run`` in a new process; its metrics and the process's wall time (s)."""
+def run_once(scenario: str, fast: bool, out: Path, tree: Path | None = None) -> dict:
+    """One ``uavgent run`` in a new process (on the package in ``tree`` when given); its
+    metrics and the process's wall time (s)."""
     env = dict(os.environ, **{"UAVGENT_FAST_STEP": "1" if fast else "0"})
+    if tree is not None:
+        env["PYTHONPATH"] = os.pathsep.join([str(tree), env.get("PYTHONPATH", "")])
     t0 = time.perf_counter()
     subprocess.run(
         [sys.executable, "-c", _RUN, "run", scenario, "--out", str(out), "--no-snapshots"],
@@ -81,23 +87,27 @@ def _same_run(a: Path, b: Path) -> float:
     return dev
 
 
-def measure(scenario: str, repeat: int, root: Path) -> dict:
-    """Best of ``repeat`` runs of each path for ``scenario``."""
-    best: dict[bool, dict] = {}
+def measure(scenario: str, repeat: int, root: Path, before: Path | None = None) -> dict:
+    """Best of ``repeat`` runs of each path (and of the ``before`` tree) for ``scenario``."""
+    best: dict[str, dict] = {}
+    modes = ["fast", "general"] + (["before"] if before is not None else [])
     for _ in range(repeat):
-        for fast in (True, False):
-            out = root / f"{scenario}-{'fast' if fast else 'general'}"
-            r = run_once(scenario, fast, out)
-            old = best.get(fast)
-            best[fast] = {
+        for mode in modes:
+            out = root / f"{scenario}-{mode}"
+            r = run_once(scenario, mode != "general", out, before if mode == "before" else None)
+            old = best.get(mode)
+            best[mode] = {
                 "run_s": min(r["run_s"], old["run_s"]) if old else r["run_s"],
                 "process_s": min(r["process_s"], old["process_s"]) if old else r["process_s"],
                 "metrics": r["metrics"],
             }
     dev = _same_run(root / f"{scenario}-fast", root / f"{scenario}-general")
-    m = best[True]["metrics"]
+    if before is not None:
+        dev = max(dev, _same_run(root / f"{scenario}-fast", root / f"{scenario}-before"))
+    m = best["fast"]["metrics"]
     sim = float(m["sim_duration_s"])
-    f, g = best[True], best[False]
+    f, g = best["fast"], best["general"]
+    b = best.get("before")
     return {
         "scenario": scenario,
         "drones": int(m["drones"]),
@@ -111,6 +121,8 @@ def measure(scenario: str, repeat: int, root: Path) -> dict:
         "general_x_real_time": sim / g["run_s"],
         "general_process_s": g["process_s"],
         "run_ratio": g["run_s"] / f["run_s"],
+        "before_run_s": None if b is None else b["run_s"],
+        "before_process_s": None if b is None else b["process_s"],
         "max_deviation_m": dev,
     }
 
@@ -119,10 +131,13 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--scenarios", nargs="+", default=list(SCENARIOS))
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--before", type=Path, default=None, help="another checkout to compare")
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
+    if args.before is not None and not (args.before / "uavgent" / "__init__.py").is_file():
+        raise SystemExit(f"--before {args.before}: no uavgent package there")
     with tempfile.TemporaryDirectory() as tmp:
-        rows = [measure(s, args.repeat, Path(tmp)) for s in args.scenarios]
+        rows = [measure(s, args.repeat, Path(tmp), args.before) for s in args.scenarios]
     if args.json:
         print(json.dumps(rows, indent=2))
         return
@@ -130,18 +145,26 @@ def main() -> None:
         f"best of {args.repeat}, {os.cpu_count()} cores; fast = compiled small-swarm step, "
         "general = UAVGENT_FAST_STEP=0, same run"
     )
+    extra = " before Mission.run s | before process s |" if args.before else ""
     print(
         "| scenario | drones | sim s | steps | Mission.run s | sim s / wall s | whole process s "
-        "| general Mission.run s | fast / general | max deviation m |"
+        f"| general Mission.run s | fast / general |{extra} max deviation m |"
     )
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|" + ("---:|---:|" if args.before else "")
+          + "---:|")  # fmt: skip
     for r in rows:
+        old = (
+            f" {r['before_run_s']:.3f} ({r['sim_s'] / r['before_run_s']:.0f}×) "
+            f"| {r['before_process_s']:.2f} |"
+            if args.before
+            else ""
+        )
         print(
             f"| {r['scenario']} | {r['drones']} | {r['sim_s']:.0f} | {r['steps']} "
             f"| {r['fast_run_s']:.3f} | **{r['fast_x_real_time']:.0f}** "
             f"| {r['fast_process_s']:.2f} ({r['fast_process_x_real_time']:.0f}×) "
             f"| {r['general_run_s']:.3f} ({r['general_x_real_time']:.0f}×) "
-            f"| {r['run_ratio']:.1f}× | {r['max_deviation_m']:.2g} |"
+            f"| {r['run_ratio']:.1f}× |{old} {r['max_deviation_m']:.2g} |"
         )
 
 

@@ -123,9 +123,7 @@ def swarms(draw, filtered: bool):
     return cfg, targets, dist, state, refs
 
 
-_SETTINGS = settings(
-    max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow]
-)
+_SETTINGS = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 
 @_SETTINGS
@@ -203,7 +201,7 @@ def test_dispatch_falls_back_for_settings_it_does_not_cover(change, why):
 
 
 def test_dispatch_falls_back_for_an_unknown_disturbance_and_2d_drones():
-    cfg, state, refs = _plain()
+    cfg, state, _ = _plain()
     assert "disturbance" in InnerLoop(cfg, None, _Odd()).fast_path_reason(state)
     flat = WorldState(0.0, state.drone_positions[:, :2], np.zeros((0, 2)))
     cfg2 = replace(cfg, limits=DroneLimits())

@@ -755,9 +755,7 @@ class InnerLoop:
         return u, degree, drone_degree, edge_signature(g)
 
     # -- stepping ------------------------------------------------------------------------
-    def _small_step(
-        self, state: WorldState, references: AnchoredReferences
-    ) -> WorldState | None:
+    def _small_step(self, state: WorldState, references: AnchoredReferences) -> WorldState | None:
         """:meth:`step` by the compiled small-swarm kernel (same numbers as the general
         path); None where the kernel hands the step back (a sub-step buffer or gust knot it
         lacks)."""

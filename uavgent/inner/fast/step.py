@@ -334,10 +334,9 @@ def _filter(
             if dist < 1e-9:
                 a0, a1, a2 = 1.0, 0.0, 0.0
             b = -alpha * (dist * dist - d_safe * d_safe) / (4.0 * nrm) + margin
-            s = (
-                a0 * (0.5 * (u0[i, 0] + u0[j, 0]))
-                + a1 * (0.5 * (u0[i, 1] + u0[j, 1]))
-            ) + a2 * (0.5 * (u0[i, 2] + u0[j, 2]))
+            s = (a0 * (0.5 * (u0[i, 0] + u0[j, 0])) + a1 * (0.5 * (u0[i, 1] + u0[j, 1]))) + a2 * (
+                0.5 * (u0[i, 2] + u0[j, 2])
+            )
             room = margin - b
             room = room if room >= 0.0 else 0.0
             lo = -room
@@ -357,10 +356,9 @@ def _filter(
             if dist < 1e-9:
                 a0, a1, a2 = 1.0, 0.0, 0.0
             b = -alpha * (dist * dist - d_safe * d_safe) / (4.0 * nrm) + margin
-            s = (
-                a0 * (0.5 * (u0[i, 0] + u0[j, 0]))
-                + a1 * (0.5 * (u0[i, 1] + u0[j, 1]))
-            ) + a2 * (0.5 * (u0[i, 2] + u0[j, 2]))
+            s = (a0 * (0.5 * (u0[i, 0] + u0[j, 0])) + a1 * (0.5 * (u0[i, 1] + u0[j, 1]))) + a2 * (
+                0.5 * (u0[i, 2] + u0[j, 2])
+            )
             room = margin - b
             room = room if room >= 0.0 else 0.0
             lo = -room
@@ -794,7 +792,8 @@ class SmallStepPlan:
             return self._no_gusts
         dt = self.config.dt
         k0 = tuple(math.floor(t0 / ct) for ct in self._gust_times)
-        kk = max(math.floor((t0 + dt) / ct) - k for ct, k in zip(self._gust_times, k0)) + 2
+        ends = (math.floor((t0 + dt) / ct) for ct in self._gust_times)
+        kk = max(e - k for e, k in zip(ends, k0, strict=True)) + 2
         key = (k0, kk, n)
         if self._gust_key != key:
             knots = np.empty((len(g.parts), kk, n, 3))
