@@ -15,6 +15,16 @@ columns time the bare kernels:
            uavgent.inner.safety), reported as ``safety_cost_ratio`` = its step time over the
            plain step's, measured in the same run
 
+Formation-flight case (columns ``formation_*``): the same number of drones formed around one
+moving target (references = target position + fixed offset, the offsets uniform in the same
+cube, so again ~10 neighbours), the target flying a smooth closed path (a 64-gon approximating
+a circle, with a slow climb and descent) at ``FORMATION_SPEED`` m/s; every drone has a GPS
+edge to its reference and the target velocity as feed-forward (``track_gps``, ``feedforward``),
+the drones start within a few centimetres of their references.  The swarm moves as a block,
+so the Verlet list is rarely rebuilt (its test ignores common motion): this times the steady
+state of a tracking mission, where the transient case times the worst case.  Both cases
+report the rebuild fraction (Verlet rebuilds per step).
+
 ``csr`` is a baseline only: the caller-order candidate list and ``edge_error_control_csr`` are
 kept in the package for this column (the textbook Verlet-list layout the fused path is measured
 against, see docs/performance.md); the package itself steps on the fused path.
@@ -55,6 +65,8 @@ SAFETY_D = 0.1 * RADIUS  # d_safe of the safety columns [m] (mean nearest neighb
 DEFAULT_SIZES = (100, 1000, 2000, 10000, 100000)
 DENSE_MAX_BYTES = 4e9  # skip the dense baseline beyond this estimated working set
 DENSE_MAX_STEP_S = 10.0  # ... or when one dense step takes longer than this [s]
+FORMATION_SPEED = 3.0  # target speed of the formation-flight case [m/s]
+FORMATION_JITTER = 0.05  # initial distance scale of drones from their references [m]
 
 
 def cube_side(n: int, radius: float = RADIUS, degree: float = TARGET_DEGREE) -> float:
@@ -109,6 +121,108 @@ class _Disturbance:
             return None
         self._k = (self._k + 1) % len(self._blocks)
         return self._blocks[self._k]
+
+
+def formation_offsets(n: int, seed: int) -> np.ndarray:
+    """Formation offsets (n, 3) [m]: uniform in the cube of :func:`cube_side`, centred at 0."""
+    rng = np.random.default_rng(seed + 3)
+    side = cube_side(n)
+    return rng.uniform(-side / 2.0, side / 2.0, size=(n, 3))
+
+
+def formation_target(n: int):  # -> uavgent.inner.targets.TargetScript
+    """One target flying a 64-gon (a circle of radius ``max(20, 2 side)`` m) at
+    :data:`FORMATION_SPEED`, climbing 2 m and back over each lap (a smooth, closed path)."""
+    from uavgent.inner.targets import TargetScript, WaypointPath
+
+    radius = max(20.0, 2.0 * cube_side(n))
+    a = np.linspace(0.0, 2.0 * np.pi, 65)
+    pts = np.stack([radius * np.cos(a), radius * np.sin(a), 50.0 + 2.0 * np.sin(a)], axis=1)
+    laps = np.concatenate([pts[:-1]] * 20 + [pts[-1:]])  # ~20 laps: longer than any timing
+    return TargetScript((WaypointPath.create(laps, speed=FORMATION_SPEED),))
+
+
+def formation_state(n: int, seed: int) -> tuple[np.ndarray, np.ndarray, object]:
+    """``(p0 (n, 3), offsets (n, 3), target script)``: drones near their formation slots."""
+    offsets = formation_offsets(n, seed)
+    script = formation_target(n)
+    rng = np.random.default_rng(seed + 4)
+    p0 = script.positions(0.0)[0] + offsets + FORMATION_JITTER * rng.standard_normal((n, 3))
+    return p0, offsets, script
+
+
+def make_formation_stepper(n: int, seed: int, skin: float | None = None) -> Callable[[], None]:
+    """One-step callable of the package's step in the formation-flight case (see module doc).
+
+    ``InnerLoop.step`` with a :class:`~uavgent.inner.targets.TargetScript` target and
+    target-anchored references (``AnchoredReferences.tracking``), GPS edges and feed-forward.
+    """
+    from uavgent.inner.references import AnchoredReferences
+    from uavgent.inner.world import DroneLimits, InnerLoop, InnerLoopConfig, WorldState
+
+    p0, offsets, script = formation_state(n, seed)
+    refs = AnchoredReferences.tracking(offsets, np.zeros(n, dtype=np.int64), ((0,),))
+    cfg = InnerLoopConfig(
+        radius=RADIUS,
+        gain=GAIN,
+        dt=DT,
+        backend="numba",
+        skin=skin,
+        limits=DroneLimits(d_safe=None),
+        track_gps=True,
+        feedforward=True,
+    )
+    loop = InnerLoop(cfg, targets=script)
+    box = {"state": WorldState(0.0, p0, script.positions(0.0))}
+
+    def step() -> None:
+        box["state"] = loop.step(box["state"], refs)
+
+    step.rebuilds = lambda: loop._verlet.rebuilds if loop._verlet else 0  # type: ignore[attr-defined]
+    step.positions = lambda: box["state"].drone_positions  # type: ignore[attr-defined]
+    step.loop = loop  # type: ignore[attr-defined]
+    return step
+
+
+def make_fast_formation_stepper(
+    n: int, seed: int, skin: float | None = None, dense: bool = False
+) -> Callable[[], None]:
+    """Bare kernels in the formation case: ``VerletList(adaptive=True).control`` (or, with
+    ``dense``, the dense O(N^2) law), references ``q(t) + offsets`` with anchor weight 1 and
+    the target velocity as feed-forward, ``p += dt u``; the target is a graph node."""
+    from uavgent.inner.fast.neighbours import VerletList
+
+    p, offsets, script = formation_state(n, seed)
+    anchor = np.ones(n)
+    verlet = VerletList(RADIUS, skin, adaptive=True)
+    box = {"t": 0.0}
+    r2 = RADIUS * RADIUS
+
+    def dense_law(p: np.ndarray, pr: np.ndarray, q: np.ndarray) -> np.ndarray:
+        allp = np.concatenate([p, q])
+        pt = np.concatenate([p - pr, np.zeros_like(q)])  # targets: p^r = p
+        sq = np.einsum("ij,ij->i", allp, allp)
+        d2 = sq[:n, None] + sq[None, :] - 2.0 * (p @ allp.T)
+        a = d2 <= r2
+        a[np.arange(n), np.arange(n)] = False
+        return a.astype(float) @ pt - (a.sum(axis=1) + anchor)[:, None] * pt[:n]
+
+    def step() -> None:
+        t = box["t"]
+        q = script.positions(t)
+        pr = q[0] + offsets
+        if dense:
+            u = GAIN * dense_law(p, pr, q)
+        else:
+            u, _, _ = verlet.control(p, pr, q, GAIN, anchor)
+        u += script.velocities(t)[0]
+        u *= DT
+        np.add(p, u, out=p)
+        box["t"] = t + DT
+
+    step.rebuilds = lambda: verlet.rebuilds  # type: ignore[attr-defined]
+    step.positions = lambda: p  # type: ignore[attr-defined]
+    return step
 
 
 def make_fast_stepper(
@@ -303,6 +417,8 @@ def _measure(
         "ms_per_step_median": 1e3 * float(np.median(times)) / steps,
         "timed_steps": steps,
         "verlet_rebuilds": rebuilds,
+        "rebuild_fraction": rebuilds / steps if steps else None,
+        "ms_per_step_spread": (max(times) - best) / best,
     }
 
 
@@ -314,6 +430,10 @@ def run_size(n: int, args: argparse.Namespace) -> dict:
     res: dict = {"n": n}
     res.update(_measure(lambda: make_world_stepper(n, seed, **kw), args, n))
     res["peak_mem_mb"] = _peak_mb()
+    form = _measure(lambda: make_formation_stepper(n, seed, skin=args.skin), args, n)
+    res.update({f"formation_{k}": v for k, v in form.items()})
+    bare = _measure(lambda: make_fast_formation_stepper(n, seed, skin=args.skin), args, n)
+    res.update({f"formation_fused_{k}": v for k, v in bare.items() if k != "drone_steps_per_s"})
     safe = _measure(lambda: make_world_stepper(n, seed, d_safe=SAFETY_D, **kw), args, n)
     res["safety_steps_per_s"] = safe["steps_per_s"]
     res["safety_ms_per_step"] = safe["ms_per_step"]
@@ -345,6 +465,11 @@ def run_size(n: int, args: argparse.Namespace) -> dict:
             res["fused_ratio_vs_dense"] = res["fused_steps_per_s"] / d["steps_per_s"]
             res["adaptive_ratio_vs_dense"] = res["adaptive_steps_per_s"] / d["steps_per_s"]
             res["dense_peak_mem_mb"] = _peak_mb()
+        mk = lambda: make_fast_formation_stepper(n, seed, dense=True)  # noqa: E731
+        d = _measure(mk, args, n, dense=True)
+        if d:
+            res["formation_dense_steps_per_s"] = d["steps_per_s"]
+            res["formation_ratio_vs_dense"] = res["formation_steps_per_s"] / d["steps_per_s"]
     return res
 
 
@@ -375,46 +500,72 @@ def _fmt(v: object, spec: str) -> str:
     return "-" if v is None else format(v, spec)
 
 
+SUMMARY_COLUMNS = [
+    ("N", "n", "d"),
+    ("transient steps/s", "steps_per_s", ",.1f"),
+    ("ms/step", "ms_per_step", ".3f"),
+    ("rebuild frac", "rebuild_fraction", ".2f"),
+    ("spread", "ms_per_step_spread", ".0%"),
+    ("t/t(1k)", "step_time_vs_1000", ".0f"),
+    ("x dense", "ratio_vs_dense", ",.1f"),
+    ("formation steps/s", "formation_steps_per_s", ",.1f"),
+    ("ms/step ", "formation_ms_per_step", ".3f"),
+    ("rebuild frac ", "formation_rebuild_fraction", ".3f"),
+    ("spread ", "formation_ms_per_step_spread", ".0%"),
+    ("t/t(1k) ", "formation_step_time_vs_1000", ".0f"),
+    ("x dense ", "formation_ratio_vs_dense", ",.1f"),
+    ("peak MB", "peak_mem_mb", ".0f"),
+]
+"""Both cases of the package's own step (``spread``: slowest over fastest repetition - 1)."""
+
+DETAIL_COLUMNS = [
+    ("N", "n", "d"),
+    ("drone-steps/s", "drone_steps_per_s", ",.3g"),
+    ("steps", "timed_steps", "d"),
+    ("csr steps/s", "csr_steps_per_s", ",.1f"),
+    ("csr t/t(1k)", "csr_step_time_vs_1000", ".0f"),
+    ("fused steps/s", "fused_steps_per_s", ",.1f"),
+    ("fused t/t(1k)", "fused_step_time_vs_1000", ".0f"),
+    ("fused+adaptive steps/s", "adaptive_steps_per_s", ",.1f"),
+    ("adapt. rebuild frac", "adaptive_rebuild_fraction", ".2f"),
+    ("adapt. t/t(1k)", "adaptive_step_time_vs_1000", ".0f"),
+    ("form. fused steps/s", "formation_fused_steps_per_s", ",.1f"),
+    ("form. fused rebuild frac", "formation_fused_rebuild_fraction", ".3f"),
+    ("safety steps/s", "safety_steps_per_s", ",.1f"),
+    ("safety cost x", "safety_cost_ratio", ".2f"),
+    ("safety fixes/step", "safety_interventions_per_step", ",.0f"),
+    ("dense steps/s", "dense_steps_per_s", ",.2f"),
+    ("csr x dense", "csr_ratio_vs_dense", ",.1f"),
+]
+"""Bare kernels (transient unless marked), the safety filter and the dense baseline."""
+
+
 def print_table(rows: list[dict]) -> None:
-    cols = [
-        ("N", "n", "d"),
-        ("steps/s", "steps_per_s", ",.1f"),
-        ("drone-steps/s", "drone_steps_per_s", ",.3g"),
-        ("ms/step", "ms_per_step", ".3f"),
-        ("peak MB", "peak_mem_mb", ".0f"),
-        ("rebuilds", "verlet_rebuilds", "d"),
-        ("steps", "timed_steps", "d"),
-        ("t/t(1k)", "step_time_vs_1000", ".0f"),
-        ("csr steps/s", "csr_steps_per_s", ",.1f"),
-        ("csr t/t(1k)", "csr_step_time_vs_1000", ".0f"),
-        ("fused steps/s", "fused_steps_per_s", ",.1f"),
-        ("fused t/t(1k)", "fused_step_time_vs_1000", ".0f"),
-        ("fused+adaptive steps/s", "adaptive_steps_per_s", ",.1f"),
-        ("adapt. rebuilds", "adaptive_verlet_rebuilds", "d"),
-        ("adapt. t/t(1k)", "adaptive_step_time_vs_1000", ".0f"),
-        ("safety steps/s", "safety_steps_per_s", ",.1f"),
-        ("safety cost x", "safety_cost_ratio", ".2f"),
-        ("safety fixes/step", "safety_interventions_per_step", ",.0f"),
-        ("dense steps/s", "dense_steps_per_s", ",.2f"),
-        ("x dense", "ratio_vs_dense", ",.1f"),
-        ("csr x dense", "csr_ratio_vs_dense", ",.1f"),
-    ]
+    """Two tables: both cases of ``InnerLoop.step``, then the bare-kernel and baseline columns."""
+    tables = (
+        ("inner loop: uavgent.inner.world.InnerLoop.step, transient and formation flight",
+         SUMMARY_COLUMNS),
+        ("bare kernels (transient case unless 'form.'), safety filter, dense O(N^2) baseline",
+         DETAIL_COLUMNS),
+    )  # fmt: skip
     try:
         from rich.console import Console
         from rich.table import Table
 
-        table = Table(
-            title="inner loop: uavgent.inner.world.InnerLoop.step vs dense O(N^2) baseline"
-        )
-        for name, _, _ in cols:
-            table.add_column(name, justify="right")
-        for r in rows:
-            table.add_row(*[_fmt(r.get(k), s) for _, k, s in cols])
-        Console(width=220).print(table)
+        console = Console(width=220)
+        for title, cols in tables:
+            table = Table(title=title)
+            for name, _, _ in cols:
+                table.add_column(name.strip(), justify="right")
+            for r in rows:
+                table.add_row(*[_fmt(r.get(k), s) for _, k, s in cols])
+            console.print(table)
     except ImportError:  # plain fallback
-        print(" | ".join(name for name, _, _ in cols))
-        for r in rows:
-            print(" | ".join(_fmt(r.get(k), s) for _, k, s in cols))
+        for title, cols in tables:
+            print(title)
+            print(" | ".join(name.strip() for name, _, _ in cols))
+            for r in rows:
+                print(" | ".join(_fmt(r.get(k), s) for _, k, s in cols))
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -439,7 +590,7 @@ def main(argv: list[str] | None = None) -> int:
     rows = [_run_subprocess(n, args) for n in args.sizes]
     ref = next((r for r in rows if r["n"] == 1000), None)
     for r in rows:  # growth of the time per step relative to N = 1000 (target: <= ~150 at 1e5)
-        for pre in ("", "csr_", "fused_", "adaptive_"):
+        for pre in ("", "csr_", "fused_", "adaptive_", "formation_", "formation_fused_"):
             r[f"{pre}step_time_vs_1000"] = (
                 r[f"{pre}ms_per_step"] / ref[f"{pre}ms_per_step"] if ref else None
             )

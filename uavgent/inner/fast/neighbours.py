@@ -41,9 +41,13 @@ from uavgent.inner.fast.kernels import (
     sorted_to_caller,
 )
 
-__all__ = ["VerletList"]
+__all__ = ["COST_MODEL", "VerletList"]
 
 _EPS = float(np.finfo(np.float64).eps)
+
+#: Default ``VerletList`` cost model ``(B0, B1, C0, C1, E)`` [ns per node]: rebuild and control
+#: costs measured at 10^4 nodes in the transient benchmark state (decision 031).
+COST_MODEL = (58.0, 24.5, 43.0, 7.4, 102.0)
 
 
 @njit(cache=True, fastmath={"reassoc"})
@@ -134,14 +138,17 @@ class VerletList:
         Re-choose the skin in ``[0, skin]`` at every rebuild, from the measured growth ``v``
         per call of ``2 max ||Δp - mean(Δp)||`` (smoothed over rebuilds), minimising the
         modelled cost per step ``(B0 + B1 c^3) / n(s) + C0 + C1 c^3`` with
-        ``c = (r + s) / r`` and ``n(s) = 1 + floor(s / v)`` steps between rebuilds
-        (``n(0) = 1``).  In transient flight, where the default 0.3 r skin is used up within a
-        step, this drops to ``s = 0`` (no skin, fewer candidates); a slow swarm keeps a skin.
-        Exactness does not depend on the skin.  Deterministic (no timings are used).
-    cost_model : (4,) tuple of float
-        ``(B0, B1, C0, C1)`` above: fixed and ``c^3``-proportional costs of a rebuild and of a
-        control evaluation, in any common unit.  The default was fitted to
-        :meth:`control` on a 2-core x86 machine (nearly the same from 10^3 to 10^5 nodes).
+        ``c = (r + s) / r`` and ``n(s) = 1 + floor(s / v)`` steps between rebuilds; ``s = 0``
+        (a rebuild at every call, whose candidates are all edges) costs ``E``.  In transient
+        flight, where a skin is used up within a step or two, this drops to ``s = 0``; a slow
+        swarm keeps a skin.  Exactness does not depend on the skin.  Deterministic (no timings
+        are used).
+    cost_model : (5,) or (4,) tuple of float
+        ``(B0, B1, C0, C1, E)`` above: fixed and ``c^3``-proportional costs of a rebuild and
+        of a control evaluation on a stored list, and the cost of a skin-less step, in any
+        common unit (4 values: ``E = B0 + B1 + C0 + C1``).  The default was fitted to
+        :meth:`control` at 10^4 nodes on a 2-core x86 machine (decision 031; 10^3 nodes give
+        nearly the same shape).
 
     Attributes
     ----------
@@ -165,7 +172,7 @@ class VerletList:
         skin: float | None = None,
         *,
         adaptive: bool = False,
-        cost_model: tuple[float, float, float, float] = (12.0, 3.5, 7.0, 1.0),
+        cost_model: tuple[float, ...] = COST_MODEL,
     ) -> None:
         radius = float(radius)
         if not (np.isfinite(radius) and radius > 0.0):
@@ -174,8 +181,12 @@ class VerletList:
         if not (np.isfinite(skin) and skin >= 0.0):
             raise ValueError(f"skin must be a finite number >= 0, got {skin}")
         cost_model = tuple(float(c) for c in cost_model)
-        if len(cost_model) != 4 or not all(np.isfinite(c) and c >= 0.0 for c in cost_model):
-            raise ValueError(f"cost_model must be 4 finite numbers >= 0, got {cost_model}")
+        if len(cost_model) not in (4, 5) or not all(
+            np.isfinite(c) and c >= 0.0 for c in cost_model
+        ):
+            raise ValueError(f"cost_model must be 4 or 5 finite numbers >= 0, got {cost_model}")
+        if len(cost_model) == 4:
+            cost_model = (*cost_model, sum(cost_model))
         self.radius = radius
         self.skin = skin
         self.max_skin = skin
@@ -203,8 +214,8 @@ class VerletList:
         v = self._rate
         if v is None or self.max_skin == 0.0:
             return self.max_skin
-        b0, b1, c0, c1 = self.cost_model
-        best_s, best_cost = 0.0, b0 + b1 + c0 + c1  # s = 0: a rebuild at every call
+        b0, b1, c0, c1, e = self.cost_model
+        best_s, best_cost = 0.0, e  # s = 0: a rebuild at every call
         for j in range(1, 17):
             s = self.max_skin * j / 16.0
             c3 = ((self.radius + s) / self.radius) ** 3
