@@ -341,8 +341,11 @@ def test_one_axis_needs_a_named_box_directly_before():
     assert "y extent is missing" in str(error("the forest, then x from 0 to 320"))
     tri = {"lake": SearchRegion.polygon([(0, 0), (10, 0), (5, 8)])}
     assert "y extent is missing" in str(error("the lake x from 1 to 2", named=tri))
-    # a half-given axis is not completed from the region
-    assert "upper x bound" in str(error("the forest x >= 50"))
+    # a half-given axis keeps the named box's other end; with no box it is an error
+    named = {"forest": FOREST}
+    assert find_regions("the forest x >= 50", named)[0].region.bounds() == (50, 0, 100, 100)
+    assert find_regions("the forest east of x = 50", named)[0].region.bounds()[0] == 50
+    assert "upper x bound" in str(error("x >= 50"))
 
 
 def test_one_axis_restricts_the_one_named_box_earlier_in_the_command():
@@ -626,3 +629,29 @@ def test_long_inputs_stay_bounded():
 
 def test_docstring_examples():
     assert doctest.testmod(regions_mod).failed == 0
+
+
+def test_notations_found_on_the_independent_sets():
+    named = {"forest": FOREST}
+
+    def box(text: str) -> tuple[float, ...]:
+        (span,) = [s for s in find_regions(text, named) if s.explicit]
+        return span.region.bounds()
+
+    assert box("south-west corner at 20,10, north-east corner at 80,90") == (20, 10, 80, 90)
+    assert box("opposite corners at 20,10 and 40,90") == (20, 10, 40, 90)
+    assert box("from easting 40 to easting 60, northing 20 to northing 30") == (40, 20, 60, 30)
+    assert box("{(x, y) : 50 <= x <= 250, -20 <= y <= 100}") == (50, -20, 250, 100)
+    assert box("a 300 ft by 300 ft square with its south-west corner at the origin") == (
+        0,
+        0,
+        pytest.approx(91.44),
+        pytest.approx(91.44),
+    )
+    assert box("a 10 m square with its north-east corner at (50, 60)") == (40, 50, 50, 60)
+    assert box("a block 0.3 km wide and 0.2 km deep, starting at the origin") == (0, 0, 300, 200)
+    x0, y0, x1, y1 = box("within 50 m of the point 200, 100")
+    assert (x0 + x1) / 2 == pytest.approx(200) and (y0 + y1) / 2 == pytest.approx(100)
+    # still refused: a pair with no corner word, a compass side along the wrong axis
+    assert "unbracketed" in str(error("from 0,0 to 20,15"))
+    assert "mixes the axes" in str(error("the forest east of y = 5"))

@@ -71,6 +71,7 @@ from uavgent.outer.spans import (
     Spans,
     only_shape,
 )
+from uavgent.outer.spans.mentions import Expansion, SideBound
 
 __all__ = ["compose"]
 
@@ -238,13 +239,55 @@ def _region(sp: Spans, ctx: InterpretContext, base: SearchRegion | None) -> Sear
             raise IntentError(
                 f"{sp.expand[1]!r}: there is no search region to expand", [sp.expand[1]]
             )
-        region = region.expanded(sp.expand[0])
+        region = grown(region, sp.expand)
         words = sp.expand[1]
+    if sp.side_bound is not None:
+        region, words = moved_side(region, sp.side_bound), sp.side_bound.words
     if region is not None and region is not base:
         problem = geofence_problem(region, ctx, words)
         if problem is not None:
             raise problem.error()
     return region
+
+
+def grown(region: SearchRegion, e: Expansion) -> SearchRegion:
+    """``region`` scaled by ``e.factor``, or with ``e.margin`` metres added on every side
+    (a box stays a box; a polygon's sides move out in parallel, mitred corners).
+
+    >>> grown(SearchRegion.box(0, 0, 200, 150), Expansion(1.0, "by 50 m", 50.0)).bounds()
+    (-50.0, -50.0, 250.0, 200.0)
+    """
+    if not e.margin:
+        return region.expanded(e.factor)
+    if region.kind == "box":
+        x0, y0, x1, y1 = region.bounds()
+        d = e.margin
+        return SearchRegion.box(x0 - d, y0 - d, x1 + d, y1 + d)
+    out = shapely.buffer(region.geometry(), e.margin, join_style="mitre")
+    return SearchRegion.polygon(np.asarray(out.exterior.coords)[:-1])
+
+
+def moved_side(region: SearchRegion | None, b: SideBound) -> SearchRegion:
+    """The search box with one side moved out to ``b.value`` ("extend the search east as far
+    as x = 320"); refused when there is no region, it is not a box, or the line is not
+    outside it (that would shrink it)."""
+    if region is None:
+        raise IntentError(f"{b.words!r}: there is no search region to extend", [b.words])
+    if region.kind != "box":
+        raise IntentError(f"{b.words!r}: only a box region can be extended to a line", [b.words])
+    x0, y0, x1, y1 = region.bounds()
+    lo, hi = (x0, x1) if b.axis == "x" else (y0, y1)
+    if (b.side == "upper" and b.value <= hi) or (b.side == "lower" and b.value >= lo):
+        edge = hi if b.side == "upper" else lo
+        raise IntentError(
+            f"{b.words!r}: {b.axis} = {b.value:g} is inside the region (its edge is at "
+            f"{edge:g}); extending cannot shrink it",
+            [b.words],
+        )
+    lo, hi = (lo, b.value) if b.side == "upper" else (b.value, hi)
+    if b.axis == "x":
+        return SearchRegion.box(lo, y0, hi, y1)
+    return SearchRegion.box(x0, lo, x1, hi)
 
 
 def half_of(region: SearchRegion, side: str) -> SearchRegion | None:
@@ -384,7 +427,7 @@ def _apply_params(sp: Spans, ctx: InterpretContext, data: dict, cur: Intent | No
         changed = True
     elif sp.even:
         changed = True
-    if sp.regions or sp.expand or sp.shift or sp.half:
+    if sp.regions or sp.expand or sp.shift or sp.half or sp.side_bound:
         base = cur.search_region if cur is not None else None
         data["search_region"] = _region(sp, ctx, base)
         changed = True

@@ -283,6 +283,18 @@ RX_EXPAND = _rx(
     rf"(?: (?:by (?:a factor of )?(?P<v>{_N})(?P<pct> %| percent)?|to (?P<t>{_N}) times"
     rf"(?: its size| the size)?))?"
 )
+_GROW = r"(?:expand|enlarge|widen|grow|extend|increase|broaden|pad|stretch|push)"
+_AREA = r"(?: the)?(?: size of the)?(?: search)?(?: area| region| zone| box)?"
+#: A margin on every side: "expand the search region by 50 m on every side".
+RX_MARGIN = _rx(
+    rf"{_GROW}{_AREA} by (?P<v>{_N}) (?P<u>{_U})(?: (?:on|at|to) (?:every|each|all|both)"
+    r" sides?| in (?:every|each|all) directions?| all (?:a)?round| on all 4 sides)?"
+)
+#: One side moved out to a line: "extend the search east as far as x = 320".
+RX_EXTEND_TO = _rx(
+    rf"{_GROW}{_AREA} (?P<dir>east|west|north|south)(?:wards?)? (?:as far as|up to|out to|to"
+    rf"|until|till)(?: the line)? (?P<ax>x|y) (?:=|is) (?P<v>{_N})(?: (?P<u>{_U}))?"
+)
 #: "search area" and similar nouns (not a search verb).
 RX_SEARCH_NOUN = _rx(r"search (?:area|region|zone|pattern|grid|box|polygon)")
 #: A search verb with an object that is not a known region (for the error).
@@ -630,7 +642,9 @@ RX_COURTESY = _rx(
     r"|on (?:a )?(?:second|ord2) thoughts?|thinking about it again"
 )
 #: Search patterns that are the swarm's own coverage strips ("a grid search", "lawnmower sweep").
-COVERAGE_PATTERNS = frozenset({"grid", "lawnmower", "boustrophedon", "parallel", "strip"})
+COVERAGE_PATTERNS = frozenset(
+    {"grid", "lawnmower", "boustrophedon", "parallel", "strip", "box", "area"}
+)
 #: Search patterns the swarm does not fly ("a spiral search"): refused, never a formation.
 OTHER_SEARCH_PATTERNS = frozenset(
     {"spiral", "sector", "square", "ladder", "contour", "zigzag", "circular", "radial", "star"}

@@ -162,7 +162,7 @@ _RADIO_STYLE = re.compile(
 )
 #: Words after which "a,b" outside brackets is a coordinate pair.
 _COORDINATE_WORDS = frozenset(
-    "coordinates coordinate coords position point location waypoint xy".split()
+    "coordinates coordinate coords position point location waypoint xy corner corners".split()
 )
 #: Connectors that make "A <c> B <unit>" a range of lengths.
 _RANGE_CONNECTORS = frozenset({"-", "to", "or", "and"})

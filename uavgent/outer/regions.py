@@ -125,6 +125,15 @@ _KEYWORDS: dict[str, str] = {
     "enclosed": "BOUNDED",
     "wide": "WIDE",
     "tall": "TALL",
+    "deep": "TALL",
+    "east": "COMPASS",
+    "west": "COMPASS",
+    "north": "COMPASS",
+    "south": "COMPASS",
+    "easting": "X",
+    "eastings": "X",
+    "northing": "Y",
+    "northings": "Y",
     "high": "TALL",
     "square": "SQUARE",
     "circle": "CIRCLE",
@@ -171,6 +180,9 @@ _OPS: dict[str, str] = {
     "..": "DOTDOT",
     "-": "DASH",
     "&": "AND",
+    "{": "LBRACE",
+    "}": "RBRACE",
+    "|": "PIPE",
 }
 #: Named corners of a box -> (x side, y side): -1 the minimum (west, left, south, lower
 #: edge), +1 the maximum.
@@ -185,7 +197,7 @@ _SCAN = re.compile(
     r"|(?P<cname>(?<![a-z])(?:(?:south|north)[- ]?(?:west|east)|(?:lower|bottom|upper|top)"
     r"[- ]?(?:left|right)|sw|se|nw|ne)(?![a-z]))"
     r"|(?P<word>[a-z]+)"
-    r"|(?P<op><=|>=|=<|=>|\.\.|[()\[\],:;=<>&+-])"
+    r"|(?P<op><=|>=|=<|=>|\.\.|[()\[\]{}|,:;=<>&+-])"
     r"|(?P<other>\S)"
 )
 #: Tokens after which an adjacent "-" is a dash ("0-320", "(0,0)-(1,1)"), not a minus sign.
@@ -247,6 +259,18 @@ def _tokens(text: str) -> list[_Tok]:
             if out and out[-1].type == "ART":  # "around the point (300, 40)": the point
                 out.pop()
             i += 1
+            continue
+        pair = raw[i + 1 : i + 4]
+        if (
+            t.text in ("point", "location", "position")
+            and [u.type for u in pair] == ["NUMBER", "COMMA", "NUMBER"]
+            and (i + 4 >= len(raw) or raw[i + 4].type != "COMMA" or raw[i + 4].end < len(text))
+        ):  # "within 50 m of the point 200, 100": the word "point" brackets the pair
+            if out and out[-1].type == "ART":
+                out.pop()
+            a, b = pair[0].start, pair[2].end
+            out += [_Tok("LPAR", "(", a, a), *pair, _Tok("RPAR", ")", b, b)]
+            i += 4
             continue
         out.append(t if t.text != "+" else _Tok("OTHER", "+", t.start, t.end))
         i += 1
@@ -521,10 +545,39 @@ class _Reader:
                 names.append(None)
             elif isinstance(c, Tree) and c.data == "cpoint":
                 (p,) = (d for d in c.children if isinstance(d, Tree))
-                pts.append(self.point(p))
+                pts.append(self.point(p) if p.data == "point" else self.pair(p))
                 names.append(next(t.value for t in c.children if _is(t, "CORNERNAME")))
         self.corner_names(pts, names)
         return self.from_points(pts, two_is_box=True)
+
+    r_named_corners = r_corners
+
+    def pair(self, tree: Tree) -> tuple[float, float]:
+        """An unbracketed "x,y" pair (read only where a corner word makes it one point)."""
+        a, b = (float(t.value) for t in tree.children if _is(t, "NUMBER"))
+        self.finite(a, b)
+        return (a, b)
+
+    def r_anchored(self, node: Tree) -> SearchRegion:
+        sizes = [c for c in node.children if isinstance(c, Tree) and c.data in _SIZES]
+        if sizes:
+            w, h = self._size(node)
+        else:
+            (side,) = (self.num(c) for c in node.children if _is_tree(c, "num"))
+            w = h = side
+        if not (w > 0 and h > 0):
+            raise self.err("a box's width and height must be > 0")
+        name = next(t.value for t in node.children if _is(t, "CORNERNAME"))
+        sx, sy = _CORNER_SIDES[re.sub(r"[- ]", "", name)]
+        pts = self._points(node)
+        px, py = pts[0] if pts else (0.0, 0.0)  # "at the origin"
+        x0 = px if sx < 0 else px - w
+        y0 = py if sy < 0 else py - h
+        return self.box(x0, x0 + w, y0, y0 + h)
+
+    def r_setbuilder(self, node: Tree) -> SearchRegion:
+        (axes,) = (c for c in node.children if _is_tree(c, "axes"))
+        return self.r_axes(axes)
 
     def corner_names(self, pts: list[tuple[float, float]], names: list[str | None]) -> None:
         """Check named corners ("the south-west corner (0, 0)") against the coordinates.
@@ -549,6 +602,9 @@ class _Reader:
                     )
 
     def r_pairs(self, node: Tree) -> SearchRegion:
+        if any(_is(c, "CORNERS") for c in node.children):  # "corners at 20,10 and 140,90"
+            pts = [self.pair(c) for c in node.children if _is_tree(c, "pair")]
+            return self.from_points(pts, two_is_box=True)
         raise self.err(
             "unbracketed coordinate pairs are ambiguous (a comma may separate thousands "
             "or decimals); write the corners as '(x0, y0) to (x1, y1)'"
@@ -592,6 +648,12 @@ class _Reader:
             k = 0 if missing[0] == "x" else 1
             lo[missing[0]], hi[missing[0]] = self.base[k], self.base[k + 2]
             self.used_base = True
+        if self.base is not None:  # "the forest, but only x >= 120": the other end from it
+            for k, ax in enumerate(("x", "y")):
+                if (ax in lo) != (ax in hi):
+                    lo.setdefault(ax, self.base[k])
+                    hi.setdefault(ax, self.base[k + 2])
+                    self.used_base = True
         for ax in ("x", "y"):
             if ax not in lo and ax not in hi:
                 raise self.err(f"the {ax} extent is missing")
@@ -604,7 +666,7 @@ class _Reader:
 
     def extent(self, ext: Tree) -> list[tuple[str, float | None, float | None]]:
         """``(axis, lower, upper)`` of one extent; ranges in words are order-free."""
-        axes = [c.value for c in ext.children if isinstance(c, Token) and c.type in {"X", "Y"}]
+        axes = [c.type.lower() for c in ext.children if _is(c, "X") or _is(c, "Y")]
         kind = ext.data
         if kind in {"ext_range", "ext_pair"}:
             if len(set(axes)) != 1:
@@ -633,6 +695,13 @@ class _Reader:
             if a > b:
                 raise self.err(f"the {axes[0]} bounds are reversed ({a:g} > {b:g})")
             return [(axes[0], a, b)]
+        if kind == "ext_side":  # "east of x = 100": x >= 100
+            (v,) = vals
+            d = next(c.value for c in ext.children if _is(c, "COMPASS"))
+            along = "x" if d in ("east", "west") else "y"
+            if axes[0] != along:
+                raise self.err(f"'{d} of {axes[0]}' mixes the axes ({d} is along {along})")
+            return [(along, v, None) if d in ("east", "north") else (along, None, v)]
         # ext_bound: "x >= 0" / "0 <= x"
         (v,) = vals
         first_is_axis = isinstance(ext.children[0], Token) and ext.children[0].type in {"X", "Y"}
@@ -696,6 +765,10 @@ _GROUPS = frozenset(
 
 def _is(t: object, typ: str) -> bool:
     return isinstance(t, Token) and t.type == typ
+
+
+def _is_tree(t: object, data: str) -> bool:
+    return isinstance(t, Tree) and t.data == data
 
 
 # ------------------------------------------------------------------------------ names

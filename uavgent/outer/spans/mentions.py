@@ -196,9 +196,21 @@ class Shift(NamedTuple):
 
 
 class Expansion(NamedTuple):
-    """Scale the search region by ``factor`` ("expand the search by 50%")."""
+    """Scale the search region by ``factor`` ("expand the search by 50%"), or grow it by
+    ``margin`` metres on every side ("by 50 m on every side"; ``factor`` is then 1)."""
 
     factor: float
+    words: str
+    margin: float = 0.0
+
+
+class SideBound(NamedTuple):
+    """Move one side of the search region out to a line: ``axis`` "x"/"y", ``side``
+    "lower"/"upper", ``value`` metres ("extend the search east as far as x = 320")."""
+
+    axis: str
+    side: str
+    value: float
     words: str
 
 
@@ -237,6 +249,7 @@ class Found:
     current_region: SearchRegion | None = None
     regions: list[RegionMention] = field(default_factory=list)
     expand: Expansion | None = None
+    side_bound: SideBound | None = None
     shift: Shift | None = None
     half: Half | None = None
     stop: Phrase | None = None
@@ -289,6 +302,7 @@ class Spans:
     """Tokens claimed by regions, detection clauses and stop/resume phrases."""
     regions: tuple[RegionMention, ...] = ()
     expand: Expansion | None = None
+    side_bound: SideBound | None = None
     shift: Shift | None = None
     half: Half | None = None
     stop: Phrase | None = None

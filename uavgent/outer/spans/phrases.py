@@ -31,8 +31,10 @@ from uavgent.outer.lexicon import (
     RX_DETECT,
     RX_EVEN_PHRASE,
     RX_EXPAND,
+    RX_EXTEND_TO,
     RX_HALF,
     RX_LOOKFOR,
+    RX_MARGIN,
     RX_NO_ORDER,
     RX_QUARTER,
     RX_RADIO_END,
@@ -60,6 +62,7 @@ from uavgent.outer.spans.mentions import (
     RegionMention,
     ShapeMention,
     Shift,
+    SideBound,
     article_start,
 )
 from uavgent.outer.spans.quantities import unit_metres
@@ -106,7 +109,21 @@ def find_region_spans(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         if key in named:
             for w in words:
                 named.setdefault(w, named[key])
-    for sp in find_regions(doc.s, named, ctx.geofence, f.current_region):
+    text = doc.s
+    for m, a, b in doc.find(RX_EXTEND_TO):  # read before the grammar sees "x = 320"
+        side = "upper" if m.group("dir") in ("east", "north") else "lower"
+        axis = "x" if m.group("dir") in ("east", "west") else "y"
+        words = doc.words(a, b)
+        if m.group("ax") != axis:
+            raise IntentError(
+                f"{words!r}: {m.group('dir')} is along {axis}, not {m.group('ax')}", [words]
+            )
+        value = float(m.group("v")) * (unit_metres(m) if m.group("u") else 1.0)
+        f.side_bound = SideBound(axis, side, value, words)
+        doc.claim(a, b)
+        s0, s1 = doc.toks[a].start, doc.toks[b - 1].end
+        text = text[:s0] + " " * (s1 - s0) + text[s1:]
+    for sp in find_regions(text, named, ctx.geofence, f.current_region):
         ks = [k for k, t in enumerate(doc.toks) if t.start >= sp.start and t.end <= sp.end]
         if not ks or not doc.free(ks[0], ks[-1] + 1):
             continue
@@ -153,6 +170,13 @@ def find_region_spans(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             m.group("dir")
         ]
         f.shift = Shift(dx, dy, doc.words(a, b))
+        doc.claim(a, b)
+    for m, a, b in doc.find(RX_MARGIN):
+        margin = float(m.group("v")) * unit_metres(m)
+        if not (math.isfinite(margin) and margin > 0.0):
+            w = doc.words(a, b)
+            raise IntentError(f"{w!r}: the margin must be a positive length", [w])
+        f.expand = Expansion(1.0, doc.words(a, b), margin)
         doc.claim(a, b)
     for m, a, b in doc.find(RX_EXPAND):
         verb = m.group("verb")
@@ -259,6 +283,9 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             continue
         if w == "line" and nxt == "of" and k + 2 < n and doc.toks[k + 2].text == "sight":
             continue
+        if w == "box" and (f.regions or f.search_k) and not _formation_slot(doc, k):
+            doc.claim(k, k + 1)  # "search that box": the region, not a cube on detection
+            continue
         if w in SHAPE_WORDS:
             _add_shape(doc, f, k, SHAPE_WORDS[w], w)
             continue
@@ -302,6 +329,17 @@ def _unknown_shape(doc: Doc, f: Found) -> None:
             raise IntentError(
                 f"unknown formation {w!r}; known formations: {', '.join(FORMATIONS)}", [w]
             )
+
+
+def _formation_slot(doc: Doc, k: int) -> bool:
+    """Token ``k`` is where a formation is named: after "form/make/into/in (a)" or before
+    "formation/shape" ("form a box around them", "a box formation")."""
+    j = k - 1 if doc.text(k - 1) in ("a", "an") else k
+    before = doc.text(j - 1) if j > 0 else None
+    return before in ("form", "forms", "make", "into", "in", "as") or doc.text(k + 1) in (
+        "formation",
+        "shape",
+    )
 
 
 def _search_pattern(doc: Doc, k: int) -> str | None:
