@@ -73,7 +73,15 @@ def _scalar_or_array(x: np.ndarray) -> float | np.ndarray:
     return float(x) if x.ndim == 0 else x
 
 
+# The three checks below take a fast path for a plain float (or int): the same test in scalar
+# arithmetic and the same 0-d array back (the monitor calls them thousands of times per run).
+
+
 def _finite(name: str, x) -> np.ndarray:
+    if isinstance(x, float | int) and not isinstance(x, bool):
+        if math.isfinite(x):
+            return np.asarray(x, dtype=float)
+        raise ValueError(f"{name} must be finite, got {x!r}")
     a = np.asarray(x, dtype=float)
     if not np.all(np.isfinite(a)):
         raise ValueError(f"{name} must be finite, got {x!r}")
@@ -81,6 +89,11 @@ def _finite(name: str, x) -> np.ndarray:
 
 
 def _positive(name: str, x) -> np.ndarray:
+    if isinstance(x, float | int) and not isinstance(x, bool):
+        if math.isfinite(x) and x > 0:
+            return np.asarray(x, dtype=float)
+        _finite(name, x)
+        raise ValueError(f"{name} must be > 0, got {x!r}")
     a = _finite(name, x)
     if not np.all(a > 0):
         raise ValueError(f"{name} must be > 0, got {x!r}")
@@ -88,6 +101,10 @@ def _positive(name: str, x) -> np.ndarray:
 
 
 def _nonneg(name: str, x) -> np.ndarray:
+    if isinstance(x, float | int) and not isinstance(x, bool):
+        if math.isfinite(x) and x >= 0:
+            return np.asarray(x, dtype=float)
+        raise ValueError(f"{name} must be a finite number >= 0, got {x!r}")
     a = np.asarray(x, dtype=float)
     if not np.all(np.isfinite(a)) or np.any(a < 0):
         raise ValueError(f"{name} must be a finite number >= 0, got {x!r}")
@@ -617,7 +634,8 @@ class DiscreteBound:
         """``(P, S)`` with the open hold folded in."""
         if self.hold <= 0:
             return self.decay, self.forcing
-        r = float(euler_contraction(self.hold, lam, lam_max, gain))
+        rate, top = _contraction_rates(lam, lam_max, gain)  # euler_contraction(hold), scalar
+        r = max(abs(1.0 - self.hold * rate), abs(1.0 - self.hold * top))
         return self.decay * r, r * self.forcing + self.hold
 
     def bound(
