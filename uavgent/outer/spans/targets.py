@@ -90,7 +90,7 @@ def read_mention(
         return
     all_t = collective and set(names) == set(ctx.target_names) and not each
     mention = TargetMention(a, b, words, names, all_targets=all_t, each=each, collective=collective)
-    if collective and _introduces(doc, b):  # "track all three - the van in a square, ..."
+    if (collective or each) and _introduces(doc, b):  # "all three - the van in a square, ..."
         f.previews.append(Preview(a, b, words, count, mention))
     f.mentions.append(mention)
 
@@ -162,7 +162,19 @@ def _joined_colours(doc: Doc, ctx: InterpretContext, k: int) -> tuple[int, tuple
 def _introduces(doc: Doc, b: int) -> bool:
     """The words after token ``b`` introduce a list: ":" or "-" within two words
     ("two targets to follow: ...", "all three - the van ...")."""
-    return any(k < len(doc) and doc.toks[k].text in (":", "-") for k in range(b, b + 3))
+    if any(k < len(doc) and doc.toks[k].text in (":", "-") for k in range(b, b + 3)):
+        return True
+    k = b  # "each car gets its own shape: ..."
+    while k < len(doc) and doc.toks[k].text in _OWN_SHAPE_WORDS:
+        k += 1
+    return k > b and k < len(doc) and doc.toks[k].text == ":"
+
+
+#: Words between a mention and the ":" of its list ("each car gets its own shape: ...").
+_OWN_SHAPE_WORDS = frozenset(
+    "gets get has have is are its their own a an one different shape shapes formation "
+    "formations pattern".split()
+)
 
 
 def resolve_previews(f: Found) -> None:
@@ -400,21 +412,29 @@ def find_targets(doc: Doc, ctx: InterpretContext, f: Found) -> None:
 def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     """Words that shape the groups: together, individually, the others, except, drop,
     swap, same, respectively (each claimed where it is read)."""
+    n = len(ctx.target_names)
     for k, t in enumerate(doc.toks):  # bare ordinals: "..., second a square, third a cross"
-        if doc.claimed[k] or t.ordinal is None:
+        if doc.claimed[k]:
+            continue
+        one = doc.text(k + 1) is not None and doc.toks[k + 1].src == "one"
+        ordinal = t.ordinal
+        enumerating = any(x.text == "another" for x in doc.toks)  # "one ..., another ..."
+        if ordinal is None and (one or doc.toks[k - 1].text == "the") and not enumerating:
+            ordinal = n if t.text == "last" else (n + 1) // 2 if t.text == "middle" else None
+            if t.text == "middle" and n % 2 == 0:
+                ordinal = None
+        if ordinal is None:
             continue
         if k > 0 and doc.toks[k - 1].text not in ("the", "and", ",", ";", "."):
             continue  # "for a second", "first of all": not a reference
+        end = k + 2 if one else k + 1
         groups_named = f.group_refs or any(x.text in GROUP_NOUNS | GROUP_PLURALS for x in doc.toks)
         if groups_named:
-            end = k + 2 if doc.text(k + 1) is not None and doc.toks[k + 1].src == "one" else k + 1
-            f.group_refs.append(GroupMention(k, end, t.src, t.ordinal - 1))
+            f.group_refs.append(GroupMention(k, end, t.src or t.text, ordinal - 1))
             doc.claim(k, end)
-        elif f.mentions and len(ctx.target_names) > 1:
-            i = t.ordinal - 1
-            names = ctx.target_names
-            name = names[i] if 0 <= i < len(names) else None
-            read_mention(doc, ctx, f, k, k + 1, [name] if name else [], False)
+        elif f.mentions and n > 1:
+            name = ctx.target_names[ordinal - 1] if 0 < ordinal <= n else None
+            read_mention(doc, ctx, f, k, end, [name] if name else [], False)
     f.mentions.sort(key=lambda m: m.a)
     f.group_refs.sort(key=lambda g: g.a)
     for k in range(2, len(doc)):  # "one grid each": one group per target
