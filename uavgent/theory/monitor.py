@@ -101,11 +101,28 @@ class IntervalPrediction:
     n_edges: int
 
 
+def _edge_error(
+    inc, ends: np.ndarray, nodes: np.ndarray, node_refs: np.ndarray, n_drones: int
+) -> np.ndarray:
+    """:func:`uavgent.theory.bounds.edge_error` of the incidence ``inc`` whose column ``k``
+    joins ``ends[k] = (i, j)``, ``i < j`` (``+1`` at ``i``, ``-1`` at ``j``): row ``k`` is
+    ``d_i - d_j``, which is what the sparse product adds up (``0 + d_i - d_j``; the same
+    numbers up to the sign of a zero), without building ``E^T``."""
+    n = inc.shape[0]
+    p = theory._points("p", nodes, n)
+    diff = theory._points("p_ref", node_refs, n) - p
+    if p.shape != diff.shape:
+        raise ValueError(f"p {p.shape} and p_ref {diff.shape} differ in shape")
+    diff[int(n_drones) :] = 0.0
+    return diff[ends[:, 0]] - diff[ends[:, 1]]
+
+
 @dataclass
 class _Interval:
     t: float
     edges: frozenset
     incidence: object
+    ends: np.ndarray  # (m, 2) int: the incidence's columns (RadiusGraph.all_edges)
     ref_version: int
     pred: IntervalPrediction
     discrete: theory.DiscreteBound = field(default_factory=theory.DiscreteBound)
@@ -263,7 +280,7 @@ class BoundMonitor:
         iv = self._open
         if iv is None:
             raise ValueError("no interval is open")
-        return float(np.linalg.norm(theory.edge_error(iv.incidence, nodes, node_refs, n_drones)))
+        return float(np.linalg.norm(_edge_error(iv.incidence, iv.ends, nodes, node_refs, n_drones)))
 
     @staticmethod
     def _edge_set(graph: RadiusGraph) -> frozenset:
@@ -286,7 +303,8 @@ class BoundMonitor:
         inc = incidence_matrix(graph)
         ea = inc.tocsr()[: graph.n_drones]  # uavgent.inner.graph.drone_incidence
         law = theory.law_incidence(graph, normalised=True) if self.normalised else ea
-        entry = {"inc": inc, "ea": ea, "law": law, "edges": self._edge_set(graph)}
+        ends = graph.all_edges()
+        entry = {"inc": inc, "ea": ea, "law": law, "edges": self._edge_set(graph), "ends": ends}
         cache[key] = entry
         if len(cache) > _CACHED_GRAPHS:
             cache.popitem(last=False)
@@ -327,7 +345,7 @@ class BoundMonitor:
         iv.flush(self.gain)
         same_nodes = iv.incidence.shape[0] == np.shape(nodes)[0]
         e_vec = (
-            theory.edge_error(iv.incidence, nodes, node_refs, graph.n_drones)
+            _edge_error(iv.incidence, iv.ends, nodes, node_refs, graph.n_drones)
             if same_nodes
             else None
         )
@@ -405,7 +423,8 @@ class BoundMonitor:
         mx, lam, norm_law, norm_ea = self._spectrum(graph)
         inc = mx["inc"]
         lam_max = max(norm_law**2, lam)
-        e_plus = float(np.linalg.norm(theory.edge_error(inc, nodes, node_refs, graph.n_drones)))
+        e_vec = _edge_error(inc, mx["ends"], nodes, node_refs, graph.n_drones)
+        e_plus = float(np.linalg.norm(e_vec))
         w_per_nu = norm_ea * 1.0
         return IntervalPrediction(
             lam, lam_max, e_plus, w_per_nu * self.nu_bar, w_per_nu, int(inc.shape[1])
@@ -463,11 +482,11 @@ class BoundMonitor:
         modes = None if self.normalised else mx["modes"]
         modes = None if modes is None else modes.copy()
         modal = None if modes is None or modes.size == 0 else theory.ModalForcing(modes, self.gain)
-        self._open = _Interval(t, edges, inc, ref_version, pred, modal=modal)
+        self._open = _Interval(t, edges, inc, mx["ends"], ref_version, pred, modal=modal)
         self.last_jump = 0.0
         if self._closed is not None and self._closed[0] == edges:
             # same edge coordinates across t_k: ||Δz^r_k|| = ||e(t_k^+) - e(t_k^-)|| (eq. jump)
-            e_now = theory.edge_error(inc, nodes, node_refs, graph.n_drones)
+            e_now = _edge_error(inc, mx["ends"], nodes, node_refs, graph.n_drones)
             self.last_jump = float(np.linalg.norm(e_now - self._closed[1]))
             self.jumps.append(self.last_jump)
         self._closed = None
