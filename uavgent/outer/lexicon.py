@@ -454,6 +454,11 @@ RX_SPACING_FACTOR = [
         r" (?:could |should |can |must )?be (?P<f>doubled|halved|tripled)"
     ),
     _rx(r"(?P<f>double|halve|triple)(?: the)? (?:spacing|separation|distance|gap)"),
+    # "half the spacing (you have now)", "twice the gap"
+    _rx(
+        r"(?P<f>half|twice|double|triple|three times) the (?:current )?(?:spacing|separation|gap"
+        r"|distance)(?: (?:you have|we have|it is|there is)(?: now)?| now)?"
+    ),
     _rx(
         r"(?:the )?(?:spacing|separation|gap)(?: -| :| ,)? (?:make it )?(?P<f>twice|half|three"
         r" times|double|triple) (?:what it is(?: now)?|the current(?: one| 1)?"
@@ -508,6 +513,7 @@ RX_SIZES: dict[str, list[re.Pattern[str]]] = {
     ],
     "side": [
         _rx(rf"(?:with )?(?:a |an )?side (?:length )?(?:of )?{_SZ}"),
+        _rx(rf"(?:whose|with|its) sides? (?:length )?(?:is|are|of|=|measures?) {_SZ}"),
         _rx(rf"(?:of |with )?(?:a |an )?{_SZ} (?:on a side|on each side|per side|sides?)"),
     ],
 }

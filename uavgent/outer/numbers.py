@@ -520,7 +520,8 @@ class _Reader:
         self._refuse_and_fraction(first, last)
         if metres_per is not None:
             last = j
-            if self._sym(last + 1) == "/" or self._word(last + 1) == "per":
+            per_side = self._word(last + 2) in ("side", "edge")  # "6 m per side": a size
+            if self._sym(last + 1) == "/" or (self._word(last + 1) == "per" and not per_side):
                 end = last + 2 if self._tok(last + 2) is not None else last + 1
                 raise self._fail(
                     "'{w}' is a speed or a rate; only lengths can be given", first, end

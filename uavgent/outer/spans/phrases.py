@@ -259,7 +259,7 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             continue
         prev = doc.toks[k - 1].text if k > 0 else ""
         nxt = doc.toks[k + 1].text if k + 1 < n else ""
-        shape_ctx_prev = prev in ("a", "an", "in", "into", "the", "own", "with")
+        shape_ctx_prev = prev in ("a", "an", "in", "into", "the", "own", "with", "formation")
         shape_ctx_next = nxt in ("formation", "shape", "shaped", "-", "sign", "pattern")
         if w == "figure" and nxt in ("8", "eight"):
             _unsupported("figure eight")
@@ -275,7 +275,12 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             continue
         if w in ("v", "x", "plus"):
             after_group = k > 0 and doc.claimed[k - 1] and (nxt in CLAUSE_PUNCT or k + 1 == n)
-            if shape_ctx_prev or shape_ctx_next or (after_group and _names_group(f, k)):
+            # in a list of formations ("V, cross, grid"), or "V on car 3" opening the order
+            listed = _listed_with_shapes(doc, k)
+            opens = w == "v" and k == 0 and nxt in ("on", "for", "around", "over")
+            if shape_ctx_prev or shape_ctx_next or listed or opens or (
+                after_group and _names_group(f, k)
+            ):
                 _add_shape(doc, f, k, "v" if w == "v" else "cross", w)
             continue
         if w == "single" and nxt == "file":
@@ -329,6 +334,21 @@ def _unknown_shape(doc: Doc, f: Found) -> None:
             raise IntentError(
                 f"unknown formation {w!r}; known formations: {', '.join(FORMATIONS)}", [w]
             )
+
+
+def _listed_with_shapes(doc: Doc, k: int) -> bool:
+    """Token ``k`` is an item of a comma/and list whose neighbour item is a formation word
+    ("V, cross, grid", "a cross and V")."""
+    for step in (-1, 1):
+        j = k + step
+        if doc.text(j) not in (",", "and", "or"):
+            continue
+        j += step
+        while doc.text(j) in ("a", "an", "and", ","):
+            j += step
+        if doc.text(j) in SHAPE_WORDS:
+            return True
+    return False
 
 
 def _formation_slot(doc: Doc, k: int) -> bool:
