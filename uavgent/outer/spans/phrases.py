@@ -68,6 +68,40 @@ from uavgent.outer.spans.mentions import (
 from uavgent.outer.spans.quantities import unit_metres
 from uavgent.outer.tokens import Doc, as_int, singular
 
+#: Words before a region that the command replaces ("rather than the forest").
+_REPLACED_BEFORE = (
+    ("rather", "than"),
+    ("instead", "of"),
+    ("forget", "about"),
+    ("forget",),
+    ("not",),
+)
+
+
+def _drop_replaced_regions(doc: Doc, f: Found) -> None:
+    """ "the lake rather than the forest", "forget the lake, search the forest": the region
+    named after the replacing words is not searched; kept only when another region is."""
+    keep: list[RegionMention] = []
+    dropped: list[tuple[RegionMention, int]] = []
+    for r in f.regions:
+        a = r.k
+        hit = next(
+            (
+                len(w)
+                for w in _REPLACED_BEFORE
+                if a >= len(w) and tuple(doc.text(a - len(w) + i) for i in range(len(w))) == w
+            ),
+            0,
+        )
+        if hit:
+            dropped.append((r, a - hit))
+        else:
+            keep.append(r)
+    if dropped and keep:
+        for r, a in dropped:
+            doc.claim(a, r.k)
+        f.regions = keep
+
 
 def find_courtesy(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     """Courtesy formulas are placed first: they change nothing (:data:`RX_COURTESY`)."""
@@ -133,6 +167,7 @@ def find_region_spans(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             a = j
         f.regions.append(RegionMention(sp.region, doc.words(a, b), a, sp.explicit))
         doc.claim(a, b)
+    _drop_replaced_regions(doc, f)
     for k in range(len(doc) - 2):  # "inside the four points (210, 0), ...": their count
         t = doc.toks[k]
         if doc.claimed[k] or t.num is None or doc.toks[k + 1].text not in ("points", "corners"):
@@ -278,8 +313,12 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             # in a list of formations ("V, cross, grid"), or "V on car 3" opening the order
             listed = _listed_with_shapes(doc, k)
             opens = w == "v" and k == 0 and nxt in ("on", "for", "around", "over")
-            if shape_ctx_prev or shape_ctx_next or listed or opens or (
-                after_group and _names_group(f, k)
+            if (
+                shape_ctx_prev
+                or shape_ctx_next
+                or listed
+                or opens
+                or (after_group and _names_group(f, k))
             ):
                 _add_shape(doc, f, k, "v" if w == "v" else "cross", w)
             continue
