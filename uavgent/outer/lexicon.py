@@ -346,6 +346,8 @@ RX_STOP = [
         r"|stay (?:here|put|in place|where you are|where they are|still)|remain in place"
         r"|stand still|stand by|standby|stay (?:on|in) (?:the|your|this) place"
     ),
+    # a bare "hold" that ends the order ("all units: hold.", "hold!"): hold position
+    _rx(r"(?:everyone |everybody |all )?hold(?= *[.!;]| *$)"),
 ]
 _RESUME_VERBS = (
     r"(?:tracking|track|following|follow|chasing|chase|pursuing|pursuit|pursue|escorting"
@@ -590,7 +592,7 @@ RX_RESPECTIVELY = _rx(r"respectively|in (?:that|this|the same) order|in order")
 #: (Claimed target words show as NUL characters in the finders' view.)
 RX_TARGET_CORRECTION = re.compile(
     r"(?<!\S)(?:, )?(?:no wait|no sorry|no|sorry|i mean|correction|or rather|rather)(?: ,)?"
-    r"(?: not(?: \x00+)+(?: ,)?)?(?= (?:the |a |an )?\x00)"
+    r"(?: not(?: \x00+)+(?: [,-])?)?(?= (?:the |a |an )?\x00)"
 )
 #: "nothing on car 3", "not car 2", "except car 1": the next target is left out.
 RX_EXCEPT = _rx(
@@ -605,6 +607,14 @@ RX_CALL_SIGN_NAMED = re.compile(
     r"(?: , this is [a-z]+(?: [0-9]+)?)?"
     r"|[a-z]+(?: [0-9]+)? to (?:the )?(?:swarm|all units|all drones|all stations|[a-z]+ [0-9]+))"
     r" ,"
+)
+#: A call sign anywhere in a radio message: "..., this is Unit 4.", "Control, Bravo Six."
+RX_CALL_SIGN_ANY = _rx(
+    r"(?:, )?this is (?:[a-z]+ ){0,2}[0-9]+(?= [,.;:!?]| *$)"
+    r"|(?:alpha|bravo|charlie|delta|echo|foxtrot|golf|hotel|india|juliet|kilo|lima|mike"
+    r"|november|oscar|papa|quebec|romeo|sierra|tango|uniform|victor|whiskey|yankee|zulu"
+    r"|overwatch|rescue|hawk|eagle|falcon|raven|viper|unit) [0-9]+(?= [,.;:!?]| *$)"
+    r"|(?:, )?i say again(?: ,)?"
 )
 RX_RADIO_END = _rx(
     r"(?:, )?(?:all (?:birds|units|stations|drones) , )?(?:over(?: and out)?|out|how copy \?"

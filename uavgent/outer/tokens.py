@@ -387,6 +387,15 @@ def correct_colours(text: str, ctx: InterpretContext) -> str:
     return _RX_SHORT_BEFORE_NOUN.sub(fix, text)
 
 
+#: An order word said again for emphasis ("hold, hold, hold", "NO no no", "stop! stop!").
+_RX_REPEATED = re.compile(r"\b(hold|stop|halt|freeze|abort|wait|no)(?:[\s,!.]+\1\b)+")
+#: "the car that is blue" -> "the blue car" (a colour in a relative clause).
+_RX_RELATIVE_COLOUR = re.compile(
+    r"\b(the|a) (car|vehicle|van|truck|sedan|one) (?:that|which) (?:is|'s) "
+    rf"({'|'.join(sorted(COLORS))})\b"
+)
+
+
 def prepare_command(text: str, ctx: InterpretContext) -> str:
     """Stages 1-2 on the text: normalised (:func:`~uavgent.outer.normalise.normalise`),
     self-corrections applied (:func:`~uavgent.outer.corrections.apply_corrections`: "a
@@ -394,6 +403,8 @@ def prepare_command(text: str, ctx: InterpretContext) -> str:
     correct = corrector(ctx)
     prepared = apply_corrections(normalise(text).text, frozenset(SHAPE_WORDS))
     prepared = _RX_POSSESSIVE.sub("", prepared)  # "the blue car's group" -> "the blue car group"
+    prepared = _RX_REPEATED.sub(r"\1", prepared)  # "hold, hold, hold!" -> "hold!"
+    prepared = _RX_RELATIVE_COLOUR.sub(r"\1 \3 \2", prepared)  # "the car that is blue"
     prepared = re.sub(r"[a-z]+", lambda m: correct(m.group()), prepared)
     return correct_colours(prepared, ctx)
 

@@ -25,6 +25,7 @@ from uavgent.outer.lexicon import (
     OTHER_SEARCH_PATTERNS,
     QUARTER_ABBREVIATIONS,
     REGION_SYNONYMS,
+    RX_CALL_SIGN_ANY,
     RX_CALL_SIGN_NAMED,
     RX_CALL_SIGN_PREFIX,
     RX_COURTESY,
@@ -127,8 +128,9 @@ def find_radio(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     m = RX_CALL_SIGN_PREFIX.match(doc.s)
     if m:
         claim_if_no_order([k for k, t in enumerate(doc.toks) if t.end <= m.end()])
-    for _m, a, b in doc.find(RX_CALL_SIGN_NAMED):
-        claim_if_no_order(list(range(a, b)))
+    for rx in (RX_CALL_SIGN_NAMED, RX_CALL_SIGN_ANY):
+        for _m, a, b in doc.find(rx):
+            claim_if_no_order(list(range(a, b)))
     for rx in (RX_RADIO_END, RX_NO_ORDER):
         for _m, a, b in doc.find(rx):
             doc.claim(a, b)
