@@ -656,6 +656,13 @@ RX_COURTESY = _rx(
     r"|if (?:it|that)(?: is)? not too much to ask|(?:there is )?no (?:rush|hurry)"
     r"|(?:it|that)(?: is)? (?:no|not a) (?:trouble|problem)|no problem|not a problem"
     r"|on (?:a )?(?:second|ord2) thoughts?|thinking about it again"
+    # "altitude: no change", "spacing unchanged": a field kept as it is
+    r"|(?:the )?(?:altitude|height|spacing|separation|formation|shape|region|area)"
+    r"(?: :| -| ,)? (?:no change|unchanged|as is|as it is|same as before|stays the same)"
+    # "target: car2", "targets: ..." (a field label before the targets)
+    r"|targets? :(?= )"
+    # "search the forest first": the order of two orders, not a target
+    r"|(?:ord1|first)(?= *[.;!]| *$)"
 )
 #: Search patterns that are the swarm's own coverage strips ("a grid search", "lawnmower sweep").
 COVERAGE_PATTERNS = frozenset(
