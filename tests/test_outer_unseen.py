@@ -188,3 +188,80 @@ def test_a_correction_keeps_the_order_that_goes_on_after_it():
     assert groups(i) == {(("car2",), "triangle")} and i.altitude == 20
     i = read("Follow car 2 with V, no, I want to say with triangle, 4 meter between.")
     assert groups(i) == {(("car2",), "triangle")} and i.spacing == 4
+
+
+# --------------------------------------------------------------- second batch (dev4/dev5)
+def test_region_edits_move_one_side_or_add_a_margin():
+    after = "Search the forest for the missing person, then encircle the person when found."
+    i = read("Extend the search east as far as x = 320.", SAR, after)
+    assert i.search_region.bounds() == (0, 0, 320, 150)
+    i = read("expand the search region by 50 m on every side", SAR, after)
+    assert i.search_region.bounds() == (-50, -50, 250, 200)
+    e = refused("extend the search west to x = 50", SAR, after)
+    assert "cannot shrink" in str(e)
+
+
+def test_a_replaced_region_is_not_searched():
+    after = "Search the lake for the missing person and encircle them when found."
+    i = read("Forget the lake, search the forest instead.", SAR, after)
+    assert i.search_region.bounds() == (0, 0, 200, 150)
+    text = "I'd love for the search to cover the lake rather than the forest, sphere when found."
+    i = read(text, SAR)
+    assert i.search_region.bounds() == (250, 0, 350, 80) and i.on_detect == "sphere"
+
+
+def test_group_n_is_the_nth_target_when_no_groups_fly():
+    i = read("Circle for the first group, square for the second, cross for the third.")
+    assert groups(i) == {(("car1",), "circle"), (("car2",), "square"), (("car3",), "cross")}
+    assert "only 3 groups" in str(refused("group 4 in a circle"))
+
+
+def test_ordinal_words_last_and_middle_and_an_introduced_list():
+    text = (
+        "Each car gets its own shape: the first one a spiral, the second a cube, the last one a V."
+    )
+    i = read(text)
+    assert groups(i) == {(("car1",), "spiral"), (("car2",), "cube"), (("car3",), "v")}
+    i = read("The first car a cross, the last one a circle, nothing on the middle one.")
+    assert groups(i) == {(("car1",), "cross"), (("car3",), "circle")}
+
+
+def test_v_as_a_formation_in_lists_and_at_the_start():
+    i = read("Formations in this order, V, cross, grid, for car 1, car 2, car 3. Then follow them.")
+    assert groups(i) == {(("car1",), "v"), (("car2",), "cross"), (("car3",), "grid")}
+    assert groups(read("V on car 3, .75 m apart")) == {(("car3",), "v")}
+
+
+def test_formation_side_phrases_and_spacing_factors():
+    i = read("Follow the blue car in a square whose side is 10 m.")
+    assert i.formation_size.kind == "side" and i.formation_size.value_m == 10
+    assert read("Triangle, 6 m per side, on car 3").formation_size.value_m == 6
+    assert "speed or a rate" in str(refused("follow car 1, 3 m per second"))
+    i = read(
+        "Tighten up: half the spacing you have now.", LABELLED, "Track car 3 in a V, 4 m apart."
+    )
+    assert i.spacing == 2
+
+
+def test_radio_call_signs_and_repeated_orders():
+    text = "Overwatch, this is Unit 4. Red vehicle, circle, spacing two-point-five. Over."
+    i = read(text)
+    assert groups(i) == {(("car1",), "circle")} and i.spacing == 2.5
+    for text in (
+        "Control to all drones: hold, hold, hold. Over.",
+        "Control, Bravo Six. All units hold position, I say again, hold position. Over.",
+    ):
+        assert read(text).hold_position
+    assert groups(read("the car that is blue: circle it, 3 m between drones")) == {
+        (("car2",), "circle")
+    }
+
+
+def test_field_labels_and_unchanged_fields():
+    text = "target: car2; formation: square; inter-agent spacing d = 3.0 m; altitude z = 20 m AGL"
+    i = read(text)
+    assert groups(i) == {(("car2",), "square")} and (i.spacing, i.altitude) == (3, 20)
+    i = read(
+        "altitude: no change. spacing: 3.5 m.", LABELLED, "Track the blue car in a square at 30 m."
+    )
+    assert (i.altitude, i.spacing) == (30, 3.5)
