@@ -56,6 +56,7 @@ def run_once(scenario: str, fast: bool, out: Path, tree: Path | None = None) -> 
         env=env,
         check=True,
         stdout=subprocess.DEVNULL,
+        cwd=tree,  # `python -c` puts the working directory first on sys.path
     )
     wall = time.perf_counter() - t0
     metrics = json.loads((out / "metrics.json").read_text())

@@ -641,6 +641,7 @@ class InnerLoop:
         self._verlet = None
         self._held: np.ndarray | None = None  # the zero-order hold's input (Na, d), m/s
         self._small = None  # the small-swarm kernel's arrays (uavgent.inner.fast.step)
+        self._last_graph: tuple | None = None  # (state, references, graph) of the last graph()
         self.fast = fast
 
     def small_step_plan(self):
@@ -693,6 +694,14 @@ class InnerLoop:
     def graph(self, state: WorldState, references: AnchoredReferences) -> RadiusGraph:
         """The radius graph (with virtual anchor edges) of ``state``; with faults, no edge
         touches a failed or deaf drone or a hidden target, and deaf drones have a GPS edge."""
+        last = self._last_graph
+        if last is not None and last[0] is state and last[1] is references:
+            return last[2]  # states and references are immutable: the same graph
+        g = self._graph(state, references)
+        self._last_graph = (state, references, g)
+        return g
+
+    def _graph(self, state: WorldState, references: AnchoredReferences) -> RadiusGraph:
         anchored = self.anchor_weights(references) > 0
         f = state.faults
         if f is None:

@@ -700,11 +700,13 @@ class ModalForcing:
         in the order they closed (each row multiplied by the later ``ρ`` in turn)."""
         if self._closed:
             old = self._table.shape[0]
-            table = np.empty((old + len(self._closed), self.modes.size))
+            holds = np.asarray(self._closed)
+            table = np.empty((old + holds.size, self.modes.size))
             table[:old] = self._table
-            for j, h in enumerate(self._closed):
-                table[: old + j] *= self._rho(h)
-                table[old + j] = h
+            table[old:] = holds[:, None]
+            rho = np.abs(1.0 - self.gain * holds[:, None] * self.modes)  # _rho of each hold
+            for j in range(holds.size):
+                table[: old + j] *= rho[j]
             self._table = table
             self._closed = []
         return self._table
