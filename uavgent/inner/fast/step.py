@@ -507,24 +507,37 @@ def _disturb(ts, wkind, wconst, gct, gk0, gknots, w):
 
 @njit(cache=True, fastmath=False)
 def small_step(
-    p, q0, t0, dt, gain, radius, stability, anch,
-    offsets, world, idx, sptr, sidx,
-    kptr, kt, kp, has_script, feedforward,
-    max_speed, filtered, d_safe, rate, margin, lower, upper, swirl,
+    p, q0, t0, fpar, ipar, walls, anch,
+    offsets, world, idx, sptr, sidx, cent,
+    kptr, kt, kp,
     wkind, wconst, gct, gk0, gknots,
-    sizes, max_substeps, stats, codes0, q_end,
-    u, err, acc_b, acc_c, pr, v, w, q, qv, cent, rv, codes, degree, ddeg,
-    f_u0, f_indptr, f_a, f_b, f_pi, f_pj, f_pdist, f_cnt, f_cur, f_relaxed, f_dn, f_x, f_out,
+    sizes, stats, codes0, q_end,
+    W, QW, IW, codes, f_indptr, f_a, f_b, f_pij, f_pdist, f_dn, f_x, f_out,
 ):  # fmt: skip
     """One :meth:`InnerLoop.step` of the substep integrator, no faults, 3-D: ``p`` (Na, 3) is
     advanced in place by ``dt`` s; ``sizes`` receives the sub-step sizes, ``stats`` the tally
     (``S_*`` indices), ``codes0`` the first sub-step's sorted edge codes, ``q_end`` the
-    targets at ``t0 + dt``; the other arrays are work space (:meth:`SmallStepPlan._buffers`;
-    separate arguments, not tuples: numba types plain arrays faster at each call).  Returns a
-    status (``STATUS_*``)."""
+    targets at ``t0 + dt``.  Returns a status (``STATUS_*``).
+
+    Settings are packed (numba types each argument at every call, ~50 ns each):
+    ``fpar = (dt, gain, radius, stability, max_speed, d_safe, safety rate, margin, swirl)``
+    (``max_speed``, ``d_safe`` < 0: none), ``ipar = (has_script, feedforward, filtered,
+    max_substeps)``, ``walls = (lower, upper)`` (2, 3).  Work space
+    (:meth:`SmallStepPlan._buffers`): ``W`` (9, Na, 3), ``QW`` (2, Nb, 3), ``IW`` (5, Na)
+    int, ``f_pij`` (2, pairs) int, and the safety filter's rows.
+    """
+    dt, gain, radius, stability = fpar[0], fpar[1], fpar[2], fpar[3]
+    max_speed, d_safe, rate, margin, swirl = fpar[4], fpar[5], fpar[6], fpar[7], fpar[8]
+    has_script, feedforward, filtered = ipar[0] != 0, ipar[1] != 0, ipar[2] != 0
+    max_substeps = ipar[3]
+    lower, upper = walls[0], walls[1]
+    u, err, acc_b, acc_c, pr, v, w, rv, f_u0 = W[0], W[1], W[2], W[3], W[4], W[5], W[6], W[7], W[8]
+    q, qv = QW[0], QW[1]
+    degree, ddeg, f_cnt, f_cur, f_relaxed = IW[0], IW[1], IW[2], IW[3], IW[4]
     na = p.shape[0]
     fb = (
-        f_u0, f_indptr, f_a, f_b, f_pi, f_pj, f_pdist, f_cnt, f_cur, f_relaxed, f_dn, f_x, f_out,
+        f_u0, f_indptr, f_a, f_b, f_pij[0], f_pij[1], f_pdist, f_cnt, f_cur, f_relaxed, f_dn,
+        f_x, f_out,
     )  # fmt: skip
     r2 = radius * radius
     for k in range(N_STATS):
@@ -737,25 +750,23 @@ class SmallStepPlan:
 
     # -- per-step inputs -----------------------------------------------------------------
     def _buffers(self, n: int, nb: int) -> None:
+        """Work space of :func:`small_step` for ``n`` drones and ``nb`` targets."""
         if self._n == n and self._nb == nb:
             return
         self._n, self._nb = n, nb
         npairs = n * (n - 1) // 2
         rows = 2 * npairs + 6 * n
-        z3 = lambda k: np.zeros((k, 3))  # noqa: E731
         self.work = (
-            z3(n), z3(n), z3(n), z3(n), z3(n), z3(n), z3(n), z3(nb), z3(nb), z3(1),
-            z3(n), np.zeros(npairs + nb * n + n + 1, np.int64),
-            np.zeros(n, np.int64), np.zeros(n, np.int64),
+            np.zeros((9, n, 3)), np.zeros((2, nb, 3)), np.zeros((5, n), np.int64),
+            np.zeros(npairs + nb * n + n + 1, np.int64),
         )  # fmt: skip
         self.fb = (
-            z3(n), np.zeros(n + 1, np.int64), z3(rows), np.zeros(rows),
-            np.zeros(npairs, np.int64), np.zeros(npairs, np.int64), np.zeros(npairs),
-            np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(n, np.int64),
-            np.zeros(n), np.zeros(3), np.zeros(5),
+            np.zeros(n + 1, np.int64), np.zeros((rows, 3)), np.zeros(rows),
+            np.zeros((2, npairs), np.int64), np.zeros(npairs), np.zeros(n), np.zeros(3),
+            np.zeros(5),
         )  # fmt: skip
         self.codes0 = np.zeros(npairs + nb * n + n + 1, np.int64)
-        self.q_end = z3(nb)
+        self.q_end = np.zeros((nb, 3))
 
     def _references(self, references, nb: int) -> tuple:
         """Arrays of ``references`` (cached per object: references are immutable)."""
@@ -823,19 +834,22 @@ class SmallStepPlan:
         offsets, world, idx, sptr, sidx, anch, cent = self._references(references, nb)
         self.anchored = anch
         self.n_nodes = n + nb + int(np.count_nonzero(anch))  # edge_signature's node count
-        work = (*self.work[:9], cent, *self.work[10:])
-        lo, hi = self.walls
         self._no_gusts = (np.zeros(0, np.int64), np.zeros((0, 2, n, 3)))
         self._gust_times = [float(ct) for ct in self.gusts.times]
+        fpar = np.array(
+            [cfg.dt, cfg.gain, cfg.radius, cfg.stability, self.max_speed, self.d_safe,
+             cfg.safety_rate, self.margin, cfg.safety_swirl],
+            dtype=float,
+        )  # fmt: skip
+        ipar = np.array(
+            [self.has_script, cfg.feedforward, self.filtered, cfg.max_substeps], dtype=np.int64
+        )
         self._head = (
-            float(cfg.dt), float(cfg.gain), float(cfg.radius), float(cfg.stability), anch,
-            offsets, world, idx, sptr, sidx,
-            self.kptr, self.kt, self.kp, self.has_script, bool(cfg.feedforward),
-            self.max_speed, self.filtered, self.d_safe, float(cfg.safety_rate), self.margin,
-            lo, hi, float(cfg.safety_swirl),
+            fpar, ipar, np.vstack(self.walls), anch,
+            offsets, world, idx, sptr, sidx, cent,
+            self.kptr, self.kt, self.kp,
             self.wkind, self.wconst, self.gusts.times,
         )  # fmt: skip
         self._tail = (
-            self.sizes, int(cfg.max_substeps), self.stats, self.codes0, self.q_end, *work,
-            *self.fb,
+            self.sizes, self.stats, self.codes0, self.q_end, *self.work, *self.fb,
         )  # fmt: skip
