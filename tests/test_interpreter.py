@@ -536,9 +536,10 @@ class TestRegions:
         assert not r.contains([[10, 75]]).any()
         i = interpret("search a circle of radius 1 km around (0 km, 0 km)", SAR)
         assert i.search_region.bounds()[2] == pytest.approx(1000, rel=0.01)
-        # a unit on the radius only: are the centre's numbers metres or km? refused
-        with pytest.raises(IntentError, match="unit"):
-            interpret("search a circle of radius 1 km around (10, 20)", SAR)
+        # a unit on the radius only: the centre is a position, in metres (decision 016)
+        i = interpret("search a circle of radius 0.05 km around (10, 20)", SAR)
+        assert i.search_region.centroid() == pytest.approx((10, 20), abs=1e-6)
+        assert i.search_region.bounds()[2] == pytest.approx(60, rel=0.01)
 
     def test_whole_area_is_the_geofence(self):
         fence = SearchRegion.box(-500, -500, 500, 500)

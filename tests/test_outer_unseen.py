@@ -265,3 +265,17 @@ def test_field_labels_and_unchanged_fields():
         "altitude: no change. spacing: 3.5 m.", LABELLED, "Track the blue car in a square at 30 m."
     )
     assert (i.altitude, i.spacing) == (30, 3.5)
+
+
+def test_spoken_digits_in_coordinates():
+    text = "Ground to swarm, search box x one-zero-zero to two-zero-zero, y zero to six-zero, over."
+    assert read(text, SAR).search_region.bounds() == (100, 0, 200, 60)
+    text = "Sierra Four, search from x zero y zero to x one-five-zero y eight-zero, over."
+    assert read(text, SAR).search_region.bounds() == (0, 0, 150, 80)
+    # "one" before a word stays a determiner
+    assert read("search one box from (0, 0) to (10, 10)", SAR).search_region.bounds() == (
+        0,
+        0,
+        10,
+        10,
+    )

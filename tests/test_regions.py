@@ -190,6 +190,7 @@ def test_centre_or_corner_and_size(command, bounds):
         ("a 40 m radius around (0, 0)", (0, 0), 40),
         ("a circle of diameter 80 at (0,0)", (0, 0), 40),
         ("within 0.5 km of (-1000, 2000) m", (-1000, 2000), 500),
+        ("within 0.5 km of (-1000, 2000)", (-1000, 2000), 500),  # a point is in metres
         ("within 0.5 km of (-1, 2) km", (-1000, 2000), 500),
     ],
 )
@@ -435,8 +436,7 @@ def test_no_region(command):
         ("from 0,0 to 200,150", "from 0,0 to 200,150", "ambiguous"),
         ("x from 1,000 to 2,000, y 0-5", "x from 1,", "digit grouping"),
         ("from (0 m, 1 km) to (2, 3)", "from (0 m, 1 km) to (2, 3)", "mixed units"),
-        ("within 0.5 km of (-1000, 2000)", "within 0.5 km of (-1000, 2000)", "unit of every"),
-        ("a 1 by 2 km box centred at (5, 5)", "a 1 by 2 km box centred at (5, 5)", "unit of"),
+        ("x from 0 to 0.3 km, y 0 to 200", "x from 0 to 0.3 km, y 0 to 200", "unit of every"),
         ("the polygon (0,0), (1,1)", "the polygon (0,0), (1,1)", "at least 3"),
         ("the polygon (0,0), (1,1), (2,2)", "the polygon (0,0), (1,1), (2,2)", "no area"),
         ("polygon (0,0), (2,2), (2,0), (0,2)", "polygon (0,0), (2,2), (2,0), (0,2)", "intersect"),
@@ -655,3 +655,15 @@ def test_notations_found_on_the_independent_sets():
     # still refused: a pair with no corner word, a compass side along the wrong axis
     assert "unbracketed" in str(error("from 0,0 to 20,15"))
     assert "mixes the axes" in str(error("the forest east of y = 5"))
+
+
+def test_points_are_metres_beside_a_size_in_km_and_yards_and_xy_points():
+    def box(text: str) -> tuple[float, ...]:
+        (span,) = [s for s in find_regions(text, {}) if s.explicit]
+        return tuple(round(v, 6) for v in span.region.bounds())
+
+    assert box("a 1 by 2 km box centred at (5, 5)") == (-495, -995, 505, 1005)
+    assert box("a 0.1 km square with its south-west corner at (200, 100)") == (200, 100, 300, 200)
+    assert box("from (0, 0) to (110 yd, 55 yd)") == (0, 0, 100.584, 50.292)
+    assert box("from x 0 y 0 to x 150 y 80") == (0, 0, 150, 80)
+    assert "x first" in str(error("from y 0 x 0 to x 150 y 80"))

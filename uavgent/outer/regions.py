@@ -160,6 +160,7 @@ _UNITS: dict[str, float] = {
     **dict.fromkeys(("km", "kilometre", "kilometres", "kilometer", "kilometers"), 1000.0),
     **dict.fromkeys(("cm", "centimetre", "centimetres", "centimeter", "centimeters"), 0.01),
     **dict.fromkeys(("ft", "foot", "feet"), 0.3048),
+    **dict.fromkeys(("yd", "yds", "yard", "yards"), 0.9144),
 }
 _NONFINITE = {"nan", "inf", "infinity"}
 _OPS: dict[str, str] = {
@@ -460,7 +461,16 @@ class _Reader:
             if id(n) not in units and trailing is not None:
                 units[id(n)] = trailing
         used = {_UNITS[u] for u in units.values()}
-        bare = [n for n in all_nums if id(n) not in units and float(n.children[0].value) != 0]
+        # a bracketed point is a position in the world frame: metres unless a unit is
+        # written for it ("a 0.1 km square with its corner at (200, 100)")
+        in_points = {id(n) for p in tree.iter_subtrees() if p.data == "point" for n in p.children}
+        if any(i in units for i in in_points):  # "(0, 5) to (0.1 km, 0.2 km)": which unit?
+            in_points = set()
+        bare = [
+            n
+            for n in all_nums
+            if id(n) not in units and id(n) not in in_points and float(n.children[0].value) != 0
+        ]
         if bare and used - {1.0}:
             raise self.err(
                 "say the unit of every number (some have one, others none); "
@@ -542,6 +552,12 @@ class _Reader:
         for c in node.children:
             if isinstance(c, Tree) and c.data == "point":
                 pts.append(self.point(c))
+                names.append(None)
+            elif isinstance(c, Tree) and c.data == "xypoint":
+                axes = [t.type for t in c.children if _is(t, "X") or _is(t, "Y")]
+                if axes != ["X", "Y"]:
+                    raise self.err("write a point as 'x a y b' (x first, then y)")
+                pts.append(tuple(self._nums(c)))
                 names.append(None)
             elif isinstance(c, Tree) and c.data == "cpoint":
                 (p,) = (d for d in c.children if isinstance(d, Tree))

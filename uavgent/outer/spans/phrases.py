@@ -6,6 +6,7 @@ verbs, formation words (plurals and replacements) and the remaining edit/even-sp
 from __future__ import annotations
 
 import math
+import re
 
 from rapidfuzz.distance import OSA
 
@@ -49,7 +50,9 @@ from uavgent.outer.lexicon import (
     SEARCH_VERBS,
     SHAPE_VERBS,
     SHAPE_WORDS,
+    SMALL,
     TARGET_NOUNS,
+    TENS,
     TRACK_VERBS,
     TYPO_TARGETS,
     UNSUPPORTED_SHAPES,
@@ -68,6 +71,37 @@ from uavgent.outer.spans.mentions import (
 )
 from uavgent.outer.spans.quantities import unit_metres
 from uavgent.outer.tokens import Doc, as_int, singular
+
+#: Words of a number said in words ("one-zero-zero", "two hundred", "niner").
+_NUMBER_WORDS = frozenset(
+    {*SMALL, *TENS, "zero", "oh", "niner", "fife", "tree", "hundred", "thousand", "point"}
+)
+
+
+def _spoken_digits(doc: Doc, text: str) -> str:
+    """``text`` with numbers said in words written in digits for the region grammar ("x
+    one-zero-zero to two-zero-zero" -> "x 100 to 200"), offsets kept (padded with spaces).
+
+    Only where the command holds coordinates (an axis letter or a bracket) and never "one"
+    before a word ("one box", "one group": a determiner)."""
+    if not any(t.text in ("x", "y", "(", "easting", "northing") for t in doc.toks):
+        return text
+    for k, t in enumerate(doc.toks):
+        if (
+            t.num is None
+            or not t.src
+            or not all(w in _NUMBER_WORDS for w in re.split(r"[- ]", t.src))
+        ):
+            continue  # digits, a unit or a hedge ("about 0cm") stay for the grammar
+        nxt = doc.text(k + 1)
+        if t.src == "one" and nxt is not None and nxt.isalpha() and nxt not in ("to", "and"):
+            continue
+        digits = t.text
+        if len(digits) > t.end - t.start:
+            continue
+        text = text[: t.start] + digits.ljust(t.end - t.start) + text[t.end :]
+    return text
+
 
 #: Words before a region that the command replaces ("rather than the forest").
 _REPLACED_BEFORE = (
@@ -159,8 +193,14 @@ def find_region_spans(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         doc.claim(a, b)
         s0, s1 = doc.toks[a].start, doc.toks[b - 1].end
         text = text[:s0] + " " * (s1 - s0) + text[s1:]
+    text = _spoken_digits(doc, text)
     for sp in find_regions(text, named, ctx.geofence, f.current_region):
-        ks = [k for k, t in enumerate(doc.toks) if t.start >= sp.start and t.end <= sp.end]
+        # (a number said in words may end past the span: its digits are shorter)
+        ks = [
+            k
+            for k, t in enumerate(doc.toks)
+            if sp.start <= t.start and (t.start < sp.end or t.end <= sp.end)
+        ]
         if not ks or not doc.free(ks[0], ks[-1] + 1):
             continue
         a, b = ks[0], ks[-1] + 1
