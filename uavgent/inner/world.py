@@ -642,6 +642,7 @@ class InnerLoop:
         self._held: np.ndarray | None = None  # the zero-order hold's input (Na, d), m/s
         self._small = None  # the small-swarm kernel's arrays (uavgent.inner.fast.step)
         self._last_graph: tuple | None = None  # (state, references, graph) of the last graph()
+        self._last_reason: tuple | None = None  # (what the dispatch rule read, its answer)
         self.fast = fast
 
     def small_step_plan(self):
@@ -666,9 +667,15 @@ class InnerLoop:
         :meth:`SmallStepPlan.reason <uavgent.inner.fast.step.SmallStepPlan.reason>`."""
         if not self.fast:
             return "fast path switched off (InnerLoop(fast=False))"
-        return self.small_step_plan().reason(
+        key = (state.faults, state.drone_positions.shape, state.target_positions.shape[0])
+        last = self._last_reason
+        if last is not None and last[0][0] is key[0] and last[0][1:] == key[1:]:
+            return last[1]  # the rule reads only these (faults are immutable)
+        why = self.small_step_plan().reason(
             state, _dynamic_faults(state.faults) is not None, self._use_numba(state.n_drones)
         )
+        self._last_reason = (key, why)
+        return why
 
     def planned_step(self, graph: RadiusGraph) -> float:
         """The (sub-)step (s) the loop takes on ``graph``: the control period under ``zoh``,

@@ -802,9 +802,16 @@ class SmallStepPlan:
         if not g.parts:
             return self._no_gusts
         dt = self.config.dt
-        k0 = tuple(math.floor(t0 / ct) for ct in self._gust_times)
-        ends = (math.floor((t0 + dt) / ct) for ct in self._gust_times)
-        kk = max(e - k for e, k in zip(ends, k0, strict=True)) + 2
+        times = self._gust_times
+        if len(times) == 1:
+            ct = times[0]
+            k = math.floor(t0 / ct)
+            k0: tuple = (k,)
+            kk = math.floor((t0 + dt) / ct) - k + 2
+        else:
+            k0 = tuple(math.floor(t0 / ct) for ct in times)
+            ends = (math.floor((t0 + dt) / ct) for ct in times)
+            kk = max(e - k for e, k in zip(ends, k0, strict=True)) + 2
         key = (k0, kk, n)
         if self._gust_key != key:
             knots = np.empty((len(g.parts), kk, n, 3))
