@@ -97,9 +97,15 @@ def clause_assign(sp: Spans, ctx: InterpretContext, subjects: list) -> dict[int,
         by_clause.setdefault(sp.clause[sh.k], ([], []))[1].append(sh)
     assign: dict[int, ShapeMention] = {}
     pending: list[int] = []
+    lead: ShapeMention | None = None  # a shape named before its targets ("squares on ...")
     for c in sorted(by_clause):
         subs, shs = by_clause[c]
         only_shape(shs, "several formations for the same group(s)")
+        if not shs and subs and lead is not None and not pending and _joined(sp, c):
+            for i in subs:  # "squares on the red car and the van": the van's too
+                assign[i] = lead
+            continue
+        lead = shs[0] if shs and subs and shs[0].k < min(subjects[i].a for i in subs) else None
         pending += subs
         if shs:
             if not pending:
@@ -117,6 +123,15 @@ def clause_assign(sp: Spans, ctx: InterpretContext, subjects: list) -> dict[int,
             words,
         )
     return assign
+
+
+def _joined(sp: Spans, c: int) -> bool:
+    """Clause ``c`` continues a list with "and" ("..., and car 3", "... and the van")."""
+    first = next((k for k, cl in enumerate(sp.clause) if cl == c), None)
+    if first is None:
+        return False
+    words = [sp.tokens[k].text for k in range(max(0, first - 1), min(len(sp.tokens), first + 1))]
+    return "and" in words and "," not in words
 
 
 def resolve_ref(ref: GroupMention, live: list[tuple[str, ...]]) -> list[int]:

@@ -94,6 +94,8 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
         )
     if sp.merge and sp.stop is None:
         return require_valid(_merged(sp, ctx, cur), ctx)
+    if sp.add and "same" in sp.add and (cur is None or cur.mode != "track"):
+        raise IntentError(f"{sp.add!r}: no formation is being flown to do the same", [sp.add])
     if sp.add and cur is not None and cur.mode == "track" and sp.stop is None:
         return require_valid(_added(sp, ctx, cur), ctx)
     edit_only = sp.dropped or sp.swap
@@ -144,6 +146,13 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
         else:
             w = " ".join(sp.raw.split())[:80]
             raise IntentError(f"could not understand the command {w!r}", [w.lower()])
+    if intent.mode == "stationary" and sp.regions:
+        w = sp.regions[0].words
+        raise IntentError(
+            f"{w!r}: the swarm holds or forms up where it is, it cannot be sent to a place; "
+            f"to search it, say 'search {w}'",
+            [w],
+        )
     return require_valid(intent, ctx)
 
 

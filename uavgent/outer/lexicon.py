@@ -172,7 +172,8 @@ ORDINALS = {
 #: Nouns for vehicle targets ("the van"); ``vehicle`` means any of them.
 VEHICLE_NOUNS = frozenset(
     """car truck van bus vehicle suv sedan motorcycle motorbike bike bicycle lorry jeep
-    taxi boat ship""".split()
+    taxi boat ship hatchback pickup coupe wagon minivan convertible limousine limo scooter
+    tractor trailer ambulance""".split()
 )
 #: Nouns for person targets ("the hiker").
 PERSON_NOUNS = frozenset(
@@ -331,6 +332,7 @@ RX_STOP = [
         rf"(?: the)? (?P<v>{_STOP_VERBS}|mission)"
     ),
     _rx(rf"(?:pause|suspend|call off|break off|no more|enough)(?: the| all)? (?P<v>{_STOP_VERBS})"),
+    _rx(rf"stand down(?: (?:on|from|with) (?:the )?(?P<v>{_STOP_VERBS}))?"),
     _rx(
         r"hang in the air(?: where you are)?|hold what you've got|hold what you have"
         r"|(?:don't|do not|dont) (?:move|go anywhere)|(?:just|everyone|everybody|all) hover"
@@ -535,6 +537,7 @@ RX_TOGETHER = _rx(
     r"|as (?:one|1)|(?:a |one |1 )?single shared|(?:a |one |1 )shared|(?:a |one |1 )common"
     r"|(?:a |one |1 )single(?! file)"
     r"|in (?:one|1|a single) (?:group|formation)"
+    r"|(?:share|shares|sharing)(?= (?:one|1|a|the same|a single|a common) )"
 )
 #: Phrases that split a collective mention into one group per target.
 RX_INDIVIDUALLY = _rx(
@@ -549,7 +552,7 @@ RX_MERGE = _rx(
     r"(?: big| single)?"
 )
 #: "add the blue car too", "also follow the van": new targets join the current groups.
-RX_ADD = _rx(r"add|also|too|as well|in addition|additionally|include")
+RX_ADD = _rx(r"add|also|too|as well|in addition|additionally|include|(?:and )?(?:the )?same for")
 #: "on its own": the target before it is a group of its own (the default).
 RX_ON_ITS_OWN = _rx(r"on (?:its|their) own|by itself|alone")
 #: The targets no other mention names ("squares on the other two").
@@ -706,6 +709,7 @@ REGION_SYNONYMS: dict[str, tuple[str, ...]] = {
 #: holds one of them after parsing is refused with the word named (never guessed).
 VAGUE_WORDS: frozenset[str] = frozenset(
     """couple few several some big bigger biggest large larger huge small smaller tiny
+    spread tighter looser closer further farther wider narrower denser sparser
     very maximum max highest lowest rooftop rooftops treetop treetops cruising lead
     leading front rear tallest safe comfortable decent reasonable fairly quite pretty
     rather high low""".split()
@@ -728,6 +732,10 @@ RX_UNSUPPORTED_PHRASE = re.compile(
     r"|\b(?:at|to|on) (?:the )?ground level\b"
     r"|\blast (?:known )?position\b|\bwhere (?:it|they|he|she) (?:was|were)\b"
     r"|\b(?:for|after) (?:exactly )?[0-9.]+ (?:s|sec|secs|seconds?|minutes?|mins?)\b"
+    r"|\b(?:if|once|when|whenever|as soon as|after|in case)\b(?: (?:the|it|they|he|she|that|this))?"
+    r"(?: [a-z0-9]+){0,3} (?:stops?|stopped|turns?|turned|moves?|speeds? up|slows?(?: down)?"
+    r"|leaves?|enters?|reaches?|arrives?|parks?|parked|exits?|changes? lanes?|overtakes?"
+    r"|pulls? over|splits? up|separates?|crosses?|heads?|goes|starts? moving)\b"
     r"|\binto (?:the |a |an )?(?:[a-z]+ )?(?:car|cars|van|vans|vehicles?|trucks?|targets?"
     r"|people|person|them|him|her|it)\b"
 )

@@ -287,7 +287,27 @@ def find_detection_and_nouns(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                 f.search_noun = True
 
 
+#: Verbs that call off a search of a named region ("scrap the lake search").
+_CALL_OFF = frozenset("scrap cancel abandon end abort drop forget kill stop halt".split())
+
+
+def _called_off_search(doc: Doc, f: Found) -> None:
+    """ "Scrap the lake search", "cancel the forest sweep": a stop phrase (its region is the
+    one called off, not a new search)."""
+    for r in list(f.regions):
+        a = r.k - 1 if doc.text(r.k - 1) == "the" else r.k
+        end = r.k + len(r.words.split())
+        while end < len(doc) and doc.claimed[end] and doc.text(end) not in CLAUSE_PUNCT:
+            end += 1
+        verb = doc.text(a - 1)
+        if verb in _CALL_OFF and doc.text(end) in ("search", "sweep", "scan", "hunt"):
+            f.stop = f.stop or Phrase(a - 1, end + 1, "search")
+            doc.claim(a - 1, end + 1)
+            f.regions.remove(r)
+
+
 def find_stop_resume(doc: Doc, ctx: InterpretContext, f: Found) -> None:
+    _called_off_search(doc, f)
     for rx in RX_STOP:
         for m, a, b in doc.find(rx):
             v = m.groupdict().get("v")
@@ -317,6 +337,11 @@ def find_mode_verbs(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     for _m, a, b in doc.find(RX_LOOKFOR):
         f.search_k.append(a)
         doc.claim(a, b)
+    starts = {r.k for r in f.regions}
+    for k, t in enumerate(doc.toks):  # "look within 25 m of (300, 40) for ...": a search
+        if t.text in ("look", "looking") and not doc.claimed[k] and k + 1 in starts:
+            f.search_k.append(k)
+            doc.claim(k, k + 1)
     for k, t in enumerate(doc.toks):
         if doc.claimed[k]:
             continue

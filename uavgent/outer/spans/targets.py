@@ -466,6 +466,9 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         for _m, a, b in doc.find(RX_ADD):
             f.add = f.add or doc.words(a, b)
             doc.claim(a, b)
+        if doc.text(0) in ("and", "plus") and not doc.claimed[0]:  # "And car 1."
+            f.add = f.add or doc.words(0, 1)
+            doc.claim(0, 1)
     for _m, a, b in doc.find(RX_ON_ITS_OWN):
         doc.claim(a, b)
     for _m, a, b in doc.find(RX_TOGETHER):
