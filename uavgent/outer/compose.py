@@ -132,7 +132,7 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
         # "circle for the first group, square for the second, ...": with no groups flying,
         # group N is the N-th target's group (one group per target, the paper's default)
         assigns = sp.group_refs and sp.shapes and not (set(changes) - set(sp.group_refs))
-        if assigns and not (sp.edit_words or sp.expand):
+        if assigns and not (set(sp.edit_words) - {"split"} or sp.expand):
             return require_valid(_fresh(sp, ctx, cur, "track"), ctx)
         if edit and not (sp.mentions and not (sp.group_refs or sp.expand)):
             words = list(sp.edit_words) or [x.words for x in changes]

@@ -81,6 +81,7 @@ RX_EVEN_PHRASE = re.compile(
     r"|\bsplit (?:the drones )?evenly\b|\bshared out (?:equally|evenly)\b"
     r"|\b(?:distribute|divide|share|split)(?: the (?:drones|swarm|uavs))?"
     r" (?:equal|equally|evenly)\b"
+    r"|\b(?:same|equal|even)[- ]sized? groups\b|\bgroups of (?:the )?(?:same|equal) size\b"
 )
 
 #: Shape words a misspelt word (>= 5 letters, not known) is corrected to at OSA distance 1.
@@ -326,7 +327,10 @@ _STOP_VERBS = (
 )
 #: Stop phrases ("stop tracking", "hold position"); ``v`` names what stops.
 RX_STOP = [
-    _rx(rf"(?:stop|halt|freeze|abort|cease|pause)(?: (?:to|with|the))?(?: (?P<v>{_STOP_VERBS}))?"),
+    _rx(
+        rf"(?:stop|halt|freeze|abort|cease|pause)(?: right)?(?: now)?(?: (?:to|with|the))?"
+        rf"(?: (?P<v>{_STOP_VERBS}))?"
+    ),
     _rx(
         rf"(?:end|cancel|discontinue|terminate|quit|don't|dont|do not|no longer|never|cease)"
         rf"(?: the)? (?P<v>{_STOP_VERBS}|mission)"
@@ -348,6 +352,7 @@ RX_STOP = [
         r"|stay (?:here|put|in place|where you are|where they are|still)|remain in place"
         r"|stand still|stand by|standby|stay (?:on|in) (?:the|your|this) place"
     ),
+    _rx(r"park (?:it|them|the swarm|the drones|here|right here)|nobody moves?|no one moves?"),
     # a bare "hold" that ends the order ("all units: hold.", "hold!"): hold position
     _rx(r"(?:everyone |everybody |all )?hold(?= *[.!;]| *$)"),
 ]
@@ -378,7 +383,8 @@ _ALT_KW = r"(?:altitude|height|elevation|alt|agl|the high)"
 RX_ALT_ABS = [
     _rx(
         rf"(?:(?:an|the|a) )?{_ALT_KW}(?: (?:of|at|to|is|=|:|level|above ground|agl|be|set"
-        rf"|should be|setpoint|set point|z|h|keep))* {_APPROX}(?P<v>{_N})(?: (?P<u>{_U}))?"
+        rf"|should be|setpoint|set point|z|h|keep|you|put|make|we|want|must))* {_APPROX}"
+        rf"(?P<v>{_N})(?: (?P<u>{_U}))?"
         r"(?: agl| above ground(?: level)?)?"
     ),
     _rx(
@@ -447,7 +453,9 @@ _SPACING_KW = (
     r"(?:spacing|spc|separation|spaced(?: out)?(?: about| roughly| around)?|gap|interval"
     r"|(?:tighten|close|open)(?: the spacing)?(?: up)?|(?:the )?distance(?: ,)?"
     r"|distance between (?:the )?"
-    r"(?:drones|drone|uavs|neighbours|neighbors|each drone|them|each other|agents))"
+    r"(?:drones|drone|uavs|neighbours|neighbors|each drone|them|each other|agents)"
+    r"|(?:distance|spacing|gap) between"
+    r"|(?:tighter|closer|wider|further apart|spread out)(?: -| :| ,)?(?: to)?)"
 )
 #: Relative spacing changes: "increase the spacing by 2 m".
 #: "if the spacing could be doubled": a spacing factor.
@@ -489,7 +497,8 @@ RX_SPACING = [
     _rx(
         rf"(?:spaced )?(?P<v>{_N}) (?P<u>{_U})(?: -)?(?: of)?"
         r" (?:apart|spacing|separation|gaps?|spaced|intervals?"
-        r"|between (?:each|the|drones|them|neighbours|neighbors|uavs|agents)"
+        r"|between (?:each|the|drones|them|neighbours|neighbors|uavs|agents|nodes|units"
+        r"|members|aircraft|copters)"
         r"|from each other|away from each other"
         r"|(?:of )?(?:distance|space|room) (?:between|from) (?:each other|them|the drones|drones))"
     ),
@@ -536,7 +545,7 @@ RX_TOGETHER = _rx(
     r"(?:all )?together|combined|(?:one|1) combined|jointly|as (?:one|1|a single) group"
     r"|as (?:one|1)|(?:a |one |1 )?single shared|(?:a |one |1 )shared|(?:a |one |1 )common"
     r"|(?:a |one |1 )single(?! file)"
-    r"|in (?:one|1|a single) (?:group|formation)"
+    r"|in (?:one|1|a single) (?:group|formation)|(?:in )?(?:the )?same (?:one|1)"
     r"|(?:share|shares|sharing)(?= (?:one|1|a|the same|a single|a common) )"
 )
 #: Phrases that split a collective mention into one group per target.
@@ -587,7 +596,8 @@ RX_SWAP = _rx(
 RX_SAME = _rx(
     r"(?:in )?(?:that|the same|same) (?:formation|shape|pattern|approach)(?: as before)?"
     r"(?: otherwise)?|(?:the )?same (?:area|region|zone|place|box)(?: as before)?"
-    r"|(?:the )?same(?: thing)?(?: but| as before| again)?|as before"
+    r"|(?:the )?same(?! (?:size|sized|for|one|1)\b)(?: thing)?(?: but| as before| again)?"
+    r"|as before"
 )
 #: Shapes listed in the order of the targets.
 RX_RESPECTIVELY = _rx(r"respectively|in (?:that|this|the same) order|in order")

@@ -396,6 +396,13 @@ _RX_RELATIVE_COLOUR = re.compile(
 )
 
 
+#: "the car blue": a colour after its noun, not before another noun.
+_RX_COLOUR_AFTER = re.compile(
+    rf"\b(the|a) (car|vehicle|van|truck|sedan) ({'|'.join(sorted(COLORS))})\b"
+    r"(?! (?:car|cars|van|vans|vehicle|vehicles|truck|trucks|sedan|one)\b)"
+)
+
+
 def prepare_command(text: str, ctx: InterpretContext) -> str:
     """Stages 1-2 on the text: normalised (:func:`~uavgent.outer.normalise.normalise`),
     self-corrections applied (:func:`~uavgent.outer.corrections.apply_corrections`: "a
@@ -405,6 +412,7 @@ def prepare_command(text: str, ctx: InterpretContext) -> str:
     prepared = _RX_POSSESSIVE.sub("", prepared)  # "the blue car's group" -> "the blue car group"
     prepared = _RX_REPEATED.sub(r"\1", prepared)  # "hold, hold, hold!" -> "hold!"
     prepared = _RX_RELATIVE_COLOUR.sub(r"\1 \3 \2", prepared)  # "the car that is blue"
+    prepared = _RX_COLOUR_AFTER.sub(r"\1 \3 \2", prepared)  # "the car blue" (non-native)
     prepared = re.sub(r"[a-z]+", lambda m: correct(m.group()), prepared)
     return correct_colours(prepared, ctx)
 

@@ -152,6 +152,7 @@ def find_radio(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     blocked |= TARGET_NOUNS | set(ctx.regions) | EDIT_WORDS
     blocked |= {"leave", "drop", "forget", "remove", "release", "keep", "hold", "stop"}
     blocked |= GROUP_NOUNS | GROUP_PLURALS
+    blocked |= {"order", "shape", "shapes", "formation", "formations", "respectively", "each"}
 
     def claim_if_no_order(ks: list[int]) -> None:
         words = {doc.toks[k].text for k in ks}
@@ -361,7 +362,18 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             continue
         prev = doc.toks[k - 1].text if k > 0 else ""
         nxt = doc.toks[k + 1].text if k + 1 < n else ""
-        shape_ctx_prev = prev in ("a", "an", "in", "into", "the", "own", "with", "formation")
+        shape_ctx_prev = prev in (
+            "a",
+            "an",
+            "in",
+            "into",
+            "the",
+            "own",
+            "with",
+            "formation",
+            "same",
+        )
+        shape_ctx_prev |= k > 0 and doc.toks[k - 1].src == "one"  # "in one v"
         shape_ctx_next = nxt in ("formation", "shape", "shaped", "-", "sign", "pattern")
         if w == "figure" and nxt in ("8", "eight"):
             _unsupported("figure eight")
@@ -515,7 +527,7 @@ def find_misc_words(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     for m in RX_EVEN_PHRASE.finditer(doc.s):  # "divide the drones in equal parts"
         f.even = True
         for k, t in enumerate(doc.toks):  # "equal" is placed (an edit verb stays an edit verb)
-            if t.start >= m.start() and t.end <= m.end() and t.text == "equal":
+            if t.start >= m.start() and t.end <= m.end() and t.text in ("equal", "same", "even"):
                 doc.claim(k, k + 1)
     for k, t in enumerate(doc.toks):
         if doc.claimed[k]:
