@@ -279,3 +279,90 @@ def test_spoken_digits_in_coordinates():
         10,
         10,
     )
+
+
+# ---------------------------------------------------------------------- dev6 batch
+@pytest.mark.parametrize(
+    "text",
+    [
+        "If the van stops, circle it.",
+        "Once the blue car turns left, switch to a cube.",
+        "Track the silver hatchback and the red car.",
+        "Spread out a little over the blue car.",
+    ],
+)
+def test_conditions_unknown_vehicles_and_vague_changes_are_refused(text):
+    refused(text)
+
+
+def test_a_detection_condition_is_still_an_order():
+    i = read("search the forest, once found form a cube", SAR)
+    assert i.on_detect == "cube"
+
+
+def test_stops_in_other_words():
+    after = "Three suspects are attempting to escape. Form a circle and track all three targets."
+    assert read("Okay, stand down on the tracking, all targets.", LABELLED, after).hold_position
+    for text in ("Park it. Nobody moves.", "You stop now to follow, stay where you are."):
+        assert read(text).hold_position
+    i = read(
+        "Scrap the lake search, everybody just hover in place for now.",
+        SAR,
+        "Search the lake for the missing person.",
+    )
+    assert i.mode == "stationary" and i.hold_position
+    assert "cannot be sent to a place" in str(refused("Stay put over the lake.", SAR))
+
+
+def test_elliptical_additions():
+    i = read("same for car 2", LABELLED, "Follow the white van in a line, 3 m apart.")
+    assert groups(i) == {(("car3",), "line"), (("car2",), "line")} and i.spacing == 3
+    i = read("And car 1.", LABELLED, "Track car 2 in a grid at 20 m.", "Add car 3.")
+    assert len(i.groups) == 3 and i.altitude == 20
+    assert "do the same" in str(refused("Do the same for the van."))
+
+
+def test_look_within_a_region_is_a_search():
+    i = read("Look within 25 m of (300, 40) for the missing person.", SAR)
+    assert i.mode == "search"
+
+
+def test_shared_shapes_and_plural_shapes_before_a_list():
+    i = read("The blue car gets a spiral; the other two share one grid.")
+    assert groups(i) == {(("car2",), "spiral"), (("car1", "car3"), "grid")}
+    i = read("Squares on the red car and the van, a circle on the blue car, 2.5 m apart.")
+    assert groups(i) == {(("car1",), "square"), (("car3",), "square"), (("car2",), "circle")}
+    # an equal share of drones is not a shared group
+    i = read("Follow every car with an equal share of drones, circles.")
+    assert len(i.groups) == 3 and i.even_split
+
+
+@pytest.mark.parametrize(
+    "text, want",
+    [
+        ("Drone show test: hover in a sphere, 1.5 m between nodes.", ("spacing", 1.5)),
+        (
+            "The van, it must be follow by drones in circle, distance between 3 meter.",
+            ("spacing", 3),
+        ),
+        ("Height you put 100 feet and follow the van with grid.", ("altitude", 30.48)),
+        (
+            "Track car one with a grid and car three with a grid, same size groups.",
+            ("even_split", True),
+        ),
+    ],
+)
+def test_parameters_in_other_words(text, want):
+    assert getattr(read(text), want[0]) == pytest.approx(want[1])
+
+
+def test_non_native_orders():
+    assert groups(read("Please you follow the car blue with formation of square.")) == {
+        (("car2",), "square")
+    }
+    i = read("Red car and blue car follow together in same one v.")
+    assert groups(i) == {(("car1", "car2"), "v")}
+    i = read(
+        "Shapes in that order: triangle, square, circle, for the red car, the van, and the blue car"
+    )
+    assert groups(i) == {(("car1",), "triangle"), (("car3",), "square"), (("car2",), "circle")}

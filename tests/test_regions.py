@@ -338,7 +338,11 @@ def test_one_axis_after_a_named_region_takes_the_other_from_it(command, words, b
 
 def test_one_axis_needs_a_named_box_directly_before():
     # after the words, or with other words between, or a named polygon: still an error
-    assert "y extent is missing" in str(error("x from 0 to 320 within the forest"))
+    # a named box right after, linked by a preposition, is the box it restricts
+    named = {"forest": FOREST}
+    (span,) = find_regions("x from 0 to 50 within the forest", named)
+    assert span.region.bounds() == (0, 0, 50, 100) and span.words.endswith("the forest")
+    assert "y extent is missing" in str(error("x from 0 to 320, then the forest"))
     assert "y extent is missing" in str(error("the forest, then x from 0 to 320"))
     tri = {"lake": SearchRegion.polygon([(0, 0), (10, 0), (5, 8)])}
     assert "y extent is missing" in str(error("the lake x from 1 to 2", named=tri))
@@ -412,7 +416,6 @@ def test_no_region(command):
     [
         ("x from 0 to 320", "x from 0 to 320", "the y extent is missing"),
         ("scan y between 0 and 5 now", "y between 0 and 5", "the x extent is missing"),
-        ("x from 0 to 320 within the forest", "x from 0 to 320", "the y extent is missing"),
         ("x >= 0 and x <= 5 and y >= 0", "x >= 0 and x <= 5 and y >= 0", "upper y bound"),
         ("x from 0 to 5 and x from 1 to 6", "x from 0 to 5 and x from 1 to 6", "given twice"),
         ("from (0,0) to (200", "from (0,0) to (200", "incomplete"),
@@ -667,3 +670,13 @@ def test_points_are_metres_beside_a_size_in_km_and_yards_and_xy_points():
     assert box("from (0, 0) to (110 yd, 55 yd)") == (0, 0, 100.584, 50.292)
     assert box("from x 0 y 0 to x 150 y 80") == (0, 0, 150, 80)
     assert "x first" in str(error("from y 0 x 0 to x 150 y 80"))
+
+
+def test_whose_corner_is_and_axis_is_a_range():
+    def box(text: str) -> tuple[float, ...]:
+        (span,) = [s for s in find_regions(text, {}) if s.explicit]
+        return span.region.bounds()
+
+    assert box("a 50 m x 30 m area whose lower-left corner is (255, 20)") == (255, 20, 305, 50)
+    assert box("where x is 0 to 100 and y is 0 to 50") == (0, 0, 100, 50)
+    assert box("x is between 0 and 100, y is 0 to 50") == (0, 0, 100, 50)

@@ -126,6 +126,8 @@ _KEYWORDS: dict[str, str] = {
     "wide": "WIDE",
     "tall": "TALL",
     "deep": "TALL",
+    "whose": "WHOSE",
+    "is": "IS",
     "east": "COMPASS",
     "west": "COMPASS",
     "north": "COMPASS",
@@ -818,6 +820,10 @@ def _name_pattern(key: str) -> re.Pattern[str] | None:
     return re.compile(rf"(?<![a-z0-9_])(?:the )?{body}{suffix}(?![a-z0-9_])")
 
 
+#: Words between an extent and the named box it restricts ("... on the lake").
+_LINKED = re.compile(r"\s*(?:,\s*)?(?:on|in|of|within|inside|over|across|for)\s+")
+
+
 def _free(spans: list[RegionSpan], a: int, b: int) -> bool:
     return all(b <= s.start or a >= s.end for s in spans)
 
@@ -925,6 +931,13 @@ def find_regions(
             ]
             if len({named[key].bounds() for _, key in earlier}) == 1:
                 before = earlier[-1:]
+        after = [  # "between x = 280 and x = 320 on the lake": a preposition links them
+            (s, e, key)
+            for s, e, key in names
+            if s >= b and _LINKED.fullmatch(text[b:s]) and isinstance(named[key], BoxRegion)
+        ]
+        if not before and after:
+            before = [(after[0][0], after[0][2])]
         base = named[before[0][1]].bounds() if before else None
         if base is None and current is not None:
             base = current.bounds()
@@ -932,6 +945,9 @@ def find_regions(
         region = reader.read(tree)
         if reader.used_base and adjacent:
             a = before[0][0]
+            words = text[a:b]
+        elif reader.used_base and after and before[0][0] == after[0][0]:
+            b = after[0][1]  # the named box is part of this expression
             words = text[a:b]
         spans.append(RegionSpan(a, b, region, True, None, words))
         i = j
