@@ -3,17 +3,20 @@
 A word that is not known (:data:`~uavgent.outer.lexicon.KNOWN_WORDS`, the context's own
 names, or :data:`COMMON_WORDS`) is replaced by the one command word (:data:`COMMAND_WORDS`
 or a context word) at the smallest optimal-string-alignment distance when that nearest
-word is unique: distance 1 for words of 5 to 7 letters, 2 from 8 letters, and only a swap
-of two adjacent letters for 4-letter words.  Anything else is left as written (and
-refused later if it mattered).  ``rapidfuzz`` computes the distances.
+word is unique: distance 1 for words of 3 to 7 letters, 2 from 8 letters; a short word
+that is itself English (pyspellchecker's dictionary: "top", "lane") is kept, or for four
+letters corrected only for a swap of two adjacent letters.  Anything else is left as
+written (and refused later if it mattered).  ``rapidfuzz`` computes the distances.
 """
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Iterable
 
 from rapidfuzz import process
 from rapidfuzz.distance import OSA
+from spellchecker import SpellChecker
 
 __all__ = ["COMMAND_WORDS", "COMMON_WORDS", "correct_word"]
 
@@ -28,7 +31,8 @@ COMMAND_WORDS: frozenset[str] = frozenset(
     circle circles square squares triangle triangles cross crosses sphere spheres cube
     cubes spiral spirals line lines grid grids wedge column lattice dragnet encircle ring
     when found detection around apart between drones higher lower climb descend swap drop
-    forget instead same again please the and with
+    forget instead same again please the and with move moves everything everyone right
+    here up down place
     """.split()
 )
 #: Real words near a command word that are never corrected ("across" is not "cross").
@@ -54,22 +58,46 @@ COMMON_WORDS: frozenset[str] = frozenset(
 )
 
 
+@functools.cache
+def _english() -> SpellChecker:
+    """pyspellchecker's English word-frequency dictionary (loaded once, ~0.1 s)."""
+    return SpellChecker(language="en", distance=1)
+
+
+def is_english(word: str) -> bool:
+    """Whether ``word`` is an English word (pyspellchecker's dictionary).
+
+    >>> is_english("top"), is_english("stp")
+    (True, False)
+    """
+    return word in _english()
+
+
 def correct_word(word: str, known: frozenset[str], vocabulary: Iterable[str]) -> str:
     """``word`` corrected to the unique nearest word of ``vocabulary``, or unchanged.
 
-    Four-letter words are corrected only for a swap of two adjacent letters (a real word
-    is too often one edit away from a command word).
+    A real English word of three or four letters is too often one edit away from a command
+    word ("top" / "stop"): three-letter words are then kept, four-letter ones corrected
+    only for a swap of two adjacent letters ("lnie"). A short word that is *not* English
+    ("stp", "hovr", "fet") may be one edit from a unique command word.
 
     >>> correct_word("altitdue", frozenset(), COMMAND_WORDS)
     'altitude'
     >>> correct_word("across", frozenset(), COMMAND_WORDS)
     'across'
+    >>> [correct_word(w, frozenset(), COMMAND_WORDS) for w in ("hovr", "stp", "top")]
+    ['hover', 'stop', 'top']
     """
-    if len(word) < 4 or not word.isalpha() or word in known or word in COMMON_WORDS:
+    if len(word) < 3 or not word.isalpha() or word in known or word in COMMON_WORDS:
         return word
     pool = list(vocabulary)
-    if len(word) == 4:  # short words: only a swap of two adjacent letters ("cueb", "lnie")
-        pool = [w for w in pool if sorted(w) == sorted(word)]
+    short = len(word) <= 4
+    if short and is_english(word):
+        if len(word) == 3:
+            return word
+        pool = [w for w in pool if sorted(w) == sorted(word)]  # only a swap: "cueb", "lnie"
+    elif short:
+        pool = [w for w in pool if len(w) >= 3]
     limit = 1 if len(word) < 8 else 2
     hits = process.extract(word, pool, scorer=OSA.distance, score_cutoff=limit, limit=None)
     if not hits:
