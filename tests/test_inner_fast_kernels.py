@@ -226,3 +226,16 @@ def test_cost_model_forms_and_validation():
             u, deg, ddeg = v.control(x, p, np.empty((0, 3)))
         assert v.rebuilds > 3 and (v.skin > 0.0) == expect_skin
         _assert_law(u, deg, ddeg, x, p, np.empty((0, 3)), 1.0, 1.0, np.zeros(500))
+
+
+@pytest.mark.parametrize("parallel", [False, True])
+def test_no_drones_or_no_nodes_at_all(parallel):
+    fn = K._BUILD_CONTROL.pick(parallel)
+    q = np.array([[0.0, 0.0, 0.0], [0.5, 0.0, 0.0]])
+    out = fn(q, np.empty((0, 3)), 0, 1.0, 1.0, 1.0, np.empty(0), 8)  # targets only
+    assert out[7].shape == (0, 3) and out[8].shape == (0,) and int(out[2].sum()) == 1
+    out = fn(np.empty((0, 3)), np.empty((0, 3)), 0, 1.0, 1.0, 1.0, np.empty(0), 0)
+    assert out[7].shape == (0, 3) and int(out[2].sum()) == 0
+    v = VerletList(1.0, adaptive=True)
+    u, deg, ddeg = v.control(np.empty((0, 3)), np.empty((0, 3)), q)
+    assert u.shape == (0, 3) and deg.shape == ddeg.shape == (0,)

@@ -76,7 +76,9 @@ def _cloud(n: int, seed: int, dim: int = 3, degree: float = 8.0, r: float = 1.0)
     return p
 
 
-@pytest.mark.parametrize("kernel", [K._SORTED_CANDIDATES, K._SORTED_CONTROL, K._EDGE_ERROR_CONTROL])
+@pytest.mark.parametrize(
+    "kernel", [K._SORTED_CANDIDATES, K._SORTED_CONTROL, K._EDGE_ERROR_CONTROL, K._BUILD_CONTROL]
+)
 def test_variants_are_two_compilations_with_separate_caches(kernel):
     # one body, compiled with and without parallel=True under different names: numba's disk
     # cache is keyed by name and bytecode only, so a shared name would mix the two
@@ -90,7 +92,9 @@ def test_variants_are_two_compilations_with_separate_caches(kernel):
 @pytest.fixture(params=["serial", "parallel"])
 def variant(request, monkeypatch):
     """Run a test through the serial kernels and through the prange kernels."""
-    monkeypatch.setattr(K, "PARALLEL_THRESHOLD", 10**12 if request.param == "serial" else 1)
+    threshold = 10**12 if request.param == "serial" else 1
+    monkeypatch.setattr(K, "PARALLEL_THRESHOLD", threshold)
+    monkeypatch.setattr(K, "FUSED_PARALLEL_THRESHOLD", threshold)
     return request.param
 
 
