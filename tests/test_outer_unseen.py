@@ -366,3 +366,37 @@ def test_non_native_orders():
         "Shapes in that order: triangle, square, circle, for the red car, the van, and the blue car"
     )
     assert groups(i) == {(("car1",), "triangle"), (("car3",), "square"), (("car2",), "circle")}
+
+
+@pytest.mark.parametrize(
+    "text, check",
+    [
+        ("hovr rite here, dont moove", lambda i: i.hold_position),
+        ("stp tracking evrything", lambda i: i.hold_position),
+        ("foloow car2 sqaure 3m apar", lambda i: groups(i) == {(("car2",), "square")}),
+        ("track the bleu car, v formaton, 10 fet up", lambda i: i.altitude == pytest.approx(3.048)),
+        ("hoevr in plcae", lambda i: i.hold_position),
+    ],
+)
+def test_short_misspellings_that_are_not_words(text, check):
+    assert check(read(text, LABELLED, "track car 1"))
+
+
+def test_short_real_words_are_never_turned_into_command_words():
+    from uavgent.outer.typos import COMMAND_WORDS, correct_word
+
+    assert correct_word("top", frozenset(), COMMAND_WORDS) == "top"
+    assert correct_word("lane", frozenset(), COMMAND_WORDS) == "lane"
+
+
+def test_loose_plurals_one_big_and_shape_edits_with_too():
+    assert read("All car together one circle, follow, height 20 metre.").groups[0].all_targets
+    assert read("Make for all three car one big circle and follow.").groups[0].all_targets
+    assert "big" in refused("follow car 1 in a big circle").words  # a size word: how big?
+    i = read(
+        "Now give car 1 a square too.",
+        LABELLED,
+        "Track car 1 in a circle, 2 m apart.",
+        "Add car 2 in a square.",
+    )
+    assert groups(i) == {(("car1",), "square"), (("car2",), "square")}

@@ -529,6 +529,8 @@ def _added(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
     tracked = {n for g in groups for n in g["targets"]}
     shape = only_shape(sp.shapes, SEVERAL_NAMED) or cur.formation
     new = [n for m in sp.mentions for n in m.names if n not in tracked]
+    if not new and sp.shapes and sp.mentions:  # "now give car 1 a square too": a shape edit
+        return _edit(replace(sp, add=None), ctx, cur)
     if not new:
         w = sp.add
         raise IntentError(f"{w!r}: every target named is already tracked", [w])

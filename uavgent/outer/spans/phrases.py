@@ -533,6 +533,11 @@ def find_misc_words(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         if doc.claimed[k]:
             continue
         w = t.text
+        if w in ("big", "large", "huge") and k > 0 and doc.toks[k - 1].src == "one":
+            nxt = doc.toks[k + 1].text if k + 1 < len(doc) else None
+            if nxt in SHAPE_WORDS or nxt in GROUP_NOUNS:
+                doc.claim(k, k + 1)  # "one big circle": one circle, not a size
+                continue
         if w in EVEN_SPLIT_WORDS:
             f.even = True
         if w in EDIT_WORDS and not (w == "set" and doc.text(k + 1) == "up"):

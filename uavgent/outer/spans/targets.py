@@ -643,7 +643,9 @@ def _quantifier(doc: Doc, ctx: InterpretContext, f: Found, k: int, lenient: bool
         j, nw = j + 1, after
     if nw is not None and nw.isalpha() and nw not in DRONE_WORDS:
         nm = f.tg.members(singular(nw))
-        if nm is not None and (each or is_plural(nw) or q == "both"):
+        # "all three suspect", "all car together": a singular noun after "all" or a count
+        loose = q == "all" and (count is not None or doc.text(j + 1) in ("together", "one", "1"))
+        if nm is not None and (each or is_plural(nw) or q == "both" or loose):
             nm = f.tg.ordered(singular(nw), nm)
             if q == "both" and count is None:
                 count = 2
