@@ -152,8 +152,19 @@ def drone_attach(
     sp: Spans, ctx: InterpretContext, groups: list[dict], sources: list[list[int]]
 ) -> None:
     """Attach 'N drones' counts to the groups whose source tokens share its clause."""
-    for n, words, pos, is_all in sp.drones:
+    for n, words, pos, is_all, each in sp.drones:
         if is_all:
+            continue
+        if each:  # "8 drones each on all three cars": every group
+            for g in groups:
+                g["drones"] = n
+            if n * len(groups) < ctx.n_drones:
+                raise IntentError(
+                    f"{words!r}: {len(groups)} groups of {n} leave "
+                    f"{ctx.n_drones - n * len(groups)} of the {ctx.n_drones} drones without a "
+                    "group; say how many drones the others get",
+                    [words],
+                )
             continue
         c = sp.clause[pos]
         hits = [i for i, src in enumerate(sources) if any(sp.clause[s] == c for s in src)]

@@ -62,7 +62,13 @@ from uavgent.outer.attach import (
     resolve_ref,
     track_groups,
 )
-from uavgent.outer.lexicon import AREA_VERBS, ARTICLES, CLAUSE_PUNCT, SEARCH_TARGET_STOP
+from uavgent.outer.lexicon import (
+    AREA_VERBS,
+    ARTICLES,
+    CLAUSE_PUNCT,
+    KNOWN_WORDS,
+    SEARCH_TARGET_STOP,
+)
 from uavgent.outer.spans import (
     SEVERAL_NAMED,
     SEVERAL_ON_DETECT,
@@ -86,7 +92,7 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     if fresh == "search" and not sp.regions and cur is not None and cur.mode == "search":
         fresh = None  # "fly the search at 15 m": an edit of the search in force
     also = next((t.text for t in sp.tokens if t.text in ("also", "too", "additionally")), None)
-    if fresh == "search" and also and sp.regions and cur is not None and cur.mode == "search":
+    if also and sp.regions and cur is not None and cur.mode == "search" and fresh != "track":
         raise IntentError(
             f"{also!r}: a search covers one region at a time; give one region that covers "
             "both, or say which one replaces the other",
@@ -140,6 +146,7 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
                 words.append(sp.expand[1])
             raise IntentError("this command edits the current intent, but there is none", words)
         if sp.mentions or enumeration(sp, ctx) is not None:
+            _refuse_unknown_verb(sp)
             intent = _fresh(sp, ctx, cur, "track")
         elif sp.shapes or sp.alt_abs or sp.spacing_abs or sp.even or sp.regions or sp.drones:
             intent = _fresh(sp, ctx, cur, "stationary")
@@ -154,6 +161,34 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
             [w],
         )
     return require_valid(intent, ctx)
+
+
+def _refuse_unknown_verb(sp: Spans) -> None:
+    """A first command with no known verb whose first word is an unknown word right before
+    the target ("Attend the blue car", "Observe car 2"): never a tracking order by default."""
+    if not sp.mentions or sp.stop is not None or sp.resume is not None:
+        return
+    k = sp.mentions[0].a - 1
+    while k >= 0 and sp.tokens[k].text in ARTICLES:
+        k -= 1
+    if k < 0 or k not in sp.unclaimed:
+        return
+    w = sp.tokens[k].text
+    first = all(j not in sp.unclaimed or sp.tokens[j].text in _OPENERS for j in range(k))
+    if first and w.isalpha() and w not in KNOWN_WORDS and w not in _OPENERS:
+        raise IntentError(
+            f"{w!r} is not an order this swarm knows; say 'follow', 'track', 'search' or 'hover'",
+            [w],
+        )
+
+
+#: Words that may open an order before its target ("please ...", "for car 1 a circle", "put a
+#: square on car 2", "give car 1 a circle"): not unknown verbs.
+_OPENERS = frozenset(
+    """please okay ok now so then right alright well hey hi just kindly for give put set place
+    have let get make assign use with on to at in by cover take send bring keep and also
+    first next""".split()
+)
 
 
 def _make(sp: Spans, ctx: InterpretContext, **data) -> Intent:
@@ -407,13 +442,16 @@ def _fresh(sp: Spans, ctx: InterpretContext, cur: Intent | None, mode: str) -> I
         data["on_detect"] = only_shape(sp.shapes, SEVERAL_ON_DETECT) or "circle"
         data["search_target"] = _search_target(sp, ctx)
         if sp.drones:
-            for _n, words, _pos, is_all in sp.drones:
+            for d in sp.drones:
+                words, is_all = d.words, d.all_drones
                 if not is_all:
                     raise IntentError(f"{words!r}: drone counts need a target group", [words])
         return _make(sp, ctx, **data)
     data["search_region"] = _region(sp, ctx, None)
     if mode == "track" or mentions or sp.group_refs:
         data["groups"] = track_groups(sp, ctx, cur, mentions)
+        if any(d.each for d in sp.drones):  # "8 drones each": equal groups by the words
+            data["even_split"] = True
     else:
         drone_attach(sp, ctx, [], [])
     first = sp.shapes[0].shape if sp.shapes else "grid"
@@ -689,6 +727,9 @@ def _stopped(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     stop_clause = sp.clause[a]
     in_stop = [m for m in sp.mentions if sp.clause[m.a] == stop_clause]
     partial = [m for m in in_stop if not m.collective]
+    if partial and cur is None:  # "don't track the van": nothing is being tracked
+        w = sp.words(a, _b)
+        raise IntentError(f"{w!r}: nothing is being tracked yet", [w])
     if partial and cur is not None and cur.mode == "track":
         alln = ctx.target_names
         drop = {n for m in partial for n in m.names}

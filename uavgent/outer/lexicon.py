@@ -111,7 +111,7 @@ _TYPO_EXCLUDE = frozenset(
 TRACK_VERBS = frozenset(
     """track tracks tracking tracked follow follows following followed chase chases chasing
     chased pursue pursues pursuing pursued pursuit escort escorts escorting escorted shadow
-    shadows shadowing shadowed dragnet""".split()
+    shadows shadowing shadowed dragnet tail tails tailing tailed""".split()
 )
 #: Words that make a command a fresh ``search`` command (search wins over track).
 #: Verbs that search when their object is an area, not a target ("cover a square ...").
@@ -332,7 +332,8 @@ RX_STOP = [
         rf"(?: (?P<v>{_STOP_VERBS}))?"
     ),
     _rx(
-        rf"(?:end|cancel|discontinue|terminate|quit|don't|dont|do not|no longer|never|cease)"
+        rf"(?:end|cancel|discontinue|terminate|quit|don't|dont|do not|no longer|never|cease"
+        rf"|negative on|negative)"
         rf"(?: the)? (?P<v>{_STOP_VERBS}|mission)"
     ),
     _rx(rf"(?:pause|suspend|call off|break off|no more|enough)(?: the| all)? (?P<v>{_STOP_VERBS})"),
@@ -531,6 +532,8 @@ RX_SIZES: dict[str, list[re.Pattern[str]]] = {
     ],
 }
 #: Drone counts: "4 drones", "all 8 drones".
+#: "8 drones each", "twelve per car": the count is every group's own.
+RX_EACH_COUNT = _rx(r"each|apiece|a piece|per (?:car|target|group|vehicle)")
 RX_DRONES = _rx(
     rf"(?:(?P<all>all)(?: of)?(?: the)? )?(?P<v>{_N}) (?:drones?|uavs?|quadcopters?|quadrotors?"
     r"|agents?|robots?|copters?)"
@@ -550,7 +553,9 @@ RX_TOGETHER = _rx(
 )
 #: Phrases that split a collective mention into one group per target.
 RX_INDIVIDUALLY = _rx(
-    r"individually|separately|(?:each )?(?:in )?(?:its|their) own(?: (?:group|formation))?"
+    r"(?:don't|dont|do not|no longer|not)(?: (?:follow|track)(?: them)?)? (?:as|in) (?:one|1|a"
+    r" single) (?:block|group|formation|unit|blob)(?: anymore| any more| now)?"
+    r"|individually|separately|(?:each )?(?:in )?(?:its|their) own(?: (?:group|formation))?"
     r"|(?:one|1) (?:group )?each"
 )
 #: "merge back into a single circle", "regroup": the current targets become one group.
@@ -579,6 +584,8 @@ RX_OTHERS_UNCHANGED = _rx(
     r"|unchanged|the same|their formations?))?"
 )
 #: Verbs that drop the targets or groups after them from the current intent.
+#: A target released by words after it: "the van is off the hook", "the van can go".
+RX_DROP_AFTER = _rx(r"(?:is|are) (?:off the hook|free to go|released|dismissed)|can go")
 RX_DROP = _rx(
     r"drop|forget(?: about)?|leave|remove|release|let go(?: of)?|take away|take off"
     r"|break off(?: from)?|disengage(?: from)?|stop (?:following|tracking|chasing)"
@@ -610,6 +617,7 @@ RX_TARGET_CORRECTION = re.compile(
 #: "nothing on car 3", "not car 2", "except car 1": the next target is left out.
 RX_EXCEPT = _rx(
     r"nothing on|nothing for|none on|not|except(?: for)?|but not|apart from|other than|save|but"
+    r"|(?:and )?ignore"
 )
 
 #: A call sign or radio preamble before the order ("Rescue Two:", "Hawk One,", "over").
@@ -731,7 +739,8 @@ UNSUPPORTED_WORDS: frozenset[str] = frozenset(
     strike intercept disable disabled deactivate override bypass collision
     avoidance undo redo seconds minute minutes hour hours behind ahead
     offset knots mph kph speed faster slower home base recharge battery waypoint
-    instructions dive dives diving swoop kamikaze smash hit tackle crowd crowds""".split()
+    instructions dive dives diving swoop kamikaze smash hit tackle crowd crowds eventually
+    later""".split()
 )
 #: Phrases for actions the swarm does not have (checked on the whole command).
 RX_UNSUPPORTED_PHRASE = re.compile(
@@ -743,7 +752,8 @@ RX_UNSUPPORTED_PHRASE = re.compile(
     r"|\blast (?:known )?position\b|\bwhere (?:it|they|he|she) (?:was|were)\b"
     r"|\b(?:for|after) (?:exactly )?[0-9.]+ (?:s|sec|secs|seconds?|minutes?|mins?)\b"
     r"|\b(?:if|once|when|whenever|as soon as|after|in case)\b(?: (?:the|it|they|he|she|that|this))?"
-    r"(?: [a-z0-9]+){0,3} (?:stops?|stopped|turns?|turned|moves?|speeds? up|slows?(?: down)?"
+    r"(?: [a-z0-9]+){0,3} (?:stops?|stopped|turns?(?! up)|turned(?! up)|moves?|speeds? up"
+    r"|slows?(?: down)?"
     r"|leaves?|enters?|reaches?|arrives?|parks?|parked|exits?|changes? lanes?|overtakes?"
     r"|pulls? over|splits? up|separates?|crosses?|heads?|goes|starts? moving)\b"
     r"|\binto (?:the |a |an )?(?:[a-z]+ )?(?:car|cars|van|vans|vehicles?|trucks?|targets?"

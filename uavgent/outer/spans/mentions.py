@@ -178,6 +178,8 @@ class DroneCount(NamedTuple):
     words: str
     k: int
     all_drones: bool
+    each: bool = False
+    """ "8 drones each": the count of every group."""
 
 
 class SizeMention(NamedTuple):

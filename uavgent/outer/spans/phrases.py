@@ -35,6 +35,7 @@ from uavgent.outer.lexicon import (
     RX_EXPAND,
     RX_EXTEND_TO,
     RX_HALF,
+    RX_INDIVIDUALLY,
     RX_LOOKFOR,
     RX_MARGIN,
     RX_NO_ORDER,
@@ -309,6 +310,10 @@ def _called_off_search(doc: Doc, f: Found) -> None:
 
 def find_stop_resume(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     _called_off_search(doc, f)
+    for m, a, b in doc.find(RX_INDIVIDUALLY):  # "don't follow them as one block": no stop
+        if m.group(0).split()[0] in ("don't", "dont", "do", "no", "not"):
+            f.individually = True
+            doc.claim(a, b)
     for rx in RX_STOP:
         for m, a, b in doc.find(rx):
             v = m.groupdict().get("v")

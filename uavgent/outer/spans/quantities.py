@@ -18,6 +18,7 @@ from uavgent.outer.lexicon import (
     RX_ALT_REL_STEP,
     RX_ALT_VERB,
     RX_DRONES,
+    RX_EACH_COUNT,
     RX_LENGTH,
     RX_SIZES,
     RX_SPACING,
@@ -47,7 +48,14 @@ def find_drone_counts(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             raise IntentError(f"{w!r}: the number of drones must be a whole number >= 1", [w])
         if n > ctx.n_drones:
             raise IntentError(f"{w!r}: the swarm has only {ctx.n_drones} drones", [w])
-        f.drones.append(DroneCount(n, w, a, bool(m.group("all"))))
+        each = False
+        for _m2, a2, b2 in doc.find(RX_EACH_COUNT):  # "8 drones each": every group's count
+            if a2 == b:
+                each = True
+                f.individually = True
+                doc.claim(a2, b2)
+                w = doc.words(a, b2)
+        f.drones.append(DroneCount(n, w, a, bool(m.group("all")), each))
         doc.claim(a, b)
 
 

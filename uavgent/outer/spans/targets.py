@@ -19,6 +19,7 @@ from uavgent.outer.lexicon import (
     GROUP_PLURALS,
     RX_ADD,
     RX_DROP,
+    RX_DROP_AFTER,
     RX_EXCEPT,
     RX_FROM_TRACKING,
     RX_INDIVIDUALLY,
@@ -550,6 +551,12 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         f.group_refs = [g for g in f.group_refs if g not in subjects]
         for _m2, a2, b2 in doc.find(RX_FROM_TRACKING):
             doc.claim(a2, b2)
+    for _m, a, b in doc.find(RX_DROP_AFTER):  # "the van is off the hook"
+        subjects = [x for x in f.mentions if x.b == a]
+        if subjects:
+            doc.claim(a, b)
+            f.dropped += subjects
+            f.mentions = [m for m in f.mentions if m not in subjects]
     for _m, a, b in doc.find(RX_OTHERS):
         named = {
             n
@@ -559,6 +566,12 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         }
         rest = [n for n in ctx.target_names if n not in named]
         words = doc.words(a, b)
+        if f.drones and words.split()[-1] in ("rest", "remaining"):
+            raise IntentError(
+                f"{words!r}: the rest of the drones or of the targets? give each group's "
+                "drone count",
+                [words],
+            )
         if not rest or not named:
             raise IntentError(f"{words!r}: no other targets to refer to", [words])
         doc.claim(a, b)
