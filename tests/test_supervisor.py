@@ -159,6 +159,12 @@ def test_hold_and_rally_plans():
     assert np.all(held.references.world_anchored)
     q_later = q + [100.0, 0, 0]
     assert np.allclose(held.references.positions(q_later), plan.references.positions(q))
+    # "stay put at 20 m": same place and shape, the formation's mean height moved to 20 m
+    high = hold_plan(plan, q, altitude=20.0)
+    before, after = plan.references.positions(q), high.references.positions(q_later)
+    assert np.allclose(after[:, :2], before[:, :2])
+    assert np.mean(after[:, 2]) == pytest.approx(20.0)
+    assert np.allclose(np.ptp(after[:, 2]), np.ptp(before[:, 2]))
     search = Intent(
         mode="search",
         search_region={"kind": "box", "xmin": 0, "ymin": 0, "xmax": 10, "ymax": 10},

@@ -735,7 +735,8 @@ def _describe(intent: Intent) -> str:
         return _sentence(f"Track {_and(groups)}", tail)
     if intent.mode == "stationary":
         if intent.hold_position:
-            return "Stop tracking and hold every group where it is."
+            at = f" at {_num(intent.altitude)} m altitude" if intent.altitude is not None else ""
+            return f"Stop tracking and hold every group where it is{at}."
         shape = _shape(_stationary_shape(intent))
         if size is not None:
             shape += f" {_size_words(size)}"

@@ -319,13 +319,23 @@ def rally_plan(
     return world_plan(intent, location, shape, drone_positions, config, offsets)
 
 
-def hold_plan(plan: Plan, target_positions: np.ndarray) -> Plan:
-    """Freeze every group where its anchor is now: world anchors, same offsets (stop tracking)."""
+def hold_plan(
+    plan: Plan, target_positions: np.ndarray, altitude: float | None = None
+) -> Plan:
+    """Freeze every group where its anchor is now: world anchors, same offsets (stop tracking).
+
+    ``altitude`` (m), when given, moves each group's formation so that its mean reference
+    height is there ("stay put at 20 m"): the same shape and place, a new height.
+    """
     refs = plan.references
     anchors = refs.anchor_positions(target_positions)
-    held = AnchoredReferences(
-        refs.offsets.copy(), np.full(refs.n_drones, WORLD, dtype=np.int64), anchors
-    )
+    offsets = refs.offsets.copy()
+    if altitude is not None:
+        for g in plan.groups:
+            if g.drones.size and offsets.shape[1] == 3:
+                mean_z = float(np.mean(anchors[g.drones, 2] + offsets[g.drones, 2]))
+                offsets[g.drones, 2] += float(altitude) - mean_z
+    held = AnchoredReferences(offsets, np.full(refs.n_drones, WORLD, dtype=np.int64), anchors)
     groups = tuple(
         Group(
             g.targets,

@@ -393,7 +393,7 @@ class Supervisor:
     def _plan_stationary(self, state: WorldState, clusters) -> Plan:
         intent = self.intent
         if intent.hold_position and self.plan is not None:
-            self.plan = hold_plan(self.plan, state.target_positions)
+            self.plan = hold_plan(self.plan, state.target_positions, intent.altitude)
         else:
             shape = (intent.groups[0].formation if intent.groups else None) or intent.formation
             self.plan = self._fit(

@@ -750,10 +750,9 @@ def _stopped(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
             return _make(sp, ctx, **data)
     data["mode"] = "stationary"
     data["tracking"] = False
-    # "hold station as a V at 12 m": a stationary formation where the swarm is; a bare hold
-    # freezes every group as it flies (the supervisor's hold plan keeps shapes and heights)
-    reshaped = sp.shapes or sp.sizes or sp.alt_abs or sp.alt_rel or sp.alt_factor
-    reshaped = reshaped or sp.spacing_abs or sp.spacing_rel or sp.spacing_factor
+    # "hold station as a V": a stationary formation where the swarm is; a hold freezes every
+    # group as it flies (the supervisor's hold plan keeps the shapes; an altitude moves them)
+    reshaped = sp.shapes or sp.sizes or sp.spacing_abs or sp.spacing_rel or sp.spacing_factor
     data["hold_position"] = not reshaped
     _apply_shape_edit(sp, ctx, data)
     _apply_params(sp, ctx, data, cur)
