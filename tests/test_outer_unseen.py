@@ -400,3 +400,53 @@ def test_loose_plurals_one_big_and_shape_edits_with_too():
         "Add car 2 in a square.",
     )
     assert groups(i) == {(("car1",), "square"), (("car2",), "square")}
+
+
+# ---------------------------------------------------------------------- dev7 batch
+def test_drone_counts_per_group():
+    i = read("eight drones each on all three cars, squares")
+    assert [g.drones for g in i.groups] == [8, 8, 8] and i.even_split
+    assert "without a group" in str(refused("six drones each on the three cars, grid"))
+    assert (
+        "the rest"
+        in refused("split 15 drones onto the red car and the rest onto the blue one").words
+    )
+
+
+def test_negated_orders_and_exclusions():
+    after = "Three suspects are attempting to escape. Form a circle and track all three targets."
+    assert read("Negative on tracking, all targets. Stop.", LABELLED, after).hold_position
+    assert "nothing is being tracked" in str(refused("don't track the van, just the cars"))
+    i = read(
+        "don't follow them as one block anymore, give each car its own grid",
+        LABELLED,
+        "Follow the group of cars in a grid formation.",
+    )
+    assert len(i.groups) == 3 and i.mode == "track"
+    i = read("follow the first and last cars in circles and ignore the middle one")
+    assert groups(i) == {(("car1",), "circle"), (("car3",), "circle")}
+    i = read(
+        "the van is off the hook, keep on the blue car only",
+        LABELLED,
+        "Track the blue car and the white van in squares, 4 m apart.",
+    )
+    assert groups(i) == {(("car2",), "square")}
+
+
+@pytest.mark.parametrize(
+    "text, ctx",
+    [
+        ("Attend the blue car in a line", LABELLED),
+        ("Follow the blue car in square and eventually also the van", LABELLED),
+        ("search the lake shore", SAR),
+        ("Search the strip between the forest and the lake, y from 0 to 80", SAR),
+    ],
+)
+def test_unknown_verbs_timing_and_places_without_extent_are_refused(text, ctx):
+    refused(text, ctx)
+
+
+def test_hold_at_an_altitude_keeps_the_hold():
+    i = read("stay put at twenty metres above ground")
+    assert i.hold_position and i.altitude == 20
+    assert "at 20 m altitude" in i.describe()

@@ -5,6 +5,7 @@ verbs, formation words (plurals and replacements) and the remaining edit/even-sp
 
 from __future__ import annotations
 
+import itertools
 import math
 import re
 
@@ -102,6 +103,41 @@ def _spoken_digits(doc: Doc, text: str) -> str:
             continue
         text = text[: t.start] + digits.ljust(t.end - t.start) + text[t.end :]
     return text
+
+
+#: Nouns for a part of a named region whose extent is not given ("the lake shore").
+_PART_NOUNS = frozenset(
+    """shore shores shoreline edge edges bank banks side sides border borders perimeter
+    boundary outskirts rim margin coast coastline fringe fringes periphery""".split()
+)
+
+
+def _refuse_relative_places(doc: Doc, f: Found) -> None:
+    """Places that are not a region of their own: "the lake shore" (a part of a region of
+    unknown size) and "the strip between the forest and the lake" (the land between two
+    regions): refused with the words, never the named region itself."""
+
+    def end_of(r: RegionMention) -> int:  # the first token after the mention
+        return next((j for j in range(r.k, len(doc)) if not doc.claimed[j]), len(doc))
+
+    for r in f.regions:
+        k = end_of(r)
+        if not r.explicit and k < len(doc) and doc.toks[k].text in _PART_NOUNS:
+            words = doc.words(r.k, k + 1)
+            raise IntentError(
+                f"{words!r}: how large is that part of the region? give its coordinates",
+                [words],
+            )
+    named = [r for r in f.regions if not r.explicit]
+    for r1, r2 in itertools.pairwise(named):
+        b = next((j for j in (r1.k - 1, r1.k - 2) if j >= 0 and doc.text(j) == "between"), None)
+        if b is not None:
+            words = doc.words(b, end_of(r2))
+            raise IntentError(
+                f"{words!r}: the area between two regions has no exact extent; give its "
+                "coordinates",
+                [words],
+            )
 
 
 #: Words before a region that the command replaces ("rather than the forest").
@@ -212,6 +248,7 @@ def find_region_spans(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         f.regions.append(RegionMention(sp.region, doc.words(a, b), a, sp.explicit))
         doc.claim(a, b)
     _drop_replaced_regions(doc, f)
+    _refuse_relative_places(doc, f)
     for k in range(len(doc) - 2):  # "inside the four points (210, 0), ...": their count
         t = doc.toks[k]
         if doc.claimed[k] or t.num is None or doc.toks[k + 1].text not in ("points", "corners"):
