@@ -46,6 +46,7 @@ from uavgent.inner.controller import (
     swarm_control,
 )
 from uavgent.inner.disturbance import Disturbance, NoDisturbance
+from uavgent.inner.fast import step as fs
 from uavgent.inner.graph import RadiusGraph, degree_bound, radius_graph
 from uavgent.inner.references import AnchoredReferences
 from uavgent.inner.safety import SafetyParams, barrier_rate, safety_filter
@@ -649,9 +650,7 @@ class InnerLoop:
         """The small-swarm kernel's plan (:class:`uavgent.inner.fast.step.SmallStepPlan`),
         built on first use (it also loads the compiled kernel)."""
         if self._small is None:
-            from uavgent.inner.fast.step import SmallStepPlan
-
-            self._small = SmallStepPlan(self.config, self.targets, self.disturbance)
+            self._small = fs.SmallStepPlan(self.config, self.targets, self.disturbance)
         return self._small
 
     def prepare(self, state: WorldState, references: AnchoredReferences) -> None:
@@ -775,8 +774,6 @@ class InnerLoop:
         """:meth:`step` by the compiled small-swarm kernel (same numbers as the general
         path); None where the kernel hands the step back (a sub-step buffer or gust knot it
         lacks)."""
-        from uavgent.inner.fast import step as fs
-
         plan = self.small_step_plan()
         cfg = self.config
         p = np.array(state.drone_positions, dtype=float, order="C", copy=True)
