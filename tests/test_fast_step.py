@@ -247,3 +247,11 @@ def test_an_anchor_set_naming_a_missing_target_is_the_same_error():
     for loop in _pair(cfg):
         with pytest.raises(ValueError, match="does not exist"):
             loop.step(state, bad)
+
+
+def test_dispatch_leaves_large_swarms_to_the_compiled_verlet_backend():
+    cfg = InnerLoopConfig(radius=2.0, dt=0.05)
+    p = np.random.default_rng(1).uniform(0, 60, (400, 3))
+    big = WorldState(0.0, p, np.zeros((0, 3)))
+    assert "large swarm" in InnerLoop(cfg).fast_path_reason(big)
+    assert InnerLoop(cfg).fast_path_reason(replace(big, drone_positions=p[:399])) is None
