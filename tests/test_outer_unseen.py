@@ -450,3 +450,46 @@ def test_hold_at_an_altitude_keeps_the_hold():
     i = read("stay put at twenty metres above ground")
     assert i.hold_position and i.altitude == 20
     assert "at 20 m altitude" in i.describe()
+
+
+@pytest.mark.parametrize(
+    "text, check",
+    [
+        ("Track everything except the red car in a grid", lambda i: len(i.groups) == 2),
+        (
+            "stay on the red car with a square, don't lose it",
+            lambda i: groups(i) == {(("car1",), "square")},
+        ),
+        ("find the red car and follow it in a spiral", lambda i: i.mode == "track"),
+        ("Track:\nred car: circle\nblue car: square\nvan: cross", lambda i: len(i.groups) == 3),
+        ("follow these:\n- car 2 -> circle\n- car 3 -> square", lambda i: len(i.groups) == 2),
+        ("Hold it right there, everybody.", lambda i: i.hold_position),
+        ("Nobody follows anything for now — just hold a grid, 5 m apart", lambda i: i.spacing == 5),
+        (
+            "follow the van in a triangle, with 4 meters of distance between",
+            lambda i: i.spacing == 4,
+        ),
+        ("Unit 4 here, follow car three, cross, niner metres up, over", lambda i: i.altitude == 9),
+    ],
+)
+def test_dev7_phrasings(text, check):
+    assert check(read(text))
+
+
+@pytest.mark.parametrize(
+    "text, check",
+    [
+        ("lower by 3", lambda i: i.altitude == 17),
+        ("make the gaps twice as big", lambda i: i.spacing == 6),
+        ("take them up a notch", lambda i: i.altitude == 25),
+        ("ok go again", lambda i: i.mode == "track"),
+    ],
+)
+def test_dev7_edits(text, check):
+    assert check(read(text, LABELLED, "track car 1 in a circle, 3 m apart, at 20 m"))
+
+
+def test_a_spacing_word_is_not_an_altitude_step():
+    assert "nothing to change" in str(
+        refused("Tighten it up a touch.", LABELLED, "Track car 1 in a circle.")
+    )

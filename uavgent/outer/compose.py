@@ -84,6 +84,9 @@ __all__ = ["compose"]
 
 def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     fresh = "search" if sp.search_k else ("track" if sp.track_k else None)
+    finds = all(sp.tokens[k].text in ("find", "locate", "spot") for k in sp.search_k)
+    if fresh == "search" and sp.track_k and finds and not sp.regions and sp.mentions:
+        fresh = "track"  # "find the red car and follow it": a tracking order
     if fresh is None and sp.search_noun and sp.regions and not sp.track_k:
         fresh = "search"  # "search zone is x from 0 to 100, ...": a search order
     covers = any(t.text in AREA_VERBS for t in sp.tokens)
@@ -726,7 +729,8 @@ def _stopped(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     data = _base(sp, ctx, cur) if cur is not None else {"mode": "stationary", "raw_text": sp.raw}
     stop_clause = sp.clause[a]
     in_stop = [m for m in sp.mentions if sp.clause[m.a] == stop_clause]
-    partial = [m for m in in_stop if not m.collective]
+    whole = set(ctx.target_names)
+    partial = [m for m in in_stop if not m.collective and set(m.names) != whole]
     if partial and cur is None:  # "don't track the van": nothing is being tracked
         w = sp.words(a, _b)
         raise IntentError(f"{w!r}: nothing is being tracked yet", [w])

@@ -292,6 +292,11 @@ RX_MARGIN = _rx(
     rf"{_GROW}{_AREA} by (?P<v>{_N}) (?P<u>{_U})(?: (?:on|at|to) (?:every|each|all|both)"
     r" sides?| in (?:every|each|all) directions?| all (?:a)?round| on all 4 sides)?"
 )
+#: "go 20 m further out on every side": a margin too.
+RX_MARGIN_OUT = _rx(
+    rf"(?:go|extend|reach|push|search) (?P<v>{_N}) (?P<u>{_U}) (?:further|farther|more) out"
+    r"(?: (?:on|at|to) (?:every|each|all) sides?| in (?:every|each|all) directions?)?"
+)
 #: One side moved out to a line: "extend the search east as far as x = 320".
 RX_EXTEND_TO = _rx(
     rf"{_GROW}{_AREA} (?P<dir>east|west|north|south)(?:wards?)? (?:as far as|up to|out to|to"
@@ -353,7 +358,11 @@ RX_STOP = [
         r"|stay (?:here|put|in place|where you are|where they are|still)|remain in place"
         r"|stand still|stand by|standby|stay (?:on|in) (?:the|your|this) place"
     ),
-    _rx(r"park (?:it|them|the swarm|the drones|here|right here)|nobody moves?|no one moves?"),
+    _rx(
+        r"park (?:it|them|the swarm|the drones|here|right here)|nobody moves?|no one moves?"
+        r"|hold (?:it|them|that)(?: right)? (?:there|here)"
+        r"|(?:nobody|no one) (?:follows|tracks|chases)(?: anything| anyone| anybody)?"
+    ),
     # a bare "hold" that ends the order ("all units: hold.", "hold!"): hold position
     _rx(r"(?:everyone |everybody |all )?hold(?= *[.!;]| *$)"),
 ]
@@ -371,8 +380,13 @@ RX_RESUME = [
     ),
     _rx(rf"(?:start )?(?P<v>{_RESUME_VERBS}) again"),
     _rx(r"pick (?:them|it|him|her|the targets?|the cars?) (?:back )?up(?: again)?(?! from)"),
-    _rx(r"resume|continue|carry on"),
+    _rx(r"resume|continue|carry on|go again|as you were|back to it"),
 ]
+#: Tracking said in two or more words: "stay on the red car", "keep an eye on the van".
+RX_TRACK_PHRASE = _rx(
+    r"stay on|keep on|stick (?:with|to)|keep up with|keep (?:an eye|eyes|tabs) on"
+    r"|(?:get|put|keep) eyes on|hang on to|latch on to"
+)
 #: "look for" / "hunt for" (a search verb of two words).
 RX_LOOKFOR = _rx(
     r"(?:look|looking|looks|hunt|hunting) (?:for|through|in|around)|check (?:the|around)"
@@ -431,6 +445,8 @@ RX_ALT_REL = [
         rf" (?P<v>{_N})(?: (?P<u>{_U}))?"
     ),
     _rx(rf"(?P<v>{_N}) (?P<u>{_U}) (?P<dir>higher|lower|up|down)"),
+    # "lower by 3": a number after "by" with an altitude verb is metres
+    _rx(rf"(?P<dir>climb|ascend|descend|rise|drop|lower|higher|raise) by (?P<v>{_N})(?! [a-z])"),
     _rx(
         rf"(?:more |go )?(?P<dir>higher|more high|lower|more low|up|down) ,? (?P<v>{_N})"
         rf" (?P<u>{_U})(?: more| extra)?"
@@ -444,8 +460,9 @@ RX_ALT_FACTOR = _rx(
 #: Relative altitude changes without a value (one ``altitude_step``): "fly higher".
 RX_ALT_REL_STEP = [
     _rx(
-        r"(?P<dir>(?:fly |go |move |drop )?(?:a (?:little|bit) )?(?:higher|lower)|climb|ascend"
-        r"|descend)"
+        r"(?P<dir>(?:fly |go |move |drop )?(?:a (?:little|bit|notch|touch) )?(?:higher|lower)"
+        r"|climb|ascend|descend"
+        r"|(?:take (?:them|it)|bring (?:them|it)|go|move|fly) (?:up|down) a (?:notch|touch|bit))"
         r"(?! (?:the )?(?:spacing|separation|gap))"
     ),
     _rx(rf"(?P<dir>raise|increase|lower|decrease|reduce)(?: the)? {_ALT_KW}"),
@@ -467,6 +484,10 @@ RX_SPACING_FACTOR = [
         r" (?:could |should |can |must )?be (?P<f>doubled|halved|tripled)"
     ),
     _rx(r"(?P<f>double|halve|triple)(?: the)? (?:spacing|separation|distance|gap)"),
+    _rx(
+        r"make (?:the )?(?:spacing|separation|gaps?|distances?) (?P<f>twice|three times|half)"
+        r" as (?:big|wide|large|much|long)"
+    ),
     # "half the spacing (you have now)", "twice the gap"
     _rx(
         r"(?P<f>half|twice|double|triple|three times) the (?:current )?(?:spacing|separation|gap"
@@ -502,6 +523,10 @@ RX_SPACING = [
         r"|members|aircraft|copters)"
         r"|from each other|away from each other"
         r"|(?:of )?(?:distance|space|room) (?:between|from) (?:each other|them|the drones|drones))"
+    ),
+    _rx(
+        rf"(?P<v>{_N}) (?P<u>{_U}) of (?:distance|space|spacing|separation)"
+        r"(?: between(?: them| each other| drones)?)?"
     ),
     # "4 meter between" at the end of a clause (non-native: "with triangle, 4 meter between")
     _rx(rf"(?P<v>{_N}) (?P<u>{_U}) between(?= [,.;!?]| *$)"),
@@ -634,7 +659,7 @@ RX_CALL_SIGN_ANY = _rx(
     r"(?:, )?this is (?:[a-z]+ ){0,2}[0-9]+(?= [,.;:!?]| *$)"
     r"|(?:alpha|bravo|charlie|delta|echo|foxtrot|golf|hotel|india|juliet|kilo|lima|mike"
     r"|november|oscar|papa|quebec|romeo|sierra|tango|uniform|victor|whiskey|yankee|zulu"
-    r"|overwatch|rescue|hawk|eagle|falcon|raven|viper|unit) [0-9]+(?= [,.;:!?]| *$)"
+    r"|overwatch|rescue|hawk|eagle|falcon|raven|viper|unit) [0-9]+(?: here)?(?= [,.;:!?]| *$)"
     r"|(?:, )?i say again(?: ,)?"
 )
 RX_RADIO_END = _rx(
@@ -672,7 +697,8 @@ HALF_SIDES: dict[str, str] = {
 #: Courtesy and hedging formulas that change nothing ("if it's not too much trouble", "no
 #: rush", "on second thought"): placed, so their "not"/"no" is not read as a negation.
 RX_COURTESY = _rx(
-    r"if (?:it|that|this)(?: is| would be)? (?:not too much|no|not any|not a|not much)"
+    r"(?:and )?(?:don't|do not|dont) lose (?:it|them|him|her|sight of (?:it|them))"
+    r"|if (?:it|that|this)(?: is| would be)? (?:not too much|no|not any|not a|not much)"
     r" (?:trouble|problem|bother)(?: for you)?"
     r"|if (?:it|that)(?: is)? not too much to ask|(?:there is )?no (?:rush|hurry)"
     r"|(?:it|that)(?: is)? (?:no|not a) (?:trouble|problem)|no problem|not a problem"
@@ -740,7 +766,7 @@ UNSUPPORTED_WORDS: frozenset[str] = frozenset(
     avoidance undo redo seconds minute minutes hour hours behind ahead
     offset knots mph kph speed faster slower home base recharge battery waypoint
     instructions dive dives diving swoop kamikaze smash hit tackle crowd crowds eventually
-    later""".split()
+    """.split()
 )
 #: Phrases for actions the swarm does not have (checked on the whole command).
 RX_UNSUPPORTED_PHRASE = re.compile(
@@ -751,7 +777,9 @@ RX_UNSUPPORTED_PHRASE = re.compile(
     r"|\b(?:at|to|on) (?:the )?ground level\b"
     r"|\blast (?:known )?position\b|\bwhere (?:it|they|he|she) (?:was|were)\b"
     r"|\b(?:for|after) (?:exactly )?[0-9.]+ (?:s|sec|secs|seconds?|minutes?|mins?)\b"
-    r"|\b(?:if|once|when|whenever|as soon as|after|in case)\b(?: (?:the|it|they|he|she|that|this))?"
+    r"|(?<!even )\b(?:if|once|when|whenever|as soon as|after|in case)\b"
+    r"(?!(?: [a-z0-9']+){0,3}? (?:drones?|swarm|you|we|i|uavs?)\b)"
+    r"(?: (?:the|it|they|he|she|that|this))?"
     r"(?: [a-z0-9]+){0,3} (?:stops?|stopped|turns?(?! up)|turned(?! up)|moves?|speeds? up"
     r"|slows?(?: down)?"
     r"|leaves?|enters?|reaches?|arrives?|parks?|parked|exits?|changes? lanes?|overtakes?"

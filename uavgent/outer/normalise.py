@@ -33,6 +33,8 @@ _SAME = str.maketrans(
         "\u2264": " <= ",
         "\u2265": " >= ",
         "\u2208": " in ",  # element of ("x ∈ [0, 5]")
+        "\u2192": " : ",  # an arrow between a label and its value ("car 2 → circle")
+        "\u21d2": " : ",
         "\u00a0": " ",
         "\u2009": " ",
         "\u202f": " ",
@@ -70,6 +72,8 @@ class Normalised:
         return " ".join(self.original[a:b].split())
 
 
+#: An ASCII arrow ("->", "=>", "-->") written between words.
+_RX_ARROW = re.compile(r"(?<![<>=-])(?:-+>|=>)(?![>=])")
 #: Superscript digits and sign (an exponent).
 _SUPERSCRIPTS = dict(zip("⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺", "0123456789-+", strict=True))
 #: "a x 10^b" (x, ×, ·, *, with or without spaces) after the symbols are unified.
@@ -99,6 +103,10 @@ def normalise(original: str) -> Normalised:
             chars.extend(piece)
             origin.extend([i] * len(piece))
             continue
+        if ch in "\n\r":  # a new line ends a list item ("red car: circle\nvan: cross")
+            chars.extend(" ; ")
+            origin.extend([i] * 3)
+            continue
         piece = unicodedata.normalize("NFKC", ch).translate(_SAME).lower()
         for c in piece:
             chars.append(" " if c.isspace() else c)
@@ -115,6 +123,10 @@ def normalise(original: str) -> Normalised:
         text.pop()
         keep.pop()
     out, kept = "".join(text), list(keep)
+    # "car 2 -> circle", "found => circle": an arrow between a label and its value
+    for m in reversed(list(_RX_ARROW.finditer(out))):
+        a, b = m.span()
+        out = out[:a] + " :" + " " * (b - a - 2) + out[b:]
     # "2 x 10^1", "3·10^-2": scientific notation as the literal the number reader knows
     for m in reversed(list(_RX_TIMES_TEN.finditer(out))):
         lit = f"{m.group('a') or 1}e{m.group('e')}"

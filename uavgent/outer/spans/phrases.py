@@ -39,6 +39,7 @@ from uavgent.outer.lexicon import (
     RX_INDIVIDUALLY,
     RX_LOOKFOR,
     RX_MARGIN,
+    RX_MARGIN_OUT,
     RX_NO_ORDER,
     RX_QUARTER,
     RX_RADIO_END,
@@ -48,6 +49,7 @@ from uavgent.outer.lexicon import (
     RX_SEARCH_NOUN,
     RX_SHIFT,
     RX_STOP,
+    RX_TRACK_PHRASE,
     RX_UNKNOWN_REGION,
     SEARCH_VERBS,
     SHAPE_VERBS,
@@ -287,7 +289,7 @@ def find_region_spans(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         ]
         f.shift = Shift(dx, dy, doc.words(a, b))
         doc.claim(a, b)
-    for m, a, b in doc.find(RX_MARGIN):
+    for m, a, b in [*doc.find(RX_MARGIN), *doc.find(RX_MARGIN_OUT)]:
         margin = float(m.group("v")) * unit_metres(m)
         if not (math.isfinite(margin) and margin > 0.0):
             w = doc.words(a, b)
@@ -380,6 +382,10 @@ def find_mode_verbs(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     for _m, a, b in doc.find(RX_LOOKFOR):
         f.search_k.append(a)
         doc.claim(a, b)
+    for _m, a, b in doc.find(RX_TRACK_PHRASE):  # "stay on the red car"
+        if any(m.a == b or m.a == b + 1 for m in f.mentions) or b < len(doc):
+            f.track_k.append(a)
+            doc.claim(a, b)
     starts = {r.k for r in f.regions}
     for k, t in enumerate(doc.toks):  # "look within 25 m of (300, 40) for ...": a search
         if t.text in ("look", "looking") and not doc.claimed[k] and k + 1 in starts:

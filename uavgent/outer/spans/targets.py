@@ -246,6 +246,15 @@ def find_targets(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             doc.claim(a, k + 2)
             k += 2
             continue
+        if (
+            w in ("everything", "everyone", "everybody")
+            and nxt != "else"
+            and k > 0
+            and (doc.toks[k - 1].text in TRACK_VERBS)
+        ):  # "track everything except the red car": every target, like "every car"
+            read_mention(doc, ctx, f, k, k + 1, ctx.target_names, lenient)
+            k += 1
+            continue
         if w in ("all", "every", "each", "both") and (
             nxt in GROUP_NOUNS
             or nxt in GROUP_PLURALS
