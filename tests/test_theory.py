@@ -685,8 +685,9 @@ def test_eta_closed_form_equals_recursion(eta0, lam, dt, w, j, gain, K):
         eta = alpha * eta + w / r * (1 - alpha) + j
     got = th.eta_sequence_bound(np.arange(K + 1), eta0, lam, dt, w, j, gain=gain)
     assert np.allclose(got, seq, rtol=1e-9, atol=1e-12)
+    # 1 - e^{-r dt} without cancellation (expm1): the closed form's own accuracy
     assert th.eta_infinity(lam, dt, w, j, gain=gain) == pytest.approx(
-        w / r + j / (1 - alpha), rel=1e-12
+        w / r + j / -math.expm1(-r * dt), rel=1e-12
     )
 
 
