@@ -207,3 +207,25 @@ def test_dev2_rejects_a_repeated_text_and_a_wrong_prefix(halves, dev2) -> None:
     assert any("repeats" in e for e in cc.validate_dev2([copied, *dev2[1:]], dev))
     assert cc.validate_item(GOOD, prefix=cc.DEV2_PREFIX)  # 'chase-900' lacks 'dev2-'
     assert any("duplicate text" in e for e in cc.validate_dev2([*dev2, dev2[0]]))
+
+
+LATER_SETS = ["dev3", "dev4", "dev5", "dev6", "dev7"]
+
+
+@pytest.mark.parametrize("name", LATER_SETS)
+def test_later_development_sets_are_valid_and_independent(name: str) -> None:
+    """dev3..dev7: every item valid with its prefix, unique ids and texts, and no text that
+    repeats the regression set, dev, test or another development set."""
+    items = cc.load(cc.HERE / f"{name}.jsonl")
+    errs = [f"{it.get('id')}: {e}" for it in items for e in cc.validate_item(it, prefix=f"{name}-")]
+    assert not errs, errs[:5]
+    for key in ("id", "text"):
+        vals = [cc.normalise_text(str(it[key])) if key == "text" else it[key] for it in items]
+        assert len(set(vals)) == len(vals), f"{name}: duplicate {key}"
+    others = [*cc.load(cc.DEV), *cc.load(cc.TEST), *cc.load(cc.REGRESSION)]
+    for other in ["dev2", *LATER_SETS]:
+        if other != name:
+            others += cc.load(cc.HERE / f"{other}.jsonl")
+    old = {cc.normalise_text(str(it.get("text", ""))) for it in others}
+    repeats = [it["id"] for it in items if cc.normalise_text(str(it["text"])) in old]
+    assert not repeats, repeats
