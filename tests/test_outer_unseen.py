@@ -493,3 +493,15 @@ def test_a_spacing_word_is_not_an_altitude_step():
     assert "nothing to change" in str(
         refused("Tighten it up a touch.", LABELLED, "Track car 1 in a circle.")
     )
+
+
+def test_enumerations_with_next_and_targets_left_out_of_a_list():
+    i = read(
+        "ok so the groups: one of them makes a ring, the next one a square and the last one a plus",
+        LABELLED,
+        "Follow the group of cars in a grid formation.",
+    )
+    assert {g.formation for g in i.groups} == {"circle", "square", "cross"}
+    i = read("follow these:\n- car 2 -> circle\n- car 3 -> square\n- car 1: don't bother")
+    assert groups(i) == {(("car2",), "circle"), (("car3",), "square")}
+    assert "no current intent" in str(refused("drop car 3"))

@@ -107,7 +107,9 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
         raise IntentError(f"{sp.add!r}: no formation is being flown to do the same", [sp.add])
     if sp.add and cur is not None and cur.mode == "track" and sp.stop is None:
         return require_valid(_added(sp, ctx, cur), ctx)
-    edit_only = sp.dropped or sp.swap
+    # a target left out of a first order ("car 1: don't bother") is just not in it
+    left_out = cur is None and sp.dropped and sp.mentions and not sp.swap
+    edit_only = (sp.dropped and not left_out) or sp.swap
     # "resume, same as before": the resume says what changes, "same" confirms the rest
     if (edit_only or (sp.same and sp.resume is None)) and sp.stop is None:
         if cur is None:

@@ -219,7 +219,7 @@ GROUP_NOUNS = frozenset({"group", "team", "squad", "subgroup", "subswarm"})
 #: Plural group nouns ("groups 1 and 3", "all groups").
 GROUP_PLURALS = frozenset({"groups", "teams", "squads", "subgroups", "subswarms"})
 #: Words that start an enumerated group ("one ..., another ..., the last ...").
-ENUM_MARKERS = frozenset({"another", "other", "others", "last", "rest", "remaining"})
+ENUM_MARKERS = frozenset({"another", "other", "others", "last", "rest", "remaining", "next"})
 #: Words that make a command an edit of the current intent.
 EDIT_WORDS = frozenset(
     """now change changes switch instead set adjust update modify increase decrease reduce
@@ -610,7 +610,10 @@ RX_OTHERS_UNCHANGED = _rx(
 )
 #: Verbs that drop the targets or groups after them from the current intent.
 #: A target released by words after it: "the van is off the hook", "the van can go".
-RX_DROP_AFTER = _rx(r"(?:is|are) (?:off the hook|free to go|released|dismissed)|can go")
+RX_DROP_AFTER = _rx(
+    r"(?:is|are) (?:off the hook|free to go|released|dismissed)|can go"
+    r"|(?:: )?(?:don't|do not|dont) bother(?: with (?:it|them))?|: (?:skip|none|nothing)"
+)
 RX_DROP = _rx(
     r"drop|forget(?: about)?|leave|remove|release|let go(?: of)?|take away|take off"
     r"|break off(?: from)?|disengage(?: from)?|stop (?:following|tracking|chasing)"

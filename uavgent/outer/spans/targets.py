@@ -428,7 +428,8 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             continue
         one = doc.text(k + 1) is not None and doc.toks[k + 1].src == "one"
         ordinal = t.ordinal
-        enumerating = any(x.text == "another" for x in doc.toks)  # "one ..., another ..."
+        # "one ..., another ...", "one ..., the next one ...": an enumeration of groups
+        enumerating = any(x.text in ("another", "next") for x in doc.toks)
         if ordinal is None and (one or doc.toks[k - 1].text == "the") and not enumerating:
             ordinal = n if t.text == "last" else (n + 1) // 2 if t.text == "middle" else None
             if t.text == "middle" and n % 2 == 0:
