@@ -2,12 +2,50 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
-from scipy.spatial.distance import pdist
 
 from uavgent.inner.references import AnchoredReferences
 
-__all__ = ["local_reassignment"]
+__all__ = ["diverged_sets", "local_reassignment", "set_spread"]
+
+
+def set_spread(target_positions: np.ndarray, members: tuple[int, ...]) -> float:
+    """Horizontal spread (m) of one target set: the largest pairwise x-y distance.
+
+    Exactly ``scipy.spatial.distance.pdist(target_positions[list(members), :2]).max()``
+    (0.0 for fewer than two members), bit for bit: the same ``sqrt(dx*dx + dy*dy)`` per pair,
+    NaN when any pair is NaN (a target position not observed); in Python floats, since a set
+    has a handful of members and this runs at every step (~1 µs instead of ~25 µs).
+
+    Parameters
+    ----------
+    target_positions : (M, >=2) float array, m
+    members : indices into ``target_positions``
+    """
+    if len(members) < 2:
+        return 0.0
+    xy = target_positions[list(members), :2].tolist()
+    best = -math.inf
+    for a in range(len(xy) - 1):
+        xa, ya = xy[a]
+        for xb, yb in xy[a + 1 :]:
+            dx, dy = xa - xb, ya - yb
+            d = math.sqrt(dx * dx + dy * dy)
+            if d != d:  # NaN: numpy's max propagates it
+                return math.nan
+            best = max(best, d)
+    return best
+
+
+def diverged_sets(
+    sets: tuple[tuple[int, ...], ...], target_positions: np.ndarray, threshold: float
+) -> list[int]:
+    """Indices of the target ``sets`` whose :func:`set_spread` exceeds ``threshold`` (m)."""
+    return [
+        k for k, s in enumerate(sets) if len(s) > 1 and set_spread(target_positions, s) > threshold
+    ]
 
 
 def local_reassignment(
@@ -31,13 +69,7 @@ def local_reassignment(
     moves : list of (drone, old target set, new target)
     """
     sets = refs.anchor_sets
-    if not sets:
-        return refs, []
-    spread = []
-    for s in sets:
-        pts = target_positions[list(s), :2]
-        spread.append(float(pdist(pts).max()) if len(s) > 1 else 0.0)
-    diverged = np.flatnonzero(np.asarray(spread) > threshold)
+    diverged = np.asarray(diverged_sets(sets, target_positions, threshold), dtype=np.intp)
     if diverged.size == 0:
         return refs, []
     idx = np.asarray(refs.anchor_index)

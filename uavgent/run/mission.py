@@ -142,6 +142,22 @@ class Mission:
         self._active_faults: list[FaultEvent] = []
         self._sensor_rng = np.random.default_rng([sc.seed, 13])
         self.loop.prepare(self.initial_state(), self.supervisor.refs)  # compiled kernel loaded
+        self._warm_up_interpreter()
+
+    def _warm_up_interpreter(self) -> None:
+        """Read the scenario's commands once, results discarded, so that the rule interpreter's
+        one-time set-up (lark's region grammar, pint's unit registry, the spelling dictionary;
+        each built once per process and cached) is paid here, not inside :meth:`run`.  Every
+        cache filled is of a pure function: the run reads the commands exactly as without this.
+        Only for the embedded :class:`RuleInterpreter` (an LLM backend is not called twice)."""
+        if not isinstance(self.interpreter, RuleInterpreter):
+            return
+        ctx, current = self.context(), None
+        for cmd in self.scenario.commands:
+            try:
+                current = self.interpreter.interpret(cmd.text, ctx, current)
+            except Exception:  # noqa: BLE001 - only a warm-up: the run reports the error
+                continue
 
     def initial_state(self, t: float = 0.0) -> WorldState:
         """The world at sim time ``t`` (s) before anything flew: drones at their start,

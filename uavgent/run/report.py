@@ -72,9 +72,37 @@ def search_report(sup: Supervisor, state: WorldState) -> dict | None:
     return out
 
 
+_DENSE_MAX_DRONES = 64
+"""Up to this many drones :func:`min_separation_over` takes all pairs of a chunk of frames
+at once (a KD-tree per frame beyond)."""
+_DENSE_CHUNK = 128
+"""Frames per chunk of the all-pairs form (<= 128 x 64 x 64 x 3 floats, 12 MB)."""
+
+
 def min_separation_over(frames: np.ndarray) -> float:
-    """Least pair distance (m) over recorded frames ``(T, Na, 3)``."""
-    return min(float(min_separation(f)) for f in frames) if len(frames) else float("inf")
+    """Least pair distance (m) over recorded frames ``(T, Na, 3)``.
+
+    The same number as ``min(min_separation(f) for f in frames)`` bit for bit (the KD-tree
+    takes ``sqrt((dx² + dy²) + dz²)``; so does the all-pairs form, on chunks of frames, for
+    small swarms of 3-D finite positions: a KD-tree per frame costs ~50 µs).
+    """
+    if not len(frames):
+        return float("inf")
+    f = np.asarray(frames, dtype=float)
+    if f.ndim != 3 or f.shape[2] != 3 or not 2 <= f.shape[1] <= _DENSE_MAX_DRONES:
+        return min(float(min_separation(x)) for x in frames)
+    if not np.isfinite(f).all():
+        return min(float(min_separation(x)) for x in frames)  # its error names the problem
+    n = f.shape[1]
+    diag = np.arange(n)
+    best = np.inf
+    for c in range(0, f.shape[0], _DENSE_CHUNK):
+        x = f[c : c + _DENSE_CHUNK]
+        d = x[:, :, None, :] - x[:, None, :, :]
+        d2 = d[..., 0] * d[..., 0] + d[..., 1] * d[..., 1] + d[..., 2] * d[..., 2]
+        d2[:, diag, diag] = np.inf
+        best = min(best, float(d2.min()))
+    return float(np.sqrt(best))  # sqrt is monotone: the root of the least square
 
 
 def _finite_or_none(x: float, digits: int = 4) -> float | None:
