@@ -505,3 +505,10 @@ def test_enumerations_with_next_and_targets_left_out_of_a_list():
     i = read("follow these:\n- car 2 -> circle\n- car 3 -> square\n- car 1: don't bother")
     assert groups(i) == {(("car2",), "circle"), (("car3",), "square")}
     assert "no current intent" in str(refused("drop car 3"))
+
+
+def test_a_count_of_shapes_must_match_the_targets():
+    i = read("Follow every car with its own square - three squares - and keep the groups balanced.")
+    assert len(i.groups) == 3 and i.even_split
+    assert len(read("track car 1 and car 2 in two squares").groups) == 2
+    assert refused("track car 1 and car 2 in three squares").words == ["three"]

@@ -565,6 +565,12 @@ def find_replaced_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
 def _add_shape(doc: Doc, f: Found, k: int, shape: str, words: str) -> None:
     f.shapes.append(ShapeMention(k, shape, words))
     doc.claim(k, k + 1)
+    # "every car with its own square - three squares -": a count that matches the targets
+    named = {n for m in f.mentions for n in m.names}
+    prev = doc.toks[k - 1] if k > 0 else None
+    if prev is not None and prev.num is not None and not doc.claimed[k - 1] and named:
+        if doc.toks[k].text != singular(doc.toks[k].text) and as_int(prev.num) == len(named):
+            doc.claim(k - 1, k)
 
 
 def _unsupported(w: str) -> None:
