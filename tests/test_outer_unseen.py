@@ -512,3 +512,11 @@ def test_a_count_of_shapes_must_match_the_targets():
     assert len(i.groups) == 3 and i.even_split
     assert len(read("track car 1 and car 2 in two squares").groups) == 2
     assert refused("track car 1 and car 2 in three squares").words == ["three"]
+
+
+def test_dictation_homophones_with_one_reading():
+    assert groups(read("track car to in a circle")) == {(("car2",), "circle")}
+    assert groups(read("follow the read car in a spiral")) == {(("car1",), "spiral")}
+    i = read("search the forest four the missing person then encircle them when found", SAR)
+    assert i.mode == "search"
+    assert "four cars" in refused("follow four cars").words[0]  # a count stays a count

@@ -364,14 +364,15 @@ class Doc:
 _RX_POSSESSIVE = re.compile(r"(?<=[a-z])'s\b|(?<=[a-z]s)'(?![a-z])")
 #: A three-letter word before a vehicle noun: a colour with a typo ("the rde car")?
 _RX_SHORT_BEFORE_NOUN = re.compile(
-    r"(?<![a-z])(?P<w>[a-z]{3})(?= (?:car|cars|van|vans|truck|sedan|suv|vehicle|bike|one)\b)"
+    r"(?<![a-z])(?P<w>[a-z]{3,4})(?= (?:car|cars|van|vans|truck|sedan|suv|vehicle|bike|one)\b)"
 )
 
 
 def correct_colours(text: str, ctx: InterpretContext) -> str:
-    """Three-letter misspellings of the context's label colours before a vehicle noun
-    ("rde car", "blu van") corrected, when exactly one colour is one edit away; a known
-    word is never changed ("the red car", "one car", "two vans")."""
+    """Three- and four-letter misspellings (and dictation homophones) of the context's label
+    colours before a vehicle noun ("rde car", "blu van", "the read car") corrected, when
+    exactly one colour is one edit away; a known word is never changed ("the red car", "one
+    car", "two vans", "that car")."""
     colours = sorted(label_colours(ctx))
     if not colours:
         return text
@@ -396,6 +397,10 @@ _RX_RELATIVE_COLOUR = re.compile(
 )
 
 
+#: Dictation homophones with one reading only: "car to" before a word that cannot follow a
+#: "to" ("car to in a circle", "car to, square") is car 2; "four" before an article is "for".
+_RX_CAR_TO = re.compile(r"\bcar to(?= (?:in|with|on|and|at|,|\.|$)|$)")
+_RX_FOUR_THE = re.compile(r"\bfour(?= (?:the|a|an) )")
 #: "the car blue": a colour after its noun, not before another noun.
 _RX_COLOUR_AFTER = re.compile(
     rf"\b(the|a) (car|vehicle|van|truck|sedan) ({'|'.join(sorted(COLORS))})\b"
@@ -413,6 +418,8 @@ def prepare_command(text: str, ctx: InterpretContext) -> str:
     prepared = _RX_REPEATED.sub(r"\1", prepared)  # "hold, hold, hold!" -> "hold!"
     prepared = _RX_RELATIVE_COLOUR.sub(r"\1 \3 \2", prepared)  # "the car that is blue"
     prepared = _RX_COLOUR_AFTER.sub(r"\1 \3 \2", prepared)  # "the car blue" (non-native)
+    prepared = _RX_CAR_TO.sub("car 2", prepared)  # dictation: "track car to in a circle"
+    prepared = _RX_FOUR_THE.sub("for", prepared)  # dictation: "search four the person"
     prepared = re.sub(r"[a-z]+", lambda m: correct(m.group()), prepared)
     return correct_colours(prepared, ctx)
 
