@@ -76,7 +76,7 @@ _DENSE_MAX_DRONES = 64
 """Up to this many drones :func:`min_separation_over` takes all pairs of a chunk of frames
 at once (a KD-tree per frame beyond)."""
 _DENSE_CHUNK = 128
-"""Frames per chunk of the all-pairs form (<= 128 x 64 x 64 x 3 floats, 12 MB)."""
+"""Frames per chunk of the all-pairs form (<= 128 x 2016 pairs x 3 floats, 6 MB)."""
 
 
 def min_separation_over(frames: np.ndarray) -> float:
@@ -93,15 +93,12 @@ def min_separation_over(frames: np.ndarray) -> float:
         return min(float(min_separation(x)) for x in frames)
     if not np.isfinite(f).all():
         return min(float(min_separation(x)) for x in frames)  # its error names the problem
-    n = f.shape[1]
-    diag = np.arange(n)
+    i, j = np.triu_indices(f.shape[1], 1)
     best = np.inf
     for c in range(0, f.shape[0], _DENSE_CHUNK):
-        x = f[c : c + _DENSE_CHUNK]
-        d = x[:, :, None, :] - x[:, None, :, :]
-        d2 = d[..., 0] * d[..., 0] + d[..., 1] * d[..., 1] + d[..., 2] * d[..., 2]
-        d2[:, diag, diag] = np.inf
-        best = min(best, float(d2.min()))
+        x, y, z = (np.ascontiguousarray(f[c : c + _DENSE_CHUNK, :, k]) for k in range(3))
+        dx, dy, dz = x[:, i] - x[:, j], y[:, i] - y[:, j], z[:, i] - z[:, j]
+        best = min(best, float((dx * dx + dy * dy + dz * dz).min()))
     return float(np.sqrt(best))  # sqrt is monotone: the root of the least square
 
 
