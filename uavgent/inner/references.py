@@ -11,6 +11,7 @@ edge-relative reference ``z^r`` stays constant between supervision checks (assum
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -86,16 +87,25 @@ class AnchoredReferences:
     def n_drones(self) -> int:
         return int(self.offsets.shape[0])
 
-    @property
+    @functools.cached_property
     def world_anchored(self) -> np.ndarray:
-        """(Na,) bool: drones whose anchor is a world point."""
-        return np.asarray(self.anchor_index) == WORLD
+        """(Na,) bool: drones whose anchor is a world point (read-only)."""
+        out = np.asarray(self.anchor_index) == WORLD
+        out.flags.writeable = False
+        return out
+
+    @functools.cached_property
+    def _tracked(self) -> tuple[np.ndarray, np.ndarray]:
+        """Rows of the target-anchored drones and their anchor sets (int arrays): a gather by
+        index is ~3x faster than by boolean mask at 10 000 drones."""
+        rows = np.flatnonzero(~self.world_anchored)
+        return rows, np.asarray(self.anchor_index)[rows]
 
     @property
     def gps_edges(self) -> np.ndarray:
         """(Na,) bool: drones with a virtual GPS edge (world anchors and ``gps`` drones)."""
         if self.gps is None:
-            return self.world_anchored
+            return self.world_anchored.copy()
         return self.world_anchored | np.asarray(self.gps, dtype=bool)
 
     def with_gps(self, mask: np.ndarray | None) -> AnchoredReferences:
@@ -112,8 +122,8 @@ class AnchoredReferences:
                 if max(s) >= nb or min(s) < 0:
                     raise ValueError(f"anchor set {s} names a target that does not exist")
             centroids = np.stack([q[list(s)].mean(axis=0) for s in self.anchor_sets])
-            tracked = ~self.world_anchored
-            out[tracked] = centroids[self.anchor_index[tracked]]
+            rows, sets = self._tracked
+            out[rows] = centroids[sets]
         return out
 
     def velocities(self, target_velocities: np.ndarray) -> np.ndarray:
