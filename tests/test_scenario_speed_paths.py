@@ -12,7 +12,8 @@ from scipy.spatial.distance import pdist
 from uavgent.inner.reanchoring import diverged_sets, set_spread
 from uavgent.intent import IntentError
 from uavgent.metrics import min_separation
-from uavgent.run.mission import Mission
+from uavgent.middle.verifier import RuleVerifier
+from uavgent.run.mission import Mission, _verify_args
 from uavgent.run.report import min_separation_over
 from uavgent.run.scenario import load_scenario
 
@@ -117,3 +118,18 @@ def test_police_chase_1_reanchors_and_reports_the_frame_minimum():
     assert r.events.of_kind("local_reassignment"), "the convoy splits: drones re-anchor"
     per_frame = min(min_separation(f) for f in r.drone_positions)
     assert r.metrics["min_separation_m"] <= round(per_frame, 4)
+
+
+class _AlwaysFreshTruth(Mission):
+    """The former horizon-chain truth: a fresh rule verifier at every check."""
+
+    def _truth_kind(self, out, decision, req):
+        return RuleVerifier(self.scenario.supervisor).verify(*_verify_args(req)).kind
+
+
+@pytest.mark.parametrize("name", ["police-chase-1", "police-chase-1-failures"])
+def test_truth_shortcut_gives_the_fresh_verifiers_horizon_chain(name):
+    sc = load_scenario(name)
+    a, b = Mission(sc).run(), _AlwaysFreshTruth(sc).run()
+    assert a.metrics["theory"] == b.metrics["theory"]
+    assert a.metrics["theory"]["horizon"]

@@ -156,7 +156,7 @@ class Mission:
         for cmd in self.scenario.commands:
             try:
                 current = self.interpreter.interpret(cmd.text, ctx, current)
-            except Exception:  # noqa: BLE001 - only a warm-up: the run reports the error
+            except Exception:  # only a warm-up: the run reports the error
                 continue
 
     def initial_state(self, t: float = 0.0) -> WorldState:
@@ -316,9 +316,27 @@ class Mission:
             )
             # the embedded numeric verifier decides when another verifier failed outright
             decision = self._rule_verifier.verify(*_verify_args(req))
-        truth = RuleVerifier(self.scenario.supervisor).verify(*_verify_args(req))
-        self._verdict = (truth.kind in _WRONG_REFERENCE, bool(decision.correct))
+        self._verdict = (
+            self._truth_kind(out, decision, req) in _WRONG_REFERENCE,
+            bool(decision.correct),
+        )
         return self.supervisor.conclude_check(state, decision, req)
+
+    def _truth_kind(self, out: Outcome, decision: Decision, req: CheckRequest) -> DecisionKind:
+        """The finding of a fresh :class:`RuleVerifier` on this check (the horizon chain's
+        truth).  When the run's own verifier is a plain :class:`RuleVerifier` of the scenario's
+        settings and answered, its finding is that finding unless it is ``STUCK``: the two
+        differ only in the remembered errors, which only the stuck test reads (a fresh one never
+        finds ``STUCK`` and goes on to the later groups), so it is not verified twice."""
+        v = self.verifier
+        if (
+            out.error is None
+            and type(v) is RuleVerifier
+            and v.config is self.scenario.supervisor
+            and decision.kind is not DecisionKind.STUCK
+        ):
+            return decision.kind
+        return RuleVerifier(self.scenario.supervisor).verify(*_verify_args(req)).kind
 
     # -- background calls ----------------------------------------------------------------
     def _submit(self, role: str, t: float, fn, *args, **data) -> None:
