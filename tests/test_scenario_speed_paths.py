@@ -133,3 +133,16 @@ def test_truth_shortcut_gives_the_fresh_verifiers_horizon_chain(name):
     a, b = Mission(sc).run(), _AlwaysFreshTruth(sc).run()
     assert a.metrics["theory"] == b.metrics["theory"]
     assert a.metrics["theory"]["horizon"]
+
+
+def test_labels_follow_new_references_and_are_fresh_arrays():
+    sc = load_scenario("police-chase-1")
+    m = Mission(sc)
+    sup = m.supervisor
+    first = sup.labels()
+    first[:] = 7  # the caller's array: the next call is not affected
+    assert np.array_equal(sup.labels(), sup._compute_labels())
+    r = m.run()
+    assert np.array_equal(sup.labels(), sup._compute_labels())
+    assert len(np.unique(r.labels[-1])) > 1  # the split formation has several groups
+    assert not np.array_equal(r.labels[0], r.labels[-1])

@@ -287,6 +287,7 @@ class Supervisor:
             "search": self._plan_search,
         }
         self._steps = {"track": self._reanchor, "search": self._search_step}
+        self._labels: tuple | None = None  # (references, plan, labels) of the last labels()
 
     # -- state handed to the other layers ------------------------------------------------
     @property
@@ -304,7 +305,18 @@ class Supervisor:
         return tuple(tuple(self.names[t] for t in c) for c in self.clusters)
 
     def labels(self) -> np.ndarray:
-        """(Na,) colour label of each drone: the first target of its anchor, else its group."""
+        """(Na,) colour label of each drone: the first target of its anchor, else its group.
+
+        A new array each call; computed again only when the references or the plan are new
+        objects (both are immutable: the run records the labels at every frame)."""
+        last = self._labels
+        if last is not None and last[0] is self.refs and last[1] is self.plan:
+            return last[2].copy()
+        out = self._compute_labels()
+        self._labels = (self.refs, self.plan, out)
+        return out.copy()
+
+    def _compute_labels(self) -> np.ndarray:
         idx = np.asarray(self.refs.anchor_index)
         out = np.full(idx.size, -1, dtype=np.int64)
         for s, members in enumerate(self.refs.anchor_sets):
