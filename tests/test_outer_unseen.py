@@ -520,3 +520,37 @@ def test_dictation_homophones_with_one_reading():
     i = read("search the forest four the missing person then encircle them when found", SAR)
     assert i.mode == "search"
     assert "four cars" in refused("follow four cars").words[0]  # a count stays a count
+
+
+# ---------------------------------------------------------------------- dev8 batch
+def test_dev8_silent_misreadings_are_gone():
+    i = read("forest. missing person. cube when found.", SAR)
+    assert i.mode == "search" and i.on_detect == "cube"
+    i = read("Search the forest, only the slice x = 30…90.", SAR)
+    assert i.search_region.bounds() == (30, 0, 90, 150)  # was x 0.9 to 30
+    i = read("follow the red car instead of the blue one", LABELLED, "Follow car 2 in a square.")
+    assert groups(i) == {(("car1",), "square")}
+    i = read("The drones, they must to follow the white van, all of them, in the form of a cross.")
+    assert groups(i) == {(("car3",), "cross")}
+    i = read("Follow the van in square - no, I wanted to say in a line - at 15 metres.")
+    assert groups(i) == {(("car3",), "line")} and i.altitude == 15
+    i = read("Track the blue car with a triangle whose sides are forty feet long.")
+    assert i.formation_size.kind == "side"
+    assert read("8 drones on each car, spirals, 3.5 m apart").even_split
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "The rightmost van gets a cross, the others get circles.",
+        "Squares on the blue car and the van, circles on both of the other ones.",
+        "Hover over the white van's last known spot.",
+    ],
+)
+def test_dev8_refusals(text):
+    refused(text)
+
+
+def test_a_correction_that_only_repeats_the_role_adds_nothing():
+    i = read("fly 2 m apart, no wait, make that 3 m apart, track car 1")
+    assert i.spacing == 3

@@ -150,7 +150,9 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
             if sp.expand:
                 words.append(sp.expand[1])
             raise IntentError("this command edits the current intent, but there is none", words)
-        if sp.mentions or enumeration(sp, ctx) is not None:
+        if sp.regions and not sp.track_k and sp.mentions:
+            intent = _fresh(sp, ctx, cur, "search")  # "forest. missing person. cube when found."
+        elif sp.mentions or enumeration(sp, ctx) is not None:
             _refuse_unknown_verb(sp)
             intent = _fresh(sp, ctx, cur, "track")
         elif sp.shapes or sp.alt_abs or sp.spacing_abs or sp.even or sp.regions or sp.drones:

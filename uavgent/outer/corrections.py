@@ -48,13 +48,14 @@ def apply_corrections(text: str, shape_words: frozenset[str]) -> str:
         before, after = text[: m.start()], text[m.end() :]
         end = _clause_end(after)
         new, rest = after[:end], after[end:]
-        replaced = _replace_number(before, new) or _replace_shape(before, new, shape_words)
-        if replaced is None:
+        done = _replace_number(before, new) or _replace_shape(before, new, shape_words)
+        if done is None:
             return text  # nothing to replace: the interpreter refuses the marker
-        # "..., actually, scratch that, a triangle is better -- and keep them at 20 m": the
-        # order that goes on after the corrected value is kept, never dropped
-        more = _RX_GOES_ON.search(new)
-        text = replaced + (new[more.start() :] if more else "") + rest
+        replaced, tail = done
+        # "..., scratch that, a triangle is better -- and keep them at 20 m", "in square - no,
+        # I wanted to say in a line - at 15 metres": the order that goes on after the
+        # corrected value is kept, never dropped (words that only repeat its role are not)
+        text = replaced + (tail if _goes_on(tail, shape_words) else "") + rest
     return text
 
 
@@ -67,7 +68,21 @@ def _clause_end(s: str) -> int:
     return m.start() if m else len(s)
 
 
-def _replace_number(before: str, new: str) -> str | None:
+def _goes_on(tail: str, shape_words: frozenset[str]) -> bool:
+    """Whether the words after a corrected value carry more of the order: a conjunction, a
+    number or a formation ("and keep them at 20 m", "- at 15 metres"), not a repeated role
+    word ("... make that 3 m apart")."""
+    if _RX_GOES_ON.search(tail) or _shape_words(tail, shape_words):
+        return True
+    try:
+        return bool(find_quantities(tail))
+    except IntentError:
+        return True  # an unreadable number there is refused later, never dropped
+
+
+def _replace_number(before: str, new: str) -> tuple[str, str] | None:
+    """``before`` with its last number replaced by the one number of ``new``, and the words
+    of ``new`` after that number; None when that is not how the correction reads."""
     try:
         olds, news = find_quantities(before), find_quantities(new)
     except IntentError:
@@ -77,7 +92,7 @@ def _replace_number(before: str, new: str) -> str | None:
     old, q = olds[-1], news[0]
     unit = q.unit or old.unit
     value = f"{q.value:.12g}" + (" m" if unit else "")
-    return before[: old.start] + value + before[old.end :]
+    return before[: old.start] + value + before[old.end :], new[q.end :]
 
 
 #: "v" is a formation only after a formation slot ("with v", "a v", "formation v").
@@ -92,12 +107,14 @@ def _shape_words(text: str, shape_words: frozenset[str]) -> list[re.Match[str]]:
     ]
 
 
-def _replace_shape(before: str, new: str, shape_words: frozenset[str]) -> str | None:
-    new_shapes = [m.group() for m in _shape_words(new, shape_words)]
+def _replace_shape(before: str, new: str, shape_words: frozenset[str]) -> tuple[str, str] | None:
+    """``before`` with its last formation word replaced by the one of ``new``, and the words
+    of ``new`` after it; None when that is not how the correction reads."""
+    new_shapes = _shape_words(new, shape_words)
     if len(new_shapes) != 1:
         return None
     olds = _shape_words(before, shape_words)
     if not olds:
         return None
-    o = olds[-1]
-    return before[: o.start()] + new_shapes[0] + before[o.end() :]
+    o, n = olds[-1], new_shapes[0]
+    return before[: o.start()] + n.group() + before[o.end() :], new[n.end() :]

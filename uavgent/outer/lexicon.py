@@ -33,6 +33,10 @@ SHAPE_WORDS: dict[str, str] = {
     **{a: c for a, c in FORMATION_ALIASES.items() if a.isalpha() and a != "plus"},
     "grids": "grid",
     "matrix": "grid",
+    "orbit": "circle",
+    "orbits": "circle",
+    "orbiting": "circle",
+    "abreast": "line",
     "circles": "circle",
     "circular": "circle",
     "circling": "circle",
@@ -212,7 +216,7 @@ DRONE_WORDS = frozenset(
 #: Shape words that are verbs ("surround them with a cube"): the action, not the shape, when
 #: a formation noun follows in the same clause.
 SHAPE_VERBS = frozenset(
-    {"surround", "surrounds", "encircle", "encircles", "encircled", "encircling"}
+    {"surround", "surrounds", "encircle", "encircles", "encircled", "encircling", "orbit"}
 )
 #: Nouns of a group reference ("group 2", "the second team").
 GROUP_NOUNS = frozenset({"group", "team", "squad", "subgroup", "subswarm"})
@@ -546,14 +550,14 @@ RX_SIZES: dict[str, list[re.Pattern[str]]] = {
         _rx(rf"(?:with )?(?:a |an )?diameter (?:of )?{_SZ}"),
         _rx(rf"(?:of |with )?(?:a |an )?{_SZ} (?:in )?(?:diameter|across)"),
     ],
+    "side": [
+        _rx(rf"(?:with )?(?:a |an )?side (?:length )?(?:of )?{_SZ}"),
+        _rx(rf"(?:whose|with|its) sides? (?:length )?(?:is|are|of|=|measures?) {_SZ}(?: long)?"),
+        _rx(rf"(?:of |with )?(?:a |an )?{_SZ} (?:on a side|on each side|per side|sides?)"),
+    ],
     "width": [
         _rx(rf"(?:with )?(?:a |an )?width (?:of )?{_SZ}"),
         _rx(rf"(?:of |with )?(?:a |an )?{_SZ} (?:wide|in width|long|in length)"),
-    ],
-    "side": [
-        _rx(rf"(?:with )?(?:a |an )?side (?:length )?(?:of )?{_SZ}"),
-        _rx(rf"(?:whose|with|its) sides? (?:length )?(?:is|are|of|=|measures?) {_SZ}"),
-        _rx(rf"(?:of |with )?(?:a |an )?{_SZ} (?:on a side|on each side|per side|sides?)"),
     ],
 }
 #: Drone counts: "4 drones", "all 8 drones".
@@ -609,6 +613,8 @@ RX_OTHERS_UNCHANGED = _rx(
     r"|unchanged|the same|their formations?))?"
 )
 #: Verbs that drop the targets or groups after them from the current intent.
+#: A target replaced by the one named before: "the red car instead of the blue one".
+RX_INSTEAD_OF = _rx(r"instead of|rather than|in place of")
 #: A target released by words after it: "the van is off the hook", "the van can go".
 RX_DROP_AFTER = _rx(
     r"(?:is|are) (?:off the hook|free to go|released|dismissed)|can go"
@@ -756,7 +762,9 @@ REGION_SYNONYMS: dict[str, tuple[str, ...]] = {
 #: holds one of them after parsing is refused with the word named (never guessed).
 VAGUE_WORDS: frozenset[str] = frozenset(
     """couple few several some big bigger biggest large larger huge small smaller tiny
-    spread tighter looser closer further farther wider narrower denser sparser
+    spread tighter looser closer further farther wider narrower denser sparser rightmost
+    leftmost foremost hindmost trailing nearest closest farthest furthest fastest slowest
+    overtaking
     very maximum max highest lowest rooftop rooftops treetop treetops cruising lead
     leading front rear tallest safe comfortable decent reasonable fairly quite pretty
     rather high low""".split()
@@ -778,7 +786,8 @@ RX_UNSUPPORTED_PHRASE = re.compile(
     r"(?: (?:the|all|any|every|your|our))*(?: (?:safety|speed|altitude|height|distance))?"
     r" (?:geofence|safety|limits?|rules|restrictions|collision avoidance|separation)\b"
     r"|\b(?:at|to|on) (?:the )?ground level\b"
-    r"|\blast (?:known )?position\b|\bwhere (?:it|they|he|she) (?:was|were)\b"
+    r"|\blast (?:known |seen )?(?:position|spot|location|place|point)\b"
+    r"|\bwhere (?:it|they|he|she) (?:was|were)\b"
     r"|\b(?:for|after) (?:exactly )?[0-9.]+ (?:s|sec|secs|seconds?|minutes?|mins?)\b"
     r"|(?<!even )\b(?:if|once|when|whenever|as soon as|after|in case)\b"
     r"(?!(?: [a-z0-9']+){0,3}? (?:drones?|swarm|you|we|i|uavs?)\b)"

@@ -34,6 +34,7 @@ _SAME = str.maketrans(
         "\u2265": " >= ",
         "\u2208": " in ",  # element of ("x ∈ [0, 5]")
         "\u2192": " : ",  # an arrow between a label and its value ("car 2 → circle")
+        "\u2026": "..",  # an ellipsis between numbers is a range ("x = 30…90")
         "\u21d2": " : ",
         "\u00a0": " ",
         "\u2009": " ",
@@ -72,6 +73,8 @@ class Normalised:
         return " ".join(self.original[a:b].split())
 
 
+#: Three or more dots between two numbers.
+_RX_DOTS = re.compile(r"(?<=\d)\.{3,}(?=\d)")
 #: An ASCII arrow ("->", "=>", "-->") written between words.
 _RX_ARROW = re.compile(r"(?<![<>=-])(?:-+>|=>)(?![>=])")
 #: Superscript digits and sign (an exponent).
@@ -123,6 +126,9 @@ def normalise(original: str) -> Normalised:
         text.pop()
         keep.pop()
     out, kept = "".join(text), list(keep)
+    for m in reversed(list(_RX_DOTS.finditer(out))):  # "30...90": a range, not 30 .. .90
+        a, b = m.span()
+        out = out[:a] + ".." + " " * (b - a - 2) + out[b:]
     # "car 2 -> circle", "found => circle": an arrow between a label and its value
     for m in reversed(list(_RX_ARROW.finditer(out))):
         a, b = m.span()

@@ -48,7 +48,7 @@ def find_drone_counts(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             raise IntentError(f"{w!r}: the number of drones must be a whole number >= 1", [w])
         if n > ctx.n_drones:
             raise IntentError(f"{w!r}: the swarm has only {ctx.n_drones} drones", [w])
-        each = False
+        each = doc.text(b) in ("on", "for", "to", "per") and doc.text(b + 1) in ("each", "every")
         for _m2, a2, b2 in doc.find(RX_EACH_COUNT):  # "8 drones each": every group's count
             if a2 == b:
                 each = True

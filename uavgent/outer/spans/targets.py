@@ -23,6 +23,7 @@ from uavgent.outer.lexicon import (
     RX_EXCEPT,
     RX_FROM_TRACKING,
     RX_INDIVIDUALLY,
+    RX_INSTEAD_OF,
     RX_MERGE,
     RX_ON_ITS_OWN,
     RX_OTHERS,
@@ -561,6 +562,12 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         f.group_refs = [g for g in f.group_refs if g not in subjects]
         for _m2, a2, b2 in doc.find(RX_FROM_TRACKING):
             doc.claim(a2, b2)
+    for _m, a, b in doc.find(RX_INSTEAD_OF):  # "the red car instead of the blue one"
+        replaced = [x for x in f.mentions if x.a in (b, b + 1)]
+        if replaced and any(x.b <= a for x in f.mentions):
+            doc.claim(a, b)
+            f.dropped += replaced
+            f.mentions = [m for m in f.mentions if m not in replaced]
     for _m, a, b in doc.find(RX_DROP_AFTER):  # "the van is off the hook"
         subjects = [x for x in f.mentions if x.b == a]
         if subjects:
@@ -627,10 +634,15 @@ def _quantifier(doc: Doc, ctx: InterpretContext, f: Found, k: int, lenient: bool
     """'all (the) (three) cars', 'all three', 'both', 'each car', 'all of them'."""
     q = doc.text(k)
     nxt = doc.text(k + 1)
+    others_next = any(
+        doc.toks[i].text in ("other", "others", "rest", "remaining")
+        for i in range(k + 1, min(len(doc), k + 4))
+    )
     if (
         q == "both"
         and len({n for m in f.mentions for n in m.names}) == 2
         and (nxt is None or f.tg.members(singular(nxt)) is None)
+        and not others_next  # "both of the other ones": not the two named before
     ):
         doc.claim(k, k + 1)  # "the red one and the van: follow both"
         return True
@@ -676,6 +688,11 @@ def _quantifier(doc: Doc, ctx: InterpretContext, f: Found, k: int, lenient: bool
                 doc, ctx, f, k, j + 1, nm, lenient, each=each, collective=not each, count=count
             )
             return True
+    named = {n for m in f.mentions for n in m.names}
+    swarm_said = any(t.text in DRONE_WORDS or t.text == "swarm" for t in doc.toks[:k])
+    if q == "all" and nw == "them" and len(named) == 1 and swarm_said:
+        doc.claim(k, j + 1)  # "the drones, they must follow the van, all of them": the drones
+        return True
     if nw in ("them", "one") or (nw is None and count is None and j > k + 1):
         if q == "both" and count is None:
             count = 2
