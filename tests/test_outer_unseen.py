@@ -554,3 +554,60 @@ def test_dev8_refusals(text):
 def test_a_correction_that_only_repeats_the_role_adds_nothing():
     i = read("fly 2 m apart, no wait, make that 3 m apart, track car 1")
     assert i.spacing == 3
+
+
+@pytest.mark.parametrize(
+    "text, check",
+    [
+        (
+            "Climb and maintain 120 feet, track the white van in a line formation.",
+            lambda i: i.altitude == pytest.approx(36.576),
+        ),
+        (
+            "Red car - cube, blue car - sphere, white van - grid. Spacing everywhere 3 metres.",
+            lambda i: i.spacing == 3,
+        ),
+        (
+            "feat(track): all suspects -> sphere @ 15m, spacing 4",
+            lambda i: (i.altitude, i.spacing) == (15, 4),
+        ),
+        (
+            "track the red car in a cross, keep eight metres between neighbouring drones",
+            lambda i: i.spacing == 8,
+        ),
+        ("All drones, hold present position.", lambda i: i.hold_position),
+        ("bruh just chill where u are", lambda i: i.hold_position),
+        (
+            "Flight, join up on the cars as one group and keep a grid over them",
+            lambda i: i.groups[0].all_targets,
+        ),
+    ],
+)
+def test_dev8_phrasings(text, check):
+    assert check(read(text))
+
+
+@pytest.mark.parametrize(
+    "text, bounds",
+    [
+        ("Search 0..120 x 30..150 for the missing person.", (0, 30, 120, 150)),
+        ("Scan the rectangle (50,20) 100x80, encircle the person on contact.", (50, 20, 150, 100)),
+        ("Search from fix (-50, -20) to fix (40, 60).", (-50, -20, 40, 60)),
+        (
+            "search a square, 80 m on a side, with its south-west corner at (10, 10) for the hiker",
+            (10, 10, 90, 90),
+        ),
+        ("Sweep a 60 by 40 patch centred on (100, 75).", (70, 55, 130, 95)),
+    ],
+)
+def test_dev8_regions(text, bounds):
+    assert read(text, SAR).search_region.bounds() == pytest.approx(bounds)
+
+
+def test_a_pilot_altitude_needs_its_unit():
+    assert read("climb and maintain 150 feet", LABELLED, "track car 1").altitude == pytest.approx(
+        45.72
+    )
+    refused("Swarm, descend and maintain one-five, track car one in a square.")
+    i = read("drop the last one", LABELLED, "track car 1 and car 3")
+    assert groups(i) == {(("car1",), "grid")}

@@ -357,7 +357,7 @@ RX_STOP = [
         r"(?: in the air)? (?:right )?where (?:it|you|they) (?:is|are)"
     ),
     _rx(
-        r"(?:hold|keep|maintain)(?: (?:your|the|current|our|this|their))*"
+        r"(?:hold|keep|maintain)(?: (?:your|the|current|our|this|their|present))*"
         r" (?:position|positions|station|place)|hold still|hold here|hover in place|hover here"
         r"|stay (?:here|put|in place|where you are|where they are|still)|remain in place"
         r"|stand still|stand by|standby|stay (?:on|in) (?:the|your|this) place"
@@ -365,6 +365,10 @@ RX_STOP = [
     _rx(
         r"park (?:it|them|the swarm|the drones|here|right here)|nobody moves?|no one moves?"
         r"|hold (?:it|them|that)(?: right)? (?:there|here)"
+        r"|call (?:it|that|this|everything|it all) off"
+        r"|(?:stay|chill|wait|remain)(?: stopped)?(?: right)?(?: in the place)?"
+        r" where (?:you|u|they) (?:are|r)(?: now)?|stay stopped|(?:stay|remain|be) still"
+        r"|(?:stay|remain)(?: ,)? not moving"
         r"|(?:nobody|no one) (?:follows|tracks|chases)(?: anything| anyone| anybody)?"
     ),
     # a bare "hold" that ends the order ("all units: hold.", "hold!"): hold position
@@ -388,7 +392,8 @@ RX_RESUME = [
 ]
 #: Tracking said in two or more words: "stay on the red car", "keep an eye on the van".
 RX_TRACK_PHRASE = _rx(
-    r"stay on|keep on|stick (?:with|to)|keep up with|keep (?:an eye|eyes|tabs) on"
+    r"join(?: up)? (?:on|with)|stay on|keep on|stick (?:with|to)|keep up with"
+    r"|keep (?:an eye|eyes|tabs) on"
     r"|(?:get|put|keep) eyes on|hang on to|latch on to"
 )
 #: "look for" / "hunt for" (a search verb of two words).
@@ -402,9 +407,15 @@ _ALT_KW = r"(?:altitude|height|elevation|alt|agl|the high)"
 RX_ALT_ABS = [
     _rx(
         rf"(?:(?:an|the|a) )?{_ALT_KW}(?: (?:of|at|to|is|=|:|level|above ground|agl|be|set"
-        rf"|should be|setpoint|set point|z|h|keep|you|put|make|we|want|must))* {_APPROX}"
+        rf"|should be|setpoint|set point|z|h|keep|you|put|make|we|want|must|-|everywhere))*"
+        rf" {_APPROX}"
         rf"(?P<v>{_N})(?: (?P<u>{_U}))?"
         r"(?: agl| above ground(?: level)?)?"
+    ),
+    # pilots: "climb and maintain 120 feet", "descend and maintain 30 feet"
+    _rx(
+        rf"(?:climb|descend|ascend|go up|go down) (?:and (?:maintain|hold)|to) {_APPROX}"
+        rf"(?P<v>{_N}) (?P<u>{_U})"  # a unit is required: a pilot may mean feet
     ),
     _rx(
         rf"(?P<v>{_N}) (?P<u>{_U})(?: (?:of|in))? (?:altitude|height|elevation|high|up|agl"
@@ -516,14 +527,15 @@ RX_SPACING_ADD = _rx(
 #: Absolute spacings: "spacing of 3 m", "3 m apart".
 RX_SPACING = [
     _rx(
-        rf"{_SPACING_KW}(?: (?:of|at|to|is|=|:|be|should be|set to|keep|d|setpoint))*"
+        rf"{_SPACING_KW}(?: (?:of|at|to|is|=|:|be|should be|set to|keep|d|setpoint|-|everywhere))*"
         rf" {_APPROX}(?P<v>{_N})"
         rf"(?: (?P<u>{_U}))?(?: apart)?"
     ),
     _rx(
         rf"(?:spaced )?(?P<v>{_N}) (?P<u>{_U})(?: -)?(?: of)?"
         r" (?:apart|spacing|separation|gaps?|spaced|intervals?"
-        r"|between (?:each|the|drones|them|neighbours|neighbors|uavs|agents|nodes|units"
+        r"|between (?:neighbouring |neighboring |adjacent )?(?:each|the|drones|them|neighbours"
+        r"|neighbors|uavs|agents|nodes|units"
         r"|members|aircraft|copters)"
         r"|from each other|away from each other"
         r"|(?:of )?(?:distance|space|room) (?:between|from) (?:each other|them|the drones|drones))"
@@ -609,7 +621,7 @@ RX_OTHERS_UNCHANGED = _rx(
     r"(?:leave|keep) (?:the others|the other (?:groups?|ones|cars|targets|2)|the rest|everything"
     r" else|everyone else)(?: (?:alone|as (?:they are|is|before)|unchanged|the same|be))?"
     r"|(?:the others|the rest|everything else|everyone else|the other groups?)"
-    r" (?:stay|stays|remain|remains|keep|keeps)(?: (?:as (?:they are|it is|is|before)"
+    r" (?:stay|stays|remain|remains|keep|keeps|unchanged)(?: (?:as (?:they are|it is|is|before)"
     r"|unchanged|the same|their formations?))?"
 )
 #: Verbs that drop the targets or groups after them from the current intent.

@@ -35,6 +35,7 @@ _SAME = str.maketrans(
         "\u2208": " in ",  # element of ("x ∈ [0, 5]")
         "\u2192": " : ",  # an arrow between a label and its value ("car 2 → circle")
         "\u2026": "..",  # an ellipsis between numbers is a range ("x = 30…90")
+        "@": " at ",  # "sphere @ 15m"
         "\u21d2": " : ",
         "\u00a0": " ",
         "\u2009": " ",

@@ -121,6 +121,10 @@ _KEYWORDS: dict[str, str] = {
     "region": "BOXWORD",
     "zone": "BOXWORD",
     "block": "BOXWORD",
+    "patch": "BOXWORD",
+    "plot": "BOXWORD",
+    "tract": "BOXWORD",
+    "parcel": "BOXWORD",
     "bounded": "BOUNDED",
     "enclosed": "BOUNDED",
     "wide": "WIDE",
@@ -156,6 +160,8 @@ _KEYWORDS: dict[str, str] = {
     "sides": "SIDE",
     "then": "THEN",
 }
+#: Words naming the point that follows ("the point (300, 40)", "fix (-50, -20)").
+_POINT_WORDS = frozenset({"point", "location", "position", "fix", "waypoint", "spot"})
 #: Unit words -> metres per unit.
 _UNITS: dict[str, float] = {
     **dict.fromkeys(("m", "metre", "metres", "meter", "meters"), 1.0),
@@ -258,14 +264,14 @@ def _tokens(text: str) -> list[_Tok]:
             out.append(_Tok("NUMBER", t.text + nxt.text, t.start, nxt.end))
             i += 2
             continue
-        if t.text in ("point", "location", "position") and nxt is not None and nxt.text == "(":
+        if t.text in _POINT_WORDS and nxt is not None and nxt.text == "(":
             if out and out[-1].type == "ART":  # "around the point (300, 40)": the point
                 out.pop()
             i += 1
             continue
         pair = raw[i + 1 : i + 4]
         if (
-            t.text in ("point", "location", "position")
+            t.text in _POINT_WORDS
             and [u.type for u in pair] == ["NUMBER", "COMMA", "NUMBER"]
             and (i + 4 >= len(raw) or raw[i + 4].type != "COMMA" or raw[i + 4].end < len(text))
         ):  # "within 50 m of the point 200, 100": the word "point" brackets the pair

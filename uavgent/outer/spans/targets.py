@@ -444,7 +444,7 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         if groups_named:
             f.group_refs.append(GroupMention(k, end, t.src or t.text, ordinal - 1))
             doc.claim(k, end)
-        elif f.mentions and n > 1:
+        elif (f.mentions or one) and n > 1:  # "drop the last one": the last target
             name = ctx.target_names[ordinal - 1] if 0 < ordinal <= n else None
             read_mention(doc, ctx, f, k, end, [name] if name else [], False)
     f.mentions.sort(key=lambda m: m.a)
