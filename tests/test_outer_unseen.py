@@ -611,3 +611,22 @@ def test_a_pilot_altitude_needs_its_unit():
     refused("Swarm, descend and maintain one-five, track car one in a square.")
     i = read("drop the last one", LABELLED, "track car 1 and car 3")
     assert groups(i) == {(("car1",), "grid")}
+
+
+def test_thirds_joins_respectively_with_v_and_everything_else_stays():
+    assert read("Search the southern third of the forest.", SAR).search_region.bounds() == (
+        0,
+        0,
+        200,
+        50,
+    )
+    i = read("Track cars one, two and three in circle, square and V, respectively.")
+    assert groups(i) == {(("car1",), "circle"), (("car2",), "square"), (("car3",), "v")}
+    i = read("Viper lead, join car one and car two, V formation, niner metres up, over")
+    assert len(i.groups) == 2 and i.altitude == 9
+    i = read(
+        "now we change only one thing: the drones go up to thirty metres, everything else stays.",
+        LABELLED,
+        "track car 1 in a circle",
+    )
+    assert i.altitude == 30 and groups(i) == {(("car1",), "circle")}

@@ -287,7 +287,7 @@ def _region(sp: Spans, ctx: InterpretContext, base: SearchRegion | None) -> Sear
             raise IntentError(f"{w!r}: half of which search region?", [w])
         words = sp.half.words
         for side in sp.half.sides:  # a quarter: two halvings
-            region = half_of(region, side)
+            region = half_of(region, side, sp.half.fraction)
             if region is None:
                 raise IntentError(f"{words!r}: that part of the region is not one piece", [words])
     if sp.expand is not None:
@@ -346,21 +346,23 @@ def moved_side(region: SearchRegion | None, b: SideBound) -> SearchRegion:
     return SearchRegion.box(x0, lo, x1, hi)
 
 
-def half_of(region: SearchRegion, side: str) -> SearchRegion | None:
-    """The ``side`` ("north" / "south" / "east" / "west") half of ``region``'s bounding box,
-    intersected with the region (a box stays a box); None when that is not one piece (a
-    concave region cut in two).
+def half_of(region: SearchRegion, side: str, fraction: float = 0.5) -> SearchRegion | None:
+    """The ``side`` ("north" / "south" / "east" / "west") part of ``region``'s bounding box
+    (``fraction`` of its extent: 1/2 a half, 1/3 a third), intersected with the region (a box
+    stays a box); None when that is not one piece (a concave region cut in two).
 
     >>> half_of(SearchRegion.box(0, 0, 200, 150), "north").bounds()
     (0.0, 75.0, 200.0, 150.0)
+    >>> half_of(SearchRegion.box(0, 0, 200, 150), "south", 1 / 3).bounds()
+    (0.0, 0.0, 200.0, 50.0)
     """
     x0, y0, x1, y1 = region.bounds()
-    xm, ym = (x0 + x1) / 2.0, (y0 + y1) / 2.0
+    dx, dy = (x1 - x0) * fraction, (y1 - y0) * fraction
     keep = {
-        "north": (x0, ym, x1, y1),
-        "south": (x0, y0, x1, ym),
-        "east": (xm, y0, x1, y1),
-        "west": (x0, y0, xm, y1),
+        "north": (x0, y1 - dy, x1, y1),
+        "south": (x0, y0, x1, y0 + dy),
+        "east": (x1 - dx, y0, x1, y1),
+        "west": (x0, y0, x0 + dx, y1),
     }[side]
     if region.kind == "box":
         return SearchRegion.box(*keep)

@@ -392,7 +392,8 @@ RX_RESUME = [
 ]
 #: Tracking said in two or more words: "stay on the red car", "keep an eye on the van".
 RX_TRACK_PHRASE = _rx(
-    r"join(?: up)? (?:on|with)|stay on|keep on|stick (?:with|to)|keep up with"
+    r"join(?: up)? (?:on|with)|join(?= (?:the |car |cars |them |it ))|stay on|keep on"
+    r"|stick (?:with|to)|keep up with"
     r"|keep (?:an eye|eyes|tabs) on"
     r"|(?:get|put|keep) eyes on|hang on to|latch on to"
 )
@@ -702,7 +703,8 @@ RX_SHIFT = _rx(
 #: Half of the search region: "the northern half (of the forest)", "only the east half".
 RX_HALF = _rx(
     r"(?:only )?(?:the )?(?P<dir>north|south|east|west|northern|southern|eastern|western|upper"
-    r"|lower|top|bottom|left|right) half(?: of)?(?: it| the search(?: area| region)?)?"
+    r"|lower|top|bottom|left|right) (?P<part>half|third|ord3)(?: of)?"
+    r"(?: it| the search(?: area| region)?)?"
 )
 #: Direction word of :data:`RX_HALF` -> the half it keeps.
 HALF_SIDES: dict[str, str] = {

@@ -223,6 +223,8 @@ class Half(NamedTuple):
 
     sides: tuple[str, ...]
     words: str
+    fraction: float = 0.5
+    """The share kept along each side's axis: 1/2 (a half, a quarter), 1/3 (a third)."""
 
 
 class Preview(NamedTuple):

@@ -263,7 +263,8 @@ def find_region_spans(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         words = doc.words(a, b)
         if f.half is not None:
             raise IntentError(f"two halves of the region: {f.half.words!r}, {words!r}", [words])
-        f.half = Half((HALF_SIDES[m.group("dir")],), words)
+        fraction = 1.0 / 3.0 if m.group("part") in ("third", "ord3") else 0.5
+        f.half = Half((HALF_SIDES[m.group("dir")],), words, fraction)
         doc.claim(a, b)
     for m, a, b in doc.find(RX_QUARTER):
         words = doc.words(a, b)
@@ -507,12 +508,16 @@ def _listed_with_shapes(doc: Doc, k: int) -> bool:
     ("V, cross, grid", "a cross and V")."""
     for step in (-1, 1):
         j = k + step
-        if doc.text(j) not in (",", "and", "or"):
+
+        def text(i: int) -> str | None:
+            return doc.toks[i].text if 0 <= i < len(doc) else None
+
+        if text(j) not in (",", "and", "or"):
             continue
         j += step
-        while doc.text(j) in ("a", "an", "and", ","):
+        while text(j) in ("a", "an", "and", ","):
             j += step
-        if doc.text(j) in SHAPE_WORDS:
+        if text(j) in SHAPE_WORDS:
             return True
     return False
 

@@ -468,9 +468,9 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         if before and (gap == 0 or (gap == 1 and doc.toks[b].text in ARTICLES)) and not listed:
             f.mentions = [m for m in f.mentions if m is not before[-1] and m not in inside]
             doc.claim(a, b)  # the marker and the retracted words
-    if f.group_refs or f.mentions:  # "group 2 a circle, leave the others alone"
-        for _m, a, b in doc.find(RX_OTHERS_UNCHANGED):
-            doc.claim(a, b)
+    for _m, a, b in doc.find(RX_OTHERS_UNCHANGED):  # "..., leave the others alone"
+        if f.group_refs or f.mentions or "else" in doc.words(a, b).split():
+            doc.claim(a, b)  # "everything else stays": the edit changes only what it says
     for _m, a, b in doc.find(RX_MERGE):
         f.merge = f.merge or doc.words(a, b)
         doc.claim(a, b)
