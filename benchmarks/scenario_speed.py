@@ -4,9 +4,11 @@ Each scenario runs as a new process, exactly as a user would (``uavgent run S --
 --no-snapshots``), once with the compiled small-swarm step (the default) and once with the
 general path forced (``UAVGENT_FAST_STEP=0``), both in this same run of the benchmark; the
 best of ``--repeat`` runs of each is kept (other jobs may share the machine).  Per scenario:
-drones, sim seconds, steps, ``Mission.run`` wall seconds (``wall_time_s`` of metrics.json),
-sim s per wall s (= × real time), the whole-process wall seconds (start-up and imports
-included) and the fast/general ratio.  Every fast run's metrics, events and trajectory must
+drones, sim seconds, steps, ``Mission.run`` wall seconds (``wall_time_s`` of metrics.json: the
+clock loop, without the one-time set-up of ``Mission.__init__`` -- compiled kernels loaded, the
+rule interpreter's grammar and dictionaries -- and without the run metrics), sim s per wall s
+(= × real time), the whole-process wall seconds (start-up, imports and set-up included) and the
+fast/general ratio.  Every fast run's metrics, events and trajectory must
 equal the general run's (wall-clock fields aside): the benchmark says so, or stops.
 
 ``--before DIR`` adds a third column: the same runs on another checkout of the package (e.g.
