@@ -9,9 +9,12 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 from scipy.spatial.distance import pdist
 
+from uavgent.inner.graph import is_anchored
 from uavgent.inner.reanchoring import diverged_sets, set_spread
+from uavgent.inner.world import Faults, WorldState
 from uavgent.intent import IntentError
 from uavgent.metrics import min_separation
+from uavgent.middle.supervisor import Supervisor
 from uavgent.middle.verifier import RuleVerifier
 from uavgent.run.mission import Mission, _verify_args
 from uavgent.run.report import min_separation_over
@@ -146,3 +149,62 @@ def test_labels_follow_new_references_and_are_fresh_arrays():
     assert np.array_equal(sup.labels(), sup._compute_labels())
     assert len(np.unique(r.labels[-1])) > 1  # the split formation has several groups
     assert not np.array_equal(r.labels[0], r.labels[-1])
+
+
+def _former_rendezvous(self, state):
+    """``Supervisor._rendezvous`` before decision 035: new references at every check."""
+    if self.intent is None or self.intent.mode != "track":
+        return
+    base = self.refs.with_gps(None)
+    if self.dropped:
+        f = Faults.none(self.n_drones, len(self.names))
+        failed = np.zeros(self.n_drones, dtype=bool)
+        failed[list(self.dropped)] = True
+        f = Faults(failed, f.frozen, f.deaf, f.hidden, f.noise_std)
+        state = WorldState(state.t, state.drone_positions, state.target_positions, faults=f)
+    lost = ~is_anchored(self.graph(state, base)) & ~base.world_anchored
+    before = self.refs.gps
+    self.refs = base.with_gps(lost if lost.any() else None)
+    was = np.flatnonzero(before) if before is not None else np.zeros(0, dtype=int)
+    now = np.flatnonzero(lost)
+    if not np.array_equal(was, now):
+        self.events.record(
+            state.t,
+            "rendezvous",
+            drones=now.tolist(),
+            reason="observe no target: guided by broadcast target estimate",
+        )
+
+
+def _strip_wall(x):
+    if isinstance(x, dict):
+        return {k: _strip_wall(v) for k, v in x.items() if "wall" not in k and "latency" not in k}
+    if isinstance(x, list):
+        return [_strip_wall(v) for v in x]
+    return x
+
+
+@pytest.mark.parametrize("name", ["police-chase-1-failures", "police-chase-2"])
+def test_rendezvous_keeps_equal_references_with_the_same_outcome(name, monkeypatch):
+    sc = load_scenario(name)
+    new = Mission(sc)
+    kept = []
+    original = Supervisor._rendezvous
+
+    def spy(self, state):
+        old, version = self.refs, self.ref_version
+        original(self, state)
+        if self.intent is not None and self.intent.mode == "track":
+            assert self.ref_version == version + 1  # a new version either way
+            kept.append(self.refs is old)
+
+    monkeypatch.setattr(Supervisor, "_rendezvous", spy)
+    a = new.run()
+    assert any(kept) and a.events.of_kind("rendezvous")
+    monkeypatch.setattr(Supervisor, "_rendezvous", _former_rendezvous)
+    b = Mission(sc).run()
+    assert _strip_wall(a.metrics) == _strip_wall(b.metrics)
+    ea = [(e.t, e.kind, _strip_wall(e.data)) for e in a.events.events]
+    eb = [(e.t, e.kind, _strip_wall(e.data)) for e in b.events.events]
+    assert ea == eb
+    assert np.array_equal(a.drone_positions, b.drone_positions)

@@ -462,7 +462,13 @@ class Supervisor:
             state = WorldState(state.t, state.drone_positions, state.target_positions, faults=f)
         lost = ~is_anchored(self.graph(state, base)) & ~base.world_anchored
         before = self.refs.gps
-        self.refs = base.with_gps(lost if lost.any() else None)
+        gps = lost if lost.any() else None
+        if (before is None) == (gps is None) and (gps is None or np.array_equal(before, gps)):
+            # the same references again: a new version, but the same object (its radius graph
+            # and the compiled step's binding are kept; references are immutable)
+            self.ref_version += 1
+        else:
+            self.refs = base.with_gps(gps)
         was = np.flatnonzero(before) if before is not None else np.zeros(0, dtype=int)
         now = np.flatnonzero(lost)
         if not np.array_equal(was, now):
