@@ -66,7 +66,7 @@ def test_grid_search_is_the_search_pattern_not_the_detection_formation():
 
 
 def test_search_near_a_region_and_a_second_region_are_refused():
-    assert "search near" in refused("Search near the lake.", SAR).words
+    assert "near the lake" in refused("Search near the lake.", SAR).words
     e = refused("also search the lake", SAR, "Search the forest for the missing person.")
     assert e.words == ["also"] and "one region at a time" in str(e)
     # a person "near the lake" in a report is not the region
@@ -630,3 +630,30 @@ def test_thirds_joins_respectively_with_v_and_everything_else_stays():
         "track car 1 in a circle",
     )
     assert i.altitude == 30 and groups(i) == {(("car1",), "circle")}
+
+
+# ------------------------------------------------------------------ probe findings
+@pytest.mark.parametrize(
+    "text, ctx",
+    [
+        ("Track car 1 in a circle at 20 m, scratch that, track car 2", LABELLED),  # not 2 m
+        ("Stay away from car 2", LABELLED),
+        ("Keep clear of the van and follow car 1", LABELLED),
+        ("Search north of the forest", SAR),
+        ("search outside the forest", SAR),
+        ("search beyond the lake", SAR),
+        ("search the middle of the forest", SAR),
+        ("search the upper quarter of the forest", SAR),
+    ],
+)
+def test_probe_misreadings_are_refused(text, ctx):
+    refused(text, ctx)
+
+
+def test_probe_misreadings_read_right():
+    assert groups(read("Track car 1 and car 2 in one circle")) == {(("car1", "car2"), "circle")}
+    assert groups(read("Track car 1, make that car 2")) == {(("car2",), "grid")}
+    i = read("Spiral formation, stay in place, 30 m up, 2.5 m spacing.")
+    assert (i.altitude, i.spacing) == (30, 2.5)  # "up, 2.5 m" is not an altitude
+    text = "A walker was seen near the lake. Search the lake and circle them when found."
+    assert read(text, SAR).search_region.bounds() == (250, 0, 350, 80)

@@ -50,7 +50,9 @@ def apply_corrections(text: str, shape_words: frozenset[str]) -> str:
         new, rest = after[:end], after[end:]
         done = _replace_number(before, new) or _replace_shape(before, new, shape_words)
         if done is None:
-            return text  # nothing to replace: the interpreter refuses the marker
+            # nothing to replace here: one plain marker is left, which a later stage places
+            # (a corrected target: "the van, correction, the red car") or refuses, never drops
+            return before.rstrip() + " , correction , " + after
         replaced, tail = done
         # "..., scratch that, a triangle is better -- and keep them at 20 m", "in square - no,
         # I wanted to say in a line - at 15 metres": the order that goes on after the
@@ -59,6 +61,10 @@ def apply_corrections(text: str, shape_words: frozenset[str]) -> str:
     return text
 
 
+#: A noun whose number is an id ("car 2", "group 3"): that number is not a quantity.
+_RX_ID_BEFORE = re.compile(
+    r"\b(?:car|cars|van|vehicle|truck|target|group|team|unit|drone|squad|number|no)\s*$"
+)
 #: A conjunction after a corrected value: what follows is more of the order.
 _RX_GOES_ON = re.compile(r"\b(?:and|then|also|plus)\b")
 
@@ -90,6 +96,8 @@ def _replace_number(before: str, new: str) -> tuple[str, str] | None:
     if len(news) != 1 or not olds:
         return None
     old, q = olds[-1], news[0]
+    if _RX_ID_BEFORE.search(new[: q.start]):  # "scratch that, track car 2": a target, not 2 m
+        return None
     unit = q.unit or old.unit
     value = f"{q.value:.12g}" + (" m" if unit else "")
     return before[: old.start] + value + before[old.end :], new[q.end :]

@@ -368,7 +368,8 @@ RX_STOP = [
         r"|call (?:it|that|this|everything|it all) off"
         r"|(?:stay|chill|wait|remain)(?: stopped)?(?: right)?(?: in the place)?"
         r" where (?:you|u|they) (?:are|r)(?: now)?|stay stopped|(?:stay|remain|be) still"
-        r"|(?:stay|remain)(?: ,)? not moving"
+        r"|(?:stay|remain)(?: ,)? not moving|(?: ,)? not move|(?:and )?(?:don't|do not|dont)"
+        r" (?:drift|wander|move around)"
         r"|(?:nobody|no one) (?:follows|tracks|chases)(?: anything| anyone| anybody)?"
     ),
     # a bare "hold" that ends the order ("all units: hold.", "hold!"): hold position
@@ -413,13 +414,18 @@ RX_ALT_ABS = [
         rf"(?P<v>{_N})(?: (?P<u>{_U}))?"
         r"(?: agl| above ground(?: level)?)?"
     ),
+    # "go lower - fifteen metres": the height it goes to (a dash, colon or "to" between)
+    _rx(
+        rf"(?:go|fly|come|move|bring (?:them|it)) (?:lower|higher|down|up) (?:-|:)"
+        rf" {_APPROX}(?P<v>{_N}) (?P<u>{_U})"
+    ),
     # pilots: "climb and maintain 120 feet", "descend and maintain 30 feet"
     _rx(
         rf"(?:climb|descend|ascend|go up|go down) (?:and (?:maintain|hold)|to) {_APPROX}"
         rf"(?P<v>{_N}) (?P<u>{_U})"  # a unit is required: a pilot may mean feet
     ),
     _rx(
-        rf"(?P<v>{_N}) (?P<u>{_U})(?: (?:of|in))? (?:altitude|height|elevation|high|up|agl"
+        rf"(?P<v>{_N}) (?P<u>{_U})(?: (?:of|in))? (?:altitude|height|elevation|high|up|agl|off"
         r"|aloft|above|overhead|in the air)"
         r"(?: (?:the )?(?:ground|water|surface|sea level|terrain|trees|road|street))?"
     ),
@@ -591,6 +597,8 @@ RX_TOGETHER = _rx(
     r"|as (?:one|1)|(?:a |one |1 )?single shared|(?:a |one |1 )shared|(?:a |one |1 )common"
     r"|(?:a |one |1 )single(?! file)"
     r"|in (?:one|1|a single) (?:group|formation)|(?:in )?(?:the )?same (?:one|1)"
+    r"|into (?:one|1|a single)(?= [a-z])"
+    rf"|(?:in|on|as) (?:one|1|the same)(?= (?:{'|'.join(sorted(SHAPE_WORDS))})\b(?! each))"
     r"|(?:share|shares|sharing)(?= (?:one|1|a|the same|a single|a common) )"
 )
 #: Phrases that split a collective mention into one group per target.
@@ -658,7 +666,8 @@ RX_RESPECTIVELY = _rx(r"respectively|in (?:that|this|the same) order|in order")
 #: A correction of a target: "follow the van, no, (not the van,) the red car" -> the red car.
 #: (Claimed target words show as NUL characters in the finders' view.)
 RX_TARGET_CORRECTION = re.compile(
-    r"(?<!\S)(?:, )?(?:no wait|no sorry|no|sorry|i mean|correction|or rather|rather)(?: ,)?"
+    r"(?<!\S)(?:, )?(?:no wait|no sorry|no|sorry|i mean|correction|or rather|rather|make that"
+    r"|make it)(?: ,)?"
     r"(?: not(?: \x00+)+(?: [,-])?)?(?= (?:the |a |an )?\x00)"
 )
 #: "nothing on car 3", "not car 2", "except car 1": the next target is left out.
@@ -761,8 +770,10 @@ RX_REGION_PART = _rx(
     r"(?:the )?(?:(?:north|south)(?: - | )?(?:east|west)(?:ern)?|north|south|east|west|northern"
     r"|southern|eastern|western|upper|lower|top|bottom|left|right|far|middle|central|centre"
     r"|center|ne|nw|se|sw|first|second|third|last|other) (?:corner|edge|side|end|part|section"
-    r"|portion|third|strip|tip|bit|sector|border|fringe|margin|rim|shore|bank|quadrant)s?"
+    r"|portion|third|strip|tip|bit|sector|border|fringe|margin|rim|shore|bank|quadrant|quarter)s?"
     r"(?= of\b)"
+    r"|(?:the |a )?(?:quarter|third|fifth|tenth|centre|center|middle|interior|heart|core|edge"
+    r"|edges|perimeter|outskirts|north|south|east|west|top|bottom|rest|remainder)(?= of\b)"
 )
 #: Named regions also known by another word in the same scenario ("the woods").
 REGION_SYNONYMS: dict[str, tuple[str, ...]] = {
@@ -800,6 +811,7 @@ RX_UNSUPPORTED_PHRASE = re.compile(
     r"(?: (?:the|all|any|every|your|our))*(?: (?:safety|speed|altitude|height|distance))?"
     r" (?:geofence|safety|limits?|rules|restrictions|collision avoidance|separation)\b"
     r"|\b(?:at|to|on) (?:the )?ground level\b"
+    r"|\b(?:stay|keep|steer|move|get|fly) (?:well |far )?(?:away|clear) (?:from|of)\b"
     r"|\blast (?:known |seen )?(?:position|spot|location|place|point)\b"
     r"|\bwhere (?:it|they|he|she) (?:was|were)\b"
     r"|\b(?:for|after) (?:exactly )?[0-9.]+ (?:s|sec|secs|seconds?|minutes?|mins?)\b"
@@ -826,7 +838,8 @@ MEANINGFUL_WORDS: frozenset[str] = frozenset(
     merged combine combined regroup together separately individually own alone drop
     forget leave remove release instead same apart spacing spaced distance separation gap
     altitude height elevation higher lower radius diameter half x y z = < > ∈ percent
-    % ^ until unless less v stop halt pause cease freeze equal either or""".split()
+    % ^ until unless less v stop halt pause cease freeze equal either or scratch correction
+    mean meant + avoid avoiding""".split()
 )
 #: Length units the parser does not convert (yet): a number in them is refused.
 UNIT_NAMES_UNSUPPORTED: frozenset[str] = frozenset(

@@ -107,6 +107,13 @@ def _spoken_digits(doc: Doc, text: str) -> str:
     return text
 
 
+#: Words before a named region that point outside it ("north of the forest", "beyond the
+#: lake"): a place next to a region, not the region.
+_RX_OUTSIDE = re.compile(
+    r"(?:(?:north|south|east|west|north - east|north - west|south - east|south - west)(?:ward)?"
+    r" of|outside(?: of)?|beyond|past|around|round|by|behind|next to|near|alongside|across)"
+    r"(?: the)?$"
+)
 #: Nouns for a part of a named region whose extent is not given ("the lake shore").
 _PART_NOUNS = frozenset(
     """shore shores shoreline edge edges bank banks side sides border borders perimeter
@@ -122,6 +129,22 @@ def _refuse_relative_places(doc: Doc, f: Found) -> None:
     def end_of(r: RegionMention) -> int:  # the first token after the mention
         return next((j for j in range(r.k, len(doc)) if not doc.claimed[j]), len(doc))
 
+    outside = []
+    for r in f.regions:
+        before = " ".join(doc.toks[j].text for j in range(max(0, r.k - 3), r.k))
+        m = _RX_OUTSIDE.search(before)
+        if not r.explicit and m is not None:  # "north of the forest", "outside the lake"
+            outside.append((r, r.k - len(m.group(0).split())))
+    if outside and len(outside) == len(f.regions):  # the only place named is next to one
+        r, a = outside[0]
+        words = doc.words(a, end_of(r))
+        raise IntentError(
+            f"{words!r}: an area next to a region has no exact extent; give its coordinates",
+            [words],
+        )
+    for r, a in outside:  # "a walker was seen near the lake ... search the lake": a report
+        doc.claim(a, r.k)
+        f.regions.remove(r)
     for r in f.regions:
         k = end_of(r)
         if not r.explicit and k < len(doc) and doc.toks[k].text in _PART_NOUNS:
@@ -388,8 +411,14 @@ def find_mode_verbs(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             f.track_k.append(a)
             doc.claim(a, b)
     starts = {r.k for r in f.regions}
+    if f.half is not None:  # "just do the northern half of the lake": its first word
+        starts |= {
+            k
+            for k, t in enumerate(doc.toks)
+            if doc.claimed[k] and k > 0 and t.text in ("the", "only")
+        }
     for k, t in enumerate(doc.toks):  # "look within 25 m of (300, 40) for ...": a search
-        if t.text in ("look", "looking") and not doc.claimed[k] and k + 1 in starts:
+        if t.text in ("look", "looking", "do") and not doc.claimed[k] and k + 1 in starts:
             f.search_k.append(k)
             doc.claim(k, k + 1)
     for k, t in enumerate(doc.toks):
