@@ -657,3 +657,19 @@ def test_probe_misreadings_read_right():
     assert (i.altitude, i.spacing) == (30, 2.5)  # "up, 2.5 m" is not an altitude
     text = "A walker was seen near the lake. Search the lake and circle them when found."
     assert read(text, SAR).search_region.bounds() == (250, 0, 350, 80)
+
+
+def test_probe_findings_second_batch():
+    three = "Track car 1 in a circle, car 2 in a square and car 3 in a line."
+    i = read("merge groups 1 and 2", LABELLED, three)
+    assert groups(i) == {(("car3",), "line"), (("car1", "car2"), "circle")}
+    for text in ("Track car 2 in a lin", "Track car 2 in a t", "Follow car 1 in trail formation"):
+        assert "unknown formation" in str(refused(text))
+    assert "outside the region" in str(refused("Search the lake x 0 to 50", SAR))
+    # a rare word may be a typo ("forrest"), a common one never ("trail")
+    assert read("serch the forrest for the misisng person", SAR).search_region.bounds() == (
+        0,
+        0,
+        200,
+        150,
+    )

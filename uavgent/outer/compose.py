@@ -526,9 +526,13 @@ def _merged(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     if cur is None or cur.mode != "track":
         raise IntentError(f"{w!r}: no tracking groups to merge", [w])
     alln = ctx.target_names
-    names = [n for m in sp.mentions for n in m.names] or [
-        n for g in cur.groups for n in g.target_names(alln)
-    ]
+    live = live_groups(ctx, cur)
+    by_ref = [n for ref in sp.group_refs for i in resolve_ref(ref, live) for n in live[i]]
+    names = (
+        [n for m in sp.mentions for n in m.names]
+        or by_ref
+        or [n for g in cur.groups for n in g.target_names(alln)]
+    )  # "merge groups 1 and 2": those two groups, not every group
     names = list(dict.fromkeys(names))
     if len(names) < 2:
         raise IntentError(f"{w!r}: only {len(names)} target to merge", [w])

@@ -667,6 +667,7 @@ class _Reader:
                     if ax in table:
                         raise self.err(f"the {bound} {ax} bound is given twice")
                     table[ax] = v
+        given = {ax for ax in ("x", "y") if ax in lo or ax in hi}
         missing = [ax for ax in ("x", "y") if ax not in lo and ax not in hi]
         if len(missing) == 1 and self.base is not None:  # "the forest between x = a and x = b"
             k = 0 if missing[0] == "x" else 1
@@ -686,6 +687,14 @@ class _Reader:
                     raise self.err(f"the {bound} {ax} bound is missing")
             if lo[ax] > hi[ax]:
                 raise self.err(f"the {ax} bounds are reversed ({lo[ax]:g} > {hi[ax]:g})")
+        if self.used_base and self.base is not None:  # "the lake, x 0 to 50": not in the lake
+            for k, ax in enumerate(("x", "y")):
+                b0, b1 = self.base[k], self.base[k + 2]
+                if ax in given and (hi[ax] <= b0 or lo[ax] >= b1):
+                    raise self.err(
+                        f"{ax} {lo[ax]:g} to {hi[ax]:g} lies outside the region it restricts "
+                        f"({ax} {b0:g} to {b1:g})"
+                    )
         return self.box(lo["x"], hi["x"], lo["y"], hi["y"])
 
     def extent(self, ext: Tree) -> list[tuple[str, float | None, float | None]]:

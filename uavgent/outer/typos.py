@@ -73,6 +73,11 @@ def is_english(word: str) -> bool:
     return word in _english()
 
 
+#: A word of five letters or more at least this frequent in pyspellchecker's English list
+#: ("trail" 25 392) is never corrected; rarer ones ("forrest" 389) may be typos.
+COMMON_COUNT = 2000
+
+
 def correct_word(word: str, known: frozenset[str], vocabulary: Iterable[str]) -> str:
     """``word`` corrected to the unique nearest word of ``vocabulary``, or unchanged.
 
@@ -98,6 +103,8 @@ def correct_word(word: str, known: frozenset[str], vocabulary: Iterable[str]) ->
         pool = [w for w in pool if sorted(w) == sorted(word)]  # only a swap: "cueb", "lnie"
     elif short:
         pool = [w for w in pool if len(w) >= 3]
+    elif _english().word_frequency[word] >= COMMON_COUNT:  # "trail" is not "tail"
+        return word  # a common word is meant as written; a rare one ("forrest") may be a typo
     limit = 1 if len(word) < 8 else 2
     hits = process.extract(word, pool, scorer=OSA.distance, score_cutoff=limit, limit=None)
     if not hits:

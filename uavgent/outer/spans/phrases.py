@@ -513,20 +513,32 @@ def _unknown_shape(doc: Doc, f: Found) -> None:
     the command names no formation: never the default formation in its place."""
     if f.shapes:
         return
-    for k in range(2, len(doc)):
+    for k in range(1, len(doc)):
         w = doc.text(k)
+        nxt = doc.toks[k + 1].text if k + 1 < len(doc) else None
+        named = nxt in ("formation", "shape", "pattern")  # "in trail formation"
+        slot = (
+            k >= 2
+            and doc.toks[k - 1].text in ("a", "an")
+            and doc.toks[k - 2].text
+            in (
+                "in",
+                "as",
+                "into",
+                "form",
+                "make",
+                "fly",
+            )
+        )
         if (
             w is None
             or not w.isalpha()
-            or len(w) < 4
-            or w in KNOWN_WORDS
+            or (w in KNOWN_WORDS and not (len(w) < 4 and slot))
             or w in _NOT_SHAPES
-            or doc.toks[k - 1].text not in ("a", "an")
-            or doc.toks[k - 2].text not in ("in", "as", "into", "form", "make", "fly")
+            or not (slot or (named and doc.toks[k - 1].text in ("in", "a", "an")))
         ):
             continue
-        nxt = doc.toks[k + 1].text if k + 1 < len(doc) else None
-        if nxt is None or nxt in CLAUSE_PUNCT or nxt in ("formation", "shape", "pattern"):
+        if nxt is None or nxt in CLAUSE_PUNCT or named:
             raise IntentError(
                 f"unknown formation {w!r}; known formations: {', '.join(FORMATIONS)}", [w]
             )
