@@ -12,6 +12,7 @@ Edges are oriented from the drone ``i`` (``+1``) to ``j`` (``-1``), so that
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 import scipy.sparse as sp
@@ -26,7 +27,9 @@ __all__ = [
     "anchored_laplacian",
     "connected_components",
     "degree_bound",
+    "dense_components",
     "drone_incidence",
+    "edge_components",
     "gershgorin_bound",
     "incidence_matrix",
     "is_anchored",
@@ -75,7 +78,12 @@ class RadiusGraph:
         return int(self.edges.shape[0]) + self.n_virtual
 
     def all_edges(self) -> np.ndarray:
-        """(m_total, 2) int: sensed edges followed by the virtual anchor edges."""
+        """(m_total, 2) int: sensed edges followed by the virtual anchor edges (a new array)."""
+        return self._all_edges.copy()
+
+    @cached_property
+    def _all_edges(self) -> np.ndarray:
+        # computed once per graph (a check asks for it several times); callers get copies
         drones = np.flatnonzero(self.anchored)
         virtual = self.n_drones + self.n_targets + np.arange(drones.size)
         return np.vstack([self.edges, np.column_stack([drones, virtual])]).astype(np.int64)
@@ -131,11 +139,11 @@ def radius_graph(
     if anchored.shape != (na,):
         raise ValueError(f"anchored must have shape ({na},), got {anchored.shape}")
     parts = []
+    tree = cKDTree(p) if na >= 2 or (na and nb) else None  # one tree for both queries
     if na >= 2:
-        tree = cKDTree(p)
         parts.append(tree.query_pairs(radius, output_type="ndarray").astype(np.int64))
     if na and nb:
-        dt = cKDTree(p).sparse_distance_matrix(cKDTree(q), radius, output_type="ndarray")
+        dt = tree.sparse_distance_matrix(cKDTree(q), radius, output_type="ndarray")
         parts.append(np.column_stack([dt["i"], na + dt["j"]]).astype(np.int64))
     edges = np.vstack(parts) if parts else np.zeros((0, 2), dtype=np.int64)
     edges = edges.reshape(-1, 2)
@@ -200,8 +208,80 @@ def connected_components(graph: RadiusGraph) -> tuple[int, np.ndarray]:
     """
     e = graph.all_edges()
     n = graph.n_nodes
+    if n <= SMALL_COMPONENTS_NODES and e.shape[0] <= SMALL_COMPONENTS_EDGES:
+        return edge_components(n, e[:, 0].tolist(), e[:, 1].tolist())
     adj = sp.coo_matrix((np.ones(e.shape[0]), (e[:, 0], e[:, 1])), shape=(n, n))
     return _cc(adj, directed=False)
+
+
+#: Largest graph (nodes, edges) whose components :func:`edge_components` finds in Python;
+#: larger graphs go through ``scipy.sparse.csgraph`` (decision 036).
+SMALL_COMPONENTS_NODES = 512
+SMALL_COMPONENTS_EDGES = 4096
+
+
+def edge_components(n: int, i: list[int], j: list[int]) -> tuple[int, np.ndarray]:
+    """Connected components of an undirected graph given as an edge list (union-find).
+
+    The labels are those of ``scipy.sparse.csgraph.connected_components(..., directed=False)``:
+    components numbered ``0, 1, ...`` in the order of their lowest node, as ``int32``.  Meant
+    for small graphs (a few hundred nodes), where SciPy's argument handling dominates.
+
+    Parameters
+    ----------
+    n : int
+        Number of nodes.
+    i, j : list of int
+        Edge end points, each in ``0..n-1`` (self-loops and repeats allowed).
+
+    Returns
+    -------
+    n_components : int
+    labels : (n,) int32
+    """
+    if len(i) != len(j):
+        raise ValueError(f"edge_components: {len(i)} start points but {len(j)} end points")
+    if i and (min(min(i), min(j)) < 0 or max(max(i), max(j)) >= n):
+        raise ValueError(f"edge_components: a node index outside 0..{n - 1}")
+    parent = list(range(n))
+    for a, b in zip(i, j):
+        while parent[a] != a:  # path halving
+            parent[a] = parent[parent[a]]
+            a = parent[a]
+        while parent[b] != b:
+            parent[b] = parent[parent[b]]
+            b = parent[b]
+        if a < b:  # the root of a component is its lowest node
+            parent[b] = a
+        elif b < a:
+            parent[a] = b
+    labels = [0] * n
+    count = 0
+    for v in range(n):
+        r = v
+        while parent[r] != r:
+            r = parent[r]
+        if r == v:
+            labels[v] = count
+            count += 1
+        else:  # r < v: labelled already
+            labels[v] = labels[r]
+    return count, np.array(labels, dtype=np.int32)
+
+
+def dense_components(adj: np.ndarray) -> tuple[int, np.ndarray]:
+    """Connected components of a dense (n, n) adjacency (nonzero = edge), as
+    ``scipy.sparse.csgraph.connected_components(adj, directed=False)`` numbers them
+    (see :func:`edge_components`); SciPy itself above ``SMALL_COMPONENTS_NODES`` nodes.
+    """
+    adj = np.asarray(adj)
+    if adj.ndim != 2 or adj.shape[0] != adj.shape[1]:
+        raise ValueError(f"dense_components: adjacency must be square, got shape {adj.shape}")
+    n = adj.shape[0]
+    if n > SMALL_COMPONENTS_NODES or adj.dtype.kind not in "bi":
+        return _cc(adj, directed=False)
+    a, b = np.nonzero(adj)
+    return edge_components(n, a.tolist(), b.tolist())
 
 
 def is_anchored(graph: RadiusGraph) -> np.ndarray:
@@ -211,8 +291,9 @@ def is_anchored(graph: RadiusGraph) -> np.ndarray:
     """
     _, labels = connected_components(graph)
     na = graph.n_drones
-    anchor_labels = np.unique(labels[na:])
-    return np.isin(labels[:na], anchor_labels)
+    lab = labels.tolist()
+    anchor_labels = set(lab[na:])
+    return np.fromiter((c in anchor_labels for c in lab[:na]), dtype=bool, count=na)
 
 
 def gershgorin_bound(graph: RadiusGraph) -> float:

@@ -20,10 +20,10 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy.sparse.csgraph import connected_components
 from scipy.spatial.distance import pdist, squareform
 
 from uavgent.formations import formation_offsets, spacing_for_size
+from uavgent.inner.graph import dense_components
 from uavgent.inner.references import WORLD, AnchoredReferences
 from uavgent.intent import Intent
 from uavgent.middle.assignment import assign_groups, assign_slots, balanced_group_sizes
@@ -108,7 +108,7 @@ def _components(points: np.ndarray, threshold: float) -> np.ndarray:
     if points.shape[0] == 1:
         return np.zeros(1, dtype=np.int64)
     adj = squareform(pdist(points[:, :2])) <= threshold
-    return connected_components(adj, directed=False)[1]
+    return dense_components(adj)[1]
 
 
 def cluster_targets(
@@ -155,7 +155,7 @@ def cluster_targets(
             pb = target_positions[list(pieces[b]), :2]
             dmin = np.min(np.linalg.norm(pa[:, None] - pb[None], axis=2))
             adj[a, b] = adj[b, a] = dmin <= merge_distance
-    lab = connected_components(adj, directed=False)[1] if n > 1 else np.zeros(n, dtype=int)
+    lab = dense_components(adj)[1] if n > 1 else np.zeros(n, dtype=int)
     merged = []
     for k in np.unique(lab):
         merged.append(tuple(sorted(c for i in np.flatnonzero(lab == k) for c in pieces[i])))

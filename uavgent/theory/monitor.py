@@ -286,6 +286,15 @@ class BoundMonitor:
     def _edge_set(graph: RadiusGraph) -> frozenset:
         return frozenset(map(tuple, graph.all_edges().tolist()))
 
+    @classmethod
+    def _same_edge_set(cls, graph: RadiusGraph, iv: _Interval) -> bool:
+        """``_edge_set(graph) == iv.edges``; the same edge rows in the same order (the usual
+        case: the graph kept over the interval) answer without building the set."""
+        e = graph.all_edges()
+        if e.shape == iv.ends.shape and np.array_equal(e, iv.ends):
+            return True
+        return cls._edge_set(graph) == iv.edges
+
     def _matrices(self, graph: RadiusGraph) -> dict:
         """What the monitor derives from ``graph``'s edge set alone: ``E`` (``inc``),
         ``E_a`` (``ea``), the law's incidence (``law``), the edge set (``edges``), and, filled
@@ -353,7 +362,7 @@ class BoundMonitor:
         reasons = []
         if iv.ref_version != ref_version:
             reasons.append("references changed")
-        if e_vec is None or iv.graph_changed or self._edge_set(graph) != iv.edges:
+        if e_vec is None or iv.graph_changed or not self._same_edge_set(graph, iv):
             reasons.append("graph changed")
         if saturated or iv.saturated:
             reasons.append("speed limit active")
