@@ -159,7 +159,8 @@ def test_cluster_targets_equals_scipy_form(seed, nb, spread, split, merge, with_
     previous: tuple[tuple[int, ...], ...] = ()
     if with_previous:
         lab = rng.integers(0, 3, nb)
-        previous = tuple(tuple(np.flatnonzero(lab == k).tolist()) for k in range(3) if any(lab == k))
+        groups = (np.flatnonzero(lab == k).tolist() for k in range(3))
+        previous = tuple(tuple(s) for s in groups if s)
     got = plans.cluster_targets(pos, previous, cand, split, merge)
     mp = pytest.MonkeyPatch()
     try:

@@ -244,7 +244,7 @@ def edge_components(n: int, i: list[int], j: list[int]) -> tuple[int, np.ndarray
     if i and (min(min(i), min(j)) < 0 or max(max(i), max(j)) >= n):
         raise ValueError(f"edge_components: a node index outside 0..{n - 1}")
     parent = list(range(n))
-    for a, b in zip(i, j):
+    for a, b in zip(i, j, strict=True):
         while parent[a] != a:  # path halving
             parent[a] = parent[parent[a]]
             a = parent[a]

@@ -319,9 +319,7 @@ def rally_plan(
     return world_plan(intent, location, shape, drone_positions, config, offsets)
 
 
-def hold_plan(
-    plan: Plan, target_positions: np.ndarray, altitude: float | None = None
-) -> Plan:
+def hold_plan(plan: Plan, target_positions: np.ndarray, altitude: float | None = None) -> Plan:
     """Freeze every group where its anchor is now: world anchors, same offsets (stop tracking).
 
     ``altitude`` (m), when given, moves each group's formation so that its mean reference
