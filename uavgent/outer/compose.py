@@ -170,6 +170,33 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     return require_valid(intent, ctx)
 
 
+#: Words an edit that names only targets may hold ("now car 2", "switch to the van, please").
+_RETARGET_WORDS = frozenset(
+    """now then please ok okay just only switch change go move over to onto on the a an and
+    instead follow track chase pursue tail shadow escort target targets new next attention
+    focus""".split()
+)
+
+
+def _refuse_unread_predicate(sp: Spans) -> None:
+    """An edit that names targets with words no stage read ("the van is clear", "give up on
+    the van", "call off car 2") is not "track only these": refuse it with those words."""
+    extra = [
+        sp.tokens[k].text
+        for k in sp.unclaimed
+        if sp.tokens[k].text.isalpha()
+        and sp.tokens[k].text not in _RETARGET_WORDS
+        and sp.tokens[k].text not in _OPENERS
+    ]
+    if extra:
+        words = ", ".join(map(repr, extra[:4]))
+        raise IntentError(
+            f"{words}: what should happen to the target(s) named? say 'follow ...', "
+            "'drop ...' or 'add ...'",
+            extra[:4],
+        )
+
+
 def _refuse_unknown_verb(sp: Spans) -> None:
     """A first command with no known verb whose first word is an unknown word right before
     the target ("Attend the blue car", "Observe car 2"): never a tracking order by default."""
@@ -702,6 +729,7 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
             data["groups"] = ref_groups(sp, ctx, live, cur, mentions, edit=True)
             changed = True
         elif mentions:  # retarget: the new targets, current formation
+            _refuse_unread_predicate(sp)
             groups, sources = groups_from_mentions(sp, ctx, mentions, cur.formation)
             drone_attach(sp, ctx, groups, sources)
             data["groups"] = groups

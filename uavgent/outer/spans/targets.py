@@ -562,6 +562,19 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         f.group_refs = [g for g in f.group_refs if g not in subjects]
         for _m2, a2, b2 in doc.find(RX_FROM_TRACKING):
             doc.claim(a2, b2)
+    for k in range(len(doc)):  # "switch from car 1 to car 2": car 1 is left, car 2 taken
+        if doc.toks[k].text != "from" or k == 0:
+            continue
+        first = next((m for m in f.mentions if m.a in (k + 1, k + 2)), None)
+        if first is None or first.b >= len(doc) or doc.toks[first.b].text not in ("to", "onto"):
+            continue
+        second = next((m for m in f.mentions if m.a in (first.b + 1, first.b + 2)), None)
+        verbs = {doc.toks[j].text for j in range(max(0, k - 4), k)}
+        if second is not None and verbs & {"switch", "move", "go", "change", "shift", "swap"}:
+            doc.claim(k, k + 1)
+            doc.claim(first.b, first.b + 1)
+            f.dropped.append(first)
+            f.mentions = [m for m in f.mentions if m is not first]
     for _m, a, b in doc.find(RX_INSTEAD_OF):  # "the red car instead of the blue one"
         replaced = [x for x in f.mentions if x.a in (b, b + 1)]
         if replaced and any(x.b <= a for x in f.mentions):
