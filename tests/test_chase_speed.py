@@ -183,3 +183,65 @@ def test_monitor_same_edge_set_equals_set_comparison(case, seed):
     for g in (g0, G.radius_graph(moved, q, radius, anchored), G.radius_graph(p, q, radius, flip)):
         want = BoundMonitor._edge_set(g) == iv.edges
         assert BoundMonitor._same_edge_set(g, iv) is want
+
+
+def _strip_wall(x):
+    if isinstance(x, dict):
+        return {k: _strip_wall(v) for k, v in x.items() if "wall" not in k and "latency" not in k}
+    if isinstance(x, list):
+        return [_strip_wall(v) for v in x]
+    return x
+
+
+def test_rendezvous_asks_the_graph_with_the_references_in_force(monkeypatch):
+    """Without a GPS mask the rendezvous test asks the world's graph with the references
+    object itself (equal in every field to ``with_gps(None)``): the same run, fewer graphs."""
+    from uavgent.inner import world as W
+    from uavgent.middle.supervisor import Supervisor
+    from uavgent.run.mission import Mission
+    from uavgent.run.scenario import load_scenario
+
+    sc = load_scenario("police-chase-1")
+    built = [0]
+    radius_graph = W.radius_graph
+
+    def counting(*a, **k):
+        built[0] += 1
+        return radius_graph(*a, **k)
+
+    monkeypatch.setattr(W, "radius_graph", counting)
+    new = Mission(sc)
+    asked = []
+    graph = new.supervisor.graph
+
+    def spy(state, refs):
+        sup = new.supervisor
+        if refs.gps is None and sup.refs.gps is None:
+            asked.append(refs is sup.refs)
+        return graph(state, refs)
+
+    new.supervisor.graph = spy
+    start = built[0]
+    a = new.run()
+    n_new = built[0] - start
+    assert asked and all(asked)
+
+    original = Supervisor._rendezvous
+
+    def former(self, state):  # decision 035's form: a new references object at every check
+        refs = self.refs
+        if refs.gps is None:
+            self.refs = refs.with_gps(None)  # a new, equal object
+        original(self, state)
+
+    monkeypatch.setattr(Supervisor, "_rendezvous", former)
+    old = Mission(sc)
+    start = built[0]
+    b = old.run()
+    n_old = built[0] - start
+    assert n_new < n_old
+    assert _strip_wall(a.metrics) == _strip_wall(b.metrics)
+    ea = [(e.t, e.kind, _strip_wall(e.data)) for e in a.events.events]
+    eb = [(e.t, e.kind, _strip_wall(e.data)) for e in b.events.events]
+    assert ea == eb
+    assert np.array_equal(a.drone_positions, b.drone_positions)

@@ -453,7 +453,10 @@ class Supervisor:
         """
         if self.intent is None or self.intent.mode != "track":
             return
-        base = self.refs.with_gps(None)
+        # without a GPS mask the references are already ``with_gps(None)`` in every field:
+        # pass the object itself, so that the radius graph of this state is asked of the
+        # world with the references it already holds (one graph, not three, per check)
+        base = self.refs if self.refs.gps is None else self.refs.with_gps(None)
         if self.dropped:  # dropped drones anchor nobody
             f = Faults.none(self.n_drones, len(self.names))
             failed = np.zeros(self.n_drones, dtype=bool)
