@@ -141,20 +141,69 @@ def test_graph_routines_equal_former_forms(case):
     np.testing.assert_array_equal(got, old_anchored)
 
 
-@SETTINGS
+def _former_cluster_targets(target_positions, previous, candidates, split, merge):
+    """``plans.cluster_targets`` before decision 036 (pdist, np.linalg.norm, SciPy)."""
+    from scipy.spatial.distance import pdist, squareform
+
+    def components(points, threshold):
+        if points.shape[0] == 1:
+            return np.zeros(1, dtype=np.int64)
+        adj = squareform(pdist(points[:, :2])) <= threshold
+        return scipy_cc(adj, directed=False)[1]
+
+    cand = [int(c) for c in candidates]
+    if not cand:
+        return ()
+    prev = [tuple(c for c in s if c in cand) for s in previous]
+    prev = [s for s in prev if s]
+    seen = {c for s in prev for c in s}
+    prev += [(c,) for c in cand if c not in seen]
+    if not previous:
+        prev = [tuple(cand)]
+    pieces = []
+    for s in prev:
+        lab = components(target_positions[list(s)], split)
+        for k in np.unique(lab):
+            pieces.append(tuple(int(s[i]) for i in np.flatnonzero(lab == k)))
+    n = len(pieces)
+    adj = np.zeros((n, n), dtype=bool)
+    for a in range(n):
+        for b in range(a + 1, n):
+            pa = target_positions[list(pieces[a]), :2]
+            pb = target_positions[list(pieces[b]), :2]
+            dmin = np.min(np.linalg.norm(pa[:, None] - pb[None], axis=2))
+            adj[a, b] = adj[b, a] = dmin <= merge
+    lab = scipy_cc(adj, directed=False)[1] if n > 1 else np.zeros(n, dtype=int)
+    merged = []
+    for k in np.unique(lab):
+        merged.append(tuple(sorted(c for i in np.flatnonzero(lab == k) for c in pieces[i])))
+    merged.sort(key=lambda s: s[0])
+    return tuple(merged)
+
+
+@settings(max_examples=400, deadline=None)
 @given(
     st.integers(0, 2**32 - 1),
-    st.integers(1, 6),
-    st.floats(1.0, 40.0),
-    st.floats(0.5, 30.0),
-    st.floats(0.5, 30.0),
+    st.integers(1, 8),
+    st.floats(0.5, 40.0),
+    st.floats(0.0, 30.0),
+    st.floats(0.0, 30.0),
     st.booleans(),
+    st.sampled_from(["none", "dup", "nan", "inf", "grid"]),
 )
-def test_cluster_targets_equals_scipy_form(seed, nb, spread, split, merge, with_previous):
+def test_cluster_targets_equals_former_form(seed, nb, spread, split, merge, with_previous, odd):
     rng = np.random.default_rng(seed)
     pos = rng.uniform(-spread, spread, (nb, 3))
-    if nb > 1 and rng.random() < 0.3:
+    if odd == "grid":  # distances exactly at the thresholds
+        pos = np.round(pos) * 0.5
+        split, merge = round(split) * 0.5, round(merge) * 0.5
+    k = int(rng.integers(0, nb))
+    if odd == "dup" and nb > 1:
         pos[1] = pos[0]
+    elif odd == "nan":
+        pos[k, int(rng.integers(0, 2))] = np.nan
+    elif odd == "inf":
+        pos[k, 0] = np.inf
     cand = tuple(int(c) for c in np.flatnonzero(rng.random(nb) < 0.8))
     previous: tuple[tuple[int, ...], ...] = ()
     if with_previous:
@@ -162,13 +211,10 @@ def test_cluster_targets_equals_scipy_form(seed, nb, spread, split, merge, with_
         groups = (np.flatnonzero(lab == k).tolist() for k in range(3))
         previous = tuple(tuple(s) for s in groups if s)
     got = plans.cluster_targets(pos, previous, cand, split, merge)
-    mp = pytest.MonkeyPatch()
-    try:
-        mp.setattr(plans, "dense_components", lambda adj: scipy_cc(adj, directed=False))
-        want = plans.cluster_targets(pos, previous, cand, split, merge)
-    finally:
-        mp.undo()
-    assert got == want
+    assert got == _former_cluster_targets(pos, previous, cand, split, merge)
+    pos32 = pos.astype(np.float32)  # other dtypes keep the numpy forms
+    got32 = plans.cluster_targets(pos32, previous, cand, split, merge)
+    assert got32 == _former_cluster_targets(pos32, previous, cand, split, merge)
 
 
 @SETTINGS

@@ -15,6 +15,7 @@ Each group's template is built at the intent's ``spacing``, or, when the intent 
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
@@ -23,7 +24,7 @@ import numpy as np
 from scipy.spatial.distance import pdist, squareform
 
 from uavgent.formations import formation_offsets, spacing_for_size
-from uavgent.inner.graph import dense_components
+from uavgent.inner.graph import dense_components, edge_components
 from uavgent.inner.references import WORLD, AnchoredReferences
 from uavgent.intent import Intent
 from uavgent.middle.assignment import assign_groups, assign_slots, balanced_group_sizes
@@ -104,11 +105,46 @@ class Plan:
 
 
 # -- target clustering ---------------------------------------------------------------------
+def _planar_distance(a: list[float], b: list[float]) -> float:
+    """Horizontal distance (m) of two points: ``pdist``'s and ``np.linalg.norm``'s number
+    (the root of ``dx*dx + dy*dy``, summed in this order; NaN stays NaN)."""
+    dx = a[0] - b[0]
+    dy = a[1] - b[1]
+    return math.sqrt(dx * dx + dy * dy)
+
+
 def _components(points: np.ndarray, threshold: float) -> np.ndarray:
     if points.shape[0] == 1:
         return np.zeros(1, dtype=np.int64)
-    adj = squareform(pdist(points[:, :2])) <= threshold
-    return dense_components(adj)[1]
+    if points.dtype != np.float64 or points.ndim != 2:
+        adj = squareform(pdist(points[:, :2])) <= threshold
+        return dense_components(adj)[1]
+    xy = points[:, :2].tolist()
+    n = len(xy)
+    pairs = [
+        (a, b)
+        for a in range(n)
+        for b in range(a + 1, n)
+        if _planar_distance(xy[a], xy[b]) <= threshold
+    ]
+    return edge_components(n, [a for a, _ in pairs], [b for _, b in pairs])[1]
+
+
+def _pieces_meet(
+    target_positions: np.ndarray, pa: tuple[int, ...], pb: tuple[int, ...], d: float
+) -> bool:
+    """Whether the closest targets of ``pa`` and ``pb`` are within ``d`` (m) horizontally:
+    ``np.min`` of the pairwise norms ``<= d`` (a NaN distance makes the minimum NaN: False)."""
+    if target_positions.dtype != np.float64 or target_positions.ndim != 2:
+        xa = target_positions[list(pa), :2]
+        xb = target_positions[list(pb), :2]
+        return bool(np.min(np.linalg.norm(xa[:, None] - xb[None], axis=2)) <= d)
+    xa = target_positions[list(pa), :2].tolist()
+    xb = target_positions[list(pb), :2].tolist()
+    dist = [_planar_distance(u, v) for u in xa for v in xb]
+    if any(math.isnan(x) for x in dist):
+        return False
+    return min(dist) <= d
 
 
 def cluster_targets(
@@ -148,14 +184,17 @@ def cluster_targets(
             pieces.append(tuple(int(s[i]) for i in np.flatnonzero(lab == k)))
     # merge pieces whose closest targets are within merge_distance
     n = len(pieces)
-    adj = np.zeros((n, n), dtype=bool)
-    for a in range(n):
-        for b in range(a + 1, n):
-            pa = target_positions[list(pieces[a]), :2]
-            pb = target_positions[list(pieces[b]), :2]
-            dmin = np.min(np.linalg.norm(pa[:, None] - pb[None], axis=2))
-            adj[a, b] = adj[b, a] = dmin <= merge_distance
-    lab = dense_components(adj)[1] if n > 1 else np.zeros(n, dtype=int)
+    meet = [
+        (a, b)
+        for a in range(n)
+        for b in range(a + 1, n)
+        if _pieces_meet(target_positions, pieces[a], pieces[b], merge_distance)
+    ]
+    lab = (
+        edge_components(n, [a for a, _ in meet], [b for _, b in meet])[1]
+        if n > 1
+        else np.zeros(n, dtype=int)
+    )
     merged = []
     for k in np.unique(lab):
         merged.append(tuple(sorted(c for i in np.flatnonzero(lab == k) for c in pieces[i])))
