@@ -684,3 +684,11 @@ def test_edits_naming_targets_with_unread_words_are_refused_and_switches_move():
     assert groups(read("switch from car 1 to car 2", LABELLED, "track car 1")) == {
         (("car2",), "grid")
     }
+
+
+def test_probe_findings_third_batch():
+    assert "a value or a change" in str(refused("follow car 1 at altitude +5 m"))
+    assert refused("track car 1, spread out 1 m")  # by 1 m or to 1 m?
+    assert read("track car 1, spread out to 4 m").spacing == 4
+    assert "search pattern or the formation" in str(refused("Search the forest in a spiral", SAR))
+    assert read("search the forest in a spiral when found", SAR).on_detect == "spiral"

@@ -197,6 +197,30 @@ def _refuse_unread_predicate(sp: Spans) -> None:
         )
 
 
+#: Words that tie a formation in a search order to the detection ("a cube when found").
+_DETECTION_WORDS = frozenset(
+    """found find finds finding detect detected detection spot spotted contact locate located
+    around encircle surround them him her person sighted sighting see seen rally""".split()
+)
+
+
+def _refuse_search_pattern_shape(sp: Spans) -> None:
+    """ "Search the forest in a spiral": a search pattern or the formation around the person?
+    A shape written as how to search ("in a spiral", "in a grid pattern") with no word tying
+    it to the detection is refused; "in a spiral when found" is the detection formation."""
+    if not sp.shapes or any(t.text in _DETECTION_WORDS for t in sp.tokens):
+        return
+    for sh in sp.shapes:
+        before = [sp.tokens[j].text for j in range(max(0, sh.k - 2), sh.k)]
+        if before in (["in", "a"], ["in", "an"], ["using", "a"]) or before[-1:] == ["in"]:
+            raise IntentError(
+                f"{sh.words!r}: the search pattern or the formation around the person when "
+                f"found? say 'form a {sh.shape} around them when found' (the search itself "
+                "flies parallel strips)",
+                [sh.words],
+            )
+
+
 def _refuse_unknown_verb(sp: Spans) -> None:
     """A first command with no known verb whose first word is an unknown word right before
     the target ("Attend the blue car", "Observe car 2"): never a tracking order by default."""
@@ -475,6 +499,7 @@ def _fresh(sp: Spans, ctx: InterpretContext, cur: Intent | None, mode: str) -> I
                 [verb],
             )
         data["search_region"] = region
+        _refuse_search_pattern_shape(sp)
         data["on_detect"] = only_shape(sp.shapes, SEVERAL_ON_DETECT) or "circle"
         data["search_target"] = _search_target(sp, ctx)
         if sp.drones:

@@ -495,7 +495,7 @@ _SPACING_KW = (
     r"|distance between (?:the )?"
     r"(?:drones|drone|uavs|neighbours|neighbors|each drone|them|each other|agents)"
     r"|(?:distance|spacing|gap) between"
-    r"|(?:tighter|closer|wider|further apart|spread out)(?: -| :| ,)?(?: to)?)"
+    r"|(?:tighter|closer|wider|further apart|spread out)(?: -| :| ,| to| - to))"
 )
 #: Relative spacing changes: "increase the spacing by 2 m".
 #: "if the spacing could be doubled": a spacing factor.

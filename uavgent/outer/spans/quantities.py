@@ -86,9 +86,20 @@ def find_sizes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                 doc.claim(a, b)
 
 
+def _unsigned(doc: Doc, m: re.Match[str], a: int, b: int) -> None:
+    """An absolute value written with a plus sign ("altitude +5 m") could be a change: refused."""
+    k = doc.span(m, "v")[0]
+    if doc.toks[k].src.startswith("+"):
+        w = doc.words(a, b)
+        raise IntentError(
+            f"{w!r}: a value or a change? say 'at 5 m' or 'climb 5 m' ('5 m more apart')", [w]
+        )
+
+
 def find_numbers(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     for rx in RX_ALT_ABS:
         for m, a, b in doc.find(rx):
+            _unsigned(doc, m, a, b)
             f.alt_abs.append(_value(doc, m, a, b))
             doc.claim(a, b)
     for rx in RX_SPACING_FACTOR:
