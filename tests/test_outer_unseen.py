@@ -692,3 +692,13 @@ def test_probe_findings_third_batch():
     assert read("track car 1, spread out to 4 m").spacing == 4
     assert "search pattern or the formation" in str(refused("Search the forest in a spiral", SAR))
     assert read("search the forest in a spiral when found", SAR).on_detect == "spiral"
+
+
+def test_exceptions_in_edits_and_lists_of_exceptions():
+    three = "Track car 1 in a circle, car 2 in a circle and car 3 in a circle."
+    i = read("all but car 1 in a V", LABELLED, three)
+    assert groups(i) == {(("car1",), "circle"), (("car2",), "v"), (("car3",), "v")}
+    i = read("everyone except the van in a square", LABELLED, three)
+    assert groups(i) == {(("car1",), "square"), (("car2",), "square"), (("car3",), "circle")}
+    assert groups(read("Track all the cars except car 1 and car 2")) == {(("car3",), "grid")}
+    assert "the others" in refused("Follow car 1 with 10 drones and car 2 with the others").words

@@ -502,13 +502,29 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         nxt = [m for m in f.mentions if m.a in (b, b + 1)]
         if not nxt:
             continue  # a "not" elsewhere is left for the accountability check
+        while True:  # "except car 1 and car 2": every target listed is left out
+            j = nxt[-1].b
+            if j < len(doc) and doc.toks[j].text in ("and", ","):
+                more = [m for m in f.mentions if m.a in (j + 1, j + 2)]
+                if more:
+                    nxt.append(more[0])
+                    continue
+            break
+        k0 = a - 1  # "all but car 1", "everyone except the van": every target but those
+        if (
+            k0 >= 0
+            and not doc.claimed[k0]
+            and doc.toks[k0].text in ("all", "everyone", "everybody", "everything")
+            and not any(m.b <= a for m in f.mentions)
+        ):
+            read_mention(doc, ctx, f, k0, a, ctx.target_names, False)
         # a mention of several targets before it ("every car", "all three") loses them
         wider = [m for m in f.mentions if m.b <= a and (m.collective or len(m.names) > 1)]
         if m_.group(0) == "but" and not wider:
             continue  # "car 1 in a circle but car 2 in a square": not an exception
         doc.claim(a, b)
-        out = set(nxt[0].names)
-        f.mentions = [m for m in f.mentions if m is not nxt[0]]
+        out = {n for m in nxt for n in m.names}
+        f.mentions = [m for m in f.mentions if m not in nxt]
         f.mentions = [
             replace(m, names=tuple(n for n in m.names if n not in out), all_targets=False)
             if m in wider
@@ -596,7 +612,7 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         }
         rest = [n for n in ctx.target_names if n not in named]
         words = doc.words(a, b)
-        if f.drones and words.split()[-1] in ("rest", "remaining"):
+        if f.drones and words.split()[-1] in ("rest", "remaining", "others", "other"):
             raise IntentError(
                 f"{words!r}: the rest of the drones or of the targets? give each group's "
                 "drone count",
