@@ -702,3 +702,21 @@ def test_exceptions_in_edits_and_lists_of_exceptions():
     assert groups(i) == {(("car1",), "square"), (("car2",), "square"), (("car3",), "circle")}
     assert groups(read("Track all the cars except car 1 and car 2")) == {(("car3",), "grid")}
     assert "the others" in refused("Follow car 1 with 10 drones and car 2 with the others").words
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Track car 1 and if you lose it track car 2",
+        "Track car 1 as long as it stays in the area",
+        "switch to car 2 when it appears",
+    ],
+)
+def test_conditions_on_the_swarm_losing_or_seeing_a_target_are_refused(text):
+    refused(text)
+
+
+def test_one_group_cannot_hold_alone():
+    three = "Track car 1 in a circle, car 2 in a square and car 3 in a line."
+    assert "one group cannot hold" in str(refused("group 1 hold position", LABELLED, three))
+    assert read("stop tracking", LABELLED, three).hold_position

@@ -789,6 +789,13 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
 
 def _stopped(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     a, _b, _kind = sp.stop
+    if sp.group_refs and not sp.mentions:  # "group 1 hold position": one group only
+        w = sp.group_refs[0].words
+        raise IntentError(
+            f"{w!r}: one group cannot hold while the others track; say 'drop {w}' or "
+            "'stop tracking' for the whole swarm",
+            [w],
+        )
     data = _base(sp, ctx, cur) if cur is not None else {"mode": "stationary", "raw_text": sp.raw}
     stop_clause = sp.clause[a]
     in_stop = [m for m in sp.mentions if sp.clause[m.a] == stop_clause]

@@ -812,6 +812,11 @@ RX_UNSUPPORTED_PHRASE = re.compile(
     r" (?:geofence|safety|limits?|rules|restrictions|collision avoidance|separation)\b"
     r"|\b(?:at|to|on) (?:the )?ground level\b"
     r"|\b(?:stay|keep|steer|move|get|fly) (?:well |far )?(?:away|clear) (?:from|of)\b"
+    # conditions the swarm cannot evaluate: losing a target, while / as long as it ...
+    r"|\b(?:if|when|once|in case) (?:you|we|they|the drones|the swarm) (?:lose|lost)\b"
+    r"|\b(?:as long as|so long as) (?:it|they|he|she|the \w+|car \d+)\b"
+    r"|\b(?:when|once|if|as soon as) (?:it|they|he|she|the \w+|car \d+)"
+    r" (?:appears?|reappears?|shows up|comes back|returns?|is seen)\b"
     r"|\blast (?:known |seen )?(?:position|spot|location|place|point)\b"
     r"|\bwhere (?:it|they|he|she) (?:was|were)\b"
     r"|\b(?:for|after) (?:exactly )?[0-9.]+ (?:s|sec|secs|seconds?|minutes?|mins?)\b"
