@@ -289,25 +289,33 @@ def _solve_swirl(u0, A, b, lo, hi, margin, swirl, x):
     return max(st, _solve_drone(v, A, b, lo, hi, margin, x))
 
 
+@njit(cache=True, fastmath=False, inline="always")
+def keeps_nominal(i, u0, indptr, A, b):
+    """Whether drone ``i``'s nominal ``u0[i]`` violates none of its rows (then it is flown)."""
+    for k in range(indptr[i], indptr[i + 1]):
+        if A[k, 0] * u0[i, 0] + A[k, 1] * u0[i, 1] + A[k, 2] * u0[i, 2] - b[k] < -QP_TOL:
+            return False
+    return True
+
+
+@njit(cache=True, fastmath=False, inline="always")
+def filter_drone(i, u0, indptr, A, b, margin, swirl, u, relaxed, x):
+    """Drone ``i``'s filtered velocity ``u[i]`` and relaxation flag: the swirl QP over its rows
+    ``indptr[i]:indptr[i + 1]`` (``x``: (3,) work), after :func:`keeps_nominal` said no."""
+    relaxed[i] = _solve_swirl(u0[i], A, b, indptr[i], indptr[i + 1], margin, swirl, x)
+    for c in range(3):
+        u[i, c] = x[c]
+
+
 def _filter_rows_body(u0, indptr, A, b, margin, swirl, u, relaxed):
     n = u0.shape[0]
     for i in prange(n):
-        lo, hi = indptr[i], indptr[i + 1]
-        viol = False
-        for k in range(lo, hi):
-            s = A[k, 0] * u0[i, 0] + A[k, 1] * u0[i, 1] + A[k, 2] * u0[i, 2] - b[k]
-            if s < -QP_TOL:
-                viol = True
-                break
-        if not viol:
+        if keeps_nominal(i, u0, indptr, A, b):
             for c in range(3):
                 u[i, c] = u0[i, c]
             relaxed[i] = 0
-            continue
-        x = np.empty(3)
-        relaxed[i] = _solve_swirl(u0[i], A, b, lo, hi, margin, swirl, x)
-        for c in range(3):
-            u[i, c] = x[c]
+        else:
+            filter_drone(i, u0, indptr, A, b, margin, swirl, u, relaxed, np.empty(3))
 
 
 _filter_rows_serial = njit(cache=True, fastmath=False)(_filter_rows_body)

@@ -799,30 +799,7 @@ def _pair_row(s, P, T, k0, k1, buf, r2, A, D, hits):
         dz = P[3 * t + 2] - z
         hits[nh] = t
         nh += dx * dx + dy * dy + dz * dz <= r2
-    t0 = T[s, 0]
-    t1 = T[s, 1]
-    t2 = T[s, 2]
-    t3 = T[s, 3]
-    ax = 0.0
-    ay = 0.0
-    az = 0.0
-    ad = 0.0
-    for h in range(nh):
-        t = hits[h]
-        ax += T[t, 0]
-        ay += T[t, 1]
-        az += T[t, 2]
-        ad += T[t, 3]
-        A[t, 0] += t0
-        A[t, 1] += t1
-        A[t, 2] += t2
-        A[t, 3] += t3
-        D[t] += 1
-    A[s, 0] += ax
-    A[s, 1] += ay
-    A[s, 2] += az
-    A[s, 3] += ad
-    D[s] += nh
+    _accumulate(s, T, A, D, hits, 0, nh)
 
 
 @njit(cache=True, fastmath=False)
@@ -889,7 +866,7 @@ _SORTED_CONTROL = _serial_and_parallel(_sorted_control)
 @njit(cache=True, fastmath=False, inline="always")
 def _accumulate(s, T, A, D, hits, h0, h1):
     """Both ends of the edges ``(s, hits[h0:h1])``: ``A[s] += T[t]``, ``A[t] += T[s]``, degrees
-    (the same operations in the same order as the second pass of :func:`_pair_row`)."""
+    (the second pass of :func:`_pair_row` and of the fused rebuild)."""
     t0 = T[s, 0]
     t1 = T[s, 1]
     t2 = T[s, 2]

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from uavgent.inner.safety import QP_TOL, _solve_swirl
+from uavgent.inner.safety import filter_drone, keeps_nominal
 
 __all__ = [
     "FAST_STEP_ENV",
@@ -276,6 +276,29 @@ def _row_max(u, n):
     return math.sqrt(best)
 
 
+@njit(cache=True, fastmath=False, inline="always")
+def _pair_row(p, u0, i, j, dist, alpha, d_safe, margin):
+    """One drone pair's separation row for drone ``i`` (drone ``j`` takes ``-a``, ``b - s``):
+    the unit normal ``a``, the barrier bound ``b`` and the shared swirl share ``s`` clipped to
+    the room the barrier leaves (the arithmetic of :mod:`uavgent.inner.safety`, in its order)."""
+    nrm = dist if dist >= 1e-9 else 1e-9
+    a0 = (p[i, 0] - p[j, 0]) / nrm
+    a1 = (p[i, 1] - p[j, 1]) / nrm
+    a2 = (p[i, 2] - p[j, 2]) / nrm
+    if dist < 1e-9:
+        a0, a1, a2 = 1.0, 0.0, 0.0
+    b = -alpha * (dist * dist - d_safe * d_safe) / (4.0 * nrm) + margin
+    s = (a0 * (0.5 * (u0[i, 0] + u0[j, 0])) + a1 * (0.5 * (u0[i, 1] + u0[j, 1]))) + a2 * (
+        0.5 * (u0[i, 2] + u0[j, 2])
+    )
+    room = margin - b
+    room = room if room >= 0.0 else 0.0
+    lo = -room
+    s = s if s > lo else lo
+    s = s if s < room else room
+    return a0, a1, a2, b, s
+
+
 @njit(cache=True, fastmath=False)
 def _filter(
     p, u0, d_safe, alpha, margin, lower, upper, radius, swirl, max_speed,
@@ -326,44 +349,14 @@ def _filter(
         # rows of drone i: its pairs as i, its pairs as j (pair order), then the walls
         for k in range(npairs):
             i, j = pi[k], pj[k]
-            dist = pdist[k]
-            nrm = dist if dist >= 1e-9 else 1e-9
-            a0 = (p[i, 0] - p[j, 0]) / nrm
-            a1 = (p[i, 1] - p[j, 1]) / nrm
-            a2 = (p[i, 2] - p[j, 2]) / nrm
-            if dist < 1e-9:
-                a0, a1, a2 = 1.0, 0.0, 0.0
-            b = -alpha * (dist * dist - d_safe * d_safe) / (4.0 * nrm) + margin
-            s = (a0 * (0.5 * (u0[i, 0] + u0[j, 0])) + a1 * (0.5 * (u0[i, 1] + u0[j, 1]))) + a2 * (
-                0.5 * (u0[i, 2] + u0[j, 2])
-            )
-            room = margin - b
-            room = room if room >= 0.0 else 0.0
-            lo = -room
-            s = s if s > lo else lo
-            s = s if s < room else room
+            a0, a1, a2, b, s = _pair_row(p, u0, i, j, pdist[k], alpha, d_safe, margin)
             r = cur[i]
             A[r, 0], A[r, 1], A[r, 2] = a0, a1, a2
             B[r] = b + s
             cur[i] = r + 1
         for k in range(npairs):
             i, j = pi[k], pj[k]
-            dist = pdist[k]
-            nrm = dist if dist >= 1e-9 else 1e-9
-            a0 = (p[i, 0] - p[j, 0]) / nrm
-            a1 = (p[i, 1] - p[j, 1]) / nrm
-            a2 = (p[i, 2] - p[j, 2]) / nrm
-            if dist < 1e-9:
-                a0, a1, a2 = 1.0, 0.0, 0.0
-            b = -alpha * (dist * dist - d_safe * d_safe) / (4.0 * nrm) + margin
-            s = (a0 * (0.5 * (u0[i, 0] + u0[j, 0])) + a1 * (0.5 * (u0[i, 1] + u0[j, 1]))) + a2 * (
-                0.5 * (u0[i, 2] + u0[j, 2])
-            )
-            room = margin - b
-            room = room if room >= 0.0 else 0.0
-            lo = -room
-            s = s if s > lo else lo
-            s = s if s < room else room
+            a0, a1, a2, b, s = _pair_row(p, u0, i, j, pdist[k], alpha, d_safe, margin)
             r = cur[j]
             A[r, 0], A[r, 1], A[r, 2] = -a0, -a1, -a2
             B[r] = b - s
@@ -380,23 +373,14 @@ def _filter(
                     A[r, c] = sign
                     B[r] = -alpha * sign * (p[i, c] - wall) + margin
                     r += 1
-        # every drone's QP (uavgent.inner.safety._filter_rows_body)
+        # every drone's QP (uavgent.inner.safety.filter_drone, as the general path)
         for i in range(n):
-            lo_, hi_ = indptr[i], indptr[i + 1]
-            viol = False
-            for k in range(lo_, hi_):
-                s = A[k, 0] * u0[i, 0] + A[k, 1] * u0[i, 1] + A[k, 2] * u0[i, 2] - B[k]
-                if s < -QP_TOL:
-                    viol = True
-                    break
-            if not viol:
+            if keeps_nominal(i, u0, indptr, A, B):
                 for c in range(3):
                     u[i, c] = u0[i, c]
                 relaxed[i] = 0
-                continue
-            relaxed[i] = _solve_swirl(u0[i], A, B, lo_, hi_, margin, swirl, x)
-            for c in range(3):
-                u[i, c] = x[c]
+            else:
+                filter_drone(i, u0, indptr, A, B, margin, swirl, u, relaxed, x)
         new_max = _row_max(u, n) if n else 0.0
         if (
             not has_ds
