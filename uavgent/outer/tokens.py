@@ -344,6 +344,10 @@ class Doc:
             return self.toks[k].text
         return None
 
+    def token(self, k: int) -> str | None:
+        """Token text if it exists, claimed or not."""
+        return self.toks[k].text if 0 <= k < len(self.toks) else None
+
     def words(self, a: int, b: int) -> str:
         if a >= b:
             return ""

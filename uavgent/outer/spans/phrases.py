@@ -515,7 +515,7 @@ def _unknown_shape(doc: Doc, f: Found) -> None:
         return
     for k in range(1, len(doc)):
         w = doc.text(k)
-        nxt = doc.toks[k + 1].text if k + 1 < len(doc) else None
+        nxt = doc.token(k + 1)
         named = nxt in ("formation", "shape", "pattern")  # "in trail formation"
         slot = (
             k >= 2
@@ -549,16 +549,12 @@ def _listed_with_shapes(doc: Doc, k: int) -> bool:
     ("V, cross, grid", "a cross and V")."""
     for step in (-1, 1):
         j = k + step
-
-        def text(i: int) -> str | None:
-            return doc.toks[i].text if 0 <= i < len(doc) else None
-
-        if text(j) not in (",", "and", "or"):
+        if doc.token(j) not in (",", "and", "or"):
             continue
         j += step
-        while text(j) in ("a", "an", "and", ","):
+        while doc.token(j) in ("a", "an", "and", ","):
             j += step
-        if text(j) in SHAPE_WORDS:
+        if doc.token(j) in SHAPE_WORDS:
             return True
     return False
 
@@ -634,8 +630,7 @@ def find_misc_words(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             continue
         w = t.text
         if w in ("big", "large", "huge") and k > 0 and doc.toks[k - 1].src == "one":
-            nxt = doc.toks[k + 1].text if k + 1 < len(doc) else None
-            if nxt in SHAPE_WORDS or nxt in GROUP_NOUNS:
+            if doc.token(k + 1) in SHAPE_WORDS or doc.token(k + 1) in GROUP_NOUNS:
                 doc.claim(k, k + 1)  # "one big circle": one circle, not a size
                 continue
         if w in EVEN_SPLIT_WORDS:
