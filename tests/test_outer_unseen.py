@@ -720,3 +720,38 @@ def test_one_group_cannot_hold_alone():
     three = "Track car 1 in a circle, car 2 in a square and car 3 in a line."
     assert "one group cannot hold" in str(refused("group 1 hold position", LABELLED, three))
     assert read("stop tracking", LABELLED, three).hold_position
+
+
+@pytest.mark.parametrize("text", ["track car 1 in a double line", "track car 1 in a vertical line"])
+def test_a_qualified_shape_that_is_another_shape_is_refused(text):
+    assert "no formation is a" in str(refused(text))
+
+
+def test_tight_or_loose_formations_are_vague_and_plain_adjectives_are_not():
+    assert refused("track car 1 in a tight circle").words == ["tight"]
+    assert groups(read("track car 1 in a single line")) == {(("car1",), "line")}
+
+
+def test_metres_up_is_a_height_a_climb_after_a_motion_verb_or_refused_alone():
+    assert read("stay 20 m up", LABELLED, "track car 1").altitude == 20
+    assert read("go 5 m up", LABELLED, "track car 1 at 10 m").altitude == 15
+    assert "a height or a climb" in str(refused("5 m up, please", LABELLED, "track car 1"))
+
+
+def test_a_size_beside_one_of_several_different_shapes_is_refused():
+    three = "Track car 1 in a grid, car 2 in a grid and car 3 in a grid."
+    assert "one size for every group" in str(
+        refused("a circle ten metres wide on car 1", LABELLED, three)
+    )
+    i = read("track car 1 in a circle and car 2 in a square, each 10 m wide")
+    assert i.formation_size is not None and i.formation_size.value_m == 10
+
+
+def test_instead_of_at_the_start_and_drop_lists_end_at_the_next_order():
+    three = "Track car 1 in a circle, car 2 in a square and car 3 in a line."
+    want = {(("car2",), "square"), (("car3",), "v")}
+    assert groups(read("Instead of car 1, follow car 3 in a V", LABELLED, three)) == want
+    assert groups(read("drop car 1 and follow car 3 in a V", LABELLED, three)) == want
+    assert groups(read("Instead of car 1, follow car 3", LABELLED, "follow car 1")) == {
+        (("car3",), "grid")
+    }

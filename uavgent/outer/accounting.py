@@ -29,6 +29,8 @@ from uavgent.outer.lexicon import (
     RX_BAD_NUMBER,
     RX_UNSUPPORTED_PHRASE,
     RX_VAGUE_PHRASE,
+    SHAPE_QUALIFIERS,
+    SHAPE_WORDS,
     UNIT_FACTOR,
     UNIT_NAMES_UNSUPPORTED,
     UNSUPPORTED_WORDS,
@@ -66,6 +68,13 @@ def account(sp: Spans, colours: frozenset[str] = frozenset()) -> None:
             continue
         if t.text in ("high", "low") and (sp.alt_abs or sp.alt_rel):
             continue  # "follow car 3 low, at 5 m": the number says how low
+        after = sp.tokens[k + 1].text if k + 1 < len(sp.tokens) else ""
+        if t.text in SHAPE_QUALIFIERS and (after in SHAPE_WORDS or after == "formation"):
+            raise IntentError(
+                f"'{w} {after}': no formation is a {w} {after}; name one of the formations "
+                "as it is (grid, circle, square, line, v, cross, spiral, triangle, cube, sphere)",
+                [f"{w} {after}"],
+            )
         if t.text in VAGUE_WORDS:
             vague.append(w)
         elif t.text in UNSUPPORTED_WORDS:

@@ -252,10 +252,28 @@ _OPENERS = frozenset(
 def _make(sp: Spans, ctx: InterpretContext, **data) -> Intent:
     data.setdefault("raw_text", sp.raw)
     try:
-        return Intent.model_validate(data)
+        intent = Intent.model_validate(data)
     except ValidationError as exc:
         errs = "; ".join(e["msg"] for e in exc.errors())
         raise IntentError(f"the command does not give a valid intent: {errs}", []) from None
+    _one_size_for_all(sp, intent)
+    return intent
+
+
+def _one_size_for_all(sp: Spans, intent: Intent) -> None:
+    """A size given beside one of several different shapes ("car 1 in a circle 10 m wide,
+    car 2 in a square") would size every group: refused unless it says "each"."""
+    shapes = {g.formation for g in intent.groups}
+    if not sp.sizes or len(shapes) < 2:
+        return
+    if {"each", "every", "all", "both"} & {t.text for t in sp.tokens}:
+        return
+    w = sp.sizes[0][1]
+    raise IntentError(
+        f"{w!r}: one size for every group ({', '.join(sorted(shapes))})? the size is "
+        f"shared by all groups: say 'each {w}'",
+        [w],
+    )
 
 
 # ----------------------------------------------------------- parameters
@@ -709,11 +727,14 @@ def _drop_and_swap(sp: Spans, ctx: InterpretContext, data: dict, cur: Intent) ->
     keep = {n for g in groups for n in g["targets"]}
     for m in sp.mentions:  # "keep the other two", "follow car 3 instead"
         for name in m.names:
+            shape = only_shape(sp.shapes, SEVERAL_NAMED)
             if name not in keep:
-                shape = only_shape(sp.shapes, SEVERAL_NAMED) or cur.formation
-                groups.append({"targets": [name], "formation": shape})
+                groups.append({"targets": [name], "formation": shape or cur.formation})
                 keep.add(name)
-    sp = replace(sp, mentions=())
+            elif shape:  # "drop car 1 and follow car 3 in a V": car 3's group reshaped
+                groups = [{**g, "formation": shape} if name in g["targets"] else g for g in groups]
+    # the shape named with a target is that target's, not every group's
+    sp = replace(sp, mentions=(), shapes=() if sp.mentions else sp.shapes)
     if len(groups) == 1 and set(groups[0]["targets"]) == set(alln) and cur.groups[0].all_targets:
         groups = [{"all_targets": True, "formation": groups[0]["formation"]}]
     data["groups"] = groups

@@ -425,7 +425,7 @@ RX_ALT_ABS = [
         rf"(?P<v>{_N}) (?P<u>{_U})"  # a unit is required: a pilot may mean feet
     ),
     _rx(
-        rf"(?P<v>{_N}) (?P<u>{_U})(?: (?:of|in))? (?:altitude|height|elevation|high|up|agl|off"
+        rf"(?P<v>{_N}) (?P<u>{_U})(?: (?:of|in))? (?:altitude|height|elevation|high|agl|off"
         r"|aloft|above|overhead|in the air)"
         r"(?: (?:the )?(?:ground|water|surface|sea level|terrain|trees|road|street))?"
     ),
@@ -435,6 +435,16 @@ RX_ALT_ABS = [
         r"|terrain|trees|road|street)|(?= \x00))"
     ),
 ]
+#: "20 m up": a height ("stay 20 m up") or, after a verb of motion ("go 5 m up"), a climb;
+#: with nothing before it ("5 m up") it could be either and is refused.
+RX_ALT_UP = _rx(
+    rf"(?P<v>{_N}) (?P<u>{_U}) up"
+    r"(?: (?:the )?(?:ground|water|surface|sea level|terrain|trees|road|street))?"
+)
+#: Verbs of motion before "N m up" that make it a climb ("move 5 m up").
+ALT_UP_MOTION: frozenset[str] = frozenset(
+    "go move come fly climb rise ascend take bring get them it head".split()
+)
 _NOT_SPACING = (
     r"(?! (?:apart|spacing|separation|from|away|distance|between|spaced|gap|of spacing"
     r"|radius|diameter|wide|behind|ahead|in front))"
@@ -792,7 +802,13 @@ VAGUE_WORDS: frozenset[str] = frozenset(
     overtaking
     very maximum max highest lowest rooftop rooftops treetop treetops cruising lead
     leading front rear tallest safe comfortable decent reasonable fairly quite pretty
-    rather high low""".split()
+    rather high low tight loose wide compact dense sparse""".split()
+)
+#: Words that make a formation another shape than the one named ("a double line", "a
+#: filled circle", "a vertical line"): refused right before a shape word.
+SHAPE_QUALIFIERS: frozenset[str] = frozenset(
+    """double triple twin staggered filled solid full vertical diagonal inverted reversed
+    upside nested concentric rotated tilted broken partial open closed""".split()
 )
 #: Actions and settings the swarm does not have: refused with the word named.
 UNSUPPORTED_WORDS: frozenset[str] = frozenset(

@@ -10,12 +10,14 @@ import re
 
 from uavgent.intent import FormationSize, IntentError, InterpretContext
 from uavgent.outer.lexicon import (
+    ALT_UP_MOTION,
     GUARD_WORDS,
     RX_ALT_ABS,
     RX_ALT_AT,
     RX_ALT_FACTOR,
     RX_ALT_REL,
     RX_ALT_REL_STEP,
+    RX_ALT_UP,
     RX_ALT_VERB,
     RX_DRONES,
     RX_EACH_COUNT,
@@ -96,12 +98,31 @@ def _unsigned(doc: Doc, m: re.Match[str], a: int, b: int) -> None:
         )
 
 
+#: Words around a bare "5 m up" that do not say whether it is a height or a climb.
+_BARE_COURTESY = frozenset("please now ok okay then and all everyone drones , . ! ;".split())
+
+
 def find_numbers(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     for rx in RX_ALT_ABS:
         for m, a, b in doc.find(rx):
             _unsigned(doc, m, a, b)
             f.alt_abs.append(_value(doc, m, a, b))
             doc.claim(a, b)
+    for m, a, b in doc.find(RX_ALT_UP):
+        before = doc.toks[a - 1].text if a else ""
+        rest = {t.text for k, t in enumerate(doc.toks) if not a <= k < b}
+        if rest <= _BARE_COURTESY:  # "5 m up, please": nothing else says which
+            w = doc.words(a, b)
+            raise IntentError(
+                f"{w!r}: a height or a climb? say 'at {doc.words(a, b - 1)} altitude' or "
+                f"'climb {doc.words(a, b - 1)}'",
+                [w],
+            )
+        if before in ALT_UP_MOTION:  # "go 5 m up": a climb
+            f.alt_rel.append(_value(doc, m, a, b, rel_sign=1.0))
+        else:  # "stay 20 m up": a height
+            f.alt_abs.append(_value(doc, m, a, b))
+        doc.claim(a, b)
     for rx in RX_SPACING_FACTOR:
         for m, a, b in doc.find(rx):
             verb = m.group("f")

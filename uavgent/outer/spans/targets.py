@@ -33,6 +33,7 @@ from uavgent.outer.lexicon import (
     RX_SWAP,
     RX_TARGET_CORRECTION,
     RX_TOGETHER,
+    SEARCH_VERBS,
     SHAPE_WORDS,
     TARGET_NOUNS,
     TRACK_VERBS,
@@ -48,6 +49,15 @@ from uavgent.outer.spans.mentions import (
     fail,
 )
 from uavgent.outer.tokens import Doc, as_int, is_plural, singular
+
+#: Words that end the list of targets after a drop verb: clause punctuation and the verb
+#: of the next order.
+_DROP_LIST_END = (
+    frozenset(CLAUSE_PUNCT)
+    | TRACK_VERBS
+    | SEARCH_VERBS
+    | frozenset("keep put form make give use send move switch add stay continue hold".split())
+)
 
 
 def read_mention(
@@ -568,7 +578,9 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             doc.claim(k, k + 1)
             doc.claim(go, go + 1)
     for _m, a, b in doc.find(RX_DROP):
-        end = next((k for k in range(b, len(doc)) if doc.toks[k].text in CLAUSE_PUNCT), len(doc))
+        end = next(  # "drop car 1 and follow car 3": the next order ends the list
+            (k for k in range(b, len(doc)) if doc.toks[k].text in _DROP_LIST_END), len(doc)
+        )
         subjects = [x for x in (*f.mentions, *f.group_refs) if b <= x.a < end]
         if not subjects:
             continue
@@ -593,7 +605,8 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             f.mentions = [m for m in f.mentions if m is not first]
     for _m, a, b in doc.find(RX_INSTEAD_OF):  # "the red car instead of the blue one"
         replaced = [x for x in f.mentions if x.a in (b, b + 1)]
-        if replaced and any(x.b <= a for x in f.mentions):
+        after = replaced and any(x.a >= replaced[-1].b for x in f.mentions)
+        if replaced and (any(x.b <= a for x in f.mentions) or after):  # or "instead of X, Y"
             doc.claim(a, b)
             f.dropped += replaced
             f.mentions = [m for m in f.mentions if m not in replaced]
