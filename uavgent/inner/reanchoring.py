@@ -26,7 +26,11 @@ def set_spread(target_positions: np.ndarray, members: tuple[int, ...]) -> float:
     """
     if len(members) < 2:
         return 0.0
-    xy = target_positions[list(members), :2].tolist()
+    return _spread(target_positions[list(members), :2].tolist())
+
+
+def _spread(xy: list) -> float:
+    """:func:`set_spread` of the member rows ``xy`` (list of ``[x, y]`` Python floats)."""
     best = -math.inf
     for a in range(len(xy) - 1):
         xa, ya = xy[a]
@@ -43,9 +47,28 @@ def diverged_sets(
     sets: tuple[tuple[int, ...], ...], target_positions: np.ndarray, threshold: float
 ) -> list[int]:
     """Indices of the target ``sets`` whose :func:`set_spread` exceeds ``threshold`` (m)."""
-    return [
-        k for k, s in enumerate(sets) if len(s) > 1 and set_spread(target_positions, s) > threshold
-    ]
+    multi = [k for k, s in enumerate(sets) if len(s) > 1]
+    if not multi:
+        return []
+    q = np.asarray(target_positions)
+    if q.ndim != 2 or q.dtype != np.float64:
+        return [k for k in multi if set_spread(q, sets[k]) > threshold]
+    xy = q[:, :2].tolist()  # one conversion for all sets (members indexed as numpy would)
+    out = []
+    for k in multi:
+        rows = [xy[i] for i in _checked(sets[k], len(xy))]
+        if _spread(rows) > threshold:
+            out.append(k)
+    return out
+
+
+def _checked(members: tuple[int, ...], n: int) -> tuple[int, ...]:
+    """``members`` as numpy's fancy index reads them from ``n`` rows (negative from the end);
+    IndexError out of range, as numpy raises."""
+    for i in members:
+        if not -n <= i < n:
+            raise IndexError(f"index {i} is out of bounds for axis 0 with size {n}")
+    return members
 
 
 def local_reassignment(
@@ -69,11 +92,12 @@ def local_reassignment(
     moves : list of (drone, old target set, new target)
     """
     sets = refs.anchor_sets
-    diverged = np.asarray(diverged_sets(sets, target_positions, threshold), dtype=np.intp)
-    if diverged.size == 0:
+    found = diverged_sets(sets, target_positions, threshold)
+    if not found:
         return refs, []
     idx = np.asarray(refs.anchor_index)
-    movers = np.flatnonzero(np.isin(idx, diverged))
+    diverged = set(found)  # np.isin(idx, found) for a few sets, without its ~25 µs
+    movers = np.asarray([i for i, a in enumerate(idx.tolist()) if a in diverged], dtype=np.intp)
     if movers.size == 0:
         return refs, []
     pr = refs.positions(target_positions)

@@ -112,18 +112,64 @@ class AnchoredReferences:
         """Same references with the GPS-rendezvous mask (Na,) bool replaced."""
         return replace(self, gps=None if mask is None else np.asarray(mask, dtype=bool))
 
+    @functools.cached_property
+    def _centroid_plan(self) -> tuple[np.ndarray, np.ndarray, tuple, int, int]:
+        """How :meth:`anchor_positions` sums the anchor sets: ``members`` (S, K) int (each
+        set's targets, padded with its first), ``counts`` (S, 1) float, for every column
+        ``c >= 1`` the sets that have a ``c``-th member (``None``: all of them), and the least
+        and largest target index named."""
+        sets = self.anchor_sets
+        k = max(len(s) for s in sets)
+        members = np.array([s + (s[0],) * (k - len(s)) for s in sets], dtype=np.intp)
+        sizes = np.array([len(s) for s in sets])
+        later = tuple(
+            None if bool(np.all(sizes > c)) else np.flatnonzero(sizes > c) for c in range(1, k)
+        )
+        counts = sizes.astype(float)[:, None]
+        return members, counts, later, int(members.min()), int(members.max())
+
+    def _centroids(self, q: np.ndarray) -> np.ndarray:
+        """(..., S, d) centroid of every anchor set of targets ``q`` (..., Nb, d): the sum of
+        the members in set order divided by the count, which is what ``q[list(s)].mean(axis=0)``
+        computes (numpy's axis-0 reduction starts from ``0.0`` -- hence ``-0.0`` members sum
+        to ``+0.0`` -- and adds the rows one after another), bit for bit, for all sets (and
+        all leading frames) at once."""
+        members, counts, later, lo, hi = self._centroid_plan
+        nb = q.shape[-2]
+        if hi >= nb or lo < 0:
+            for s in self.anchor_sets:
+                if max(s) >= nb or min(s) < 0:
+                    raise ValueError(f"anchor set {s} names a target that does not exist")
+        acc = q[..., members[:, 0], :]
+        acc += 0.0  # the reduction's start: 0.0 + x (only the sign of a zero can change)
+        for c, sets in enumerate(later, start=1):
+            if sets is None:
+                acc += q[..., members[:, c], :]
+            else:
+                acc[..., sets, :] += q[..., members[sets, c], :]
+        acc /= counts
+        return acc
+
     def anchor_positions(self, target_positions: np.ndarray) -> np.ndarray:
         """(Na, d) anchor of every drone given target positions (Nb, d), metres."""
         q = np.asarray(target_positions, dtype=float)
         out = np.array(self.world_points, dtype=float, copy=True)
         if self.anchor_sets:
-            nb = q.shape[0]
-            for s in self.anchor_sets:
-                if max(s) >= nb or min(s) < 0:
-                    raise ValueError(f"anchor set {s} names a target that does not exist")
-            centroids = np.stack([q[list(s)].mean(axis=0) for s in self.anchor_sets])
             rows, sets = self._tracked
-            out[rows] = centroids[sets]
+            out[rows] = self._centroids(q)[sets]
+        return out
+
+    def positions_over(self, target_positions: np.ndarray) -> np.ndarray:
+        """(F, Na, d) reference positions (m) at ``F`` instants of target positions
+        (F, Nb, d): :meth:`positions` of every frame, the same numbers, in one array pass."""
+        q = np.asarray(target_positions, dtype=float)
+        if q.ndim != 3:
+            raise ValueError(f"target positions over frames must be (F, Nb, d), got {q.shape}")
+        out = np.repeat(np.asarray(self.world_points, dtype=float)[None], q.shape[0], axis=0)
+        if self.anchor_sets:
+            rows, sets = self._tracked
+            out[:, rows] = self._centroids(q)[:, sets]
+        out += self.offsets
         return out
 
     def velocities(self, target_velocities: np.ndarray) -> np.ndarray:

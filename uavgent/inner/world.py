@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import itertools
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import MISSING, dataclass, field, fields, replace
 from enum import StrEnum
 from functools import partial
 from typing import Literal
@@ -488,6 +488,20 @@ class StepInfo:
     frozen_linked: int = 0
     continues_hold: bool = False
 
+    @classmethod
+    def _of(cls, *values) -> StepInfo:
+        """``StepInfo(*values)`` without the frozen dataclass's per-field ``__setattr__``
+        (the compiled step makes one per step; the same object: fields, equality, hash)."""
+        info = object.__new__(cls)
+        d = info.__dict__
+        d.update(_STEP_INFO_DEFAULTS)
+        d.update(zip(_STEP_INFO_FIELDS, values, strict=False))  # the rest: defaults
+        return info
+
+
+_STEP_INFO_FIELDS = tuple(f.name for f in fields(StepInfo))
+_STEP_INFO_DEFAULTS = {f.name: f.default for f in fields(StepInfo) if f.default is not MISSING}
+
 
 @dataclass
 class _StepTally:
@@ -790,7 +804,7 @@ class InnerLoop:
             return None
         st = plan.stats.tolist()
         ns = int(st[fs.S_NSIZES])
-        info = StepInfo(
+        info = StepInfo._of(
             ns,
             st[fs.S_LAM],
             int(st[fs.S_MAX_DEGREE]),
@@ -801,11 +815,8 @@ class InnerLoop:
             st[fs.S_MAX_CORR],
             st[fs.S_CORR_NORM],
             tuple(plan.sizes[:ns].tolist()),
-            hash((plan.n_nodes, plan.codes0[: int(st[fs.S_NCODES])].tobytes())),
+            plan.graph_signature(),
             st[fs.S_CHANGED] != 0.0,
-            0,
-            0,
-            False,
         )
         self.last_info = info
         tot = self.safety

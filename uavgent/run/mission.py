@@ -442,7 +442,7 @@ class Mission:
         next_check = max(1, round(sc.supervisor.check_period / dt))  # step of the next check
         record_every = max(1, round(sc.record_period / dt))
         cmds = list(sc.commands)
-        times, ps, qs, labels, prs = [], [], [], [], []
+        times, ps, qs, labels, frame_refs = [], [], [], [], []
         self.events.record(
             0.0,
             "start",
@@ -473,7 +473,7 @@ class Mission:
                 ps.append(state.drone_positions.copy())
                 qs.append(state.target_positions.copy())
                 labels.append(sup.labels())
-                prs.append(sup.refs.positions(state.target_positions))
+                frame_refs.append(sup.refs)  # positions: after the loop, per references
             if k == n_steps:
                 break
             state = self.loop.step(state, sup.refs)
@@ -486,6 +486,7 @@ class Mission:
                 state.t, "llm_unapplied", role=c.role, reason="run ended before the answer was due"
             )
         self._drain_sink(state.t)
+        prs = _reference_frames(frame_refs, qs)
         moments = self.moments(state.t)
         wall = time.perf_counter() - wall0
         metrics = run_metrics(self, state, wall, np.asarray(ps), moments)
@@ -506,7 +507,7 @@ class Mission:
             metrics,
             moments,
             sup.region_history,
-            np.asarray(prs),
+            prs,
         )
 
     def moments(self, t_end: float) -> list[tuple[str, float]]:
@@ -523,6 +524,18 @@ class Mission:
 
 _WRONG_REFERENCE = frozenset({DecisionKind.GROUPING, DecisionKind.BALANCE, DecisionKind.DISTORTED})
 """Findings of the truth judgement (a fresh rule verifier) that make a reference wrong."""
+
+
+def _reference_frames(refs: list, qs: list[np.ndarray]) -> np.ndarray:
+    """(T, Na, d) reference positions (m) of the recorded frames: frame ``f`` is
+    ``refs[f].positions(qs[f])``, computed once per run of frames under the same references
+    object (:meth:`AnchoredReferences.positions_over`, the same numbers)."""
+    out, start = [], 0
+    for f in range(1, len(refs) + 1):
+        if f == len(refs) or refs[f] is not refs[start]:
+            out.append(refs[start].positions_over(np.asarray(qs[start:f])))
+            start = f
+    return np.concatenate(out) if out else np.asarray([])
 
 
 def _verify_args(req: CheckRequest) -> tuple:

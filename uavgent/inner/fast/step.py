@@ -64,8 +64,9 @@ STATUS_OK, STATUS_SUBSTEPS, STATUS_NONFINITE, STATUS_BUFFER, STATUS_GUST = 0, 1,
     S_NCODES,
     S_NEED,
     S_LAM_ERR,
-) = range(14)
-N_STATS = 14
+    S_SAME_CODES,
+) = range(15)
+N_STATS = 15
 
 
 def fast_step_enabled() -> bool:
@@ -495,13 +496,16 @@ def small_step(
     offsets, world, idx, sptr, sidx, cent,
     kptr, kt, kp,
     wkind, wconst, gct, gk0, gknots,
-    sizes, stats, codes0, q_end,
+    sizes, stats, codes0, q_end, sig_codes,
     W, QW, IW, codes, f_indptr, f_a, f_b, f_pij, f_pdist, f_dn, f_x, f_out,
 ):  # fmt: skip
     """One :meth:`InnerLoop.step` of the substep integrator, no faults, 3-D: ``p`` (Na, 3) is
     advanced in place by ``dt`` s; ``sizes`` receives the sub-step sizes, ``stats`` the tally
     (``S_*`` indices), ``codes0`` the first sub-step's sorted edge codes, ``q_end`` the
-    targets at ``t0 + dt``.  Returns a status (``STATUS_*``).
+    targets at ``t0 + dt``; ``stats[S_SAME_CODES]`` says whether ``codes0`` equals the codes
+    ``sig_codes`` holds (``sig_codes[0]`` codes from ``sig_codes[1]`` on: those whose
+    signature the caller has, :meth:`SmallStepPlan.graph_signature`).  Returns a status
+    (``STATUS_*``).
 
     Settings are packed (numba types each argument at every call, ~50 ns each):
     ``fpar = (dt, gain, radius, stability, max_speed, d_safe, safety rate, margin, swirl)``
@@ -590,6 +594,13 @@ def small_step(
         ts = start + done * h
     stats[S_NSIZES] = ns
     stats[S_CHANGED] = changed
+    same = sig_codes[0] == m0
+    if same:
+        for k in range(m0):
+            if sig_codes[k + 1] != codes0[k]:
+                same = False
+                break
+    stats[S_SAME_CODES] = same
     for i in range(na):
         for a in range(3):
             if not np.isfinite(p[i, a]):
@@ -750,6 +761,8 @@ class SmallStepPlan:
             np.zeros(5),
         )  # fmt: skip
         self.codes0 = np.zeros(npairs + nb * n + n + 1, np.int64)
+        self.sig_codes = np.full(npairs + nb * n + n + 2, -1, np.int64)
+        self._signature: tuple[int, int] | None = None  # (n_nodes, signature of sig_codes)
         self.q_end = np.zeros((nb, 3))
 
     def _references(self, references, nb: int) -> tuple:
@@ -818,6 +831,21 @@ class SmallStepPlan:
         gk0, gknots = self._gust_knots(t0, n)
         return small_step(p, q0, float(t0), *self._head, gk0, gknots, *self._tail)
 
+    def graph_signature(self) -> int:
+        """:func:`uavgent.inner.world.edge_signature` of the last step's first graph (its
+        sorted edge codes, ``codes0``, over ``n_nodes``): hashed again only when the codes or
+        the node count differ from those of the last signature (the kernel compares them)."""
+        st, sig = self.stats, self._signature
+        if st[S_SAME_CODES] != 0.0 and sig is not None and sig[0] == self.n_nodes:
+            return sig[1]
+        m = int(st[S_NCODES])
+        codes = self.codes0[:m]
+        value = hash((self.n_nodes, codes.tobytes()))
+        self.sig_codes[0] = m
+        self.sig_codes[1 : m + 1] = codes
+        self._signature = (self.n_nodes, value)
+        return value
+
     def _bind(self, references, n: int, nb: int) -> None:
         """The kernel's arguments that do not change from step to step."""
         cfg = self.config
@@ -842,5 +870,6 @@ class SmallStepPlan:
             self.wkind, self.wconst, self.gusts.times,
         )  # fmt: skip
         self._tail = (
-            self.sizes, self.stats, self.codes0, self.q_end, *self.work, *self.fb,
+            self.sizes, self.stats, self.codes0, self.q_end, self.sig_codes, *self.work,
+            *self.fb,
         )  # fmt: skip

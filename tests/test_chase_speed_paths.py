@@ -1,0 +1,157 @@
+"""Decision 037's speed-ups give exactly the numbers of the code they replace."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from uavgent.inner.reanchoring import diverged_sets, local_reassignment, set_spread
+from uavgent.inner.references import AnchoredReferences
+from uavgent.inner.world import StepInfo, edge_signature
+from uavgent.run.mission import Mission, _reference_frames
+from uavgent.run.scenario import load_scenario
+
+
+def _former_anchor_positions(refs: AnchoredReferences, q: np.ndarray) -> np.ndarray:
+    """The former :meth:`AnchoredReferences.anchor_positions`: one ``mean`` per set."""
+    q = np.asarray(q, dtype=float)
+    out = np.array(refs.world_points, dtype=float, copy=True)
+    if refs.anchor_sets:
+        centroids = np.stack([q[list(s)].mean(axis=0) for s in refs.anchor_sets])
+        rows = np.flatnonzero(~refs.world_anchored)
+        out[rows] = centroids[np.asarray(refs.anchor_index)[rows]]
+    return out
+
+
+@st.composite
+def _refs_and_targets(draw):
+    nb = draw(st.integers(1, 7))
+    na = draw(st.integers(1, 12))
+    d = draw(st.integers(1, 3))
+    n_sets = draw(st.integers(0, 5))
+    sets = tuple(
+        tuple(draw(st.lists(st.integers(0, nb - 1), min_size=1, max_size=6))) for _ in range(n_sets)
+    )
+    idx = np.array(draw(st.lists(st.integers(-1, n_sets - 1), min_size=na, max_size=na)))
+    rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
+    scale = 10.0 ** draw(st.integers(-4, 6))
+    off = rng.normal(size=(na, d)) * scale
+    wp = rng.normal(size=(na, d)) * 100.0
+    frames = rng.normal(size=(draw(st.integers(1, 4)), nb, d)) * scale
+    special = draw(st.sampled_from(["none", "negzero", "nan", "inf", "equal"]))
+    if special == "negzero":
+        frames[0] = -0.0
+        off[0] = -0.0
+    elif special == "nan":
+        frames[0, 0, 0] = np.nan
+    elif special == "inf":
+        frames[-1, -1, -1] = np.inf
+    elif special == "equal":
+        frames[:] = frames[0, 0]
+    return AnchoredReferences(off, idx, wp, sets), frames
+
+
+def _same(a: np.ndarray, b: np.ndarray) -> bool:
+    return a.shape == b.shape and a.dtype == b.dtype and a.tobytes() == b.tobytes()
+
+
+@settings(max_examples=400, deadline=None)
+@given(_refs_and_targets())
+def test_anchor_positions_are_the_former_means_bit_for_bit(case):
+    refs, frames = case
+    for q in frames:
+        former = _former_anchor_positions(refs, q)
+        assert _same(refs.anchor_positions(q), former)
+        assert _same(refs.positions(q), former + refs.offsets)
+        v = former.copy()
+        v[refs.world_anchored] = 0.0
+        assert _same(refs.velocities(q), v)
+    over = refs.positions_over(frames)
+    assert _same(over, np.stack([refs.positions(q) for q in frames]))
+
+
+def test_positions_refuse_missing_targets_and_bad_frames():
+    refs = AnchoredReferences.tracking(np.zeros((2, 3)), np.array([0, 1]), ((0,), (1, 3)))
+    with pytest.raises(ValueError, match=r"anchor set \(1, 3\) names a target"):
+        refs.positions(np.zeros((2, 3)))
+    with pytest.raises(ValueError, match=r"\(F, Nb, d\)"):
+        refs.positions_over(np.zeros((4, 3)))
+    neg = AnchoredReferences.tracking(np.zeros((1, 3)), np.array([0]), ((-1,),))
+    with pytest.raises(ValueError, match="does not exist"):
+        neg.positions(np.zeros((2, 3)))
+
+
+def test_reference_frames_group_by_references_object():
+    a = AnchoredReferences.tracking(np.ones((2, 3)), np.array([0, 0]), ((0, 1),))
+    b = AnchoredReferences.world(np.arange(6.0).reshape(2, 3))
+    rng = np.random.default_rng(5)
+    qs = [rng.normal(size=(2, 3)) for _ in range(6)]
+    seq = [a, a, b, b, a, b]
+    out = _reference_frames(seq, qs)
+    assert _same(out, np.stack([r.positions(q) for r, q in zip(seq, qs, strict=True)]))
+
+
+def _former_diverged(sets, q, threshold):
+    return [k for k, s in enumerate(sets) if len(s) > 1 and set_spread(q, s) > threshold]
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    nb=st.integers(1, 6),
+    seed=st.integers(0, 2**32 - 1),
+    data=st.data(),
+)
+def test_diverged_sets_equal_the_per_set_spreads(nb, seed, data):
+    rng = np.random.default_rng(seed)
+    q = rng.normal(size=(nb, 3)) * 30.0
+    if data.draw(st.booleans()):
+        q[rng.integers(nb), rng.integers(2)] = np.nan
+    sets = tuple(
+        tuple(data.draw(st.lists(st.integers(-nb, nb - 1), min_size=1, max_size=4)))
+        for _ in range(data.draw(st.integers(0, 5)))
+    )
+    threshold = data.draw(st.sampled_from([0.0, 10.0, 40.0, float(set_spread(q, (0,)))]))
+    assert diverged_sets(sets, q, threshold) == _former_diverged(sets, q, threshold)
+    with pytest.raises(IndexError):
+        diverged_sets(((0, nb),), q, 0.0)
+
+
+def test_local_reassignment_moves_only_the_drones_of_diverged_sets():
+    q = np.array([[0.0, 0.0, 0.0], [60.0, 0.0, 0.0], [5.0, 5.0, 0.0]])
+    refs = AnchoredReferences.tracking(np.zeros((4, 3)), np.array([0, 0, 1, -1]), ((0, 1), (2,)))
+    p = np.array([[1.0, 0, 0], [59.0, 0, 0], [5.0, 5, 0], [0.0, 0, 0]])
+    new, moves = local_reassignment(refs, p, q, 10.0, 25.0, 6.0)
+    assert [(d, s, g) for d, s, g in moves] == [(0, (0, 1), 0), (1, (0, 1), 1)]
+    assert new.anchor_sets == ((0, 1), (2,), (0,), (1,))
+    assert new.anchor_index.tolist() == [2, 3, 1, -1]
+    same, none = local_reassignment(refs, p, q, 10.0, 100.0, 6.0)
+    assert same is refs and none == []
+
+
+def test_step_info_of_is_the_dataclass():
+    values = (2, 3.5, 4, 0, 1, 0.25, 3, 0.1, 0.2, (0.025, 0.025), 77, True)
+    a, b = StepInfo._of(*values), StepInfo(*values)
+    assert a == b and hash(a) == hash(b) and repr(a) == repr(b)
+    with pytest.raises(AttributeError):
+        a.substeps = 3  # still frozen
+
+
+def test_graph_signature_is_the_edge_signature_at_every_step():
+    """The compiled step's cached signature equals a fresh ``edge_signature`` of the first
+    sub-step's graph, step after step (kept graphs, changed graphs, new references)."""
+    m = Mission(load_scenario("police-chase-1"))
+    loop, sup = m.loop, m.supervisor
+    state = m.initial_state()
+    seen = set()
+    for k in range(300):
+        if k == 5:
+            m.command(state, m.scenario.commands[0].text)
+        sup.between_checks(state)
+        g = loop.graph(state, sup.refs)
+        state = loop.step(state, sup.refs)
+        if loop.fast_path_reason(state) is None:
+            assert loop.last_info.graph_signature == edge_signature(g)
+            seen.add(loop.last_info.graph_signature)
+    assert len(seen) > 1  # the graph changed along the way
