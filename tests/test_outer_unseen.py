@@ -755,3 +755,54 @@ def test_instead_of_at_the_start_and_drop_lists_end_at_the_next_order():
     assert groups(read("Instead of car 1, follow car 3", LABELLED, "follow car 1")) == {
         (("car3",), "grid")
     }
+
+
+def test_combined_groups_said_with_joint_in_with_and_in_it():
+    assert groups(read("car 1 & car 3 -> one joint square; car 2 -> cube")) == {
+        (("car1", "car3"), "square"),
+        (("car2",), "cube"),
+    }
+    assert groups(
+        read("Car 1 goes in the circle with car 2; car 3 is on its own in a square.")
+    ) == {
+        (("car1", "car2"), "circle"),
+        (("car3",), "square"),
+    }
+    i = read("Form a ring with the first car and the third car in it, and a wedge on the second.")
+    assert groups(i) == {(("car1", "car3"), "circle"), (("car2",), "v")}
+    i = read("Track the red and blue cars in one triangle, with the van in its own triangle.")
+    assert groups(i) == {(("car1", "car2"), "triangle"), (("car3",), "triangle")}
+    three = "Track car 1 in a circle, car 2 in a square and car 3 in a cross."
+    assert groups(read("Now put car 3 in with car 1, same circle.", LABELLED, three)) == {
+        (("car3", "car1"), "circle"),
+        (("car2",), "square"),
+    }
+
+
+def test_split_apart_and_individually_split_combined_groups():
+    two = "Track cars 1 and 2 together in one circle and car 3 in a square."
+    want = {(("car1",), "circle"), (("car2",), "circle"), (("car3",), "square")}
+    assert groups(read("Split cars 1 and 2 apart, each keeping the circle.", LABELLED, two)) == want
+    assert groups(read("split them up", LABELLED, two)) == want
+    i = read("follow them individually", LABELLED, "Track all three cars in a grid")
+    assert groups(i) == {(("car1",), "grid"), (("car2",), "grid"), (("car3",), "grid")}
+
+
+def test_moving_a_shape_to_another_car():
+    two = "Track car 1 in a circle and car 2 in a square."
+    i = read("Move the circle from car 1 over to the van.", LABELLED, two)
+    assert groups(i) == {(("car3",), "circle"), (("car2",), "square")}
+    three = "Track car 1 in a circle, car 2 in a square and car 3 in a cross."
+    assert "already has its own group" in str(
+        refused("Move the circle from car 1 to car 2.", LABELLED, three)
+    )
+
+
+def test_numbers_before_a_colon_are_no_call_sign_and_equal_counts_are_an_even_split():
+    assert (
+        "twelve" in refused("Twelve and twelve: red car gets a line, blue car gets a cross").words
+    )
+    assert read("Hawk 2: follow car 1").groups[0].targets == ["car1"]
+    i = read("12 drones on car 1 in a circle and 12 drones on car 2 in a square")
+    assert i.even_split and [g.drones for g in i.groups] == [12, 12]
+    assert read("sit tight in a cross").mode == "stationary"

@@ -75,6 +75,8 @@ def account(sp: Spans, colours: frozenset[str] = frozenset()) -> None:
                 "as it is (grid, circle, square, line, v, cross, spiral, triangle, cube, sphere)",
                 [f"{w} {after}"],
             )
+        if t.text == "tight" and k and sp.tokens[k - 1].text in ("sit", "hold", "stay"):
+            continue  # "sit tight": hold (an idiom, not a spacing)
         if t.text in VAGUE_WORDS:
             vague.append(w)
         elif t.text in UNSUPPORTED_WORDS:

@@ -212,7 +212,7 @@ def groups_from_mentions(
             for m in mentions
             if not (m.collective and set(m.names) <= named and sp.clause[m.a] not in shaped)
         ]
-    if len(distinct) <= 1:
+    if len(distinct) <= 1 and not (sp.together and sp.individually and len(sp.shapes) > 1):
         shape_of = {i: None for i in range(len(mentions))}
         assigned: dict[int, ShapeMention] = {}
     else:
@@ -297,6 +297,12 @@ def track_groups(
     shape = one_shape(sp, ctx)
     if len(names) == 1:
         groups = [{"targets": [names[0]], "formation": shape}]
+    elif cur is not None and cur.groups and sp.individually:  # "follow them individually"
+        groups = [
+            {"targets": [n], "formation": shape or g.formation}
+            for g in cur.groups
+            for n in g.target_names(names)
+        ]
     elif cur is not None and cur.groups:
         groups = [{**g.model_dump(), "formation": shape or g.formation} for g in cur.groups]
     else:

@@ -251,6 +251,10 @@ _OPENERS = frozenset(
 
 def _make(sp: Spans, ctx: InterpretContext, **data) -> Intent:
     data.setdefault("raw_text", sp.raw)
+    counts = [g.get("drones") for g in data.get("groups") or () if isinstance(g, dict)]
+    if len(counts) > 1 and None not in counts and len(set(counts)) == 1:
+        if sum(counts) == ctx.n_drones:  # "twelve and twelve": an even split by the numbers
+            data["even_split"] = True
     try:
         intent = Intent.model_validate(data)
     except ValidationError as exc:
@@ -267,6 +271,8 @@ def _one_size_for_all(sp: Spans, intent: Intent) -> None:
     if not sp.sizes or len(shapes) < 2:
         return
     if {"each", "every", "all", "both"} & {t.text for t in sp.tokens}:
+        return
+    if len(sp.sizes) >= len(intent.groups):  # the same size said for every group
         return
     w = sp.sizes[0][1]
     raise IntentError(
@@ -725,6 +731,14 @@ def _drop_and_swap(sp: Spans, ctx: InterpretContext, data: dict, cur: Intent) ->
         )
         sp = replace(sp, group_refs=(), mentions=())
     keep = {n for g in groups for n in g["targets"]}
+    taken = [m for m in sp.moved_to if set(m.names) & keep]
+    if taken:  # "move the circle from car 1 to car 2" while car 2 has its own group
+        w = taken[0].words
+        raise IntentError(
+            f"{w!r} already has its own group: merge them ('car 1 and car 2 together'), "
+            "swap their formations, or drop one",
+            [w],
+        )
     for m in sp.mentions:  # "keep the other two", "follow car 3 instead"
         for name in m.names:
             shape = only_shape(sp.shapes, SEVERAL_NAMED)
@@ -739,6 +753,29 @@ def _drop_and_swap(sp: Spans, ctx: InterpretContext, data: dict, cur: Intent) ->
         groups = [{"all_targets": True, "formation": groups[0]["formation"]}]
     data["groups"] = groups
     return True, sp
+
+
+def _splits(sp: Spans, ctx: InterpretContext, cur: Intent, data: dict) -> bool:
+    """ "split cars 1 and 2 apart", "split them up": the combined groups of the targets named
+    (or every combined group) become one group per target, each keeping its formation."""
+    if sp.shapes and len({sh.shape for sh in sp.shapes}) > 1:
+        return False
+    named = {n for m in sp.mentions for n in m.names}
+    out, split = [], False
+    for g in cur.groups:
+        names = g.target_names(ctx.target_names)
+        if len(names) > 1 and (not named or set(names) & named):
+            shape = sp.shapes[0].shape if sp.shapes else g.formation
+            out += [{"targets": [n], "formation": shape} for n in names]
+            split = True
+        else:
+            out.append({"targets": list(names), "formation": g.formation, "drones": g.drones})
+    if not split:
+        return False
+    if named - {n for g in out for n in g["targets"]}:
+        return False  # a target not flown: left to the other readings
+    data["groups"] = out
+    return True
 
 
 def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
@@ -758,6 +795,8 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
         if enum is not None:
             data["groups"] = enum_groups(sp, ctx, enum, live, cur)
             data["formation"] = enum[0].shape
+            changed = True
+        elif sp.individually and not sp.together and _splits(sp, ctx, cur, data):
             changed = True
         elif sp.together and mentions and not sp.group_refs:
             groups, sources = groups_from_mentions(sp, ctx, mentions, cur.formation)

@@ -610,6 +610,14 @@ RX_TOGETHER = _rx(
     r"|into (?:one|1|a single)(?= [a-z])"
     rf"|(?:in|on|as) (?:one|1|the same)(?= (?:{'|'.join(sorted(SHAPE_WORDS))})\b(?! each))"
     r"|(?:share|shares|sharing)(?= (?:one|1|a|the same|a single|a common) )"
+    r"|(?:a |one |1 )?joint|in with"
+)
+_SHAPES_RX = "|".join(sorted(SHAPE_WORDS))
+#: "car 1 goes in the circle with car 2", "a ring with car 1 and car 3 in it": the targets
+#: share the shape (only the words in groups ``w`` are claimed; the shape is a shape's).
+RX_TOGETHER_WITH = _rx(
+    rf"(?:in|into) (?:the|a|one|1) (?:{_SHAPES_RX}) (?P<w>with)(?! (?:a|an|the)? ?\d)"
+    rf"|(?:{_SHAPES_RX}) (?P<w2>with)(?: \S+){{1,8}}? (?P<w3>in it)\b"
 )
 #: Phrases that split a collective mention into one group per target.
 RX_INDIVIDUALLY = _rx(
@@ -617,7 +625,11 @@ RX_INDIVIDUALLY = _rx(
     r" single) (?:block|group|formation|unit|blob)(?: anymore| any more| now)?"
     r"|individually|separately|(?:each )?(?:in )?(?:its|their) own(?: (?:group|formation))?"
     r"|(?:one|1) (?:group )?each"
+    r"|split (?:them |the \w+ )?(?:up|apart)"
 )
+#: "split cars 1 and 2 apart": one group per target (read before the numbers: "2 apart"
+#: is not a spacing).
+RX_SPLIT_APART = _rx(r"(?P<s>split)(?: \S+){1,5}? (?P<e>apart)")
 #: "merge back into a single circle", "regroup": the current targets become one group.
 RX_MERGE = _rx(
     r"(?:merge|regroup|rejoin|reunite|combine|join up)(?: (?:back|again|together|up))?"

@@ -280,6 +280,7 @@ class Found:
     together: set[int] = field(default_factory=set)
     individually: bool = False
     dropped: list[TargetMention | GroupMention] = field(default_factory=list)
+    moved_to: list[TargetMention] = field(default_factory=list)
     swap: str | None = None
     same: str | None = None
     respectively: bool = False
@@ -339,6 +340,8 @@ class Spans:
     """Clauses whose targets fly as one group ("together")."""
     individually: bool = False
     dropped: tuple[TargetMention | GroupMention, ...] = ()
+    moved_to: tuple[TargetMention, ...] = ()
+    """Targets a group is moved to ("move the circle from car 1 to the van")."""
     swap: str | None = None
     same: str | None = None
     respectively: bool = False

@@ -224,7 +224,10 @@ def find_radio(doc: Doc, ctx: InterpretContext, f: Found) -> None:
 
     m = RX_CALL_SIGN_PREFIX.match(doc.s)
     if m:
-        claim_if_no_order([k for k, t in enumerate(doc.toks) if t.end <= m.end()])
+        ks = [k for k, t in enumerate(doc.toks) if t.end <= m.end()]
+        named = {doc.toks[k].text for k in ks if doc.toks[k].text.isalpha()}
+        if named - {"and", "or", "the", "a", "an", "with", "to"}:  # "12 and 12:" is no name
+            claim_if_no_order(ks)
     for rx in (RX_CALL_SIGN_NAMED, RX_CALL_SIGN_ANY):
         for _m, a, b in doc.find(rx):
             claim_if_no_order(list(range(a, b)))

@@ -27,6 +27,7 @@ from uavgent.outer.lexicon import (
     RX_SPACING_ADD,
     RX_SPACING_FACTOR,
     RX_SPACING_REL,
+    RX_SPLIT_APART,
     SHAPE_WORDS,
     UNIT_FACTOR,
 )
@@ -99,10 +100,14 @@ def _unsigned(doc: Doc, m: re.Match[str], a: int, b: int) -> None:
 
 
 #: Words around a bare "5 m up" that do not say whether it is a height or a climb.
-_BARE_COURTESY = frozenset("please now ok okay then and all everyone drones , . ! ;".split())
+_BARE_COURTESY = frozenset("please now ok okay then and , . ! ;".split())
 
 
 def find_numbers(doc: Doc, ctx: InterpretContext, f: Found) -> None:
+    for m, _a, _b in doc.find(RX_SPLIT_APART):  # "split cars 1 and 2 apart": not "2 apart"
+        f.individually = True
+        doc.claim(*doc.span(m, "s"))
+        doc.claim(*doc.span(m, "e"))
     for rx in RX_ALT_ABS:
         for m, a, b in doc.find(rx):
             _unsigned(doc, m, a, b)

@@ -33,6 +33,7 @@ from uavgent.outer.lexicon import (
     RX_SWAP,
     RX_TARGET_CORRECTION,
     RX_TOGETHER,
+    RX_TOGETHER_WITH,
     SEARCH_VERBS,
     SHAPE_WORDS,
     TARGET_NOUNS,
@@ -496,6 +497,15 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     for _m, a, b in doc.find(RX_TOGETHER):
         f.together.add(doc.clause[a])
         doc.claim(a, b)
+    for m in list(RX_TOGETHER_WITH.finditer(doc.view)):  # the targets between are claimed
+        after = doc.span(m, "w")[1] if m.group("w") else 0
+        if m.group("w") and not any(x.a in (after, after + 1) for x in f.mentions):
+            continue  # "in a circle with 8 drones": not a target after "with"
+        for g in ("w", "w2", "w3"):
+            if m.group(g) and doc.free(*doc.span(m, g)):
+                ga, gb = doc.span(m, g)
+                f.together.add(doc.clause[ga])
+                doc.claim(ga, gb)
     for _m, a, b in doc.find(RX_INDIVIDUALLY):
         f.individually = True
         doc.claim(a, b)
@@ -594,14 +604,16 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         if doc.toks[k].text != "from" or k == 0:
             continue
         first = next((m for m in f.mentions if m.a in (k + 1, k + 2)), None)
-        if first is None or first.b >= len(doc) or doc.toks[first.b].text not in ("to", "onto"):
+        to = first.b + (doc.token(first.b) in ("over", "across")) if first else 0
+        if first is None or to >= len(doc) or doc.toks[to].text not in ("to", "onto"):
             continue
-        second = next((m for m in f.mentions if m.a in (first.b + 1, first.b + 2)), None)
+        second = next((m for m in f.mentions if m.a in (to + 1, to + 2)), None)
         verbs = {doc.toks[j].text for j in range(max(0, k - 4), k)}
         if second is not None and verbs & {"switch", "move", "go", "change", "shift", "swap"}:
             doc.claim(k, k + 1)
-            doc.claim(first.b, first.b + 1)
+            doc.claim(first.b, to + 1)
             f.dropped.append(first)
+            f.moved_to.append(second)
             f.mentions = [m for m in f.mentions if m is not first]
     for _m, a, b in doc.find(RX_INSTEAD_OF):  # "the red car instead of the blue one"
         replaced = [x for x in f.mentions if x.a in (b, b + 1)]
