@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -155,3 +157,88 @@ def test_graph_signature_is_the_edge_signature_at_every_step():
             assert loop.last_info.graph_signature == edge_signature(g)
             seen.add(loop.last_info.graph_signature)
     assert len(seen) > 1  # the graph changed along the way
+
+
+def _former_fold(bound, pieces, lam, lam_max, gain):
+    """The former :meth:`DiscreteBound.fold`: sizes checked first, then folded one by one."""
+    from uavgent.theory.bounds import DiscreteBound, _contraction_rates, _numpy_sum
+
+    p, s, tau, steps, elapsed = bound.decay, bound.forcing, bound.hold, bound.steps, bound.elapsed
+    for sizes, continues in pieces:
+        for hi in sizes:
+            if not (np.isfinite(hi) and hi >= 0):
+                raise ValueError("bad")
+        for i, hi in enumerate(sizes):
+            if i == 0 and continues and tau > 0:
+                tau += hi
+                continue
+            if tau > 0:
+                rate, top = _contraction_rates(lam, lam_max, gain)
+                r = max(abs(1.0 - tau * rate), abs(1.0 - tau * top))
+                p, s = p * r, r * s + tau
+            tau, steps = hi, steps + 1
+        elapsed = elapsed + _numpy_sum(sizes)
+    return DiscreteBound(p, s, tau, elapsed, steps)
+
+
+_hold = st.sampled_from([0.05, 0.05 / 3, 0.025, 0.0, -0.0, 0.0123456789, 1e-9])
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    pieces=st.lists(
+        st.tuples(st.lists(_hold, min_size=0, max_size=11), st.booleans()), max_size=25
+    ),
+    start=st.tuples(st.floats(0, 1), st.floats(0, 1), _hold, st.sampled_from([0.0, -0.0, 2.5])),
+    lam=st.floats(0.01, 2.0),
+    spread=st.floats(1.0, 10.0),
+    gain=st.floats(0.1, 3.0),
+)
+def test_fold_is_the_former_fold_bit_for_bit(pieces, start, lam, spread, gain):
+    from uavgent.theory.bounds import DiscreteBound
+
+    b0 = DiscreteBound(start[0], start[1], abs(start[2]), start[3], 3)
+    new = b0.fold(pieces, lam, lam * spread, gain)
+    old = _former_fold(b0, pieces, lam, lam * spread, gain)
+    got = (new.decay, new.forcing, new.hold, new.elapsed, new.steps)
+    want = (old.decay, old.forcing, old.hold, old.elapsed, old.steps)
+    assert np.array(got[:4]).tobytes() == np.array(want[:4]).tobytes() and got[4] == want[4]
+    with pytest.raises(ValueError, match="finite number"):
+        b0.fold([([0.05, float("nan")], False)], lam, lam * spread, gain)
+
+
+def _former_rows(table, closed, gain, modes):
+    """The former ``ModalForcing._rows``: the whole table times each new hold's ``ρ``."""
+    old = table.shape[0]
+    holds = np.asarray(closed)
+    out = np.empty((old + holds.size, modes.size))
+    out[:old] = table
+    out[old:] = holds[:, None]
+    rho = np.abs(1.0 - gain * holds[:, None] * modes)
+    for j in range(holds.size):
+        out[: old + j] *= rho[j]
+    return out
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    runs=st.lists(st.tuples(_hold, st.integers(1, 40)), min_size=1, max_size=6),
+    flushes=st.integers(1, 3),
+    n_modes=st.integers(1, 30),
+    seed=st.integers(0, 2**32 - 1),
+    gain=st.floats(0.1, 3.0),
+)
+def test_modal_rows_are_the_former_rows_bit_for_bit(runs, flushes, n_modes, seed, gain):
+    from uavgent.theory.bounds import ModalForcing
+
+    modes = np.random.default_rng(seed).uniform(1e-3, 20.0, n_modes)
+    holds = [abs(h) for h, k in runs for _ in range(k)]
+    mf = ModalForcing(modes, gain)
+    table = np.zeros((0, n_modes))
+    cuts = np.linspace(0, len(holds), flushes + 1).astype(int)
+    for a, b in itertools.pairwise(cuts):
+        mf.add_many([(holds[a:b], False)])
+        closed = list(mf._closed)
+        got = mf._rows()
+        table = _former_rows(table, closed, gain, modes) if closed else table
+        assert got.tobytes() == table.tobytes()

@@ -613,21 +613,28 @@ class DiscreteBound:
         steps at once).  ``sizes`` is a sequence of floats (s)."""
         p, s, tau, steps, elapsed = self.decay, self.forcing, self.hold, self.steps, self.elapsed
         rates = None
+        isfinite = math.isfinite
         for sizes, continues in pieces:
+            # one pass: the check of each size (an error leaves nothing folded, as checking
+            # them all first did), the fold, and _numpy_sum's left-to-right sum from 0.0
+            total = 0.0
+            extend = continues and tau > 0
             for hi in sizes:
-                if not (math.isfinite(hi) and hi >= 0):
+                if not (isfinite(hi) and hi >= 0):
                     raise ValueError(f"h must be a finite number >= 0, got {sizes!r}")
-            for i, hi in enumerate(sizes):
-                if i == 0 and continues and tau > 0:
+                total += hi
+                if extend:
                     tau += hi
+                    extend = False
                     continue
                 if tau > 0:
                     if rates is None:
                         rates = _contraction_rates(lam, lam_max, gain)
-                    r = max(abs(1.0 - tau * rates[0]), abs(1.0 - tau * rates[1]))
+                    ra, rb = abs(1.0 - tau * rates[0]), abs(1.0 - tau * rates[1])
+                    r = rb if rb > ra else ra  # max(ra, rb)
                     p, s = p * r, r * s + tau
                 tau, steps = hi, steps + 1
-            elapsed = elapsed + _numpy_sum(sizes)
+            elapsed = elapsed + (total if len(sizes) < 8 else _numpy_sum(sizes))
         return DiscreteBound(p, s, tau, elapsed, steps)
 
     def gains(self, lam: float, lam_max: float, gain: float = 1.0) -> tuple[float, float]:
@@ -696,18 +703,11 @@ class ModalForcing:
                 self._hold = hi
 
     def _rows(self) -> np.ndarray:
-        """(holds, M): row ``i`` is ``h_i Π_{j>i} ρ_μ(h_j)`` over the closed holds, folded
-        in the order they closed (each row multiplied by the later ``ρ`` in turn)."""
+        """(holds, M): row ``i`` is ``h_i Π_{j>i} ρ_μ(h_j)`` over the closed holds, each row
+        multiplied by the later ``ρ`` in turn (:func:`_fold_rows`: the same products in the
+        same order, by runs of equal holds)."""
         if self._closed:
-            old = self._table.shape[0]
-            holds = np.asarray(self._closed)
-            table = np.empty((old + holds.size, self.modes.size))
-            table[:old] = self._table
-            table[old:] = holds[:, None]
-            rho = np.abs(1.0 - self.gain * holds[:, None] * self.modes)  # _rho of each hold
-            for j in range(holds.size):
-                table[: old + j] *= rho[j]
-            self._table = table
+            self._table = _fold_rows(self._table, self._closed, self.gain, self.modes)
             self._closed = []
         return self._table
 
@@ -717,6 +717,44 @@ class ModalForcing:
         rows = self._rows()
         total = sum(np.max(self._root * rows * r, axis=1).tolist()) if rows.size else 0
         return total + self._hold * float(self._root.max())
+
+
+def _fold_rows(table: np.ndarray, holds: list, gain: float, modes: np.ndarray) -> np.ndarray:
+    """``table`` (old, M) with the rows of the closed ``holds`` (s, in order) appended, every
+    row multiplied by ``ρ_μ(h_j) = |1 - gain h_j μ|`` of each later hold ``j`` in turn.
+
+    Each entry is the left-to-right product ``((h_i ρ_{i+1}) ρ_{i+2}) ...`` -- exactly the
+    numbers of multiplying the whole table by each new hold's ``ρ`` one after another -- but
+    taken by runs of equal holds: inside a run every ``ρ`` is the same row, so its rows are
+    one running product (``np.multiply.accumulate``, sequential: row ``i`` is row ``i + 1``
+    times ``ρ``), and the rows before the run are multiplied by that ``ρ`` once per hold of
+    the run.  One numpy call per run (plus one per hold of a run that has rows before it),
+    instead of one per hold on the growing table.
+    """
+    h = np.asarray(holds, dtype=float)
+    n, m = h.size, modes.size
+    rho = np.abs(1.0 - gain * h[:, None] * modes)  # ρ of each hold (the former expression)
+    out = np.empty((table.shape[0] + n, m))
+    out[: table.shape[0]] = table
+    done = table.shape[0]  # rows filled so far
+    start = 0
+    while start < n:
+        end = start + 1
+        while end < n and h[end] == h[start]:
+            end += 1
+        r = rho[start]
+        for _ in range(start, end):  # rows before the run: one multiplication per hold
+            if done:
+                out[:done] *= r
+        # the run's own rows, last first: h, h ρ, (h ρ) ρ, ... (row i before row i + 1)
+        chain = np.empty((end - start, m))
+        chain[0] = h[start]
+        chain[1:] = r
+        np.multiply.accumulate(chain, axis=0, out=chain)
+        out[done : done + end - start] = chain[::-1]
+        done += end - start
+        start = end
+    return out
 
 
 def positive_modes(m: np.ndarray | sp.spmatrix, *, dense_max: int = DENSE_MAX) -> np.ndarray | None:

@@ -303,7 +303,7 @@ def _pair_row(p, u0, i, j, dist, alpha, d_safe, margin):
 @njit(cache=True, fastmath=False)
 def _filter(
     p, u0, d_safe, alpha, margin, lower, upper, radius, swirl, max_speed,
-    u, indptr, A, B, pi, pj, pdist, cnt, cur, relaxed, dn, x, out,
+    u, indptr, A, B, pi, pj, pdist, cnt, cur, cur_j, relaxed, dn, x, out,
 ):  # fmt: skip
     """:func:`uavgent.inner.safety.safety_filter` (numpy row builder, 3-D) into ``u``;
     ``out`` receives (corrected, max correction, correction norm, least distance, relaxed)."""
@@ -326,6 +326,7 @@ def _filter(
         least = np.inf
         for i in range(n):
             cnt[i] = nbox
+            cur_j[i] = 0  # pairs of drone i as the first drone
         if has_ds:
             c2 = cutoff * cutoff
             for i in range(n):
@@ -343,11 +344,14 @@ def _filter(
                         npairs += 1
                         cnt[i] += 1
                         cnt[j] += 1
+                        cur_j[i] += 1
         indptr[0] = 0
         for i in range(n):
             indptr[i + 1] = indptr[i] + cnt[i]
             cur[i] = indptr[i]
-        # rows of drone i: its pairs as i, its pairs as j (pair order), then the walls
+            cur_j[i] += indptr[i]
+        # rows of drone i: its pairs as i, its pairs as j (pair order), then the walls; each
+        # pair's row computed once, written to both drones' sections
         for k in range(npairs):
             i, j = pi[k], pj[k]
             a0, a1, a2, b, s = _pair_row(p, u0, i, j, pdist[k], alpha, d_safe, margin)
@@ -355,15 +359,12 @@ def _filter(
             A[r, 0], A[r, 1], A[r, 2] = a0, a1, a2
             B[r] = b + s
             cur[i] = r + 1
-        for k in range(npairs):
-            i, j = pi[k], pj[k]
-            a0, a1, a2, b, s = _pair_row(p, u0, i, j, pdist[k], alpha, d_safe, margin)
-            r = cur[j]
+            r = cur_j[j]
             A[r, 0], A[r, 1], A[r, 2] = -a0, -a1, -a2
             B[r] = b - s
-            cur[j] = r + 1
+            cur_j[j] = r + 1
         for i in range(n):
-            r = cur[i]
+            r = cur_j[i]
             for c in range(3):
                 for side in range(2):
                     wall = lower[c] if side == 0 else upper[c]
@@ -447,14 +448,14 @@ def _commanded(
         return
     alpha = min(rate, 1.0 / h)
     (
-        u0, indptr, A, B, pi, pj, pdist, cnt, cur, relaxed, dn, x, out,
+        u0, indptr, A, B, pi, pj, pdist, cnt, cur, cur_j, relaxed, dn, x, out,
     ) = fb  # fmt: skip
     for i in range(n):
         for a in range(3):
             u0[i, a] = v[i, a]
     _filter(
         p, u0, d_safe, alpha, margin, lower, upper, radius, swirl, max_speed,
-        v, indptr, A, B, pi, pj, pdist, cnt, cur, relaxed, dn, x, out,
+        v, indptr, A, B, pi, pj, pdist, cnt, cur, cur_j, relaxed, dn, x, out,
     )  # fmt: skip
     stats[S_MIN_SEP] = min(stats[S_MIN_SEP], out[3])
     stats[S_CORRECTED] += out[0]
@@ -511,7 +512,7 @@ def small_step(
     ``fpar = (dt, gain, radius, stability, max_speed, d_safe, safety rate, margin, swirl)``
     (``max_speed``, ``d_safe`` < 0: none), ``ipar = (has_script, feedforward, filtered,
     max_substeps)``, ``walls = (lower, upper)`` (2, 3).  Work space
-    (:meth:`SmallStepPlan._buffers`): ``W`` (9, Na, 3), ``QW`` (2, Nb, 3), ``IW`` (5, Na)
+    (:meth:`SmallStepPlan._buffers`): ``W`` (9, Na, 3), ``QW`` (2, Nb, 3), ``IW`` (6, Na)
     int, ``f_pij`` (2, pairs) int, and the safety filter's rows.
     """
     dt, gain, radius, stability = fpar[0], fpar[1], fpar[2], fpar[3]
@@ -521,11 +522,11 @@ def small_step(
     lower, upper = walls[0], walls[1]
     u, err, acc_b, acc_c, pr, v, w, rv, f_u0 = W[0], W[1], W[2], W[3], W[4], W[5], W[6], W[7], W[8]
     q, qv = QW[0], QW[1]
-    degree, ddeg, f_cnt, f_cur, f_relaxed = IW[0], IW[1], IW[2], IW[3], IW[4]
+    degree, ddeg, f_cnt, f_cur, f_relaxed, f_cur_j = IW[0], IW[1], IW[2], IW[3], IW[4], IW[5]
     na = p.shape[0]
     fb = (
-        f_u0, f_indptr, f_a, f_b, f_pij[0], f_pij[1], f_pdist, f_cnt, f_cur, f_relaxed, f_dn,
-        f_x, f_out,
+        f_u0, f_indptr, f_a, f_b, f_pij[0], f_pij[1], f_pdist, f_cnt, f_cur, f_cur_j, f_relaxed,
+        f_dn, f_x, f_out,
     )  # fmt: skip
     r2 = radius * radius
     for k in range(N_STATS):
@@ -752,7 +753,7 @@ class SmallStepPlan:
         npairs = n * (n - 1) // 2
         rows = 2 * npairs + 6 * n
         self.work = (
-            np.zeros((9, n, 3)), np.zeros((2, nb, 3)), np.zeros((5, n), np.int64),
+            np.zeros((9, n, 3)), np.zeros((2, nb, 3)), np.zeros((6, n), np.int64),
             np.zeros(npairs + nb * n + n + 1, np.int64),
         )  # fmt: skip
         self.fb = (
