@@ -492,38 +492,96 @@ def _disturb(ts, wkind, wconst, gct, gk0, gknots, w):
 
 
 @njit(cache=True, fastmath=False)
+def layout(n, nb, nsizes, ipar):
+    """Offsets of the packed arrays of :func:`small_step` for ``n`` drones, ``nb`` targets and
+    a sub-step buffer of ``nsizes``: ``(float work, int work, int settings)`` boundaries.
+
+    ``FW`` (float): sub-step sizes, stats, the filter's bounds, pair distances, squared
+    corrections, QP point (3), filter tally (5).  ``IWK`` (int): first codes, signature codes
+    (count first), codes, the filter's row pointer.  ``RI`` (int): GPS edges (n), anchor
+    index (n), set pointer (``ipar[5] + 1``), set members (``ipar[6]``), knot pointer
+    (``ipar[7] + 1``), disturbance kinds (``ipar[8]``), first gust knots (``ipar[9]``).
+    """
+    npairs = n * (n - 1) // 2
+    rows = 2 * npairs + 6 * n
+    ncodes = npairs + nb * n + n + 1
+    fw = np.empty(8, np.int64)
+    fw[0] = 0
+    fw[1] = fw[0] + nsizes
+    fw[2] = fw[1] + N_STATS
+    fw[3] = fw[2] + rows
+    fw[4] = fw[3] + npairs
+    fw[5] = fw[4] + n
+    fw[6] = fw[5] + 3
+    fw[7] = fw[6] + 5
+    iw = np.empty(5, np.int64)
+    iw[0] = 0
+    iw[1] = iw[0] + ncodes
+    iw[2] = iw[1] + ncodes + 1
+    iw[3] = iw[2] + ncodes
+    iw[4] = iw[3] + n + 1
+    ri = np.empty(8, np.int64)
+    ri[0] = 0
+    ri[1] = ri[0] + n
+    ri[2] = ri[1] + n
+    ri[3] = ri[2] + ipar[5] + 1
+    ri[4] = ri[3] + ipar[6]
+    ri[5] = ri[4] + ipar[7] + 1
+    ri[6] = ri[5] + ipar[8]
+    ri[7] = ri[6] + ipar[9]
+    return fw, iw, ri
+
+
+@njit(cache=True, fastmath=False)
 def small_step(
-    p, q0, t0, fpar, ipar, walls, anch,
-    offsets, world, idx, sptr, sidx, cent,
-    kptr, kt, kp,
-    wkind, wconst, gct, gk0, gknots,
-    sizes, stats, codes0, q_end, sig_codes,
-    W, QW, IW, codes, f_indptr, f_a, f_b, f_pij, f_pdist, f_dn, f_x, f_out,
+    p, q0, t0, fpar, ipar, RF, RI, kt, kp, wconst, gknots, W, QW, FW, IW, IWK, f_a, f_pij,
 ):  # fmt: skip
     """One :meth:`InnerLoop.step` of the substep integrator, no faults, 3-D: ``p`` (Na, 3) is
-    advanced in place by ``dt`` s; ``sizes`` receives the sub-step sizes, ``stats`` the tally
-    (``S_*`` indices), ``codes0`` the first sub-step's sorted edge codes, ``q_end`` the
-    targets at ``t0 + dt``; ``stats[S_SAME_CODES]`` says whether ``codes0`` equals the codes
-    ``sig_codes`` holds (``sig_codes[0]`` codes from ``sig_codes[1]`` on: those whose
-    signature the caller has, :meth:`SmallStepPlan.graph_signature`).  Returns a status
-    (``STATUS_*``).
+    advanced in place by ``dt`` s; the sub-step sizes, the tally (``S_*`` indices), the first
+    sub-step's sorted edge codes (``codes0``) and the targets at ``t0 + dt`` (``QW[2]``) are
+    written into the packed work arrays (:func:`layout`; the views of
+    :class:`SmallStepPlan`).  ``stats[S_SAME_CODES]`` says whether ``codes0`` equals the codes
+    ``sig_codes`` holds (their count first: those whose signature the caller has,
+    :meth:`SmallStepPlan.graph_signature`).  Returns a status (``STATUS_*``).
 
-    Settings are packed (numba types each argument at every call, ~50 ns each):
-    ``fpar = (dt, gain, radius, stability, max_speed, d_safe, safety rate, margin, swirl)``
-    (``max_speed``, ``d_safe`` < 0: none), ``ipar = (has_script, feedforward, filtered,
-    max_substeps)``, ``walls = (lower, upper)`` (2, 3).  Work space
-    (:meth:`SmallStepPlan._buffers`): ``W`` (9, Na, 3), ``QW`` (2, Nb, 3), ``IW`` (6, Na)
-    int, ``f_pij`` (2, pairs) int, and the safety filter's rows.
+    Settings and work space are packed into few arrays (numba unboxes each argument at every
+    call, ~75 ns each): ``fpar = (dt, gain, radius, stability, max_speed, d_safe, safety
+    rate, margin, swirl, lower (3), upper (3), gust correlation times (G))`` (``max_speed``,
+    ``d_safe`` < 0: none), ``ipar = (has_script, feedforward, filtered, max_substeps,
+    sub-step buffer, anchor sets, set members, scripted targets, disturbance parts, gust
+    parts)``, ``RF`` (2 Na + max(1, S), 3): offsets, world points, set centroids (work);
+    ``RI``: the integer inputs of :func:`layout`.  Work space (:meth:`SmallStepPlan._buffers`):
+    ``W`` (9, Na, 3), ``QW`` (3, Nb, 3), ``FW``, ``IW`` (6, Na) int, ``IWK``, ``f_a`` (rows, 3)
+    the filter's row normals, ``f_pij`` (2, pairs) int.
     """
     dt, gain, radius, stability = fpar[0], fpar[1], fpar[2], fpar[3]
     max_speed, d_safe, rate, margin, swirl = fpar[4], fpar[5], fpar[6], fpar[7], fpar[8]
+    lower, upper, gct = fpar[9:12], fpar[12:15], fpar[15:]
     has_script, feedforward, filtered = ipar[0] != 0, ipar[1] != 0, ipar[2] != 0
     max_substeps = ipar[3]
-    lower, upper = walls[0], walls[1]
+    na, nb = p.shape[0], q0.shape[0]
+    fw, iw, ri = layout(na, nb, ipar[4], ipar)
+    sizes, stats, f_b = FW[fw[0] : fw[1]], FW[fw[1] : fw[2]], FW[fw[2] : fw[3]]
+    f_pdist, f_dn, f_x, f_out = (
+        FW[fw[3] : fw[4]],
+        FW[fw[4] : fw[5]],
+        FW[fw[5] : fw[6]],
+        FW[fw[6] : fw[7]],
+    )
+    codes0, sig_codes, codes, f_indptr = (
+        IWK[iw[0] : iw[1]], IWK[iw[1] : iw[2]], IWK[iw[2] : iw[3]], IWK[iw[3] : iw[4]],
+    )  # fmt: skip
+    anch, idx, sptr, sidx = (
+        RI[ri[0] : ri[1]],
+        RI[ri[1] : ri[2]],
+        RI[ri[2] : ri[3]],
+        RI[ri[3] : ri[4]],
+    )
+    kptr, wkind, gk0 = RI[ri[4] : ri[5]], RI[ri[5] : ri[6]], RI[ri[6] : ri[7]]
+    offsets, world, cent = RF[:na], RF[na : 2 * na], RF[2 * na :]
     u, err, acc_b, acc_c, pr, v, w, rv, f_u0 = W[0], W[1], W[2], W[3], W[4], W[5], W[6], W[7], W[8]
-    q, qv = QW[0], QW[1]
+    q, qv, q_end = QW[0], QW[1], QW[2]
     degree, ddeg, f_cnt, f_cur, f_relaxed, f_cur_j = IW[0], IW[1], IW[2], IW[3], IW[4], IW[5]
-    na = p.shape[0]
     fb = (
         f_u0, f_indptr, f_a, f_b, f_pij[0], f_pij[1], f_pdist, f_cnt, f_cur, f_cur_j, f_relaxed,
         f_dn, f_x, f_out,
@@ -702,8 +760,6 @@ class SmallStepPlan:
             self.kt = np.zeros(0)
             self.kp = np.zeros((0, 3))
         self.has_script = targets is not None
-        self.sizes = np.empty(self.SIZES)
-        self.stats = np.empty(N_STATS)
         self._n = self._nb = -1
         self._refs: tuple | None = None
         self._args_key: tuple | None = None
@@ -746,28 +802,27 @@ class SmallStepPlan:
 
     # -- per-step inputs -----------------------------------------------------------------
     def _buffers(self, n: int, nb: int) -> None:
-        """Work space of :func:`small_step` for ``n`` drones and ``nb`` targets."""
+        """Work space of :func:`small_step` for ``n`` drones and ``nb`` targets, and the
+        views of it the caller reads (``sizes``, ``stats``, ``codes0``, ``q_end``)."""
         if self._n == n and self._nb == nb:
             return
         self._n, self._nb = n, nb
         npairs = n * (n - 1) // 2
         rows = 2 * npairs + 6 * n
-        self.work = (
-            np.zeros((9, n, 3)), np.zeros((2, nb, 3)), np.zeros((6, n), np.int64),
-            np.zeros(npairs + nb * n + n + 1, np.int64),
-        )  # fmt: skip
-        self.fb = (
-            np.zeros(n + 1, np.int64), np.zeros((rows, 3)), np.zeros(rows),
-            np.zeros((2, npairs), np.int64), np.zeros(npairs), np.zeros(n), np.zeros(3),
-            np.zeros(5),
-        )  # fmt: skip
-        self.codes0 = np.zeros(npairs + nb * n + n + 1, np.int64)
-        self.sig_codes = np.full(npairs + nb * n + n + 2, -1, np.int64)
+        fw, iw, _ = layout(n, nb, self.SIZES, np.zeros(10, np.int64))
+        self.W, self.QW = np.zeros((9, n, 3)), np.zeros((3, nb, 3))
+        self.FW, self.IWK = np.zeros(int(fw[-1])), np.zeros(int(iw[-1]), np.int64)
+        self.IW, self.f_a = np.zeros((6, n), np.int64), np.zeros((rows, 3))
+        self.f_pij = np.zeros((2, npairs), np.int64)
+        self.sizes, self.stats = self.FW[fw[0] : fw[1]], self.FW[fw[1] : fw[2]]
+        self.codes0, self.sig_codes = self.IWK[iw[0] : iw[1]], self.IWK[iw[1] : iw[2]]
+        self.sig_codes[:] = -1
         self._signature: tuple[int, int] | None = None  # (n_nodes, signature of sig_codes)
-        self.q_end = np.zeros((nb, 3))
+        self.q_end = self.QW[2]
 
     def _references(self, references, nb: int) -> tuple:
-        """Arrays of ``references`` (cached per object: references are immutable)."""
+        """Arrays of ``references`` (cached per object: references are immutable): offsets,
+        world points, anchor index, set pointer and members, GPS edges."""
         if self._refs is not None and self._refs[0] is references and self._refs[1] == nb:
             return self._refs[2]
         for s in references.anchor_sets:
@@ -782,13 +837,12 @@ class SmallStepPlan:
         else:
             anch = np.ascontiguousarray(references.gps_edges, dtype=np.int64)
         arrays = (
-            np.ascontiguousarray(references.offsets, dtype=float),
-            np.ascontiguousarray(references.world_points, dtype=float),
-            np.ascontiguousarray(references.anchor_index, dtype=np.int64),
+            np.asarray(references.offsets, dtype=float),
+            np.asarray(references.world_points, dtype=float),
+            np.asarray(references.anchor_index, dtype=np.int64),
             sptr,
             sidx,
             anch,
-            np.zeros((max(1, len(sets)), 3)),
         )
         self._refs = (references, nb, arrays)
         return arrays
@@ -830,7 +884,10 @@ class SmallStepPlan:
             self._bind(references, n, nb)
             self._args_key = key
         gk0, gknots = self._gust_knots(t0, n)
-        return small_step(p, q0, float(t0), *self._head, gk0, gknots, *self._tail)
+        if gk0 is not self._gk0:  # new first knots: into their slot of the packed ints
+            self.RI[self._gk0_slot] = gk0
+            self._gk0 = gk0
+        return small_step(p, q0, float(t0), *self._head, gknots, *self._tail)
 
     def graph_signature(self) -> int:
         """:func:`uavgent.inner.world.edge_signature` of the last step's first graph (its
@@ -848,29 +905,36 @@ class SmallStepPlan:
         return value
 
     def _bind(self, references, n: int, nb: int) -> None:
-        """The kernel's arguments that do not change from step to step."""
+        """The kernel's arguments that do not change from step to step (packed, :func:`layout`)."""
         cfg = self.config
         self._buffers(n, nb)
-        offsets, world, idx, sptr, sidx, anch, cent = self._references(references, nb)
+        offsets, world, idx, sptr, sidx, anch = self._references(references, nb)
         self.anchored = anch
         self.n_nodes = n + nb + int(np.count_nonzero(anch))  # edge_signature's node count
         self._no_gusts = (np.zeros(0, np.int64), np.zeros((0, 2, n, 3)))
         self._gust_times = [float(ct) for ct in self.gusts.times]
-        fpar = np.array(
-            [cfg.dt, cfg.gain, cfg.radius, cfg.stability, self.max_speed, self.d_safe,
-             cfg.safety_rate, self.margin, cfg.safety_swirl],
-            dtype=float,
-        )  # fmt: skip
+        lower, upper = self.walls
+        fpar = np.concatenate(
+            [
+                [cfg.dt, cfg.gain, cfg.radius, cfg.stability, self.max_speed, self.d_safe,
+                 cfg.safety_rate, self.margin, cfg.safety_swirl],
+                np.asarray(lower, dtype=float), np.asarray(upper, dtype=float),
+                self.gusts.times,
+            ]
+        ).astype(float)  # fmt: skip
+        n_gusts = len(self.gusts.parts)
         ipar = np.array(
-            [self.has_script, cfg.feedforward, self.filtered, cfg.max_substeps], dtype=np.int64
-        )
-        self._head = (
-            fpar, ipar, np.vstack(self.walls), anch,
-            offsets, world, idx, sptr, sidx, cent,
-            self.kptr, self.kt, self.kp,
-            self.wkind, self.wconst, self.gusts.times,
+            [self.has_script, cfg.feedforward, self.filtered, cfg.max_substeps, self.SIZES,
+             sptr.size - 1, sidx.size, self.kptr.size - 1, self.wkind.size, n_gusts],
+            dtype=np.int64,
         )  # fmt: skip
-        self._tail = (
-            self.sizes, self.stats, self.codes0, self.q_end, self.sig_codes, *self.work,
-            *self.fb,
-        )  # fmt: skip
+        _, _, ri = layout(n, nb, self.SIZES, ipar)
+        self.RI = np.concatenate(
+            [anch, idx, sptr, sidx, self.kptr, self.wkind, np.zeros(n_gusts, np.int64)]
+        ).astype(np.int64)
+        self._gk0_slot = slice(int(ri[6]), int(ri[7]))
+        self._gk0 = None
+        rf = np.zeros((2 * n + max(1, sptr.size - 1), 3))
+        rf[:n], rf[n : 2 * n] = offsets, world
+        self._head = (fpar, ipar, rf, self.RI, self.kt, self.kp, self.wconst)
+        self._tail = (self.W, self.QW, self.FW, self.IW, self.IWK, self.f_a, self.f_pij)
