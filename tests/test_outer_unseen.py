@@ -806,3 +806,55 @@ def test_numbers_before_a_colon_are_no_call_sign_and_equal_counts_are_an_even_sp
     i = read("12 drones on car 1 in a circle and 12 drones on car 2 in a square")
     assert i.even_split and [g.drones for g in i.groups] == [12, 12]
     assert read("sit tight in a cross").mode == "stationary"
+
+
+def test_switching_targets_keeps_only_the_new_one_and_ignores_a_report_on_the_old():
+    red = "Follow the red car in a grid."
+    t = "would it be possible to switch to the blue car instead, keeping the grid? The red one has pulled over."
+    assert groups(read(t, LABELLED, red)) == {(("car2",), "grid")}
+    three = "Track car 1 in a circle, car 2 in a square and car 3 in a cross."
+    i = read("Give car 2 a sphere instead.", LABELLED, three)
+    assert groups(i) == {(("car1",), "circle"), (("car2",), "sphere"), (("car3",), "cross")}
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "follow the red car and the blue car, sorry, not the red car, just the blue one, in a square",
+        "follow car 1 and car 2 - no, not car 1, only car 2 in a square",
+    ],
+)
+def test_a_polite_correction_keeps_only_the_target_after_just(text):
+    assert groups(read(text)) == {(("car2",), "square")}
+
+
+def test_both_after_two_named_targets_and_the_current_formation():
+    assert groups(read("Track the first and the third car, circles for both.")) == {
+        (("car1",), "circle"),
+        (("car3",), "circle"),
+    }
+    i = read(
+        "Keep the actual formation but now follow the car 3.", LABELLED, "Track car 1 in a square."
+    )
+    assert groups(i) == {(("car3",), "square")}
+
+
+def test_a_decimal_point_that_may_group_thousands_is_refused():
+    assert "ambiguous" in str(refused("Search the forest at 1.000 metres altitude.", SAR))
+    assert read("Search the forest at 12.5 metres altitude.", SAR).altitude == 12.5
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Thank you very much, please follow car 2 in a grid.",
+        "If you don't mind, follow car 2 in a grid.",
+        "The lady is 72 years old. Please follow car 2 in a grid.",
+        "Fire service here: follow car 2 in a grid.",
+        "Car 2 jumped a red light, follow car 2 in a grid.",
+        "follow car 2 in a grid, I know it's a big ask.",
+    ],
+)
+def test_polite_and_background_words_change_nothing(text):
+    assert groups(read(text)) == {(("car2",), "grid")}
+    assert read("follow car 2 at a comfortable six metres apart").spacing == 6

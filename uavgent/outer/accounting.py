@@ -34,11 +34,18 @@ from uavgent.outer.lexicon import (
     UNIT_FACTOR,
     UNIT_NAMES_UNSUPPORTED,
     UNSUPPORTED_WORDS,
+    VAGUE_BEFORE_NUMBER_OK,
     VAGUE_WORDS,
 )
 from uavgent.outer.spans import Spans
 
 __all__ = ["account"]
+
+#: Nouns after "fire" that make it the fire service, not an order to fire.
+_FIRE_SERVICE = frozenset(
+    "service services brigade department crew crews engine engines chief fighter fighters "
+    "truck trucks station officer officers appliance".split()
+)
 
 
 def account(sp: Spans, colours: frozenset[str] = frozenset()) -> None:
@@ -77,6 +84,12 @@ def account(sp: Spans, colours: frozenset[str] = frozenset()) -> None:
             )
         if t.text == "tight" and k and sp.tokens[k - 1].text in ("sit", "hold", "stay"):
             continue  # "sit tight": hold (an idiom, not a spacing)
+        if t.text in VAGUE_BEFORE_NUMBER_OK and after and sp.tokens[k + 1].num is not None:
+            continue  # "a comfortable six metres apart": the number says it
+        if t.text == "fire" and after in _FIRE_SERVICE:
+            continue  # "liaison from the fire service": who speaks, not an action
+        if t.text in colours and after in ("light", "lights"):
+            continue  # "jumped a red light": no target
         if t.text in VAGUE_WORDS:
             vague.append(w)
         elif t.text in UNSUPPORTED_WORDS:

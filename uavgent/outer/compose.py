@@ -68,6 +68,8 @@ from uavgent.outer.lexicon import (
     CLAUSE_PUNCT,
     KNOWN_WORDS,
     SEARCH_TARGET_STOP,
+    SHAPE_WORDS,
+    TRACK_VERBS,
 )
 from uavgent.outer.spans import (
     SEVERAL_NAMED,
@@ -174,7 +176,7 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
 _RETARGET_WORDS = frozenset(
     """now then please ok okay just only switch change go move over to onto on the a an and
     instead follow track chase pursue tail shadow escort target targets new next attention
-    focus""".split()
+    focus but""".split()
 )
 
 
@@ -755,6 +757,41 @@ def _drop_and_swap(sp: Spans, ctx: InterpretContext, data: dict, cur: Intent) ->
     return True, sp
 
 
+def _switches(sp: Spans) -> bool:
+    """The edit replaces the tracked targets ("switch to ...", "... instead")."""
+    if sp.add:
+        return False
+    ends = {m.b for m in sp.mentions}  # "the blue car instead" (not "a sphere instead")
+    return any(
+        t.text in ("switch", "switching") or (t.text == "instead" and k in ends)
+        for k, t in enumerate(sp.tokens)
+    )
+
+
+#: A sentence that reports on a target ("The red one has pulled over.").
+_REPORT_VERBS = frozenset("has have is are was were".split())
+
+
+def _without_reports(sp: Spans, mentions: tuple) -> tuple:
+    """The mentions of a switch ("switch to the blue car instead. The red one has pulled
+    over.") without those in a sentence that only reports on a target (no verb of an order
+    in it): the target switched from."""
+    sentence, k_of = 0, []
+    for t in sp.tokens:
+        k_of.append(sentence)
+        sentence += t.text in (".", "!", "?")
+    switch_s = {k_of[k] for k, t in enumerate(sp.tokens) if t.text in ("switch", "instead")}
+    out = []
+    for m in mentions:
+        s_m = k_of[m.a]
+        words = {t.text for k, t in enumerate(sp.tokens) if k_of[k] == s_m}
+        report = m.b < len(sp.tokens) and sp.tokens[m.b].text in _REPORT_VERBS
+        if report and s_m not in switch_s and not words & (TRACK_VERBS | set(SHAPE_WORDS)):
+            continue
+        out.append(m)
+    return tuple(out) if out else mentions
+
+
 def _splits(sp: Spans, ctx: InterpretContext, cur: Intent, data: dict) -> bool:
     """ "split cars 1 and 2 apart", "split them up": the combined groups of the targets named
     (or every combined group) become one group per target, each keeping its formation."""
@@ -810,10 +847,19 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
             drone_attach(sp, ctx, groups, sources)
             data["groups"] = groups
             changed = True
+        elif mentions and sp.shapes and not sp.group_refs and _switches(sp):
+            # "switch to the blue car instead, keeping the grid": the new targets only
+            mentions = _without_reports(sp, mentions)
+            groups, sources = groups_from_mentions(sp, ctx, mentions, cur.formation)
+            drone_attach(sp, ctx, groups, sources)
+            data["groups"] = groups
+            changed = True
         elif sp.group_refs or (mentions and sp.shapes):
             data["groups"] = ref_groups(sp, ctx, live, cur, mentions, edit=True)
             changed = True
         elif mentions:  # retarget: the new targets, current formation
+            if _switches(sp):
+                mentions = _without_reports(sp, mentions)
             _refuse_unread_predicate(sp)
             groups, sources = groups_from_mentions(sp, ctx, mentions, cur.formation)
             drone_attach(sp, ctx, groups, sources)

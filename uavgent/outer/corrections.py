@@ -22,7 +22,8 @@ RX_CORRECTION = re.compile(
     r"(?:(?<=[\s,.;:-])|^)(?:no wait|no,? sorry|sorry,? no|correction|actually,? no|i mean"
     r"|(?:no,? )?(?:i meant|i want to say|i wanted to say)"
     r"|scratch that|no,? make (?:that|it)"
-    r"|no,? not (?:a |an |the )?[a-z]+,?(?: make(?: it| that)?)?)"
+    r"|no,? not (?:a |an |the )?(?!(?:car|van|group|target|vehicle|truck|team|unit|number"
+    r"|drone)s?\b)[a-z]+,?(?: make(?: it| that)?)?)"
     r"(?:,)?(?: make (?:that|it))?(?:,)?\s+"
 )
 #: "3D" / "3-d" before a shape is a qualifier, not a number.

@@ -678,7 +678,8 @@ RX_SWAP = _rx(
 )
 #: Keep what the current intent does ("same formation", "in that formation", "same but").
 RX_SAME = _rx(
-    r"(?:in )?(?:that|the same|same) (?:formation|shape|pattern|approach)(?: as before)?"
+    r"(?:in )?(?:that|the same|same|the current|the actual|the present|the existing|your"
+    r" current) (?:formation|shape|pattern|approach)(?: as before)?"
     r"(?: otherwise)?|(?:the )?same (?:area|region|zone|place|box)(?: as before)?"
     r"|(?:the )?same(?! (?:size|sized|for|one|1)\b)(?: thing)?(?: but| as before| again)?"
     r"|as before"
@@ -691,6 +692,12 @@ RX_TARGET_CORRECTION = re.compile(
     r"(?<!\S)(?:, )?(?:no wait|no sorry|no|sorry|i mean|correction|or rather|rather|make that"
     r"|make it)(?: ,)?"
     r"(?: not(?: \x00+)+(?: [,-])?)?(?= (?:the |a |an )?\x00)"
+)
+#: "car 1 and car 2, sorry, not car 1, just car 2", "..., no, only the van": the targets
+#: named before the marker are retracted, those after "just"/"only" stand.
+RX_TARGET_CORRECTION_ONLY = re.compile(
+    r"(?<!\S)(?:, )?(?:no wait|no sorry|sorry no|no|sorry|correction|i mean)(?: ,)?"
+    r"(?: not(?: (?:the|a|an))?(?: \x00+)+(?: [,-])?)? (?:just|only)(?= (?:the |a |an )?\x00)"
 )
 #: "nothing on car 3", "not car 2", "except car 1": the next target is left out.
 RX_EXCEPT = _rx(
@@ -763,8 +770,16 @@ RX_COURTESY = _rx(
     # "target: car2", "targets: ..." (a field label before the targets)
     r"|targets? :(?= )"
     # "search the forest first": the order of two orders, not a target
-    r"|(?:ord1|first)(?= *[.;!]| *$)"
+    r"|(?:ord1|first)(?= *[.;!?]| *$| , (?!(?:and )?(?:then|after|next)\b))"
+    r"|(?:i hope |if )you (?:don't|do not|dont) mind"
+    # background that is no order: an age, idioms
+    r"|(?:is |was |aged )?[0-9]+ (?:years?|yrs?)(?: old)?|aged [0-9]+"
+    r"|(?:it is |it's |that's |that is )?(?:a )?big ask|(?:just )?to be safe"
+    r"|(?:anything|nothing) further"
 )
+#: Adjectives that are vague alone but only colour a number right after them ("a
+#: comfortable six metres", "a safe 10 m").
+VAGUE_BEFORE_NUMBER_OK: frozenset[str] = frozenset("comfortable safe decent reasonable".split())
 #: Search patterns that are the swarm's own coverage strips ("a grid search", "lawnmower sweep").
 COVERAGE_PATTERNS = frozenset(
     {"grid", "lawnmower", "boustrophedon", "parallel", "strip", "box", "area"}
@@ -812,9 +827,9 @@ VAGUE_WORDS: frozenset[str] = frozenset(
     spread tighter looser closer further farther wider narrower denser sparser rightmost
     leftmost foremost hindmost trailing nearest closest farthest furthest fastest slowest
     overtaking
-    very maximum max highest lowest rooftop rooftops treetop treetops cruising lead
+    maximum max highest lowest rooftop rooftops treetop treetops cruising lead
     leading front rear tallest safe comfortable decent reasonable fairly quite pretty
-    rather high low tight loose wide compact dense sparse""".split()
+    high low tight loose wide compact dense sparse""".split()
 )
 #: Words that make a formation another shape than the one named ("a double line", "a
 #: filled circle", "a vertical line"): refused right before a shape word.
@@ -860,7 +875,7 @@ RX_UNSUPPORTED_PHRASE = re.compile(
 )
 #: References that cannot be grounded without pointing ("put that one in a square").
 RX_VAGUE_PHRASE = re.compile(
-    r"\b(?:that|this) one\b|\bthe one (?:over )?there\b"
+    r"\b(?:that|this) one\b(?! (?:group|of|drone|unit)\b)|\bthe one (?:over )?there\b"
     r"|\b(?:search|searching|scan|scanning|look|looking|sweep|explore|comb|patrol)(?: [a-z]+){0,2}"
     r" (?:near|nearby|close to|next to|beside|in the vicinity of)\b"
 )

@@ -249,6 +249,11 @@ class _Tok:
     end: int
 
 
+#: "1.000", "2.500": three decimals ending in zero read as a point or as a thousands
+#: separator (refused outside brackets; "(18.288, 9.144)" are coordinates).
+_RX_GROUPED_POINT = re.compile(r"[1-9][0-9]{0,2}\.[0-9]{2}0")
+
+
 def _tokenise(text: str) -> list[_Tok]:
     out = []
     for m in _TOKEN.finditer(text):
@@ -433,6 +438,12 @@ class _Reader:
                 self._check_comma(k)
         if self._word(k + 1) == "point" and self._tok(k + 2) and self.toks[k + 2].kind is _Kind.NUM:
             raise self._fail("'{w}': write the decimal as digits (2.5) or words", k, k + 2)
+        if _RX_GROUPED_POINT.fullmatch(s) and self.depth[k] == 0:
+            raise self._fail(
+                "'{w}' is ambiguous (a decimal point or a thousands separator?): write 1000 or 1.0",
+                k,
+                k,
+            )
         mantissa, _, exponent = s.partition("e")
         if len(exponent.lstrip("+-")) > 3:
             raise self._fail("'{w}' is out of range (scientific notation beyond 1e6)", lo, k)

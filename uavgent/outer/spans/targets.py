@@ -32,6 +32,7 @@ from uavgent.outer.lexicon import (
     RX_SAME,
     RX_SWAP,
     RX_TARGET_CORRECTION,
+    RX_TARGET_CORRECTION_ONLY,
     RX_TOGETHER,
     RX_TOGETHER_WITH,
     SEARCH_VERBS,
@@ -460,12 +461,22 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             read_mention(doc, ctx, f, k, end, [name] if name else [], False)
     f.mentions.sort(key=lambda m: m.a)
     f.group_refs.sort(key=lambda g: g.a)
+    for x in list(f.mentions):  # "the first and the third car, circles for both": those two
+        before = {nm for m in f.mentions if m.b <= x.a and not m.collective for nm in m.names}
+        if x.collective and x.words == "both" and len(before) == 2:
+            f.mentions = [m for m in f.mentions if m is not x]
     for k in range(2, len(doc)):  # "one grid each": one group per target
         if doc.text(k) == "each" and doc.toks[k - 1].text in SHAPE_WORDS:
             if doc.toks[k - 2].src == "one" or doc.toks[k - 2].text == "a":
                 f.individually = True
                 doc.claim(k, k + 1)
                 doc.claim(k - 2, k - 1)
+    for m_ in list(RX_TARGET_CORRECTION_ONLY.finditer(doc.view)):  # "sorry, just the van"
+        a, b = doc.starts.get(m_.start()), doc.ends.get(m_.end())
+        if a is None or b is None or not any(m.b <= a for m in f.mentions):
+            continue
+        f.mentions = [m for m in f.mentions if m.a > b]
+        doc.claim(a, b + 1)  # the marker, the retracted words and "just"
     for m_ in list(RX_TARGET_CORRECTION.finditer(doc.view)):  # "the van, no, the red car"
         a, b = doc.starts.get(m_.start()), doc.ends.get(m_.end())
         if a is None or b is None:
