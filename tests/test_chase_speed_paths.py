@@ -242,3 +242,103 @@ def test_modal_rows_are_the_former_rows_bit_for_bit(runs, flushes, n_modes, seed
         got = mf._rows()
         table = _former_rows(table, closed, gain, modes) if closed else table
         assert got.tobytes() == table.tobytes()
+
+
+def _tree_graph(p, q, r, anchored):
+    """The KD-tree form of :func:`uavgent.inner.graph.radius_graph` (the former only path)."""
+    from scipy.spatial import cKDTree
+
+    from uavgent.inner.graph import RadiusGraph
+
+    na, nb = p.shape[0], q.shape[0]
+    parts = []
+    tree = cKDTree(p) if na >= 2 or (na and nb) else None
+    if na >= 2:
+        parts.append(tree.query_pairs(r, output_type="ndarray").astype(np.int64))
+    if na and nb:
+        dt = tree.sparse_distance_matrix(cKDTree(q), r, output_type="ndarray")
+        parts.append(np.column_stack([dt["i"], na + dt["j"]]).astype(np.int64))
+    edges = np.vstack(parts) if parts else np.zeros((0, 2), dtype=np.int64)
+    edges = edges.reshape(-1, 2)
+    if edges.size:
+        edges = edges[np.lexsort((edges[:, 1], edges[:, 0]))]
+    return RadiusGraph(na, nb, edges, anchored, float(r))
+
+
+@settings(max_examples=400, deadline=None)
+@given(
+    na=st.integers(1, 40),
+    nb=st.integers(0, 5),
+    d=st.integers(1, 3),
+    seed=st.integers(0, 2**32 - 1),
+    layout=st.sampled_from(["random", "lattice", "on_radius", "coincident", "far"]),
+    r=st.sampled_from([0.3, 1.0, 5.0, 20.0, 7.123456789]),
+)
+def test_all_pairs_radius_graph_is_the_kd_tree_graph(na, nb, d, seed, layout, r):
+    from uavgent.inner.graph import radius_graph
+
+    rng = np.random.default_rng(seed)
+    p = rng.uniform(-1, 1, (na, d)) * r * 2
+    q = rng.uniform(-1, 1, (nb, d)) * r * 2
+    if layout == "lattice":
+        p, q = np.round(p / r * 2) * r / 2, np.round(q / r * 2) * r / 2
+    elif layout == "on_radius" and na > 1:  # distances exactly r: the tree decides
+        p[1] = p[0]
+        p[1, 0] += r
+        if nb:
+            q[0] = p[0]
+            q[0, -1] -= r
+    elif layout == "coincident" and na > 2:
+        p[2] = p[0]
+    elif layout == "far":
+        p = p * 1e5 + 1e6
+    anchored = rng.integers(0, 2, na).astype(bool)
+    g = radius_graph(p, q, r, anchored)
+    want = _tree_graph(p, q, r, anchored)
+    assert g.edges.dtype == want.edges.dtype and g.edges.shape == want.edges.shape
+    assert np.array_equal(g.edges, want.edges)
+    assert np.array_equal(g.all_edges(), want.all_edges())
+
+
+@settings(max_examples=200, deadline=None)
+@given(na=st.integers(1, 30), seed=st.integers(0, 2**32 - 1), r=st.floats(3.0, 30.0))
+def test_small_gram_and_spectra_are_the_sparse_ones(na, seed, r):
+    import scipy.sparse as sp
+
+    from uavgent.inner.graph import drone_incidence, radius_graph
+    from uavgent.theory import bounds
+
+    rng = np.random.default_rng(seed)
+    p = rng.uniform(0, 40, (na, 3))
+    q = rng.uniform(0, 40, (rng.integers(0, 4), 3))
+    g = radius_graph(p, q, r, rng.integers(0, 2, na).astype(bool))
+    if g.n_edges == 0:
+        return
+    ea = sp.csc_matrix(drone_incidence(g), dtype=float)
+    for rows in (True, False):
+        sparse = ((ea @ ea.T) if rows else (ea.T @ ea)).toarray()
+        assert bounds._gram(ea, rows).tobytes() == sparse.tobytes()
+    weighted = ea.multiply(1.0 / np.sqrt(np.arange(1, ea.shape[1] + 1))).tocsc()
+    assert bounds._gram(weighted, True).tobytes() == (weighted @ weighted.T).toarray().tobytes()
+    # the structure's components are SciPy's
+    from scipy.sparse.csgraph import connected_components
+
+    labels, _ = bounds._incidence_structure(ea)
+    ea.sort_indices()
+    nnz = np.diff(ea.indptr)
+    two = np.flatnonzero(nnz == 2)
+    r0, r1 = ea.indices[ea.indptr[two]], ea.indices[ea.indptr[two] + 1]
+    adj = sp.coo_matrix((np.ones(two.size), (r0, r1)), shape=(na, na))
+    assert np.array_equal(labels, connected_components(adj, directed=False)[1])
+
+
+def test_uniform_bound_cache_is_the_fold():
+    from uavgent.theory.bounds import DiscreteBound
+    from uavgent.theory.monitor import _uniform_bound
+
+    for n, h, lam, top, gain in [(80, 0.05, 0.3, 4.0, 1.0), (240, 0.05 / 3, 0.01, 9.5, 2.0)]:
+        want = DiscreteBound().then(np.full(n, h), lam, top, gain)
+        assert _uniform_bound(n, h, lam, top, gain) == want
+        assert _uniform_bound(n, h, lam, top, gain) == want  # from the cache
+    with pytest.raises(ValueError):
+        _uniform_bound(10, 0.1, 2.0, 1.0, 1.0)  # lam_max < lam, as then() refuses

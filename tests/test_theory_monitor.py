@@ -72,7 +72,9 @@ def test_euler_bound_tends_to_the_continuous_bound(lam, spread, gain, e0, w, t):
     h = t / 100_000
     if gain * h * lam_max <= 1:
         fine = th.euler_iss_bound(np.full(100_000, h), e0, w, lam, lam_max, gain)[-1]
-        assert fine == pytest.approx(cont, rel=1e-3, abs=1e-9)
+        # (1 - x)^n against e^{-n x}, x = k h λ: relative gap ~ n x² / 2 = (kλt)² / (2n)
+        rel = max(1e-3, (gain * lam * t) ** 2 / 100_000)
+        assert fine == pytest.approx(cont, rel=rel, abs=1e-9)
 
 
 def test_euler_contraction_and_validation():

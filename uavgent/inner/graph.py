@@ -12,12 +12,13 @@ Edges are oriented from the drone ``i`` (``+1``) to ``j`` (``-1``), so that
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, lru_cache
 
 import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components as _cc
 from scipy.spatial import cKDTree
+from scipy.spatial.distance import cdist
 
 from uavgent._arrays import as_points
 
@@ -138,6 +139,10 @@ def radius_graph(
     anchored = np.zeros(na, dtype=bool) if anchored is None else np.asarray(anchored, dtype=bool)
     if anchored.shape != (na,):
         raise ValueError(f"anchored must have shape ({na},), got {anchored.shape}")
+    if 0 < na <= SMALL_GRAPH_DRONES:
+        edges = _all_pairs_edges(p, q, float(radius))
+        if edges is not None:
+            return RadiusGraph(na, nb, edges, anchored, float(radius))
     parts = []
     tree = cKDTree(p) if na >= 2 or (na and nb) else None  # one tree for both queries
     if na >= 2:
@@ -151,6 +156,45 @@ def radius_graph(
         # query_pairs gives i < j already; order rows for determinism.
         edges = edges[np.lexsort((edges[:, 1], edges[:, 0]))]
     return RadiusGraph(na, nb, edges, anchored, float(radius))
+
+
+SMALL_GRAPH_DRONES = 64
+"""Up to this many drones :func:`radius_graph` tests all pairs in arrays
+instead of building a KD-tree (~30 µs against ~100 µs for 24 drones)."""
+
+BOUNDARY_BAND = 1e-9
+"""Relative band around ``r²`` in which the all-pairs test defers to the KD-tree."""
+
+
+def _all_pairs_edges(p: np.ndarray, q: np.ndarray, radius: float) -> np.ndarray | None:
+    """The sorted edge rows of :func:`radius_graph` from all pairs, or None when a squared
+    distance lies within :data:`BOUNDARY_BAND` of ``r²`` (the KD-tree decides those).
+
+    The tree joins a pair when its squared distance (the squared coordinate differences
+    summed) is at most ``r²``; its other decisions -- pruning a node whose box is farther
+    than ``r``, taking a node whose box is nearer without testing its points -- use box
+    distances updated as it descends.  Both differ from the squared distance computed here
+    (``cdist``'s ``sqeuclidean``, of the coordinate differences) by rounding many orders of
+    magnitude below the band, so away from it every decision is the same and the edge sets
+    agree exactly; a pair near ``r`` sends the whole graph to the tree.
+    """
+    na = p.shape[0]
+    r2 = radius * radius
+    dd = cdist(p, np.vstack([p, q]) if q.shape[0] else p, "sqeuclidean")  # (na, na + nb)
+    if np.any(np.abs(dd - r2) <= BOUNDARY_BAND * r2):
+        return None
+    near = dd <= r2
+    near[:, :na] &= _above_diagonal(na)
+    # row-major order: by drone i, then j -- drones j > i, then targets (na + b): sorted
+    return np.column_stack(np.nonzero(near)).astype(np.int64, copy=False)
+
+
+@lru_cache(maxsize=8)
+def _above_diagonal(n: int) -> np.ndarray:
+    """(n, n) bool, True where ``j > i`` (read-only)."""
+    out = np.triu(np.ones((n, n), dtype=bool), 1)
+    out.flags.writeable = False
+    return out
 
 
 def incidence_matrix(graph: RadiusGraph) -> sp.csc_matrix:

@@ -24,7 +24,14 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from scipy.sparse.csgraph import connected_components as _cc
 
-from uavgent.inner.graph import RadiusGraph, drone_incidence, incidence_matrix
+from uavgent.inner.graph import (
+    SMALL_COMPONENTS_EDGES,
+    SMALL_COMPONENTS_NODES,
+    RadiusGraph,
+    drone_incidence,
+    edge_components,
+    incidence_matrix,
+)
 
 __all__ = [
     "DiscreteBound",
@@ -190,11 +197,37 @@ def _incidence_structure(ea: sp.csc_matrix) -> tuple[np.ndarray, np.ndarray] | N
     v0, v1 = ea.data[starts[two]], ea.data[starts[two] + 1]
     if not np.allclose(v0, -v1, rtol=1e-12, atol=0.0):
         return None
-    adj = sp.coo_matrix((np.ones(two.size), (r0, r1)), shape=(na, na))
-    ncomp, labels = _cc(adj, directed=False)
+    if na <= SMALL_COMPONENTS_NODES and two.size <= SMALL_COMPONENTS_EDGES:
+        ncomp, labels = edge_components(na, r0.tolist(), r1.tolist())  # SciPy's labels
+    else:
+        adj = sp.coo_matrix((np.ones(two.size), (r0, r1)), shape=(na, na))
+        ncomp, labels = _cc(adj, directed=False)
     grounded = np.zeros(ncomp, dtype=bool)
     grounded[labels[ea.indices[starts[one]]]] = True
     return labels, grounded
+
+
+EXACT_DENSE_MAX = 256
+"""Largest side of a sparse matrix whose Gram matrix :func:`_gram` takes by a dense product."""
+
+
+def _gram(a: sp.spmatrix, rows: bool) -> np.ndarray:
+    """``(a @ a.T).toarray()`` (``rows``) or ``(a.T @ a).toarray()`` of a sparse ``a``.
+
+    For a small ``a`` of integer entries (an incidence matrix: ``±1``) the dense product is
+    taken instead: every entry is a sum of integer products below ``2**53`` -- exact in any
+    order, as in SciPy's sparse product -- so the two matrices are equal bit for bit (a zero
+    is ``+0.0`` in both: ``+ 0.0`` clears the sign a dense sum of ``-0.0`` products may
+    leave).  Other matrices keep the sparse product.
+    """
+    if max(a.shape) <= EXACT_DENSE_MAX and a.nnz:
+        data = a.data
+        if np.all(data == np.rint(data)) and float(np.max(np.abs(data))) <= 2.0**20:
+            d = a.toarray()
+            g = d @ d.T if rows else d.T @ d
+            g += 0.0
+            return g
+    return ((a @ a.T) if rows else (a.T @ a)).toarray()
 
 
 def _min_eig_sparse(g: sp.csr_matrix, floating: bool) -> float:
@@ -281,8 +314,7 @@ def lambda_k(
     structure = _incidence_structure(csc)
 
     if structure is None:  # generic matrix: dense with a relative threshold
-        gram = (csc @ csc.T) if na <= ne else (csc.T @ csc)
-        ev = np.linalg.eigvalsh(gram.toarray())
+        ev = np.linalg.eigvalsh(_gram(csc, na <= ne))
         pos = ev[ev > tol * max(ev[-1], np.finfo(float).tiny)]
         if pos.size == 0:
             raise ValueError("no eigenvalue above the zero threshold")
@@ -292,9 +324,9 @@ def lambda_k(
     n_floating = int(np.count_nonzero(~grounded))
     if min(na, ne) <= dense_max:
         if na <= ne:
-            ev = np.linalg.eigvalsh((csc @ csc.T).toarray())
+            ev = np.linalg.eigvalsh(_gram(csc, True))
             return float(ev[n_floating])
-        ev = np.linalg.eigvalsh((csc.T @ csc).toarray())
+        ev = np.linalg.eigvalsh(_gram(csc, False))
         return float(ev[ne - (na - n_floating)])
 
     gram = (csc @ csc.T).tocsr()
@@ -763,7 +795,7 @@ def positive_modes(m: np.ndarray | sp.spmatrix, *, dense_max: int = DENSE_MAX) -
     a = sp.csr_matrix(_as_matrix(m))
     if a.shape[0] > dense_max or a.shape[1] == 0:
         return None
-    ev = np.linalg.eigvalsh((a @ a.T).toarray())
+    ev = np.linalg.eigvalsh(_gram(a, True))
     top = ev[-1] if ev.size else 0.0
     return ev[ev > 1e-9 * max(top, np.finfo(float).tiny)]
 

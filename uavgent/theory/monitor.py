@@ -34,6 +34,7 @@ from __future__ import annotations
 import math
 from collections import OrderedDict
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 
@@ -52,6 +53,14 @@ _CACHED_GRAPHS = 16
 def _finite(x: float, digits: int) -> float | None:
     """``x`` rounded, or None where it is not finite (records stay strict JSON)."""
     return round(float(x), digits) if math.isfinite(x) else None
+
+
+@lru_cache(maxsize=64)
+def _uniform_bound(n: int, h: float, lam: float, lam_max: float, gain: float):
+    """``DiscreteBound().then(np.full(n, h), lam, lam_max, gain)``: the prediction of an
+    interval of ``n`` equal steps (a formation keeps its graph, hence ``λ_k`` and the
+    period, over many checks; the bound is immutable and a function of these numbers)."""
+    return theory.DiscreteBound().then(np.full(n, h), lam, lam_max, gain)
 
 
 def node_arrays(
@@ -477,7 +486,7 @@ class BoundMonitor:
             delta_z = self.tolerance * math.sqrt(pred.n_edges)
         h = self.step if self.step > 0 else period
         n = max(1, round(period / h))
-        expected = theory.DiscreteBound().then(np.full(n, period / n), lam, pred.lam_max, self.gain)
+        expected = _uniform_bound(n, period / n, lam, pred.lam_max, self.gain)
         stable = self.gain * (period / n) * pred.lam_max < 2.0
         cont = float(theory.iss_bound(period, e_plus, w_bar, lam, self.gain))
         eta = float(theory.eta_max(delta_z, period, eps_z, lam, w_bar, self.gain))
