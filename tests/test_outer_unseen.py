@@ -18,6 +18,7 @@ LABELLED = InterpretContext(
     target_names=CARS,
     target_labels={"car1": "red car", "car2": "blue car", "car3": "white van"},
 )
+CARS_LIVE = LABELLED.model_copy(update={"current_groups": (("car1",), ("car2",), ("car3",))})
 SAR = InterpretContext(
     n_drones=8,
     target_names=("person",),
@@ -858,3 +859,41 @@ def test_a_decimal_point_that_may_group_thousands_is_refused():
 def test_polite_and_background_words_change_nothing(text):
     assert groups(read(text)) == {(("car2",), "grid")}
     assert read("follow car 2 at a comfortable six metres apart").spacing == 6
+
+
+def test_collectives_with_plural_shapes_and_both_cars_beside_the_van():
+    assert groups(read("Track all three cars in circles")) == {
+        (("car1",), "circle"),
+        (("car2",), "circle"),
+        (("car3",), "circle"),
+    }
+    assert groups(read("Track both cars, not the van, in circles.")) == {
+        (("car1",), "circle"),
+        (("car2",), "circle"),
+    }
+    assert read("track all three cars in one circle").groups[0].all_targets
+    assert "names 2 targets" in str(refused("Track the two cars."))  # is the van a car?
+    two = "Track car 1 in a circle and car 2 in a square."
+    assert groups(read("both cars together in a single circle", LABELLED, two)) == {
+        (("car1", "car2"), "circle")
+    }
+
+
+def test_the_rest_unchanged_phrasings_and_default_spacing_and_shared_altitude():
+    three = "Track car 1 in a circle, car 2 in a circle and car 3 in a line."
+    i = read("take them up to thirty metres? Everything else the same.", LABELLED, three)
+    assert i.altitude == 30 and len(i.groups) == 3
+    i = read(
+        "Would group 2 mind switching to a square? The other two groups can stay exactly as they are.",
+        CARS_LIVE,
+        three,
+    )
+    assert groups(i) == {(("car1",), "circle"), (("car2",), "square"), (("car3",), "line")}
+    assert read("raise them by another ten metres", LABELLED, "follow car 3 at 20 m").altitude == 30
+    assert (
+        read("follow car 2 at the normal spacing", LABELLED, "follow car 2 6 m apart").spacing == 2
+    )
+    i = read("follow car 2 in a circle and car 3 in a grid. Same altitude for both: twenty metres.")
+    assert i.altitude == 20
+    i = read("the three vehicles: I'd propose that each be tracked by an equal share, in a grid")
+    assert len(i.groups) == 3 and i.even_split

@@ -35,6 +35,7 @@ import itertools
 from dataclasses import replace
 
 from uavgent.intent import Intent, IntentError, InterpretContext
+from uavgent.outer.lexicon import SHAPE_WORDS
 from uavgent.outer.spans import (
     SEVERAL_NAMED,
     GroupMention,
@@ -44,6 +45,7 @@ from uavgent.outer.spans import (
     distinct_shapes,
     only_shape,
 )
+from uavgent.outer.tokens import singular
 
 __all__ = [
     "clause_assign",
@@ -222,6 +224,12 @@ def groups_from_mentions(
     if sp.together:
         return combined(sp, ctx, mentions, assigned, single)
     collective = [m for m in mentions if m.collective]
+    plural = any(_plural_shape(sp, sh) for sh in sp.shapes)
+    if collective and len(distinct) <= 1 and plural:  # "both cars in circles": one each
+        names = tuple(dict.fromkeys(n for m in mentions for n in m.names))
+        return [{"targets": [n], "formation": single} for n in names], [
+            [m.a for m in mentions if n in m.names] for n in names
+        ]
     if collective and len(distinct) <= 1:
         names = tuple(dict.fromkeys(n for m in mentions for n in m.names))
         if set(names) == set(ctx.target_names):
@@ -240,6 +248,12 @@ def groups_from_mentions(
             groups[name] = {"targets": [name], "formation": shape}
             sources.setdefault(name, []).append(m.a)
     return list(groups.values()), list(sources.values())
+
+
+def _plural_shape(sp: Spans, sh: ShapeMention) -> bool:
+    """The formation word is a plural ("circles", "crosses"): one formation per target."""
+    w = sp.tokens[sh.k].text
+    return w != singular(w) and w in SHAPE_WORDS
 
 
 def combined(

@@ -123,7 +123,17 @@ def read_spans(text: str, context: InterpretContext, current: Intent | None = No
         no span placed (their ``words`` name them).
     """
     region = current.search_region if current is not None else None
-    spans = find_spans(tokenise(text, context), context, raw=text, current_region=region)
+    tracked: tuple[str, ...] = ()
+    if current is not None and current.mode == "track":
+        names = context.target_names
+        tracked = tuple(n for g in current.groups for n in g.target_names(names))
+    spans = find_spans(
+        tokenise(text, context),
+        context,
+        raw=text,
+        current_region=region,
+        current_targets=tracked,
+    )
     account(spans, label_colours(context))
     return spans
 

@@ -408,8 +408,9 @@ _ALT_KW = r"(?:altitude|height|elevation|alt|agl|the high)"
 #: Absolute altitudes with a keyword: "altitude of 15 m", "20 m high".
 RX_ALT_ABS = [
     _rx(
-        rf"(?:(?:an|the|a) )?{_ALT_KW}(?: (?:of|at|to|is|=|:|level|above ground|agl|be|set"
-        rf"|should be|setpoint|set point|z|h|keep|you|put|make|we|want|must|-|everywhere))*"
+        rf"(?:(?:an|the|a) )?(?:same )?{_ALT_KW}(?: (?:of|at|to|is|=|:|level|above ground|agl|be|set"
+        rf"|should be|setpoint|set point|z|h|keep|you|put|make|we|want|must|-|everywhere"
+        rf"|for (?:both|all|everyone|all of them|all groups|each)))*"
         rf" {_APPROX}"
         rf"(?P<v>{_N})(?: (?P<u>{_U}))?"
         r"(?: agl| above ground(?: level)?)?"
@@ -435,6 +436,11 @@ RX_ALT_ABS = [
         r"|terrain|trees|road|street)|(?= \x00))"
     ),
 ]
+#: "at the normal spacing", "spacing as default": the default spacing (2 m).
+RX_SPACING_DEFAULT = _rx(
+    r"(?:at |with )?(?:the )?(?:normal|default|usual|standard) (?:spacing|separation)"
+    r"|(?:spacing|separation) (?:as |at |by )?(?:the )?(?:default|normal|usual|standard)"
+)
 #: "20 m up": a height ("stay 20 m up") or, after a verb of motion ("go 5 m up"), a climb;
 #: with nothing before it ("5 m up") it could be either and is refused.
 RX_ALT_UP = _rx(
@@ -477,6 +483,12 @@ RX_ALT_REL = [
         rf" (?P<v>{_N})(?: (?P<u>{_U}))?"
     ),
     _rx(rf"(?P<v>{_N}) (?P<u>{_U}) (?P<dir>higher|lower|up|down)"),
+    # "raise them by another ten metres", "bring them down by 5 m"
+    _rx(
+        rf"(?P<dir>raise|lift|lower|(?:take|bring|move|get) (?:them|it|the drones|the swarm"
+        rf"|everyone) (?:up|down))(?: (?:them|it|the drones|the swarm|everyone))?"
+        rf"(?: by)?(?: another| a further| an extra)? (?P<v>{_N}) (?P<u>{_U})"
+    ),
     # "lower by 3": a number after "by" with an altitude verb is metres
     _rx(rf"(?P<dir>climb|ascend|descend|rise|drop|lower|higher|raise) by (?P<v>{_N})(?! [a-z])"),
     _rx(
@@ -651,9 +663,12 @@ RX_OTHERS = _rx(
 RX_OTHERS_UNCHANGED = _rx(
     r"(?:leave|keep) (?:the others|the other (?:groups?|ones|cars|targets|2)|the rest|everything"
     r" else|everyone else)(?: (?:alone|as (?:they are|is|before)|unchanged|the same|be))?"
-    r"|(?:the others|the rest|everything else|everyone else|the other groups?)"
-    r" (?:stay|stays|remain|remains|keep|keeps|unchanged)(?: (?:as (?:they are|it is|is|before)"
-    r"|unchanged|the same|their formations?))?"
+    r"|(?:the others|the rest|everything else|everyone else|the other groups?"
+    r"|the other (?:2|two|ones|cars|targets) groups?)"
+    r"(?:(?: (?:can|should|may|will|must))? (?:stay|stays|remain|remains|keep|keeps"
+    r"|unchanged)(?: (?:exactly |just )?(?:as (?:they are|it is|is|before)|unchanged|the same"
+    r"|their formations?))?"
+    r"| (?:exactly |just )?(?:as (?:they are|it is|is|before)|unchanged|the same))"
 )
 #: Verbs that drop the targets or groups after them from the current intent.
 #: A target replaced by the one named before: "the red car instead of the blue one".

@@ -104,10 +104,12 @@ def find_spans(
     ctx: InterpretContext,
     raw: str | None = None,
     current_region: SearchRegion | None = None,
+    current_targets: tuple[str, ...] = (),
 ) -> Spans:
     """Read the tokenised command ``doc`` into typed :class:`Spans` (stage 3).
 
-    ``current_region`` is the search region in force (a one-axis extent restricts it).
+    ``current_region`` is the search region in force (a one-axis extent restricts it);
+    ``current_targets`` the targets tracked now ("both cars" in a follow-up: those two).
     ``doc``'s claim mask is filled in (tokens a finder read); ``raw`` is the operator's
     text (default: the prepared text).
 
@@ -118,7 +120,7 @@ def find_spans(
         formations, a region, number or size that cannot be read exactly, a length with no
         quantity ("follow car 2, 8 m").
     """
-    f = Found(TargetTable.build(ctx), current_region)
+    f = Found(TargetTable.build(ctx), current_region, current_targets)
     for finder in _FINDERS_BEFORE_MODE:
         finder(doc, ctx, f)
     f.structural = list(doc.claimed)
@@ -126,7 +128,7 @@ def find_spans(
         finder(doc, ctx, f)
     values = {}
     for fl in fields(Found):
-        if fl.name in ("tg", "current_region"):
+        if fl.name in ("tg", "current_region", "current_targets"):
             continue
         v = getattr(f, fl.name)
         values[fl.name] = (

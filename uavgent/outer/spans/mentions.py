@@ -251,6 +251,7 @@ class Found:
 
     tg: TargetTable
     current_region: SearchRegion | None = None
+    current_targets: tuple[str, ...] = ()
     regions: list[RegionMention] = field(default_factory=list)
     expand: Expansion | None = None
     side_bound: SideBound | None = None

@@ -8,7 +8,7 @@ from __future__ import annotations
 import math
 import re
 
-from uavgent.intent import FormationSize, IntentError, InterpretContext
+from uavgent.intent import FormationSize, Intent, IntentError, InterpretContext
 from uavgent.outer.lexicon import (
     ALT_UP_MOTION,
     GUARD_WORDS,
@@ -25,6 +25,7 @@ from uavgent.outer.lexicon import (
     RX_SIZES,
     RX_SPACING,
     RX_SPACING_ADD,
+    RX_SPACING_DEFAULT,
     RX_SPACING_FACTOR,
     RX_SPACING_REL,
     RX_SPLIT_APART,
@@ -154,6 +155,9 @@ def find_numbers(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         for m, a, b in doc.find(rx):
             f.spacing_abs.append(_value(doc, m, a, b))
             doc.claim(a, b)
+    for _m, a, b in doc.find(RX_SPACING_DEFAULT):  # "at the normal spacing"
+        f.spacing_abs.append(Length(Intent.model_fields["spacing"].default, doc.words(a, b), a))
+        doc.claim(a, b)
     for rx in (RX_ALT_VERB, RX_ALT_AT):
         for m, a, b in doc.find(rx):
             f.alt_abs.append(_value(doc, m, a, b))

@@ -62,6 +62,27 @@ _DROP_LIST_END = (
 )
 
 
+def _the_ones_meant(
+    doc: Doc, ctx: InterpretContext, f: Found, b: int, names: tuple[str, ...], count: int
+) -> tuple[str, ...]:
+    """ "both cars together" while two cars are tracked: those two; "both cars: squares, the
+    van: a sphere": the two labelled "car" when the others are named in the command."""
+    tracked = tuple(n for n in names if n in f.current_targets)
+    if len(tracked) == count:
+        return tracked
+    noun = singular(doc.toks[b - 1].text)
+    labelled = tuple(n for n in names if noun in ctx.target_labels.get(n, "").split())
+    rest_nouns = {
+        ctx.target_labels[n].split()[-1]
+        for n in names
+        if n not in labelled and ctx.target_labels.get(n, "").split()
+    }
+    said = {singular(t.text) for t in doc.toks}
+    if len(labelled) == count and noun in VEHICLE_NOUNS and rest_nouns and rest_nouns <= said:
+        return labelled
+    return names
+
+
 def read_mention(
     doc: Doc,
     ctx: InterpretContext,
@@ -93,6 +114,9 @@ def read_mention(
             doc.claim(b, picked[0])
             f.mentions.append(TargetMention(a, picked[0], words, picked[1], collective=True))
             return
+        if collective:
+            names = _the_ones_meant(doc, ctx, f, b, names, count)
+    if count is not None and count != len(names):
         if collective and _introduces(doc, b):  # "two targets to follow: ..." names them next
             f.previews.append(Preview(a, b, words, count))
             return
@@ -465,6 +489,11 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         before = {nm for m in f.mentions if m.b <= x.a and not m.collective for nm in m.names}
         if x.collective and x.words == "both" and len(before) == 2:
             f.mentions = [m for m in f.mentions if m is not x]
+    for k in range(1, len(doc)):  # "the three vehicles ... that each be tracked": each one
+        if doc.text(k) == "each" and doc.token(k + 1) in ("be", "is", "gets", "get", "with"):
+            if any(m.collective and m.b <= k for m in f.mentions):
+                f.individually = True
+                doc.claim(k, k + 1)
     for k in range(2, len(doc)):  # "one grid each": one group per target
         if doc.text(k) == "each" and doc.toks[k - 1].text in SHAPE_WORDS:
             if doc.toks[k - 2].src == "one" or doc.toks[k - 2].text == "a":
