@@ -897,3 +897,18 @@ def test_the_rest_unchanged_phrasings_and_default_spacing_and_shared_altitude():
     assert i.altitude == 20
     i = read("the three vehicles: I'd propose that each be tracked by an equal share, in a grid")
     assert len(i.groups) == 3 and i.even_split
+
+
+def test_bare_colours_group_counts_possessives_and_reshaping_a_named_formation():
+    i = read("Three groups please - red gets the line, blue gets the cross, white gets the cube.")
+    assert groups(i) == {(("car1",), "line"), (("car2",), "cross"), (("car3",), "cube")}
+    assert "announces 2 groups" in str(
+        refused("two groups: car 1 circle, car 2 square, car 3 line")
+    )
+    assert groups(read("Car 2 jumped a red light, follow car 2")) == {(("car2",), "grid")}
+    three = "Track car 1 in a circle, car 2 in a square and car 3 in a cross."
+    want = {(("car1",), "cube"), (("car2",), "square"), (("car3",), "cross")}
+    assert groups(read("Make car 1's circle a cube.", LABELLED, three)) == want
+    assert groups(read("turn the circle into a cube", LABELLED, three)) == want
+    assert "no group flies a circle" in str(refused("make car 2's circle a cube", LABELLED, three))
+    assert "no circle is being flown" in str(refused("make the circle a cube"))

@@ -103,6 +103,9 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
             "both, or say which one replaces the other",
             [also],
         )
+    if sp.reshaped is not None and (cur is None or cur.mode == "stationary" or fresh is not None):
+        w = sp.reshaped.words
+        raise IntentError(f"{w!r}: no {sp.reshaped.shape} is being flown to change", [w])
     if sp.merge and sp.stop is None:
         return require_valid(_merged(sp, ctx, cur), ctx)
     if sp.add and "same" in sp.add and (cur is None or cur.mode != "track"):
@@ -263,6 +266,11 @@ def _make(sp: Spans, ctx: InterpretContext, **data) -> Intent:
         errs = "; ".join(e["msg"] for e in exc.errors())
         raise IntentError(f"the command does not give a valid intent: {errs}", []) from None
     _one_size_for_all(sp, intent)
+    if sp.group_count is not None and sp.group_count[0] != len(intent.groups):
+        n, w = sp.group_count
+        raise IntentError(
+            f"{w!r} announces {n} groups but the command gives {len(intent.groups)}", [w]
+        )
     return intent
 
 
@@ -757,6 +765,24 @@ def _drop_and_swap(sp: Spans, ctx: InterpretContext, data: dict, cur: Intent) ->
     return True, sp
 
 
+def _reshaped(sp: Spans, ctx: InterpretContext, cur: Intent, mentions) -> list[dict]:
+    """ "make the circle a cube", "change car 1's circle to a cube": the groups flying the
+    old formation (of the targets named, if any) take the new one."""
+    old, new = sp.reshaped, only_shape(sp.shapes, SEVERAL_NAMED)
+    named = {n for m in mentions for n in m.names}
+    out, hit = [], False
+    for g in cur.groups:
+        names = g.target_names(ctx.target_names)
+        mine = g.formation == old.shape and (not named or set(names) <= named)
+        hit |= mine
+        out.append({**g.model_dump(), "formation": new if mine else g.formation})
+    missing = named - {n for g in cur.groups for n in g.target_names(ctx.target_names)}
+    if not hit or missing:
+        who = f" for {', '.join(sorted(named))}" if named else ""
+        raise IntentError(f"{old.words!r}: no group flies a {old.shape}{who}", [old.words])
+    return out
+
+
 def _switches(sp: Spans) -> bool:
     """The edit replaces the tracked targets ("switch to ...", "... instead")."""
     if sp.add:
@@ -823,6 +849,9 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
     changed |= sp.same is not None
     mentions = sp.mentions
     if cur.mode == "search":
+        if sp.reshaped is not None and sp.reshaped.shape != cur.on_detect:
+            w = sp.reshaped.words
+            raise IntentError(f"{w!r}: the formation when found is a {cur.on_detect}", [w])
         if sp.shapes:
             data["on_detect"] = only_shape(sp.shapes, SEVERAL_ON_DETECT)
             changed = True
@@ -832,6 +861,9 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
         if enum is not None:
             data["groups"] = enum_groups(sp, ctx, enum, live, cur)
             data["formation"] = enum[0].shape
+            changed = True
+        elif sp.reshaped is not None and not sp.group_refs:
+            data["groups"] = _reshaped(sp, ctx, cur, mentions)
             changed = True
         elif sp.individually and not sp.together and _splits(sp, ctx, cur, data):
             changed = True

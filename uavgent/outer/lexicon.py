@@ -408,8 +408,8 @@ _ALT_KW = r"(?:altitude|height|elevation|alt|agl|the high)"
 #: Absolute altitudes with a keyword: "altitude of 15 m", "20 m high".
 RX_ALT_ABS = [
     _rx(
-        rf"(?:(?:an|the|a) )?(?:same )?{_ALT_KW}(?: (?:of|at|to|is|=|:|level|above ground|agl|be|set"
-        rf"|should be|setpoint|set point|z|h|keep|you|put|make|we|want|must|-|everywhere"
+        rf"(?:(?:an|the|a) )?(?:same )?{_ALT_KW}(?: (?:of|at|to|is|=|:|level|above ground|agl"
+        rf"|be|set|should be|setpoint|set point|z|h|keep|you|put|make|we|want|must|-|everywhere"
         rf"|for (?:both|all|everyone|all of them|all groups|each)))*"
         rf" {_APPROX}"
         rf"(?P<v>{_N})(?: (?P<u>{_U}))?"

@@ -365,7 +365,7 @@ class Doc:
 
 
 #: A possessive ending ("car's", "cars'"): the noun is what is meant.
-_RX_POSSESSIVE = re.compile(r"(?<=[a-z])'s\b|(?<=[a-z]s)'(?![a-z])")
+_RX_POSSESSIVE = re.compile(r"(?<=[a-z])'s\b|(?<=[a-z]s)'(?![a-z])|(?<=[0-9])'s\b")
 #: A three-letter word before a vehicle noun: a colour with a typo ("the rde car")?
 _RX_SHORT_BEFORE_NOUN = re.compile(
     r"(?<![a-z])(?P<w>[a-z]{3,4})(?= (?:car|cars|van|vans|truck|sedan|suv|vehicle|bike|one)\b)"

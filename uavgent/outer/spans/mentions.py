@@ -282,6 +282,8 @@ class Found:
     individually: bool = False
     dropped: list[TargetMention | GroupMention] = field(default_factory=list)
     moved_to: list[TargetMention] = field(default_factory=list)
+    group_count: tuple[int, str] | None = None
+    reshaped: ShapeMention | None = None
     swap: str | None = None
     same: str | None = None
     respectively: bool = False
@@ -343,6 +345,10 @@ class Spans:
     dropped: tuple[TargetMention | GroupMention, ...] = ()
     moved_to: tuple[TargetMention, ...] = ()
     """Targets a group is moved to ("move the circle from car 1 to the van")."""
+    group_count: tuple[int, str] | None = None
+    """ "three groups: ...": the number of groups announced, and its words."""
+    reshaped: ShapeMention | None = None
+    """ "make the circle a cube": the formation replaced (the groups flying it change)."""
     swap: str | None = None
     same: str | None = None
     respectively: bool = False

@@ -605,6 +605,21 @@ def find_replaced_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         if old:
             doc.claim(a, b)
             f.shapes = [sh for sh in f.shapes if sh is not old[0]]
+    if len(f.shapes) == 2 and f.reshaped is None:  # "make the circle a cube"
+        old_sh, new_sh = f.shapes
+        between = [doc.toks[j].text for j in range(old_sh.k + 1, new_sh.k)]
+        before = {doc.toks[j].text for j in range(max(0, old_sh.k - 6), old_sh.k)}
+        if before & _RESHAPE_VERBS and set(between) <= _RESHAPE_LINKS and between:
+            f.reshaped = old_sh
+            f.shapes = [new_sh]
+            for j in range(old_sh.k + 1, new_sh.k):
+                doc.claim(j, j + 1)
+
+
+#: Verbs of "make the circle a cube", "change car 1's circle to a cube".
+_RESHAPE_VERBS = frozenset("make turn change switch convert replace".split())
+#: Words between the old and the new formation.
+_RESHAPE_LINKS = frozenset("into to a an with by for become becomes".split())
 
 
 def _add_shape(doc: Doc, f: Found, k: int, shape: str, words: str) -> None:

@@ -138,6 +138,26 @@ def _coloured(ctx: InterpretContext, colour: str) -> list[str]:
     return [n for n, lab in ctx.target_labels.items() if colour in lab.lower().split()]
 
 
+#: Words before "three groups" that announce how many groups there will be.
+_BEFORE_GROUP_COUNT = frozenset(", ; : - . ! ? in into make form split use with".split())
+#: Words after a colour that make it the name of a target ("red gets the line").
+_AFTER_BARE_COLOUR = frozenset(
+    ", ; : - = . ! ? ( gets get takes take in with as on goes go makes make forms form".split()
+)
+
+
+def _bare_colour(doc: Doc, k: int) -> bool:
+    """The colour at ``k`` stands alone for a target: at the end, before punctuation, a
+    verb of assignment, a shape, or "and" and another colour ("the red and the white")."""
+    nxt = doc.token(k + 1)
+    if nxt is None or nxt in _AFTER_BARE_COLOUR or nxt in SHAPE_WORDS:
+        return True
+    if nxt == "and":
+        j = k + 2 + (doc.token(k + 2) in ARTICLES)
+        return doc.token(j) in COLORS and doc.token(j + 1) in (None, *_AFTER_BARE_COLOUR)
+    return False
+
+
 def _apposition(
     doc: Doc, ctx: InterpretContext, b: int, names: tuple[str, ...]
 ) -> tuple[int, tuple[str, ...]] | None:
@@ -393,6 +413,11 @@ def find_targets(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                 read_mention(doc, ctx, f, a, k + 2, nm if ok else [], lenient)
                 k += 2
                 continue
+        # -- a colour alone as the name: "red gets the line", "van - triangle; red - circle"
+        if w in COLORS and len(_coloured(ctx, w)) == 1 and _bare_colour(doc, k):
+            read_mention(doc, ctx, f, article_start(doc, k), k + 1, _coloured(ctx, w), lenient)
+            k += 1
+            continue
         # -- quantifiers
         if w in ("all", "both", "each", "every"):
             if _quantifier(doc, ctx, f, k, lenient):
@@ -489,6 +514,14 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         before = {nm for m in f.mentions if m.b <= x.a and not m.collective for nm in m.names}
         if x.collective and x.words == "both" and len(before) == 2:
             f.mentions = [m for m in f.mentions if m is not x]
+    for k in range(len(doc) - 1):  # "three groups: red a line, blue a cross, ..."
+        if doc.text(k) is not None and doc.toks[k].num is not None:
+            n_groups = as_int(doc.toks[k].num)
+            prev = doc.token(k - 1) if k else None
+            announced = prev is None or prev in _BEFORE_GROUP_COUNT
+            if announced and n_groups is not None and doc.text(k + 1) in GROUP_PLURALS:
+                f.group_count = (n_groups, doc.words(k, k + 2))
+                doc.claim(k, k + 2)
     for k in range(1, len(doc)):  # "the three vehicles ... that each be tracked": each one
         if doc.text(k) == "each" and doc.token(k + 1) in ("be", "is", "gets", "get", "with"):
             if any(m.collective and m.b <= k for m in f.mentions):
