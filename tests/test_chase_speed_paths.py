@@ -133,9 +133,12 @@ def test_local_reassignment_moves_only_the_drones_of_diverged_sets():
 
 
 def test_step_info_of_is_the_dataclass():
+    from dataclasses import fields
+
     values = (2, 3.5, 4, 0, 1, 0.25, 3, 0.1, 0.2, (0.025, 0.025), 77, True)
     a, b = StepInfo._of(*values), StepInfo(*values)
     assert a == b and hash(a) == hash(b) and repr(a) == repr(b)
+    assert list(a.__dict__) == [f.name for f in fields(StepInfo)]  # every field, in order
     with pytest.raises(AttributeError):
         a.substeps = 3  # still frozen
 

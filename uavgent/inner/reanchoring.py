@@ -32,14 +32,16 @@ def set_spread(target_positions: np.ndarray, members: tuple[int, ...]) -> float:
 def _spread(xy: list) -> float:
     """:func:`set_spread` of the member rows ``xy`` (list of ``[x, y]`` Python floats)."""
     best = -math.inf
+    sqrt = math.sqrt
     for a in range(len(xy) - 1):
         xa, ya = xy[a]
         for xb, yb in xy[a + 1 :]:
             dx, dy = xa - xb, ya - yb
-            d = math.sqrt(dx * dx + dy * dy)
+            d = sqrt(dx * dx + dy * dy)
             if d != d:  # NaN: numpy's max propagates it
                 return math.nan
-            best = max(best, d)
+            if d > best:  # max(best, d)
+                best = d
     return best
 
 
@@ -47,28 +49,25 @@ def diverged_sets(
     sets: tuple[tuple[int, ...], ...], target_positions: np.ndarray, threshold: float
 ) -> list[int]:
     """Indices of the target ``sets`` whose :func:`set_spread` exceeds ``threshold`` (m)."""
-    multi = [k for k, s in enumerate(sets) if len(s) > 1]
-    if not multi:
-        return []
-    q = np.asarray(target_positions)
-    if q.ndim != 2 or q.dtype != np.float64:
-        return [k for k in multi if set_spread(q, sets[k]) > threshold]
-    xy = q[:, :2].tolist()  # one conversion for all sets (members indexed as numpy would)
-    out = []
-    for k in multi:
-        rows = [xy[i] for i in _checked(sets[k], len(xy))]
-        if _spread(rows) > threshold:
+    out: list[int] = []
+    xy = None
+    for k, members in enumerate(sets):
+        if len(members) < 2:
+            continue
+        if xy is None:
+            q = np.asarray(target_positions)
+            if q.ndim != 2 or q.dtype != np.float64:
+                return [
+                    k for k, s in enumerate(sets) if len(s) > 1 and set_spread(q, s) > threshold
+                ]
+            xy = q[:, :2].tolist()  # one conversion for all sets
+            n = len(xy)
+        if max(members) >= n or min(members) < -n:  # as numpy's fancy index refuses them
+            bad = next(i for i in members if not -n <= i < n)
+            raise IndexError(f"index {bad} is out of bounds for axis 0 with size {n}")
+        if _spread([xy[i] for i in members]) > threshold:  # negative: from the end, as numpy
             out.append(k)
     return out
-
-
-def _checked(members: tuple[int, ...], n: int) -> tuple[int, ...]:
-    """``members`` as numpy's fancy index reads them from ``n`` rows (negative from the end);
-    IndexError out of range, as numpy raises."""
-    for i in members:
-        if not -n <= i < n:
-            raise IndexError(f"index {i} is out of bounds for axis 0 with size {n}")
-    return members
 
 
 def local_reassignment(

@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import itertools
 import math
-from dataclasses import MISSING, dataclass, field, fields, replace
+from dataclasses import dataclass, field, replace
 from enum import StrEnum
 from functools import partial
 from typing import Literal
@@ -363,14 +363,20 @@ class WorldState:
         """The next state at ``t`` (s) with positions ``p`` (Na, d) and ``q`` (Nb, d): new
         float arrays this state hands over (frozen here, not copied) that the caller has
         checked finite and of this state's shapes -- the validation of a new state, done."""
-        p.setflags(write=False)
-        q.setflags(write=False)
+        p.flags.writeable = False
+        q.flags.writeable = False
         new = object.__new__(WorldState)
-        object.__setattr__(new, "t", t)
-        object.__setattr__(new, "drone_positions", p)
-        object.__setattr__(new, "target_positions", q)
-        object.__setattr__(new, "step_count", self.step_count + 1)
-        object.__setattr__(new, "faults", self.faults)
+        object.__setattr__(
+            new,
+            "__dict__",
+            {
+                "t": t,
+                "drone_positions": p,
+                "target_positions": q,
+                "step_count": self.step_count + 1,
+                "faults": self.faults,
+            },
+        )
         return new
 
     @property
@@ -489,18 +495,37 @@ class StepInfo:
     continues_hold: bool = False
 
     @classmethod
-    def _of(cls, *values) -> StepInfo:
-        """``StepInfo(*values)`` without the frozen dataclass's per-field ``__setattr__``
-        (the compiled step makes one per step; the same object: fields, equality, hash)."""
+    def _of(
+        cls, substeps, lambda_bound, max_degree, isolated, saturated, min_separation,
+        safety_interventions, max_correction, correction_norm, substep_sizes, graph_signature,
+        graph_changed,
+    ) -> StepInfo:  # fmt: skip
+        """``StepInfo(...)`` of these fields (the others at their defaults) without the frozen
+        dataclass's per-field ``__setattr__``: the compiled step makes one per step (the same
+        object: fields, equality, hash)."""
         info = object.__new__(cls)
-        d = info.__dict__
-        d.update(_STEP_INFO_DEFAULTS)
-        d.update(zip(_STEP_INFO_FIELDS, values, strict=False))  # the rest: defaults
+        object.__setattr__(
+            info,
+            "__dict__",
+            {
+                "substeps": substeps,
+                "lambda_bound": lambda_bound,
+                "max_degree": max_degree,
+                "isolated": isolated,
+                "saturated": saturated,
+                "min_separation": min_separation,
+                "safety_interventions": safety_interventions,
+                "max_correction": max_correction,
+                "correction_norm": correction_norm,
+                "substep_sizes": substep_sizes,
+                "graph_signature": graph_signature,
+                "graph_changed": graph_changed,
+                "clamped": 0,
+                "frozen_linked": 0,
+                "continues_hold": False,
+            },
+        )
         return info
-
-
-_STEP_INFO_FIELDS = tuple(f.name for f in fields(StepInfo))
-_STEP_INFO_DEFAULTS = {f.name: f.default for f in fields(StepInfo) if f.default is not MISSING}
 
 
 @dataclass

@@ -16,6 +16,7 @@ Conventions
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass, field
 
@@ -765,18 +766,18 @@ def _fold_rows(table: np.ndarray, holds: list, gain: float, modes: np.ndarray) -
     """
     h = np.asarray(holds, dtype=float)
     n, m = h.size, modes.size
-    rho = np.abs(1.0 - gain * h[:, None] * modes)  # ρ of each hold (the former expression)
+    if n == 0:
+        return np.array(table, dtype=float, copy=True)
+    bounds_ = np.concatenate([[0], np.flatnonzero(h[1:] != h[:-1]) + 1, [n]]).tolist()
+    # ρ of each run's hold (the former expression, row by row: (gain h) μ)
+    rho = np.abs(1.0 - gain * h[bounds_[:-1]][:, None] * modes)
     out = np.empty((table.shape[0] + n, m))
     out[: table.shape[0]] = table
     done = table.shape[0]  # rows filled so far
-    start = 0
-    while start < n:
-        end = start + 1
-        while end < n and h[end] == h[start]:
-            end += 1
-        r = rho[start]
-        for _ in range(start, end):  # rows before the run: one multiplication per hold
-            if done:
+    for k, (start, end) in enumerate(itertools.pairwise(bounds_)):
+        r = rho[k]
+        if done:  # rows before the run: one multiplication per hold of it
+            for _ in range(start, end):
                 out[:done] *= r
         # the run's own rows, last first: h, h ρ, (h ρ) ρ, ... (row i before row i + 1)
         chain = np.empty((end - start, m))
@@ -785,7 +786,6 @@ def _fold_rows(table: np.ndarray, holds: list, gain: float, modes: np.ndarray) -
         np.multiply.accumulate(chain, axis=0, out=chain)
         out[done : done + end - start] = chain[::-1]
         done += end - start
-        start = end
     return out
 
 
