@@ -811,7 +811,10 @@ def test_numbers_before_a_colon_are_no_call_sign_and_equal_counts_are_an_even_sp
 
 def test_switching_targets_keeps_only_the_new_one_and_ignores_a_report_on_the_old():
     red = "Follow the red car in a grid."
-    t = "would it be possible to switch to the blue car instead, keeping the grid? The red one has pulled over."
+    t = (
+        "would it be possible to switch to the blue car instead, keeping the grid? "
+        "The red one has pulled over."
+    )
     assert groups(read(t, LABELLED, red)) == {(("car2",), "grid")}
     three = "Track car 1 in a circle, car 2 in a square and car 3 in a cross."
     i = read("Give car 2 a sphere instead.", LABELLED, three)
@@ -821,7 +824,8 @@ def test_switching_targets_keeps_only_the_new_one_and_ignores_a_report_on_the_ol
 @pytest.mark.parametrize(
     "text",
     [
-        "follow the red car and the blue car, sorry, not the red car, just the blue one, in a square",
+        "follow the red car and the blue car, sorry, not the red car, just the blue one, "
+        "in a square",
         "follow car 1 and car 2 - no, not car 1, only car 2 in a square",
     ],
 )
@@ -884,7 +888,8 @@ def test_the_rest_unchanged_phrasings_and_default_spacing_and_shared_altitude():
     i = read("take them up to thirty metres? Everything else the same.", LABELLED, three)
     assert i.altitude == 30 and len(i.groups) == 3
     i = read(
-        "Would group 2 mind switching to a square? The other two groups can stay exactly as they are.",
+        "Would group 2 mind switching to a square? "
+        "The other two groups can stay exactly as they are.",
         CARS_LIVE,
         three,
     )
@@ -912,3 +917,34 @@ def test_bare_colours_group_counts_possessives_and_reshaping_a_named_formation()
     assert groups(read("turn the circle into a cube", LABELLED, three)) == want
     assert "no group flies a circle" in str(refused("make car 2's circle a cube", LABELLED, three))
     assert "no circle is being flown" in str(refused("make the circle a cube"))
+
+
+def test_a_correction_replaces_the_number_of_the_role_it_names():
+    i = read("Track car 1 in a circle 3 m apart at 20 m, correction, 4 m apart.")
+    assert (i.spacing, i.altitude) == (4, 20)
+    i = read("Track car 1 in a circle at 20 m 3 m apart, correction, altitude 25 m.")
+    assert (i.spacing, i.altitude) == (3, 25)
+    i = read("Track car 1 in a circle with 10 drones at 20 m, correction, 12 drones.")
+    assert (i.groups[0].drones, i.altitude) == (12, 20)
+    refused("Track car 1 in a circle at 20 m, I mean 20 m apart.")  # no spacing was given
+    refused("Track car 1 in a circle and car 2 in a square, correction, car 1 in a line.")
+
+
+def test_edits_of_one_car_keep_the_others_and_their_formations():
+    two = "Track car 1 in a circle and car 2 in a square."
+    assert groups(read("Switch the blue car to a line.", LABELLED, two)) == {
+        (("car1",), "circle"),
+        (("car2",), "line"),
+    }
+    assert groups(read("Only the blue car now.", LABELLED, two)) == {(("car2",), "square")}
+    assert groups(read("Follow car 3 instead of car 2.", LABELLED, two)) == {
+        (("car1",), "circle"),
+        (("car3",), "square"),
+    }
+    assert groups(read("Both to 30 m.", LABELLED, two)) == {
+        (("car1",), "circle"),
+        (("car2",), "square"),
+    }
+    assert groups(read("Car 2 in a square instead.", LABELLED, "Track car 1 in a circle.")) == {
+        (("car2",), "square")
+    }

@@ -77,6 +77,7 @@ from uavgent.outer.spans import (
     GroupMention,
     Length,
     Spans,
+    TargetMention,
     only_shape,
 )
 from uavgent.outer.spans.mentions import Expansion, SideBound
@@ -749,11 +750,16 @@ def _drop_and_swap(sp: Spans, ctx: InterpretContext, data: dict, cur: Intent) ->
             "swap their formations, or drop one",
             [w],
         )
+    # "follow car 3 instead of car 2": car 3 takes over car 2's formation
+    took_over = None
+    new_names = [n for m in sp.mentions for n in m.names if n not in keep]
+    if len(sp.dropped) == 1 and len(new_names) == 1 and isinstance(sp.dropped[0], TargetMention):
+        took_over = inherit(ctx, cur, tuple(sp.dropped[0].names))[0]
     for m in sp.mentions:  # "keep the other two", "follow car 3 instead"
         for name in m.names:
             shape = only_shape(sp.shapes, SEVERAL_NAMED)
             if name not in keep:
-                groups.append({"targets": [name], "formation": shape or cur.formation})
+                groups.append({"targets": [name], "formation": shape or took_over or cur.formation})
                 keep.add(name)
             elif shape:  # "drop car 1 and follow car 3 in a V": car 3's group reshaped
                 groups = [{**g, "formation": shape} if name in g["targets"] else g for g in groups]
@@ -788,10 +794,17 @@ def _switches(sp: Spans) -> bool:
     if sp.add:
         return False
     ends = {m.b for m in sp.mentions}  # "the blue car instead" (not "a sphere instead")
-    return any(
-        t.text in ("switch", "switching") or (t.text == "instead" and k in ends)
-        for k, t in enumerate(sp.tokens)
-    )
+    starts = {m.a for m in sp.mentions}
+    toks = [t.text for t in sp.tokens]
+    untracked = any(n not in sp.current_targets for m in sp.mentions for n in m.names)
+    for k, w in enumerate(toks):
+        if w in ("switch", "switching"):  # "switch (over) to the blue car", not "to a line"
+            j = k + 1 + (k + 1 < len(toks) and toks[k + 1] in ("over", "across"))
+            if j < len(toks) and toks[j] in ("to", "onto") and (j + 1 in starts or j + 2 in starts):
+                return True
+        if w == "instead" and (k in ends or untracked):  # "car 2 in a square instead"
+            return True
+    return False
 
 
 #: A sentence that reports on a target ("The red one has pulled over.").
@@ -889,11 +902,14 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
         elif sp.group_refs or (mentions and sp.shapes):
             data["groups"] = ref_groups(sp, ctx, live, cur, mentions, edit=True)
             changed = True
-        elif mentions:  # retarget: the new targets, current formation
+        elif mentions:  # retarget: the new targets, each in the formation it is flown in
             if _switches(sp):
                 mentions = _without_reports(sp, mentions)
             _refuse_unread_predicate(sp)
             groups, sources = groups_from_mentions(sp, ctx, mentions, cur.formation)
+            for g in groups:
+                if g.get("targets"):
+                    g["formation"] = inherit(ctx, cur, tuple(g["targets"]))[0] or g["formation"]
             drone_attach(sp, ctx, groups, sources)
             data["groups"] = groups
             changed = True

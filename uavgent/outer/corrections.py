@@ -66,6 +66,11 @@ def apply_corrections(text: str, shape_words: frozenset[str]) -> str:
 _RX_ID_BEFORE = re.compile(
     r"\b(?:car|cars|van|vehicle|truck|target|group|team|unit|drone|squad|number|no)\s*$"
 )
+#: Words that name a target or group in a correction.
+_RX_NAMES_TARGET = re.compile(
+    r"\b(?:car|cars|van|vans|vehicle|truck|sedan|suv|target|group|team|red|blue|white|black"
+    r"|green|yellow|silver|grey|gray)\b"
+)
 #: A conjunction after a corrected value: what follows is more of the order.
 _RX_GOES_ON = re.compile(r"\b(?:and|then|also|plus)\b")
 
@@ -96,12 +101,66 @@ def _replace_number(before: str, new: str) -> tuple[str, str] | None:
         return None
     if len(news) != 1 or not olds:
         return None
-    old, q = olds[-1], news[0]
+    q = news[0]
     if _RX_ID_BEFORE.search(new[: q.start]):  # "scratch that, track car 2": a target, not 2 m
         return None
+    # the number of the role the correction names ("..., correction, 4 m apart": the spacing)
+    role = _role(new[: q.start], new[q.end :])
+    if role is None:
+        old = olds[-1]
+        if _role(before[: old.start], before[old.end :]) is None and len(olds) > 1:
+            return None  # which one? (a bare correction of a bare number is fine)
+    else:
+        same = [o for o in olds if _role(before[: o.start], before[o.end :]) == role]
+        if not same:
+            return None  # the role was not given before: not a correction of a number
+        old = same[-1]
     unit = q.unit or old.unit
     value = f"{q.value:.12g}" + (" m" if unit else "")
     return before[: old.start] + value + before[old.end :], new[q.end :]
+
+
+#: The words that say what a number is: spacing, altitude, drone count or formation size.
+_ROLE_AFTER = (
+    (
+        "spacing",
+        re.compile(
+            r"^\s*(?:m|metres?|meters?|ft|feet|foot)?\s*(?:apart|spacing"
+            r"|separation|between|spaced|gaps?)\b"
+        ),
+    ),
+    (
+        "altitude",
+        re.compile(
+            r"^\s*(?:m|metres?|meters?|ft|feet|foot)?\s*(?:up|high|altitude"
+            r"|height|agl|above)\b"
+        ),
+    ),
+    ("drones", re.compile(r"^\s*(?:drones?|uavs?)\b")),
+    (
+        "size",
+        re.compile(
+            r"^\s*(?:m|metres?|meters?)?\s*(?:radius|diameter|wide|across"
+            r"|on a side|sides?)\b"
+        ),
+    ),
+)
+_ROLE_BEFORE = (
+    ("spacing", re.compile(r"\b(?:spacing|separation|distance)(?: of| to| at| is| =)?\s*$")),
+    ("altitude", re.compile(r"\b(?:altitude|height|at|to|elevation)(?: of| to| is| =)?\s*$")),
+    ("size", re.compile(r"\b(?:radius|diameter|width|side)(?: of| is| =)?\s*$")),
+)
+
+
+def _role(before: str, after: str) -> str | None:
+    """The role of a number from the words right after it, then right before it."""
+    for role, rx in _ROLE_AFTER:
+        if rx.search(after[:40]):
+            return role
+    for role, rx in _ROLE_BEFORE:
+        if rx.search(before[-30:]):
+            return role
+    return None
 
 
 #: "v" is a formation only after a formation slot ("with v", "a v", "formation v").
@@ -122,6 +181,8 @@ def _replace_shape(before: str, new: str, shape_words: frozenset[str]) -> tuple[
     new_shapes = _shape_words(new, shape_words)
     if len(new_shapes) != 1:
         return None
+    if _RX_NAMES_TARGET.search(new[: new_shapes[0].start()]):
+        return None  # "..., correction, car 1 in a line": that car's shape (the interpreter's)
     olds = _shape_words(before, shape_words)
     if not olds:
         return None

@@ -128,7 +128,7 @@ def find_spans(
         finder(doc, ctx, f)
     values = {}
     for fl in fields(Found):
-        if fl.name in ("tg", "current_region", "current_targets"):
+        if fl.name in ("tg", "current_region"):
             continue
         v = getattr(f, fl.name)
         values[fl.name] = (

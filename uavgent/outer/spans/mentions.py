@@ -356,6 +356,8 @@ class Spans:
     merge: str | None = None
     unclaimed: tuple[int, ...] = ()
     """Token indices no finder read (the accounting stage checks them)."""
+    current_targets: tuple[str, ...] = ()
+    """The targets the current intent tracks (the finders' context)."""
 
     def words(self, a: int, b: int) -> str:
         """The command's words of tokens ``a:b`` (empty if ``a >= b``)."""

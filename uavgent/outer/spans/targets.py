@@ -64,12 +64,16 @@ _DROP_LIST_END = (
 
 def _the_ones_meant(
     doc: Doc, ctx: InterpretContext, f: Found, b: int, names: tuple[str, ...], count: int
-) -> tuple[str, ...]:
+) -> tuple[tuple[str, ...], bool]:
     """ "both cars together" while two cars are tracked: those two; "both cars: squares, the
-    van: a sphere": the two labelled "car" when the others are named in the command."""
+    van: a sphere": the two labelled "car" when the others are named in the command.
+
+    Returns the names and whether they stay apart (the tracked ones, each in its own group,
+    unless the command joins them)."""
     tracked = tuple(n for n in names if n in f.current_targets)
     if len(tracked) == count:
-        return tracked
+        joined = {"together", "merge", "one", "single", "1", "combined"}
+        return tracked, not joined & {t.text for t in doc.toks}
     noun = singular(doc.toks[b - 1].text)
     labelled = tuple(n for n in names if noun in ctx.target_labels.get(n, "").split())
     rest_nouns = {
@@ -79,8 +83,8 @@ def _the_ones_meant(
     }
     said = {singular(t.text) for t in doc.toks}
     if len(labelled) == count and noun in VEHICLE_NOUNS and rest_nouns and rest_nouns <= said:
-        return labelled
-    return names
+        return labelled, False
+    return names, False
 
 
 def read_mention(
@@ -115,7 +119,9 @@ def read_mention(
             f.mentions.append(TargetMention(a, picked[0], words, picked[1], collective=True))
             return
         if collective:
-            names = _the_ones_meant(doc, ctx, f, b, names, count)
+            names, apart = _the_ones_meant(doc, ctx, f, b, names, count)
+            if apart:  # "both to 30 m": the groups flown, each as it is
+                each, collective = True, False
     if count is not None and count != len(names):
         if collective and _introduces(doc, b):  # "two targets to follow: ..." names them next
             f.previews.append(Preview(a, b, words, count))
