@@ -948,3 +948,23 @@ def test_edits_of_one_car_keep_the_others_and_their_formations():
     assert groups(read("Car 2 in a square instead.", LABELLED, "Track car 1 in a circle.")) == {
         (("car2",), "square")
     }
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Hello. We lost the red car. Please track the blue car in a circle.",
+        "Car 1 is parked now. Track the blue car in a circle.",
+        "The suspects split up, one went north in the red car. Please follow car 2 in a circle.",
+        "Track car 2 in a circle. Yesterday we tracked the van in a square.",
+    ],
+)
+def test_a_sentence_that_reports_on_a_target_adds_no_target(text):
+    assert groups(read(text)) == {(("car2",), "circle")}
+
+
+def test_a_value_in_a_report_sentence_is_refused_and_a_report_on_the_ordered_targets_kept():
+    t = "Kindly track car 2 in a square. Also, last time the drones were too low, at 10 m."
+    assert "reports, not orders" in str(refused(t))
+    t = "The suspects, all three of them, are getting away. Coordinated circle, track them all."
+    assert read(t).groups[0].all_targets

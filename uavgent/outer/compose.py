@@ -85,7 +85,68 @@ from uavgent.outer.spans.mentions import Expansion, SideBound
 __all__ = ["compose"]
 
 
+#: Words of a sentence that reports rather than orders ("We lost the red car.").
+_REPORTERS = frozenset(
+    "we i they he she units suspect suspects driver yesterday earlier last lost seen".split()
+)
+#: Words of a sentence that asks for something (never a report).
+_REQUESTS = frozenset("please kindly could would can will let's need want".split())
+
+
+def _sentence_ids(sp: Spans) -> list[int]:
+    ids, s = [], 0
+    for t in sp.tokens:
+        ids.append(s)
+        s += t.text in (".", "!", "?")
+    return ids
+
+
+def _without_background(sp: Spans) -> Spans:
+    """The command without its background sentences: a sentence that only reports on a
+    target ("We lost the red car.", "The blue car is a decoy.", "Yesterday we tracked the
+    van in a circle.") names no target of the order when another sentence gives an order
+    with its targets; a value in such a sentence is refused (an order or a report?)."""
+    sid = _sentence_ids(sp)
+    if len(set(sid)) < 2 or not sp.mentions:
+        return sp
+    orders = set(sp.track_k) | set(sp.search_k)
+    background = set()
+    for s in set(sid):
+        ks = [k for k, x in enumerate(sid) if x == s]
+        words = {sp.tokens[k].text for k in ks}
+        ordered = any(
+            k in orders
+            and not sp.tokens[k].text.endswith("ed")
+            and (k == 0 or sp.tokens[k - 1].text not in _REPORTERS | _REPORT_VERBS)
+            for k in ks
+        )
+        reported = bool(words & _REPORTERS) or any(
+            m.b < len(sp.tokens) and sid[m.a] == s and sp.tokens[m.b].text in _REPORT_VERBS
+            for m in sp.mentions
+        )
+        if reported and not ordered and not words & _REQUESTS:
+            background.add(s)
+    if not background:
+        return sp
+    ordered = {n for m in sp.mentions if sid[m.a] not in background for n in m.names}
+    # a report on a target the order names too is kept (it does not add a target)
+    kept = tuple(m for m in sp.mentions if sid[m.a] not in background or set(m.names) <= ordered)
+    ordering = [k for k in orders if sid[k] not in background]
+    if not ordered or not ordering:
+        return sp
+    values = [*sp.alt_abs, *sp.alt_rel, *sp.spacing_abs, *sp.spacing_rel]
+    stray = [v for v in values if sid[min(v.k, len(sid) - 1)] in background]
+    if stray:
+        w = stray[0].words
+        raise IntentError(f"{w!r} is in a sentence that reports, not orders: is it an order?", [w])
+    if len(kept) == len(sp.mentions):
+        return sp
+    shapes = tuple(sh for sh in sp.shapes if sid[sh.k] not in background)
+    return replace(sp, mentions=kept, shapes=shapes)
+
+
 def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
+    sp = _without_background(sp)
     fresh = "search" if sp.search_k else ("track" if sp.track_k else None)
     finds = all(sp.tokens[k].text in ("find", "locate", "spot") for k in sp.search_k)
     if fresh == "search" and sp.track_k and finds and not sp.regions and sp.mentions:
