@@ -968,3 +968,26 @@ def test_a_value_in_a_report_sentence_is_refused_and_a_report_on_the_ordered_tar
     assert "reports, not orders" in str(refused(t))
     t = "The suspects, all three of them, are getting away. Coordinated circle, track them all."
     assert read(t).groups[0].all_targets
+
+
+@pytest.mark.parametrize(
+    "text, altitude, spacing",
+    [
+        ("Raise the altitude 10 m.", 40, 3),
+        ("Decrease altitude 10 m", 20, 3),
+        ("Increase the spacing 2 m", 30, 5),
+        ("Go another 5 m up", 35, 3),
+        ("Close up by 1 m", 30, 2),
+        ("Open up by 1 m", 30, 4),
+        ("raise the altitude to 40 m", 40, 3),
+        ("Go more high, 10 metres more.", 40, 3),
+    ],
+)
+def test_relative_changes_without_by(text, altitude, spacing):
+    i = read(text, LABELLED, "Track car 1 in a circle at 30 m, 3 m apart")
+    assert (i.altitude, i.spacing) == (altitude, spacing)
+
+
+@pytest.mark.parametrize("text", ["Higher, 30 m.", "Altitude 5 down", "Spacing 1 m more"])
+def test_a_value_or_a_change_that_cannot_be_told_apart_is_refused(text):
+    refused(text, LABELLED, "Track car 1 in a circle at 30 m, 3 m apart")

@@ -414,6 +414,7 @@ RX_ALT_ABS = [
         rf" {_APPROX}"
         rf"(?P<v>{_N})(?: (?P<u>{_U}))?"
         r"(?: agl| above ground(?: level)?)?"
+        r"(?! (?:more|less|higher|lower|down|extra|further)(?!\S))"  # "altitude 5 down": a change
     ),
     # "go lower - fifteen metres": the height it goes to (a dash, colon or "to" between)
     _rx(
@@ -468,6 +469,21 @@ RX_ALT_VERB = _rx(
 RX_ALT_AT = _rx(rf"(?:at|to) {_APPROX}(?P<v>{_N}) (?>(?P<u>{_U})){_NOT_SPACING}")
 #: Direction words of a descent (relative altitude changes are negative).
 DOWN_WORDS = r"lower|down|descend|drop|decrease|reduce|go down|move down|fly lower"
+#: "raise the altitude 10 m", "decrease height by 5": a change (read before the absolute
+#: "altitude 10 m").
+RX_ALT_CHANGE_KW = _rx(
+    rf"(?P<dir>raise|increase|lower|decrease|reduce|drop)(?: the)? {_ALT_KW}(?: by)?"
+    rf" (?P<v>{_N})(?: (?P<u>{_U}))?"
+)
+#: "higher, 30 m": to 30 m or by 30 m? (refused)
+RX_ALT_COMMA = _rx(
+    rf"(?:go |fly )?(?:higher|lower) , (?P<v>{_N}) (?P<u>{_U})"
+    r"(?! (?:more|extra|apart|spacing|between|separation)(?!\S))"
+)
+#: "close up by 1 m", "open up by 2 m": the spacing, not the altitude.
+_NOT_AFTER_SPACING_VERB = "".join(
+    f"(?<!{v} )" for v in ("close", "open", "tighten", "loosen", "bunch", "squeeze", "spread")
+)
 #: Relative altitude changes with a value: "climb 5 m", "raise the altitude by 3".
 RX_ALT_REL = [
     _rx(
@@ -476,11 +492,8 @@ RX_ALT_REL = [
     ),
     _rx(
         rf"(?P<dir>climb|ascend|descend|rise|drop|go up|go down|move up|move down|fly higher"
-        rf"|fly lower|higher|lower|up|down)(?: by)? (?P<v>{_N}) (?P<u>{_U})"
-    ),
-    _rx(
-        rf"(?P<dir>raise|increase|lower|decrease|reduce|drop)(?: the)? {_ALT_KW}(?: by)?"
-        rf" (?P<v>{_N})(?: (?P<u>{_U}))?"
+        rf"|fly lower|higher|lower|{_NOT_AFTER_SPACING_VERB}(?:up|down))(?: by)? (?P<v>{_N})"
+        rf" (?P<u>{_U})"
     ),
     _rx(rf"(?P<v>{_N}) (?P<u>{_U}) (?P<dir>higher|lower|up|down)"),
     # "raise them by another ten metres", "bring them down by 5 m"
@@ -492,8 +505,13 @@ RX_ALT_REL = [
     # "lower by 3": a number after "by" with an altitude verb is metres
     _rx(rf"(?P<dir>climb|ascend|descend|rise|drop|lower|higher|raise) by (?P<v>{_N})(?! [a-z])"),
     _rx(
-        rf"(?:more |go )?(?P<dir>higher|more high|lower|more low|up|down) ,? (?P<v>{_N})"
+        rf"(?:more |go )?(?P<dir>higher|more high|lower|more low|up|down) (?P<v>{_N})"
         rf" (?P<u>{_U})(?: more| extra)?"
+    ),
+    # "more high, ten metres more": the "more" says it is a change
+    _rx(
+        rf"(?:more |go )?(?P<dir>higher|more high|lower|more low|up|down) , (?P<v>{_N})"
+        rf" (?P<u>{_U}) (?:more|extra)"
     ),
 ]
 #: Altitude factors: "halve the altitude", "double the height".
@@ -545,7 +563,12 @@ RX_SPACING_FACTOR = [
 ]
 RX_SPACING_REL = _rx(
     rf"(?P<dir>increase|decrease|reduce|widen|raise|lower|tighten|expand|shrink)(?: the)?"
-    rf" (?:spacing|separation|gap|distance)(?: between (?:the )?(?:drones|uavs))? by"
+    rf" (?:spacing|separation|gap|distance)(?: between (?:the )?(?:drones|uavs))?(?: by)?"
+    rf" (?P<v>{_N})(?: (?P<u>{_U}))?"
+)
+#: "close up by 1 m", "open up by 2 m": a spacing change.
+RX_SPACING_UP_BY = _rx(
+    rf"(?P<dir>close up|tighten up|bunch up|squeeze up|open up|loosen up|spread out) by"
     rf" (?P<v>{_N})(?: (?P<u>{_U}))?"
 )
 #: "add a metre to the spacing", "take 50 cm off the gap".
@@ -559,6 +582,7 @@ RX_SPACING = [
         rf"{_SPACING_KW}(?: (?:of|at|to|is|=|:|be|should be|set to|keep|d|setpoint|-|everywhere))*"
         rf" {_APPROX}(?P<v>{_N})"
         rf"(?: (?P<u>{_U}))?(?: apart)?"
+        r"(?! (?:more|less|up|down|extra|further|wider|closer)(?!\S))"  # "spacing 1 m more"
     ),
     _rx(
         rf"(?:spaced )?(?P<v>{_N}) (?P<u>{_U})(?: -)?(?: of)?"

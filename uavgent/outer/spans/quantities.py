@@ -14,6 +14,8 @@ from uavgent.outer.lexicon import (
     GUARD_WORDS,
     RX_ALT_ABS,
     RX_ALT_AT,
+    RX_ALT_CHANGE_KW,
+    RX_ALT_COMMA,
     RX_ALT_FACTOR,
     RX_ALT_REL,
     RX_ALT_REL_STEP,
@@ -28,6 +30,7 @@ from uavgent.outer.lexicon import (
     RX_SPACING_DEFAULT,
     RX_SPACING_FACTOR,
     RX_SPACING_REL,
+    RX_SPACING_UP_BY,
     RX_SPLIT_APART,
     SHAPE_WORDS,
     UNIT_FACTOR,
@@ -109,6 +112,15 @@ def find_numbers(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         f.individually = True
         doc.claim(*doc.span(m, "s"))
         doc.claim(*doc.span(m, "e"))
+    for m, a, b in doc.find(RX_ALT_CHANGE_KW):  # "raise the altitude 10 m": a change
+        sign = -1.0 if _RX_DOWN.search(m.group("dir")) else 1.0
+        f.alt_rel.append(_value(doc, m, a, b, rel_sign=sign))
+        doc.claim(a, b)
+    for _m, a, b in doc.find(RX_ALT_COMMA):
+        w = doc.words(a, b)
+        raise IntentError(
+            f"{w!r}: to that height or by that much? say 'at ...' or 'climb ...'", [w]
+        )
     for rx in RX_ALT_ABS:
         for m, a, b in doc.find(rx):
             _unsigned(doc, m, a, b)
@@ -124,7 +136,7 @@ def find_numbers(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                 f"'climb {doc.words(a, b - 1)}'",
                 [w],
             )
-        if before in ALT_UP_MOTION:  # "go 5 m up": a climb
+        if before in ALT_UP_MOTION or before in ("another", "further", "extra"):  # a climb
             f.alt_rel.append(_value(doc, m, a, b, rel_sign=1.0))
         else:  # "stay 20 m up": a height
             f.alt_abs.append(_value(doc, m, a, b))
@@ -145,12 +157,12 @@ def find_numbers(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         sign = -1.0 if m.group("dir") == "take" else 1.0
         f.spacing_rel.append(_value(doc, m, a, b, rel_sign=sign))
         doc.claim(a, b)
-    for m, a, b in doc.find(RX_SPACING_REL):
-        sign = (
-            -1.0 if m.group("dir") in ("decrease", "reduce", "lower", "tighten", "shrink") else 1.0
-        )
-        f.spacing_rel.append(_value(doc, m, a, b, rel_sign=sign))
-        doc.claim(a, b)
+    for rx in (RX_SPACING_REL, RX_SPACING_UP_BY):
+        for m, a, b in doc.find(rx):
+            shrink = ("decrease", "reduce", "lower", "tighten", "shrink", "close", "bunch")
+            sign = -1.0 if m.group("dir").split()[0] in shrink + ("squeeze",) else 1.0
+            f.spacing_rel.append(_value(doc, m, a, b, rel_sign=sign))
+            doc.claim(a, b)
     for rx in RX_SPACING:
         for m, a, b in doc.find(rx):
             f.spacing_abs.append(_value(doc, m, a, b))
