@@ -363,8 +363,8 @@ class WorldState:
         """The next state at ``t`` (s) with positions ``p`` (Na, d) and ``q`` (Nb, d): new
         float arrays this state hands over (frozen here, not copied) that the caller has
         checked finite and of this state's shapes -- the validation of a new state, done."""
-        p.flags.writeable = False
-        q.flags.writeable = False
+        p.setflags(write=False)
+        q.setflags(write=False)
         new = object.__new__(WorldState)
         object.__setattr__(
             new,
@@ -435,6 +435,13 @@ def sense(state: WorldState, rng: np.random.Generator) -> Readings:
         q[f.hidden] = np.nan
         return Readings(float(state.t), p, q, np.array(f.noise_std, copy=True))
     return Readings(float(state.t), p, q)
+
+
+if (
+    fs.S_LAM, fs.S_MAX_DEGREE, fs.S_ISOLATED, fs.S_SATURATED, fs.S_MIN_SEP, fs.S_CORRECTED,
+    fs.S_MAX_CORR, fs.S_CORR_NORM, fs.S_RELAXED, fs.S_NSIZES, fs.S_CHANGED,
+) != tuple(range(11)):  # fmt: skip
+    raise ImportError("uavgent.inner.fast.step: the statistics are not in the order read here")
 
 
 @dataclass(frozen=True)
@@ -705,14 +712,15 @@ class InnerLoop:
         :meth:`SmallStepPlan.reason <uavgent.inner.fast.step.SmallStepPlan.reason>`."""
         if not self.fast:
             return "fast path switched off (InnerLoop(fast=False))"
-        key = (state.faults, state.drone_positions.shape, state.target_positions.shape[0])
         last = self._last_reason
-        if last is not None and last[0][0] is key[0] and last[0][1:] == key[1:]:
-            return last[1]  # the rule reads only these (faults are immutable)
+        shape = state.drone_positions.shape
+        nb = state.target_positions.shape[0]
+        if last is not None and last[0] is state.faults and last[1] == shape and last[2] == nb:
+            return last[3]  # the rule reads only these (faults are immutable)
         why = self.small_step_plan().reason(
             state, _dynamic_faults(state.faults) is not None, self._use_numba(state.n_drones)
         )
-        self._last_reason = (key, why)
+        self._last_reason = (state.faults, shape, nb, why)
         return why
 
     def planned_step(self, graph: RadiusGraph) -> float:
@@ -813,7 +821,7 @@ class InnerLoop:
         """:meth:`step` by the compiled small-swarm kernel (same numbers as the general
         path); None where the kernel hands the step back (a sub-step buffer or gust knot it
         lacks)."""
-        plan = self.small_step_plan()
+        plan = self._small if self._small is not None else self.small_step_plan()
         cfg = self.config
         p = np.array(state.drone_positions, dtype=float, order="C", copy=True)
         status = plan.run(p, state.target_positions, state.t, references)
@@ -827,30 +835,31 @@ class InnerLoop:
             if status == fs.STATUS_NONFINITE:
                 raise ValueError("drone positions became NaN/inf during the step")
             return None
-        st = plan.stats.tolist()
-        ns = int(st[fs.S_NSIZES])
+        (lam, max_degree, isolated, saturated, min_sep, corrected, max_corr, corr_norm, relaxed,
+         ns, changed) = plan.stats.tolist()[:11]  # fmt: skip
+        ns = int(ns)
         info = StepInfo._of(
             ns,
-            st[fs.S_LAM],
-            int(st[fs.S_MAX_DEGREE]),
-            int(st[fs.S_ISOLATED]),
-            int(st[fs.S_SATURATED]),
-            st[fs.S_MIN_SEP],
-            int(st[fs.S_CORRECTED]),
-            st[fs.S_MAX_CORR],
-            st[fs.S_CORR_NORM],
+            lam,
+            int(max_degree),
+            int(isolated),
+            int(saturated),
+            min_sep,
+            int(corrected),
+            max_corr,
+            corr_norm,
             tuple(plan.sizes[:ns].tolist()),
             plan.graph_signature(),
-            st[fs.S_CHANGED] != 0.0,
+            changed != 0.0,
         )
         self.last_info = info
         tot = self.safety
-        if info.min_separation < tot.min_separation:
-            tot.min_separation = info.min_separation
+        if min_sep < tot.min_separation:
+            tot.min_separation = min_sep
         tot.interventions += info.safety_interventions
-        if info.max_correction > tot.max_correction:
-            tot.max_correction = info.max_correction
-        tot.relaxed += int(st[fs.S_RELAXED])
+        if max_corr > tot.max_correction:
+            tot.max_correction = max_corr
+        tot.relaxed += int(relaxed)
         return state._successor(state.t + cfg.dt, p, plan.q_end.copy())
 
     def target_positions(self, t: float, state: WorldState) -> np.ndarray:

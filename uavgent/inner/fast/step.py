@@ -853,7 +853,7 @@ class SmallStepPlan:
         g = self.gusts
         if not g.parts:
             return self._no_gusts
-        dt = self.config.dt
+        dt = self._dt
         times = self._gust_times
         if len(times) == 1:
             ct = times[0]
@@ -878,12 +878,11 @@ class SmallStepPlan:
         """Advance ``p`` (Na, 3, C-contiguous float, modified in place) by one step from
         ``t0`` (s) with the targets at ``q0`` (Nb, 3); returns the kernel's status."""
         n, nb = p.shape[0], q0.shape[0]
-        key = (references, n, nb)
         old = self._args_key
-        if old is None or old[0] is not references or old[1:] != key[1:]:
+        if old is None or old[0] is not references or old[1] != n or old[2] != nb:
             self._bind(references, n, nb)
-            self._args_key = key
-        gk0, gknots = self._gust_knots(t0, n)
+            self._args_key = (references, n, nb)
+        gk0, gknots = self._gust_knots(t0, n) if self.gusts.parts else self._no_gusts
         if gk0 is not self._gk0:  # new first knots: into their slot of the packed ints
             self.RI[self._gk0_slot] = gk0
             self._gk0 = gk0
@@ -913,6 +912,7 @@ class SmallStepPlan:
         self.n_nodes = n + nb + int(np.count_nonzero(anch))  # edge_signature's node count
         self._no_gusts = (np.zeros(0, np.int64), np.zeros((0, 2, n, 3)))
         self._gust_times = [float(ct) for ct in self.gusts.times]
+        self._dt = float(cfg.dt)
         lower, upper = self.walls
         fpar = np.concatenate(
             [
