@@ -204,29 +204,47 @@ def _control(p, pr, q, anch, gain, r2, u, err, acc_b, acc_c, degree, ddeg, codes
     m = 0
     v = 0
     for i in range(na):  # edges in (i, j) order, as the sorted edge list
+        # drone i's own sums in locals (u[i] and acc_c[i] take only row i's edges, from 0.0
+        # in this order: the same additions as into the arrays, without the memory chain)
+        pi0, pi1, pi2 = p[i, 0], p[i, 1], p[i, 2]
+        ei0, ei1, ei2 = err[i, 0], err[i, 1], err[i, 2]
+        u0, u1, u2 = 0.0, 0.0, 0.0
+        di = 0
         for j in range(i + 1, na):
-            x0 = p[i, 0] - p[j, 0]
-            x1 = p[i, 1] - p[j, 1]
-            x2 = p[i, 2] - p[j, 2]
+            x0 = pi0 - p[j, 0]
+            x1 = pi1 - p[j, 1]
+            x2 = pi2 - p[j, 2]
             if _sq3(x0, x1, x2) <= r2:
-                for a in range(3):
-                    dif = err[i, a] - err[j, a]
-                    u[i, a] += dif  # bincount(di): edges of i in j order
-                    acc_b[j, a] += dif  # bincount(dj): edges of j in i order
-                ddeg[i] += 1
+                d0 = ei0 - err[j, 0]
+                d1 = ei1 - err[j, 1]
+                d2 = ei2 - err[j, 2]
+                u0 += d0  # bincount(di): edges of i in j order
+                u1 += d1
+                u2 += d2
+                acc_b[j, 0] += d0  # bincount(dj): edges of j in i order
+                acc_b[j, 1] += d1
+                acc_b[j, 2] += d2
+                di += 1
                 ddeg[j] += 1
                 codes[m] = i * nn + j
                 m += 1
+        u[i, 0], u[i, 1], u[i, 2] = u0, u1, u2
+        ddeg[i] += di
+        c0, c1, c2 = 0.0, 0.0, 0.0
+        dg = 0
         for b in range(nb):
-            x0 = p[i, 0] - q[b, 0]
-            x1 = p[i, 1] - q[b, 1]
-            x2 = p[i, 2] - q[b, 2]
+            x0 = pi0 - q[b, 0]
+            x1 = pi1 - q[b, 1]
+            x2 = pi2 - q[b, 2]
             if _sq3(x0, x1, x2) <= r2:
-                for a in range(3):
-                    acc_c[i, a] += err[i, a]
-                degree[i] += 1
+                c0 += ei0
+                c1 += ei1
+                c2 += ei2
+                dg += 1
                 codes[m] = i * nn + na + b
                 m += 1
+        acc_c[i, 0], acc_c[i, 1], acc_c[i, 2] = c0, c1, c2
+        degree[i] += dg
         if anch[i]:  # the virtual anchor node na + nb + v: the largest neighbour of i
             codes[m] = i * nn + na + nb + v
             m += 1
@@ -330,10 +348,12 @@ def _filter(
         if has_ds:
             c2 = cutoff * cutoff
             for i in range(n):
+                pi0, pi1, pi2 = p[i, 0], p[i, 1], p[i, 2]
+                first = 0  # pairs of drone i as the first drone (a local: no memory chain)
                 for j in range(i + 1, n):
-                    x0 = p[i, 0] - p[j, 0]
-                    x1 = p[i, 1] - p[j, 1]
-                    x2 = p[i, 2] - p[j, 2]
+                    x0 = pi0 - p[j, 0]
+                    x1 = pi1 - p[j, 1]
+                    x2 = pi2 - p[j, 2]
                     d2 = _sq3(x0, x1, x2)
                     if d2 <= c2:
                         pi[npairs] = i
@@ -342,9 +362,10 @@ def _filter(
                         pdist[npairs] = dist
                         least = min(least, dist)
                         npairs += 1
-                        cnt[i] += 1
+                        first += 1
                         cnt[j] += 1
-                        cur_j[i] += 1
+                cnt[i] += first
+                cur_j[i] = first
         indptr[0] = 0
         for i in range(n):
             indptr[i + 1] = indptr[i] + cnt[i]
