@@ -991,3 +991,43 @@ def test_relative_changes_without_by(text, altitude, spacing):
 @pytest.mark.parametrize("text", ["Higher, 30 m.", "Altitude 5 down", "Spacing 1 m more"])
 def test_a_value_or_a_change_that_cannot_be_told_apart_is_refused(text):
     refused(text, LABELLED, "Track car 1 in a circle at 30 m, 3 m apart")
+
+
+def test_edits_that_name_flown_groups_keep_the_others():
+    two = "Track car 1 in a circle and car 2 in a square."
+    assert "hold for every group" in str(refused("Car 1 at 30 m.", LABELLED, two))
+    i = read("Give car 1 10 drones.", LABELLED, two)
+    assert [(g.targets, g.drones) for g in i.groups] == [(["car1"], 10), (["car2"], None)]
+    assert groups(read("Put the van in the circle with car 1.", LABELLED, two)) == {
+        (("car2",), "square"),
+        (("car3", "car1"), "circle"),
+    }
+    assert groups(read("Car 2 and car 3 in a square and a line respectively.", LABELLED, two)) == {
+        (("car1",), "circle"),
+        (("car2",), "square"),
+        (("car3",), "line"),
+    }
+    i = read("Add the van in a line with 4 drones.", LABELLED, two)
+    assert [g.drones for g in i.groups] == [None, None, 4]
+    moved = {(("car1",), "circle"), (("car3",), "square")}
+    assert groups(read("Move the square over to the van.", LABELLED, two)) == moved
+    assert groups(read("The square goes to the van.", LABELLED, two)) == moved
+    assert groups(read("Switch car 2 to car 3.", LABELLED, two)) == moved
+    assert "one of the groups flying" in str(refused("The square 5 m apart.", LABELLED, two))
+    assert groups(read("Track them together.", LABELLED, two)) == {(("car1", "car2"), "circle")}
+    assert groups(read("sorry, the other way round", LABELLED, two)) == {
+        (("car1",), "square"),
+        (("car2",), "circle"),
+    }
+
+
+def test_addressed_groups_listed_counts_and_other_probe_refusals():
+    three = "Track car 1 in a circle, car 2 in a square and car 3 in a line."
+    assert "order to one group" in str(refused("Group 2, follow car 1", CARS_LIVE, three))
+    assert "order to one group" in str(refused("Team 2, follow the van in a line."))
+    assert "together or for each" in str(refused("Track car 1 and car 2 with 12 drones."))
+    assert refused("Track car 1 with most of the drones.").words == ["most"]
+    assert refused("Stop climbing.", LABELLED, "Track car 1 in a circle at 20 m.")
+    assert refused("Add the lake.", SAR, "Search the forest at 10 m.")
+    i = read("Track groups 1 and 3 together in a circle.", CARS_LIVE)
+    assert groups(i) == {(("car1", "car3"), "circle")}

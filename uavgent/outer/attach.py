@@ -180,8 +180,25 @@ def drone_attach(
                     else f"{words!r}: drone counts need a target group",
                     [words],
                 )
+        if len(hits) == 1 and len(groups) > 1:
+            _refuse_listed_count(sp, sources[hits[0]], words)
         for i in hits:
             groups[i]["drones"] = n
+
+
+def _refuse_listed_count(sp: Spans, source: list[int], words: str) -> None:
+    """ "Track car 1 and car 2 with 12 drones": 12 for both together, or each? (the count
+    follows a list of targets, not one)."""
+    c = {sp.clause[s] for s in source}
+    starts = [s for s in source if sp.clause[s] in c]
+    for s0 in starts:
+        k = s0 - 1
+        if k > 0 and sp.tokens[k].text == "and" and any(m.b == k for m in sp.mentions):
+            raise IntentError(
+                f"{words!r} after a list of targets: for all of them together or for each? "
+                "say '12 drones each' or give each target its count",
+                [words],
+            )
 
 
 def groups_from_mentions(
@@ -311,6 +328,14 @@ def track_groups(
     shape = one_shape(sp, ctx)
     if len(names) == 1:
         groups = [{"targets": [names[0]], "formation": shape}]
+    elif cur is not None and cur.groups and sp.together:  # "track them together": one group
+        flown = tuple(n for g in cur.groups for n in g.target_names(names))
+        whole = set(flown) == set(names)
+        groups = [
+            {"all_targets": True, "formation": shape or cur.formation}
+            if whole
+            else {"targets": list(flown), "formation": shape or cur.formation}
+        ]
     elif cur is not None and cur.groups and sp.individually:  # "follow them individually"
         groups = [
             {"targets": [n], "formation": shape or g.formation}
@@ -424,6 +449,15 @@ def ref_groups(sp: Spans, ctx: InterpretContext, live, cur, mentions, *, edit: b
                 slots[j]["_set"] = shape
             srcs[j].append(s.a)
     order = sorted(slots)
+    joined = [j for j in order if srcs[j]] if sp.together and len(distinct) <= 1 else []
+    if len(joined) > 1:  # "groups 1 and 3 together in a circle": one group over both
+        first = slots[joined[0]]
+        first["targets"] = [n for j in joined for n in slots[j]["targets"]]
+        first["drones"] = None
+        if sp.shapes:
+            first["formation"] = sp.shapes[0].shape
+        srcs[joined[0]] = [a for j in joined for a in srcs[j]]
+        order = [j for j in order if j not in joined[1:]]
     groups = [{k: v for k, v in slots[j].items() if k != "_set"} for j in order] + extra
     sources = [srcs[j] for j in order] + extra_src
     drone_attach(sp, ctx, groups, sources)

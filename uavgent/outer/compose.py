@@ -145,7 +145,24 @@ def _without_background(sp: Spans) -> Spans:
     return replace(sp, mentions=kept, shapes=shapes)
 
 
+def _refuse_addressed_group(sp: Spans) -> None:
+    """ "Team 2, follow the van", "Group 2: follow car 1": an order addressed to one group
+    that names another target (a group follows its own target; which drones go where?)."""
+    g = sp.group_refs[0] if sp.group_refs else None
+    if g is None or g.b >= len(sp.tokens) or sp.tokens[g.b].text not in (",", ":", "-"):
+        return
+    if any(m.a < g.a for m in sp.mentions) or any(k < g.a for k in sp.track_k):
+        return  # "follow car 1 with group 2, ...": not an addressee
+    if any(m.a > g.b for m in sp.mentions) and any(k > g.b for k in sp.track_k):
+        raise IntentError(
+            f"{g.words!r}: an order to one group that names a target; to move a group to "
+            "another target say 'switch car 2 to car 1', or give the order to the whole swarm",
+            [g.words],
+        )
+
+
 def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
+    _refuse_addressed_group(sp)
     sp = _without_background(sp)
     fresh = "search" if sp.search_k else ("track" if sp.track_k else None)
     finds = all(sp.tokens[k].text in ("find", "locate", "spot") for k in sp.search_k)
@@ -158,7 +175,14 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
         fresh = "search"  # "cover a square 80 m on a side centred at (200, 100)"
     if fresh == "search" and not sp.regions and cur is not None and cur.mode == "search":
         fresh = None  # "fly the search at 15 m": an edit of the search in force
-    also = next((t.text for t in sp.tokens if t.text in ("also", "too", "additionally")), None)
+    also = next(
+        (
+            t.text
+            for t in sp.tokens
+            if t.text in ("also", "too", "additionally", "add", "plus", "include")
+        ),
+        None,
+    )
     if also and sp.regions and cur is not None and cur.mode == "search" and fresh != "track":
         raise IntentError(
             f"{also!r}: a search covers one region at a time; give one region that covers "
@@ -696,6 +720,127 @@ def _merged(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     return _make(sp, ctx, **data)
 
 
+#: Verbs that move a formation to another target ("move the square to the van").
+_MOVE_VERBS = frozenset("move give put send shift hand transfer pass goes go".split())
+
+
+def _moved_shape(sp: Spans) -> tuple | None:
+    """ "Move the square (over) to the van", "the square goes to the van", "give the circle
+    to car 3": (the shape, the target it moves to), or None."""
+    if len(sp.shapes) != 1 or not sp.mentions:
+        return None
+    sh = sp.shapes[0]
+    toks = [t.text for t in sp.tokens]
+    if sh.k == 0 or toks[sh.k - 1] != "the":
+        return None
+    j = sh.k + 1
+    verb_after = j < len(toks) and toks[j] in ("goes", "go", "moves", "move")
+    j += verb_after
+    j += j < len(toks) and toks[j] in ("over", "across")
+    if j >= len(toks) or toks[j] not in ("to", "onto"):
+        return None
+    target = next((m for m in sp.mentions if m.a in (j + 1, j + 2)), None)
+    verb_before = bool({toks[i] for i in range(max(0, sh.k - 3), sh.k)} & _MOVE_VERBS)
+    if target is None or not (verb_before or verb_after) or len(sp.mentions) != 1:
+        return None
+    return sh, target
+
+
+def _shape_moved(sp: Spans, ctx: InterpretContext, cur: Intent) -> list[dict]:
+    """The group flying the formation named now follows the target it is moved to."""
+    sh, target = _moved_shape(sp)
+    alln = ctx.target_names
+    flying = [g for g in cur.groups if g.formation == sh.shape]
+    if len(flying) != 1:
+        what = "no group flies" if not flying else "more than one group flies"
+        raise IntentError(f"'the {sh.words}': {what} a {sh.shape}", [sh.words])
+    taken = set(target.names) & set(sp.current_targets)
+    if taken:
+        raise IntentError(
+            f"{target.words!r} already has its own group: merge them, swap their formations, "
+            "or drop one",
+            [target.words],
+        )
+    out = []
+    for g in cur.groups:
+        if g is flying[0]:
+            out.append({"targets": list(target.names), "formation": g.formation})
+        else:
+            out.append(
+                {
+                    "targets": list(g.target_names(alln)),
+                    "formation": g.formation,
+                    "drones": g.drones,
+                }
+            )
+    return out
+
+
+#: Words that make "the square" a formation to take, not the group flying it.
+_TAKE_SHAPE_WORDS = frozenset("make turn use switch change into in as form become go".split())
+
+
+def _refuse_shape_as_pointer(sp: Spans, cur: Intent) -> None:
+    """ "The square 5 m apart" while a circle and a square fly: "the square" points at the
+    group flying it (a per-group setting the intent cannot hold), not a new formation."""
+    sh = sp.shapes[0]
+    flown = {g.formation for g in cur.groups}
+    before = {sp.tokens[j].text for j in range(max(0, sh.k - 3), sh.k)}
+    definite = sh.k > 0 and sp.tokens[sh.k - 1].text == "the"
+    if definite and len(flown) > 1 and sh.shape in flown and not before & _TAKE_SHAPE_WORDS:
+        raise IntentError(
+            f"'the {sh.words}' is one of the groups flying now: altitude and spacing hold "
+            f"for every group; to reshape it say 'make the {sh.words} a ...'",
+            [sh.words],
+        )
+
+
+def _names_flown_groups(sp: Spans, mentions) -> bool:
+    """An edit without a verb of tracking that names only tracked targets and sets a value
+    ("car 1 at 30 m", "car 1 higher", "10 drones on car 1"): about those groups, not a new
+    choice of targets."""
+    named = {n for m in mentions for n in m.names}
+    values = sp.alt_abs or sp.alt_rel or sp.alt_factor or sp.spacing_abs or sp.spacing_rel
+    values = values or sp.spacing_factor or sp.sizes or sp.drones
+    return bool(
+        values and not sp.track_k and named and named <= set(sp.current_targets) and not sp.add
+    )
+
+
+def _set_on_groups(sp: Spans, ctx: InterpretContext, cur: Intent, mentions) -> list[dict]:
+    """The current groups with the drone count of the groups named; an altitude, spacing or
+    size named for some groups only is refused (one value holds for every group)."""
+    named = {n for m in mentions for n in m.names}
+    alln = ctx.target_names
+    groups = [
+        {"targets": list(g.target_names(alln)), "formation": g.formation, "drones": g.drones}
+        for g in cur.groups
+    ]
+    if named != set(sp.current_targets):
+        shared = [*sp.alt_abs, *sp.alt_rel, *sp.spacing_abs, *sp.spacing_rel]
+        words = [x.words for x in shared] + [w for _, w in (*sp.alt_factor, *sp.spacing_factor)]
+        words += [w for _, w in sp.sizes]
+        if words:
+            raise IntentError(
+                f"{words[0]!r} for {', '.join(sorted(named))} only: altitude, spacing and size "
+                "hold for every group; say it without naming a target",
+                [words[0]],
+            )
+    sources = [[m.a for m in mentions if set(m.names) & set(g["targets"])] for g in groups]
+    drone_attach(sp, ctx, groups, sources)
+    return groups
+
+
+def _kept_groups(sp: Spans, cur: Intent, ctx: InterpretContext, names: Sequence[str]) -> list[dict]:
+    """The current groups an edit without a verb of tracking keeps beside the groups it
+    names ("put the van in the circle with car 1": car 2's group stays); with a verb of
+    tracking and a target not flown, the edit says what to track (none kept)."""
+    tracked = set(sp.current_targets)
+    if not sp.track_k and set(names) & tracked:
+        return _other_groups(cur, ctx, [n for n in names if n in tracked])
+    return _other_groups(cur, ctx, names)
+
+
 def _other_groups(cur: Intent, ctx: InterpretContext, names: Sequence[str]) -> list[dict]:
     """The current groups without the targets ``names`` (which an edit regroups): "merge
     car 2 and car 3 into one line" leaves car 1's group as it is. Empty when ``names`` are
@@ -733,8 +878,12 @@ def _added(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
     if not new:
         w = sp.add
         raise IntentError(f"{w!r}: every target named is already tracked", [w])
+    sources: list[list[int]] = [[] for _ in groups]
     for name in dict.fromkeys(new):
         groups.append({"targets": [name], "formation": shape})
+        sources.append([m.a for m in sp.mentions if name in m.names])
+    if sp.drones:  # "add the van with 4 drones"
+        drone_attach(sp, ctx, groups, sources)
     data["groups"] = groups
     return _make(sp, ctx, **data)
 
@@ -939,6 +1088,9 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
         elif sp.reshaped is not None and not sp.group_refs:
             data["groups"] = _reshaped(sp, ctx, cur, mentions)
             changed = True
+        elif _moved_shape(sp) is not None and not sp.group_refs:
+            data["groups"] = _shape_moved(sp, ctx, cur)
+            changed = True
         elif sp.individually and not sp.together and _splits(sp, ctx, cur, data):
             changed = True
         elif sp.together and mentions and not sp.group_refs:
@@ -946,12 +1098,13 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
             drone_attach(sp, ctx, groups, sources)
             named = [n for g in groups for n in g.get("targets") or ()]
             whole = any(g.get("all_targets") for g in groups)
-            data["groups"] = [*([] if whole else _other_groups(cur, ctx, named)), *groups]
+            data["groups"] = [*([] if whole else _kept_groups(sp, cur, ctx, named)), *groups]
             changed = True
         elif sp.respectively and len(sp.shapes) > 1 and mentions and not sp.group_refs:
             groups, sources = groups_from_mentions(sp, ctx, mentions, cur.formation)
             drone_attach(sp, ctx, groups, sources)
-            data["groups"] = groups
+            named = [n for g in groups for n in g.get("targets") or ()]
+            data["groups"] = [*_kept_groups(sp, cur, ctx, named), *groups]
             changed = True
         elif mentions and sp.shapes and not sp.group_refs and _switches(sp):
             # "switch to the blue car instead, keeping the grid": the new targets only
@@ -962,6 +1115,10 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
             changed = True
         elif sp.group_refs or (mentions and sp.shapes):
             data["groups"] = ref_groups(sp, ctx, live, cur, mentions, edit=True)
+            changed = True
+        elif mentions and _names_flown_groups(sp, mentions):
+            # "car 1 at 30 m", "give car 1 10 drones": a setting of a group being flown
+            data["groups"] = _set_on_groups(sp, ctx, cur, mentions)
             changed = True
         elif mentions:  # retarget: the new targets, each in the formation it is flown in
             if _switches(sp):
@@ -978,6 +1135,7 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
             shape = only_shape(
                 sp.shapes, f"{SEVERAL_NAMED} (e.g. 'group 1 circle, group 2 square')"
             )
+            _refuse_shape_as_pointer(sp, cur)
             data["formation"] = shape
             data["groups"] = [{**g, "formation": shape} for g in data["groups"]]
             changed = True

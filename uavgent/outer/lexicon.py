@@ -644,7 +644,8 @@ RX_TOGETHER = _rx(
     r"|(?:a |one |1 )single(?! file)"
     r"|in (?:one|1|a single) (?:group|formation)|(?:in )?(?:the )?same (?:one|1)"
     r"|into (?:one|1|a single)(?= [a-z])"
-    rf"|(?:in|on|as) (?:one|1|the same)(?= (?:{'|'.join(sorted(SHAPE_WORDS))})\b(?! each))"
+    rf"|(?:in|on|as|inside|within|into) (?:one|1|the same)"
+    rf"(?= (?:{'|'.join(sorted(SHAPE_WORDS))})\b(?! each))"
     r"|(?:share|shares|sharing)(?= (?:one|1|a|the same|a single|a common) )"
     r"|(?:a |one |1 )?joint|in with"
 )
@@ -714,6 +715,7 @@ RX_SWAP = _rx(
     r" (?:formations|shapes)"
     r"(?: of| between| for)?(?: (?:the 2|both|them)(?= [.!?,]|$))?"
     r"|(?:swap|exchange)"
+    r"|(?:(?:no|sorry|no sorry|actually) ,? )?the other way (?:a)?round"
 )
 #: Keep what the current intent does ("same formation", "in that formation", "same but").
 RX_SAME = _rx(
@@ -868,7 +870,7 @@ VAGUE_WORDS: frozenset[str] = frozenset(
     overtaking
     maximum max highest lowest rooftop rooftops treetop treetops cruising lead
     leading front rear tallest safe comfortable decent reasonable fairly quite pretty
-    high low tight loose wide compact dense sparse""".split()
+    high low tight loose wide compact dense sparse most majority bulk""".split()
 )
 #: Words that make a formation another shape than the one named ("a double line", "a
 #: filled circle", "a vertical line"): refused right before a shape word.
@@ -893,6 +895,7 @@ RX_UNSUPPORTED_PHRASE = re.compile(
     r"(?: (?:the|all|any|every|your|our))*(?: (?:safety|speed|altitude|height|distance))?"
     r" (?:geofence|safety|limits?|rules|restrictions|collision avoidance|separation)\b"
     r"|\b(?:at|to|on) (?:the )?ground level\b"
+    r"|\bstop (?:climbing|descending|rising|ascending|going (?:up|down)|dropping)\b"
     r"|\b(?:stay|keep|steer|move|get|fly) (?:well |far )?(?:away|clear) (?:from|of)\b"
     # conditions the swarm cannot evaluate: losing a target, while / as long as it ...
     r"|\b(?:if|when|once|in case) (?:you|we|they|the drones|the swarm) (?:lose|lost)\b"

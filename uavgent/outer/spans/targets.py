@@ -694,6 +694,18 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             f.dropped.append(first)
             f.moved_to.append(second)
             f.mentions = [m for m in f.mentions if m is not first]
+    for k in range(len(doc)):  # "switch car 2 to car 3": car 2 is left, car 3 taken
+        if doc.token(k) not in ("switch", "change"):
+            continue
+        first = next((m for m in f.mentions if m.a in (k + 1, k + 2)), None)
+        if first is None or doc.text(first.b) not in ("to", "for"):
+            continue
+        second = next((m for m in f.mentions if m.a in (first.b + 1, first.b + 2)), None)
+        if second is not None:
+            doc.claim(first.b, first.b + 1)
+            f.dropped.append(first)
+            f.moved_to.append(second)
+            f.mentions = [m for m in f.mentions if m is not first]
     for _m, a, b in doc.find(RX_INSTEAD_OF):  # "the red car instead of the blue one"
         replaced = [x for x in f.mentions if x.a in (b, b + 1)]
         after = replaced and any(x.a >= replaced[-1].b for x in f.mentions)
