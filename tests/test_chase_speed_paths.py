@@ -345,3 +345,41 @@ def test_uniform_bound_cache_is_the_fold():
         assert _uniform_bound(n, h, lam, top, gain) == want  # from the cache
     with pytest.raises(ValueError):
         _uniform_bound(10, 0.1, 2.0, 1.0, 1.0)  # lam_max < lam, as then() refuses
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    na=st.integers(1, 30),
+    nb=st.integers(0, 4),
+    seed=st.integers(0, 2**32 - 1),
+    r=st.floats(2.0, 40.0),
+)
+def test_small_spectra_are_the_three_calls(na, nb, seed, r):
+    from uavgent.inner.graph import drone_incidence, radius_graph
+    from uavgent.theory import bounds
+
+    rng = np.random.default_rng(seed)
+    p = rng.uniform(0, 40, (na, 3))
+    g = radius_graph(p, rng.uniform(0, 40, (nb, 3)), r, rng.integers(0, 2, na).astype(bool))
+    ea = drone_incidence(g).tocsr()
+    got = bounds.small_spectra(ea)
+    if ea.count_nonzero() == 0:
+        assert got is None
+        return
+    assert got is not None
+    lam, norm, modes = got
+    assert lam == bounds.lambda_k(ea) and norm == bounds.spectral_norm(ea)
+    assert modes.tobytes() == bounds.positive_modes(ea).tobytes()
+
+
+def test_small_spectra_decline_what_takes_another_path():
+    import scipy.sparse as sp
+
+    from uavgent.theory import bounds
+
+    weighted = sp.csr_matrix(np.array([[0.5, -0.5, 0.0], [0.0, 0.5, 1.0]]))
+    assert bounds.small_spectra(weighted) is None  # not integer: the sparse products
+    big = sp.csr_matrix(np.eye(300))  # 90 000 entries dense
+    assert bounds.small_spectra(big) is None
+    assert bounds.small_spectra(np.eye(3)) is None  # dense input: the calls
+    assert bounds.small_spectra(sp.csr_matrix((3, 4))) is None  # no entry: lambda_k raises

@@ -208,22 +208,24 @@ def _incidence_structure(ea: sp.csc_matrix) -> tuple[np.ndarray, np.ndarray] | N
     return labels, grounded
 
 
-EXACT_DENSE_MAX = 256
-"""Largest side of a sparse matrix whose Gram matrix :func:`_gram` takes by a dense product."""
+EXACT_DENSE_ENTRIES = 65536
+"""Largest sparse matrix (rows × columns) whose Gram matrix :func:`_gram` takes by a dense
+product (512 KiB of float64)."""
 
 
 def _gram(a: sp.spmatrix, rows: bool) -> np.ndarray:
     """``(a @ a.T).toarray()`` (``rows``) or ``(a.T @ a).toarray()`` of a sparse ``a``.
 
     For a small ``a`` of integer entries (an incidence matrix: ``±1``) the dense product is
-    taken instead: every entry is a sum of integer products below ``2**53`` -- exact in any
-    order, as in SciPy's sparse product -- so the two matrices are equal bit for bit (a zero
+    taken instead: with entries of at most ``2**16`` and at most ``2**16`` terms, every entry
+    is a sum of integer products below ``2**53`` -- exact in any order, as in SciPy's sparse
+    product -- so the two matrices are equal bit for bit (a zero
     is ``+0.0`` in both: ``+ 0.0`` clears the sign a dense sum of ``-0.0`` products may
     leave).  Other matrices keep the sparse product.
     """
-    if max(a.shape) <= EXACT_DENSE_MAX and a.nnz:
+    if a.shape[0] * a.shape[1] <= EXACT_DENSE_ENTRIES and a.nnz:
         data = a.data
-        if np.all(data == np.rint(data)) and float(np.max(np.abs(data))) <= 2.0**20:
+        if np.all(data == np.rint(data)) and float(np.max(np.abs(data))) <= 2.0**16:
             d = a.toarray()
             g = d @ d.T if rows else d.T @ d
             g += 0.0
@@ -787,6 +789,43 @@ def _fold_rows(table: np.ndarray, holds: list, gain: float, modes: np.ndarray) -
         out[done : done + end - start] = chain[::-1]
         done += end - start
     return out
+
+
+def small_spectra(m: sp.spmatrix) -> tuple[float, float, np.ndarray] | None:
+    """``(lambda_k(m), spectral_norm(m), positive_modes(m))`` of a small sparse incidence
+    (integer entries, at most :data:`EXACT_DENSE_ENTRIES` of them dense), from one dense copy
+    and, when ``m`` has no more rows than columns, one eigen-decomposition for both ``λ_k``
+    and the modes; None where any of the three takes another path (then call them).
+
+    The same numbers as the three calls: each gets the same dense matrix (``m.toarray()``,
+    :func:`_gram` of it) and the same LAPACK routine; only the repeated conversions go.
+    """
+    if not sp.issparse(m):
+        return None
+    a = sp.csc_matrix(m, dtype=float)  # _as_matrix
+    na, ne = a.shape
+    if na == 0 or ne == 0 or na * ne > EXACT_DENSE_ENTRIES or na > DENSE_MAX:
+        return None  # (na ne <= 2**16: min(na, ne) <= 256 < DENSE_MAX, the dense paths)
+    if a.count_nonzero() == 0:
+        return None  # lambda_k raises
+    data = a.data
+    if not (np.all(data == np.rint(data)) and float(np.max(np.abs(data))) <= 2.0**16):
+        return None
+    structure = _incidence_structure(a)
+    if structure is None:
+        return None
+    _, grounded = structure
+    n_floating = int(np.count_nonzero(~grounded))
+    rows = _gram(a, True)  # (a @ a.T).toarray(), exactly
+    ev_rows = np.linalg.eigvalsh(rows)
+    if na <= ne:
+        lam = float(ev_rows[n_floating])
+    else:
+        lam = float(np.linalg.eigvalsh(_gram(a, False))[ne - (na - n_floating)])
+    norm = float(np.linalg.norm(a.toarray(), 2))
+    top = ev_rows[-1] if ev_rows.size else 0.0
+    modes = ev_rows[ev_rows > 1e-9 * max(top, np.finfo(float).tiny)]
+    return lam, norm, modes
 
 
 def positive_modes(m: np.ndarray | sp.spmatrix, *, dense_max: int = DENSE_MAX) -> np.ndarray | None:

@@ -331,6 +331,13 @@ class BoundMonitor:
     def _spectrum(self, graph: RadiusGraph) -> tuple[dict, float, float, float]:
         """``(matrices, λ_k, ||law||, ||E_a||)`` of ``graph`` (cached with its edge set)."""
         mx = self._matrices(graph)
+        if "lam" not in mx and not self.normalised:
+            # one dense copy and eigen-decomposition for λ_k, ||E_a|| and the modes (small
+            # incidences; the same numbers as the three calls)
+            small = theory.small_spectra(mx["law"])
+            if small is not None:
+                lam, norm, modes = small
+                mx.update(lam=lam, norm_law=norm, norm_ea=norm, modes=modes)
         if "lam" not in mx:
             lam = theory.lambda_k(mx["law"])
             # lambda_max(law) = ||law||², w̄ per ν = ||E_a|| (w_bar_from_disturbance, actuated):
