@@ -1031,3 +1031,23 @@ def test_addressed_groups_listed_counts_and_other_probe_refusals():
     assert refused("Add the lake.", SAR, "Search the forest at 10 m.")
     i = read("Track groups 1 and 3 together in a circle.", CARS_LIVE)
     assert groups(i) == {(("car1", "car3"), "circle")}
+
+
+@pytest.mark.parametrize(
+    "text, shape, altitude",
+    [
+        ("Track car 1 in a circle, no, a square.", "square", None),
+        ("Track car 1 in a circle, make it a square", "square", None),
+        ("Track car 1 in a circle, actually a square", "square", None),
+        ("follow car 1 at 20 m, sorry, 30 m", "grid", 30),
+        ("follow car 1 at 15 m. Make that 25.", "grid", 25),
+        ("Follow car 1 in a square. No no, circle.", "circle", None),
+    ],
+)
+def test_weak_correction_markers_before_a_value_or_a_shape(text, shape, altitude):
+    i = read(text)
+    assert (i.groups[0].formation, i.altitude) == (shape, altitude)
+
+
+def test_a_weak_marker_with_nothing_to_correct_is_not_a_correction():
+    assert refused("follow car 1 in a circle, no 5 m apart").words == ["no"]

@@ -26,6 +26,12 @@ RX_CORRECTION = re.compile(
     r"|drone)s?\b)[a-z]+,?(?: make(?: it| that)?)?)"
     r"(?:,)?(?: make (?:that|it))?(?:,)?\s+"
 )
+#: Weaker markers ("no, a square", "sorry, 30 m", "make it 25 m", "actually a square"):
+#: a correction only when a number or a formation word follows (checked in the code).
+RX_WEAK_CORRECTION = re.compile(
+    r"(?:(?<=[\s,.;:-])|^)(?:no,? no|no|sorry|actually|make (?:it|that)|rather)"
+    r"(?:,)?\s+(?=(?:an? |the )?(?P<w>[a-z0-9.]+))"
+)
 #: "3D" / "3-d" before a shape is a qualifier, not a number.
 RX_3D = re.compile(
     r"\b(?:3 ?-?d|(?:3|three)[ -]?dimensional) (?=(?:cube|sphere|shape|formation|box)\b)"
@@ -43,7 +49,7 @@ def apply_corrections(text: str, shape_words: frozenset[str]) -> str:
     """
     text = RX_3D.sub("", text)
     for _ in range(8):  # each pass applies the first correction left
-        m = RX_CORRECTION.search(text)
+        m = RX_CORRECTION.search(text) or _weak_marker(text, shape_words)
         if m is None:
             return text
         before, after = text[: m.start()], text[m.end() :]
@@ -60,6 +66,20 @@ def apply_corrections(text: str, shape_words: frozenset[str]) -> str:
         # corrected value is kept, never dropped (words that only repeat its role are not)
         text = replaced + (tail if _goes_on(tail, shape_words) else "") + rest
     return text
+
+
+def _weak_marker(text: str, shape_words: frozenset[str]) -> re.Match[str] | None:
+    """The first weak marker followed by a number or formation word that a value or
+    formation before it can take (else None: the words are left as they are)."""
+    for m in RX_WEAK_CORRECTION.finditer(text):
+        w = m.group("w").rstrip(".")
+        if not (w in shape_words or w[:1].isdigit()) or not text[: m.start()].strip():
+            continue
+        before, after = text[: m.start()], text[m.end() :]
+        new = after[: _clause_end(after)]
+        if _replace_number(before, new) or _replace_shape(before, new, shape_words):
+            return m
+    return None
 
 
 #: A noun whose number is an id ("car 2", "group 3"): that number is not a quantity.
