@@ -55,19 +55,25 @@ def diverged_sets(
         if len(members) < 2:
             continue
         if xy is None:
-            q = np.asarray(target_positions)
-            if q.ndim != 2 or q.dtype != np.float64:
+            q = target_positions
+            if type(q) is not np.ndarray or q.ndim != 2 or q.dtype is not _FLOAT64:
+                q = np.asarray(q)
                 return [
                     k for k, s in enumerate(sets) if len(s) > 1 and set_spread(q, s) > threshold
                 ]
             xy = q[:, :2].tolist()  # one conversion for all sets
+        try:
+            rows = [xy[i] for i in members]  # negative: from the end, as numpy's index
+        except IndexError:
             n = len(xy)
-        if max(members) >= n or min(members) < -n:  # as numpy's fancy index refuses them
             bad = next(i for i in members if not -n <= i < n)
-            raise IndexError(f"index {bad} is out of bounds for axis 0 with size {n}")
-        if _spread([xy[i] for i in members]) > threshold:  # negative: from the end, as numpy
+            raise IndexError(f"index {bad} is out of bounds for axis 0 with size {n}") from None
+        if _spread(rows) > threshold:
             out.append(k)
     return out
+
+
+_FLOAT64 = np.dtype(np.float64)
 
 
 def local_reassignment(

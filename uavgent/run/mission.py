@@ -477,8 +477,9 @@ class Mission:
             if k == n_steps:
                 break
             state = self.loop.step(state, sup.refs)
-            self._saturated |= self.loop.last_info.saturated > 0
-            self.monitor.add_step(self.loop.last_info)
+            info = self.loop.last_info
+            self._saturated |= info.saturated > 0
+            self.monitor.add_step(info)
             if progress is not None and k % 50 == 0:
                 progress(k / n_steps)
         for c in self.calls.cancel_all():

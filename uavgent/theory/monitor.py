@@ -226,18 +226,21 @@ class BoundMonitor:
         iv = self._open
         if iv is None:
             return
-        sizes = info.substep_sizes or ()
+        sizes = info.substep_sizes
         if sizes:  # folded when the bound is next needed (_Interval.flush)
             iv.pending.append(
                 (tuple(map(float, sizes)), bool(getattr(info, "continues_hold", False)))
             )
+        sig = info.graph_signature
         if iv.signature is None:
-            iv.signature = info.graph_signature
-        iv.graph_changed |= bool(info.graph_changed) or info.graph_signature != iv.signature
+            iv.signature = sig
+        iv.graph_changed |= bool(info.graph_changed) or sig != iv.signature
         iv.saturated |= info.saturated > 0
         iv.clamped |= info.clamped > 0
         iv.frozen |= info.frozen_linked > 0
-        self.add_correction(info.correction_norm)
+        norm = info.correction_norm
+        if norm > iv.correction:  # add_correction, inline (once per step)
+            iv.correction = float(norm)
 
     def w_bar_now(self) -> float:
         """Input bound of the open interval (m/s), the safety filter's correction included."""
