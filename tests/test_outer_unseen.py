@@ -1051,3 +1051,29 @@ def test_weak_correction_markers_before_a_value_or_a_shape(text, shape, altitude
 
 def test_a_weak_marker_with_nothing_to_correct_is_not_a_correction():
     assert refused("follow car 1 in a circle, no 5 m apart").words == ["no"]
+
+
+@pytest.mark.parametrize(
+    "text, spacing",
+    [
+        ("Please make the drones in one straight line and hover only, 4 mts apart.", 4),
+        ("Make sphere formation on place, 3 mtr spacing.", 3),
+        ("Hover in a circle, distance of security between drones is 6 meter.", 6),
+    ],
+)
+def test_non_native_stationary_orders_and_metre_spellings(text, spacing):
+    i = read(text)
+    assert i.mode == "stationary" and i.spacing == spacing
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["Stay where are you now, no following.", "Drones make hover here on place, no move."],
+)
+def test_a_hold_said_by_what_not_to_do(text):
+    assert read(text).hold_position
+
+
+def test_even_split_and_others_unchanged_in_non_native_words():
+    i = read("Please track car 2 and car 3 with equal division of drones, circles formation.")
+    assert i.even_split and len(i.groups) == 2

@@ -230,14 +230,16 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
             *sp.spacing_rel,
             *sp.spacing_factor,
         )
-        edit = sp.edit_words or sp.expand or changes
+        # "make the drones form a line and hover": with nothing flying, "make" creates
+        made = [w for w in sp.edit_words if not (w == "make" and sp.shapes)]
+        edit = made or sp.expand or changes
         # "circle for the first group, square for the second, ...": with no groups flying,
         # group N is the N-th target's group (one group per target, the paper's default)
         assigns = sp.group_refs and sp.shapes and not (set(changes) - set(sp.group_refs))
-        if assigns and not (set(sp.edit_words) - {"split"} or sp.expand):
+        if assigns and not (set(made) - {"split"} or sp.expand):
             return require_valid(_fresh(sp, ctx, cur, "track"), ctx)
         if edit and not (sp.mentions and not (sp.group_refs or sp.expand)):
-            words = list(sp.edit_words) or [x.words for x in changes]
+            words = list(made) or [x.words for x in changes]
             if sp.expand:
                 words.append(sp.expand[1])
             raise IntentError("this command edits the current intent, but there is none", words)

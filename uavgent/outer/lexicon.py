@@ -80,7 +80,10 @@ UNSUPPORTED_SHAPES: frozenset[str] = frozenset(
 EVEN_SPLIT_WORDS: frozenset[str] = frozenset({"evenly", "equally", "balanced"})
 #: Phrases that also set ``even_split`` ("an equal share of drones").
 RX_EVEN_PHRASE = re.compile(
-    r"\bequal (?:share|shares|numbers?|split|groups|sizes|parts|portions)\b"
+    r"\bequal (?:share|shares|numbers?|split|groups|sizes|parts|portions|division"
+    r"|distribution)\b"
+    r"|\b(?:split|divide|divided|share|shared)(?: (?:the )?(?:drones|swarm))? (?:in |into |by )?"
+    r"(?:the )?same (?:number|numbers|amount|size)\b"
     r"|\b(?:in|into) equal (?:parts|shares|portions|groups|numbers)\b"
     r"|\bsplit (?:the drones )?evenly\b|\bshared out (?:equally|evenly)\b"
     r"|\b(?:distribute|divide|share|split)(?: the (?:drones|swarm|uavs))?"
@@ -136,6 +139,11 @@ UNIT_WORDS = {
     "meters": "m",
     "mtr": "m",
     "mtrs": "m",
+    "mt": "m",
+    "mts": "m",
+    "metri": "m",
+    "metro": "m",
+    "metros": "m",
     "ft": "ft",
     "foot": "ft",
     "feet": "ft",
@@ -371,6 +379,8 @@ RX_STOP = [
         r"|(?:stay|remain)(?: ,)? not moving|(?: ,)? not move|(?:and )?(?:don't|do not|dont)"
         r" (?:drift|wander|move around)"
         r"|(?:nobody|no one) (?:follows|tracks|chases)(?: anything| anyone| anybody)?"
+        r"|no (?:move|moving|movement|following|tracking)"
+        r"|(?:not|don't|do not|dont) (?:follow|track|chase)(?: anything| anyone| anybody)"
     ),
     # a bare "hold" that ends the order ("all units: hold.", "hold!"): hold position
     _rx(r"(?:everyone |everybody |all )?hold(?= *[.!;]| *$)"),
@@ -600,6 +610,12 @@ RX_SPACING = [
     # "4 meter between" at the end of a clause (non-native: "with triangle, 4 meter between")
     _rx(rf"(?P<v>{_N}) (?P<u>{_U}) between(?= [,.;!?]| *$)"),
     _rx(rf"(?:spaced )?{_APPROX}(?P<v>{_N}) (?:apart|from each other)"),  # metres by default
+    # "distance of security between drones is 6 m"
+    _rx(
+        rf"(?:the )?(?:distance|space|gap|spacing)(?: of [a-z]+)? between (?:the )?(?:drones"
+        rf"|uavs|them)(?: (?:is|=|:|of|should be|must be|be))? {_APPROX}(?P<v>{_N})"
+        rf"(?: (?P<u>{_U}))?"
+    ),
 ]
 #: Any leftover length "N unit" (a spacing unless a guard word is near).
 RX_LENGTH = _rx(rf"(?P<v>{_N}) (?P<u>{_U})")
@@ -688,6 +704,7 @@ RX_OTHERS = _rx(
 RX_OTHERS_UNCHANGED = _rx(
     r"(?:leave|keep) (?:the others|the other (?:groups?|ones|cars|targets|2)|the rest|everything"
     r" else|everyone else)(?: (?:alone|as (?:they are|is|before)|unchanged|the same|be))?"
+    r"|(?:the )?others? (?:no change|unchanged|the same|as is|as before)"
     r"|(?:the others|the rest|everything else|everyone else|the other groups?"
     r"|the other (?:2|two|ones|cars|targets) groups?)"
     r"(?:(?: (?:can|should|may|will|must))? (?:stay|stays|remain|remains|keep|keeps"

@@ -177,7 +177,10 @@ _CALL_SIGN_NOT = _IDENTIFIERS | _RADIO_CONTEXT | _DETERMINERS | _FILLER | {"and"
 # ----------------------------------------------------------------------- units (pint)
 
 #: Operator spellings pint does not know, mapped to a spelling it does.
-_UNIT_ALIASES = {"mtr": "meter", "mtrs": "meter", "mtrs.": "meter", "metr": "meter"}
+_UNIT_ALIASES = {
+    **{w: "meter" for w in ("mtr", "mtrs", "mtrs.", "metr", "mt", "mts", "metri", "metro")},
+    "metros": "meter",
+}
 #: Spellings pint reads as a unit that are ordinary words here ("in" is a preposition).
 _NOT_UNITS = frozenset({"in", "a", "s", "h", "t", "g", "l", "point", "line", "hand"})
 #: The (prefix, unit) pairs of pint accepted as operator lengths; pint has many more
