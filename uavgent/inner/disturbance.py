@@ -60,6 +60,11 @@ class ConstantWind(Disturbance):
         return np.broadcast_to(v, (n, d)).copy()
 
 
+_KNOT_CACHE = 8
+"""Gust knots a :class:`RandomGusts` keeps (first in, first out): a step interpolates between
+two, the compiled step asks for the few its sub-steps can reach, one new per knot period."""
+
+
 def _ball(rng: np.random.Generator, n: int, d: int, radius: float) -> np.ndarray:
     """(n, d) points uniform in the ball of ``radius``."""
     x = rng.standard_normal((n, d))
@@ -94,12 +99,13 @@ class RandomGusts(Disturbance):
 
     def _knot(self, k: int, n: int, d: int) -> np.ndarray:
         key = (k, n, d)
-        if key not in self._cache:
-            if len(self._cache) > 4:
-                self._cache.clear()
+        cache = self._cache
+        if key not in cache:
+            if len(cache) >= _KNOT_CACHE:  # the oldest knot goes (a window slides forward)
+                del cache[next(iter(cache))]
             rng = np.random.default_rng([self.seed, k])
-            self._cache[key] = _ball(rng, n, d, self.magnitude)
-        return self._cache[key]
+            cache[key] = _ball(rng, n, d, self.magnitude)
+        return cache[key]
 
     def value(self, t: float, n: int, d: int = 3) -> np.ndarray:
         s = t / self.correlation_time

@@ -648,6 +648,7 @@ class DiscreteBound:
         steps at once).  ``sizes`` is a sequence of floats (s)."""
         p, s, tau, steps, elapsed = self.decay, self.forcing, self.hold, self.steps, self.elapsed
         rates = None
+        last_tau, last_r = -1.0, 1.0  # the last hold's length and its ρ
         isfinite = math.isfinite
         for sizes, continues in pieces:
             # one pass: the check of each size (an error leaves nothing folded, as checking
@@ -663,10 +664,13 @@ class DiscreteBound:
                     extend = False
                     continue
                 if tau > 0:
-                    if rates is None:
-                        rates = _contraction_rates(lam, lam_max, gain)
-                    ra, rb = abs(1.0 - tau * rates[0]), abs(1.0 - tau * rates[1])
-                    r = rb if rb > ra else ra  # max(ra, rb)
+                    if tau != last_tau:  # ρ of a hold: the same number for the same length
+                        if rates is None:
+                            rates = _contraction_rates(lam, lam_max, gain)
+                        ra, rb = abs(1.0 - tau * rates[0]), abs(1.0 - tau * rates[1])
+                        last_r = rb if rb > ra else ra  # max(ra, rb)
+                        last_tau = tau
+                    r = last_r
                     p, s = p * r, r * s + tau
                 tau, steps = hi, steps + 1
             elapsed = elapsed + (total if len(sizes) < 8 else _numpy_sum(sizes))
