@@ -239,7 +239,7 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
         if assigns and not (set(made) - {"split"} or sp.expand):
             return require_valid(_fresh(sp, ctx, cur, "track"), ctx)
         if edit and not (sp.mentions and not (sp.group_refs or sp.expand)):
-            words = list(made) or [x.words for x in changes]
+            words = list(sp.edit_words) or [x.words for x in changes]
             if sp.expand:
                 words.append(sp.expand[1])
             raise IntentError("this command edits the current intent, but there is none", words)
