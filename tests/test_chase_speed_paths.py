@@ -383,3 +383,43 @@ def test_small_spectra_decline_what_takes_another_path():
     assert bounds.small_spectra(big) is None
     assert bounds.small_spectra(np.eye(3)) is None  # dense input: the calls
     assert bounds.small_spectra(sp.csr_matrix((3, 4))) is None  # no entry: lambda_k raises
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    na=st.integers(1, 12),
+    m=st.integers(0, 30),
+    seed=st.integers(0, 2**32 - 1),
+    kind=st.integers(0, 3),
+)
+def test_dense_incidence_structure_is_the_sparse_one(na, m, seed, kind):
+    import scipy.sparse as sp
+
+    from uavgent.theory import bounds
+
+    rng = np.random.default_rng(seed)
+    d = np.zeros((na, m))
+    for c in range(m):
+        rows = rng.choice(
+            na, size=min(na, int(rng.integers(1, 3 if kind < 3 else 4))), replace=False
+        )
+        if rows.size == 2:
+            w = float(rng.choice([1.0, 0.5, 2.0]))
+            d[rows[0], c], d[rows[1], c] = w, -w if kind != 1 else -w * 1.5  # kind 1: no cancel
+        else:
+            d[rows, c] = rng.choice([1.0, -1.0], rows.size)
+    if kind == 2 and m:
+        d[0, 0] = 0.0  # a column emptied: a stored zero counts for neither
+    r, c = np.nonzero(d)
+    data = d[r, c]
+    if kind == 2 and m:  # a stored zero at (0, 0)
+        r, c, data = np.append(r, 0), np.append(c, 0), np.append(data, 0.0)
+    sparse = sp.coo_matrix((data, (r, c)), shape=d.shape).tocsc()
+    want = bounds._incidence_structure(sparse)
+    got = bounds._dense_incidence_structure(d)
+    if want is None:
+        assert got is None
+    else:
+        assert got is not None
+        assert np.array_equal(got[0], want[0]) and got[0].dtype == want[0].dtype
+        assert np.array_equal(got[1], want[1])

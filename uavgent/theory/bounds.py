@@ -802,7 +802,9 @@ def small_spectra(m: sp.spmatrix) -> tuple[float, float, np.ndarray] | None:
     and the modes; None where any of the three takes another path (then call them).
 
     The same numbers as the three calls: each gets the same dense matrix (``m.toarray()``,
-    :func:`_gram` of it) and the same LAPACK routine; only the repeated conversions go.
+    its Gram matrix as :func:`_gram` forms it) and the same LAPACK routine, and the
+    components are :func:`_incidence_structure`'s, read from the dense matrix
+    (:func:`_dense_incidence_structure`); only the repeated conversions go.
     """
     if not sp.issparse(m):
         return None
@@ -815,21 +817,52 @@ def small_spectra(m: sp.spmatrix) -> tuple[float, float, np.ndarray] | None:
     data = a.data
     if not (np.all(data == np.rint(data)) and float(np.max(np.abs(data))) <= 2.0**16):
         return None
-    structure = _incidence_structure(a)
+    dense = a.toarray()
+    structure = _dense_incidence_structure(dense)
     if structure is None:
         return None
     _, grounded = structure
     n_floating = int(np.count_nonzero(~grounded))
-    rows = _gram(a, True)  # (a @ a.T).toarray(), exactly
+    rows = dense @ dense.T  # _gram(a, True): exact integer sums, then +0.0 as there
+    rows += 0.0
     ev_rows = np.linalg.eigvalsh(rows)
     if na <= ne:
         lam = float(ev_rows[n_floating])
     else:
-        lam = float(np.linalg.eigvalsh(_gram(a, False))[ne - (na - n_floating)])
-    norm = float(np.linalg.norm(a.toarray(), 2))
+        cols = dense.T @ dense
+        cols += 0.0
+        lam = float(np.linalg.eigvalsh(cols)[ne - (na - n_floating)])
+    norm = float(np.linalg.norm(dense, 2))
     top = ev_rows[-1] if ev_rows.size else 0.0
     modes = ev_rows[ev_rows > 1e-9 * max(top, np.finfo(float).tiny)]
     return lam, norm, modes
+
+
+def _dense_incidence_structure(d: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+    """:func:`_incidence_structure` of the sparse matrix whose dense form is ``d`` (Na, m):
+    the same tests on the nonzero entries (stored zeros do not count there either), each
+    column's entries in row order, the same components (:func:`edge_components`)."""
+    na = d.shape[0]
+    nz = d != 0
+    nnz = nz.sum(axis=0)
+    if np.any(nnz > 2):
+        return None
+    two = np.flatnonzero(nnz == 2)
+    one = np.flatnonzero(nnz == 1)
+    sub = nz[:, two]
+    r0 = np.argmax(sub, axis=0)  # first nonzero row of each two-entry column
+    r1 = na - 1 - np.argmax(sub[::-1], axis=0)  # and the last
+    v0, v1 = d[r0, two], d[r1, two]
+    if not np.allclose(v0, -v1, rtol=1e-12, atol=0.0):
+        return None
+    if na <= SMALL_COMPONENTS_NODES and two.size <= SMALL_COMPONENTS_EDGES:
+        ncomp, labels = edge_components(na, r0.tolist(), r1.tolist())
+    else:
+        adj = sp.coo_matrix((np.ones(two.size), (r0, r1)), shape=(na, na))
+        ncomp, labels = _cc(adj, directed=False)
+    grounded = np.zeros(ncomp, dtype=bool)
+    grounded[labels[np.argmax(nz[:, one], axis=0)]] = True
+    return labels, grounded
 
 
 def positive_modes(m: np.ndarray | sp.spmatrix, *, dense_max: int = DENSE_MAX) -> np.ndarray | None:
