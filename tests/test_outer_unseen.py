@@ -1077,3 +1077,25 @@ def test_a_hold_said_by_what_not_to_do(text):
 def test_even_split_and_others_unchanged_in_non_native_words():
     i = read("Please track car 2 and car 3 with equal division of drones, circles formation.")
     assert i.even_split and len(i.groups) == 2
+
+
+def test_targets_listed_then_listed_again_with_formations():
+    t = "Would it be possible to follow car 2 and car 3? Car 2 in a circle and car 3 in a square."
+    assert groups(read(t)) == {(("car2",), "circle"), (("car3",), "square")}
+    t = "follow the blue car and the white van, the blue one in a circle and the van in a grid"
+    assert groups(read(t)) == {(("car2",), "circle"), (("car3",), "grid")}
+    assert refused("Circle on car 1 and car 2, square on car 2 and car 3.")
+    assert refused("Put car 1 and car 2 together in one circle and car 1 in a square.")
+
+
+def test_background_nouns_are_no_formations_or_amounts():
+    three = "Track the white van in a cross at 15 m altitude."
+    t = "raise them by another ten metres? The van is going under some power lines."
+    assert groups(read(t, LABELLED, three)) == {(("car3",), "cross")}
+    assert refused("Track the cars, some in circles.")
+    assert groups(read("Track the first and the second car in a V")) == {
+        (("car1",), "v"),
+        (("car2",), "v"),
+    }
+    i = read("Please search the forest for her first and circle her when found.", SAR)
+    assert i.mode == "search"

@@ -41,6 +41,13 @@ from uavgent.outer.spans import Spans
 
 __all__ = ["account"]
 
+#: Words after "some" that make it a vague amount ("some drones", "some distance").
+_SOME_AMOUNTS = frozenset(
+    "drone drones uav uavs of metres meters m feet distance space room more height altitude "
+    "spacing separation targets target cars car vehicles groups extra time".split()
+)
+#: Function words after "some" ("some in circles"): "some" stands for targets or drones.
+_FUNCTION = frozenset("in on at with to for of and or are will go get stay take follow".split())
 #: Nouns after "fire" that make it the fire service, not an order to fire.
 _FIRE_SERVICE = frozenset(
     "service services brigade department crew crews engine engines chief fighter fighters "
@@ -90,6 +97,8 @@ def account(sp: Spans, colours: frozenset[str] = frozenset()) -> None:
             continue  # "liaison from the fire service": who speaks, not an action
         if t.text in colours and after in ("light", "lights"):
             continue  # "jumped a red light": no target
+        if t.text == "some" and after.isalpha() and after not in _SOME_AMOUNTS | _FUNCTION:
+            continue  # "some power lines", "no rush, well, some rush": no amount of the swarm
         if t.text in VAGUE_WORDS:
             vague.append(w)
         elif t.text in UNSUPPORTED_WORDS:

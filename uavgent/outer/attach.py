@@ -201,6 +201,21 @@ def _refuse_listed_count(sp: Spans, source: list[int], words: str) -> None:
             )
 
 
+def _without_announcements(sp: Spans, mentions: list[TargetMention]) -> list[TargetMention]:
+    """ "Follow car 2 and car 3? Car 2 in a circle and car 3 in a square.": the targets are
+    listed once without formations, then again each with its formation; the first list
+    only announces them (dropped). Only when both lists name exactly the same targets."""
+    shaped = {sp.clause[sh.k] for sh in sp.shapes}
+    split = next((i for i, m in enumerate(mentions) if sp.clause[m.a] in shaped), None)
+    if not split:
+        return mentions
+    first, rest = mentions[:split], mentions[split:]
+    names = {n for m in first for n in m.names}
+    if names == {n for m in rest for n in m.names} and len(names) > 1:
+        return rest
+    return mentions
+
+
 def groups_from_mentions(
     sp: Spans, ctx: InterpretContext, mentions: list[TargetMention], default: str | None
 ) -> tuple[list[dict], list[list[int]]]:
@@ -210,6 +225,8 @@ def groups_from_mentions(
     distinct = distinct_shapes(sp.shapes)
     if sp.individually:
         mentions = [replace(m, collective=False, all_targets=False) for m in mentions]
+    if len(distinct) > 1:
+        mentions = _without_announcements(sp, mentions)
     names_in_order = list(dict.fromkeys(n for m in mentions for n in m.names))
     if sp.respectively and len(sp.shapes) > 1:
         if len(sp.shapes) != len(names_in_order):

@@ -380,7 +380,8 @@ RX_STOP = [
         r" (?:drift|wander|move around)"
         r"|(?:nobody|no one) (?:follows|tracks|chases)(?: anything| anyone| anybody)?"
         r"|no (?:move|moving|movement|following|tracking)"
-        r"|(?:not|don't|do not|dont) (?:follow|track|chase)(?: anything| anyone| anybody)"
+        r"|(?:not|don't|do not|dont) (?:follow|following|track|tracking|chase|chasing)"
+        r"(?: anything| anyone| anybody)"
     ),
     # a bare "hold" that ends the order ("all units: hold.", "hold!"): hold position
     _rx(r"(?:everyone |everybody |all )?hold(?= *[.!;]| *$)"),
@@ -685,7 +686,7 @@ RX_INDIVIDUALLY = _rx(
 RX_SPLIT_APART = _rx(r"(?P<s>split)(?: \S+){1,5}? (?P<e>apart)")
 #: "merge back into a single circle", "regroup": the current targets become one group.
 RX_MERGE = _rx(
-    r"(?:merge|regroup|rejoin|reunite|combine|join up)(?: (?:back|again|together|up))?"
+    r"(?:merge|merged|regroup|rejoin|reunite|combine|join up)(?: (?:back|again|together|up))?"
     r"(?: (?:into|in|to|as))?"
     r"|(?:put )?(?:them |everyone |the drones )?(?:all )?back (?:into|in|to) (?:one|1)"
     r"(?: big| single)?"
@@ -829,6 +830,8 @@ RX_COURTESY = _rx(
     r"|targets? :(?= )"
     # "search the forest first": the order of two orders, not a target
     r"|(?:ord1|first)(?= *[.;!?]| *$| , (?!(?:and )?(?:then|after|next)\b))"
+    r"|(?<!the )(?<!a )(?:ord1|first)(?= and (?!then\b)(?!the\b)(?!ord)(?!\w+ (?:car|van)))"
+    r"|nothing fancy"
     r"|(?:i hope |if )you (?:don't|do not|dont) mind"
     # background that is no order: an age, idioms
     r"|(?:is |was |aged )?[0-9]+ (?:years?|yrs?)(?: old)?|aged [0-9]+"

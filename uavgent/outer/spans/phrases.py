@@ -487,6 +487,9 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             continue
         if w == "line" and nxt == "of" and k + 2 < n and doc.toks[k + 2].text == "sight":
             continue
+        if w in ("line", "lines") and prev in _LINE_COMPOUNDS:
+            doc.claim(k - 1, k + 1)  # "under some power lines": a thing, not a formation
+            continue
         if w == "box" and (f.regions or f.search_k) and not _formation_slot(doc, k):
             doc.claim(k, k + 1)  # "search that box": the region, not a cube on detection
             continue
@@ -505,6 +508,11 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     _unknown_shape(doc, f)
 
 
+#: Words before "line(s)" that make a thing of it ("power lines", "the tree line").
+_LINE_COMPOUNDS = frozenset(
+    "power phone telephone electric electricity overhead tree finish fence police shore "
+    "coast center centre dotted yellow white".split()
+)
 #: Everyday nouns after "in a" that are not formations ("in a hurry", "in a moment").
 _NOT_SHAPES = frozenset(
     "hurry moment minute second while bit sec jiffy rush flash row instant way".split()
