@@ -105,7 +105,7 @@ def local_reassignment(
     movers = np.asarray([i for i, a in enumerate(idx.tolist()) if a in diverged], dtype=np.intp)
     if movers.size == 0:
         return refs, []
-    pr = refs.positions(target_positions)
+    pr = None  # the references now, taken when a drone first moves
     new_sets = list(sets)
     new_idx = idx.copy()
     new_off = refs.offsets.copy()
@@ -120,6 +120,8 @@ def local_reassignment(
         key = (tgt,)
         if key not in new_sets:
             new_sets.append(key)
+        if pr is None:
+            pr = refs.positions(target_positions)
         off = pr[i] - target_positions[tgt]
         h = np.linalg.norm(off[:2])
         if h > max_offset:

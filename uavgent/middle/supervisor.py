@@ -32,7 +32,7 @@ import numpy as np
 
 from uavgent.formations import formation_offsets
 from uavgent.inner.graph import RadiusGraph, is_anchored
-from uavgent.inner.reanchoring import local_reassignment
+from uavgent.inner.reanchoring import diverged_sets, local_reassignment
 from uavgent.inner.references import AnchoredReferences
 from uavgent.inner.world import Faults, Readings, WorldState
 from uavgent.intent import Intent
@@ -752,6 +752,9 @@ class Supervisor:
             step(state)
 
     def _reanchor(self, state: WorldState) -> None:
+        sets = self._refs.anchor_sets
+        if not diverged_sets(sets, state.target_positions, self.config.split_distance):
+            return  # nothing diverged: local_reassignment keeps the references (every step)
         refs, moves = local_reassignment(
             self.refs,
             state.drone_positions,
