@@ -1099,3 +1099,22 @@ def test_background_nouns_are_no_formations_or_amounts():
     }
     i = read("Please search the forest for her first and circle her when found.", SAR)
     assert i.mode == "search"
+
+
+def test_dev13_findings_split_per_car_track_and_hold_holds_and_call_signs():
+    i = read(
+        "Split into one group per car, squares.", LABELLED, "Track all three cars in a circle."
+    )
+    assert len(i.groups) == 3 and {g.formation for g in i.groups} == {"square"}
+    assert "track or hold" in str(refused("Track the red car in a circle and also hover in place."))
+    for t in ("Just hang there for now.", "Drones stay in the place, not move."):
+        assert read(t).hold_position
+    i = read("Unit 12 requesting grid on all three suspects, spacing tree metres, over.")
+    assert i.groups[0].all_targets and i.spacing == 3
+    i = read("Base to search team, sweep the forest, find the missing person, over.", SAR)
+    assert i.mode == "search"
+    assert read("Check the south-west quarter of the forest.", SAR).mode == "search"
+    assert read("Search the lake, fly on 15 meters.", SAR).altitude == 15
+    assert groups(read("Follow car 1 with circle, no, I want say square.")) == {
+        (("car1",), "square")
+    }

@@ -587,6 +587,9 @@ def _search_target(sp: Spans, ctx: InterpretContext) -> str | None:
 
 
 def _fresh(sp: Spans, ctx: InterpretContext, cur: Intent | None, mode: str) -> Intent:
+    if sp.stop is not None and sp.stop[2] is None and mode == "track":
+        w = sp.words(sp.stop[0], sp.stop[1])
+        raise IntentError(f"{w!r} and a tracking order at once: track or hold? give one order", [w])
     stop_clause = sp.clause[sp.stop[0]] if sp.stop else None
     mentions = [m for m in sp.mentions if sp.clause[m.a] != stop_clause]
     stopped = {n for m in sp.mentions if sp.clause[m.a] == stop_clause for n in m.names}
@@ -1043,6 +1046,11 @@ def _without_reports(sp: Spans, mentions: tuple) -> tuple:
     return tuple(out) if out else mentions
 
 
+def _per_target(sp: Spans) -> bool:
+    """Not also "together", unless "one group per car" / "each" says one per target."""
+    return not sp.together or bool({"per", "each"} & {t.text for t in sp.tokens})
+
+
 def _splits(sp: Spans, ctx: InterpretContext, cur: Intent, data: dict) -> bool:
     """ "split cars 1 and 2 apart", "split them up": the combined groups of the targets named
     (or every combined group) become one group per target, each keeping its formation."""
@@ -1093,7 +1101,7 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
         elif _moved_shape(sp) is not None and not sp.group_refs:
             data["groups"] = _shape_moved(sp, ctx, cur)
             changed = True
-        elif sp.individually and not sp.together and _splits(sp, ctx, cur, data):
+        elif sp.individually and _per_target(sp) and _splits(sp, ctx, cur, data):
             changed = True
         elif sp.together and mentions and not sp.group_refs:
             groups, sources = groups_from_mentions(sp, ctx, mentions, cur.formation)

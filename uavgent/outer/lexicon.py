@@ -122,7 +122,9 @@ TRACK_VERBS = frozenset(
 )
 #: Words that make a command a fresh ``search`` command (search wins over track).
 #: Verbs that search when their object is an area, not a target ("cover a square ...").
-AREA_VERBS = frozenset({"cover", "covering", "canvass", "canvas", "grid-search"})
+AREA_VERBS = frozenset(
+    {"cover", "covering", "canvass", "canvas", "grid-search", "check", "inspect", "survey"}
+)
 SEARCH_VERBS = frozenset(
     """search searches searching searched scan scans scanning scanned explore explores
     exploring explored exploration patrol patrols patrolling patrolled sweep sweeps
@@ -366,7 +368,8 @@ RX_STOP = [
     ),
     _rx(
         r"(?:hold|keep|maintain)(?: (?:your|the|current|our|this|their|present))*"
-        r" (?:position|positions|station|place)|hold still|hold here|hover in place|hover here"
+        r" (?:position|positions|station|place)|hold still|hold here|hover(?:ing)? in place"
+        r"|hover(?:ing)? here|hang (?:there|here|tight)(?: for now)?"
         r"|stay (?:here|put|in place|where you are|where they are|still)|remain in place"
         r"|stand still|stand by|standby|stay (?:on|in) (?:the|your|this) place"
     ),
@@ -376,7 +379,7 @@ RX_STOP = [
         r"|call (?:it|that|this|everything|it all) off"
         r"|(?:stay|chill|wait|remain)(?: stopped)?(?: right)?(?: in the place)?"
         r" where (?:you|u|they) (?:are|r)(?: now)?|stay stopped|(?:stay|remain|be) still"
-        r"|(?:stay|remain)(?: ,)? not moving|(?: ,)? not move|(?:and )?(?:don't|do not|dont)"
+        r"|(?:stay|remain)(?: ,)? not moving|(?:, )?not move|(?:and )?(?:don't|do not|dont)"
         r" (?:drift|wander|move around)"
         r"|(?:nobody|no one) (?:follows|tracks|chases)(?: anything| anyone| anybody)?"
         r"|no (?:move|moving|movement|following|tracking)"
@@ -475,6 +478,10 @@ RX_ALT_VERB = _rx(
     r"|go|going|rise|drop|cruise|cruising|stay|staying|operate|operating|move|remain|hold"
     rf"|holding|maintain)(?: (?:up|down))? (?:at|to) (?:(?:an|a) )?{_APPROX}(?P<v>{_N})"
     rf"(?>(?: (?P<u>{_U}))?){_NOT_SPACING}"
+)
+#: Non-native "fly on 15 meters" (a unit is required).
+RX_ALT_ON = _rx(
+    rf"(?:fly|flying|hover|hovering|stay) on {_APPROX}(?P<v>{_N}) (?P<u>{_U}){_NOT_SPACING}"
 )
 #: Absolute altitudes "at 20 m" (not followed by a spacing word).
 RX_ALT_AT = _rx(rf"(?:at|to) {_APPROX}(?P<v>{_N}) (?>(?P<u>{_U})){_NOT_SPACING}")
@@ -660,7 +667,7 @@ RX_TOGETHER = _rx(
     r"|as (?:one|1)|(?:a |one |1 )?single shared|(?:a |one |1 )shared|(?:a |one |1 )common"
     r"|(?:a |one |1 )single(?! file)"
     r"|in (?:one|1|a single) (?:group|formation)|(?:in )?(?:the )?same (?:one|1)"
-    r"|into (?:one|1|a single)(?= [a-z])"
+    r"|into (?:one|1|a single)(?= [a-z])(?! [a-z]+ (?:per|each|for each|for every)\b)"
     rf"|(?:in|on|as|inside|within|into) (?:one|1|the same)"
     rf"(?= (?:{'|'.join(sorted(SHAPE_WORDS))})\b(?! each))"
     r"|(?:share|shares|sharing)(?= (?:one|1|a|the same|a single|a common) )"
@@ -679,6 +686,8 @@ RX_INDIVIDUALLY = _rx(
     r" single) (?:block|group|formation|unit|blob)(?: anymore| any more| now)?"
     r"|individually|separately|(?:each )?(?:in )?(?:its|their) own(?: (?:group|formation))?"
     r"|(?:one|1) (?:group )?each"
+    r"|(?:one|1|a) (?:group|formation) (?:per|for each|for every) (?:car|target|vehicle|suspect)"
+    r"|split (?:up )?into (?:separate |individual )?groups"
     r"|split (?:them |the \w+ )?(?:up|apart)"
 )
 #: "split cars 1 and 2 apart": one group per target (read before the numbers: "2 apart"
@@ -770,7 +779,8 @@ RX_CALL_SIGN_NAMED = re.compile(
     r"^(?:(?:[a-z]+ ){0,2}(?:[0-9]+|lead|alpha|bravo|charlie|one|two)(?: to (?:[a-z]+ )?[a-z]+)?"
     r"|(?:base|control|ground|command|tower|dispatch|hq|swarm)(?: [0-9]+)?"
     r"(?: , this is [a-z]+(?: [0-9]+)?)?"
-    r"|[a-z]+(?: [0-9]+)? to (?:the )?(?:swarm|all units|all drones|all stations|[a-z]+ [0-9]+))"
+    r"|[a-z]+(?: [0-9]+)? to (?:the )?(?:swarm|all units|all drones|all stations|[a-z]+ [0-9]+"
+    r"|drones|(?:search |rescue |drone )?teams?|everyone|all))"
     r" ,"
 )
 #: A call sign anywhere in a radio message: "..., this is Unit 4.", "Control, Bravo Six."
@@ -778,7 +788,8 @@ RX_CALL_SIGN_ANY = _rx(
     r"(?:, )?this is (?:[a-z]+ ){0,2}[0-9]+(?= [,.;:!?]| *$)"
     r"|(?:alpha|bravo|charlie|delta|echo|foxtrot|golf|hotel|india|juliet|kilo|lima|mike"
     r"|november|oscar|papa|quebec|romeo|sierra|tango|uniform|victor|whiskey|yankee|zulu"
-    r"|overwatch|rescue|hawk|eagle|falcon|raven|viper|unit) [0-9]+(?: here)?(?= [,.;:!?]| *$)"
+    r"|overwatch|rescue|hawk|eagle|falcon|raven|viper|unit) [0-9]+(?: here)?"
+    r"(?= [,.;:!?]| *$| (?:requesting|requests|reporting)\b)"
     r"|(?:, )?i say again(?: ,)?"
 )
 RX_RADIO_END = _rx(

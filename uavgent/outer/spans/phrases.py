@@ -206,6 +206,10 @@ def find_courtesy(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         doc.claim(a, b)
 
 
+#: Nouns after "search" in a call sign ("search team", "search lead").
+_TEAM_WORDS = frozenset("team teams party lead unit units control base".split())
+
+
 def find_radio(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     """Call signs and radio words carry no order: "Rescue Two: ...", "Hawk One, ...",
     "... over." are claimed (a prefix that names a verb, shape, target, parameter or
@@ -217,7 +221,12 @@ def find_radio(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     blocked |= {"order", "shape", "shapes", "formation", "formations", "respectively", "each"}
 
     def claim_if_no_order(ks: list[int]) -> None:
-        words = {doc.toks[k].text for k in ks}
+        words = {
+            doc.toks[k].text
+            for k in ks
+            if not (doc.toks[k].text == "search" and doc.token(k + 1) in _TEAM_WORDS)
+            and not (doc.toks[k].text in _TEAM_WORDS and doc.token(k - 1) == "search")
+        }  # "base to search team,": a name
         words |= {singular(w) for w in words if w.isalpha()}
         if ks and len(ks) <= 10 and not words & blocked:
             doc.claim(ks[0], ks[-1] + 1)

@@ -17,6 +17,7 @@ from uavgent.outer.lexicon import (
     RX_ALT_CHANGE_KW,
     RX_ALT_COMMA,
     RX_ALT_FACTOR,
+    RX_ALT_ON,
     RX_ALT_REL,
     RX_ALT_REL_STEP,
     RX_ALT_UP,
@@ -170,7 +171,7 @@ def find_numbers(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     for _m, a, b in doc.find(RX_SPACING_DEFAULT):  # "at the normal spacing"
         f.spacing_abs.append(Length(Intent.model_fields["spacing"].default, doc.words(a, b), a))
         doc.claim(a, b)
-    for rx in (RX_ALT_VERB, RX_ALT_AT):
+    for rx in (RX_ALT_VERB, RX_ALT_AT, RX_ALT_ON):
         for m, a, b in doc.find(rx):
             f.alt_abs.append(_value(doc, m, a, b))
             doc.claim(a, b)
