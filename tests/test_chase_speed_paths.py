@@ -423,3 +423,47 @@ def test_dense_incidence_structure_is_the_sparse_one(na, m, seed, kind):
         assert got is not None
         assert np.array_equal(got[0], want[0]) and got[0].dtype == want[0].dtype
         assert np.array_equal(got[1], want[1])
+
+
+def _former_add_many(mf, pieces):
+    """The former ``ModalForcing.add_many`` (the attributes updated size by size)."""
+    for sizes, continues in pieces:
+        for i, hi in enumerate(sizes):
+            if not (np.isfinite(hi) and hi >= 0):
+                raise ValueError("bad")
+            if i == 0 and continues and mf._hold > 0:
+                mf._hold += hi
+                continue
+            if mf._hold > 0:
+                mf._closed.append(mf._hold)
+            mf._hold = hi
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    batches=st.lists(
+        st.lists(
+            st.tuples(
+                st.lists(st.sampled_from([0.05, 0.0, 0.02, 0.01, float("nan")]), max_size=4),
+                st.booleans(),
+            ),
+            max_size=6,
+        ),
+        min_size=1,
+        max_size=4,
+    )
+)
+def test_add_many_is_the_former_fold_of_holds(batches):
+    from uavgent.theory.bounds import ModalForcing
+
+    new, old = ModalForcing(np.array([0.5, 2.0]), 1.0), ModalForcing(np.array([0.5, 2.0]), 1.0)
+    for pieces in batches:
+        raised = []
+        for mf, fn in ((new, ModalForcing.add_many), (old, _former_add_many)):
+            try:
+                fn(mf, pieces)
+                raised.append(False)
+            except ValueError:
+                raised.append(True)
+        assert raised[0] == raised[1]
+        assert new._hold == old._hold and new._closed == old._closed

@@ -730,16 +730,22 @@ class ModalForcing:
 
     def add_many(self, pieces) -> None:
         """:meth:`add` for each ``(sizes, continues)`` of ``pieces`` (sizes: floats, s)."""
+        hold, close, isfinite = self._hold, self._closed.append, math.isfinite
         for sizes, continues in pieces:
-            for i, hi in enumerate(sizes):
-                if not (math.isfinite(hi) and hi >= 0):
+            extend = continues  # the first piece of a continued hold
+            for hi in sizes:
+                if not (isfinite(hi) and hi >= 0):
+                    self._hold = hold  # what was folded before the bad size stays folded
                     raise ValueError(f"h must be a finite number >= 0, got {sizes!r}")
-                if i == 0 and continues and self._hold > 0:
-                    self._hold += hi
+                if extend and hold > 0:
+                    hold += hi
+                    extend = False
                     continue
-                if self._hold > 0:
-                    self._closed.append(self._hold)
-                self._hold = hi
+                extend = False
+                if hold > 0:
+                    close(hold)
+                hold = hi
+        self._hold = hold
 
     def _rows(self) -> np.ndarray:
         """(holds, M): row ``i`` is ``h_i Π_{j>i} ρ_μ(h_j)`` over the closed holds, each row
