@@ -253,8 +253,11 @@ class TestTargets:
     def test_drone_counts(self):
         i = interpret("follow each car in a circle with 8 drones on each car", CARS_CTX)
         assert [g.drones for g in i.groups] == [8, 8, 8]
-        i = interpret("follow car 1 with 6 drones, car 2 with 4 drones", CARS_CTX)
-        assert [(g.targets, g.drones) for g in i.groups] == [(["car1"], 6), (["car2"], 4)]
+        i = interpret("follow car 1 with 14 drones, car 2 with 10 drones", CARS_CTX)
+        assert [(g.targets, g.drones) for g in i.groups] == [(["car1"], 14), (["car2"], 10)]
+        # counts that leave drones without a group would be balanced by the plan: refused
+        with pytest.raises(IntentError, match="without a group"):
+            interpret("follow car 1 with 6 drones, car 2 with 4 drones", CARS_CTX)
 
 
 class TestFormation:
@@ -838,7 +841,7 @@ class TestProperties:
             (PAPER_DRAGNET, CARS_CTX, None),
             (PAPER_SAR, SAR, None),
             ("search within 50 m of (10, 20)", SAR, None),
-            ("follow car 1 with 6 drones, car 2 with 4 drones", CARS_CTX, None),
+            ("follow car 1 with 14 drones, car 2 with 10 drones", CARS_CTX, None),
         ]:
             i = interpret(text, ctx, c)
             assert Intent.from_json(i.to_json()) == i

@@ -799,13 +799,13 @@ def test_moving_a_shape_to_another_car():
     )
 
 
-def test_numbers_before_a_colon_are_no_call_sign_and_equal_counts_are_an_even_split():
+def test_numbers_before_a_colon_are_no_call_sign_and_equal_counts_are_no_even_split():
     assert (
         "twelve" in refused("Twelve and twelve: red car gets a line, blue car gets a cross").words
     )
     assert read("Hawk 2: follow car 1").groups[0].targets == ["car1"]
     i = read("12 drones on car 1 in a circle and 12 drones on car 2 in a square")
-    assert i.even_split and [g.drones for g in i.groups] == [12, 12]
+    assert not i.even_split and [g.drones for g in i.groups] == [12, 12]
     assert read("sit tight in a cross").mode == "stationary"
 
 
@@ -924,8 +924,8 @@ def test_a_correction_replaces_the_number_of_the_role_it_names():
     assert (i.spacing, i.altitude) == (4, 20)
     i = read("Track car 1 in a circle at 20 m 3 m apart, correction, altitude 25 m.")
     assert (i.spacing, i.altitude) == (3, 25)
-    i = read("Track car 1 in a circle with 10 drones at 20 m, correction, 12 drones.")
-    assert (i.groups[0].drones, i.altitude) == (12, 20)
+    i = read("Track car 1 in a circle with 10 drones at 20 m, correction, 24 drones.")
+    assert (i.groups[0].drones, i.altitude) == (24, 20)
     refused("Track car 1 in a circle at 20 m, I mean 20 m apart.")  # no spacing was given
     refused("Track car 1 in a circle and car 2 in a square, correction, car 1 in a line.")
 
@@ -1118,3 +1118,34 @@ def test_dev13_findings_split_per_car_track_and_hold_holds_and_call_signs():
     assert groups(read("Follow car 1 with circle, no, I want say square.")) == {
         (("car1",), "square")
     }
+
+
+def test_per_target_counts_tables_and_noun_colour_order():
+    i = read("Twelve drones around the red car in a circle and twelve around the van in a square.")
+    assert [g.drones for g in i.groups] == [12, 12] and not i.even_split
+    i = read("16 drones on the van in a circle, the other 8 on car 1 in a line.")
+    assert [g.drones for g in i.groups] == [16, 8]
+    assert "without a group" in str(
+        refused("Six drones on the blue car in a line and six on the van in a V.")
+    )
+    assert "16 without a group" in str(refused("8 drones on the van, circle."))
+    i = read("car2: cube (8 drones). car3: cube (8 drones). car1: cube (8 drones).")
+    assert [g.drones for g in i.groups] == [8, 8, 8]
+    assert groups(read("car1=v; car2=line; car3=triangle")) == {
+        (("car1",), "v"),
+        (("car2",), "line"),
+        (("car3",), "triangle"),
+    }
+    assert read(
+        "Split the swarm 50/50 between the red car (circle) and the white van (cross)."
+    ).even_split
+    i = read("Car red make circle, car blue make square, the van is make cross please.")
+    assert groups(i) == {(("car1",), "circle"), (("car2",), "square"), (("car3",), "cross")}
+    i = read("Put a square on each of the two cars and a circle on the van.")
+    assert groups(i) == {(("car1",), "square"), (("car2",), "square"), (("car3",), "circle")}
+    i = read("Both cars: squares. The van: sphere. 10 m altitude.")
+    assert groups(i) == {(("car1",), "square"), (("car2",), "square"), (("car3",), "sphere")}
+    i = read("Circle for one group, square for the next, cross for the last.")
+    assert groups(i) == {(("car1",), "circle"), (("car2",), "square"), (("car3",), "cross")}
+    three = "Track car 1 in a circle, car 2 in a square and car 3 in a cross."
+    assert read("Even the groups out.", LABELLED, three).even_split

@@ -78,7 +78,15 @@ def enumeration(sp: Spans, ctx: InterpretContext) -> list[ShapeMention] | None:
     if any(not m.collective for m in sp.mentions):
         return None
     first = sp.enum_markers[0]
-    if first > sp.shapes[0].k or len(sp.enum_markers) < 2:
+    if len(sp.enum_markers) < 2:
+        return None
+    if first > sp.shapes[0].k:  # "circle for one group, square for the next, cross for the last"
+        marks, shapes = sp.enum_markers, sp.shapes
+        after = [*(s.k for s in shapes[1:]), len(sp.tokens)]
+        if len(marks) == len(shapes) and all(
+            sh.k < mk < nxt for sh, mk, nxt in zip(shapes, marks, after, strict=True)
+        ):
+            return list(shapes)
         return None
     bounds = [*sp.enum_markers, len(sp.tokens)]
     out: list[ShapeMention] = []
@@ -170,6 +178,8 @@ def drone_attach(
             continue
         c = sp.clause[pos]
         hits = [i for i, src in enumerate(sources) if any(sp.clause[s] == c for s in src)]
+        if not hits:  # "car2: cube (8 drones).": the one group named in its sentence
+            hits = _sentence_group(sp, sources, pos)
         if not hits:
             if len(groups) == 1:
                 hits = [0]
@@ -184,6 +194,14 @@ def drone_attach(
             _refuse_listed_count(sp, sources[hits[0]], words)
         for i in hits:
             groups[i]["drones"] = n
+
+
+def _sentence_group(sp: Spans, sources: list[list[int]], pos: int) -> list[int]:
+    """The only group whose target is named in the sentence of token ``pos`` before it."""
+    stops = [k for k, t in enumerate(sp.tokens) if t.text in (".", "!", "?", ";")]
+    begin = max([k + 1 for k in stops if k < pos], default=0)
+    hits = [i for i, src in enumerate(sources) if any(begin <= s < pos for s in src)]
+    return hits if len(hits) == 1 else []
 
 
 def _refuse_listed_count(sp: Spans, source: list[int], words: str) -> None:

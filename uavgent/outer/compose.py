@@ -345,9 +345,15 @@ _OPENERS = frozenset(
 def _make(sp: Spans, ctx: InterpretContext, **data) -> Intent:
     data.setdefault("raw_text", sp.raw)
     counts = [g.get("drones") for g in data.get("groups") or () if isinstance(g, dict)]
-    if len(counts) > 1 and None not in counts and len(set(counts)) == 1:
-        if sum(counts) == ctx.n_drones:  # "twelve and twelve": an even split by the numbers
-            data["even_split"] = True
+    if counts and None not in counts and sum(counts) != ctx.n_drones and sp.drones:
+        words = [d.words for d in sp.drones]
+        left = ctx.n_drones - sum(counts)
+        raise IntentError(
+            f"{', '.join(map(repr, words))}: {sum(counts)} of the {ctx.n_drones} drones "
+            + (f"placed, {left} without a group" if left > 0 else "is more than the swarm")
+            + "; give every group its count so they add up",
+            words,
+        )
     try:
         intent = Intent.model_validate(data)
     except ValidationError as exc:

@@ -82,6 +82,7 @@ EVEN_SPLIT_WORDS: frozenset[str] = frozenset({"evenly", "equally", "balanced"})
 RX_EVEN_PHRASE = re.compile(
     r"\bequal (?:share|shares|numbers?|split|groups|sizes|parts|portions|division"
     r"|distribution)\b"
+    r"|\b50 ?/ ?50\b|\bfifty[- ]fifty\b|\beven (?:the groups |them |the drones )?out\b"
     r"|\b(?:split|divide|divided|share|shared)(?: (?:the )?(?:drones|swarm))? (?:in |into |by )?"
     r"(?:the )?same (?:number|numbers|amount|size)\b"
     r"|\b(?:in|into) equal (?:parts|shares|portions|groups|numbers)\b"
@@ -652,6 +653,13 @@ RX_SIZES: dict[str, list[re.Pattern[str]]] = {
 #: Drone counts: "4 drones", "all 8 drones".
 #: "8 drones each", "twelve per car": the count is every group's own.
 RX_EACH_COUNT = _rx(r"each|apiece|a piece|per (?:car|target|group|vehicle)")
+#: A second drone count without the word "drones" ("... and twelve around the van", "the
+#: other 8 on car 1"): only after a count with it.
+RX_ELLIPTIC_COUNT = _rx(
+    rf"(?:the other |the remaining |the last |another )?(?P<v>{_N})"
+    r"(?= (?:around|on|for|to|over|with) (?:the )?(?:[a-z]+ )?(?:car|cars|van|vehicle|truck"
+    r"|target|one)\b)"
+)
 RX_DRONES = _rx(
     rf"(?:(?P<all>all)(?: of)?(?: the)? )?(?P<v>{_N}) (?:drones?|uavs?|quadcopters?|quadrotors?"
     r"|agents?|robots?|copters?)"

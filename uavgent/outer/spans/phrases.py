@@ -462,6 +462,8 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             "with",
             "formation",
             "same",
+            "separate",
+            "=",
         )
         shape_ctx_prev |= k > 0 and doc.toks[k - 1].src == "one"  # "in one v"
         shape_ctx_next = nxt in ("formation", "shape", "shaped", "-", "sign", "pattern")
@@ -490,6 +492,8 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                 or (after_group and _names_group(f, k))
             ):
                 _add_shape(doc, f, k, "v" if w == "v" else "cross", w)
+                if prev == "=" and k > 1 and doc.claimed[k - 2]:
+                    doc.claim(k - 1, k)
             continue
         if w == "single" and nxt == "file":
             _add_shape(doc, f, k, "line", "single file")
@@ -504,6 +508,8 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             continue
         if w in SHAPE_WORDS:
             _add_shape(doc, f, k, SHAPE_WORDS[w], w)
+            if prev == "=" and k > 1 and doc.claimed[k - 2]:
+                doc.claim(k - 1, k)  # "car1=line": the target's formation
             continue
         if w in UNSUPPORTED_SHAPES:
             _unsupported(w)
@@ -654,12 +660,23 @@ def _unsupported(w: str) -> None:
     raise IntentError(f"unsupported formation {w!r}; valid shapes: {', '.join(FORMATIONS)}", [w])
 
 
+#: "among the three", "between the two": the targets just named.
+_RX_AMONG_THE_N = re.compile(
+    r"(?<!\S)(?:among|amongst|between|across|over) (?:all )?the (?P<n>[0-9])(?!\S)"
+)
+
+
 def find_misc_words(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     for m in RX_EVEN_PHRASE.finditer(doc.s):  # "divide the drones in equal parts"
         f.even = True
         for k, t in enumerate(doc.toks):  # "equal" is placed (an edit verb stays an edit verb)
-            if t.start >= m.start() and t.end <= m.end() and t.text in ("equal", "same", "even"):
-                doc.claim(k, k + 1)
+            inside = t.start >= m.start() and t.end <= m.end()
+            if inside and (t.text in ("equal", "same", "even", "out") or t.num == 50):
+                doc.claim(k, k + 1)  # "50/50", "even the groups out"
+    named = {n for x in f.mentions if not x.collective for n in x.names}
+    for m, a, b in doc.find(_RX_AMONG_THE_N):  # "share the drones equally among the three"
+        if int(m.group("n")) == len(named) > 1:
+            doc.claim(a, b)
     for k, t in enumerate(doc.toks):
         if doc.claimed[k]:
             continue

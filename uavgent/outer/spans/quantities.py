@@ -24,6 +24,7 @@ from uavgent.outer.lexicon import (
     RX_ALT_VERB,
     RX_DRONES,
     RX_EACH_COUNT,
+    RX_ELLIPTIC_COUNT,
     RX_LENGTH,
     RX_SIZES,
     RX_SPACING,
@@ -65,6 +66,14 @@ def find_drone_counts(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                 w = doc.words(a, b2)
         f.drones.append(DroneCount(n, w, a, bool(m.group("all")), each))
         doc.claim(a, b)
+    if f.drones:  # "twelve drones on the red car and twelve around the van", "the other 8 on"
+        for m, a, b in doc.find(RX_ELLIPTIC_COUNT):
+            n = as_int(float(m.group("v")))
+            if n is None or not 1 <= n <= ctx.n_drones:
+                continue
+            ka = doc.span(m, "v")[0]
+            f.drones.append(DroneCount(n, doc.words(a, b), ka, False, False))
+            doc.claim(a, b)
 
 
 def _value(doc: Doc, m: re.Match[str], a: int, b: int, *, rel_sign: float = 0.0) -> Length:

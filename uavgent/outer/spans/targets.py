@@ -118,7 +118,7 @@ def read_mention(
             doc.claim(b, picked[0])
             f.mentions.append(TargetMention(a, picked[0], words, picked[1], collective=True))
             return
-        if collective:
+        if collective or each:
             names, apart = _the_ones_meant(doc, ctx, f, b, names, count)
             if apart:  # "both to 30 m": the groups flown, each as it is
                 each, collective = True, False
@@ -226,8 +226,9 @@ def _joined_colours(doc: Doc, ctx: InterpretContext, k: int) -> tuple[int, tuple
 def _introduces(doc: Doc, b: int) -> bool:
     """The words after token ``b`` introduce a list: ":" or "-" within two words
     ("two targets to follow: ...", "all three - the van ...")."""
-    if any(k < len(doc) and doc.toks[k].text in (":", "-") for k in range(b, b + 3)):
-        return True
+    for k in range(b, min(len(doc), b + 3)):
+        if doc.toks[k].text in (":", "-"):  # "both cars: squares." is no list of targets
+            return doc.token(k + 1) not in SHAPE_WORDS
     k = b  # "each car gets its own shape: ..."
     while k < len(doc) and doc.toks[k].text in _OWN_SHAPE_WORDS:
         k += 1
@@ -417,6 +418,13 @@ def find_targets(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                 a = article_start(doc, k)
                 ok = len(nm) == 1 and nm[0] not in tg.labelled
                 read_mention(doc, ctx, f, a, k + 2, nm if ok else [], lenient)
+                k += 2
+                continue
+        # -- noun then colour (non-native): "car red make circle", "the van white"
+        if w in VEHICLE_NOUNS and nxt in COLORS and len(_coloured(ctx, nxt)) == 1:
+            picked = _coloured(ctx, nxt)
+            if w in ("car", "vehicle") or w in ctx.target_labels.get(picked[0], "").split():
+                read_mention(doc, ctx, f, article_start(doc, k), k + 2, picked, lenient)
                 k += 2
                 continue
         # -- a colour alone as the name: "red gets the line", "van - triangle; red - circle"
