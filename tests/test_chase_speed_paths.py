@@ -467,3 +467,30 @@ def test_add_many_is_the_former_fold_of_holds(batches):
                 raised.append(True)
         assert raised[0] == raised[1]
         assert new._hold == old._hold and new._closed == old._closed
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    n=st.integers(1, 8),
+    seed=st.integers(0, 2**32 - 1),
+    repeat=st.booleans(),
+    special=st.sampled_from(["none", "nan", "inf"]),
+)
+def test_kernel_interpolation_is_np_interp(n, seed, repeat, special):
+    from uavgent.inner.fast.step import _interp3
+
+    rng = np.random.default_rng(seed)
+    kt = np.sort(rng.uniform(0, 50, n))
+    if repeat and n > 2:
+        kt[1] = kt[2]  # a repeated knot time
+    kp = rng.normal(size=(n, 3)) * 100
+    if special == "nan":
+        kp[rng.integers(n), rng.integers(3)] = np.nan
+    elif special == "inf":
+        kp[rng.integers(n), rng.integers(3)] = np.inf
+    xs = np.concatenate([kt, rng.uniform(-5, 55, 12), [kt[0] - 1.0, kt[-1] + 1.0]])
+    out = np.zeros((1, 3))
+    for x in xs:
+        _interp3(float(x), kt, kp, 0, n, out, 0)
+        want = np.array([np.interp(x, kt, kp[:, a]) for a in range(3)])
+        assert out[0].tobytes() == want.tobytes()

@@ -116,25 +116,34 @@ def _sq3(x, y, z):
 
 
 @njit(cache=True, fastmath=False)
-def _interp(x, kt, kp, lo, n, a):
-    """``np.interp(x, kt[lo:lo+n], kp[lo:lo+n, a])`` with numpy's formula."""
-    if x < kt[lo]:
-        return kp[lo, a]
+def _interp3(x, kt, kp, lo, n, out, b):
+    """``out[b, a] = np.interp(x, kt[lo:lo+n], kp[lo:lo+n, a])`` for the 3 axes, with numpy's
+    formula: the knot interval is found once (it depends on ``x`` and the knot times only),
+    the value per axis."""
     last = lo + n - 1
+    if x < kt[lo]:
+        for a in range(3):
+            out[b, a] = kp[lo, a]
+        return
     if x > kt[last]:
-        return kp[last, a]
+        for a in range(3):
+            out[b, a] = kp[last, a]
+        return
     j = lo
     while j < last and kt[j + 1] <= x:
         j += 1
     if j == last or kt[j] == x:
-        return kp[j, a]
-    slope = (kp[j + 1, a] - kp[j, a]) / (kt[j + 1] - kt[j])
-    r = slope * (x - kt[j]) + kp[j, a]
-    if math.isnan(r):
-        r = slope * (x - kt[j + 1]) + kp[j + 1, a]
-        if math.isnan(r) and kp[j, a] == kp[j + 1, a]:
-            r = kp[j, a]
-    return r
+        for a in range(3):
+            out[b, a] = kp[j, a]
+        return
+    for a in range(3):
+        slope = (kp[j + 1, a] - kp[j, a]) / (kt[j + 1] - kt[j])
+        r = slope * (x - kt[j]) + kp[j, a]
+        if math.isnan(r):
+            r = slope * (x - kt[j + 1]) + kp[j + 1, a]
+            if math.isnan(r) and kp[j, a] == kp[j + 1, a]:
+                r = kp[j, a]
+        out[b, a] = r
 
 
 @njit(cache=True, fastmath=False)
@@ -145,8 +154,7 @@ def _targets(t, kptr, kt, kp, q, qv, want_v):
     for b in range(nb):
         lo = kptr[b]
         n = kptr[b + 1] - lo
-        for a in range(3):
-            q[b, a] = _interp(t, kt, kp, lo, n, a)
+        _interp3(t, kt, kp, lo, n, q, b)
         if want_v:
             k = 0  # searchsorted(times, t, side="right")
             while k < n and kt[lo + k] <= t:
