@@ -520,99 +520,101 @@ def _disturb(ts, wkind, wconst, gct, gk0, gknots, w):
     return True
 
 
-@njit(cache=True, fastmath=False)
-def layout(n, nb, nsizes, ipar):
-    """Offsets of the packed arrays of :func:`small_step` for ``n`` drones, ``nb`` targets and
-    a sub-step buffer of ``nsizes``: ``(float work, int work, int settings)`` boundaries.
+#: Entries of the settings header at the start of the packed integer array (:func:`layout`).
+N_HEADER = 13
 
-    ``FW`` (float): sub-step sizes, stats, the filter's bounds, pair distances, squared
-    corrections, QP point (3), filter tally (5).  ``IWK`` (int): first codes, signature codes
-    (count first), codes, the filter's row pointer.  ``RI`` (int): GPS edges (n), anchor
-    index (n), set pointer (``ipar[5] + 1``), set members (``ipar[6]``), knot pointer
-    (``ipar[7] + 1``), disturbance kinds (``ipar[8]``), first gust knots (``ipar[9]``).
+
+@njit(cache=True, fastmath=False)
+def layout(h):
+    """Segment boundaries of the three packed arrays of :func:`small_step` from the header
+    ``h`` = ``(has_script, feedforward, filtered, max_substeps, sub-step buffer, anchor sets
+    S, set members L, scripted targets B, disturbance parts P, gust parts G, knots K, drones
+    n, targets nb)``: ``(F, I, R)``, segment ``k`` of each is ``[X[k], X[k + 1])``.
+
+    ``F`` (float, 1-D): settings (dt, gain, radius, stability, max_speed, d_safe, safety
+    rate, margin, swirl), walls lower (3), upper (3), gust correlation times (G), knot times
+    (K); sub-step sizes, stats, the filter's bounds, pair distances, squared corrections, QP
+    point (3), filter tally (5).  ``I`` (int, 1-D): the header, GPS edges (n), anchor index
+    (n), set pointer (S + 1), set members (L), knot pointer (B + 1), disturbance kinds (P),
+    first gust knots (G); first codes, signature codes (count first), codes, the filter's row
+    pointer, six per-drone int rows (6 n), the filter's pair ends (2 pairs).  ``R`` (float,
+    3 columns): offsets (n), world points (n), set centroids (max(1, S)), knot points (K),
+    constant winds (P); nine per-drone rows (9 n), target rows (3 nb), the filter's normals.
     """
+    n, nb = h[11], h[12]
     npairs = n * (n - 1) // 2
     rows = 2 * npairs + 6 * n
     ncodes = npairs + nb * n + n + 1
-    fw = np.empty(8, np.int64)
-    fw[0] = 0
-    fw[1] = fw[0] + nsizes
-    fw[2] = fw[1] + N_STATS
-    fw[3] = fw[2] + rows
-    fw[4] = fw[3] + npairs
-    fw[5] = fw[4] + n
-    fw[6] = fw[5] + 3
-    fw[7] = fw[6] + 5
-    iw = np.empty(5, np.int64)
-    iw[0] = 0
-    iw[1] = iw[0] + ncodes
-    iw[2] = iw[1] + ncodes + 1
-    iw[3] = iw[2] + ncodes
-    iw[4] = iw[3] + n + 1
-    ri = np.empty(8, np.int64)
-    ri[0] = 0
-    ri[1] = ri[0] + n
-    ri[2] = ri[1] + n
-    ri[3] = ri[2] + ipar[5] + 1
-    ri[4] = ri[3] + ipar[6]
-    ri[5] = ri[4] + ipar[7] + 1
-    ri[6] = ri[5] + ipar[8]
-    ri[7] = ri[6] + ipar[9]
-    return fw, iw, ri
+    fl = (9, 3, 3, h[9], h[10], h[4], N_STATS, rows, npairs, n, 3, 5)
+    il = (N_HEADER, n, n, h[5] + 1, h[6], h[7] + 1, h[8], h[9],
+          ncodes, ncodes + 1, ncodes, n + 1, 6 * n, 2 * npairs)  # fmt: skip
+    rl = (n, n, max(1, h[5]), h[10], h[8], 9 * n, 3 * nb, rows)
+    fo = np.zeros(len(fl) + 1, np.int64)
+    io = np.zeros(len(il) + 1, np.int64)
+    ro = np.zeros(len(rl) + 1, np.int64)
+    for k in range(len(fl)):
+        fo[k + 1] = fo[k] + fl[k]
+    for k in range(len(il)):
+        io[k + 1] = io[k] + il[k]
+    for k in range(len(rl)):
+        ro[k + 1] = ro[k] + rl[k]
+    return fo, io, ro
 
 
 @njit(cache=True, fastmath=False)
-def small_step(
-    p, q0, t0, fpar, ipar, RF, RI, kt, kp, wconst, gknots, W, QW, FW, IW, IWK, f_a, f_pij,
-):  # fmt: skip
+def small_step(p, q0, t0, F, I, R, gknots):  # noqa: E741
     """One :meth:`InnerLoop.step` of the substep integrator, no faults, 3-D: ``p`` (Na, 3) is
     advanced in place by ``dt`` s; the sub-step sizes, the tally (``S_*`` indices), the first
-    sub-step's sorted edge codes (``codes0``) and the targets at ``t0 + dt`` (``QW[2]``) are
-    written into the packed work arrays (:func:`layout`; the views of
-    :class:`SmallStepPlan`).  ``stats[S_SAME_CODES]`` says whether ``codes0`` equals the codes
-    ``sig_codes`` holds (their count first: those whose signature the caller has,
-    :meth:`SmallStepPlan.graph_signature`).  Returns a status (``STATUS_*``).
+    sub-step's sorted edge codes (``codes0``) and the targets at ``t0 + dt`` are written into
+    the packed arrays (:func:`layout`; the views of :class:`SmallStepPlan`), ``gknots``
+    (G, K, Na, 3) holds the gust knots the step can reach.  ``stats[S_SAME_CODES]`` says
+    whether ``codes0`` equals the codes ``sig_codes`` holds (their count first: those whose
+    signature the caller has, :meth:`SmallStepPlan.graph_signature`).  Returns a status
+    (``STATUS_*``).
 
-    Settings and work space are packed into few arrays (numba unboxes each argument at every
-    call, ~75 ns each): ``fpar = (dt, gain, radius, stability, max_speed, d_safe, safety
-    rate, margin, swirl, lower (3), upper (3), gust correlation times (G))`` (``max_speed``,
-    ``d_safe`` < 0: none), ``ipar = (has_script, feedforward, filtered, max_substeps,
-    sub-step buffer, anchor sets, set members, scripted targets, disturbance parts, gust
-    parts)``, ``RF`` (2 Na + max(1, S), 3): offsets, world points, set centroids (work);
-    ``RI``: the integer inputs of :func:`layout`.  Work space (:meth:`SmallStepPlan._buffers`):
-    ``W`` (9, Na, 3), ``QW`` (3, Nb, 3), ``FW``, ``IW`` (6, Na) int, ``IWK``, ``f_a`` (rows, 3)
-    the filter's row normals, ``f_pij`` (2, pairs) int.
+    Settings, inputs and work space are packed into three arrays by kind (numba unboxes
+    each argument at every call, ~75 ns each): ``F`` floats, ``I`` integers (the header
+    first), ``R`` rows of three floats; ``max_speed``, ``d_safe`` < 0: none.
     """
-    dt, gain, radius, stability = fpar[0], fpar[1], fpar[2], fpar[3]
-    max_speed, d_safe, rate, margin, swirl = fpar[4], fpar[5], fpar[6], fpar[7], fpar[8]
-    lower, upper, gct = fpar[9:12], fpar[12:15], fpar[15:]
-    has_script, feedforward, filtered = ipar[0] != 0, ipar[1] != 0, ipar[2] != 0
-    max_substeps = ipar[3]
+    fo, io, ro = layout(I[:N_HEADER])
+    dt, gain, radius, stability = F[0], F[1], F[2], F[3]
+    max_speed, d_safe, rate, margin, swirl = F[4], F[5], F[6], F[7], F[8]
+    lower, upper, gct, kt = F[fo[1] : fo[2]], F[fo[2] : fo[3]], F[fo[3] : fo[4]], F[fo[4] : fo[5]]
+    sizes, stats, f_b = F[fo[5] : fo[6]], F[fo[6] : fo[7]], F[fo[7] : fo[8]]
+    f_pdist, f_dn = F[fo[8] : fo[9]], F[fo[9] : fo[10]]
+    f_x, f_out = F[fo[10] : fo[11]], F[fo[11] : fo[12]]
+    has_script, feedforward, filtered = I[0] != 0, I[1] != 0, I[2] != 0
+    max_substeps = I[3]
+    anch, idx, sptr, sidx = I[io[1] : io[2]], I[io[2] : io[3]], I[io[3] : io[4]], I[io[4] : io[5]]
+    kptr, wkind, gk0 = I[io[5] : io[6]], I[io[6] : io[7]], I[io[7] : io[8]]
+    codes0, sig_codes = I[io[8] : io[9]], I[io[9] : io[10]]
+    codes, f_indptr = I[io[10] : io[11]], I[io[11] : io[12]]
+    iw, pij = io[12], io[13]
     na, nb = p.shape[0], q0.shape[0]
-    fw, iw, ri = layout(na, nb, ipar[4], ipar)
-    sizes, stats, f_b = FW[fw[0] : fw[1]], FW[fw[1] : fw[2]], FW[fw[2] : fw[3]]
-    f_pdist, f_dn, f_x, f_out = (
-        FW[fw[3] : fw[4]],
-        FW[fw[4] : fw[5]],
-        FW[fw[5] : fw[6]],
-        FW[fw[6] : fw[7]],
+    degree, ddeg = I[iw : iw + na], I[iw + na : iw + 2 * na]
+    f_cnt, f_cur = I[iw + 2 * na : iw + 3 * na], I[iw + 3 * na : iw + 4 * na]
+    f_relaxed, f_cur_j = I[iw + 4 * na : iw + 5 * na], I[iw + 5 * na : iw + 6 * na]
+    npairs = na * (na - 1) // 2
+    f_pi, f_pj = I[pij : pij + npairs], I[pij + npairs : pij + 2 * npairs]
+    offsets, world, cent = R[ro[0] : ro[1]], R[ro[1] : ro[2]], R[ro[2] : ro[3]]
+    kp, wconst = R[ro[3] : ro[4]], R[ro[4] : ro[5]]
+    w0 = ro[5]
+    u, err, acc_b = R[w0 : w0 + na], R[w0 + na : w0 + 2 * na], R[w0 + 2 * na : w0 + 3 * na]
+    acc_c, pr, v = (
+        R[w0 + 3 * na : w0 + 4 * na],
+        R[w0 + 4 * na : w0 + 5 * na],
+        R[w0 + 5 * na : w0 + 6 * na],
     )
-    codes0, sig_codes, codes, f_indptr = (
-        IWK[iw[0] : iw[1]], IWK[iw[1] : iw[2]], IWK[iw[2] : iw[3]], IWK[iw[3] : iw[4]],
-    )  # fmt: skip
-    anch, idx, sptr, sidx = (
-        RI[ri[0] : ri[1]],
-        RI[ri[1] : ri[2]],
-        RI[ri[2] : ri[3]],
-        RI[ri[3] : ri[4]],
+    w, rv, f_u0 = (
+        R[w0 + 6 * na : w0 + 7 * na],
+        R[w0 + 7 * na : w0 + 8 * na],
+        R[w0 + 8 * na : w0 + 9 * na],
     )
-    kptr, wkind, gk0 = RI[ri[4] : ri[5]], RI[ri[5] : ri[6]], RI[ri[6] : ri[7]]
-    offsets, world, cent = RF[:na], RF[na : 2 * na], RF[2 * na :]
-    u, err, acc_b, acc_c, pr, v, w, rv, f_u0 = W[0], W[1], W[2], W[3], W[4], W[5], W[6], W[7], W[8]
-    q, qv, q_end = QW[0], QW[1], QW[2]
-    degree, ddeg, f_cnt, f_cur, f_relaxed, f_cur_j = IW[0], IW[1], IW[2], IW[3], IW[4], IW[5]
+    q0w = ro[6]
+    q, qv, q_end = R[q0w : q0w + nb], R[q0w + nb : q0w + 2 * nb], R[q0w + 2 * nb : q0w + 3 * nb]
+    f_a = R[ro[7] : ro[8]]
     fb = (
-        f_u0, f_indptr, f_a, f_b, f_pij[0], f_pij[1], f_pdist, f_cnt, f_cur, f_cur_j, f_relaxed,
+        f_u0, f_indptr, f_a, f_b, f_pi, f_pj, f_pdist, f_cnt, f_cur, f_cur_j, f_relaxed,
         f_dn, f_x, f_out,
     )  # fmt: skip
     r2 = radius * radius
@@ -830,25 +832,6 @@ class SmallStepPlan:
         return None
 
     # -- per-step inputs -----------------------------------------------------------------
-    def _buffers(self, n: int, nb: int) -> None:
-        """Work space of :func:`small_step` for ``n`` drones and ``nb`` targets, and the
-        views of it the caller reads (``sizes``, ``stats``, ``codes0``, ``q_end``)."""
-        if self._n == n and self._nb == nb:
-            return
-        self._n, self._nb = n, nb
-        npairs = n * (n - 1) // 2
-        rows = 2 * npairs + 6 * n
-        fw, iw, _ = layout(n, nb, self.SIZES, np.zeros(10, np.int64))
-        self.W, self.QW = np.zeros((9, n, 3)), np.zeros((3, nb, 3))
-        self.FW, self.IWK = np.zeros(int(fw[-1])), np.zeros(int(iw[-1]), np.int64)
-        self.IW, self.f_a = np.zeros((6, n), np.int64), np.zeros((rows, 3))
-        self.f_pij = np.zeros((2, npairs), np.int64)
-        self.sizes, self.stats = self.FW[fw[0] : fw[1]], self.FW[fw[1] : fw[2]]
-        self.codes0, self.sig_codes = self.IWK[iw[0] : iw[1]], self.IWK[iw[1] : iw[2]]
-        self.sig_codes[:] = -1
-        self._signature: tuple[int, int] | None = None  # (n_nodes, signature of sig_codes)
-        self.q_end = self.QW[2]
-
     def _references(self, references, nb: int) -> tuple:
         """Arrays of ``references`` (cached per object: references are immutable): offsets,
         world points, anchor index, set pointer and members, GPS edges."""
@@ -913,9 +896,9 @@ class SmallStepPlan:
             self._args_key = (references, n, nb)
         gk0, gknots = self._gust_knots(t0, n) if self.gusts.parts else self._no_gusts
         if gk0 is not self._gk0:  # new first knots: into their slot of the packed ints
-            self.RI[self._gk0_slot] = gk0
+            self.I[self._gk0_slot] = gk0
             self._gk0 = gk0
-        return small_step(p, q0, float(t0), *self._head, gknots, *self._tail)
+        return small_step(p, q0, float(t0), self.F, self.I, self.R, gknots)
 
     def graph_signature(self) -> int:
         """:func:`uavgent.inner.world.edge_signature` of the last step's first graph (its
@@ -933,37 +916,45 @@ class SmallStepPlan:
         return value
 
     def _bind(self, references, n: int, nb: int) -> None:
-        """The kernel's arguments that do not change from step to step (packed, :func:`layout`)."""
+        """The kernel's three packed arrays (:func:`layout`): settings, the references'
+        arrays, work space; and the views of them the caller reads (``sizes``, ``stats``,
+        ``codes0``, ``q_end``)."""
         cfg = self.config
-        self._buffers(n, nb)
         offsets, world, idx, sptr, sidx, anch = self._references(references, nb)
         self.anchored = anch
         self.n_nodes = n + nb + int(np.count_nonzero(anch))  # edge_signature's node count
         self._no_gusts = (np.zeros(0, np.int64), np.zeros((0, 2, n, 3)))
         self._gust_times = [float(ct) for ct in self.gusts.times]
         self._dt = float(cfg.dt)
-        lower, upper = self.walls
-        fpar = np.concatenate(
-            [
-                [cfg.dt, cfg.gain, cfg.radius, cfg.stability, self.max_speed, self.d_safe,
-                 cfg.safety_rate, self.margin, cfg.safety_swirl],
-                np.asarray(lower, dtype=float), np.asarray(upper, dtype=float),
-                self.gusts.times,
-            ]
-        ).astype(float)  # fmt: skip
         n_gusts = len(self.gusts.parts)
-        ipar = np.array(
+        head = np.array(
             [self.has_script, cfg.feedforward, self.filtered, cfg.max_substeps, self.SIZES,
-             sptr.size - 1, sidx.size, self.kptr.size - 1, self.wkind.size, n_gusts],
+             sptr.size - 1, sidx.size, self.kptr.size - 1, self.wkind.size, n_gusts,
+             self.kt.size, n, nb],
             dtype=np.int64,
         )  # fmt: skip
-        _, _, ri = layout(n, nb, self.SIZES, ipar)
-        self.RI = np.concatenate(
-            [anch, idx, sptr, sidx, self.kptr, self.wkind, np.zeros(n_gusts, np.int64)]
-        ).astype(np.int64)
-        self._gk0_slot = slice(int(ri[6]), int(ri[7]))
+        fo, io, ro = (x.tolist() for x in layout(head))
+        lower, upper = self.walls
+        F = np.zeros(fo[-1])
+        F[: fo[1]] = [
+            cfg.dt, cfg.gain, cfg.radius, cfg.stability, self.max_speed, self.d_safe,
+            cfg.safety_rate, self.margin, cfg.safety_swirl,
+        ]  # fmt: skip
+        F[fo[1] : fo[2]], F[fo[2] : fo[3]] = lower, upper
+        F[fo[3] : fo[4]], F[fo[4] : fo[5]] = self.gusts.times, self.kt
+        I = np.zeros(io[-1], np.int64)  # noqa: E741
+        I[: io[1]] = head
+        for k, part in enumerate((anch, idx, sptr, sidx, self.kptr, self.wkind), start=1):
+            I[io[k] : io[k + 1]] = part
+        R = np.zeros((ro[-1], 3))
+        R[: ro[1]], R[ro[1] : ro[2]] = offsets, world
+        R[ro[3] : ro[4]], R[ro[4] : ro[5]] = self.kp, self.wconst
+        self.F, self.I, self.R = F, I, R
+        self._gk0_slot = slice(io[7], io[8])
         self._gk0 = None
-        rf = np.zeros((2 * n + max(1, sptr.size - 1), 3))
-        rf[:n], rf[n : 2 * n] = offsets, world
-        self._head = (fpar, ipar, rf, self.RI, self.kt, self.kp, self.wconst)
-        self._tail = (self.W, self.QW, self.FW, self.IW, self.IWK, self.f_a, self.f_pij)
+        self.sizes, self.stats = F[fo[5] : fo[6]], F[fo[6] : fo[7]]
+        self.codes0, self.sig_codes = I[io[8] : io[9]], I[io[9] : io[10]]
+        self.sig_codes[:] = -1
+        self._signature: tuple[int, int] | None = None  # (n_nodes, signature of sig_codes)
+        q_rows = ro[6]
+        self.q_end = R[q_rows + 2 * nb : q_rows + 3 * nb]
