@@ -883,7 +883,7 @@ class InnerLoop:
             If ``references`` do not match the drones, or the dynamics produced NaN.
         """
         cfg = self.config
-        if references.n_drones != state.n_drones:
+        if references.offsets.shape[0] != state.drone_positions.shape[0]:
             raise ValueError(f"{references.n_drones} references for {state.n_drones} drones")
         if self.fast and self.fast_path_reason(state) is None:
             out = self._small_step(state, references)
