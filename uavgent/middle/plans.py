@@ -179,9 +179,9 @@ def cluster_targets(
         prev = [tuple(cand)]
     pieces: list[tuple[int, ...]] = []
     for s in prev:
-        lab = _components(target_positions[list(s)], split_distance)
-        for k in np.unique(lab):
-            pieces.append(tuple(int(s[i]) for i in np.flatnonzero(lab == k)))
+        labs = _components(target_positions[list(s)], split_distance).tolist()
+        for k in sorted(set(labs)):  # np.unique's order; members in index order
+            pieces.append(tuple(int(s[i]) for i, lk in enumerate(labs) if lk == k))
     # merge pieces whose closest targets are within merge_distance
     n = len(pieces)
     meet = [
@@ -196,8 +196,9 @@ def cluster_targets(
         else np.zeros(n, dtype=int)
     )
     merged = []
-    for k in np.unique(lab):
-        merged.append(tuple(sorted(c for i in np.flatnonzero(lab == k) for c in pieces[i])))
+    labs = lab.tolist()
+    for k in sorted(set(labs)):
+        merged.append(tuple(sorted(c for i, lk in enumerate(labs) if lk == k for c in pieces[i])))
     merged.sort(key=lambda s: s[0])
     return tuple(merged)
 

@@ -141,6 +141,7 @@ class Mission:
         self._pending_faults = list(sc.faults)
         self._active_faults: list[FaultEvent] = []
         self._sensor_rng = np.random.default_rng([sc.seed, 13])
+        self._nodes: tuple | None = None  # (state, refs, graph, nodes, node refs) of _theory
         self.loop.prepare(self.initial_state(), self.supervisor.refs)  # compiled kernel loaded
         self._warm_up_interpreter()
 
@@ -402,11 +403,16 @@ class Mission:
         """Close (judge) or open the monitored interval at a check."""
         refs = self.supervisor.refs
         g = self.loop.graph(state, refs)
-        q = state.target_positions
-        pr = refs.positions(q)
-        gps = g.anchored  # the virtual anchor nodes of the graph (faults: none for failed)
-        nodes = np.vstack([state.drone_positions, q, pr[gps]])
-        node_refs = np.vstack([pr, q, pr[gps]])
+        last = self._nodes  # close and open of a check often see the same state and refs
+        if last is not None and last[0] is state and last[1] is refs and last[2] is g:
+            nodes, node_refs = last[3], last[4]
+        else:
+            q = state.target_positions
+            pr = refs.positions(q)
+            gps = g.anchored  # the virtual anchor nodes of the graph (faults: none for failed)
+            nodes = np.vstack([state.drone_positions, q, pr[gps]])
+            node_refs = np.vstack([pr, q, pr[gps]])
+            self._nodes = (state, refs, g, nodes, node_refs)
         version = self.supervisor.ref_version
         if stage == "close":
             res = self.monitor.close(g, nodes, node_refs, version, self._saturated)
