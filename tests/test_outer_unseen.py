@@ -1149,3 +1149,50 @@ def test_per_target_counts_tables_and_noun_colour_order():
     assert groups(i) == {(("car1",), "circle"), (("car2",), "square"), (("car3",), "cross")}
     three = "Track car 1 in a circle, car 2 in a square and car 3 in a cross."
     assert read("Even the groups out.", LABELLED, three).even_split
+
+
+@pytest.mark.parametrize(
+    "text, altitude, spacing",
+    [
+        ("shrink to 2 m", 30, 2),
+        ("widen it to 6 m", 30, 6),
+        ("add 5 m of altitude", 35, 4),
+        ("lose 5 m of altitude", 25, 4),
+        ("10 m up from here", 40, 4),
+        ("an extra 10 m of altitude", 40, 4),
+        ("cut the altitude 10 m", 20, 4),
+        ("add 2 m of spacing", 30, 6),
+        ("another 2 m apart", 30, 6),
+        ("close up 1 m", 30, 3),
+        ("climb to 40 m", 40, 4),
+    ],
+)
+def test_second_probe_relative_and_spacing_verb_changes(text, altitude, spacing):
+    i = read(text, LABELLED, "follow car 1 at 30 m, 4 m apart")
+    assert (i.altitude, i.spacing) == (altitude, spacing)
+
+
+def test_second_probe_reports_corrections_drops_and_parts():
+    assert "reports on it" in str(refused("Follow the van, the blue car is a decoy"))
+    assert "reports on it" in str(refused("Follow the van because the red car is parked"))
+    assert groups(read("The red car pulled over. Follow the van.")) == {(("car3",), "grid")}
+    assert groups(read("Follow the blue car. The red car too, I guess.")) == {
+        (("car2",), "grid"),
+        (("car1",), "grid"),
+    }
+    assert groups(read("Track the van. Last, the red car in a V.")) == {
+        (("car3",), "grid"),
+        (("car1",), "v"),
+    }
+    for t in (
+        "Track the red car, actually the blue one",
+        "Follow the red car. Wait, the blue car.",
+    ):
+        assert groups(read(t)) == {(("car2",), "grid")}
+    two = "follow car 1 and car 2"
+    assert groups(read("car 2 out", LABELLED, two)) == {(("car1",), "grid")}
+    assert refused("skip the northern half", SAR, "search the forest at 20 m")
+    assert refused("the northern half was searched", SAR, "search the forest at 20 m")
+    assert refused("follow car 1, wait for my signal")
+    i = read("split them up 4 m apart", LABELLED, "follow car 1 and car 2 together in a circle")
+    assert len(i.groups) == 2 and i.spacing == 4 and i.altitude is None

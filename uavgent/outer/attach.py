@@ -219,6 +219,24 @@ def _refuse_listed_count(sp: Spans, source: list[int], words: str) -> None:
             )
 
 
+def _outside_shaped_sentences(sp: Spans, mentions: list[TargetMention]) -> set[int]:
+    """Mentions in a sentence without a formation while every formation is said in a
+    sentence with its own targets ("Track the van. Last, the red car in a V.": the van
+    keeps the default)."""
+    sid, s = [], 0
+    for t in sp.tokens:
+        sid.append(s)
+        s += t.text in (".", "!", "?")
+    shaped = {sid[sh.k] for sh in sp.shapes}
+    named = {sid[m.a] for m in mentions}
+    if not shaped or not shaped <= named:
+        return set()
+    in_shaped = {n for m in mentions if sid[m.a] in shaped for n in m.names}
+    return {
+        i for i, m in enumerate(mentions) if sid[m.a] not in shaped and not set(m.names) & in_shaped
+    }
+
+
 def _without_announcements(sp: Spans, mentions: list[TargetMention]) -> list[TargetMention]:
     """ "Follow car 2 and car 3? Car 2 in a circle and car 3 in a square.": the targets are
     listed once without formations, then again each with its formation; the first list
@@ -289,8 +307,9 @@ def groups_from_mentions(
         return [{"targets": list(names), "formation": single}], [[m.a for m in mentions]]
     groups: dict[str, dict] = {}
     sources: dict[str, list[int]] = {}
+    elsewhere = _outside_shaped_sentences(sp, mentions)
     for i, m in enumerate(mentions):
-        shape = shape_of.get(i) or single
+        shape = shape_of.get(i) or (default or "grid" if i in elsewhere else single)
         for name in m.names:
             g = groups.get(name)
             if g is not None and g["formation"] != shape:

@@ -33,6 +33,7 @@ on detection. The result is checked in its context (:func:`~uavgent.intent.requi
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Sequence
 from dataclasses import replace
 
@@ -86,52 +87,81 @@ __all__ = ["compose"]
 
 
 #: Words of a sentence that reports rather than orders ("We lost the red car.").
-_REPORTERS = frozenset(
-    "we i they he she units suspect suspects driver yesterday earlier last lost seen".split()
+_REPORTERS = frozenset("yesterday earlier lost seen police decoy custody".split())
+#: Verbs right after a target that report on it ("the red car pulled over").
+_REPORT_AFTER = frozenset(
+    """is are was were has have had pulled stopped parked crashed turned went left seems
+    seemed got escaped arrested caught abandoned split""".split()
 )
-#: Words of a sentence that asks for something (never a report).
+#: Words of a sentence that asks for something, or adds to the order (never a report).
 _REQUESTS = frozenset("please kindly could would can will let's need want".split())
 
 
-def _sentence_ids(sp: Spans) -> list[int]:
+def _sentence_ids(sp: Spans, marks: tuple[str, ...] = (".", "!", "?")) -> list[int]:
     ids, s = [], 0
     for t in sp.tokens:
         ids.append(s)
-        s += t.text in (".", "!", "?")
+        s += t.text in marks
     return ids
 
 
-def _without_background(sp: Spans) -> Spans:
-    """The command without its background sentences: a sentence that only reports on a
-    target ("We lost the red car.", "The blue car is a decoy.", "Yesterday we tracked the
-    van in a circle.") names no target of the order when another sentence gives an order
-    with its targets; a value in such a sentence is refused (an order or a report?)."""
-    sid = _sentence_ids(sp)
-    if len(set(sid)) < 2 or not sp.mentions:
-        return sp
-    orders = set(sp.track_k) | set(sp.search_k)
-    background = set()
-    for s in set(sid):
-        ks = [k for k, x in enumerate(sid) if x == s]
-        words = {sp.tokens[k].text for k in ks}
-        ordered = any(
-            k in orders
-            and not sp.tokens[k].text.endswith("ed")
-            and (k == 0 or sp.tokens[k - 1].text not in _REPORTERS | _REPORT_VERBS)
-            for k in ks
-        )
-        reported = bool(words & _REPORTERS) or any(
-            m.b < len(sp.tokens) and sid[m.a] == s and sp.tokens[m.b].text in _REPORT_VERBS
+def _reports(sp: Spans, ids: list[int], s: int, orders: set[int]) -> bool:
+    """Whether part ``s`` of the command (by ``ids``) only reports on a target."""
+    ks = [k for k, x in enumerate(ids) if x == s]
+    words = {sp.tokens[k].text for k in ks}
+    past = any(sp.tokens[k].text.endswith("ed") and k in orders for k in ks)  # "we tracked"
+    ordered = any(k in orders and not sp.tokens[k].text.endswith("ed") for k in ks) or (
+        any(ids[sh.k] == s for sh in sp.shapes) and not past
+    )
+    said = [sp.tokens[k].text for k in ks]
+    last_time = any(a == "last" and b == "time" for a, b in itertools.pairwise(said))
+    reported = (
+        bool(words & _REPORTERS)
+        or last_time
+        or past
+        or any(
+            m.b < len(sp.tokens) and ids[m.a] == s and sp.tokens[m.b].text in _REPORT_AFTER
             for m in sp.mentions
         )
-        if reported and not ordered and not words & _REQUESTS:
-            background.add(s)
+    )
+    adds = any(  # "the red car too, I guess": an addition (not "too low")
+        sp.tokens[k].text == "too"
+        and (k + 1 >= len(sp.tokens) or not sp.tokens[k + 1].text.isalnum())
+        for k in ks
+    )
+    return reported and not ordered and not adds and not words & _REQUESTS
+
+
+def _without_background(sp: Spans) -> Spans:
+    """The command without its background: a sentence that only reports on a target ("We
+    lost the red car.", "The blue car is a decoy.", "The red car pulled over.") names no
+    target of the order of another sentence; a value in such a sentence, or a report on
+    another target inside the order's sentence ("follow the van, the blue car is a decoy"),
+    is refused (an order or a report?)."""
+    if not sp.mentions:
+        return sp
+    orders = set(sp.track_k) | set(sp.search_k)
+    sid = _sentence_ids(sp)
+    background = {s for s in set(sid) if len(set(sid)) > 1 and _reports(sp, sid, s, orders)}
+    ordered = {n for m in sp.mentions if sid[m.a] not in background for n in m.names}
+    cid = _sentence_ids(sp, (".", "!", "?", ",", ";", "-", "(", ")", "because", "since"))
+    for s in set(cid):  # a report clause inside an order's sentence
+        inside = [m for m in sp.mentions if cid[m.a] == s and sid[m.a] not in background]
+        others = {n for m in sp.mentions if cid[m.a] != s and not m.collective for n in m.names}
+        mine = {n for m in inside for n in m.names}
+        if inside and others and not mine <= others and _reports(sp, cid, s, orders):
+            w = inside[0].words
+            raise IntentError(
+                f"{w!r} in a clause that reports on it: is it to be tracked? give the order alone",
+                [w],
+            )
     if not background:
         return sp
-    ordered = {n for m in sp.mentions if sid[m.a] not in background for n in m.names}
-    # a report on a target the order names too is kept (it does not add a target)
     kept = tuple(m for m in sp.mentions if sid[m.a] not in background or set(m.names) <= ordered)
-    ordering = [k for k in orders if sid[k] not in background]
+    shaped = {sid[sh.k] for sh in sp.shapes}
+    ordering = [k for k in orders if sid[k] not in background] + [
+        k for k in range(len(sid)) if sid[k] in shaped - background
+    ]
     if not ordered or not ordering:
         return sp
     values = [*sp.alt_abs, *sp.alt_rel, *sp.spacing_abs, *sp.spacing_rel]

@@ -167,7 +167,7 @@ _ROLE_AFTER = (
 )
 _ROLE_BEFORE = (
     ("spacing", re.compile(r"\b(?:spacing|separation|distance)(?: of| to| at| is| =)?\s*$")),
-    ("altitude", re.compile(r"\b(?:altitude|height|at|to|elevation)(?: of| to| is| =)?\s*$")),
+    ("altitude", re.compile(r"\b(?:altitude|height|at|elevation)(?: of| to| is| =)?\s*$")),
     ("size", re.compile(r"\b(?:radius|diameter|width|side)(?: of| is| =)?\s*$")),
 )
 

@@ -491,8 +491,33 @@ DOWN_WORDS = r"lower|down|descend|drop|decrease|reduce|go down|move down|fly low
 #: "raise the altitude 10 m", "decrease height by 5": a change (read before the absolute
 #: "altitude 10 m").
 RX_ALT_CHANGE_KW = _rx(
-    rf"(?P<dir>raise|increase|lower|decrease|reduce|drop)(?: the)? {_ALT_KW}(?: by)?"
+    rf"(?P<dir>raise|increase|lower|decrease|reduce|drop|cut|bump)(?: the)? {_ALT_KW}(?: by)?"
     rf" (?P<v>{_N})(?: (?P<u>{_U}))?"
+    # "add 5 m of altitude", "lose 5 m of height", "an extra 10 m of altitude"
+    rf"|(?P<dir2>add|gain|lose|drop|shed|cut|an extra|another|extra) (?P<v2>{_N}) (?P<u2>{_U})"
+    rf"(?: (?:of|in))? {_ALT_KW}"
+)
+#: "10 m up from here", "5 m above where you are": a climb from the current height.
+RX_ALT_FROM_HERE = _rx(
+    rf"(?P<v>{_N}) (?P<u>{_U}) (?P<dir>up|higher|down|lower|above|below) (?:from here|from where"
+    r" (?:you|they|we) are|where (?:you|they|we) are|(?:the |your )?current(?: altitude| height)?)"
+)
+#: "shrink to 2 m", "widen it to 6 m", "gaps set to 4 m": a spacing, not an altitude.
+RX_SPACING_VERB_TO = _rx(
+    r"(?:shrink|widen|narrow|expand|loosen|squeeze|compress|tighten|spread|space|close ranks"
+    r"|pull|separate|set the gaps|gaps set|gap set|set the gap|open)(?: (?:them|it|the drones"
+    r"|the formation|the gaps?|out|in|up))*"
+    rf" to {_APPROX}(?P<v>{_N})(?: (?P<u>{_U}))?"
+)
+#: "add 2 m of spacing", "another 2 m apart", "bump the spacing 2 m", "close up 1 m",
+#: "tighten 1 m", "cut the spacing 1 m": a spacing change.
+RX_SPACING_CHANGE = _rx(
+    rf"(?P<dir>add|another|an extra|extra) (?P<v>{_N}) (?P<u>{_U})"
+    r"(?: (?:of|in|more))? (?:spacing|separation|apart|gap|between drones)"
+    rf"|(?P<dir2>bump|cut|raise|lower)(?: the)? (?:spacing|separation|gaps?)(?: by)?"
+    rf" (?P<v2>{_N})(?: (?P<u2>{_U}))?"
+    rf"|(?P<dir3>close up|tighten|tighten up|loosen|loosen up|open up)(?: by)? (?P<v3>{_N})"
+    rf" (?P<u3>{_U})"
 )
 #: "higher, 30 m": to 30 m or by 30 m? (refused)
 RX_ALT_COMMA = _rx(
@@ -501,7 +526,8 @@ RX_ALT_COMMA = _rx(
 )
 #: "close up by 1 m", "open up by 2 m": the spacing, not the altitude.
 _NOT_AFTER_SPACING_VERB = "".join(
-    f"(?<!{v} )" for v in ("close", "open", "tighten", "loosen", "bunch", "squeeze", "spread")
+    f"(?<!{v} )"
+    for v in ("close", "open", "tighten", "loosen", "bunch", "squeeze", "spread", "them", "split")
 )
 #: Relative altitude changes with a value: "climb 5 m", "raise the altitude by 3".
 RX_ALT_REL = [
@@ -512,7 +538,7 @@ RX_ALT_REL = [
     _rx(
         rf"(?P<dir>climb|ascend|descend|rise|drop|go up|go down|move up|move down|fly higher"
         rf"|fly lower|higher|lower|{_NOT_AFTER_SPACING_VERB}(?:up|down))(?: by)? (?P<v>{_N})"
-        rf" (?P<u>{_U})"
+        rf" (?P<u>{_U})(?! (?:apart|spacing|between)(?!\S))"
     ),
     _rx(rf"(?P<v>{_N}) (?P<u>{_U}) (?P<dir>higher|lower|up|down)"),
     # "raise them by another ten metres", "bring them down by 5 m"
@@ -700,7 +726,7 @@ RX_INDIVIDUALLY = _rx(
 )
 #: "split cars 1 and 2 apart": one group per target (read before the numbers: "2 apart"
 #: is not a spacing).
-RX_SPLIT_APART = _rx(r"(?P<s>split)(?: \S+){1,5}? (?P<e>apart)")
+RX_SPLIT_APART = _rx(r"(?P<s>split)(?: \S+){1,5}? (?<! m )(?<! ft )(?<! km )(?P<e>apart)")
 #: "merge back into a single circle", "regroup": the current targets become one group.
 RX_MERGE = _rx(
     r"(?:merge|merged|regroup|rejoin|reunite|combine|join up)(?: (?:back|again|together|up))?"
@@ -736,6 +762,7 @@ RX_INSTEAD_OF = _rx(r"instead of|rather than|in place of")
 #: A target released by words after it: "the van is off the hook", "the van can go".
 RX_DROP_AFTER = _rx(
     r"(?:is|are) (?:off the hook|free to go|released|dismissed)|can go"
+    r"|(?:is |are )?(?:out|done|gone)(?= *[.,;!]| *$)"
     r"|(?:: )?(?:don't|do not|dont) bother(?: with (?:it|them))?|: (?:skip|none|nothing)"
 )
 RX_DROP = _rx(
@@ -766,7 +793,8 @@ RX_RESPECTIVELY = _rx(r"respectively|in (?:that|this|the same) order|in order")
 #: (Claimed target words show as NUL characters in the finders' view.)
 RX_TARGET_CORRECTION = re.compile(
     r"(?<!\S)(?:, )?(?:no wait|no sorry|no|sorry|i mean|correction|or rather|rather|make that"
-    r"|make it)(?: ,)?"
+    r"|make it|actually|wait|hold on|oops|my bad|negative|er|erm|i said|no no|(?<=[.!?] )(?=not)"
+    r"|^(?=not))(?: ,)?"
     r"(?: not(?: \x00+)+(?: [,-])?)?(?= (?:the |a |an )?\x00)"
 )
 #: "car 1 and car 2, sorry, not car 1, just car 2", "..., no, only the van": the targets
@@ -801,7 +829,8 @@ RX_CALL_SIGN_ANY = _rx(
     r"|(?:, )?i say again(?: ,)?"
 )
 RX_RADIO_END = _rx(
-    r"(?:, )?(?:all (?:birds|units|stations|drones) , )?(?:over(?: and out)?|out|how copy \?"
+    r"(?:, )?(?:all (?:birds|units|stations|drones) , )?(?:over(?: and out)?"
+    r"|(?<![0-9] )(?<!van )(?<!car )(?<!one )(?<!group )out|how copy \?"
     r"|how copy|copy \?|acknowledge)(?: \.)?$"
 )
 #: Courtesy and waiting words that change nothing ("until I say otherwise", "no rush").
@@ -934,6 +963,13 @@ RX_UNSUPPORTED_PHRASE = re.compile(
     r"(?: (?:the|all|any|every|your|our))*(?: (?:safety|speed|altitude|height|distance))?"
     r" (?:geofence|safety|limits?|rules|restrictions|collision avoidance|separation)\b"
     r"|\b(?:at|to|on) (?:the )?ground level\b"
+    r"|\bwait (?:for|until) (?:my|the|a|our|your) (?:signal|go|command|order|mark)\b"
+    # a region minus a part, or a report that a part is done: not one box
+    r"|\b(?:skip|skipping|exclude|excluding|leave out|leaving out|avoid|except|but not)(?: the)?"
+    r" (?:north|south|east|west|upper|lower|left|right|top|bottom)(?:ern)?(?: -)?"
+    r"(?: ?(?:east|west)(?:ern)?)? (?:half|part|third|quarter|side|end|corner)\b"
+    r"|\b(?:half|part|third|quarter|side)(?: of (?:the )?[a-z]+)? (?:was|were|is|has been|have"
+    r" been|'s been|already) (?:already )?(?:searched|done|covered|checked|cleared|swept)\b"
     r"|\bstop (?:climbing|descending|rising|ascending|going (?:up|down)|dropping)\b"
     r"|\b(?:stay|keep|steer|move|get|fly) (?:well |far )?(?:away|clear) (?:from|of)\b"
     # conditions the swarm cannot evaluate: losing a target, while / as long as it ...

@@ -17,6 +17,7 @@ from uavgent.outer.lexicon import (
     RX_ALT_CHANGE_KW,
     RX_ALT_COMMA,
     RX_ALT_FACTOR,
+    RX_ALT_FROM_HERE,
     RX_ALT_ON,
     RX_ALT_REL,
     RX_ALT_REL_STEP,
@@ -29,10 +30,12 @@ from uavgent.outer.lexicon import (
     RX_SIZES,
     RX_SPACING,
     RX_SPACING_ADD,
+    RX_SPACING_CHANGE,
     RX_SPACING_DEFAULT,
     RX_SPACING_FACTOR,
     RX_SPACING_REL,
     RX_SPACING_UP_BY,
+    RX_SPACING_VERB_TO,
     RX_SPLIT_APART,
     SHAPE_WORDS,
     UNIT_FACTOR,
@@ -76,10 +79,20 @@ def find_drone_counts(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             doc.claim(a, b)
 
 
+def _suffix(m: re.Match[str]) -> str:
+    """The suffix of the alternative that matched ("", "2", "3": groups v, v2, v3)."""
+    return next(x for x in ("", "2", "3") if m.groupdict().get("v" + x) is not None)
+
+
+def _direction(m: re.Match[str]) -> str:
+    return m.group("dir" + _suffix(m)) if m.groupdict().get("dir" + _suffix(m)) else ""
+
+
 def _value(doc: Doc, m: re.Match[str], a: int, b: int, *, rel_sign: float = 0.0) -> Length:
-    v = float(m.group("v")) * unit_metres(m)
-    va = doc.span(m, "v")[0]
-    vb = doc.span(m, "u")[1] if m.groupdict().get("u") else doc.span(m, "v")[1]
+    x = _suffix(m)
+    v = float(m.group("v" + x)) * unit_metres(m, "u" + x)
+    va = doc.span(m, "v" + x)[0]
+    vb = doc.span(m, "u" + x)[1] if m.groupdict().get("u" + x) else doc.span(m, "v" + x)[1]
     words = doc.words(va, vb)
     if rel_sign:
         return Length(rel_sign * v, doc.words(a, b), a, relative=True)
@@ -113,6 +126,8 @@ def _unsigned(doc: Doc, m: re.Match[str], a: int, b: int) -> None:
         )
 
 
+#: Verbs of a descent besides the down words ("lose 5 m of altitude", "shed", "below").
+_LOSE_WORDS = frozenset({"lose", "shed", "cut", "below"})
 #: Words around a bare "5 m up" that do not say whether it is a height or a climb.
 _BARE_COURTESY = frozenset("please now ok okay then and , . ! ;".split())
 
@@ -122,9 +137,17 @@ def find_numbers(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         f.individually = True
         doc.claim(*doc.span(m, "s"))
         doc.claim(*doc.span(m, "e"))
-    for m, a, b in doc.find(RX_ALT_CHANGE_KW):  # "raise the altitude 10 m": a change
-        sign = -1.0 if _RX_DOWN.search(m.group("dir")) else 1.0
-        f.alt_rel.append(_value(doc, m, a, b, rel_sign=sign))
+    for rx in (RX_ALT_CHANGE_KW, RX_ALT_FROM_HERE):  # "raise the altitude 10 m": a change
+        for m, a, b in doc.find(rx):
+            down = _RX_DOWN.search(_direction(m)) or _direction(m) in _LOSE_WORDS
+            f.alt_rel.append(_value(doc, m, a, b, rel_sign=-1.0 if down else 1.0))
+            doc.claim(a, b)
+    for m, a, b in doc.find(RX_SPACING_VERB_TO):  # "shrink to 2 m": the spacing
+        f.spacing_abs.append(_value(doc, m, a, b))
+        doc.claim(a, b)
+    for m, a, b in doc.find(RX_SPACING_CHANGE):  # "add 2 m of spacing", "close up 1 m"
+        shrink = _direction(m).split()[0] in ("cut", "lower", "close", "tighten")
+        f.spacing_rel.append(_value(doc, m, a, b, rel_sign=-1.0 if shrink else 1.0))
         doc.claim(a, b)
     for _m, a, b in doc.find(RX_ALT_COMMA):
         w = doc.words(a, b)
