@@ -1196,3 +1196,19 @@ def test_second_probe_reports_corrections_drops_and_parts():
     assert refused("follow car 1, wait for my signal")
     i = read("split them up 4 m apart", LABELLED, "follow car 1 and car 2 together in a circle")
     assert len(i.groups) == 2 and i.spacing == 4 and i.altitude is None
+
+
+def test_second_probe_groups_kept_targets_and_idioms():
+    three = "Track car 1 in a circle, car 2 in a square and car 3 in a line."
+    assert "for group 2 only" in str(refused("group 2 at 30 m", CARS_LIVE, three))
+    assert "order to one group" in str(refused("Group 2 follow car 1", CARS_LIVE, three))
+    assert "nothing to change" in str(refused("group 2 break off", CARS_LIVE, three))
+    i = read("Group three to a spiral, and set the altitude to 35 m.", CARS_LIVE, three)
+    assert i.altitude == 35
+    two = "Track car 1 in a circle and car 2 in a circle."
+    i = read("car 1 in a square, car 2 is fine", LABELLED, two)
+    assert groups(i) == {(("car1",), "square"), (("car2",), "circle")}
+    i = read("This is a joint op. Track car 1 and car 2 in circles.")
+    assert groups(i) == {(("car1",), "circle"), (("car2",), "circle")}
+    assert refused("Code red, follow the van")
+    assert refused("Follow the van in a circle, no squares please")

@@ -179,11 +179,17 @@ def _refuse_addressed_group(sp: Spans) -> None:
     """ "Team 2, follow the van", "Group 2: follow car 1": an order addressed to one group
     that names another target (a group follows its own target; which drones go where?)."""
     g = sp.group_refs[0] if sp.group_refs else None
-    if g is None or g.b >= len(sp.tokens) or sp.tokens[g.b].text not in (",", ":", "-"):
+    if g is None or g.b >= len(sp.tokens):
+        return
+    nxt = sp.tokens[g.b].text
+    if nxt in ("should", "must", "will", "shall", "to", "now", "please"):
+        nxt = sp.tokens[g.b + 1].text if g.b + 1 < len(sp.tokens) else ""
+    verb_next = g.b in sp.track_k or (g.b + 1 in sp.track_k and nxt in TRACK_VERBS)
+    if nxt not in (",", ":", "-") and not verb_next:
         return
     if any(m.a < g.a for m in sp.mentions) or any(k < g.a for k in sp.track_k):
         return  # "follow car 1 with group 2, ...": not an addressee
-    if any(m.a > g.b for m in sp.mentions) and any(k > g.b for k in sp.track_k):
+    if any(m.a > g.b for m in sp.mentions) and any(k >= g.b for k in sp.track_k):
         raise IntentError(
             f"{g.words!r}: an order to one group that names a target; to move a group to "
             "another target say 'switch car 2 to car 1', or give the order to the whole swarm",
@@ -1082,6 +1088,33 @@ def _without_reports(sp: Spans, mentions: tuple) -> tuple:
     return tuple(out) if out else mentions
 
 
+def _same_groups(groups: list[dict], cur: Intent, ctx: InterpretContext) -> bool:
+    """Whether ``groups`` are the current intent's groups (targets, formation, drones)."""
+    alln = ctx.target_names
+    now = [(tuple(g.target_names(alln)), g.formation, g.drones) for g in cur.groups]
+    new = [(tuple(g.get("targets") or alln), g.get("formation"), g.get("drones")) for g in groups]
+    return sorted(now, key=str) == sorted(new, key=str)
+
+
+def _refuse_group_values(sp: Spans, live) -> None:
+    """ "group 2 at 30 m", "the second group 5 m apart": altitude and spacing hold for every
+    group (refused when only some groups are named)."""
+    clauses = {sp.clause[g.a] for g in sp.group_refs}
+    values = [
+        v
+        for v in (*sp.alt_abs, *sp.alt_rel, *sp.spacing_abs, *sp.spacing_rel)
+        if sp.clause[min(v.k, len(sp.clause) - 1)] in clauses  # said with the group
+    ]
+    named = {j for g in sp.group_refs for j in resolve_ref(g, live)}
+    if values and sp.group_refs and len(named) < len(live):
+        w = values[0].words
+        raise IntentError(
+            f"{w!r} for {sp.group_refs[0].words} only: altitude and spacing hold for every "
+            "group; say it without naming a group",
+            [w],
+        )
+
+
 def _per_target(sp: Spans) -> bool:
     """Not also "together", unless "one group per car" / "each" says one per target."""
     return not sp.together or bool({"per", "each"} & {t.text for t in sp.tokens})
@@ -1160,7 +1193,14 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
             data["groups"] = groups
             changed = True
         elif sp.group_refs or (mentions and sp.shapes):
-            data["groups"] = ref_groups(sp, ctx, live, cur, mentions, edit=True)
+            _refuse_group_values(sp, live)
+            groups = ref_groups(sp, ctx, live, cur, mentions, edit=True)
+            if _same_groups(groups, cur, ctx) and not (
+                sp.alt_abs or sp.alt_rel or sp.spacing_abs or sp.spacing_rel or sp.even
+            ):
+                w = " ".join(sp.raw.split())[:80]
+                raise IntentError(f"nothing to change in {w!r}", [w.lower()])
+            data["groups"] = groups
             changed = True
         elif mentions and _names_flown_groups(sp, mentions):
             # "car 1 at 30 m", "give car 1 10 drones": a setting of a group being flown

@@ -29,8 +29,8 @@ RX_CORRECTION = re.compile(
 #: Weaker markers ("no, a square", "sorry, 30 m", "make it 25 m", "actually a square"):
 #: a correction only when a number or a formation word follows (checked in the code).
 RX_WEAK_CORRECTION = re.compile(
-    r"(?:(?<=[\s,.;:-])|^)(?:no,? no|no|sorry|actually|make (?:it|that)|rather)"
-    r"(?:,)?\s+(?=(?:an? |the )?(?P<w>[a-z0-9.]+))"
+    r"(?:(?<=[\s,.;:-])|^)(?:no,? no,?|no ?,|sorry,?|actually,?|make (?:it|that)|rather)"
+    r"\s+(?=(?:an? |the )?(?P<w>[a-z0-9.]+))"
 )
 #: "3D" / "3-d" before a shape is a qualifier, not a number.
 RX_3D = re.compile(

@@ -705,7 +705,7 @@ RX_TOGETHER = _rx(
     rf"|(?:in|on|as|inside|within|into) (?:one|1|the same)"
     rf"(?= (?:{'|'.join(sorted(SHAPE_WORDS))})\b(?! each))"
     r"|(?:share|shares|sharing)(?= (?:one|1|a|the same|a single|a common) )"
-    r"|(?:a |one |1 )?joint|in with"
+    rf"|(?:a |one |1 )?joint(?= (?:{'|'.join(sorted(SHAPE_WORDS))}|group|formation)\b)|in with"
 )
 _SHAPES_RX = "|".join(sorted(SHAPE_WORDS))
 #: "car 1 goes in the circle with car 2", "a ring with car 1 and car 3 in it": the targets
@@ -743,6 +743,12 @@ RX_OTHERS = _rx(
     r"(?:the )?other (?:2|3|ones|cars|targets|vehicles)|the others|others|the rest"
     r"|(?:everything|everyone|everybody) else|(?:the )?remaining(?: (?:2|cars|targets|ones))?"
     r"|(?:the )?2 others"
+)
+#: "car 2 is fine", "the van stays as it is": that target's group is kept as it is.
+RX_KEPT_AS_IS = _rx(
+    r"(?:is|are|stays?|remains?|can stay|keeps? (?:its|their) (?:shape|formation))"
+    r"(?: (?:fine|unchanged|as (?:it is|is|before|they are)|the same|as it was))?"
+    r"(?= *[.,;!]| *$)"
 )
 #: "leave the others alone", "the rest stay as they are": no change for the others.
 RX_OTHERS_UNCHANGED = _rx(

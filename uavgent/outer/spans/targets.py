@@ -24,6 +24,7 @@ from uavgent.outer.lexicon import (
     RX_FROM_TRACKING,
     RX_INDIVIDUALLY,
     RX_INSTEAD_OF,
+    RX_KEPT_AS_IS,
     RX_MERGE,
     RX_ON_ITS_OWN,
     RX_OTHERS,
@@ -428,7 +429,12 @@ def find_targets(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                 k += 2
                 continue
         # -- a colour alone as the name: "red gets the line", "van - triangle; red - circle"
-        if w in COLORS and len(_coloured(ctx, w)) == 1 and _bare_colour(doc, k):
+        if (
+            w in COLORS
+            and len(_coloured(ctx, w)) == 1
+            and _bare_colour(doc, k)
+            and doc.token(k - 1) not in ("code", "alert", "condition", "status")
+        ):
             read_mention(doc, ctx, f, article_start(doc, k), k + 1, _coloured(ctx, w), lenient)
             k += 1
             continue
@@ -721,6 +727,11 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             doc.claim(a, b)
             f.dropped += replaced
             f.mentions = [m for m in f.mentions if m not in replaced]
+    for _m, a, b in doc.find(RX_KEPT_AS_IS):  # "car 2 is fine": kept, not re-shaped
+        subjects = [x for x in f.mentions if x.b == a and set(x.names) <= set(f.current_targets)]
+        if subjects and doc.words(a, b) not in ("is", "are"):
+            doc.claim(a, b)
+            f.mentions = [m for m in f.mentions if m not in subjects]
     for _m, a, b in doc.find(RX_DROP_AFTER):  # "the van is off the hook"
         subjects = [x for x in f.mentions if x.b == a]
         if subjects:
