@@ -209,15 +209,21 @@ def test_dev2_rejects_a_repeated_text_and_a_wrong_prefix(halves, dev2) -> None:
     assert any("duplicate text" in e for e in cc.validate_dev2([*dev2, dev2[0]]))
 
 
-LATER_SETS = ["dev3", "dev4", "dev5", "dev6", "dev7"]
+#: The later development sets and the id prefix of each (dev10 onwards: ``d10-``).
+LATER_PREFIX = {
+    **{f"dev{n}": f"dev{n}-" for n in range(3, 10)},
+    **{f"dev{n}": f"d{n}-" for n in range(10, 14)},
+}
+LATER_SETS = list(LATER_PREFIX)
 
 
 @pytest.mark.parametrize("name", LATER_SETS)
 def test_later_development_sets_are_valid_and_independent(name: str) -> None:
-    """dev3..dev7: every item valid with its prefix, unique ids and texts, and no text that
+    """dev3..dev13: every item valid with its prefix, unique ids and texts, and no text that
     repeats the regression set, dev, test or another development set."""
     items = cc.load(cc.HERE / f"{name}.jsonl")
-    errs = [f"{it.get('id')}: {e}" for it in items for e in cc.validate_item(it, prefix=f"{name}-")]
+    prefix = LATER_PREFIX[name]
+    errs = [f"{it.get('id')}: {e}" for it in items for e in cc.validate_item(it, prefix=prefix)]
     assert not errs, errs[:5]
     for key in ("id", "text"):
         vals = [cc.normalise_text(str(it[key])) if key == "text" else it[key] for it in items]
