@@ -1212,3 +1212,12 @@ def test_second_probe_groups_kept_targets_and_idioms():
     assert groups(i) == {(("car1",), "circle"), (("car2",), "circle")}
     assert refused("Code red, follow the van")
     assert refused("Follow the van in a circle, no squares please")
+
+
+def test_numbered_lists_after_a_singular_noun_and_more_drop_verbs():
+    assert groups(read("Track car 1 and 2")) == {(("car1",), "grid"), (("car2",), "grid")}
+    assert groups(read("follow car 1 & 3 in a line")) == {(("car1",), "line"), (("car3",), "line")}
+    assert read("follow car 1 and 2 m apart").spacing == 2
+    three = "track all three cars in circles"
+    for t in ("never mind the red car", "no more car 1", "exclude car 1", "abandon car 1"):
+        assert groups(read(t, LABELLED, three)) == {(("car2",), "circle"), (("car3",), "circle")}

@@ -773,6 +773,8 @@ RX_DROP_AFTER = _rx(
 )
 RX_DROP = _rx(
     r"drop|forget(?: about)?|leave|remove|release|let go(?: of)?|take away|take off"
+    r"|never mind|(?:don't|do not|dont) bother with|no more|exclude|abandon"
+    r"|take the drones off"
     r"|break off(?: from)?|disengage(?: from)?|stop (?:following|tracking|chasing)"
 )
 #: "... from tracking" after a dropped target (not a new tracking order).

@@ -338,6 +338,7 @@ def find_targets(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             L, name = hit
             read_mention(doc, ctx, f, k, k + L, [name], lenient)
             k += L
+            k = _numbered_list(doc, ctx, f, k, lenient)  # "car 1 and 2", "car 1 & 3"
             continue
         sing = singular(w) if w.isalpha() else w
         members = tg.members(sing) if w.isalpha() else None
@@ -759,6 +760,26 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         f.mentions.append(TargetMention(a, b, words, tuple(rest), collective=True))
         f.mentions.sort(key=lambda m: m.a)
     resolve_previews(f)
+
+
+def _numbered_list(doc: Doc, ctx: InterpretContext, f: Found, k: int, lenient: bool) -> int:
+    """After a numbered name ending at token ``k`` ("car 1"), more numbers of the same noun
+    joined by "and", "&" or "," ("car 1 and 2", "car 1, 2 & 3"): one mention each. Returns
+    the token after the list."""
+    prev = doc.toks[k - 1]
+    if prev.num is None or k < 2:
+        return k
+    noun = doc.toks[k - 2].text
+    while doc.text(k) in ("and", ",", "&") and doc.text(k + 1) is not None:
+        t = doc.toks[k + 1]
+        name = f.tg.seqs.get((noun, t.text)) if t.num is not None else None
+        after = doc.token(k + 2)
+        if name is None or after in UNIT_FACTOR or (after is not None and after in TARGET_NOUNS):
+            break
+        read_mention(doc, ctx, f, k + 1, k + 2, [name], lenient)
+        doc.claim(k, k + 1)
+        k += 2
+    return k
 
 
 def _match_seq(doc: Doc, k: int, table) -> tuple[int, str] | None:
