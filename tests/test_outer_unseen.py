@@ -678,8 +678,12 @@ def test_probe_findings_second_batch():
 
 def test_edits_naming_targets_with_unread_words_are_refused_and_switches_move():
     three = "Track car 1, car 2 and car 3"
-    for text in ("the van is clear", "call off car 2", "abandon the van"):
+    for text in ("the van is clear", "call off car 2"):
         refused(text, LABELLED, three)
+    assert groups(read("abandon the van", LABELLED, three)) == {  # a drop verb now
+        (("car1",), "grid"),
+        (("car2",), "grid"),
+    }
     assert groups(read("now car 2", LABELLED, three)) == {(("car2",), "grid")}
     assert groups(read("Switch from car 1 to car 2")) == {(("car2",), "grid")}
     assert groups(read("switch from car 1 to car 2", LABELLED, "track car 1")) == {
