@@ -459,6 +459,7 @@ class Mission:
         )
         self.check_stiffness(state, "the start positions")
         faulty = bool(sc.faults)
+        loop, add_step, between = self.loop, self.monitor.add_step, sup.between_checks
         for k in range(n_steps + 1):
             view = state
             if faulty:
@@ -469,7 +470,7 @@ class Mission:
             while cmds and cmds[0].t <= state.t + 1e-9:
                 self.command(view, cmds.pop(0).text)
             if k > 0:
-                sup.between_checks(view)
+                between(view)
                 if k >= next_check:
                     self._period = sc.supervisor.check_period  # unless the check chooses one
                     self.check(state, view)
@@ -482,10 +483,10 @@ class Mission:
                 frame_refs.append(sup.refs)  # positions: after the loop, per references
             if k == n_steps:
                 break
-            state = self.loop.step(state, sup.refs)
-            info = self.loop.last_info
+            state = loop.step(state, sup.refs)
+            info = loop.last_info
             self._saturated |= info.saturated > 0
-            self.monitor.add_step(info)
+            add_step(info)
             if progress is not None and k % 50 == 0:
                 progress(k / n_steps)
         for c in self.calls.cancel_all():

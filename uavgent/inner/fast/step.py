@@ -522,6 +522,9 @@ def _disturb(ts, wkind, wconst, gct, gk0, gknots, w):
 
 #: Entries of the settings header at the start of the packed integer array (:func:`layout`).
 N_HEADER = 13
+#: Segment boundaries of the three packed arrays, stored after the header (F, I, R).
+N_FO, N_IO, N_RO = 13, 15, 9
+_OFFSETS = N_HEADER + N_FO + N_IO + N_RO
 
 
 @njit(cache=True, fastmath=False)
@@ -534,19 +537,24 @@ def layout(h):
     ``F`` (float, 1-D): settings (dt, gain, radius, stability, max_speed, d_safe, safety
     rate, margin, swirl), walls lower (3), upper (3), gust correlation times (G), knot times
     (K); sub-step sizes, stats, the filter's bounds, pair distances, squared corrections, QP
-    point (3), filter tally (5).  ``I`` (int, 1-D): the header, GPS edges (n), anchor index
-    (n), set pointer (S + 1), set members (L), knot pointer (B + 1), disturbance kinds (P),
-    first gust knots (G); first codes, signature codes (count first), codes, the filter's row
-    pointer, six per-drone int rows (6 n), the filter's pair ends (2 pairs).  ``R`` (float,
-    3 columns): offsets (n), world points (n), set centroids (max(1, S)), knot points (K),
-    constant winds (P); nine per-drone rows (9 n), target rows (3 nb), the filter's normals.
+    point (3), filter tally (5).
+
+    ``I`` (int, 1-D): the header and these boundaries (:data:`N_FO`, :data:`N_IO`,
+    :data:`N_RO` entries), GPS edges (n), anchor index (n), set pointer (S + 1), set members
+    (L), knot pointer (B + 1), disturbance kinds (P), first gust knots (G); first codes,
+    signature codes (count first), codes, the filter's row pointer, six per-drone int rows
+    (6 n), the filter's pair ends (2 pairs).
+
+    ``R`` (float, 3 columns): offsets (n), world points (n), set centroids (max(1, S)), knot
+    points (K), constant winds (P); nine per-drone rows (9 n), target rows (3 nb), the
+    filter's normals.
     """
     n, nb = h[11], h[12]
     npairs = n * (n - 1) // 2
     rows = 2 * npairs + 6 * n
     ncodes = npairs + nb * n + n + 1
     fl = (9, 3, 3, h[9], h[10], h[4], N_STATS, rows, npairs, n, 3, 5)
-    il = (N_HEADER, n, n, h[5] + 1, h[6], h[7] + 1, h[8], h[9],
+    il = (_OFFSETS, n, n, h[5] + 1, h[6], h[7] + 1, h[8], h[9],
           ncodes, ncodes + 1, ncodes, n + 1, 6 * n, 2 * npairs)  # fmt: skip
     rl = (n, n, max(1, h[5]), h[10], h[8], 9 * n, 3 * nb, rows)
     fo = np.zeros(len(fl) + 1, np.int64)
@@ -576,7 +584,8 @@ def small_step(p, q0, t0, F, I, R, gknots):  # noqa: E741
     each argument at every call, ~75 ns each): ``F`` floats, ``I`` integers (the header
     first), ``R`` rows of three floats; ``max_speed``, ``d_safe`` < 0: none.
     """
-    fo, io, ro = layout(I[:N_HEADER])
+    o = N_HEADER  # the boundaries, stored after the header by SmallStepPlan._bind
+    fo, io, ro = I[o : o + N_FO], I[o + N_FO : o + N_FO + N_IO], I[o + N_FO + N_IO : _OFFSETS]
     dt, gain, radius, stability = F[0], F[1], F[2], F[3]
     max_speed, d_safe, rate, margin, swirl = F[4], F[5], F[6], F[7], F[8]
     lower, upper, gct, kt = F[fo[1] : fo[2]], F[fo[2] : fo[3]], F[fo[3] : fo[4]], F[fo[4] : fo[5]]
@@ -933,7 +942,8 @@ class SmallStepPlan:
              self.kt.size, n, nb],
             dtype=np.int64,
         )  # fmt: skip
-        fo, io, ro = (x.tolist() for x in layout(head))
+        fo_a, io_a, ro_a = layout(head)
+        fo, io, ro = fo_a.tolist(), io_a.tolist(), ro_a.tolist()
         lower, upper = self.walls
         F = np.zeros(fo[-1])
         F[: fo[1]] = [
@@ -943,7 +953,8 @@ class SmallStepPlan:
         F[fo[1] : fo[2]], F[fo[2] : fo[3]] = lower, upper
         F[fo[3] : fo[4]], F[fo[4] : fo[5]] = self.gusts.times, self.kt
         I = np.zeros(io[-1], np.int64)  # noqa: E741
-        I[: io[1]] = head
+        I[:N_HEADER] = head
+        I[N_HEADER:_OFFSETS] = np.concatenate([fo_a, io_a, ro_a])
         for k, part in enumerate((anch, idx, sptr, sidx, self.kptr, self.wkind), start=1):
             I[io[k] : io[k + 1]] = part
         R = np.zeros((ro[-1], 3))
