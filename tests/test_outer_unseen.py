@@ -1225,3 +1225,12 @@ def test_numbered_lists_after_a_singular_noun_and_more_drop_verbs():
     three = "track all three cars in circles"
     for t in ("never mind the red car", "no more car 1", "exclude car 1", "abandon car 1"):
         assert groups(read(t, LABELLED, three)) == {(("car2",), "circle"), (("car3",), "circle")}
+
+
+def test_non_native_exclusions_own_shapes_and_halves():
+    i = read("Follow the red one and the blue one, each with own square, the van not.")
+    assert groups(i) == {(("car1",), "square"), (("car2",), "square")}
+    i = read("Van, no. Only red car and blue car follow, line formation.")
+    assert groups(i) == {(("car1",), "line"), (("car2",), "line")}
+    assert read("Search forest at two and half meters altitude.", SAR).altitude == 2.5
+    assert read("Follow: the van and the blue car sharing one square; red car in a V of its own")

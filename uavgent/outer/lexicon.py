@@ -718,7 +718,8 @@ RX_TOGETHER_WITH = _rx(
 RX_INDIVIDUALLY = _rx(
     r"(?:don't|dont|do not|no longer|not)(?: (?:follow|track)(?: them)?)? (?:as|in) (?:one|1|a"
     r" single) (?:block|group|formation|unit|blob)(?: anymore| any more| now)?"
-    r"|individually|separately|(?:each )?(?:in )?(?:its|their) own(?: (?:group|formation))?"
+    r"|individually|separately|(?:each )?(?:in |with )?(?:its|their) own(?: (?:group|formation))?"
+    r"|(?:each )?with own"
     r"|(?:one|1) (?:group )?each"
     r"|(?:one|1|a) (?:group|formation) (?:per|for each|for every) (?:car|target|vehicle|suspect)"
     r"|split (?:up )?into (?:separate |individual )?groups"
@@ -769,6 +770,7 @@ RX_INSTEAD_OF = _rx(r"instead of|rather than|in place of")
 RX_DROP_AFTER = _rx(
     r"(?:is|are) (?:off the hook|free to go|released|dismissed)|can go"
     r"|(?:is |are )?(?:out|done|gone)(?= *[.,;!]| *$)"
+    r"|(?:, )?(?:no|not)(?= *[.;!]| *$| , (?!(?:and )?(?:no|not)\b))"  # "the van, no."
     r"|(?:: )?(?:don't|do not|dont) bother(?: with (?:it|them))?|: (?:skip|none|nothing)"
 )
 RX_DROP = _rx(

@@ -463,6 +463,8 @@ class _Reader:
         integer = s.isdigit()
         if integer and self._words_at(k, ("and", "a", "half")):
             value, last = value + Decimal("0.5"), k + 3
+        elif integer and self._half_unit(k):
+            value, last = value + Decimal("0.5"), k + 2
         elif self._word(k + 1) in _SCALE_VALUE and not self._adjacent(k, k + 1):
             value, last = value * _SCALE_VALUE[self._word(k + 1)], k + 1
         return self._tail(k, last, value, literal=s)
@@ -515,6 +517,11 @@ class _Reader:
                 k,
                 j,
             )
+
+    def _half_unit(self, k: int) -> bool:
+        """ "two and half metres" (no "a"): a half only right before a length unit."""
+        after = self._word(k + 3)
+        return self._words_at(k, ("and", "half")) and after is not None and bool(_metres_per(after))
 
     def _words_at(self, k: int, words: tuple[str, ...]) -> bool:
         return all(self._word(k + 1 + n) == w for n, w in enumerate(words))
@@ -746,6 +753,8 @@ class _Reader:
                 last, decimals = point_last, True
         if not decimals and not digit_run and self._words_at(last, ("and", "a", "half")):
             value, last = value + Decimal("0.5"), last + 3
+        elif not decimals and not digit_run and self._half_unit(last):  # "two and half metres"
+            value, last = value + Decimal("0.5"), last + 2
         elif self._word(last + 1) == "dozen" and not self._adjacent(last, last + 1):
             value, last = value * 12, last + 1
         found, j = self._tail(k, last, value, literal=None)
