@@ -1234,3 +1234,13 @@ def test_non_native_exclusions_own_shapes_and_halves():
     assert groups(i) == {(("car1",), "line"), (("car2",), "line")}
     assert read("Search forest at two and half meters altitude.", SAR).altitude == 2.5
     assert read("Follow: the van and the blue car sharing one square; red car in a V of its own")
+
+
+def test_questions_for_information_and_past_settings_are_refused_requests_are_not():
+    t = "Is the search of the forest still going? I'd like to know how far along it is."
+    assert "a question, not an order" in str(refused(t, SAR))
+    assert read("Is it possible to search the forest?", SAR).mode == "search"
+    assert read("Is possible to track car 1 and car 3 together in one circle?").groups
+    assert read("When you have a moment, could the drones follow car 2 in a square?").groups
+    t = "The night shift had the drones 20 metres up and 5 apart. Please follow the blue car."
+    assert "reports, not orders" in str(refused(t))

@@ -87,7 +87,12 @@ __all__ = ["compose"]
 
 
 #: Words of a sentence that reports rather than orders ("We lost the red car.").
-_REPORTERS = frozenset("yesterday earlier lost seen police decoy custody".split())
+_REPORTERS = frozenset("yesterday earlier lost seen police decoy custody had was were".split())
+#: First words of a question that asks for information, not an order ("Is the search still
+#: going?"); "is it possible to ...", "could you ..." are requests.
+_QUESTION_OPENERS = frozenset(
+    "is are was were has have how what where when why which who did does".split()
+)
 #: Verbs right after a target that report on it ("the red car pulled over").
 _REPORT_AFTER = frozenset(
     """is are was were has have had pulled stopped parked crashed turned went left seems
@@ -197,7 +202,34 @@ def _refuse_addressed_group(sp: Spans) -> None:
         )
 
 
+#: Words that make a question a request ("is it possible to ...", "... could you ...").
+_ASKS_FOR = frozenset(
+    "possible ok okay alright fine feasible could would can will please mind".split()
+)
+
+
+def _refuse_questions(sp: Spans) -> None:
+    """A command whose only sentences with an order in them are questions for information
+    ("Is the search of the forest still going?") is refused: a question is not an order."""
+    sid = _sentence_ids(sp)
+    toks = [t.text for t in sp.tokens]
+    order_sents = {sid[k] for k in (*sp.track_k, *sp.search_k)} | {sid[r.k] for r in sp.regions}
+    order_sents |= {sid[sh.k] for sh in sp.shapes}
+    if not order_sents:
+        return
+    for s in order_sents:
+        ks = [k for k, x in enumerate(sid) if x == s]
+        first = next((toks[k] for k in ks if toks[k].isalpha()), "")
+        asks = toks[ks[-1]] == "?" and first in _QUESTION_OPENERS
+        requests = bool({toks[k] for k in ks} & _ASKS_FOR)  # "is it possible to", "could"
+        if not asks or requests:
+            return
+    w = " ".join(sp.raw.split())[:80]
+    raise IntentError(f"{w!r} is a question, not an order; say what the swarm should do", [w])
+
+
 def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
+    _refuse_questions(sp)
     _refuse_addressed_group(sp)
     sp = _without_background(sp)
     fresh = "search" if sp.search_k else ("track" if sp.track_k else None)
