@@ -459,7 +459,6 @@ class Mission:
         )
         self.check_stiffness(state, "the start positions")
         faulty = bool(sc.faults)
-        loop, add_step, between = self.loop, self.monitor.add_step, sup.between_checks
         for k in range(n_steps + 1):
             view = state
             if faulty:
@@ -470,7 +469,7 @@ class Mission:
             while cmds and cmds[0].t <= state.t + 1e-9:
                 self.command(view, cmds.pop(0).text)
             if k > 0:
-                between(view)
+                sup.between_checks(view)
                 if k >= next_check:
                     self._period = sc.supervisor.check_period  # unless the check chooses one
                     self.check(state, view)
@@ -483,10 +482,10 @@ class Mission:
                 frame_refs.append(sup.refs)  # positions: after the loop, per references
             if k == n_steps:
                 break
-            state = loop.step(state, sup.refs)
-            info = loop.last_info
+            state = self.loop.step(state, sup.refs)
+            info = self.loop.last_info
             self._saturated |= info.saturated > 0
-            add_step(info)
+            self.monitor.add_step(info)
             if progress is not None and k % 50 == 0:
                 progress(k / n_steps)
         for c in self.calls.cancel_all():
