@@ -1244,3 +1244,26 @@ def test_questions_for_information_and_past_settings_are_refused_requests_are_no
     assert read("When you have a moment, could the drones follow car 2 in a square?").groups
     t = "The night shift had the drones 20 metres up and 5 apart. Please follow the blue car."
     assert "reports, not orders" in str(refused(t))
+
+
+def test_third_probe_regressions():
+    a = "follow the red car in a circle at 20 m, 4 m apart"
+    assert read("pull up to 30 m", LABELLED, a).altitude == 30
+    assert read("lower the spacing to 2 m", LABELLED, a).altitude == 20
+    assert read("take off 5 m of altitude", LABELLED, a).altitude == 15
+    assert "a new size" in str(refused("shrink the circle to 3 m", LABELLED, a))
+    three = "follow all three cars in circles at 20 m"
+    for t in ("fan car 2 out", "no more drones for the red car", "is the red car gone"):
+        refused(t, LABELLED, three)
+    assert groups(read("follow the red car and actually the blue car too")) == {
+        (("car1",), "grid"),
+        (("car2",), "grid"),
+    }
+    refused("follow car 1 and 2 of the drones on car 3")
+    i = read("all in a line, car 2 is fine", LABELLED, three)
+    assert groups(i) == {(("car1",), "line"), (("car2",), "circle"), (("car3",), "line")}
+    assert refused("group 2 keep following the blue car", CARS_LIVE, three)
+    assert groups(read("follow the van. the red car also, both in a circle.")) == {
+        (("car3",), "circle"),
+        (("car1",), "circle"),
+    }

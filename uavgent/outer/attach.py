@@ -231,6 +231,11 @@ def _outside_shaped_sentences(sp: Spans, mentions: list[TargetMention]) -> set[i
     named = {sid[m.a] for m in mentions}
     if not shaped or not shaped <= named:
         return set()
+    back = {"both", "all", "them", "everyone", "they", "each"}  # "..., both in a circle"
+    if any(sid[k] in shaped and t.text in back for k, t in enumerate(sp.tokens)):
+        return set()
+    if any(m.collective and sid[m.a] in shaped for m in mentions):
+        return set()
     in_shaped = {n for m in mentions if sid[m.a] in shaped for n in m.names}
     return {
         i for i, m in enumerate(mentions) if sid[m.a] not in shaped and not set(m.names) & in_shaped

@@ -187,9 +187,15 @@ def _refuse_addressed_group(sp: Spans) -> None:
     if g is None or g.b >= len(sp.tokens):
         return
     nxt = sp.tokens[g.b].text
-    if nxt in ("should", "must", "will", "shall", "to", "now", "please"):
-        nxt = sp.tokens[g.b + 1].text if g.b + 1 < len(sp.tokens) else ""
-    verb_next = g.b in sp.track_k or (g.b + 1 in sp.track_k and nxt in TRACK_VERBS)
+    lead = ("should", "must", "will", "shall", "to", "now", "please", "keep", "continue")
+    skip = 1 + (nxt in lead) + (g.b + 1 < len(sp.tokens) and sp.tokens[g.b + 1].text in lead)
+    verb_next = any(g.b + j in sp.track_k for j in range(skip + 1)) or any(
+        g.b + j in sp.track_k for j in (0, 1, 2) if nxt in lead
+    )
+    resumes = sp.resume is not None and sp.resume[0] in (g.b, g.b + 1, g.b + 2)
+    if resumes and any(m.a > g.b for m in sp.mentions):  # "group 2 keep following the van"
+        verb_next = True
+        sp = replace(sp, track_k=(*sp.track_k, sp.resume[0]))
     if nxt not in (",", ":", "-") and not verb_next:
         return
     if any(m.a < g.a for m in sp.mentions) or any(k < g.a for k in sp.track_k):
@@ -1255,7 +1261,11 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
             )
             _refuse_shape_as_pointer(sp, cur)
             data["formation"] = shape
-            data["groups"] = [{**g, "formation": shape} for g in data["groups"]]
+            kept = set(sp.kept)  # "all in a line, car 2 is fine": car 2's group stays
+            data["groups"] = [
+                g if kept & set(g.get("targets") or ()) else {**g, "formation": shape}
+                for g in data["groups"]
+            ]
             changed = True
         if sp.drones and not (mentions or sp.group_refs or enum):
             groups = [dict(g) for g in data["groups"]]

@@ -494,9 +494,11 @@ RX_ALT_CHANGE_KW = _rx(
     rf"(?P<dir>raise|increase|lower|decrease|reduce|drop|cut|bump)(?: the)? {_ALT_KW}(?: by)?"
     rf" (?P<v>{_N})(?: (?P<u>{_U}))?"
     # "add 5 m of altitude", "lose 5 m of height", "an extra 10 m of altitude"
-    rf"|(?P<dir2>add|gain|lose|drop|shed|cut|an extra|another|extra) (?P<v2>{_N}) (?P<u2>{_U})"
+    rf"|(?P<dir2>add|gain|lose|drop|shed|cut|take off|an extra|another|extra) (?P<v2>{_N})"
+    rf" (?P<u2>{_U})"
     rf"(?: (?:of|in))? {_ALT_KW}"
 )
+
 #: "10 m up from here", "5 m above where you are": a climb from the current height.
 RX_ALT_FROM_HERE = _rx(
     rf"(?P<v>{_N}) (?P<u>{_U}) (?P<dir>up|higher|down|lower|above|below) (?:from here|from where"
@@ -504,10 +506,18 @@ RX_ALT_FROM_HERE = _rx(
 )
 #: "shrink to 2 m", "widen it to 6 m", "gaps set to 4 m": a spacing, not an altitude.
 RX_SPACING_VERB_TO = _rx(
-    r"(?:shrink|widen|narrow|expand|loosen|squeeze|compress|tighten|spread|space|close ranks"
-    r"|pull|separate|set the gaps|gaps set|gap set|set the gap|open)(?: (?:them|it|the drones"
-    r"|the formation|the gaps?|out|in|up))*"
+    r"(?:(?:shrink|widen|narrow|expand|loosen|squeeze|compress|tighten|spread|space|close ranks"
+    r"|separate|set the gaps|gaps set|gap set|set the gap)(?: (?:them|it|the drones|the gaps?"
+    r"|out|in|down|up))*"
+    r"|(?:lower|raise|reduce|increase|cut|bring) the (?:spacing|gaps?|separation))"
     rf" to {_APPROX}(?P<v>{_N})(?: (?P<u>{_U}))?"
+)
+#: "shrink the circle to 3 m": the size (radius? diameter?) or the spacing? (refused)
+RX_SHAPE_RESIZE_TO = _rx(
+    r"(?:shrink|widen|narrow|expand|loosen|squeeze|compress|tighten|enlarge|grow)"
+    r"(?: (?:the|its|their|[a-z0-9]+'s|car|van))*"
+    rf" (?:{'|'.join(sorted(SHAPE_WORDS))}|formation|shape)(?: down| up)? to {_APPROX}"
+    rf"(?P<v>{_N})(?: (?P<u>{_U}))?"
 )
 #: "add 2 m of spacing", "another 2 m apart", "bump the spacing 2 m", "close up 1 m",
 #: "tighten 1 m", "cut the spacing 1 m": a spacing change.

@@ -284,6 +284,7 @@ class Found:
     moved_to: list[TargetMention] = field(default_factory=list)
     group_count: tuple[int, str] | None = None
     reshaped: ShapeMention | None = None
+    kept: list[str] = field(default_factory=list)
     swap: str | None = None
     same: str | None = None
     respectively: bool = False
@@ -349,6 +350,8 @@ class Spans:
     """ "three groups: ...": the number of groups announced, and its words."""
     reshaped: ShapeMention | None = None
     """ "make the circle a cube": the formation replaced (the groups flying it change)."""
+    kept: tuple[str, ...] = ()
+    """Targets said to stay as they are ("car 2 is fine"): an edit leaves their groups."""
     swap: str | None = None
     same: str | None = None
     respectively: bool = False

@@ -27,6 +27,7 @@ from uavgent.outer.lexicon import (
     RX_EACH_COUNT,
     RX_ELLIPTIC_COUNT,
     RX_LENGTH,
+    RX_SHAPE_RESIZE_TO,
     RX_SIZES,
     RX_SPACING,
     RX_SPACING_ADD,
@@ -127,7 +128,7 @@ def _unsigned(doc: Doc, m: re.Match[str], a: int, b: int) -> None:
 
 
 #: Verbs of a descent besides the down words ("lose 5 m of altitude", "shed", "below").
-_LOSE_WORDS = frozenset({"lose", "shed", "cut", "below"})
+_LOSE_WORDS = frozenset({"lose", "shed", "cut", "below", "take off"})
 #: Words around a bare "5 m up" that do not say whether it is a height or a climb.
 _BARE_COURTESY = frozenset("please now ok okay then and , . ! ;".split())
 
@@ -142,6 +143,13 @@ def find_numbers(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             down = _RX_DOWN.search(_direction(m)) or _direction(m) in _LOSE_WORDS
             f.alt_rel.append(_value(doc, m, a, b, rel_sign=-1.0 if down else 1.0))
             doc.claim(a, b)
+    for _m, a, b in doc.find(RX_SHAPE_RESIZE_TO):
+        w = doc.words(a, b)
+        raise IntentError(
+            f"{w!r}: a new size (radius? width?) or a new spacing? say 'a radius of 3 m' or "
+            "'3 m apart'",
+            [w],
+        )
     for m, a, b in doc.find(RX_SPACING_VERB_TO):  # "shrink to 2 m": the spacing
         f.spacing_abs.append(_value(doc, m, a, b))
         doc.claim(a, b)

@@ -145,6 +145,18 @@ def _coloured(ctx: InterpretContext, colour: str) -> list[str]:
     return [n for n, lab in ctx.target_labels.items() if colour in lab.lower().split()]
 
 
+#: Drop phrases that drop only a target named right after them.
+_DROP_RIGHT_BEFORE = frozenset(
+    {"no more", "never mind", "don't bother with", "do not bother with", "dont bother with"}
+)
+
+
+def _names_a_part(doc: Doc, x) -> bool:
+    """The mention is followed by a part of it ("the van's formation", "the van circle")."""
+    nxt = doc.token(x.b)
+    return nxt is not None and (nxt in SHAPE_WORDS or nxt in ("formation", "shape", "group"))
+
+
 #: Words before "three groups" that announce how many groups there will be.
 _BEFORE_GROUP_COUNT = frozenset(", ; : - . ! ? in into make form split use with".split())
 #: Words after a colour that make it the name of a target ("red gets the line").
@@ -564,6 +576,9 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         a, b = doc.starts.get(m_.start()), doc.ends.get(m_.end())
         if a is None or b is None:
             continue
+        tail = {doc.toks[j].text for j in range(b + 1, min(len(doc), b + 8))}
+        if tail & {"too", "also", "well"} or (a > 0 and doc.toks[a - 1].text == "as"):
+            continue  # "actually the blue car too", "as I said, the van": an addition
         b += 1
         before = [m for m in f.mentions if m.b <= a]
         inside = [m for m in f.mentions if a <= m.a and m.b <= b]
@@ -681,7 +696,11 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             f.mentions = [m for m in f.mentions if m not in held]
             doc.claim(k, k + 1)
             doc.claim(go, go + 1)
-    for _m, a, b in doc.find(RX_DROP):
+    for m_, a, b in doc.find(RX_DROP):
+        if m_.group() in _DROP_RIGHT_BEFORE and not any(
+            x.a in (b, b + 1) and not _names_a_part(doc, x) for x in f.mentions
+        ):
+            continue  # "no more drones for the red car", "never mind the van's formation"
         end = next(  # "drop car 1 and follow car 3": the next order ends the list
             (k for k in range(b, len(doc)) if doc.toks[k].text in _DROP_LIST_END), len(doc)
         )
@@ -732,9 +751,15 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         subjects = [x for x in f.mentions if x.b == a and set(x.names) <= set(f.current_targets)]
         if subjects and doc.words(a, b) not in ("is", "are"):
             doc.claim(a, b)
+            f.kept += [n for x in subjects for n in x.names]
             f.mentions = [m for m in f.mentions if m not in subjects]
-    for _m, a, b in doc.find(RX_DROP_AFTER):  # "the van is off the hook"
+    for m_, a, b in doc.find(RX_DROP_AFTER):  # "the van is off the hook"
         subjects = [x for x in f.mentions if x.b == a]
+        short = m_.group().split()[-1] in ("out", "done", "gone", "no", "not")
+        if short:  # "car 2 out", "the van, no": only a clause of its own, not "fan car 2 out"
+            subjects = [
+                x for x in subjects if x.a == 0 or doc.toks[x.a - 1].text in (",", ".", ";", "and")
+            ]
         if subjects:
             doc.claim(a, b)
             f.dropped += subjects
@@ -762,6 +787,10 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     resolve_previews(f)
 
 
+#: Words after "car 1 and 2" that make the 2 a count ("2 of the drones", "2 on car 3").
+_NOT_A_LIST_AFTER = frozenset("of on for around over with to at".split())
+
+
 def _numbered_list(doc: Doc, ctx: InterpretContext, f: Found, k: int, lenient: bool) -> int:
     """After a numbered name ending at token ``k`` ("car 1"), more numbers of the same noun
     joined by "and", "&" or "," ("car 1 and 2", "car 1, 2 & 3"): one mention each. Returns
@@ -774,7 +803,8 @@ def _numbered_list(doc: Doc, ctx: InterpretContext, f: Found, k: int, lenient: b
         t = doc.toks[k + 1]
         name = f.tg.seqs.get((noun, t.text)) if t.num is not None else None
         after = doc.token(k + 2)
-        if name is None or after in UNIT_FACTOR or (after is not None and after in TARGET_NOUNS):
+        stop = after in UNIT_FACTOR or after in TARGET_NOUNS or after in _NOT_A_LIST_AFTER
+        if name is None or stop:
             break
         read_mention(doc, ctx, f, k + 1, k + 2, [name], lenient)
         doc.claim(k, k + 1)
