@@ -145,6 +145,8 @@ def _coloured(ctx: InterpretContext, colour: str) -> list[str]:
     return [n for n, lab in ctx.target_labels.items() if colour in lab.lower().split()]
 
 
+#: Words after a first "group" that make it a verb ("Group the first two cars ...").
+_AFTER_GROUP_VERB = frozenset("the them all these those both cars vehicles targets".split())
 #: Drop phrases that drop only a target named right after them.
 _DROP_RIGHT_BEFORE = frozenset(
     {"no more", "never mind", "don't bother with", "do not bother with", "dont bother with"}
@@ -534,7 +536,11 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         if k > 0 and doc.toks[k - 1].text not in ("the", "and", ",", ";", "."):
             continue  # "for a second", "first of all": not a reference
         end = k + 2 if one else k + 1
-        groups_named = f.group_refs or any(x.text in GROUP_NOUNS | GROUP_PLURALS for x in doc.toks)
+        groups_named = f.group_refs or any(
+            x.text in GROUP_NOUNS | GROUP_PLURALS
+            and not (j == 0 and doc.token(1) in _AFTER_GROUP_VERB)  # "Group the first two ..."
+            for j, x in enumerate(doc.toks)
+        )
         if groups_named:
             f.group_refs.append(GroupMention(k, end, t.src or t.text, ordinal - 1))
             doc.claim(k, end)
