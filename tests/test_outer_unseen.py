@@ -1267,3 +1267,12 @@ def test_third_probe_regressions():
         (("car3",), "circle"),
         (("car1",), "circle"),
     }
+
+
+def test_sizes_named_by_axis_and_group_as_a_verb():
+    t = "Search around (100, 75), 60 m east-west by 40 m north-south."
+    assert read(t, SAR).search_region.bounds() == (70, 55, 130, 95)
+    t = "search 40 m north-south by 80 m east-west centred on (150, 100)"
+    assert read(t, SAR).search_region.bounds() == (110, 80, 190, 120)
+    i = read("Group the first two cars into one grid and give the third a cross.")
+    assert groups(i) == {(("car1", "car2"), "grid"), (("car3",), "cross")}

@@ -412,6 +412,31 @@ _RX_COLOUR_AFTER = re.compile(
 )
 
 
+_NUM_U = r"(?P<{0}>[0-9]+(?:\.[0-9]+)?)(?: ?(?P<u{0}>m|metres?|meters?|km|ft|feet))?"
+_EW = r"(?:east ?- ?west|west ?- ?east|e ?- ?w|wide|across)"
+_NS = r"(?:north ?- ?south|south ?- ?north|n ?- ?s|deep|high|tall)"
+#: "80 m east-west by 40 m north-south" -> "80 by 40 m" (the box's x by y size); the
+#: other order is swapped ("40 m north-south by 80 m east-west" -> "80 by 40 m").
+_RX_AXIS_BY = re.compile(
+    rf"\b{_NUM_U.format('a')} (?P<axa>{_EW}|{_NS}) (?:by|x)"
+    rf" {_NUM_U.format('b')} (?P<axb>{_EW}|{_NS})\b"
+)
+
+
+def _axis_sizes(m: re.Match[str]) -> str:
+    """The size pair of :data:`_RX_AXIS_BY` as "x by y unit" (unchanged if not one of each)."""
+    ew_first = re.fullmatch(_EW, m.group("axa")) is not None
+    ew_second = re.fullmatch(_EW, m.group("axb")) is not None
+    if ew_first == ew_second:
+        return m.group()
+    units = {m.group("ua"), m.group("ub")} - {None}
+    if len(units) > 1:
+        return m.group()
+    unit = f" {units.pop()}" if units else ""
+    x, y = (m.group("a"), m.group("b")) if ew_first else (m.group("b"), m.group("a"))
+    return f"{x} by {y}{unit}"
+
+
 def prepare_command(text: str, ctx: InterpretContext) -> str:
     """Stages 1-2 on the text: normalised (:func:`~uavgent.outer.normalise.normalise`),
     self-corrections applied (:func:`~uavgent.outer.corrections.apply_corrections`: "a
@@ -419,6 +444,7 @@ def prepare_command(text: str, ctx: InterpretContext) -> str:
     correct = corrector(ctx)
     prepared = apply_corrections(normalise(text).text, frozenset(SHAPE_WORDS))
     prepared = _RX_POSSESSIVE.sub("", prepared)  # "the blue car's group" -> "the blue car group"
+    prepared = _RX_AXIS_BY.sub(_axis_sizes, prepared)  # "80 m east-west by 40 m north-south"
     prepared = _RX_REPEATED.sub(r"\1", prepared)  # "hold, hold, hold!" -> "hold!"
     prepared = _RX_RELATIVE_COLOUR.sub(r"\1 \3 \2", prepared)  # "the car that is blue"
     prepared = _RX_COLOUR_AFTER.sub(r"\1 \3 \2", prepared)  # "the car blue" (non-native)
