@@ -1276,3 +1276,8 @@ def test_sizes_named_by_axis_and_group_as_a_verb():
     assert read(t, SAR).search_region.bounds() == (110, 80, 190, 120)
     i = read("Group the first two cars into one grid and give the third a cross.")
     assert groups(i) == {(("car1", "car2"), "grid"), (("car3",), "cross")}
+
+
+def test_interleaved_targets_and_formations_without_punctuation():
+    i = read("car1 circle car2 square car3 cross, go")
+    assert groups(i) == {(("car1",), "circle"), (("car2",), "square"), (("car3",), "cross")}

@@ -219,6 +219,21 @@ def _refuse_listed_count(sp: Spans, source: list[int], words: str) -> None:
             )
 
 
+def _interleaved(sp: Spans, mentions: list[TargetMention]) -> dict[int, ShapeMention]:
+    """ "car1 circle car2 square car3 cross": each target directly followed by its formation
+    (at most one word between), with no punctuation to split the clauses."""
+    shapes = sorted(sp.shapes, key=lambda sh: sh.k)
+    if len(mentions) != len(shapes) or len(mentions) < 2:
+        return {}
+    out = {}
+    for i, (m, sh) in enumerate(zip(mentions, shapes, strict=True)):
+        nxt = mentions[i + 1].a if i + 1 < len(mentions) else len(sp.tokens)
+        if not (m.b <= sh.k <= m.b + 2 and sh.k < nxt):
+            return {}
+        out[i] = sh
+    return out
+
+
 def _outside_shaped_sentences(sp: Spans, mentions: list[TargetMention]) -> set[int]:
     """Mentions in a sentence without a formation while every formation is said in a
     sentence with its own targets ("Track the van. Last, the red car in a V.": the van
@@ -293,7 +308,7 @@ def groups_from_mentions(
         shape_of = {i: None for i in range(len(mentions))}
         assigned: dict[int, ShapeMention] = {}
     else:
-        assigned = clause_assign(sp, ctx, mentions)
+        assigned = _interleaved(sp, mentions) or clause_assign(sp, ctx, mentions)
         shape_of = {i: sh.shape for i, sh in assigned.items()}
     single = distinct[0] if len(distinct) == 1 else default
     if sp.together:
