@@ -68,7 +68,24 @@ def diverged_sets(
             n = len(xy)
             bad = next(i for i in members if not -n <= i < n)
             raise IndexError(f"index {bad} is out of bounds for axis 0 with size {n}") from None
-        if _spread(rows) > threshold:
+        if len(rows) == 3:  # the usual set of three, _spread inline (the same operations)
+            (xa, ya), (xb, yb), (xc, yc) = rows
+            dx, dy = xa - xb, ya - yb
+            d1 = math.sqrt(dx * dx + dy * dy)
+            dx, dy = xa - xc, ya - yc
+            d2 = math.sqrt(dx * dx + dy * dy)
+            dx, dy = xb - xc, yb - yc
+            d3 = math.sqrt(dx * dx + dy * dy)
+            if d1 != d1 or d2 != d2 or d3 != d3:  # NaN: never diverged
+                continue
+            spread = d1
+            if d2 > spread:
+                spread = d2
+            if d3 > spread:
+                spread = d3
+        else:
+            spread = _spread(rows)
+        if spread > threshold:
             out.append(k)
     return out
 

@@ -903,7 +903,20 @@ class SmallStepPlan:
         if old is None or old[0] is not references or old[1] != n or old[2] != nb:
             self._bind(references, n, nb)
             self._args_key = (references, n, nb)
-        gk0, gknots = self._gust_knots(t0, n) if self.gusts.parts else self._no_gusts
+        if self.gusts.parts:
+            times = self._gust_times
+            key = self._gust_key
+            if len(times) == 1 and key is not None and key[2] == n:  # the usual: one gust part
+                ct = times[0]  # _gust_knots' window, inline
+                k = math.floor(t0 / ct)
+                if key[0][0] == k and key[1] == math.floor((t0 + self._dt) / ct) - k + 2:
+                    gk0, gknots = self._gust_arrays  # type: ignore[misc]
+                else:
+                    gk0, gknots = self._gust_knots(t0, n)
+            else:
+                gk0, gknots = self._gust_knots(t0, n)
+        else:
+            gk0, gknots = self._no_gusts
         if gk0 is not self._gk0:  # new first knots: into their slot of the packed ints
             self.I[self._gk0_slot] = gk0
             self._gk0 = gk0
