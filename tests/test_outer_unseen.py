@@ -1281,3 +1281,15 @@ def test_sizes_named_by_axis_and_group_as_a_verb():
 def test_interleaved_targets_and_formations_without_punctuation():
     i = read("car1 circle car2 square car3 cross, go")
     assert groups(i) == {(("car1",), "circle"), (("car2",), "square"), (("car3",), "cross")}
+
+
+def test_both_after_an_exception_the_three_car_and_leaving_a_target():
+    t = "Follow the blue car and the white van but not the red one, circles on both"
+    assert groups(read(t)) == {(("car2",), "circle"), (("car3",), "circle")}
+    t = "Make all drones to go high 25 meter and follow the three car in grid"
+    assert read(t).groups[0].all_targets
+    three = "Track car 1, car 2 and car 3 in circles."
+    assert groups(read("The van you can leave, continue others.", LABELLED, three)) == {
+        (("car1",), "circle"),
+        (("car2",), "circle"),
+    }

@@ -780,6 +780,8 @@ RX_INSTEAD_OF = _rx(r"instead of|rather than|in place of")
 RX_DROP_AFTER = _rx(
     r"(?:is|are) (?:off the hook|free to go|released|dismissed)|can go"
     r"|(?:is |are )?(?:out|done|gone)(?= *[.,;!]| *$)"
+    r"|(?:we |you |i )(?:can |could |may )?(?:leave|skip|ignore|drop|forget)(?: (?:it|them))?"
+    r"(?: alone| out| \x00+)?(?: for now)?(?= *[-.,;!]| *$)"
     r"|(?:, )?(?:no|not)(?= *[.;!]| *$| , (?!(?:and )?(?:no|not)\b))"  # "the van, no."
     r"|(?:: )?(?:don't|do not|dont) bother(?: with (?:it|them))?|: (?:skip|none|nothing)"
 )

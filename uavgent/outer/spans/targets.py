@@ -479,8 +479,11 @@ def find_targets(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                 after = doc.text(k + 2)
                 if after is not None and after.isalpha() and is_plural(after):
                     j, noun = k + 2, after
-            nm = tg.members(singular(noun)) if is_plural(noun) else None
             cnt = as_int(doc.toks[k].num)
+            nm = tg.members(singular(noun)) if is_plural(noun) else None
+            if nm is None and not is_plural(noun) and doc.text(k - 1) == "the":
+                sing = tg.members(noun)  # non-native "the three car": all of them
+                nm = sing if sing is not None and cnt is not None and cnt == len(sing) > 1 else None
             if nm is not None and cnt is not None:
                 nm = tg.ordered(singular(noun), nm)
                 read_mention(doc, ctx, f, k, j + 1, nm, lenient, collective=True, count=cnt)
@@ -550,7 +553,14 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     f.mentions.sort(key=lambda m: m.a)
     f.group_refs.sort(key=lambda g: g.a)
     for x in list(f.mentions):  # "the first and the third car, circles for both": those two
-        before = {nm for m in f.mentions if m.b <= x.a and not m.collective for nm in m.names}
+        before = {
+            nm
+            for m in f.mentions
+            if m.b <= x.a
+            and not m.collective
+            and not {doc.token(m.a - 1), doc.token(m.a - 2)} & {"not", "except"}
+            for nm in m.names
+        }  # "the blue car and the van but not the red one, circles on both"
         if x.collective and x.words == "both" and len(before) == 2:
             f.mentions = [m for m in f.mentions if m is not x]
     for k in range(len(doc) - 1):  # "three groups: red a line, blue a cross, ..."
@@ -859,9 +869,12 @@ def _quantifier(doc: Doc, ctx: InterpretContext, f: Found, k: int, lenient: bool
         doc.toks[i].text in ("other", "others", "rest", "remaining")
         for i in range(k + 1, min(len(doc), k + 4))
     )
+    kept = [
+        m for m in f.mentions if not {doc.token(m.a - 1), doc.token(m.a - 2)} & {"not", "except"}
+    ]
     if (
         q == "both"
-        and len({n for m in f.mentions for n in m.names}) == 2
+        and len({n for m in kept for n in m.names}) == 2
         and (nxt is None or f.tg.members(singular(nxt)) is None)
         and not others_next  # "both of the other ones": not the two named before
     ):
