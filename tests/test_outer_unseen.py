@@ -1293,3 +1293,9 @@ def test_both_after_an_exception_the_three_car_and_leaving_a_target():
         (("car1",), "circle"),
         (("car2",), "circle"),
     }
+
+
+def test_the_rest_of_the_cars_is_the_other_targets_not_a_region_part():
+    i = read("Circle the van, and the rest of the cars go in a grid.")
+    assert groups(i) == {(("car3",), "circle"), (("car1",), "grid"), (("car2",), "grid")}
+    refused("search the rest of the forest", SAR)

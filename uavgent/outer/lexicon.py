@@ -942,6 +942,7 @@ RX_REGION_PART = _rx(
     r"(?= of\b)"
     r"|(?:the |a )?(?:quarter|third|fifth|tenth|centre|center|middle|interior|heart|core|edge"
     r"|edges|perimeter|outskirts|north|south|east|west|top|bottom|rest|remainder)(?= of\b)"
+    r"(?! of (?:the |these |those )?(?:cars|vehicles|targets|drones|suspects|group|groups|them)\b)"
 )
 #: Named regions also known by another word in the same scenario ("the woods").
 REGION_SYNONYMS: dict[str, tuple[str, ...]] = {

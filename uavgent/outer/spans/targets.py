@@ -781,6 +781,11 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             f.dropped += subjects
             f.mentions = [m for m in f.mentions if m not in subjects]
     for _m, a, b in doc.find(RX_OTHERS):
+        if doc.token(b) == "of":  # "the rest of the cars": the others among them
+            of_them = [x for x in f.mentions if x.a in (b + 1, b + 2) and x.collective]
+            if of_them:
+                f.mentions = [x for x in f.mentions if x is not of_them[0]]
+                doc.claim(b, b + 1)
         named = {
             n
             for x in (*f.mentions, *f.dropped)
