@@ -1299,3 +1299,24 @@ def test_the_rest_of_the_cars_is_the_other_targets_not_a_region_part():
     i = read("Circle the van, and the rest of the cars go in a grid.")
     assert groups(i) == {(("car3",), "circle"), (("car1",), "grid"), (("car2",), "grid")}
     refused("search the rest of the forest", SAR)
+
+
+def test_dev14_and_fourth_probe_findings():
+    a = "Track the red car in a circle at 20 m"
+    for t in ("Bring them down a bit", "take it down a notch", "go down a bit"):
+        assert read(t, LABELLED, a).altitude == 15
+    t = "Please track the van and the red car, each in a square. Keep them 20 m up, if you would."
+    assert read(t).altitude == 20
+    t = "We need eyes on the blue car and the van. Could you track each of them separately?"
+    assert groups(read(t)) == {(("car2",), "grid"), (("car3",), "grid")}
+    three = "Track all three cars in a grid."
+    t = "Now give the van its own square and keep the grid on the other two, together."
+    assert groups(read(t, LABELLED, three)) == {(("car3",), "square"), (("car1", "car2"), "grid")}
+    t = "Same formation also for van, but together with red car in one group."
+    assert groups(read(t, LABELLED, "Follow the red car in a circle.")) == {
+        (("car1", "car3"), "circle")
+    }
+    t = "The suspects are in a red car. Would you be so kind as to follow it in a circle?"
+    assert "reports" in str(refused(t))
+    t = "The red car is driving in circles and the blue one's doing a square. Follow them."
+    assert "reports" in str(refused(t))

@@ -99,7 +99,9 @@ _REPORT_AFTER = frozenset(
     seemed got escaped arrested caught abandoned split""".split()
 )
 #: Words of a sentence that asks for something, or adds to the order (never a report).
-_REQUESTS = frozenset("please kindly could would can will let's need want".split())
+_REQUESTS = frozenset(
+    "please kindly could would can will let's need want like i'd we'd wish hope".split()
+)
 
 
 def _sentence_ids(sp: Spans, marks: tuple[str, ...] = (".", "!", "?")) -> list[int]:
@@ -115,8 +117,15 @@ def _reports(sp: Spans, ids: list[int], s: int, orders: set[int]) -> bool:
     ks = [k for k, x in enumerate(ids) if x == s]
     words = {sp.tokens[k].text for k in ks}
     past = any(sp.tokens[k].text.endswith("ed") and k in orders for k in ks)  # "we tracked"
+    described = any(  # "the red car is driving in circles": a target's doing, not an order
+        m.b + 1 < len(sp.tokens)
+        and ids[m.a] == s
+        and sp.tokens[m.b].text in ("is", "are", "was", "were", "'s")
+        and sp.tokens[m.b + 1].text.endswith("ing")
+        for m in sp.mentions
+    )
     ordered = any(k in orders and not sp.tokens[k].text.endswith("ed") for k in ks) or (
-        any(ids[sh.k] == s for sh in sp.shapes) and not past
+        any(ids[sh.k] == s for sh in sp.shapes) and not past and not described
     )
     said = [sp.tokens[k].text for k in ks]
     last_time = any(a == "last" and b == "time" for a, b in itertools.pairwise(said))
@@ -149,6 +158,19 @@ def _without_background(sp: Spans) -> Spans:
     sid = _sentence_ids(sp)
     background = {s for s in set(sid) if len(set(sid)) > 1 and _reports(sp, sid, s, orders)}
     ordered = {n for m in sp.mentions if sid[m.a] not in background for n in m.names}
+    if background and not ordered:
+        # "The red car is driving in circles ... Follow them.": the order names nothing, its
+        # targets and formations are in the report: refused
+        said = [x for x in sp.mentions if sid[x.a] in background]
+        shaped = [sh for sh in sp.shapes if sid[sh.k] in background]
+        both_kinds = any(x.collective for x in said) and any(not x.collective for x in said)
+        if shaped or both_kinds:  # "The suspects are in a red car. ... follow it"
+            w = shaped[0].words if shaped else said[0].words
+            raise IntentError(
+                f"{w!r} is in a sentence that reports: which target, which formation? name "
+                "them in the order",
+                [w],
+            )
     cid = _sentence_ids(sp, (".", "!", "?", ",", ";", "-", "(", ")", "because", "since"))
     for s in set(cid):  # a report clause inside an order's sentence
         inside = [m for m in sp.mentions if cid[m.a] == s and sid[m.a] not in background]
@@ -964,6 +986,13 @@ def _added(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
         w = sp.add
         raise IntentError(f"{w!r}: every target named is already tracked", [w])
     sources: list[list[int]] = [[] for _ in groups]
+    joined = [n for m in sp.mentions for n in m.names if n in tracked]
+    if sp.together and joined:  # "the van too, together with the red car in one group"
+        home = next(g for g in groups if joined[0] in g["targets"])
+        home["targets"] = [*home["targets"], *dict.fromkeys(new)]
+        home["drones"] = None
+        data["groups"] = groups
+        return _make(sp, ctx, **data)
     for name in dict.fromkeys(new):
         groups.append({"targets": [name], "formation": shape})
         sources.append([m.a for m in sp.mentions if name in m.names])

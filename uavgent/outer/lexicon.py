@@ -465,7 +465,7 @@ RX_ALT_UP = _rx(
 )
 #: Verbs of motion before "N m up" that make it a climb ("move 5 m up").
 ALT_UP_MOTION: frozenset[str] = frozenset(
-    "go move come fly climb rise ascend take bring get them it head".split()
+    "go move come fly climb rise ascend take bring get head".split()
 )
 _NOT_SPACING = (
     r"(?! (?:apart|spacing|separation|from|away|distance|between|spaced|gap|of spacing"

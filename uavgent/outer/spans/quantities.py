@@ -177,7 +177,8 @@ def find_numbers(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                 f"'climb {doc.words(a, b - 1)}'",
                 [w],
             )
-        if before in ALT_UP_MOTION or before in ("another", "further", "extra"):  # a climb
+        verb = doc.token(a - 2) if before in ("them", "it", "everyone", "drones") else before
+        if verb in ALT_UP_MOTION or before in ("another", "further", "extra"):  # a climb
             f.alt_rel.append(_value(doc, m, a, b, rel_sign=1.0))
         else:  # "stay 20 m up": a height
             f.alt_abs.append(_value(doc, m, a, b))
@@ -223,7 +224,7 @@ def find_numbers(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             doc.claim(a, b)
     for rx in RX_ALT_REL_STEP:
         for m, a, b in doc.find(rx):
-            d = m.group("dir").split()[-1]
+            d = m.group("dir")  # "bring them down a bit": the direction word, wherever it is
             sign = -1.0 if _RX_DOWN.search(d) else 1.0
             f.alt_rel.append(Length(sign * ctx.altitude_step, doc.words(a, b), a, relative=True))
             doc.claim(a, b)

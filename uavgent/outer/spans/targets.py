@@ -621,6 +621,8 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         doc.claim(a, b)
     for _m, a, b in doc.find(RX_TOGETHER):
         f.together.add(doc.clause[a])
+        if a > 1 and doc.toks[a - 1].text == "," and (b >= len(doc) or doc.text(b) in (".", "!")):
+            f.together.add(doc.clause[a - 2])  # "..., keep the grid on the other two, together."
         doc.claim(a, b)
     for m in list(RX_TOGETHER_WITH.finditer(doc.view)):  # the targets between are claimed
         after = doc.span(m, "w")[1] if m.group("w") else 0
@@ -935,13 +937,15 @@ def _quantifier(doc: Doc, ctx: InterpretContext, f: Found, k: int, lenient: bool
     if nw in ("them", "one") or (nw is None and count is None and j > k + 1):
         if q == "both" and count is None:
             count = 2
+        prior = tuple(dict.fromkeys(n for m in f.mentions if not m.collective for n in m.names))
+        them = prior if nw == "them" and len(prior) > 1 else ctx.target_names  # "each of them"
         read_mention(
             doc,
             ctx,
             f,
             k,
             j + 1 if nw else j,
-            ctx.target_names,
+            them,
             lenient,
             each=each,
             collective=not each,
