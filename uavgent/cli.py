@@ -205,8 +205,10 @@ def run(
         transient=True,
     ) as bar:
         task = bar.add_task("run", total=1.0)
-        result = mission.run(progress=lambda f: bar.update(task, completed=f))
-    events.close()
+        try:
+            result = mission.run(progress=lambda f: bar.update(task, completed=f))
+        finally:
+            events.close()  # the events so far reach the file even if the run fails
     (out / "metrics.json").write_text(json.dumps(result.metrics, indent=2, allow_nan=False))
     from uavgent.run.export.rundata import trajectory_arrays
 

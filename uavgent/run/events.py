@@ -84,21 +84,45 @@ class Event:
         }
 
 
+#: Events flushed to the mirror file at once: what the operator said and how it was read,
+#: refusals, faults and the end (nothing the operator said is lost if the process dies).
+FLUSHED_AT_ONCE = frozenset(
+    {"command", "interpretation", "interpretation_conflict", "command_rejected", "fault", "end"}
+)
+#: Other events reach the mirror file at least this often (s of wall time).
+FLUSH_EVERY_S = 0.25
+
+
 class EventLog:
-    """Append-only list of :class:`Event`, optionally mirrored to a JSONL file as it grows."""
+    """Append-only list of :class:`Event`, optionally mirrored to a JSONL file as it grows
+    (operator events flushed at once, the others at least every :data:`FLUSH_EVERY_S`)."""
 
     def __init__(self, path: str | Path | None = None) -> None:
         self.events: list[Event] = []
         self._file = open(path, "w", encoding="utf-8") if path is not None else None
+        self._flushed = time.monotonic()
+        self._pending = 0  # events recorded but not yet written to the file
 
     def record(self, t: float, kind: str, **data: Any) -> Event:
         """Append an event of ``kind`` at sim time ``t`` (s)."""
         ev = Event(float(t), kind, data)
         self.events.append(ev)
         if self._file is not None:
-            self._file.write(json.dumps(ev.to_dict()) + "\n")
-            self._file.flush()
+            self._pending += 1
+            now = time.monotonic()
+            if kind in FLUSHED_AT_ONCE or now - self._flushed >= FLUSH_EVERY_S:
+                self._write_pending()
+                self._flushed = now
         return ev
+
+    def _write_pending(self) -> None:
+        """Write the events not yet in the file, in order, and flush it."""
+        if self._file is None or not self._pending:
+            return
+        for e in self.events[len(self.events) - self._pending :]:
+            self._file.write(json.dumps(e.to_dict()) + "\n")
+        self._pending = 0
+        self._file.flush()
 
     def of_kind(self, *kinds: str) -> list[Event]:
         """Events whose kind is one of ``kinds``."""
@@ -118,5 +142,6 @@ class EventLog:
 
     def close(self) -> None:
         if self._file is not None:
+            self._write_pending()
             self._file.close()
             self._file = None
