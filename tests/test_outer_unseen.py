@@ -1320,3 +1320,24 @@ def test_dev14_and_fourth_probe_findings():
     assert "reports" in str(refused(t))
     t = "The red car is driving in circles and the blue one's doing a square. Follow them."
     assert "reports" in str(refused(t))
+
+
+@pytest.mark.parametrize(
+    "text, want",
+    [
+        ("Follow it 5 m higher", ("car1", "circle", 3, 35)),
+        ("Follow it lower", ("car1", "circle", 3, 25)),
+        ("Follow the van instead", ("car3", "circle", 3, 30)),
+        ("Track car 2 in a square", ("car2", "square", 2, None)),
+    ],
+)
+def test_a_new_order_that_refers_back_keeps_the_settings(text, want):
+    i = read(text, LABELLED, "Track the red car in a circle at 30 m, 3 m apart")
+    g = i.groups[0]
+    assert (g.targets[0], g.formation, i.spacing, i.altitude) == want
+
+
+def test_a_search_moved_with_instead_keeps_its_settings():
+    b = "Search the forest at 20 m, 4 m apart and form a square when found"
+    i = read("Search the lake instead", SAR, b)
+    assert (i.altitude, i.spacing, i.on_detect) == (20, 4, "square")

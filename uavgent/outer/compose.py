@@ -702,8 +702,13 @@ def _fresh(sp: Spans, ctx: InterpretContext, cur: Intent | None, mode: str) -> I
             [m.words for m in sp.mentions if set(m.names) & set(both)],
         )
     data: dict = {"mode": mode, "even_split": sp.even}
-    data["spacing"] = _spacing(sp, ctx, 2.0)
-    data["altitude"] = _altitude(sp, ctx, None)
+    # "follow it 5 m higher", "follow the van instead", "search the lake instead": a new order
+    # that refers back keeps the current settings it does not change
+    keep = _refers_back(sp, cur, mode)
+    data["spacing"] = _spacing(sp, ctx, cur.spacing if keep else 2.0)
+    data["altitude"] = _altitude(sp, ctx, cur.altitude if keep else None)
+    if keep and cur.formation_size is not None and not (sp.spacing_abs or sp.spacing_rel):
+        data["formation_size"] = cur.formation_size.model_dump()
     _apply_size(sp, ctx, data)
     if mode == "search":
         region = _region(sp, ctx, None)
@@ -727,7 +732,8 @@ def _fresh(sp: Spans, ctx: InterpretContext, cur: Intent | None, mode: str) -> I
             )
         data["search_region"] = region
         _refuse_search_pattern_shape(sp)
-        data["on_detect"] = only_shape(sp.shapes, SEVERAL_ON_DETECT) or "circle"
+        kept = cur.on_detect if keep and cur.on_detect else "circle"
+        data["on_detect"] = only_shape(sp.shapes, SEVERAL_ON_DETECT) or kept
         data["search_target"] = _search_target(sp, ctx)
         if sp.drones:
             for d in sp.drones:
@@ -738,13 +744,27 @@ def _fresh(sp: Spans, ctx: InterpretContext, cur: Intent | None, mode: str) -> I
     data["search_region"] = _region(sp, ctx, None)
     if mode == "track" or mentions or sp.group_refs:
         data["groups"] = track_groups(sp, ctx, cur, mentions)
+        if keep and not sp.shapes:  # each target in the formation it is flown in (or the one
+            for g in data["groups"]:  # it replaces)
+                names = tuple(g.get("targets") or ())
+                g["formation"] = inherit(ctx, cur, names)[0] if names else cur.formation
         if any(d.each for d in sp.drones):  # "8 drones each": equal groups by the words
             data["even_split"] = True
     else:
         drone_attach(sp, ctx, [], [])
-    first = sp.shapes[0].shape if sp.shapes else "grid"
+    first = sp.shapes[0].shape if sp.shapes else (cur.formation if keep else "grid")
     data["formation"] = first if data.get("groups") else (one_shape(sp, ctx) or "grid")
     return _make(sp, ctx, **data)
+
+
+def _refers_back(sp: Spans, cur: Intent | None, mode: str) -> bool:
+    """A fresh order that refers to the one in force ("follow it 5 m higher", "the van
+    instead", "search the lake instead"): it keeps what it does not change."""
+    if cur is None or cur.mode != mode or cur.hold_position:
+        return False
+    words = {t.text for t in sp.tokens}
+    relative = sp.alt_rel or sp.spacing_rel or sp.alt_factor or sp.spacing_factor
+    return bool(relative or words & {"it", "them", "instead", "still"})
 
 
 def _base(sp: Spans, ctx: InterpretContext, cur: Intent) -> dict:
