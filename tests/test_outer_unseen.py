@@ -1341,3 +1341,23 @@ def test_a_search_moved_with_instead_keeps_its_settings():
     b = "Search the forest at 20 m, 4 m apart and form a square when found"
     i = read("Search the lake instead", SAR, b)
     assert (i.altitude, i.spacing, i.on_detect) == (20, 4, "square")
+
+
+@pytest.mark.parametrize(
+    "text, want",
+    [
+        ("Track the red car and circle the van", {(("car1",), "grid"), (("car3",), "circle")}),
+        ("Track car 1 and car 3, with car 3 in a line", {(("car1",), "grid"), (("car3",), "line")}),
+        (
+            "Track the red car and the van, circle on the van only",
+            {(("car1",), "grid"), (("car3",), "circle")},
+        ),
+        ("Track car 1 and car 2 in a circle", {(("car1",), "circle"), (("car2",), "circle")}),
+        (
+            "Put triangles on cars 1 and 2 and track them.",
+            {(("car1",), "triangle"), (("car2",), "triangle")},
+        ),
+    ],
+)
+def test_a_formation_said_for_one_target_is_that_targets(text, want):
+    assert groups(read(text)) == want

@@ -234,6 +234,42 @@ def _interleaved(sp: Spans, mentions: list[TargetMention]) -> dict[int, ShapeMen
     return out
 
 
+#: Verbs that open a clause giving one target its formation ("and circle the van", "and put
+#: a square around the blue car").
+_LOCAL_SHAPE_VERBS = frozenset(
+    "put give make form place set circle encircle surround ring box use fly".split()
+)
+
+
+def _outside_local_shape(sp: Spans, mentions: list[TargetMention]) -> set[int]:
+    """Mentions outside the clause of the one formation said for another target only ("Track
+    the red car and circle the van": the red car keeps the default)."""
+    if len(sp.shapes) != 1 or len(mentions) < 2:
+        return set()
+    sh = sp.shapes[0]
+    if _plural_shape(sp, sh):  # "put triangles on cars 1 and 2": every target listed
+        return set()
+    c = sp.clause[sh.k]
+    inside = [i for i, m in enumerate(mentions) if sp.clause[m.a] == c]
+    if not inside or len(inside) == len(mentions):
+        return set()
+    ks = [k for k, x in enumerate(sp.clause) if x == c]
+    first = next((sp.tokens[k].text for k in ks if sp.tokens[k].text not in ("and", ",")), "")
+    words = {sp.tokens[k].text for k in ks}
+    earlier = {n for i, m in enumerate(mentions) if i not in inside for n in m.names}
+    repeated = any(set(mentions[i].names) <= earlier for i in inside)
+    if first in _LOCAL_SHAPE_VERBS or "only" in words or repeated:
+        local = {n for j in inside for n in mentions[j].names}
+        return {  # a target listed after the formation's own ("... on car 1 and 2") shares it
+            i
+            for i, m in enumerate(mentions)
+            if i not in inside
+            and not set(m.names) & local
+            and not (m.a > sh.k and sp.tokens[m.a - 1].text == "and")
+        }
+    return set()
+
+
 def _outside_shaped_sentences(sp: Spans, mentions: list[TargetMention]) -> set[int]:
     """Mentions in a sentence without a formation while every formation is said in a
     sentence with its own targets ("Track the van. Last, the red car in a V.": the van
@@ -327,7 +363,7 @@ def groups_from_mentions(
         return [{"targets": list(names), "formation": single}], [[m.a for m in mentions]]
     groups: dict[str, dict] = {}
     sources: dict[str, list[int]] = {}
-    elsewhere = _outside_shaped_sentences(sp, mentions)
+    elsewhere = _outside_shaped_sentences(sp, mentions) | _outside_local_shape(sp, mentions)
     for i, m in enumerate(mentions):
         shape = shape_of.get(i) or (default or "grid" if i in elsewhere else single)
         for name in m.names:
