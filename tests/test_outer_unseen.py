@@ -1361,3 +1361,16 @@ def test_a_search_moved_with_instead_keeps_its_settings():
 )
 def test_a_formation_said_for_one_target_is_that_targets(text, want):
     assert groups(read(text)) == want
+
+
+def test_fourth_probe_others_standoffs_and_even_splits():
+    assert groups(read("Track the red car in a circle and follow the others")) == {
+        (("car1",), "circle"),
+        (("car2",), "grid"),
+        (("car3",), "grid"),
+    }
+    assert groups(read("Track the blue car, ignore the others")) == {(("car2",), "grid")}
+    refused("Keep a distance of 20 m from the van")
+    refused("Follow the van at a distance of 30 m")
+    assert len(read("Split the swarm evenly between the three cars").groups) == 3
+    assert read("Follow the group of cars in a circle evenly").groups[0].all_targets

@@ -35,7 +35,7 @@ import itertools
 from dataclasses import replace
 
 from uavgent.intent import Intent, IntentError, InterpretContext
-from uavgent.outer.lexicon import SHAPE_WORDS
+from uavgent.outer.lexicon import SHAPE_WORDS, TRACK_VERBS
 from uavgent.outer.spans import (
     SEVERAL_NAMED,
     GroupMention,
@@ -258,7 +258,14 @@ def _outside_local_shape(sp: Spans, mentions: list[TargetMention]) -> set[int]:
     words = {sp.tokens[k].text for k in ks}
     earlier = {n for i, m in enumerate(mentions) if i not in inside for n in m.names}
     repeated = any(set(mentions[i].names) <= earlier for i in inside)
-    if first in _LOCAL_SHAPE_VERBS or "only" in words or repeated:
+    own_order = any(  # "... in a circle and follow the others": an order of their own
+        sp.tokens[k].text in TRACK_VERBS
+        for i, m in enumerate(mentions)
+        if i not in inside and m.a > sh.k
+        for k in range(max(0, m.a - 3), m.a)
+        if sp.clause[k] == sp.clause[m.a]
+    )
+    if first in _LOCAL_SHAPE_VERBS or "only" in words or repeated or own_order:
         local = {n for j in inside for n in mentions[j].names}
         return {  # a target listed after the formation's own ("... on car 1 and 2") shares it
             i
@@ -315,8 +322,11 @@ def groups_from_mentions(
     if not mentions:
         return [], []
     distinct = distinct_shapes(sp.shapes)
-    if sp.individually:
-        mentions = [replace(m, collective=False, all_targets=False) for m in mentions]
+    words = {t.text for t in sp.tokens}
+    together = sp.together or bool(words & {"one", "1", "single"})
+    shared = words & {"between", "among", "amongst", "across"} or {"equal", "numbers"} <= words
+    if sp.individually or (sp.even and shared and not together):  # "split the drones evenly
+        mentions = [replace(m, collective=False, all_targets=False) for m in mentions]  # among"
     if len(distinct) > 1:
         mentions = _without_announcements(sp, mentions)
     names_in_order = list(dict.fromkeys(n for m in mentions for n in m.names))

@@ -987,6 +987,9 @@ RX_UNSUPPORTED_PHRASE = re.compile(
     r" (?:geofence|safety|limits?|rules|restrictions|collision avoidance|separation)\b"
     r"|\b(?:at|to|on) (?:the )?ground level\b"
     r"|\bwait (?:for|until) (?:my|the|a|our|your) (?:signal|go|command|order|mark)\b"
+    # a stand-off from the target ("keep a distance of 20 m from the van", "at a distance")
+    r"|\bat a (?:safe )?distance\b"
+    r"|\bdistance (?:of )?[0-9.]+ ?(?:m|ft|km)? (?:from|to|behind) (?:the |it|them|him|her)"
     # a region minus a part, or a report that a part is done: not one box
     r"|\b(?:skip|skipping|exclude|excluding|leave out|leaving out|avoid|except|but not)(?: the)?"
     r" (?:north|south|east|west|upper|lower|left|right|top|bottom)(?:ern)?(?: -)?"

@@ -805,7 +805,10 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         if not rest or not named:
             raise IntentError(f"{words!r}: no other targets to refer to", [words])
         doc.claim(a, b)
-        f.mentions.append(TargetMention(a, b, words, tuple(rest), collective=True))
+        if a > 0 and doc.text(a - 1) in ("ignore", "skip", "not", "except", "forget"):
+            doc.claim(a - 1, a)  # "track the blue car, ignore the others": left out
+            continue
+        f.mentions.append(TargetMention(a, b, words, tuple(rest), collective=len(rest) == 1))
         f.mentions.sort(key=lambda m: m.a)
     resolve_previews(f)
 
