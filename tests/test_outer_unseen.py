@@ -1374,3 +1374,19 @@ def test_fourth_probe_others_standoffs_and_even_splits():
     refused("Follow the van at a distance of 30 m")
     assert len(read("Split the swarm evenly between the three cars").groups) == 3
     assert read("Follow the group of cars in a circle evenly").groups[0].all_targets
+
+
+def test_dev14_polite_background_and_alt_shorthand():
+    i = read(
+        "raise them to 35 metres and tighten the circle to 1.5 metres between drones",
+        LABELLED,
+        "Track car 3 in a circle at 20 m",
+    )
+    assert (i.altitude, i.spacing) == (35, 1.5)
+    assert read("Van: cross. Both cars: circles. Track, 20 m alt.").altitude == 20
+    t = "A child was reported lost by the water an hour ago. Please search the lake area."
+    assert read(t, SAR).mode == "search"
+    three = "Track car 1 in a circle, car 2 in a square and car 3 in a line."
+    t = "One small change, if I may: could the van's group switch to a cube?"
+    i = read(t, CARS_LIVE, three)
+    assert groups(i) == {(("car1",), "circle"), (("car2",), "square"), (("car3",), "cube")}

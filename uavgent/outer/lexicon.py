@@ -385,7 +385,7 @@ RX_STOP = [
         r"|(?:nobody|no one) (?:follows|tracks|chases)(?: anything| anyone| anybody)?"
         r"|no (?:move|moving|movement|following|tracking)"
         r"|(?:not|don't|do not|dont) (?:follow|following|track|tracking|chase|chasing)"
-        r"(?: anything| anyone| anybody)"
+        r"(?: anything| anyone| anybody| nothing| nobody| no one)"
     ),
     # a bare "hold" that ends the order ("all units: hold.", "hold!"): hold position
     _rx(r"(?:everyone |everybody |all )?hold(?= *[.!;]| *$)"),
@@ -425,7 +425,7 @@ RX_ALT_ABS = [
     _rx(
         rf"(?:(?:an|the|a) )?(?:same )?{_ALT_KW}(?: (?:of|at|to|is|=|:|level|above ground|agl"
         rf"|be|set|should be|setpoint|set point|z|h|keep|you|put|make|we|want|must|-|everywhere"
-        rf"|for (?:both|all|everyone|all of them|all groups|each)))*"
+        rf"|for (?:both|all|everyone|all of them|all groups|each)|also|too|now|then))*"
         rf" {_APPROX}"
         rf"(?P<v>{_N})(?: (?P<u>{_U}))?"
         r"(?: agl| above ground(?: level)?)?"
@@ -442,7 +442,7 @@ RX_ALT_ABS = [
         rf"(?P<v>{_N}) (?P<u>{_U})"  # a unit is required: a pilot may mean feet
     ),
     _rx(
-        rf"(?P<v>{_N}) (?P<u>{_U})(?: (?:of|in))? (?:altitude|height|elevation|high|agl|off"
+        rf"(?P<v>{_N}) (?P<u>{_U})(?: (?:of|in))? (?:altitude|height|elevation|alt|high|agl|off"
         r"|aloft|above|overhead|in the air)"
         r"(?: (?:the )?(?:ground|water|surface|sea level|terrain|trees|road|street))?"
     ),
@@ -517,7 +517,8 @@ RX_SHAPE_RESIZE_TO = _rx(
     r"(?:shrink|widen|narrow|expand|loosen|squeeze|compress|tighten|enlarge|grow)"
     r"(?: (?:the|its|their|[a-z0-9]+'s|car|van))*"
     rf" (?:{'|'.join(sorted(SHAPE_WORDS))}|formation|shape)(?: down| up)? to {_APPROX}"
-    rf"(?P<v>{_N})(?: (?P<u>{_U}))?"
+    rf"(?P<v>{_N})(?>(?: (?P<u>{_U}))?)"
+    r"(?! (?:between|apart|spacing|gaps?)(?!\S))"  # "... to 1.5 m between drones": a spacing
 )
 #: "add 2 m of spacing", "another 2 m apart", "bump the spacing 2 m", "close up 1 m",
 #: "tighten 1 m", "cut the spacing 1 m": a spacing change.
@@ -902,6 +903,9 @@ RX_COURTESY = _rx(
     r"|(?:ord1|first)(?= *[.;!?]| *$| , (?!(?:and )?(?:then|after|next)\b))"
     r"|(?<!the )(?<!a )(?:ord1|first)(?= and (?!then\b)(?!the\b)(?!ord)(?!\w+ (?:car|van)))"
     r"|nothing fancy"
+    r"|(?:an?|[0-9]+|a few|few|several) (?:hours?|minutes?|mins?|days?|weeks?) ago"
+    r"|(?:one |a )?(?:small|quick|little|tiny) (?:change|thing|favour|favor|request|question)"
+    r"(?: ,)?(?: if i may)?"
     r"|(?:i hope |if )you (?:don't|do not|dont) mind"
     # background that is no order: an age, idioms
     r"|(?:is |was |aged )?[0-9]+ (?:years?|yrs?)(?: old)?|aged [0-9]+"
