@@ -1390,3 +1390,13 @@ def test_dev14_polite_background_and_alt_shorthand():
     t = "One small change, if I may: could the van's group switch to a cube?"
     i = read(t, CARS_LIVE, three)
     assert groups(i) == {(("car1",), "circle"), (("car2",), "square"), (("car3",), "cube")}
+
+
+def test_fourth_probe_common_follow_ups():
+    a = "Track the red car in a circle at 20 m"
+    assert read("Lower the altitude to 12", LABELLED, a).altitude == 12
+    assert "not lower" in str(refused("lower them to 30 m", LABELLED, a))
+    assert read("Roger, switch to car two", LABELLED, a).groups[0].targets == ["car2"]
+    assert read("Keep going", LABELLED, a).groups[0].targets == ["car1"]
+    assert read("Hold there", LABELLED, a).hold_position
+    assert read("Wait here", LABELLED, a).hold_position

@@ -515,6 +515,16 @@ def _spacing(sp: Spans, ctx: InterpretContext, base: float) -> float:
 def _altitude(sp: Spans, ctx: InterpretContext, base: float | None) -> float | None:
     ab = _single(sp, ctx, sp.alt_abs, "altitude")
     rel = _single(sp, ctx, sp.alt_rel, "altitude change")
+    if ab and rel and rel.words in _STEP_VERBS and ab.k > rel.k:
+        # "lower the altitude to 12 m", "raise them to 40 m": the verb says which way, the
+        # value where to (refused when they disagree)
+        start = base if base is not None else ctx.default_altitude
+        if (ab.value - start) * rel.value <= 0:
+            raise IntentError(
+                f"{rel.words!r} to {ab.words}: that is not {rel.words} from {start:g} m",
+                [rel.words, ab.words],
+            )
+        rel = None
     given = [x.words for x in (ab, rel) if x] + [x.words for x in sp.alt_factor]
     if len(given) > 1:
         raise IntentError("give either an altitude or one altitude change", given)
@@ -532,6 +542,10 @@ def _altitude(sp: Spans, ctx: InterpretContext, base: float | None) -> float | N
     if problem is not None:
         raise problem.error()
     return value
+
+
+#: Altitude steps said by a verb alone, which a following "to N m" turns into a target.
+_STEP_VERBS = frozenset("lower raise higher climb descend ascend".split())
 
 
 def _region(sp: Spans, ctx: InterpretContext, base: SearchRegion | None) -> SearchRegion | None:

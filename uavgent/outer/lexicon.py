@@ -369,7 +369,8 @@ RX_STOP = [
     ),
     _rx(
         r"(?:hold|keep|maintain)(?: (?:your|the|current|our|this|their|present))*"
-        r" (?:position|positions|station|place)|hold still|hold here|hover(?:ing)? in place"
+        r" (?:position|positions|station|place)|hold still|hold here|hold (?:it )?there"
+        r"|wait (?:right )?(?:here|there)|hover(?:ing)? in place"
         r"|hover(?:ing)? here|hang (?:there|here|tight)(?: for now)?"
         r"|stay (?:here|put|in place|where you are|where they are|still)|remain in place"
         r"|stand still|stand by|standby|stay (?:on|in) (?:the|your|this) place"
@@ -404,7 +405,7 @@ RX_RESUME = [
     ),
     _rx(rf"(?:start )?(?P<v>{_RESUME_VERBS}) again"),
     _rx(r"pick (?:them|it|him|her|the targets?|the cars?) (?:back )?up(?: again)?(?! from)"),
-    _rx(r"resume|continue|carry on|go again|as you were|back to it"),
+    _rx(r"resume|continue|carry on|go again|as you were|back to it|keep going|keep it up"),
 ]
 #: Tracking said in two or more words: "stay on the red car", "keep an eye on the van".
 RX_TRACK_PHRASE = _rx(
@@ -903,6 +904,7 @@ RX_COURTESY = _rx(
     r"|(?:ord1|first)(?= *[.;!?]| *$| , (?!(?:and )?(?:then|after|next)\b))"
     r"|(?<!the )(?<!a )(?:ord1|first)(?= and (?!then\b)(?!the\b)(?!ord)(?!\w+ (?:car|van)))"
     r"|nothing fancy"
+    r"|^(?:roger|copy(?: that)?|wilco|understood|affirmative|got it|will do)(?: ,| \.)?"
     r"|(?:an?|[0-9]+|a few|few|several) (?:hours?|minutes?|mins?|days?|weeks?) ago"
     r"|(?:one |a )?(?:small|quick|little|tiny) (?:change|thing|favour|favor|request|question)"
     r"(?: ,)?(?: if i may)?"
