@@ -1400,3 +1400,11 @@ def test_fourth_probe_common_follow_ups():
     assert read("Keep going", LABELLED, a).groups[0].targets == ["car1"]
     assert read("Hold there", LABELLED, a).hold_position
     assert read("Wait here", LABELLED, a).hold_position
+
+
+def test_a_person_placed_in_a_vehicle_names_that_vehicle():
+    assert groups(read("Suspect is in the blue car heading north, follow")) == {(("car2",), "grid")}
+    assert groups(read("We have a suspect in the white van. Please follow it")) == {
+        (("car3",), "grid")
+    }
+    assert refused("follow the suspect")

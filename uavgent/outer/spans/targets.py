@@ -504,6 +504,8 @@ def find_targets(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                 )
             elif len(members) == 1:
                 read_mention(doc, ctx, f, a, k + 1, members, lenient)
+            elif members and _in_a_vehicle(doc, k):
+                doc.claim(a, k + 1)  # "the suspect in the red car": the red car names it
             elif members:
                 words = doc.words(a, k + 1)
                 doc.claim(a, k + 1)
@@ -815,6 +817,22 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
 
 #: Words after "car 1 and 2" that make the 2 a count ("2 of the drones", "2 on car 3").
 _NOT_A_LIST_AFTER = frozenset("of on for around over with to at".split())
+
+
+def _in_a_vehicle(doc: Doc, k: int) -> bool:
+    """ "(the) suspect (is) in the red car": a person noun placed in a vehicle named next."""
+    if doc.toks[k].text not in ("suspect", "person", "driver", "man", "woman"):
+        return False
+    j = k + 1
+    while doc.token(j) in ("is", "was", "'s", "now", "still"):
+        j += 1
+    if doc.token(j) not in ("in", "inside", "driving"):
+        return False
+    j += 1
+    while doc.token(j) in ARTICLES:
+        j += 1
+    nxt = doc.token(j)
+    return nxt is not None and (nxt in COLORS or nxt in VEHICLE_NOUNS)
 
 
 def _numbered_list(doc: Doc, ctx: InterpretContext, f: Found, k: int, lenient: bool) -> int:
