@@ -1408,3 +1408,15 @@ def test_a_person_placed_in_a_vehicle_names_that_vehicle():
         (("car3",), "grid")
     }
     assert refused("follow the suspect")
+
+
+def test_last_batch_ranges_gain_lose_keep_and_default_altitude():
+    assert len(read("track cars 1 to 3").groups) == 3
+    assert refused("follow cars 1 to 5")
+    a = "Track the red car in a circle at 20 m, 3 m apart"
+    assert read("Gain 5 m", LABELLED, a).altitude == 25
+    assert read("Lose 5 metres", LABELLED, a).altitude == 15
+    i = read("Keep the altitude, change to a square", LABELLED, a)
+    assert (i.groups[0].formation, i.altitude) == ("square", 20)
+    assert read("keep the spacing at three metres and follow car 1").spacing == 3
+    assert read("Back to default altitude", LABELLED, a).altitude == 10

@@ -453,6 +453,10 @@ RX_ALT_ABS = [
         r"|terrain|trees|road|street)|(?= \x00))"
     ),
 ]
+#: "back to the default altitude": the scenario's default altitude.
+RX_ALT_DEFAULT = _rx(
+    r"(?:back )?(?:to |at )?(?:the )?(?:default|normal|usual|standard) (?:altitude|height)"
+)
 #: "at the normal spacing", "spacing as default": the default spacing (2 m).
 RX_SPACING_DEFAULT = _rx(
     r"(?:at |with )?(?:the )?(?:normal|default|usual|standard) (?:spacing|separation)"
@@ -548,9 +552,9 @@ RX_ALT_REL = [
         rf"|down|higher|lower)(?: by)? another (?P<v>{_N}) (?P<u>{_U})"
     ),
     _rx(
-        rf"(?P<dir>climb|ascend|descend|rise|drop|go up|go down|move up|move down|fly higher"
-        rf"|fly lower|higher|lower|{_NOT_AFTER_SPACING_VERB}(?:up|down))(?: by)? (?P<v>{_N})"
-        rf" (?P<u>{_U})(?! (?:apart|spacing|between)(?!\S))"
+        rf"(?P<dir>climb|ascend|descend|rise|drop|gain|lose|go up|go down|move up|move down"
+        rf"|fly higher|fly lower|higher|lower|{_NOT_AFTER_SPACING_VERB}(?:up|down))(?: by)?"
+        rf" (?P<v>{_N}) (?P<u>{_U})(?! (?:apart|spacing|between)(?!\S))"
     ),
     _rx(rf"(?P<v>{_N}) (?P<u>{_U}) (?P<dir>higher|lower|up|down)"),
     # "raise them by another ten metres", "bring them down by 5 m"
@@ -898,6 +902,8 @@ RX_COURTESY = _rx(
     # "altitude: no change", "spacing unchanged": a field kept as it is
     r"|(?:the )?(?:altitude|height|spacing|separation|formation|shape|region|area)"
     r"(?: :| -| ,)? (?:no change|unchanged|as is|as it is|same as before|stays the same)"
+    r"|keep(?:ing)? the (?:same )?(?:altitude|height|spacing|separation)(?: as (?:it is|before))?"
+    r"(?! (?:at|to|of|on|=|:|is|around|about)\b)(?! [0-9])"  # "keep the spacing at 3 m" sets
     # "target: car2", "targets: ..." (a field label before the targets)
     r"|targets? :(?= )"
     # "search the forest first": the order of two orders, not a target

@@ -16,6 +16,7 @@ from uavgent.outer.lexicon import (
     RX_ALT_AT,
     RX_ALT_CHANGE_KW,
     RX_ALT_COMMA,
+    RX_ALT_DEFAULT,
     RX_ALT_FACTOR,
     RX_ALT_FROM_HERE,
     RX_ALT_ON,
@@ -45,7 +46,7 @@ from uavgent.outer.spans.mentions import DroneCount, Factor, Found, Length, Size
 from uavgent.outer.tokens import Doc, as_int
 
 #: A word of a relative altitude change that means down ("drop a little lower", "take it down").
-_RX_DOWN = re.compile(r"\b(?:lower|down|descend|drop|decrease|reduce)\b")
+_RX_DOWN = re.compile(r"\b(?:lower|down|descend|drop|decrease|reduce|lose)\b")
 
 
 def unit_metres(m: re.Match[str], group: str = "u") -> float:
@@ -209,6 +210,9 @@ def find_numbers(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         for m, a, b in doc.find(rx):
             f.spacing_abs.append(_value(doc, m, a, b))
             doc.claim(a, b)
+    for _m, a, b in doc.find(RX_ALT_DEFAULT):  # "back to the default altitude"
+        f.alt_abs.append(Length(ctx.default_altitude, doc.words(a, b), a))
+        doc.claim(a, b)
     for _m, a, b in doc.find(RX_SPACING_DEFAULT):  # "at the normal spacing"
         f.spacing_abs.append(Length(Intent.model_fields["spacing"].default, doc.words(a, b), a))
         doc.claim(a, b)

@@ -374,6 +374,23 @@ def find_targets(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                         nums.append((idx, jj))
                         if not is_plural(w):
                             break
+                    elif (
+                        doc.text(jj) in ("to", "through", "-")
+                        and is_plural(w)
+                        and nums
+                        and jj + 1 < n
+                        and doc.text(jj + 1) is not None
+                        and as_int(doc.toks[jj + 1].num) is not None
+                        and doc.text(jj + 2) not in UNIT_FACTOR
+                    ):  # "cars 1 to 3": every car of the range
+                        hi = as_int(doc.toks[jj + 1].num)
+                        lo = nums[-1][0]
+                        if hi is not None and lo < hi <= lo + 10:
+                            nums += [(i, jj + 1) for i in range(lo + 1, hi + 1)]
+                            doc.claim(jj, jj + 1)
+                            jj += 2
+                            continue
+                        break
                     elif doc.text(jj) not in (",", "and") or not is_plural(w):
                         break
                     jj += 1
