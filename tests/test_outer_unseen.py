@@ -1420,3 +1420,25 @@ def test_last_batch_ranges_gain_lose_keep_and_default_altitude():
     assert (i.groups[0].formation, i.altitude) == ("square", 20)
     assert read("keep the spacing at three metres and follow car 1").spacing == 3
     assert read("Back to default altitude", LABELLED, a).altitude == 10
+
+
+def test_follow_up_chain_probe_findings():
+    s = "Search the forest at 15 m and form a cube when found"
+    for t in (
+        "once you spot them, hold position",
+        "if you find him, stop",
+        "follow them when found",
+    ):
+        refused(t, SAR, s)
+    assert read("when you find him, encircle him", SAR, s).on_detect == "circle"
+    i = read("now search the lake", SAR, s)
+    assert (i.altitude, i.on_detect) == (15, "cube")
+    i = read("now follow car 3", LABELLED, "Track car 1 in a circle at 20 m, 4 m apart")
+    assert (i.groups[0].targets, i.groups[0].formation, i.spacing, i.altitude) == (
+        ["car3"],
+        "circle",
+        4,
+        20,
+    )
+    i = read("track it and car 3 together", LABELLED, "Track car 1 in a circle at 10 m")
+    assert groups(i) == {(("car1", "car3"), "circle")}

@@ -778,7 +778,7 @@ def _refers_back(sp: Spans, cur: Intent | None, mode: str) -> bool:
         return False
     words = {t.text for t in sp.tokens}
     relative = sp.alt_rel or sp.spacing_rel or sp.alt_factor or sp.spacing_factor
-    return bool(relative or words & {"it", "them", "instead", "still"})
+    return bool(relative or words & {"it", "them", "instead", "still", "now"})
 
 
 def _base(sp: Spans, ctx: InterpretContext, cur: Intent) -> dict:

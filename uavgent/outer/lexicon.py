@@ -999,6 +999,14 @@ RX_UNSUPPORTED_PHRASE = re.compile(
     r" (?:geofence|safety|limits?|rules|restrictions|collision avoidance|separation)\b"
     r"|\b(?:at|to|on) (?:the )?ground level\b"
     r"|\bwait (?:for|until) (?:my|the|a|our|your) (?:signal|go|command|order|mark)\b"
+    # an order on detection other than the formation around the person ("once you spot them,
+    # hold position", "follow them when found"): only the detection formation is supported
+    r"|\b(?:when|once|if|as soon as) (?:you |we |they )?(?:find|found|spot|spotted|see|detect"
+    r"|locate|have found)\b(?:(?: [a-z']+){0,4} ?,?)? (?:hold|hover|stop|freeze|land|follow|track"
+    r"|stay|wait)\b"
+    r"|\b(?:hold|hover|stop|freeze|follow (?:them|him|her)|track (?:them|him|her)|wait|stay)"
+    r"(?: [a-z]+){0,2} (?:when|once|if|as soon as) (?:you |we )?(?:find|found|spot|spotted|see"
+    r"|detect|locate)\b"
     # a stand-off from the target ("keep a distance of 20 m from the van", "at a distance")
     r"|\bat a (?:safe )?distance\b"
     r"|\bdistance (?:of )?[0-9.]+ ?(?:m|ft|km)? (?:from|to|behind) (?:the |it|them|him|her)"

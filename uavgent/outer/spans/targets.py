@@ -460,6 +460,15 @@ def find_targets(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                 read_mention(doc, ctx, f, article_start(doc, k), k + 2, picked, lenient)
                 k += 2
                 continue
+        # -- "it and car 3": the one target flown now, joined to another
+        if (
+            w == "it"
+            and len(f.current_targets) == 1
+            and "and" in (doc.text(k + 1), doc.text(k - 1))
+        ):
+            read_mention(doc, ctx, f, k, k + 1, list(f.current_targets), lenient)
+            k += 1
+            continue
         # -- a colour alone as the name: "red gets the line", "van - triangle; red - circle"
         if (
             w in COLORS
