@@ -1442,3 +1442,19 @@ def test_follow_up_chain_probe_findings():
     )
     i = read("track it and car 3 together", LABELLED, "Track car 1 in a circle at 10 m")
     assert groups(i) == {(("car1", "car3"), "circle")}
+
+
+def test_follow_up_chain_probe_edits():
+    a = "Track car 1 in a circle and car 2 in a square at 20 m, 3 m apart"
+    assert groups(read("drop car 1 and add car 3", LABELLED, a)) == {
+        (("car2",), "square"),
+        (("car3",), "circle"),
+    }
+    assert groups(read("add car 3 to car 2's group", LABELLED, a)) == {
+        (("car1",), "circle"),
+        (("car2", "car3"), "square"),
+    }
+    t = "Track the red car in a circle, the blue car in a square and the white van in a cross"
+    assert read("all in one circle", LABELLED, t).groups[0].all_targets
+    i = read("the van separately in a line", LABELLED, "Track all three cars in a circle")
+    assert groups(i) == {(("car1", "car2"), "circle"), (("car3",), "line")}

@@ -288,7 +288,19 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     if sp.reshaped is not None and (cur is None or cur.mode == "stationary" or fresh is not None):
         w = sp.reshaped.words
         raise IntentError(f"{w!r}: no {sp.reshaped.shape} is being flown to change", [w])
-    if sp.merge and sp.stop is None:
+    all_in_one = (  # "all in one circle" over several groups: merged
+        sp.together
+        and not sp.mentions
+        and not sp.group_refs
+        and fresh is None
+        and cur is not None
+        and cur.mode == "track"
+        and len(cur.groups) > 1
+        and any(t.text in ("all", "everyone", "everybody") for t in sp.tokens)
+    )
+    if (sp.merge or all_in_one) and sp.stop is None:
+        if all_in_one and not sp.merge:
+            sp = replace(sp, merge=sp.words(0, len(sp.tokens)))
         return require_valid(_merged(sp, ctx, cur), ctx)
     if sp.add and "same" in sp.add and (cur is None or cur.mode != "track"):
         raise IntentError(f"{sp.add!r}: no formation is being flown to do the same", [sp.add])
@@ -1011,6 +1023,10 @@ def _added(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
         {"targets": list(g.target_names(alln)), "formation": g.formation, "drones": g.drones}
         for g in cur.groups
     ]
+    gone = {n for x in sp.dropped if isinstance(x, TargetMention) for n in x.names}
+    if gone:  # "drop car 1 and add car 3"
+        groups = [{**g, "targets": [n for n in g["targets"] if n not in gone]} for g in groups]
+        groups = [g for g in groups if g["targets"]]
     tracked = {n for g in groups for n in g["targets"]}
     shape = only_shape(sp.shapes, SEVERAL_NAMED) or cur.formation
     new = [n for m in sp.mentions for n in m.names if n not in tracked]
@@ -1021,7 +1037,15 @@ def _added(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
         raise IntentError(f"{w!r}: every target named is already tracked", [w])
     sources: list[list[int]] = [[] for _ in groups]
     joined = [n for m in sp.mentions for n in m.names if n in tracked]
-    if sp.together and joined:  # "the van too, together with the red car in one group"
+    into = any(  # "add car 3 to car 2's group": into that group
+        m.a > 0
+        and sp.tokens[m.a - 1].text in ("to", "into")
+        and m.b < len(sp.tokens)
+        and sp.tokens[m.b].text in ("group", "formation", *SHAPE_WORDS)
+        for m in sp.mentions
+        if set(m.names) <= tracked
+    )
+    if (sp.together or into) and joined:  # "the van too, together with the red car"
         home = next(g for g in groups if joined[0] in g["targets"])
         home["targets"] = [*home["targets"], *dict.fromkeys(new)]
         home["drones"] = None
@@ -1230,7 +1254,15 @@ def _splits(sp: Spans, ctx: InterpretContext, cur: Intent, data: dict) -> bool:
     out, split = [], False
     for g in cur.groups:
         names = g.target_names(ctx.target_names)
-        if len(names) > 1 and (not named or set(names) & named):
+        alone = "separately" in {t.text for t in sp.tokens} or "own" in {t.text for t in sp.tokens}
+        if len(names) > 1 and named and alone and not set(names) <= named:
+            # "the van separately in a line": only the van leaves the combined group
+            shape = sp.shapes[0].shape if sp.shapes else g.formation
+            rest = [n for n in names if n not in named]
+            out.append({"targets": rest, "formation": g.formation})
+            out += [{"targets": [n], "formation": shape} for n in names if n in named]
+            split = True
+        elif len(names) > 1 and (not named or set(names) & named):
             shape = sp.shapes[0].shape if sp.shapes else g.formation
             out += [{"targets": [n], "formation": shape} for n in names]
             split = True
