@@ -1458,3 +1458,11 @@ def test_follow_up_chain_probe_edits():
     assert read("all in one circle", LABELLED, t).groups[0].all_targets
     i = read("the van separately in a line", LABELLED, "Track all three cars in a circle")
     assert groups(i) == {(("car1", "car2"), "circle"), (("car3",), "line")}
+
+
+def test_a_value_in_one_targets_own_clause_is_refused():
+    a = "Track car 1 in a circle and car 2 in a square at 20 m, 3 m apart"
+    assert "for car 2 only" in str(refused("keep car 1 but put car 2 at 10 m", LABELLED, a))
+    assert "for car 1 only" in str(refused("Track car 1 at 10 m and car 2 in a square"))
+    assert read("Track car 1 and car 2 at 20 m").altitude == 20
+    assert read("Track car 1 in a circle and car 2 in a square at 20 m").altitude == 20

@@ -468,12 +468,51 @@ def _make(sp: Spans, ctx: InterpretContext, **data) -> Intent:
         errs = "; ".join(e["msg"] for e in exc.errors())
         raise IntentError(f"the command does not give a valid intent: {errs}", []) from None
     _one_size_for_all(sp, intent)
+    if intent.mode == "track":
+        _refuse_per_target_values(sp)
     if sp.group_count is not None and sp.group_count[0] != len(intent.groups):
         n, w = sp.group_count
         raise IntentError(
             f"{w!r} announces {n} groups but the command gives {len(intent.groups)}", [w]
         )
     return intent
+
+
+#: Words that open a clause with an order of its own ("but put car 2 at 10 m").
+_CLAUSE_ORDER_WORDS = frozenset("but put keep give set make have fly move send".split())
+
+
+def _refuse_per_target_values(sp: Spans) -> None:
+    """ "keep car 1 but put car 2 at 10 m", "track car 1 at 10 m and car 2 in a square": an
+    altitude or spacing said in one target's own clause while another clause gives another
+    target its own order holds for every group: refused (the intent has one of each)."""
+    if len(sp.mentions) < 2:
+        return
+    values = [*sp.alt_abs, *sp.alt_rel, *sp.spacing_abs, *sp.spacing_rel]
+    shaped = {sp.clause[sh.k] for sh in sp.shapes}
+    for v in values:
+        c = sp.clause[min(v.k, len(sp.clause) - 1)]
+        mine = [m for m in sp.mentions if sp.clause[m.a] == c]
+        if not mine:
+            continue
+        ks = [k for k, x in enumerate(sp.clause) if x == c]
+        first = sp.tokens[ks[0]].text if ks else ""
+        own = first in _CLAUSE_ORDER_WORDS | TRACK_VERBS or (
+            first == "and" and len(ks) > 1 and sp.tokens[ks[1]].text in _CLAUSE_ORDER_WORDS
+        )
+        others = [
+            m
+            for m in sp.mentions
+            if sp.clause[m.a] != c and not set(m.names) & {n for x in mine for n in x.names}
+        ]
+        other_orders = [m for m in others if sp.clause[m.a] in shaped or first == "but"]
+        if own and other_orders:
+            w = v.words
+            raise IntentError(
+                f"{w!r} for {mine[0].words} only? altitude and spacing hold for every group; "
+                f"say it on its own ('all at {w}')",
+                [w],
+            )
 
 
 def _one_size_for_all(sp: Spans, intent: Intent) -> None:
