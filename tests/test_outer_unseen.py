@@ -1466,3 +1466,12 @@ def test_a_value_in_one_targets_own_clause_is_refused():
     assert "for car 1 only" in str(refused("Track car 1 at 10 m and car 2 in a square"))
     assert read("Track car 1 and car 2 at 20 m").altitude == 20
     assert read("Track car 1 in a circle and car 2 in a square at 20 m").altitude == 20
+
+
+def test_stop_one_and_follow_another_keeps_the_rest_and_no_add_while_holding():
+    a = "Track car 1 in a circle and car 2 in a square at 20 m, 3 m apart"
+    i = read("stop tracking car 1 and follow car 3 instead", LABELLED, a)
+    assert groups(i) == {(("car2",), "square"), (("car3",), "circle")}
+    assert "nothing is being tracked" in str(
+        refused("add car 2", LABELLED, "Track car 1 in a circle at 10 m", "stop")
+    )

@@ -306,6 +306,13 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
         raise IntentError(f"{sp.add!r}: no formation is being flown to do the same", [sp.add])
     if sp.add and cur is not None and cur.mode == "track" and sp.stop is None:
         return require_valid(_added(sp, ctx, cur), ctx)
+    if sp.add and cur is not None and cur.mode == "stationary" and sp.mentions and fresh is None:
+        w = sp.add  # after a stop: "add car 2" would silently replace the held groups
+        raise IntentError(
+            f"{w!r}: nothing is being tracked (the swarm holds); say 'resume' or give the "
+            "whole order ('track car 1 and car 2')",
+            [w],
+        )
     # a target left out of a first order ("car 1: don't bother") is just not in it
     left_out = cur is None and sp.dropped and sp.mentions and not sp.swap
     edit_only = (sp.dropped and not left_out) or sp.swap
@@ -809,6 +816,14 @@ def _fresh(sp: Spans, ctx: InterpretContext, cur: Intent | None, mode: str) -> I
     data["search_region"] = _region(sp, ctx, None)
     if mode == "track" or mentions or sp.group_refs:
         data["groups"] = track_groups(sp, ctx, cur, mentions)
+        if keep and stopped and cur.mode == "track":  # "stop tracking car 1 and follow car 3
+            new = {n for g in data["groups"] for n in g.get("targets") or ()}  # instead"
+            kept = [
+                {"targets": left, "formation": g.formation}
+                for g in cur.groups
+                if (left := [n for n in g.target_names(ctx.target_names) if n not in stopped | new])
+            ]
+            data["groups"] = [*kept, *data["groups"]]
         if keep and not sp.shapes:  # each target in the formation it is flown in (or the one
             for g in data["groups"]:  # it replaces)
                 names = tuple(g.get("targets") or ())
