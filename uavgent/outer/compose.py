@@ -1243,30 +1243,6 @@ def _switches(sp: Spans) -> bool:
     return False
 
 
-#: A sentence that reports on a target ("The red one has pulled over.").
-_REPORT_VERBS = frozenset("has have is are was were".split())
-
-
-def _without_reports(sp: Spans, mentions: tuple) -> tuple:
-    """The mentions of a switch ("switch to the blue car instead. The red one has pulled
-    over.") without those in a sentence that only reports on a target (no verb of an order
-    in it): the target switched from."""
-    sentence, k_of = 0, []
-    for t in sp.tokens:
-        k_of.append(sentence)
-        sentence += t.text in (".", "!", "?")
-    switch_s = {k_of[k] for k, t in enumerate(sp.tokens) if t.text in ("switch", "instead")}
-    out = []
-    for m in mentions:
-        s_m = k_of[m.a]
-        words = {t.text for k, t in enumerate(sp.tokens) if k_of[k] == s_m}
-        report = m.b < len(sp.tokens) and sp.tokens[m.b].text in _REPORT_VERBS
-        if report and s_m not in switch_s and not words & (TRACK_VERBS | set(SHAPE_WORDS)):
-            continue
-        out.append(m)
-    return tuple(out) if out else mentions
-
-
 def _same_groups(groups: list[dict], cur: Intent, ctx: InterpretContext) -> bool:
     """Whether ``groups`` are the current intent's groups (targets, formation, drones)."""
     alln = ctx.target_names
@@ -1374,7 +1350,6 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
             changed = True
         elif mentions and sp.shapes and not sp.group_refs and _switches(sp):
             # "switch to the blue car instead, keeping the grid": the new targets only
-            mentions = _without_reports(sp, mentions)
             groups, sources = groups_from_mentions(sp, ctx, mentions, cur.formation)
             drone_attach(sp, ctx, groups, sources)
             data["groups"] = groups
@@ -1394,8 +1369,6 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
             data["groups"] = _set_on_groups(sp, ctx, cur, mentions)
             changed = True
         elif mentions:  # retarget: the new targets, each in the formation it is flown in
-            if _switches(sp):
-                mentions = _without_reports(sp, mentions)
             _refuse_unread_predicate(sp)
             groups, sources = groups_from_mentions(sp, ctx, mentions, cur.formation)
             for g in groups:
