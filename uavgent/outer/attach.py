@@ -59,6 +59,7 @@ __all__ = [
     "one_shape",
     "ref_groups",
     "resolve_ref",
+    "sentence_ids",
     "track_groups",
 ]
 
@@ -196,11 +197,19 @@ def drone_attach(
             groups[i]["drones"] = n
 
 
+def sentence_ids(sp: Spans, marks: tuple[str, ...] = (".", "!", "?")) -> list[int]:
+    """The sentence (or part, split at ``marks``) of each token of ``sp``, from 0."""
+    ids, s = [], 0
+    for t in sp.tokens:
+        ids.append(s)
+        s += t.text in marks
+    return ids
+
+
 def _sentence_group(sp: Spans, sources: list[list[int]], pos: int) -> list[int]:
     """The only group whose target is named in the sentence of token ``pos`` before it."""
-    stops = [k for k, t in enumerate(sp.tokens) if t.text in (".", "!", "?", ";")]
-    begin = max([k + 1 for k in stops if k < pos], default=0)
-    hits = [i for i, src in enumerate(sources) if any(begin <= s < pos for s in src)]
+    sid = sentence_ids(sp, (".", "!", "?", ";"))
+    hits = [i for i, src in enumerate(sources) if any(sid[s] == sid[pos] and s < pos for s in src)]
     return hits if len(hits) == 1 else []
 
 
@@ -281,10 +290,7 @@ def _outside_shaped_sentences(sp: Spans, mentions: list[TargetMention]) -> set[i
     """Mentions in a sentence without a formation while every formation is said in a
     sentence with its own targets ("Track the van. Last, the red car in a V.": the van
     keeps the default)."""
-    sid, s = [], 0
-    for t in sp.tokens:
-        sid.append(s)
-        s += t.text in (".", "!", "?")
+    sid = sentence_ids(sp)
     shaped = {sid[sh.k] for sh in sp.shapes}
     named = {sid[m.a] for m in mentions}
     if not shaped or not shaped <= named:

@@ -61,6 +61,7 @@ from uavgent.outer.attach import (
     one_shape,
     ref_groups,
     resolve_ref,
+    sentence_ids,
     track_groups,
 )
 from uavgent.outer.lexicon import (
@@ -102,14 +103,6 @@ _REPORT_AFTER = frozenset(
 _REQUESTS = frozenset(
     "please kindly could would can will let's need want like i'd we'd wish hope".split()
 )
-
-
-def _sentence_ids(sp: Spans, marks: tuple[str, ...] = (".", "!", "?")) -> list[int]:
-    ids, s = [], 0
-    for t in sp.tokens:
-        ids.append(s)
-        s += t.text in marks
-    return ids
 
 
 def _reports(sp: Spans, ids: list[int], s: int, orders: set[int]) -> bool:
@@ -155,7 +148,7 @@ def _without_background(sp: Spans) -> Spans:
     if not sp.mentions:
         return sp
     orders = set(sp.track_k) | set(sp.search_k)
-    sid = _sentence_ids(sp)
+    sid = sentence_ids(sp)
     background = {s for s in set(sid) if len(set(sid)) > 1 and _reports(sp, sid, s, orders)}
     ordered = {n for m in sp.mentions if sid[m.a] not in background for n in m.names}
     if background and not ordered:
@@ -171,7 +164,7 @@ def _without_background(sp: Spans) -> Spans:
                 "them in the order",
                 [w],
             )
-    cid = _sentence_ids(sp, (".", "!", "?", ",", ";", "-", "(", ")", "because", "since"))
+    cid = sentence_ids(sp, (".", "!", "?", ",", ";", "-", "(", ")", "because", "since"))
     for s in set(cid):  # a report clause inside an order's sentence
         inside = [m for m in sp.mentions if cid[m.a] == s and sid[m.a] not in background]
         others = {n for m in sp.mentions if cid[m.a] != s and not m.collective for n in m.names}
@@ -239,7 +232,7 @@ _ASKS_FOR = frozenset(
 def _refuse_questions(sp: Spans) -> None:
     """A command whose only sentences with an order in them are questions for information
     ("Is the search of the forest still going?") is refused: a question is not an order."""
-    sid = _sentence_ids(sp)
+    sid = sentence_ids(sp)
     toks = [t.text for t in sp.tokens]
     order_sents = {sid[k] for k in (*sp.track_k, *sp.search_k)} | {sid[r.k] for r in sp.regions}
     order_sents |= {sid[sh.k] for sh in sp.shapes}
