@@ -1475,3 +1475,26 @@ def test_stop_one_and_follow_another_keeps_the_rest_and_no_add_while_holding():
     assert "nothing is being tracked" in str(
         refused("add car 2", LABELLED, "Track car 1 in a circle at 10 m", "stop")
     )
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "the first one a circle, the next one a square, and the last one a cross.",
+        "One group circle, other one square, the last one cross, please.",
+        "Now each of the three groups gets its own shape: the first makes a circle, "
+        "the next one a square, and the last one a cross.",
+    ],
+)
+def test_an_ordinal_enumeration_counts_the_groups_in_order(text):
+    """'the first one ..., the next one ..., the last one ...' after the paper's grid: one
+    shape per group in order (the ordinals count groups, they do not name a car)."""
+    i = read(text, LABELLED, "Follow the group of cars in a grid formation.")
+    assert groups(i) == {(("car1",), "circle"), (("car2",), "square"), (("car3",), "cross")}
+
+
+def test_an_ordinal_enumeration_that_skips_a_group_is_not_read_in_order():
+    """'the first a circle, the last a square' with three cars leaves the second unsaid."""
+    refused("the first a circle, the last a square", LABELLED, "Track all three cars in a grid.")
+    i = read("the first car in a circle and the third in a square")
+    assert (("car1",), "circle") in groups(i) and (("car3",), "square") in groups(i)

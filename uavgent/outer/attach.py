@@ -76,7 +76,7 @@ def enumeration(sp: Spans, ctx: InterpretContext) -> list[ShapeMention] | None:
     """'one group forms a circle, one a square, and one a cross' -> shapes in order."""
     if len(sp.shapes) < 2 or not sp.enum_markers or sp.group_refs:
         return None
-    if any(not m.collective for m in sp.mentions):
+    if any(not (m.collective or m.each) for m in sp.mentions):  # 'each car gets ...'
         return None
     first = sp.enum_markers[0]
     if len(sp.enum_markers) < 2:

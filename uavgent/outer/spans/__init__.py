@@ -13,9 +13,9 @@ is a stop phrase before it is a mode verb):
 
 courtesy formulas -> radio procedure -> regions -> detection clauses / "search area"
 nouns -> stop/resume -> mode verbs -> drone counts -> formation sizes -> keyword numbers
-(altitude, spacing) -> targets and group references -> structure words -> leftover lengths
-(refused: which quantity?) -> formation words -> replaced formations ("instead of a cube")
--> even-split / edit / enumeration words.
+(altitude, spacing) -> ordinal enumerations -> targets and group references -> structure
+words -> leftover lengths (refused: which quantity?) -> formation words -> replaced
+formations ("instead of a cube") -> even-split / edit / enumeration words.
 
 The claim mask is the only state the finders share; each finder's result is a typed
 field of :class:`Spans`. What the spans *mean* together is decided by the attachment
@@ -59,7 +59,7 @@ from uavgent.outer.spans.phrases import (
     find_stop_resume,
 )
 from uavgent.outer.spans.quantities import find_drone_counts, find_lengths, find_numbers, find_sizes
-from uavgent.outer.spans.targets import find_structure, find_targets
+from uavgent.outer.spans.targets import find_ordinal_enumeration, find_structure, find_targets
 from uavgent.outer.tokens import Doc
 
 __all__ = [
@@ -90,6 +90,7 @@ _FINDERS = (
     find_drone_counts,
     find_sizes,
     find_numbers,
+    find_ordinal_enumeration,
     find_targets,
     find_structure,
     find_lengths,

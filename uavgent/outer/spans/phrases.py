@@ -693,3 +693,4 @@ def find_misc_words(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             f.edit_words.append(w)
         if (t.num == 1 and t.src == "one") or w in ENUM_MARKERS:
             f.enum_markers.append(k)
+    f.enum_markers.sort()  # with those of an ordinal enumeration (targets.find_structure)

@@ -547,6 +547,106 @@ def find_targets(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         k += 1
 
 
+#: Words that count the groups of an enumeration in order ("the first one a circle, the next
+#: one a square, the last one a cross"): each the group after the one before.
+_NEXT_IN_ENUMERATION = frozenset({"next", "other", "another", "last"})
+_AFTER_ONE = frozenset({"next", "other", "last"})
+#: Words that may stand between an enumeration's marker and its shape ("the next one makes
+#: a circle", "first is circle", "the second group: a square").
+_ENUMERATION_FILLER = frozenset(
+    {
+        "the",
+        "one",
+        "a",
+        "an",
+        "is",
+        "makes",
+        "forms",
+        "gets",
+        "takes",
+        "does",
+        "do",
+        "make",
+        "form",
+        "get",
+        "take",
+        "should",
+        "be",
+        "becomes",
+        "become",
+        "in",
+        "with",
+        "into",
+        ":",
+        "will",
+        "can",
+        "flies",
+        "fly",
+        "group",
+        "team",
+        "formation",
+        "shape",
+        "-",
+    }
+)
+
+
+def find_ordinal_enumeration(doc: Doc, ctx: InterpretContext, f: Found) -> None:
+    """'the first one a circle, the next one a square, and the last one a cross': ordinals
+    and "next"/"other"/"last" that count groups in order, each directly before its shape,
+    are enumeration markers (claimed), not references to the first or last target.
+
+    Taken only when the markers count 1, 2, ..., n in order ("last" = the n-th of the
+    ``n`` targets, n >= 2), one shape follows each marker with only filler words between,
+    and no target is named inside the enumeration; otherwise the ordinals are read as
+    references as before ("the first car in a circle and the third in a square")."""
+    n = len(ctx.target_names)
+    toks = doc.toks
+
+    def is_marker(k: int) -> bool:
+        t = toks[k]
+        if t.src == "one" and k > 0 and (toks[k - 1].ordinal or toks[k - 1].text in _AFTER_ONE):
+            return False  # "first one", "the next one": the word before is the marker
+        if t.src == "one":  # "one group ..., one ...": only where a clause starts
+            return k == 0 or toks[k - 1].text in (*CLAUSE_PUNCT, "and", "then")
+        return t.ordinal is not None or t.text in _NEXT_IN_ENUMERATION
+
+    def is_shape(k: int) -> bool:  # "a V", "an X": letters that are shapes after an article
+        w = toks[k].text
+        return w in SHAPE_WORDS or (
+            w in ("v", "x", "plus") and k > 0 and toks[k - 1].text in ("a", "an", "is", ":")
+        )
+
+    shapes = [k for k in range(len(toks)) if not doc.claimed[k] and is_shape(k)]
+    marks: list[int] = []
+    for s in shapes:  # the marker of each shape: back over filler words
+        k = s - 1
+        while k >= 0 and not doc.claimed[k] and not is_marker(k):
+            if toks[k].text not in _ENUMERATION_FILLER and toks[k].src != "one":
+                return
+            k -= 1
+        if k < 0 or doc.claimed[k] or (marks and k <= marks[-1]):
+            return
+        marks.append(k)
+    if len(shapes) < 2 or not any(toks[k].src != "one" for k in marks):
+        return  # "one ..., one ..., one ...": the enumeration words of find_misc_words
+    count = 0
+    for k in marks:
+        t = toks[k]
+        count = t.ordinal or (n if t.text == "last" else count + 1)
+        if count != marks.index(k) + 1:
+            return
+    if count != len(marks) or count > n or ("last" in (toks[k].text for k in marks) and count != n):
+        return
+    if any(marks[0] <= m.a < shapes[-1] for m in f.mentions):
+        return
+    for k in marks:
+        f.enum_markers.append(k)
+        nxt = toks[k + 1] if k + 1 < len(toks) else None
+        end = k + 2 if nxt is not None and (nxt.src == "one" or nxt.text in GROUP_NOUNS) else k + 1
+        doc.claim(k, end)
+
+
 def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     """Words that shape the groups: together, individually, the others, except, drop,
     swap, same, respectively (each claimed where it is read)."""
