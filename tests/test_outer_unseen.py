@@ -1498,3 +1498,56 @@ def test_an_ordinal_enumeration_that_skips_a_group_is_not_read_in_order():
     refused("the first a circle, the last a square", LABELLED, "Track all three cars in a grid.")
     i = read("the first car in a circle and the third in a square")
     assert (("car1",), "circle") in groups(i) and (("car3",), "square") in groups(i)
+
+
+HELD = ("Track the white van in a circle at 12 m.", "Set the spacing to 5 m.", "Hold position.")
+
+
+@pytest.mark.parametrize(
+    "text, want_groups",
+    [
+        ("ok back on the van, but in a circle", {(("car3",), "circle")}),
+        ("back on them", {(("car3",), "circle")}),
+        ("go after the red car now with that same circle", {(("car1",), "circle")}),
+        ("follow it again", {(("car3",), "circle")}),
+    ],
+)
+def test_taking_targets_up_again_after_a_hold_tracks_with_the_settings_kept(text, want_groups):
+    """After a stop the swarm holds with its groups kept; a command that names targets again
+    (or says 'back on them', 'again') tracks them -- it used to stay a hold, silently."""
+    i = read(text, LABELLED, *HELD)
+    assert i.mode == "track" and i.tracking and not i.hold_position
+    assert groups(i) == want_groups
+    assert (i.spacing, i.altitude) == (5.0, 12.0)
+
+
+def test_a_value_change_while_holding_stays_a_hold():
+    i = read("higher", LABELLED, *HELD)
+    assert i.mode == "stationary" and i.hold_position and i.altitude == 17.0
+
+
+def test_resume_one_target_keeps_its_own_formation():
+    i = read(
+        "resume tracking car 2", LABELLED, "follow car 1 in a circle and car 2 in a square", "stop"
+    )
+    assert groups(i) == {(("car2",), "square")}
+
+
+@pytest.mark.parametrize(
+    "text, want",
+    [
+        ("new job: the white van, square, 25 m up", {(("car3",), "square")}),
+        ("red car's making a run for it - every drone onto it, circle", {(("car1",), "circle")}),
+        ("change of plan, the blue car in a v", {(("car2",), "v")}),
+    ],
+)
+def test_a_new_order_or_the_whole_swarm_onto_a_target_replaces_the_targets(text, want):
+    i = read(text, LABELLED, "Follow the white van in a line at 20 m.")
+    assert groups(i) == want
+
+
+def test_tracking_off_stops_and_hover_with_a_tracking_order_is_refused():
+    i = read("tracking off", LABELLED, "Follow the group of cars in a grid formation.")
+    assert i.mode == "stationary" and i.hold_position
+    assert "hover" in refused("Hover and track the van in same time.").words
+    assert "hover" in refused("follow the van and hover").words

@@ -34,6 +34,7 @@ on detection. The result is checked in its context (:func:`~uavgent.intent.requi
 from __future__ import annotations
 
 import itertools
+import re
 from collections.abc import Sequence
 from dataclasses import replace
 
@@ -254,6 +255,8 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     _refuse_addressed_group(sp)
     sp = _without_background(sp)
     fresh = "search" if sp.search_k else ("track" if sp.track_k else None)
+    if fresh is None and sp.mentions and _new_order(sp):
+        fresh = "track"  # "new job: the white van, square, 25 m up": not an edit
     finds = all(sp.tokens[k].text in ("find", "locate", "spot") for k in sp.search_k)
     if fresh == "search" and sp.track_k and finds and not sp.regions and sp.mentions:
         fresh = "track"  # "find the red car and follow it": a tracking order
@@ -310,12 +313,14 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     left_out = cur is None and sp.dropped and sp.mentions and not sp.swap
     edit_only = (sp.dropped and not left_out) or sp.swap
     # "resume, same as before": the resume says what changes, "same" confirms the rest
-    if (edit_only or (sp.same and sp.resume is None)) and sp.stop is None:
+    same_edit = sp.same and sp.resume is None and not (fresh == "track" and sp.mentions)
+    if (edit_only or same_edit) and sp.stop is None:
         if cur is None:
             w = sp.swap or sp.same or sp.dropped[0].words
             raise IntentError(f"{w!r}: there is no current intent to change", [w])
         if not (fresh == "search" and cur.mode != "search"):
-            return require_valid(_edit(sp, ctx, cur), ctx)
+            held = _unheld(cur) if _retracks(sp) else cur
+            return require_valid(_edit(sp, ctx, held, resumed=held is not cur), ctx)
     if sp.stop is not None and fresh is None:
         intent = _stopped(sp, ctx, cur)
     elif sp.resume is not None and fresh is None:
@@ -327,7 +332,9 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
         else:
             intent = _resumed(sp, ctx, cur)
     elif fresh is not None:
-        intent = _fresh(sp, ctx, cur, fresh)
+        intent = _fresh(sp, ctx, _unheld(cur) if fresh == "track" else cur, fresh)
+    elif cur is not None and _retracks(sp) and _unheld(cur) is not cur:
+        intent = _edit(sp, ctx, _unheld(cur), resumed=True)  # "back on the van" after a stop
     elif cur is not None:
         intent = _edit(sp, ctx, cur)
     else:
@@ -757,6 +764,11 @@ def _fresh(sp: Spans, ctx: InterpretContext, cur: Intent | None, mode: str) -> I
     if sp.stop is not None and sp.stop[2] is None and mode == "track":
         w = sp.words(sp.stop[0], sp.stop[1])
         raise IntentError(f"{w!r} and a tracking order at once: track or hold? give one order", [w])
+    hover = next((k for k in sp.unclaimed if sp.tokens[k].text in ("hover", "hovering")), None)
+    after = sp.tokens[hover + 1].text if hover is not None and hover + 1 < len(sp.tokens) else None
+    if hover is not None and mode != "stationary" and after in _HOVER_ALONE:
+        w = sp.tokens[hover].src  # "hover and track the van": which one?
+        raise IntentError(f"{w!r} and a {mode} order at once: which one? give one order", [w])
     stop_clause = sp.clause[sp.stop[0]] if sp.stop else None
     mentions = [m for m in sp.mentions if sp.clause[m.a] != stop_clause]
     stopped = {n for m in sp.mentions if sp.clause[m.a] == stop_clause for n in m.names}
@@ -830,6 +842,52 @@ def _fresh(sp: Spans, ctx: InterpretContext, cur: Intent | None, mode: str) -> I
     return _make(sp, ctx, **data)
 
 
+#: Nouns after "new" that announce an order replacing the one in force ("new job: ...").
+_ORDER_NOUNS = frozenset(
+    {"job", "task", "tasking", "mission", "order", "orders", "plan", "assignment", "target"}
+)
+
+
+#: The whole swarm sent onto a target ("every drone onto it", "all units on the van").
+_RX_WHOLE_SWARM_ONTO = re.compile(
+    r"\b(?:(?:every|each) (?:drone|unit)|all (?:the )?(?:drones|units)|(?:the )?whole swarm"
+    r"|everyone|everybody|all of you) (?:on|onto|to|after)\b"
+)
+
+
+def _new_order(sp: Spans) -> bool:
+    """The command replaces the order in force rather than editing it: it announces a new
+    order ("new job: ...", "change of plan: ...") or sends the whole swarm onto the targets
+    it names ("every drone onto it")."""
+    toks = [t.text for t in sp.tokens]
+    return _RX_WHOLE_SWARM_ONTO.search(sp.prepared) is not None or any(
+        (w == "new" and nxt in _ORDER_NOUNS) or (w == "change" and nxt == "of")
+        for w, nxt in itertools.pairwise(toks)
+    )
+
+
+#: Words after "hover" that end it as an order of its own ("hover and track the van").
+_HOVER_ALONE = frozenset({None, "and", ",", ".", ";", "then", "!"})
+
+
+def _unheld(cur: Intent | None) -> Intent | None:
+    """The tracking a hold froze: a stop keeps the groups (so that 'resume' restores them);
+    ``cur`` itself when it is not such a hold."""
+    if cur is None or not (cur.mode == "stationary" and cur.hold_position and cur.groups):
+        return cur
+    return cur.model_copy(update={"mode": "track", "tracking": True, "hold_position": False})
+
+
+#: Words that take up the targets again after a stop ("back on them", "after it again").
+_RETRACK_WORDS = frozenset({"again", "back"})
+
+
+def _retracks(sp: Spans) -> bool:
+    """A command without a tracking verb that takes targets up again while the swarm holds:
+    it names targets ("ok, the van, but in a circle") or says "again" / "back on them"."""
+    return bool(sp.mentions) or any(t.text in _RETRACK_WORDS for t in sp.tokens)
+
+
 def _refers_back(sp: Spans, cur: Intent | None, mode: str) -> bool:
     """A fresh order that refers to the one in force ("follow it 5 m higher", "the van
     instead", "search the lake instead"): it keeps what it does not change."""
@@ -837,7 +895,9 @@ def _refers_back(sp: Spans, cur: Intent | None, mode: str) -> bool:
         return False
     words = {t.text for t in sp.tokens}
     relative = sp.alt_rel or sp.spacing_rel or sp.alt_factor or sp.spacing_factor
-    return bool(relative or words & {"it", "them", "instead", "still", "now"})
+    return bool(
+        relative or sp.same or words & {"it", "them", "instead", "still", "now", "again", "back"}
+    )
 
 
 def _base(sp: Spans, ctx: InterpretContext, cur: Intent) -> dict:
@@ -1299,9 +1359,11 @@ def _splits(sp: Spans, ctx: InterpretContext, cur: Intent, data: dict) -> bool:
     return True
 
 
-def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
+def _edit(sp: Spans, ctx: InterpretContext, cur: Intent, *, resumed: bool = False) -> Intent:
+    """``cur`` edited by the command; ``resumed``: ``cur`` is the tracking a hold froze
+    (:func:`_unheld`), so taking it up again is a change by itself."""
     data = _base(sp, ctx, cur)
-    changed = _apply_params(sp, ctx, data, cur)
+    changed = _apply_params(sp, ctx, data, cur) or resumed
     dropped, sp = _drop_and_swap(sp, ctx, data, cur)
     changed |= dropped
     changed |= sp.same is not None
@@ -1351,7 +1413,7 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
             _refuse_group_values(sp, live)
             groups = ref_groups(sp, ctx, live, cur, mentions, edit=True)
             if _same_groups(groups, cur, ctx) and not (
-                sp.alt_abs or sp.alt_rel or sp.spacing_abs or sp.spacing_rel or sp.even
+                resumed or sp.alt_abs or sp.alt_rel or sp.spacing_abs or sp.spacing_rel or sp.even
             ):
                 w = " ".join(sp.raw.split())[:80]
                 raise IntentError(f"nothing to change in {w!r}", [w.lower()])
@@ -1476,8 +1538,12 @@ def _resumed(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     data["hold_position"] = False
     _apply_params(sp, ctx, data, cur)
     if mode == "track":
-        if sp.mentions:
+        if sp.mentions:  # "resume tracking car 2": car 2 in the formation it was flown in
             groups, sources = groups_from_mentions(sp, ctx, sp.mentions, cur.formation)
+            if not sp.shapes:
+                for g in groups:
+                    if g.get("targets"):
+                        g["formation"] = inherit(ctx, cur, tuple(g["targets"]))[0]
             drone_attach(sp, ctx, groups, sources)
             data["groups"] = groups
         else:

@@ -358,6 +358,7 @@ RX_STOP = [
     ),
     _rx(rf"(?:pause|suspend|call off|break off|no more|enough)(?: the| all)? (?P<v>{_STOP_VERBS})"),
     _rx(rf"stand down(?: (?:on|from|with) (?:the )?(?P<v>{_STOP_VERBS}))?"),
+    _rx(r"(?P<v>tracking|following|pursuit|chase|search|searching) (?:off|over)(?= *[.!;,]| *$)"),
     _rx(
         r"hang in the air(?: where you are)?|hold what you've got|hold what you have"
         r"|(?:don't|do not|dont) (?:move|go anywhere)|(?:just|everyone|everybody|all) hover"
@@ -410,7 +411,8 @@ RX_RESUME = [
 #: Tracking said in two or more words: "stay on the red car", "keep an eye on the van".
 RX_TRACK_PHRASE = _rx(
     r"join(?: up)? (?:on|with)|join(?= (?:the |car |cars |them |it ))|stay on|keep on"
-    r"|stick (?:with|to)|keep up with"
+    r"|stick (?:with|to)|keep up with|stay with|(?:go|get|run|chase) after"
+    r"|(?:go |get )?back on(?= (?:the |car |cars |them |it |him |her |to ))"
     r"|keep (?:an eye|eyes|tabs) on"
     r"|(?:get|put|keep) eyes on|hang on to|latch on to"
 )
