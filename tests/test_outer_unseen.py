@@ -1551,3 +1551,79 @@ def test_tracking_off_stops_and_hover_with_a_tracking_order_is_refused():
     assert i.mode == "stationary" and i.hold_position
     assert "hover" in refused("Hover and track the van in same time.").words
     assert "hover" in refused("follow the van and hover").words
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Track all cars besides the van.",
+        "Track all cars, the van excluded.",
+        "Track all cars, leaving out the van.",
+        "Track all cars, skip the van.",
+        "Track all cars barring the van.",
+        "Track all cars minus the van.",
+        "Track all cars, no van.",
+        "Track all cars, the van not.",
+    ],
+)
+def test_exclusion_words_leave_the_target_out(text):
+    """Exclusions the rules did not know tracked the excluded car (probe 5b); what remains
+    is one group per car (as 'everyone but the red car')."""
+    assert groups(read(text)) == {(("car1",), "grid"), (("car2",), "grid")}
+
+
+def test_no_without_a_comma_excludes_and_with_one_corrects():
+    assert "no van" in refused("Track the red car in a circle, no van.").words
+    assert groups(read("follow the red car, no, the blue car")) == {(("car2",), "grid")}
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "follow car 1 at least 10 m high",
+        "follow car 1 below 30 m altitude",
+        "keep them over 10 m high, follow car 1",
+        "follow car 1, minimum 3 m between drones",
+        "follow car 1 at a minimum altitude of 12 m",
+    ],
+)
+def test_bounds_are_refused_not_read_as_values(text):
+    assert "bound" in str(refused(text))
+
+
+def test_a_size_that_describes_a_target_is_not_the_formation_size():
+    refused("The van is about 6 metres long. Please follow it in a circle.")
+    assert read("follow the van in a circle that is 10 m wide").formation_size.value_m == 10.0
+
+
+def test_a_passive_order_in_a_second_sentence_is_an_order():
+    i = read(
+        "Please follow the red car in a circle. The blue car should also be followed, in a square."
+    )
+    assert groups(i) == {(("car1",), "circle"), (("car2",), "square")}
+    assert groups(read("Track the red car. We followed the blue car earlier.")) == {
+        (("car1",), "grid")
+    }
+
+
+TWO = "track car 1 in a circle and car 2 in a square"
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Could you please stop being so close to each other? 5 m apart please.",
+        "stop following the red car so closely, and use 6 m spacing",
+        "Freeze the formation as a square.",
+        "Please stop the square.",
+    ],
+)
+def test_stop_idioms_are_not_a_hold(text):
+    """'stop being so close', 'stop the square' held the whole swarm (probe 5b)."""
+    refused(text, LABELLED, TWO)
+
+
+def test_a_stop_said_of_a_target_named_before_it_drops_that_target():
+    assert groups(read("The blue car, you can stop it.", LABELLED, TWO)) == {(("car1",), "circle")}
+    i = read("stop. the red car pulled over", LABELLED, TWO)
+    assert i.mode == "stationary" and i.hold_position

@@ -106,10 +106,28 @@ _REQUESTS = frozenset(
 )
 
 
+def _passive_order(sp: Spans, k: int) -> bool:
+    """Token ``k`` is a tracking verb in the passive of an order ("the blue car should also
+    be followed", "is to be tracked", "have the van tracked"), not a past report ("we
+    tracked it", "it has been followed")."""
+    if k not in sp.track_k or not sp.tokens[k].text.endswith("ed"):
+        return False
+    j = k - 1
+    while j >= 0 and sp.tokens[j].text in ("also", "too", "still", "then", "now"):
+        j -= 1
+    if j >= 0 and sp.tokens[j].text == "be":
+        return True
+    ends = {m.b: m for m in sp.mentions}  # "have the van tracked", "get it followed"
+    m = ends.get(k)
+    start = m.a if m is not None else k - 1 if sp.tokens[k - 1].text in ("it", "them") else k
+    return start > 0 and sp.tokens[start - 1].text in ("have", "get", "want", "need")
+
+
 def _reports(sp: Spans, ids: list[int], s: int, orders: set[int]) -> bool:
     """Whether part ``s`` of the command (by ``ids``) only reports on a target."""
     ks = [k for k, x in enumerate(ids) if x == s]
     words = {sp.tokens[k].text for k in ks}
+    orders = {k for k in orders if not _passive_order(sp, k)}  # "... should be tracked"
     past = any(sp.tokens[k].text.endswith("ed") and k in orders for k in ks)  # "we tracked"
     described = any(  # "the red car is driving in circles": a target's doing, not an order
         m.b + 1 < len(sp.tokens)
@@ -118,8 +136,11 @@ def _reports(sp: Spans, ids: list[int], s: int, orders: set[int]) -> bool:
         and sp.tokens[m.b + 1].text.endswith("ing")
         for m in sp.mentions
     )
-    ordered = any(k in orders and not sp.tokens[k].text.endswith("ed") for k in ks) or (
-        any(ids[sh.k] == s for sh in sp.shapes) and not past and not described
+    passive = any(_passive_order(sp, k) for k in ks)
+    ordered = (
+        passive
+        or any(k in orders and not sp.tokens[k].text.endswith("ed") for k in ks)
+        or (any(ids[sh.k] == s for sh in sp.shapes) and not past and not described)
     )
     said = [sp.tokens[k].text for k in ks]
     last_time = any(a == "last" and b == "time" for a, b in itertools.pairwise(said))
@@ -250,10 +271,80 @@ def _refuse_questions(sp: Spans) -> None:
     raise IntentError(f"{w!r} is a question, not an order; say what the swarm should do", [w])
 
 
+#: Words that make a number a bound, not a value ("at least 10 m high", "below 30 m").
+_BOUND_WORDS = frozenset(
+    {
+        "least",
+        "most",
+        "minimum",
+        "maximum",
+        "min",
+        "max",
+        "below",
+        "above",
+        "under",
+        "over",
+        "beneath",
+        "exceeding",
+        "than",
+        "upwards",
+    }
+)
+#: Words that may stand between a bound word and its number ("a minimum altitude of 12 m").
+_BOUND_FILLER = frozenset(
+    {
+        "of",
+        "a",
+        "an",
+        "the",
+        "altitude",
+        "height",
+        "elevation",
+        "alt",
+        "spacing",
+        "distance",
+        "separation",
+        "gap",
+        "spaced",
+        "apart",
+        "at",
+        "fly",
+        "flying",
+        "stay",
+        "keep",
+    }
+)
+
+
+def _refuse_bounds(sp: Spans) -> None:
+    """An altitude or spacing said as a bound ("at least 10 m high", "minimum 3 m between
+    drones", "below 30 m") is refused: the intent holds one exact value, and taking the
+    bound as the value could be wrong either way."""
+    for length in (*sp.alt_abs, *sp.spacing_abs):
+        v = next((k for k in range(length.k, len(sp.tokens)) if sp.tokens[k].num is not None), None)
+        if v is None:
+            continue
+        k = v - 1
+        while k >= 0 and sp.tokens[k].text in _BOUND_FILLER and sp.tokens[k].text != "at":
+            k -= 1
+        if k >= 0 and sp.tokens[k].text in _BOUND_WORDS:
+            a = (
+                k - 1
+                if k > 0
+                and sp.tokens[k - 1].text in ("at", "no", "not", "more", "less", "lower", "higher")
+                else k
+            )
+            w = sp.words(a, v + 1)
+            raise IntentError(
+                f"{w!r} is a bound, not a value: say the exact altitude or spacing to fly", [w]
+            )
+
+
 def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     _refuse_questions(sp)
     _refuse_addressed_group(sp)
     sp = _without_background(sp)
+    _refuse_bounds(sp)
     fresh = "search" if sp.search_k else ("track" if sp.track_k else None)
     if fresh is None and sp.mentions and _new_order(sp):
         fresh = "track"  # "new job: the white van, square, 25 m up": not an edit
@@ -1477,6 +1568,9 @@ def _stopped(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     data = _base(sp, ctx, cur) if cur is not None else {"mode": "stationary", "raw_text": sp.raw}
     stop_clause = sp.clause[a]
     in_stop = [m for m in sp.mentions if sp.clause[m.a] == stop_clause]
+    if not in_stop and not sp.track_k:  # "the blue car, you can stop it": that car only
+        sid = sentence_ids(sp)
+        in_stop = [m for m in sp.mentions if m.b <= a and sid[m.a] == sid[a]]
     whole = set(ctx.target_names)
     partial = [m for m in in_stop if not m.collective and set(m.names) != whole]
     if partial and cur is None:  # "don't track the van": nothing is being tracked

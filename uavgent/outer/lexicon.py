@@ -340,6 +340,7 @@ RX_DETECT = _rx(
     rf"(?: (?:is|are|has been|have been|gets|get|is being))? {_DET_VERB}"
     r"(?: (?:it|them|him|her))?"
 )
+_SHAPE_ALT = "|".join(sorted(SHAPE_WORDS, key=len, reverse=True))
 _STOP_VERBS = (
     r"(?:tracking|track|following|follow|chasing|chase|pursuing|pursuit|pursue|escorting"
     r"|escort|shadowing|shadow|searching|search|the search|scanning|scan|exploring|explore"
@@ -348,8 +349,12 @@ _STOP_VERBS = (
 #: Stop phrases ("stop tracking", "hold position"); ``v`` names what stops.
 RX_STOP = [
     _rx(
-        rf"(?:stop|halt|freeze|abort|cease|pause)(?: right)?(?: now)?(?: (?:to|with|the))?"
-        rf"(?: (?P<v>{_STOP_VERBS}))?"
+        rf"(?:stop|halt|freeze|abort|cease|pause)(?: right)?(?: now)?"
+        # not "stop being so close", "stop following so low", "stop the square"
+        r"(?! (?:being|bunching|crowding|getting|clustering|drifting|using)\b)"
+        r"(?!(?: \S+){0,5} so (?:close|closely|low|high|near|tight|far|much|fast)\b)"
+        rf"(?! (?:the|that|this|your) (?:formation|shape|pattern|{_SHAPE_ALT})\b)"
+        rf"(?:(?: (?:to|with|the))? (?P<v>{_STOP_VERBS}))?"
     ),
     _rx(
         rf"(?:end|cancel|discontinue|terminate|quit|don't|dont|do not|no longer|never|cease"
@@ -798,6 +803,7 @@ RX_DROP = _rx(
     r"|never mind|(?:don't|do not|dont) bother with|no more|exclude|abandon"
     r"|take the drones off"
     r"|break off(?: from)?|disengage(?: from)?|stop (?:following|tracking|chasing)"
+    r"(?!(?: \S+){0,5} so (?:close|closely|low|high|near|tight|far|much|fast)\b)"
 )
 #: "... from tracking" after a dropped target (not a new tracking order).
 RX_FROM_TRACKING = _rx(r"from (?:tracking|following|the pursuit|the chase)")
@@ -822,7 +828,8 @@ RX_RESPECTIVELY = _rx(r"respectively|in (?:that|this|the same) order|in order")
 #: A correction of a target: "follow the van, no, (not the van,) the red car" -> the red car.
 #: (Claimed target words show as NUL characters in the finders' view.)
 RX_TARGET_CORRECTION = re.compile(
-    r"(?<!\S)(?:, )?(?:no wait|no sorry|no|sorry|i mean|correction|or rather|rather|make that"
+    r"(?<!\S)(?:, )?(?:no wait|no sorry|no(?= ,| (?:the|a|an) )|sorry|i mean|correction"
+    r"|or rather|rather|make that"
     r"|make it|actually|wait|hold on|oops|my bad|negative|er|erm|i said|no no|(?<=[.!?] )(?=not)"
     r"|^(?=not))(?: ,)?"
     r"(?: not(?: \x00+)+(?: [,-])?)?(?= (?:the |a |an )?\x00)"
@@ -835,9 +842,13 @@ RX_TARGET_CORRECTION_ONLY = re.compile(
 )
 #: "nothing on car 3", "not car 2", "except car 1": the next target is left out.
 RX_EXCEPT = _rx(
-    r"nothing on|nothing for|none on|not|except(?: for)?|but not|apart from|other than|save|but"
-    r"|(?:and )?ignore"
+    r"nothing on|nothing for|none on|not(?: including)?|except(?: for)?|but not|apart from"
+    r"|aside from|other than|save(?: for)?|but|(?:and )?ignore|besides|excluding"
+    r"|(?:but )?(?:leaving|leave) out|(?:but )?(?:skip|skipping|omit|omitting)|bar|barring"
+    r"|minus|with the exception of|without|no(?! more)"
 )
+#: Words after a target that leave it out of a wider mention ("all cars, the van excluded").
+RX_EXCEPT_AFTER = _rx(r"excluded|left out|not included|no|not|out")
 
 #: A call sign or radio preamble before the order ("Rescue Two:", "Hawk One,", "over").
 RX_CALL_SIGN_PREFIX = re.compile(r"^(?P<p>[^:]{1,60}):")

@@ -101,6 +101,17 @@ def _value(doc: Doc, m: re.Match[str], a: int, b: int, *, rel_sign: float = 0.0)
     return Length(v, words, a)
 
 
+def _describes_a_thing(doc: Doc, a: int) -> bool:
+    """The size at token ``a`` follows "is"/"are" whose subject is not a formation ("the
+    van is about 6 m long", "the lake is 80 m wide"; but "a circle that is 10 m wide")."""
+    k = a - 1
+    while k >= 0 and doc.toks[k].text in ("about", "around", "roughly", "maybe", "some"):
+        k -= 1
+    if k < 0 or doc.toks[k].text not in ("is", "are", "was", "were", "'s"):
+        return False
+    return not any(doc.toks[j].text in SHAPE_WORDS for j in range(max(0, k - 3), k))
+
+
 def find_sizes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     """Formation sizes ("a circle 10 m wide", "radius twenty metres", "10 m on a side")."""
     for kind, patterns in RX_SIZES.items():
@@ -110,6 +121,8 @@ def find_sizes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                     doc.toks[k].text in SHAPE_WORDS for k in range(max(0, a - 3), a)
                 ):
                     continue  # a bare number is a size only right after a shape
+                if _describes_a_thing(doc, a):
+                    continue  # "the van is 6 m long": the van's size, not the formation's
                 v = _value(doc, m, a, b).value
                 words = doc.words(a, b)
                 if not (math.isfinite(v) and 0 < v <= 10_000):

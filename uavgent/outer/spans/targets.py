@@ -21,6 +21,7 @@ from uavgent.outer.lexicon import (
     RX_DROP,
     RX_DROP_AFTER,
     RX_EXCEPT,
+    RX_EXCEPT_AFTER,
     RX_FROM_TRACKING,
     RX_INDIVIDUALLY,
     RX_INSTEAD_OF,
@@ -797,14 +798,51 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         wider = [m for m in f.mentions if m.b <= a and (m.collective or len(m.names) > 1)]
         if m_.group(0) == "but" and not wider:
             continue  # "car 1 in a circle but car 2 in a square": not an exception
+        if m_.group(0) == "no" and not wider:  # "car 2 and car 3, no car 1", "the red car, no van"
+            w = doc.words(a, nxt[-1].b)
+            raise IntentError(
+                f"{w!r}: leave it out or a correction? say 'not {nxt[0].words}' or "
+                f"'no, {nxt[0].words}'",
+                [w],
+            )
         doc.claim(a, b)
         out = {n for m in nxt for n in m.names}
         f.mentions = [m for m in f.mentions if m not in nxt]
         f.mentions = [
-            replace(m, names=tuple(n for n in m.names if n not in out), all_targets=False)
+            replace(
+                m,
+                names=tuple(n for n in m.names if n not in out),
+                all_targets=False,
+                collective=False,
+            )
             if m in wider
             else m
             for m in f.mentions
+        ]
+    for _m, a, b in doc.find(RX_EXCEPT_AFTER):  # "track all cars, the van excluded"
+        before = [m for m in f.mentions if m.b in (a, a - 1) and not m.collective]
+        if not before or (b < len(doc) and doc.toks[b].text not in CLAUSE_PUNCT):
+            continue
+        x = before[-1]
+        wider = [m for m in f.mentions if m.b <= x.a and (m.collective or len(m.names) > 1)]
+        if not wider or any(
+            doc.toks[k].text not in (",", "but", "and")
+            for k in range(wider[-1].b, x.a)
+            if not doc.claimed[k]
+        ):
+            continue
+        doc.claim(a, b)
+        f.mentions = [
+            replace(
+                m,
+                names=tuple(n for n in m.names if n not in x.names),
+                all_targets=False,
+                collective=False,
+            )
+            if m in wider
+            else m
+            for m in f.mentions
+            if m is not x
         ]
     for k in range(len(doc)):  # "leave car 1 alone": car 1 keeps what it has (no change)
         if doc.text(k) not in ("leave", "keep"):
