@@ -249,8 +249,10 @@ def test_compose_drop_add_merge_swap():
     cur = _compose("car 1 in a circle, car 2 in a square, car 3 in a line")
     dropped = _compose("drop car 3", cur)
     assert [g.targets for g in dropped.groups] == [["car1"], ["car2"]]
-    added = _compose("add car 3 as well", dropped)
+    added = _compose("add car 3 as well, in a line", dropped)
     assert [g.targets for g in added.groups][-1] == ["car3"]
+    with pytest.raises(IntentError):  # beside a circle and a square: in which formation?
+        _compose("add car 3 as well", dropped)
     swapped = _compose("swap the formations of car 1 and car 2", cur)
     assert [g.formation for g in swapped.groups] == ["square", "circle", "line"]
     merged = _compose("merge back into a single circle", cur)

@@ -1627,3 +1627,67 @@ def test_a_stop_said_of_a_target_named_before_it_drops_that_target():
     assert groups(read("The blue car, you can stop it.", LABELLED, TWO)) == {(("car1",), "circle")}
     i = read("stop. the red car pulled over", LABELLED, TWO)
     assert i.mode == "stationary" and i.hold_position
+
+
+AT20 = "follow car 1 in a circle at 20 m"
+
+
+@pytest.mark.parametrize(
+    "text, want",
+    [
+        ("stop following the red car and take the blue car", {(("car2",), "circle")}),
+        ("stop following the red car, the blue car instead", {(("car2",), "circle")}),
+        ("stop tracking the red car. The van.", {(("car3",), "circle")}),
+        ("stop following the red car and follow the blue car", {(("car2",), "circle")}),
+    ],
+)
+def test_a_stop_with_a_target_taken_up_instead(text, want):
+    """'stop following X and take Y' held the swarm with nothing tracked (probe 5a)."""
+    i = read(text, LABELLED, AT20)
+    assert groups(i) == want and i.altitude == 20.0
+
+
+def test_a_stop_list_continued_after_and_drops_both():
+    i = read(
+        "stop following the red car and the blue car",
+        LABELLED,
+        "follow car 1 and car 2 in a circle at 20 m",
+    )
+    assert i.mode == "stationary" and i.hold_position
+    i = read(
+        "stop following the red car, add the van",
+        LABELLED,
+        "follow car 1 and car 2 in a circle at 20 m",
+    )
+    assert groups(i) == {(("car2",), "circle"), (("car3",), "circle")}
+
+
+def test_live_groups_of_untracked_targets_stay_out_of_an_edit():
+    live = CARS_LIVE
+    assert groups(read("the red car in a square", live, "follow the red car in a circle")) == {
+        (("car1",), "square")
+    }
+
+
+@pytest.mark.parametrize(
+    "text, want",
+    [
+        ("a line instead of the circle", {(("car1",), "line"), (("car2",), "square")}),
+        (
+            "the van too, same as car 2",
+            {(("car1",), "circle"), (("car2",), "square"), (("car3",), "square")},
+        ),
+        (
+            "Now car 3 too - give it car 1's shape.",
+            {(("car1",), "circle"), (("car2",), "square"), (("car3",), "circle")},
+        ),
+        ("together in a circle", {(("car1", "car2"), "circle")}),
+        ("one big circle", {(("car1", "car2"), "circle")}),
+    ],
+)
+def test_edits_that_name_a_formation_or_copy_one(text, want):
+    assert groups(read(text, LABELLED, TWO)) == want
+
+
+def test_adding_a_target_beside_two_formations_says_which():
+    assert "add" in refused("add the van", LABELLED, TWO).words

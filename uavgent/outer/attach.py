@@ -521,6 +521,13 @@ def enum_groups(
     return groups
 
 
+def _tracked(ctx: InterpretContext, cur: Intent | None) -> set[str] | None:
+    """The targets ``cur`` tracks (None when it tracks nothing)."""
+    if cur is None or not cur.groups:
+        return None
+    return {n for g in cur.groups for n in g.target_names(ctx.target_names)}
+
+
 def ref_groups(sp: Spans, ctx: InterpretContext, live, cur, mentions, *, edit: bool) -> list[dict]:
     shaped = {sp.clause[sh.k] for sh in sp.shapes}
     if sp.group_refs:  # "suspects split. group one circle, ...": context, not a subject
@@ -539,8 +546,11 @@ def ref_groups(sp: Spans, ctx: InterpretContext, live, cur, mentions, *, edit: b
     # start from the live groups with inherited formations (edits) or nothing (fresh)
     slots: dict[int, dict] = {}
     srcs: dict[int, list[int]] = {}
-    if edit:
+    if edit:  # the groups flown now (a live group whose target is not tracked stays out)
+        tracked = _tracked(ctx, cur)
         for i, names in enumerate(live):
+            if tracked is not None and not set(names) & tracked:
+                continue
             form, drones = inherit(ctx, cur, names)
             slots[i] = {"targets": list(names), "formation": form, "drones": drones}
             srcs[i] = []

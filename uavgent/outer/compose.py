@@ -383,7 +383,19 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
         and cur is not None
         and cur.mode == "track"
         and len(cur.groups) > 1
-        and any(t.text in ("all", "everyone", "everybody") for t in sp.tokens)
+        and (
+            any(t.text in ("all", "everyone", "everybody") for t in sp.tokens)
+            or _one_shape_word(sp)  # "together in one circle"
+            or not sp.edit_words  # "together in a circle"
+        )
+    ) or (  # "one big circle", "a single circle" over several groups
+        _one_shape_word(sp)
+        and not sp.mentions
+        and not sp.group_refs
+        and fresh is None
+        and cur is not None
+        and cur.mode == "track"
+        and len(cur.groups) > 1
     )
     if (sp.merge or all_in_one) and sp.stop is None:
         if all_in_one and not sp.merge:
@@ -946,6 +958,18 @@ _RX_WHOLE_SWARM_ONTO = re.compile(
 )
 
 
+def _one_shape_word(sp: Spans) -> bool:
+    """ "one circle", "one big circle", "a single circle": one formation for everyone."""
+    toks = sp.tokens
+    for sh in sp.shapes:
+        k = sh.k - 1
+        while k >= 0 and toks[k].text in ("big", "large", "huge", "combined", "joint"):
+            k -= 1
+        if k >= 0 and (toks[k].src == "one" or toks[k].text == "single"):
+            return True
+    return False
+
+
 def _new_order(sp: Spans) -> bool:
     """The command replaces the order in force rather than editing it: it announces a new
     order ("new job: ...", "change of plan: ...") or sends the whole swarm onto the targets
@@ -987,7 +1011,10 @@ def _refers_back(sp: Spans, cur: Intent | None, mode: str) -> bool:
     words = {t.text for t in sp.tokens}
     relative = sp.alt_rel or sp.spacing_rel or sp.alt_factor or sp.spacing_factor
     return bool(
-        relative or sp.same or words & {"it", "them", "instead", "still", "now", "again", "back"}
+        relative
+        or sp.same
+        or sp.stop is not None  # "stop following car 1 and follow car 2": car 1's settings
+        or words & {"it", "them", "instead", "still", "now", "again", "back"}
     )
 
 
@@ -1211,6 +1238,24 @@ def _other_groups(cur: Intent, ctx: InterpretContext, names: Sequence[str]) -> l
     return out
 
 
+def _copied_from(sp: Spans) -> TargetMention | None:
+    """The target whose formation is copied: "same as car 2", "the same shape as the van",
+    "like the red car" (None when the command names none)."""
+    words = [t.text for t in sp.tokens]
+    for m in sp.mentions:
+        k = m.a - 1
+        while k >= 0 and words[k] in ARTICLES:
+            k -= 1
+        if k >= 0 and words[k] == "like":
+            return m
+        if k >= 1 and words[k] == "as" and "same" in words[max(0, k - 4) : k]:
+            return m
+        after = [w for w in words[m.b : m.b + 2] if w not in ("'s", "s")]  # "car 1's shape"
+        if after and after[0] in ("shape", "formation"):
+            return m
+    return None
+
+
 def _added(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
     """The current groups plus a group for each newly named target ("add the blue car
     too": its shape, or the current formation); parameters as the command says."""
@@ -1226,7 +1271,15 @@ def _added(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
         groups = [{**g, "targets": [n for n in g["targets"] if n not in gone]} for g in groups]
         groups = [g for g in groups if g["targets"]]
     tracked = {n for g in groups for n in g["targets"]}
-    shape = only_shape(sp.shapes, SEVERAL_NAMED) or cur.formation
+    model = _copied_from(sp)  # "the van too, same as car 2": car 2's formation
+    if model is not None and not set(model.names) <= tracked:
+        raise IntentError(f"{model.words!r} is not being tracked (same as what?)", [model.words])
+    if model is not None:
+        sp = replace(sp, mentions=tuple(m for m in sp.mentions if m is not model))
+    flown = sorted({g["formation"] for g in groups})
+    shape = only_shape(sp.shapes, SEVERAL_NAMED) or (
+        inherit(ctx, cur, model.names)[0] if model is not None else cur.formation
+    )
     new = [n for m in sp.mentions for n in m.names if n not in tracked]
     if not new and sp.shapes and sp.mentions:  # "now give car 1 a square too": a shape edit
         return _edit(replace(sp, add=None), ctx, cur)
@@ -1249,6 +1302,13 @@ def _added(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
         home["drones"] = None
         data["groups"] = groups
         return _make(sp, ctx, **data)
+    if not sp.shapes and model is None and len(flown) > 1:
+        w = sp.add  # "add car 3" beside a circle and a square: in which?
+        raise IntentError(
+            f"{w!r}: in which formation? the groups fly {' and '.join(flown)}; say 'add car 3 "
+            f"in a {flown[0]}' or 'same as car 1'",
+            [w],
+        )
     for name in dict.fromkeys(new):
         groups.append({"targets": [name], "formation": shape})
         sources.append([m.a for m in sp.mentions if name in m.names])
@@ -1473,7 +1533,9 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent, *, resumed: bool = Fals
             data["groups"] = enum_groups(sp, ctx, enum, live, cur)
             data["formation"] = enum[0].shape
             changed = True
-        elif sp.reshaped is not None and not sp.group_refs:
+        elif (sp.reshaped or sp.replaced) is not None and not sp.group_refs:
+            if sp.reshaped is None:  # "a line instead of the circle": the circle's group
+                sp = replace(sp, reshaped=sp.replaced)
             data["groups"] = _reshaped(sp, ctx, cur, mentions)
             changed = True
         elif _moved_shape(sp) is not None and not sp.group_refs:
@@ -1556,6 +1618,49 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent, *, resumed: bool = Fals
     return _make(sp, ctx, **data)
 
 
+#: Words of a clause after a stop that take a target up instead ("and take the blue car").
+_TAKE_WORDS = frozenset(
+    {
+        "take",
+        "pick",
+        "grab",
+        "get",
+        "instead",
+        "switch",
+        "swap",
+        "move",
+        "go",
+        "onto",
+        "over",
+        "add",
+    }
+)
+#: Words of a clause that only continue a list ("and the blue car", ", the van too").
+_LIST_WORDS = frozenset({"and", "or", ",", "too", "also", "as", "well", "both", *ARTICLES})
+
+
+def _after_stop(
+    sp: Spans, a: int, stop_clause: int
+) -> tuple[list[TargetMention], list[TargetMention]]:
+    """Targets named after a stop phrase outside its clause: (those that continue its list,
+    "stop following the red car and the blue car"; those taken up instead, "... and take
+    the blue car", "..., the blue car instead", "Stop tracking the red car. The van.")."""
+    sid = sentence_ids(sp)
+    listed: list[TargetMention] = []
+    taken: list[TargetMention] = []
+    for m in sp.mentions:
+        c = sp.clause[m.a]
+        if m.a < a or c == stop_clause:
+            continue
+        ks = [k for k, x in enumerate(sp.clause) if x == c and not m.a <= k < m.b]
+        words = {sp.tokens[k].text for k in ks} - CLAUSE_PUNCT
+        if words & _TAKE_WORDS or (sid[m.a] != sid[a] and words <= _LIST_WORDS):
+            taken.append(m)
+        elif words <= _LIST_WORDS and sid[m.a] == sid[a]:
+            listed.append(m)
+    return listed, taken
+
+
 def _stopped(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     a, _b, _kind = sp.stop
     if sp.group_refs and not sp.mentions:  # "group 1 hold position": one group only
@@ -1568,6 +1673,8 @@ def _stopped(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     data = _base(sp, ctx, cur) if cur is not None else {"mode": "stationary", "raw_text": sp.raw}
     stop_clause = sp.clause[a]
     in_stop = [m for m in sp.mentions if sp.clause[m.a] == stop_clause]
+    listed, taken = _after_stop(sp, a, stop_clause)
+    in_stop += listed  # "stop following the red car and the blue car": both
     if not in_stop and not sp.track_k:  # "the blue car, you can stop it": that car only
         sid = sentence_ids(sp)
         in_stop = [m for m in sp.mentions if m.b <= a and sid[m.a] == sid[a]]
@@ -1589,6 +1696,14 @@ def _stopped(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
             if names:
                 keep = g.drones if len(names) == len(g.target_names(alln)) else None
                 groups.append({"targets": names, "formation": g.formation, "drones": keep})
+        dropped_forms = {g.formation for g in cur.groups if set(g.target_names(alln)) & drop}
+        form = dropped_forms.pop() if len(dropped_forms) == 1 else cur.formation
+        flown = {n for g in groups for n in g["targets"]}
+        for m in taken:  # "... and take the blue car": it takes over the dropped formation
+            new = [n for n in m.names if n not in flown and n not in drop]
+            if new:
+                groups.append({"targets": new, "formation": form, "drones": None})
+                flown |= set(new)
         data["groups"] = groups
         if groups:
             _apply_shape_edit(sp, ctx, data)

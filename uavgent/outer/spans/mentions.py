@@ -284,6 +284,7 @@ class Found:
     moved_to: list[TargetMention] = field(default_factory=list)
     group_count: tuple[int, str] | None = None
     reshaped: ShapeMention | None = None
+    replaced: ShapeMention | None = None
     kept: list[str] = field(default_factory=list)
     swap: str | None = None
     same: str | None = None
@@ -350,6 +351,9 @@ class Spans:
     """ "three groups: ...": the number of groups announced, and its words."""
     reshaped: ShapeMention | None = None
     """ "make the circle a cube": the formation replaced (the groups flying it change)."""
+    replaced: ShapeMention | None = None
+    """The definite formation after "instead of" ("a line instead of the circle"): the
+    group flying it is the one to change (an edit; a fresh order ignores it)."""
     kept: tuple[str, ...] = ()
     """Targets said to stay as they are ("car 2 is fine"): an edit leaves their groups."""
     swap: str | None = None

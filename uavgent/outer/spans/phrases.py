@@ -628,6 +628,8 @@ def find_replaced_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         if old:
             doc.claim(a, b)
             f.shapes = [sh for sh in f.shapes if sh is not old[0]]
+            if doc.toks[b - 1].text in ("the", "that", "this", "your"):  # "... of the circle"
+                f.replaced = old[0]
     if len(f.shapes) == 2 and f.reshaped is None:  # "make the circle a cube"
         old_sh, new_sh = f.shapes
         between = [doc.toks[j].text for j in range(old_sh.k + 1, new_sh.k)]
