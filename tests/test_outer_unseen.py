@@ -1691,3 +1691,47 @@ def test_edits_that_name_a_formation_or_copy_one(text, want):
 
 def test_adding_a_target_beside_two_formations_says_which():
     assert "add" in refused("add the van", LABELLED, TWO).words
+
+
+def test_dev15_follow_up_chain_findings():
+    dragnet = (
+        "Three suspects are attempting to escape. Form a circle like a coordinated police "
+        "dragnet and track all three targets."
+    )
+    i = read(
+        "now the first and the last car, each in its own v",
+        LABELLED,
+        dragnet,
+        "Stop tracking all the targets.",
+    )
+    assert groups(i) == {(("car1",), "v"), (("car3",), "v")}
+    two = "Track car 1 with a circle and car 2 with a square."
+    for text in ("make it a square", "Change it to a cross.", "make that group a triangle"):
+        refused(text, LABELLED, two)
+    i = read(
+        "put the blue car in a square too, and balance the groups",
+        LABELLED,
+        "Follow the white van in a line at 20 m.",
+        "Add the red car in a circle.",
+    )
+    assert i.even_split and i.altitude == 20.0
+    assert (
+        "as well"
+        in refused("and the forest as well", SAR, "Search the lake for the missing person.").words
+    )
+    i = read(
+        "he went into the lake area and we lost him, search the lake now",
+        SAR,
+        "Search the forest for the missing person, then encircle the person when found.",
+        "Track the missing person in a circle.",
+        "Set the spacing to 5 m.",
+    )
+    assert i.mode == "search" and i.spacing == 5.0
+    refused("the van too")
+    refused("follow the bleu car and the grean one too", LABELLED, "Track the red car in a circle.")
+    assert (
+        "hospital"
+        in refused(
+            "could you have the drones follow the red car and also fly to the hospital"
+        ).words
+    )

@@ -364,7 +364,7 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
             for t in sp.tokens
             if t.text in ("also", "too", "additionally", "add", "plus", "include")
         ),
-        None,
+        "as well" if " as well" in f" {sp.prepared}" else None,
     )
     if also and sp.regions and cur is not None and cur.mode == "search" and fresh != "track":
         raise IntentError(
@@ -401,6 +401,16 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
         if all_in_one and not sp.merge:
             sp = replace(sp, merge=sp.words(0, len(sp.tokens)))
         return require_valid(_merged(sp, ctx, cur), ctx)
+    if (
+        sp.add
+        and "same" not in sp.add
+        and cur is None
+        and fresh is None
+        and len(sp.mentions) == 1
+        and not sp.shapes
+    ):
+        w = sp.add  # "the van too", "and the van" as a first command: added to what?
+        raise IntentError(f"{w!r}: nothing is being tracked to add to; give the whole order", [w])
     if sp.add and "same" in sp.add and (cur is None or cur.mode != "track"):
         raise IntentError(f"{sp.add!r}: no formation is being flown to do the same", [sp.add])
     if sp.add and cur is not None and cur.mode == "track" and sp.stop is None:
@@ -437,7 +447,10 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     elif fresh is not None:
         intent = _fresh(sp, ctx, _unheld(cur) if fresh == "track" else cur, fresh)
     elif cur is not None and _retracks(sp) and _unheld(cur) is not cur:
-        intent = _edit(sp, ctx, _unheld(cur), resumed=True)  # "back on the van" after a stop
+        if sp.mentions and not sp.add and not sp.group_refs:  # "now the van, in a V": those
+            intent = _fresh(sp, ctx, _unheld(cur), "track", keep=True)
+        else:
+            intent = _edit(sp, ctx, _unheld(cur), resumed=True)  # "back on them" after a stop
     elif cur is not None:
         intent = _edit(sp, ctx, cur)
     else:
@@ -863,7 +876,11 @@ def _search_target(sp: Spans, ctx: InterpretContext) -> str | None:
 # ---------------------------------------------------------------- groups
 
 
-def _fresh(sp: Spans, ctx: InterpretContext, cur: Intent | None, mode: str) -> Intent:
+def _fresh(
+    sp: Spans, ctx: InterpretContext, cur: Intent | None, mode: str, *, keep: bool = False
+) -> Intent:
+    """A new order in ``mode``; it keeps the current settings it does not change when it
+    refers back to the order in force (:func:`_refers_back`) or ``keep`` says so."""
     if sp.stop is not None and sp.stop[2] is None and mode == "track":
         w = sp.words(sp.stop[0], sp.stop[1])
         raise IntentError(f"{w!r} and a tracking order at once: track or hold? give one order", [w])
@@ -884,9 +901,11 @@ def _fresh(sp: Spans, ctx: InterpretContext, cur: Intent | None, mode: str) -> I
     data: dict = {"mode": mode, "even_split": sp.even}
     # "follow it 5 m higher", "follow the van instead", "search the lake instead": a new order
     # that refers back keeps the current settings it does not change
-    keep = _refers_back(sp, cur, mode)
-    data["spacing"] = _spacing(sp, ctx, cur.spacing if keep else 2.0)
-    data["altitude"] = _altitude(sp, ctx, cur.altitude if keep else None)
+    keep = (keep and cur is not None) or _refers_back(sp, cur, mode)
+    # "we lost him, search the lake now" after tracking him: the spacing and altitude stay
+    values = keep or _refers_back(sp, cur, "search" if mode == "track" else "track")
+    data["spacing"] = _spacing(sp, ctx, cur.spacing if values else 2.0)
+    data["altitude"] = _altitude(sp, ctx, cur.altitude if values else None)
     if keep and cur.formation_size is not None and not (sp.spacing_abs or sp.spacing_rel):
         data["formation_size"] = cur.formation_size.model_dump()
     _apply_size(sp, ctx, data)
@@ -1156,6 +1175,30 @@ def _shape_moved(sp: Spans, ctx: InterpretContext, cur: Intent) -> list[dict]:
 
 #: Words that make "the square" a formation to take, not the group flying it.
 _TAKE_SHAPE_WORDS = frozenset("make turn use switch change into in as form become go".split())
+
+
+def _refuse_singular_pointer(sp: Spans, cur: Intent) -> None:
+    """ "make it a square", "change that group to a cross" with several groups flying:
+    which one? (the shape would go to every group)."""
+    if len(cur.groups) < 2:
+        return
+    toks = [t.text for t in sp.tokens]
+    for k, w in enumerate(toks):
+        nxt = toks[k + 1] if k + 1 < len(toks) else None
+        pointer = (w == "it" and k > 0 and toks[k - 1] in _RESHAPE_VERB_WORDS) or (
+            w in ("that", "this") and nxt in ("group", "one", "team", "formation")
+        )
+        if pointer:
+            words = " ".join(toks[k : k + 2]) if w != "it" else w
+            raise IntentError(
+                f"{words!r}: which group? {len(cur.groups)} are flying; name its target or "
+                "say 'all'",
+                [words],
+            )
+
+
+#: Verbs before "it" that reshape ("make it a square", "change it to a cross").
+_RESHAPE_VERB_WORDS = frozenset({"make", "change", "turn", "switch", "put", "set", "convert"})
 
 
 def _refuse_shape_as_pointer(sp: Spans, cur: Intent) -> None:
@@ -1590,6 +1633,7 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent, *, resumed: bool = Fals
                 sp.shapes, f"{SEVERAL_NAMED} (e.g. 'group 1 circle, group 2 square')"
             )
             _refuse_shape_as_pointer(sp, cur)
+            _refuse_singular_pointer(sp, cur)
             data["formation"] = shape
             kept = set(sp.kept)  # "all in a line, car 2 is fine": car 2's group stays
             data["groups"] = [

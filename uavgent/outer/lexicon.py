@@ -90,6 +90,7 @@ RX_EVEN_PHRASE = re.compile(
     r"|\b(?:distribute|divide|share|split)(?: the (?:drones|swarm|uavs))?"
     r" (?:equal|equally|evenly)\b"
     r"|\b(?:same|equal|even)[- ]sized? groups\b|\bgroups of (?:the )?(?:same|equal) size\b"
+    r"|\bbalance (?:the |out the )?(?:groups|drones|numbers|swarm)\b"
 )
 
 #: Shape words a misspelt word (>= 5 letters, not known) is corrected to at OSA distance 1.
@@ -1002,6 +1003,7 @@ UNSUPPORTED_WORDS: frozenset[str] = frozenset(
     avoidance undo redo seconds minute minutes hour hours behind ahead
     offset knots mph kph speed faster slower home base recharge battery waypoint
     instructions dive dives diving swoop kamikaze smash hit tackle crowd crowds eventually
+    supplies deliver delivery hospital parcel package fetch
     """.split()
 )
 #: Phrases for actions the swarm does not have (checked on the whole command).

@@ -247,7 +247,7 @@ def corrector(ctx: InterpretContext) -> Callable[[str], str]:
         if w.isalpha()
     }
     known = KNOWN_WORDS | pattern_words() | frozenset(own)
-    vocabulary = sorted(COMMAND_WORDS | own | label_colours(ctx))
+    vocabulary = sorted(COMMAND_WORDS | own | label_colours(ctx) | COLORS)
 
     def correct(word: str) -> str:
         return correct_word(word, known, vocabulary)

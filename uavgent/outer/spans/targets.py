@@ -448,6 +448,10 @@ def find_targets(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                     read_mention(doc, ctx, f, article_start(doc, k), k + 2, coloured, lenient)
                     k += 2
                     continue
+                if one and not coloured and w not in ("dark", "light"):  # "the green one"
+                    read_mention(doc, ctx, f, article_start(doc, k), k + 2, [], lenient)
+                    k += 2
+                    continue
             if nm is not None:
                 a = article_start(doc, k)
                 ok = len(nm) == 1 and nm[0] not in tg.labelled
