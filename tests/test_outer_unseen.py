@@ -408,10 +408,9 @@ def test_drone_counts_per_group():
     i = read("eight drones each on all three cars, squares")
     assert [g.drones for g in i.groups] == [8, 8, 8] and i.even_split
     assert "without a group" in str(refused("six drones each on the three cars, grid"))
-    assert (
-        "the rest"
-        in refused("split 15 drones onto the red car and the rest onto the blue one").words
-    )
+    # "the rest" beside a count is the drones that count leaves (dev17; it was refused)
+    i = read("split 15 drones onto the red car and the rest onto the blue one")
+    assert drones(i) == {("car1",): 15, ("car2",): 9}
 
 
 def test_negated_orders_and_exclusions():
@@ -1735,3 +1734,54 @@ def test_dev15_follow_up_chain_findings():
             "could you have the drones follow the red car and also fly to the hospital"
         ).words
     )
+
+
+def drones(i: Intent) -> dict[tuple[str, ...], int | None]:
+    return {tuple(g.targets): g.drones for g in i.groups}
+
+
+@pytest.mark.parametrize(
+    "text, want",
+    [
+        (
+            "Twelve on the red car in a circle and the rest on the van in a square.",
+            {("car1",): 12, ("car3",): 12},
+        ),
+        ("Sixteen on the van (V), eight on car 2 (line).", {("car3",): 16, ("car2",): 8}),
+        ("20 on car 1 and the remaining four on car 3, cubes.", {("car1",): 20, ("car3",): 4}),
+        (
+            "Half the swarm circles the van, the other half forms a line on car 1.",
+            {("car3",): 12, ("car1",): 12},
+        ),
+        (
+            "8 per car: circle on the red car, square on the blue, V on the van.",
+            {("car1",): 8, ("car2",): 8, ("car3",): 8},
+        ),
+    ],
+)
+def test_drone_counts_without_the_word_drones(text, want):
+    assert drones(read(text)) == want
+
+
+def test_one_each_is_one_formation_each_and_a_lone_count_is_refused():
+    i = read("Squares 6 m on a side on all three cars, one each.")
+    assert all(g.drones is None for g in i.groups)
+    refused("12 on the van")
+
+
+@pytest.mark.parametrize(
+    "text, want",
+    [
+        (
+            "van: grid / red: v / blue: cross",
+            {(("car3",), "grid"), (("car1",), "v"), (("car2",), "cross")},
+        ),
+        (
+            "The red car you make circle, the blue car square, van is V.",
+            {(("car1",), "circle"), (("car2",), "square"), (("car3",), "v")},
+        ),
+        ("Circle the red car and the blue car", {(("car1",), "circle"), (("car2",), "circle")}),
+    ],
+)
+def test_a_bare_v_is_the_v_formation_and_a_leading_shape_verb_covers_the_list(text, want):
+    assert groups(read(text)) == want

@@ -35,7 +35,7 @@ import itertools
 from dataclasses import replace
 
 from uavgent.intent import Intent, IntentError, InterpretContext
-from uavgent.outer.lexicon import SHAPE_WORDS, TRACK_VERBS
+from uavgent.outer.lexicon import ARTICLES, SHAPE_WORDS, TRACK_VERBS
 from uavgent.outer.spans import (
     SEVERAL_NAMED,
     GroupMention,
@@ -281,9 +281,17 @@ def _outside_local_shape(sp: Spans, mentions: list[TargetMention]) -> set[int]:
             for i, m in enumerate(mentions)
             if i not in inside
             and not set(m.names) & local
-            and not (m.a > sh.k and sp.tokens[m.a - 1].text == "and")
+            and not (m.a > sh.k and _word_before(sp, m.a) == "and")
         }
     return set()
+
+
+def _word_before(sp: Spans, k: int) -> str | None:
+    """The word before token ``k`` and its articles ("and" in "... and the blue car")."""
+    j = k - 1
+    while j >= 0 and sp.tokens[j].text in ARTICLES:
+        j -= 1
+    return sp.tokens[j].text if j >= 0 else None
 
 
 def _outside_shaped_sentences(sp: Spans, mentions: list[TargetMention]) -> set[int]:

@@ -710,6 +710,20 @@ RX_ELLIPTIC_COUNT = _rx(
     r"(?= (?:around|on|for|to|over|with) (?:the )?(?:[a-z]+ )?(?:car|cars|van|vehicle|truck"
     r"|target|one)\b)"
 )
+#: "8 per car", "6 each" (a count for every group, without the word "drones").
+RX_PER_TARGET_COUNT = _rx(
+    rf"(?P<v>{_N}) (?:per (?:car|target|vehicle|group)|each|apiece)"
+    r"(?= *[.,;:!]| *$| (?:in|on|as|,))"
+)
+#: "half the swarm", "half of the drones", "the other half": two halves of the swarm.
+RX_HALF_SWARM = _rx(
+    r"(?:the )?(?:other|second|remaining) half|half (?:of )?(?:the )?(?:swarm|drones|uavs|team)"
+)
+#: "the rest on the van", "the remaining drones to car 3": what the other counts leave.
+RX_REST_COUNT = _rx(
+    r"(?:the )?(?:rest|remaining(?: drones)?|remainder|others)(?: of the drones)?"
+    r"(?= (?:go )?(?:on|onto|to|for|around|over|with) )"
+)
 RX_DRONES = _rx(
     rf"(?:(?P<all>all)(?: of)?(?: the)? )?(?P<v>{_N}) (?:drones?|uavs?|quadcopters?|quadrotors?"
     r"|agents?|robots?|copters?)"

@@ -484,8 +484,14 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             # in a list of formations ("V, cross, grid"), or "V on car 3" opening the order
             listed = _listed_with_shapes(doc, k)
             opens = w == "v" and k == 0 and nxt in ("on", "for", "around", "over")
+            # a bare "v" is the V formation unless it stands between two targets ("car 1 v
+            # car 2"); "x" and "plus" also name axes and sums, so they need a shape context
+            lone_v = w == "v" and not (
+                k > 0 and doc.claimed[k - 1] and k + 1 < n and doc.claimed[k + 1]
+            )
             if (
-                shape_ctx_prev
+                lone_v
+                or shape_ctx_prev
                 or shape_ctx_next
                 or listed
                 or opens

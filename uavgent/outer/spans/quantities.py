@@ -27,7 +27,10 @@ from uavgent.outer.lexicon import (
     RX_DRONES,
     RX_EACH_COUNT,
     RX_ELLIPTIC_COUNT,
+    RX_HALF_SWARM,
     RX_LENGTH,
+    RX_PER_TARGET_COUNT,
+    RX_REST_COUNT,
     RX_SHAPE_RESIZE_TO,
     RX_SIZES,
     RX_SPACING,
@@ -71,14 +74,40 @@ def find_drone_counts(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                 w = doc.words(a, b2)
         f.drones.append(DroneCount(n, w, a, bool(m.group("all")), each))
         doc.claim(a, b)
-    if f.drones:  # "twelve drones on the red car and twelve around the van", "the other 8 on"
-        for m, a, b in doc.find(RX_ELLIPTIC_COUNT):
-            n = as_int(float(m.group("v")))
-            if n is None or not 1 <= n <= ctx.n_drones:
-                continue
+    elliptic = [
+        (m, a, b, n)
+        for m, a, b in doc.find(RX_ELLIPTIC_COUNT)
+        if (n := as_int(float(m.group("v")))) is not None and 1 <= n <= ctx.n_drones
+    ]
+    rest = list(doc.find(RX_REST_COUNT))
+    # "twelve drones on the red car and twelve around the van", "the other 8 on"; without
+    # the word "drones" only as a list ("Sixteen on the van, eight on car 2") or before "the rest"
+    if f.drones or len(elliptic) >= 2 or (elliptic and rest):
+        for m, a, b, n in elliptic:
             ka = doc.span(m, "v")[0]
             f.drones.append(DroneCount(n, doc.words(a, b), ka, False, False))
             doc.claim(a, b)
+    for m, a, b in doc.find(RX_PER_TARGET_COUNT):  # "8 per car", "the two cars get 6 each"
+        n = as_int(float(m.group("v")))
+        if doc.toks[a].src == "one":
+            continue  # "squares on all three cars, one each": one formation each
+        if n is not None and 2 <= n <= ctx.n_drones:
+            f.drones.append(DroneCount(n, doc.words(a, b), a, False, True))
+            f.individually = True
+            doc.claim(a, b)
+    halves = list(doc.find(RX_HALF_SWARM))
+    if len(halves) == 2 and ctx.n_drones % 2 == 0:  # "half the swarm ..., the other half ..."
+        for _m, a, b in halves:
+            f.drones.append(DroneCount(ctx.n_drones // 2, doc.words(a, b), a, False, False))
+            doc.claim(a, b)
+        f.even = True
+    if rest and f.drones and not any(d.each or d.all_drones for d in f.drones):
+        _m, a, b = rest[0]  # "twelve on the red car and the rest on the van"
+        left = ctx.n_drones - sum(d.n for d in f.drones)
+        if len(rest) == 1 and left >= 1:
+            f.drones.append(DroneCount(left, doc.words(a, b), a, False, False))
+            doc.claim(a, b)
+    f.drones.sort(key=lambda d: d.k)
 
 
 def _suffix(m: re.Match[str]) -> str:
