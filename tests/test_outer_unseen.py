@@ -1636,7 +1636,7 @@ AT20 = "follow car 1 in a circle at 20 m"
     [
         ("stop following the red car and take the blue car", {(("car2",), "circle")}),
         ("stop following the red car, the blue car instead", {(("car2",), "circle")}),
-        ("stop tracking the red car. The van.", {(("car3",), "circle")}),
+        ("stop tracking the red car. The van in a line.", {(("car3",), "line")}),
         ("stop following the red car and follow the blue car", {(("car2",), "circle")}),
     ],
 )
@@ -1785,3 +1785,68 @@ def test_one_each_is_one_formation_each_and_a_lone_count_is_refused():
 )
 def test_a_bare_v_is_the_v_formation_and_a_leading_shape_verb_covers_the_list(text, want):
     assert groups(read(text)) == want
+
+
+def test_probe_5d_regressions_of_the_new_rules():
+    """Readings the first versions of this session's rules got wrong (probe 5d)."""
+    red = "track the red car in a circle"
+    for text in (
+        "stop following the red car, another unit will take the van",
+        "stop following the red car, I'll tell you when to take the van",
+    ):
+        i = read(text, LABELLED, red)
+        assert i.mode == "stationary" and i.hold_position
+    i = read(
+        "stop following the red car; the blue car and the van keep going",
+        LABELLED,
+        "track all three cars in a circle",
+    )
+    assert {n for g in i.groups for n in g.target_names(CARS)} == {"car2", "car3"}
+    assert "the van" in refused("stop tracking the red car. The van.", LABELLED, red).words
+    two = "track the red car in a circle and the blue car in a square"
+    for text in ("the blue car is stopping, hold", "the blue car pulled over, stop"):
+        assert read(text, LABELLED, two).hold_position
+    held = ("track the red car in a circle 5 m apart at 20 m", "hold position")
+    for text in ("back off", "hold again", "the red car has stopped", "red car still there?"):
+        with pytest.raises(IntentError):
+            read(text, LABELLED, *held)
+    assert read("back down to 10 m", LABELLED, *held).hold_position
+    refused("back on the ground", LABELLED, *held)
+    i = read(
+        "every drone onto the blue car",
+        LABELLED,
+        "track the red car and the blue car in a circle 5 m apart at 20 m",
+    )
+    assert groups(i) == {(("car2",), "circle")} and (i.spacing, i.altitude) == (5.0, 20.0)
+    assert groups(read("stay with the red car", LABELLED, red)) == {(("car1",), "circle")}
+    assert groups(read("besides the red car, also follow the blue car")) == {
+        (("car1",), "grid"),
+        (("car2",), "grid"),
+    }
+    for text in ("continue without the van", "carry on minus the van", "skip the van"):
+        i = read(text, LABELLED, "track all cars in a circle")
+        assert {n for g in i.groups for n in g.target_names(CARS)} == {"car1", "car2"}
+    assert groups(read("track all three cars, the red car left out")) == {
+        (("car2",), "grid"),
+        (("car3",), "grid"),
+    }
+    refused("track all cars bar one")
+    for text in ("the van shouldn't be tracked anymore", "should the van be tracked?"):
+        refused(text, LABELLED, "track the van and the red car in a circle")
+    for text in ("add the van, which is the same colour as car 2", "I'd like the van added too"):
+        refused(text, LABELLED, two)  # a description, not a copy: which formation?
+    for text in ("one circle each", "single circles", "each in one circle"):
+        assert len(read(text, LABELLED, two).groups) == 2
+    for text in ("track the van at 10 m, at least", "track the van, min. spacing 2 m"):
+        assert "bound" in str(refused(text))
+    assert read("stop following, so much traffic", LABELLED, red).hold_position
+    assert groups(
+        read("Follow the blue car and the red car, the first with a V and the second with a line.")
+    ) == {(("car2",), "v"), (("car1",), "line")}
+    i = read("the first one a line, the next one a v", CARS_LIVE, two)
+    assert groups(i) == {(("car1",), "line"), (("car2",), "v")}
+    assert groups(read("add the van to the blue car's group", LABELLED, two)) == {
+        (("car1",), "circle"),
+        (("car2", "car3"), "square"),
+    }
+    assert read("track the van, the formation is 20 m wide, circle").formation_size.value_m == 20

@@ -52,6 +52,7 @@ __all__ = [
     "combined",
     "drone_attach",
     "enum_groups",
+    "enumerated_targets",
     "enumeration",
     "groups_from_mentions",
     "inherit",
@@ -76,9 +77,10 @@ def enumeration(sp: Spans, ctx: InterpretContext) -> list[ShapeMention] | None:
     """'one group forms a circle, one a square, and one a cross' -> shapes in order."""
     if len(sp.shapes) < 2 or not sp.enum_markers or sp.group_refs:
         return None
-    if any(not (m.collective or m.each) for m in sp.mentions):  # 'each car gets ...'
-        return None
     first = sp.enum_markers[0]
+    listed = enumerated_targets(sp)
+    if listed is None and any(not (m.collective or m.each) for m in sp.mentions):
+        return None  # 'each car gets ...', 'the three cars: ...' stand for every target
     if len(sp.enum_markers) < 2:
         return None
     if first > sp.shapes[0].k:  # "circle for one group, square for the next, cross for the last"
@@ -97,6 +99,18 @@ def enumeration(sp: Spans, ctx: InterpretContext) -> list[ShapeMention] | None:
         if seg:
             out.append(seg[0])
     return out
+
+
+def enumerated_targets(sp: Spans) -> list[tuple[str, ...]] | None:
+    """The targets an enumeration counts when they are named one by one before it ("track
+    the red and blue cars, 1st in a circle, 2nd in a square"): one group each in the order
+    named; None when no such list precedes it."""
+    if not sp.enum_markers or not sp.mentions:
+        return None
+    if any(m.collective or m.each or m.a > sp.enum_markers[0] for m in sp.mentions):
+        return None
+    names = [n for m in sp.mentions for n in m.names]
+    return [(n,) for n in dict.fromkeys(names)] if len(names) > 1 else None
 
 
 def clause_assign(sp: Spans, ctx: InterpretContext, subjects: list) -> dict[int, ShapeMention]:
@@ -448,7 +462,8 @@ def track_groups(
     """Groups of a fresh command; ``cur`` only serves 'track them' (no target named)."""
     enum = enumeration(sp, ctx)
     if enum is not None:
-        return enum_groups(sp, ctx, enum, live_groups(ctx, None), None)
+        listed = enumerated_targets(sp)
+        return enum_groups(sp, ctx, enum, listed or live_groups(ctx, None), None)
     if sp.group_refs:
         return ref_groups(sp, ctx, live_groups(ctx, cur), None, mentions, edit=False)
     if mentions:

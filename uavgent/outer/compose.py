@@ -55,6 +55,7 @@ from uavgent.intent import (
 from uavgent.outer.attach import (
     drone_attach,
     enum_groups,
+    enumerated_targets,
     enumeration,
     groups_from_mentions,
     inherit,
@@ -93,7 +94,8 @@ _REPORTERS = frozenset("yesterday earlier lost seen police decoy custody had was
 #: First words of a question that asks for information, not an order ("Is the search still
 #: going?"); "is it possible to ...", "could you ..." are requests.
 _QUESTION_OPENERS = frozenset(
-    "is are was were has have how what where when why which who did does".split()
+    """is are was were has have how what where when why which who did does do should shall
+    must""".split()
 )
 #: Verbs right after a target that report on it ("the red car pulled over").
 _REPORT_AFTER = frozenset(
@@ -111,6 +113,8 @@ def _passive_order(sp: Spans, k: int) -> bool:
     be followed", "is to be tracked", "have the van tracked"), not a past report ("we
     tracked it", "it has been followed")."""
     if k not in sp.track_k or not sp.tokens[k].text.endswith("ed"):
+        return False
+    if {t.text for t in sp.tokens[max(0, k - 6) : k]} & _NEGATIONS:
         return False
     j = k - 1
     while j >= 0 and sp.tokens[j].text in ("also", "too", "still", "then", "now"):
@@ -324,8 +328,26 @@ def _refuse_bounds(sp: Spans) -> None:
         v = next((k for k in range(length.k, len(sp.tokens)) if sp.tokens[k].num is not None), None)
         if v is None:
             continue
+        after = [t.text for t in sp.tokens[v + 1 : v + 5] if t.text not in ("m", "ft", ",")]
+        if after[:2] in (
+            ["at", "least"],
+            ["at", "most"],
+            ["or", "more"],
+            ["or", "less"],
+            ["or", "higher"],
+            ["or", "lower"],
+            ["or", "above"],
+            ["or", "below"],
+        ):
+            w = sp.words(v, v + 1) + " " + " ".join(after[:2])  # "at 10 m, at least"
+            raise IntentError(
+                f"{w!r} is a bound, not a value: say the exact altitude or spacing to fly", [w]
+            )
         k = v - 1
-        while k >= 0 and sp.tokens[k].text in _BOUND_FILLER and sp.tokens[k].text != "at":
+        while k >= 0 and (
+            (sp.tokens[k].text in _BOUND_FILLER and sp.tokens[k].text != "at")
+            or (sp.tokens[k].text == "." and k > 0 and sp.tokens[k - 1].text in ("min", "max"))
+        ):
             k -= 1
         if k >= 0 and sp.tokens[k].text in _BOUND_WORDS:
             a = (
@@ -340,12 +362,56 @@ def _refuse_bounds(sp: Spans) -> None:
             )
 
 
+#: Negations and question words before a tracking verb ("the van shouldn't be tracked").
+_NEGATIONS = frozenset(
+    {
+        "not",
+        "n't",
+        "never",
+        "no",
+        "shouldn't",
+        "mustn't",
+        "won't",
+        "can't",
+        "cannot",
+        "doesn't",
+        "don't",
+        "didn't",
+        "isn't",
+        "aren't",
+        "wasn't",
+        "needn't",
+        "untracked",
+        "unfollowed",
+    }
+)
+
+
+def _refuse_negated_passive(sp: Spans) -> None:
+    """A tracking verb in the passive with a negation or as a question ("the van shouldn't be
+    tracked", "should the van be tracked?") is not an order to track: refused, naming it."""
+    toks = [t.text for t in sp.tokens]
+    for k in sp.track_k:
+        if not toks[k].endswith("ed"):
+            continue
+        before = toks[max(0, k - 6) : k]
+        if "be" not in before and "been" not in before:
+            continue
+        if set(before) & _NEGATIONS:
+            w = " ".join(before[-3:] + [toks[k]])
+            raise IntentError(
+                f"{w!r} is not an order to track; to stop tracking a target, say 'drop ...'", [w]
+            )
+
+
 def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     _refuse_questions(sp)
+    _refuse_negated_passive(sp)
     _refuse_addressed_group(sp)
     sp = _without_background(sp)
     _refuse_bounds(sp)
     fresh = "search" if sp.search_k else ("track" if sp.track_k else None)
+    whole_swarm = _RX_WHOLE_SWARM_ONTO.search(sp.prepared) is not None
     if fresh is None and sp.mentions and _new_order(sp):
         fresh = "track"  # "new job: the white van, square, 25 m up": not an edit
     finds = all(sp.tokens[k].text in ("find", "locate", "spot") for k in sp.search_k)
@@ -377,6 +443,7 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
         raise IntentError(f"{w!r}: no {sp.reshaped.shape} is being flown to change", [w])
     all_in_one = (  # "all in one circle" over several groups: merged
         sp.together
+        and not {t.text for t in sp.tokens} & {"each", "per", "apiece"}
         and not sp.mentions
         and not sp.group_refs
         and fresh is None
@@ -444,8 +511,9 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
             intent = _fresh(sp, ctx, cur, sp.resume[2])
         else:
             intent = _resumed(sp, ctx, cur)
-    elif fresh is not None:
-        intent = _fresh(sp, ctx, _unheld(cur) if fresh == "track" else cur, fresh)
+    elif fresh is not None:  # "every drone onto the blue car": the settings stay
+        held = _unheld(cur) if fresh == "track" else cur
+        intent = _fresh(sp, ctx, held, fresh, keep=whole_swarm and held is not None)
     elif cur is not None and _retracks(sp) and _unheld(cur) is not cur:
         if sp.mentions and not sp.add and not sp.group_refs:  # "now the van, in a V": those
             intent = _fresh(sp, ctx, _unheld(cur), "track", keep=True)
@@ -973,14 +1041,19 @@ _ORDER_NOUNS = frozenset(
 #: The whole swarm sent onto a target ("every drone onto it", "all units on the van").
 _RX_WHOLE_SWARM_ONTO = re.compile(
     r"\b(?:(?:every|each) (?:drone|unit)|all (?:the )?(?:drones|units)|(?:the )?whole swarm"
-    r"|everyone|everybody|all of you) (?:on|onto|to|after)\b"
+    r"|everyone|everybody|all of you) (?:on|onto|after)\b"
 )
 
 
 def _one_shape_word(sp: Spans) -> bool:
-    """ "one circle", "one big circle", "a single circle": one formation for everyone."""
+    """ "one circle", "one big circle", "a single circle": one formation for everyone (not
+    "one circle each", "one circle per car", "single circles", "each in one circle")."""
     toks = sp.tokens
+    if {t.text for t in toks} & {"each", "per", "apiece", "every"}:
+        return False
     for sh in sp.shapes:
+        if sh.words.endswith("s"):
+            continue
         k = sh.k - 1
         while k >= 0 and toks[k].text in ("big", "large", "huge", "combined", "joint"):
             k -= 1
@@ -1012,14 +1085,52 @@ def _unheld(cur: Intent | None) -> Intent | None:
     return cur.model_copy(update={"mode": "track", "tracking": True, "hold_position": False})
 
 
-#: Words that take up the targets again after a stop ("back on them", "after it again").
-_RETRACK_WORDS = frozenset({"again", "back"})
+#: Words after "back" that take targets up again ("back on them", "back onto the van").
+_BACK_ON = frozenset({"on", "onto", "after", "with"})
+#: Words after a target that report on it rather than order ("the red car has stopped").
+_REPORT_VERBS = frozenset(
+    {
+        "is",
+        "are",
+        "was",
+        "were",
+        "has",
+        "have",
+        "had",
+        "'s",
+        "stopped",
+        "parked",
+        "still",
+        "pulled",
+        "turned",
+        "went",
+        "got",
+    }
+)
 
 
 def _retracks(sp: Spans) -> bool:
     """A command without a tracking verb that takes targets up again while the swarm holds:
-    it names targets ("ok, the van, but in a circle") or says "again" / "back on them"."""
-    return bool(sp.mentions) or any(t.text in _RETRACK_WORDS for t in sp.tokens)
+    it names targets without reporting on them ("ok, the van, but in a circle"), or says
+    "back on them" / "on it again" -- not "back off", "back down to 10 m", "hold again",
+    "the red car has stopped", "red car still there?"."""
+    toks = [t.text for t in sp.tokens]
+    if "?" in toks or sp.stop is not None:
+        return False
+    if any(m.b < len(toks) and toks[m.b] in _REPORT_VERBS for m in sp.mentions):
+        return False
+    back = any(
+        w == "back"
+        and k + 1 < len(toks)
+        and toks[k + 1] in _BACK_ON
+        and not (k + 2 < len(toks) and toks[k + 2] in ("the", "ground") and not sp.mentions)
+        for k, w in enumerate(toks)
+    )
+    again = any(
+        w == "again" and k > 0 and toks[k - 1] in ("it", "them", "him", "her", "on")
+        for k, w in enumerate(toks)
+    )
+    return bool(sp.mentions) or back or again
 
 
 def _refers_back(sp: Spans, cur: Intent | None, mode: str) -> bool:
@@ -1029,6 +1140,10 @@ def _refers_back(sp: Spans, cur: Intent | None, mode: str) -> bool:
         return False
     words = {t.text for t in sp.tokens}
     relative = sp.alt_rel or sp.spacing_rel or sp.alt_factor or sp.spacing_factor
+    named = {n for m in sp.mentions for n in m.names}
+    tracked = {n for g in cur.groups for n in g.targets}
+    if mode == "track" and named and named <= tracked and not sp.shapes:
+        return True  # "stay with the red car" while following it: as it is flown
     return bool(
         relative
         or sp.same
@@ -1281,6 +1396,29 @@ def _other_groups(cur: Intent, ctx: InterpretContext, names: Sequence[str]) -> l
     return out
 
 
+def _before_articles(sp: Spans, k: int) -> str | None:
+    """The word before token ``k`` and the articles in front of it."""
+    j = k - 1
+    while j >= 0 and sp.tokens[j].text in ARTICLES:
+        j -= 1
+    return sp.tokens[j].text if j >= 0 else None
+
+
+def _copied_group(sp: Spans, ctx: InterpretContext, cur: Intent) -> str | None:
+    """The formation of the group named in "same as group 1" (None when none is named)."""
+    for g in sp.group_refs:
+        k = g.a - 1
+        if (
+            k >= 1
+            and sp.tokens[k].text == "as"
+            and "same" in {t.text for t in sp.tokens[max(0, k - 4) : k]}
+        ):
+            idx = resolve_ref(g, live_groups(ctx, cur))
+            if len(idx) == 1:
+                return inherit(ctx, cur, live_groups(ctx, cur)[idx[0]])[0]
+    return None
+
+
 def _copied_from(sp: Spans) -> TargetMention | None:
     """The target whose formation is copied: "same as car 2", "the same shape as the van",
     "like the red car" (None when the command names none)."""
@@ -1289,10 +1427,12 @@ def _copied_from(sp: Spans) -> TargetMention | None:
         k = m.a - 1
         while k >= 0 and words[k] in ARTICLES:
             k -= 1
-        if k >= 0 and words[k] == "like":
-            return m
+        if k >= 1 and words[k] == "like" and words[k - 1] in ("just", "exactly"):
+            return m  # "just like car 2" (not "looks like the blue car", "I'd like the van")
         if k >= 1 and words[k] == "as" and "same" in words[max(0, k - 4) : k]:
-            return m
+            between = words[words.index("same", max(0, k - 4)) + 1 : k]
+            if set(between) <= {"shape", "formation", "pattern", "thing", "one"}:
+                return m  # "same as car 2", "the same shape as the van" (not "same colour as")
         after = [w for w in words[m.b : m.b + 2] if w not in ("'s", "s")]  # "car 1's shape"
         if after and after[0] in ("shape", "formation"):
             return m
@@ -1320,8 +1460,11 @@ def _added(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
     if model is not None:
         sp = replace(sp, mentions=tuple(m for m in sp.mentions if m is not model))
     flown = sorted({g["formation"] for g in groups})
-    shape = only_shape(sp.shapes, SEVERAL_NAMED) or (
-        inherit(ctx, cur, model.names)[0] if model is not None else cur.formation
+    copied = _copied_group(sp, ctx, cur)  # "add the van, same as group 1"
+    shape = (
+        only_shape(sp.shapes, SEVERAL_NAMED)
+        or copied
+        or (inherit(ctx, cur, model.names)[0] if model is not None else cur.formation)
     )
     new = [n for m in sp.mentions for n in m.names if n not in tracked]
     if not new and sp.shapes and sp.mentions:  # "now give car 1 a square too": a shape edit
@@ -1331,9 +1474,9 @@ def _added(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
         raise IntentError(f"{w!r}: every target named is already tracked", [w])
     sources: list[list[int]] = [[] for _ in groups]
     joined = [n for m in sp.mentions for n in m.names if n in tracked]
-    into = any(  # "add car 3 to car 2's group": into that group
+    into = any(  # "add car 3 to car 2's group", "... to the blue car's group": into it
         m.a > 0
-        and sp.tokens[m.a - 1].text in ("to", "into")
+        and _before_articles(sp, m.a) in ("to", "into")
         and m.b < len(sp.tokens)
         and sp.tokens[m.b].text in ("group", "formation", *SHAPE_WORDS)
         for m in sp.mentions
@@ -1345,7 +1488,7 @@ def _added(sp: Spans, ctx: InterpretContext, cur: Intent) -> Intent:
         home["drones"] = None
         data["groups"] = groups
         return _make(sp, ctx, **data)
-    if not sp.shapes and model is None and len(flown) > 1:
+    if not sp.shapes and model is None and copied is None and len(flown) > 1:
         w = sp.add  # "add car 3" beside a circle and a square: in which?
         raise IntentError(
             f"{w!r}: in which formation? the groups fly {' and '.join(flown)}; say 'add car 3 "
@@ -1573,6 +1716,11 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent, *, resumed: bool = Fals
         enum = enumeration(sp, ctx)
         live = live_groups(ctx, cur)
         if enum is not None:
+            flown = [tuple(g.targets) for g in cur.groups if not g.all_targets]
+            if enumerated_targets(sp):  # "the blue car and the van: the first ..., ..."
+                live = enumerated_targets(sp)
+            elif len(enum) != len(live) and len(enum) == len(flown) == len(cur.groups):
+                live = flown  # the groups flown now, not the live groups of the scene
             data["groups"] = enum_groups(sp, ctx, enum, live, cur)
             data["formation"] = enum[0].shape
             changed = True
@@ -1687,22 +1835,84 @@ def _after_stop(
     sp: Spans, a: int, stop_clause: int
 ) -> tuple[list[TargetMention], list[TargetMention]]:
     """Targets named after a stop phrase outside its clause: (those that continue its list,
-    "stop following the red car and the blue car"; those taken up instead, "... and take
-    the blue car", "..., the blue car instead", "Stop tracking the red car. The van.")."""
+    "stop following the red car and the blue car", "... . The van too."; those taken up
+    instead, "... and take the blue car", "..., the blue car instead", "... . The van in a
+    line."). A clause about later or someone else ("another unit will take the van", "the
+    blue car and the van keep going") is neither; a bare next sentence (". The van.") is
+    refused (stop it too, or take it up?)."""
     sid = sentence_ids(sp)
     listed: list[TargetMention] = []
     taken: list[TargetMention] = []
+    last: list[TargetMention] | None = None
     for m in sp.mentions:
         c = sp.clause[m.a]
         if m.a < a or c == stop_clause:
             continue
         ks = [k for k, x in enumerate(sp.clause) if x == c and not m.a <= k < m.b]
         words = {sp.tokens[k].text for k in ks} - CLAUSE_PUNCT
-        if words & _TAKE_WORDS or (sid[m.a] != sid[a] and words <= _LIST_WORDS):
+        shaped = any(sp.clause[sh.k] == c for sh in sp.shapes)
+        if words & _NOT_NOW_WORDS:
+            last = None
+        elif words & _TAKE_WORDS or (sid[m.a] != sid[a] and shaped):
             taken.append(m)
-        elif words <= _LIST_WORDS and sid[m.a] == sid[a]:
-            listed.append(m)
+            last = taken
+        elif sid[m.a] != sid[a] and words <= _LIST_WORDS:
+            if words & _ALSO_WORDS:
+                listed.append(m)  # "Stop tracking the red car. The van too."
+                last = listed
+            else:
+                w = m.words
+                raise IntentError(
+                    f"{w!r} after the stop: stop it too, or track it instead? say 'and {w}' "
+                    f"or 'track {w} instead'",
+                    [w],
+                )
+        elif words <= _LIST_WORDS and "and" in words and not _continues(sp, c):
+            (last if last is not None else listed).append(m)
+        else:
+            last = None
     return listed, taken
+
+
+#: Words of a clause after a stop that speak of later or of someone else.
+_NOT_NOW_WORDS = frozenset(
+    {
+        "later",
+        "will",
+        "'ll",
+        "ll",
+        "another",
+        "unit",
+        "units",
+        "when",
+        "tell",
+        "soon",
+        "keep",
+        "carry",
+        "continue",
+        "continues",
+        "going",
+        "goes",
+        "stays",
+        "stay",
+        "still",
+    }
+)
+#: Words that add a target to the list before ("... . The van too.").
+_ALSO_WORDS = frozenset({"too", "also", "and", "well"})
+
+
+def _continues(sp: Spans, c: int) -> bool:
+    """The clause after ``c`` carries on an action ("... and the van keep going")."""
+    later = {sp.tokens[k].text for k, x in enumerate(sp.clause) if x == c + 1}
+    return bool(later & _NOT_NOW_WORDS)
+
+
+def _names_only(sp: Spans, m: TargetMention) -> bool:
+    """The clause of ``m`` holds nothing but it ("the blue car, ...", "for the blue car, ...")."""
+    c = sp.clause[m.a]
+    words = {sp.tokens[k].text for k, x in enumerate(sp.clause) if x == c and not m.a <= k < m.b}
+    return words - CLAUSE_PUNCT <= {"for", "as", "about", "regarding", *ARTICLES}
 
 
 def _stopped(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
@@ -1721,7 +1931,11 @@ def _stopped(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     in_stop += listed  # "stop following the red car and the blue car": both
     if not in_stop and not sp.track_k:  # "the blue car, you can stop it": that car only
         sid = sentence_ids(sp)
-        in_stop = [m for m in sp.mentions if m.b <= a and sid[m.a] == sid[a]]
+        in_stop = [
+            m
+            for m in sp.mentions
+            if m.b <= a and sid[m.a] == sid[a] and _names_only(sp, m)  # not "... stopped, stop"
+        ]
     whole = set(ctx.target_names)
     partial = [m for m in in_stop if not m.collective and set(m.names) != whole]
     if partial and cur is None:  # "don't track the van": nothing is being tracked

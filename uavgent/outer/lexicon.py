@@ -353,7 +353,7 @@ RX_STOP = [
         rf"(?:stop|halt|freeze|abort|cease|pause)(?: right)?(?: now)?"
         # not "stop being so close", "stop following so low", "stop the square"
         r"(?! (?:being|bunching|crowding|getting|clustering|drifting|using)\b)"
-        r"(?!(?: \S+){0,5} so (?:close|closely|low|high|near|tight|far|much|fast)\b)"
+        r"(?!(?: [^\s,.;]+){0,5} so (?:close|closely|low|high|near|tight)\b)"
         rf"(?! (?:the|that|this|your) (?:formation|shape|pattern|{_SHAPE_ALT})\b)"
         rf"(?:(?: (?:to|with|the))? (?P<v>{_STOP_VERBS}))?"
     ),
@@ -418,7 +418,7 @@ RX_RESUME = [
 RX_TRACK_PHRASE = _rx(
     r"join(?: up)? (?:on|with)|join(?= (?:the |car |cars |them |it ))|stay on|keep on"
     r"|stick (?:with|to)|keep up with|stay with|(?:go|get|run|chase) after"
-    r"|(?:go |get )?back on(?= (?:the |car |cars |them |it |him |her |to ))"
+    r"|(?:go |get )?back on(?= (?:the (?!ground)|car |cars |them |it |him |her |to ))"
     r"|keep (?:an eye|eyes|tabs) on"
     r"|(?:get|put|keep) eyes on|hang on to|latch on to"
 )
@@ -807,7 +807,7 @@ RX_INSTEAD_OF = _rx(r"instead of|rather than|in place of")
 #: A target released by words after it: "the van is off the hook", "the van can go".
 RX_DROP_AFTER = _rx(
     r"(?:is|are) (?:off the hook|free to go|released|dismissed)|can go"
-    r"|(?:is |are )?(?:out|done|gone)(?= *[.,;!]| *$)"
+    r"|(?:is |are )?(?:left out|out|done|gone)(?= *[.,;!]| *$)"
     r"|(?:we |you |i )(?:can |could |may )?(?:leave|skip|ignore|drop|forget)(?: (?:it|them))?"
     r"(?: alone| out| \x00+)?(?: for now)?(?= *[-.,;!]| *$)"
     r"|(?:, )?(?:no|not)(?= *[.;!]| *$| , (?!(?:and )?(?:no|not)\b))"  # "the van, no."
@@ -818,7 +818,7 @@ RX_DROP = _rx(
     r"|never mind|(?:don't|do not|dont) bother with|no more|exclude|abandon"
     r"|take the drones off"
     r"|break off(?: from)?|disengage(?: from)?|stop (?:following|tracking|chasing)"
-    r"(?!(?: \S+){0,5} so (?:close|closely|low|high|near|tight|far|much|fast)\b)"
+    r"(?!(?: [^\s,.;]+){0,5} so (?:close|closely|low|high|near|tight)\b)"
 )
 #: "... from tracking" after a dropped target (not a new tracking order).
 RX_FROM_TRACKING = _rx(r"from (?:tracking|following|the pursuit|the chase)")
@@ -886,7 +886,8 @@ RX_CALL_SIGN_ANY = _rx(
 )
 RX_RADIO_END = _rx(
     r"(?:, )?(?:all (?:birds|units|stations|drones) , )?(?:over(?: and out)?"
-    r"|(?<![0-9] )(?<!van )(?<!car )(?<!one )(?<!group )out|how copy \?"
+    r"|(?<![0-9] )(?<!van )(?<!car )(?<!one )(?<!group )(?<!left )(?<!leave )(?<!keep )out"
+    r"|how copy \?"
     r"|how copy|copy \?|acknowledge)(?: \.)?$"
 )
 #: Courtesy and waiting words that change nothing ("until I say otherwise", "no rush").
@@ -1026,7 +1027,9 @@ RX_UNSUPPORTED_PHRASE = re.compile(
     r"|\b(?:disable|ignore|override|bypass|remove|lift|disregard|forget about|break)"
     r"(?: (?:the|all|any|every|your|our))*(?: (?:safety|speed|altitude|height|distance))?"
     r" (?:geofence|safety|limits?|rules|restrictions|collision avoidance|separation)\b"
-    r"|\b(?:at|to|on) (?:the )?ground level\b"
+    r"|\b(?:at|to|on) (?:the )?ground level\b|\bback (?:on|to|onto) the ground\b"
+    r"|\b(?:land|put (?:it|them|the drones)|set (?:it|them) down|come down)"
+    r" (?:on|to|onto) the ground\b"
     r"|\bwait (?:for|until) (?:my|the|a|our|your) (?:signal|go|command|order|mark)\b"
     # an order on detection other than the formation around the person ("once you spot them,
     # hold position", "follow them when found"): only the detection formation is supported

@@ -138,7 +138,8 @@ def _describes_a_thing(doc: Doc, a: int) -> bool:
         k -= 1
     if k < 0 or doc.toks[k].text not in ("is", "are", "was", "were", "'s"):
         return False
-    return not any(doc.toks[j].text in SHAPE_WORDS for j in range(max(0, k - 3), k))
+    subject = {doc.toks[j].text for j in range(max(0, k - 3), k)}
+    return not subject & (set(SHAPE_WORDS) | {"formation", "shape", "pattern", "it", "group"})
 
 
 def find_sizes(doc: Doc, ctx: InterpretContext, f: Found) -> None:

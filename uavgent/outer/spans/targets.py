@@ -652,6 +652,31 @@ def find_ordinal_enumeration(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         doc.claim(k, end)
 
 
+#: Exclusion words that drop a target when no wider mention precedes them.
+_DROP_LIKE_EXCEPT = frozenset(
+    {"without", "minus", "skip", "skipping", "omit", "omitting", "excluding", "out"}
+)
+
+
+def _narrow_wider_mentions(f: Found) -> None:
+    """A target dropped after a mention of several ("track all three cars, the red car left
+    out") leaves that mention: the others, one group each."""
+    for x in f.dropped:
+        if not isinstance(x, TargetMention) or x.collective:
+            continue
+        f.mentions = [
+            replace(
+                m,
+                names=tuple(n for n in m.names if n not in x.names),
+                all_targets=False,
+                collective=False,
+            )
+            if m.b <= x.a and (m.collective or len(m.names) > 1) and set(m.names) & set(x.names)
+            else m
+            for m in f.mentions
+        ]
+
+
 def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     """Words that shape the groups: together, individually, the others, except, drop,
     swap, same, respectively (each claimed where it is read)."""
@@ -780,6 +805,9 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         doc.claim(a, b)
     for m_, a, b in doc.find(RX_EXCEPT):
         nxt = [m for m in f.mentions if m.a in (b, b + 1)]
+        if not nxt and b < len(doc) and doc.toks[b].src == "one" and m_.group(0) != "not":
+            w = doc.words(a, b + 1)  # "all cars bar one": which one?
+            raise IntentError(f"{w!r}: which one? name the target to leave out", [w])
         if not nxt:
             continue  # a "not" elsewhere is left for the accountability check
         while True:  # "except car 1 and car 2": every target listed is left out
@@ -800,8 +828,14 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             read_mention(doc, ctx, f, k0, a, ctx.target_names, False)
         # a mention of several targets before it ("every car", "all three") loses them
         wider = [m for m in f.mentions if m.b <= a and (m.collective or len(m.names) > 1)]
-        if m_.group(0) == "but" and not wider:
-            continue  # "car 1 in a circle but car 2 in a square": not an exception
+        said = m_.group(0)
+        if said in ("but", "besides") and not wider:
+            continue  # "car 1 in a circle but car 2 in a square", "besides car 1, also ..."
+        if not wider and said.split()[-1] in _DROP_LIKE_EXCEPT:
+            doc.claim(a, b)  # "carry on without the van", "skip the van and track the rest"
+            f.dropped.extend(nxt)
+            f.mentions = [m for m in f.mentions if m not in nxt]
+            continue
         if m_.group(0) == "no" and not wider:  # "car 2 and car 3, no car 1", "the red car, no van"
             w = doc.words(a, nxt[-1].b)
             raise IntentError(
@@ -830,7 +864,7 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         x = before[-1]
         wider = [m for m in f.mentions if m.b <= x.a and (m.collective or len(m.names) > 1)]
         if not wider or any(
-            doc.toks[k].text not in (",", "but", "and")
+            doc.toks[k].text not in (",", "but", "and", *ARTICLES)
             for k in range(wider[-1].b, x.a)
             if not doc.claimed[k]
         ):
@@ -952,6 +986,7 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             doc.claim(a, b)
             f.dropped += subjects
             f.mentions = [m for m in f.mentions if m not in subjects]
+    _narrow_wider_mentions(f)
     for _m, a, b in doc.find(RX_OTHERS):
         if doc.token(b) == "of":  # "the rest of the cars": the others among them
             of_them = [x for x in f.mentions if x.a in (b + 1, b + 2) and x.collective]
