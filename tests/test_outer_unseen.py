@@ -1850,3 +1850,37 @@ def test_probe_5d_regressions_of_the_new_rules():
         (("car2", "car3"), "square"),
     }
     assert read("track the van, the formation is 20 m wide, circle").formation_size.value_m == 20
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "search the forest excluding x < 50",
+        "search the forest but skip x < 50",
+        "search the forest other than y > 100",
+        "search the forest, x < 50 already searched",
+        "search the forest but not y > 100",
+        "search the forest excluding within 30 m of (100, 80)",
+        "search northern forest",
+        "search the forest north",
+    ],
+)
+def test_a_region_minus_a_part_or_a_compass_word_on_a_named_region_is_refused(text):
+    """These searched exactly the part left out, or the whole forest (probe 5c)."""
+    refused(text, SAR)
+
+
+def test_region_shape_words_and_region_edits():
+    i = read("search a square of 50 by 50 centred at (100,100)", SAR)
+    assert i.on_detect == "circle" and i.search_region.bounds() == (75, 75, 125, 125)
+    assert read("search a triangle: (0,0), (100,0), (50,80)", SAR).on_detect == "circle"
+    for text in ("move the area 20 m south-west", "double the area", "use a box"):
+        refused(text, SAR, "search the forest")
+    refused("x > 100", SAR, "search within 30 m of (100,80)")
+    assert read("x > 100", SAR, "search the forest").search_region.bounds() == (100, 0, 200, 150)
+    assert read("search the forest north of y = 60", SAR).search_region.bounds() == (
+        0,
+        60,
+        200,
+        150,
+    )

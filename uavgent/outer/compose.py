@@ -404,8 +404,52 @@ def _refuse_negated_passive(sp: Spans) -> None:
             )
 
 
+#: A part of a region left out ("excluding x < 50", "but not y > 100"), or a part reported
+#: done ("x < 50 already searched"): the rest is not one box, and taking the part is wrong.
+_RX_REGION_MINUS = re.compile(
+    r"\b(?:excluding|exclude|except(?: for)?|but (?:skip|not)|skip(?:ping)?|outside(?: of)?"
+    r"|minus|other than|ignor(?:e|ing)|apart from|not|leav(?:e|ing) out|without|avoid(?:ing)?)"
+    r"(?: the (?:part|strip|area|region|bit|zone|band))?(?: where| with| of)?"
+    r" (?:x|y|from|between|within|\(|\[|the (?:box|square|circle|strip))"
+    r"|\b[xy] ?(?:<|>|<=|>=|=|from|between)[^.;]{0,30}\b(?:already (?:searched|done|covered"
+    r"|cleared|checked)|(?:is|are|was|has been|have been)"
+    r" (?:done|searched|covered|cleared|checked))"
+)
+#: A compass word beside a named region ("the northern forest", "the forest north").
+_COMPASS = r"(?:north|south|east|west)(?:ern)?(?:[- ]?(?:east|west)(?:ern)?)?"
+
+
+def _refuse_region_words(sp: Spans, ctx: InterpretContext) -> None:
+    """Region words that cannot be read as one region: a part left out or reported done, a
+    compass word on a named region with no extent ("search northern forest"), a diagonal
+    shift, "double the area" (twice the area or twice the sides?)."""
+    text = sp.prepared
+    bad = None
+    if sp.regions or sp.side_bound or sp.half or sp.search_k or sp.shift or sp.expand:
+        bad = _RX_REGION_MINUS.search(text)
+    if bad is None and ctx.regions:
+        names = "|".join(re.escape(n.replace("_", " ")) for n in ctx.regions)
+        bad = re.search(rf"\b{_COMPASS} (?:{names})\b", text) or re.search(
+            rf"\b(?:{names})(?: ?'s)? {_COMPASS}\b(?! (?:of|half|part|side|third|quarter|edge"
+            r"|end|corner|strip|sector|portion|bit|area|zone))",
+            text,
+        )
+    if bad is None and sp.shift is not None:
+        bad = re.search(r"\b(?:north|south)[- ]?(?:east|west)\b", text)
+    if bad is None:
+        bad = re.search(r"\b(?:double|triple|halve) (?:the |its )?(?:area|size)\b", text)
+    if bad is not None:
+        w = bad.group(0)
+        raise IntentError(
+            f"{w!r}: this cannot be read as one search region; give the region to search "
+            "(corners, or a named region and its part: 'the northern half of the forest')",
+            [w],
+        )
+
+
 def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     _refuse_questions(sp)
+    _refuse_region_words(sp, ctx)
     _refuse_negated_passive(sp)
     _refuse_addressed_group(sp)
     sp = _without_background(sp)

@@ -958,6 +958,10 @@ def find_regions(
             base = current.bounds()
         reader = _Reader(toks[i:j], words, tree, base)
         region = reader.read(tree)
+        if reader.used_base and not before and current is not None and current.kind != "box":
+            raise _error(  # "x > 100" on a circle: its bounding box would cover more
+                "only a box region can be cut by an x or y bound; give the new region", words
+            )
         if reader.used_base and adjacent:
             a = before[0][0]
             words = text[a:b]

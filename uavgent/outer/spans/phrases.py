@@ -509,8 +509,12 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         if w in ("line", "lines") and prev in _LINE_COMPOUNDS:
             doc.claim(k - 1, k + 1)  # "under some power lines": a thing, not a formation
             continue
-        if w == "box" and (f.regions or f.search_k) and not _formation_slot(doc, k):
+        searching = f.regions or f.search_k or f.current_region is not None
+        if w == "box" and searching and not _formation_slot(doc, k):
             doc.claim(k, k + 1)  # "search that box": the region, not a cube on detection
+            continue
+        if w in _REGION_SHAPE_WORDS and f.regions and _names_the_region(doc, k):
+            doc.claim(k, k + 1)  # "search a square of 50 by 50 centred at ...": the region
             continue
         if w in SHAPE_WORDS:
             _add_shape(doc, f, k, SHAPE_WORDS[w], w)
@@ -589,6 +593,17 @@ def _listed_with_shapes(doc: Doc, k: int) -> bool:
         if doc.token(j) in SHAPE_WORDS:
             return True
     return False
+
+
+#: Shape words that can name a search region ("search a square centred at ...").
+_REGION_SHAPE_WORDS = frozenset({"square", "triangle", "circle", "rectangle"})
+
+
+def _names_the_region(doc: Doc, k: int) -> bool:
+    """Token ``k`` is the object of a search verb ("search a square ...", "scan the
+    triangle: (0,0), ...")."""
+    j = k - 1 if doc.text(k - 1) in ("a", "an", "the", "this", "that") else k
+    return j > 0 and doc.toks[j - 1].text in SEARCH_VERBS
 
 
 def _formation_slot(doc: Doc, k: int) -> bool:
