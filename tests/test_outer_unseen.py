@@ -1884,3 +1884,27 @@ def test_region_shape_words_and_region_edits():
         200,
         150,
     )
+
+
+@pytest.mark.parametrize(
+    "text, want_groups, want_alt",
+    [
+        ("no, I meant the blue car", {(("car2",), "circle")}, 20.0),
+        ("no, a square", {(("car1",), "square")}, 20.0),
+        ("scratch that, the blue car", {(("car2",), "circle")}, 20.0),
+        ("correction, altitude three zero", {(("car1",), "circle")}, 30.0),
+        ("sorry, I meant 40 feet", {(("car1",), "circle")}, 12.19),
+    ],
+)
+def test_a_correction_of_the_previous_command(text, want_groups, want_alt):
+    """'no, I meant the blue car' corrects the previous order in place (it was refused:
+    nothing in the command itself to correct)."""
+    i = read(text, LABELLED, "Track the red car in a circle at 20 m.")
+    assert groups(i) == want_groups and i.altitude == pytest.approx(want_alt, abs=0.01)
+    assert i.raw_text == text
+
+
+def test_a_correction_of_a_relative_change_is_refused():
+    e = refused("sorry, 10 m", LABELLED, "Track the red car in a circle at 20 m.", "climb 5 m")
+    assert "corrects a change" in str(e)
+    refused("Make that 6 m.", LABELLED, "Track car 1 and car 3 in circles 4 m apart.")

@@ -90,6 +90,8 @@ Deterministic and pure; typically 0.1-0.5 ms per command.
 
 from __future__ import annotations
 
+import re
+
 from uavgent.backend import Backend
 from uavgent.intent import Intent, IntentError, InterpretContext
 from uavgent.outer.accounting import account
@@ -106,6 +108,7 @@ __all__ = [
     "UNSUPPORTED_SHAPES",
     "Interpreter",
     "RuleInterpreter",
+    "corrected_previous",
     "interpret",
     "read_spans",
 ]
@@ -136,6 +139,62 @@ def read_spans(text: str, context: InterpretContext, current: Intent | None = No
     )
     account(spans, label_colours(context))
     return spans
+
+
+#: A command that opens by correcting the one before ("no, I meant the blue car", "sorry,
+#: 40 feet", "scratch that, the van", "correction, altitude three zero").
+_RX_LEADING_CORRECTION = re.compile(
+    r"^\s*(?:(?:ok|oh|oops|er|erm|uh|um)[,.]?\s+)?(?:no+[,.!]?\s+(?:wait|sorry|no)?[,.]?\s*"
+    r"|sorry[,.]?\s+|correction[,:]?\s+|scratch that[,.]?\s+|actually[,.]?\s+"
+    r"|(?:i meant|i mean)\b)",
+    re.IGNORECASE,
+)
+
+
+def corrected_previous(
+    text: str, context: InterpretContext, current: Intent | None
+) -> Intent | None:
+    """The intent of the previous command corrected by ``text`` when ``text`` opens by
+    correcting it ("no, I meant the blue car" after "Track the red car in a circle"):
+    the previous command's words (``current.raw_text``) with the correction applied in
+    place, read as an order against ``current``. None when ``text`` is not such a
+    correction (the caller's error stands).
+
+    Raises
+    ------
+    IntentError
+        The previous command was a relative or list edit ("climb 5 m", "add car 2"):
+        applying it again would double it, so a correction of it must give the value.
+    """
+    if current is None or not current.raw_text or not _RX_LEADING_CORRECTION.match(text):
+        return None
+    previous = current.raw_text.strip()
+    try:
+        before = read_spans(previous, context, current)
+    except IntentError:
+        return None
+    relative = (
+        before.alt_rel
+        or before.spacing_rel
+        or before.alt_factor
+        or before.spacing_factor
+        or before.shift
+        or before.expand
+        or before.half
+        or before.side_bound
+    )
+    if relative or before.add or before.dropped or before.swap or before.merge or before.same:
+        raise IntentError(
+            f"{text.strip()[:60]!r} corrects a change of the current order "
+            f"({previous[:60]!r}); say the whole corrected order or the new value",
+            [text.strip()[:60]],
+        )
+    joined = previous if previous.endswith((".", "!", "?", ",")) else previous + ","
+    try:
+        fixed = compose(read_spans(f"{joined} {text}", context, current), context, current)
+    except IntentError:
+        return None
+    return fixed.model_copy(update={"raw_text": text})
 
 
 def check_command_input(text: object, context: object, current: object) -> None:
@@ -180,7 +239,13 @@ class RuleInterpreter:
             :class:`Intent`.
         """
         check_command_input(text, context, current)
-        return compose(read_spans(text, context, current), context, current)
+        try:
+            return compose(read_spans(text, context, current), context, current)
+        except IntentError:
+            fixed = corrected_previous(text, context, current)
+            if fixed is None:
+                raise
+            return fixed
 
 
 _DEFAULT = RuleInterpreter()
