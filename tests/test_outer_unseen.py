@@ -1908,3 +1908,55 @@ def test_a_correction_of_a_relative_change_is_refused():
     e = refused("sorry, 10 m", LABELLED, "Track the red car in a circle at 20 m.", "climb 5 m")
     assert "corrects a change" in str(e)
     refused("Make that 6 m.", LABELLED, "Track car 1 and car 3 in circles 4 m apart.")
+
+
+PC2 = (
+    "Follow the group of cars in a grid formation.",
+    "One group forms a circle, one forms a square, and one forms a cross.",
+)
+
+
+@pytest.mark.parametrize(
+    "text, want",
+    [
+        ("Drop the square.", {(("car1",), "circle"), (("car3",), "cross")}),
+        ("now drop the circle group", {(("car2",), "square"), (("car3",), "cross")}),
+        (
+            "swap the square and the cross",
+            {(("car1",), "circle"), (("car2",), "cross"), (("car3",), "square")},
+        ),
+        ("lose group two", {(("car1",), "circle"), (("car3",), "cross")}),
+        ("lose the van", {(("car1",), "circle"), (("car2",), "square")}),
+    ],
+)
+def test_groups_named_by_their_formation_or_lost(text, want):
+    assert groups(read(text, LABELLED, *PC2)) == want
+
+
+def test_counted_plural_shapes_and_counted_pronouns():
+    i = read("break into three grids, same number of drones on each", LABELLED, PC2[0])
+    assert len(i.groups) == 3 and i.even_split
+    refused("Three squares on car 1 please.")
+    i = read(
+        "merge those two groups", LABELLED, "Track car 1 with a circle and car 2 with a square."
+    )
+    assert len(i.groups) == 1
+
+
+def test_search_picked_up_again_and_misc_follow_ups():
+    sar1 = "Search the forest for the missing person, then encircle the person when found."
+    i = read("carry on with the search", SAR, sar1, "Stop and hover.")
+    assert i.mode == "search" and i.search_region.bounds() == (0, 0, 200, 150)
+    i = read("more low please, 4 meter from the ground", SAR, sar1)
+    assert i.altitude == 4.0
+    i = read(
+        "shift the whole box 50 m east",
+        SAR,
+        "Search the region from (0, 0) to (100, 80) for the missing person.",
+    )
+    assert i.search_region.bounds() == (50, 0, 150, 80)
+    assert read(
+        "the van's parked. hold where you are until I say",
+        LABELLED,
+        "Track the white van in a square.",
+    ).hold_position

@@ -84,7 +84,7 @@ from uavgent.outer.spans import (
     TargetMention,
     only_shape,
 )
-from uavgent.outer.spans.mentions import Expansion, SideBound
+from uavgent.outer.spans.mentions import Expansion, Phrase, SideBound
 
 __all__ = ["compose"]
 
@@ -468,6 +468,11 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
         fresh = "search"  # "cover a square 80 m on a side centred at (200, 100)"
     if fresh == "search" and not sp.regions and cur is not None and cur.mode == "search":
         fresh = None  # "fly the search at 15 m": an edit of the search in force
+    held_search = cur is not None and cur.mode == "stationary" and cur.search_region is not None
+    if fresh == "search" and not sp.regions and held_search and sp.stop is None:
+        fresh = None  # "carry on with the search" after "stop and hover": that search again
+        k = sp.search_k[0]
+        sp = replace(sp, resume=Phrase(k, k + 1, "search"))
     also = next(
         (
             t.text
@@ -535,7 +540,7 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
         )
     # a target left out of a first order ("car 1: don't bother") is just not in it
     left_out = cur is None and sp.dropped and sp.mentions and not sp.swap
-    edit_only = (sp.dropped and not left_out) or sp.swap
+    edit_only = (sp.dropped and not left_out) or sp.swap or sp.dropped_shapes
     # "resume, same as before": the resume says what changes, "same" confirms the rest
     same_edit = sp.same and sp.resume is None and not (fresh == "track" and sp.mentions)
     if (edit_only or same_edit) and sp.stop is None:
@@ -1553,7 +1558,7 @@ def _drop_and_swap(sp: Spans, ctx: InterpretContext, data: dict, cur: Intent) ->
 
     Returns whether ``data`` changed and the spans left to apply (the targets and groups
     this step used are removed)."""
-    if not (sp.dropped or sp.swap):
+    if not (sp.dropped or sp.swap or sp.dropped_shapes):
         return False, sp
     alln = ctx.target_names
     live = live_groups(ctx, cur)
@@ -1561,6 +1566,13 @@ def _drop_and_swap(sp: Spans, ctx: InterpretContext, data: dict, cur: Intent) ->
         {"targets": list(g.target_names(alln)), "formation": g.formation, "drones": g.drones}
         for g in cur.groups
     ]
+    for sh in sp.dropped_shapes:  # "drop the square": the one group flying it
+        flying = [g for g in groups if g["formation"] == sh.shape]
+        if len(flying) != 1:
+            raise IntentError(
+                f"{sh.words!r}: {len(flying)} groups fly a {sh.shape}; name the target", [sh.words]
+            )
+        groups = [g for g in groups if g is not flying[0]]
     if sp.dropped:
         gone: set[str] = set()
         for x in sp.dropped:
@@ -1587,7 +1599,13 @@ def _drop_and_swap(sp: Spans, ctx: InterpretContext, data: dict, cur: Intent) ->
                 }
                 for names in live
             ]
-        if subjects:
+        by_shape = [  # "swap the square and the cross": the groups flying them
+            [i for i, g in enumerate(groups) if g["formation"] == sh.shape] for sh in sp.shapes
+        ]
+        if not subjects and len(by_shape) == 2 and all(len(b) == 1 for b in by_shape):
+            idx = [by_shape[0][0], by_shape[1][0]]
+            sp = replace(sp, shapes=())
+        elif subjects:
             idx = []
             for x in sorted(subjects, key=lambda x: x.a):
                 if isinstance(x, GroupMention):

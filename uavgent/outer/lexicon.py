@@ -91,6 +91,7 @@ RX_EVEN_PHRASE = re.compile(
     r" (?:equal|equally|evenly)\b"
     r"|\b(?:same|equal|even)[- ]sized? groups\b|\bgroups of (?:the )?(?:same|equal) size\b"
     r"|\bbalance (?:the |out the )?(?:groups|drones|numbers|swarm)\b"
+    r"|\b(?:the )?same number of (?:drones|uavs)(?: (?:on|in|for|per) (?:each|every))\b"
 )
 
 #: Shape words a misspelt word (>= 5 letters, not known) is corrected to at OSA distance 1.
@@ -460,6 +461,7 @@ RX_ALT_ABS = [
         rf"(?P<v>{_N}) (?P<u>{_U}) (?:over|above)(?: (?:the )?(?:ground|water|surface|sea level"
         r"|terrain|trees|road|street)|(?= \x00))"
     ),
+    _rx(rf"(?P<v>{_N}) (?P<u>{_U}) from the (?:ground|water|surface)"),  # "4 meter from the ground"
 ]
 #: "back to the default altitude": the scenario's default altitude.
 RX_ALT_DEFAULT = _rx(
@@ -815,6 +817,7 @@ RX_DROP_AFTER = _rx(
 )
 RX_DROP = _rx(
     r"drop|forget(?: about)?|leave|remove|release|let go(?: of)?|take away|take off"
+    r"|lose(?= \S)(?! (?:[0-9]|a |an |some |height|altitude|sight|track|contact|visual))"
     r"|never mind|(?:don't|do not|dont) bother with|no more|exclude|abandon"
     r"|take the drones off"
     r"|break off(?: from)?|disengage(?: from)?|stop (?:following|tracking|chasing)"
@@ -892,14 +895,16 @@ RX_RADIO_END = _rx(
 )
 #: Courtesy and waiting words that change nothing ("until I say otherwise", "no rush").
 RX_NO_ORDER = _rx(
-    r"until (?:i say (?:otherwise|so)|further notice|told otherwise|i tell you(?: otherwise)?)"
+    r"until (?:i say(?: (?:otherwise|so|more|go))?|further notice|told otherwise"
+    r"|i tell you(?: otherwise)?)"
     r"|(?:and )?wait for (?:orders|instructions|further orders)|no rush"
 )
 #: "instead of a cube", "rather than a circle": the shape that is replaced (not a new one).
 RX_REPLACED_SHAPE = _rx(r"(?:instead of|rather than|not)(?: a| an| the)?")
 #: Search edits on the current region: "shift the search area 100 m east".
 RX_SHIFT = _rx(
-    rf"(?:shift|move|slide)(?: the)?(?: search)?(?: area| region| zone)?(?: by)? (?P<v>{_N})"
+    rf"(?:shift|move|slide)(?: it| them)?(?: the)?(?: whole| entire)?(?: search)?"
+    rf"(?: area| region| zone| box)?(?: by)? (?P<v>{_N})"
     rf" (?P<u>{_U})(?: to the)? (?P<dir>east|west|north|south)(?:wards?)?"
 )
 #: Half of the search region: "the northern half (of the forest)", "only the east half".

@@ -50,6 +50,7 @@ from uavgent.outer.spans.mentions import (
 from uavgent.outer.spans.phrases import (
     find_courtesy,
     find_detection_and_nouns,
+    find_dropped_shapes,
     find_misc_words,
     find_mode_verbs,
     find_radio,
@@ -95,6 +96,7 @@ _FINDERS = (
     find_structure,
     find_lengths,
     find_shapes,
+    find_dropped_shapes,
     find_replaced_shapes,
     find_misc_words,
 )

@@ -285,6 +285,7 @@ class Found:
     group_count: tuple[int, str] | None = None
     reshaped: ShapeMention | None = None
     replaced: ShapeMention | None = None
+    dropped_shapes: list[ShapeMention] = field(default_factory=list)
     kept: list[str] = field(default_factory=list)
     swap: str | None = None
     same: str | None = None
@@ -354,6 +355,8 @@ class Spans:
     replaced: ShapeMention | None = None
     """The definite formation after "instead of" ("a line instead of the circle"): the
     group flying it is the one to change (an edit; a fresh order ignores it)."""
+    dropped_shapes: tuple[ShapeMention, ...] = ()
+    """Formations named as the group to drop ("drop the square", "lose the circle group")."""
     kept: tuple[str, ...] = ()
     """Targets said to stay as they are ("car 2 is fine"): an edit leaves their groups."""
     swap: str | None = None

@@ -634,6 +634,22 @@ def _names_group(f: Found, k: int) -> bool:
     return any(x.b == k for x in (*f.group_refs, *f.mentions))
 
 
+#: Verbs that drop the group named by its formation ("drop the square").
+_DROP_SHAPE_VERBS = frozenset({"drop", "lose", "remove", "release", "forget", "cancel"})
+
+
+def find_dropped_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
+    """ "drop the square", "now lose the circle group": the group flying that formation is
+    dropped (the shape names a group, it is not a new formation)."""
+    for sh in list(f.shapes):
+        k = sh.k
+        if k >= 2 and doc.toks[k - 1].text == "the" and doc.toks[k - 2].text in _DROP_SHAPE_VERBS:
+            f.shapes = [x for x in f.shapes if x is not sh]
+            f.dropped_shapes.append(sh)
+            end = k + 2 if doc.text(k + 1) in ("group", "formation", "one") else k + 1
+            doc.claim(k - 2, end)
+
+
 def find_replaced_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     """ "a circle instead of a cube": the shape after 'instead of' is the old one;
     "surround them with a cube": the verb is the action, the noun the formation."""

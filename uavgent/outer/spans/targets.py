@@ -729,6 +729,27 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             if announced and n_groups is not None and doc.text(k + 1) in GROUP_PLURALS:
                 f.group_count = (n_groups, doc.words(k, k + 2))
                 doc.claim(k, k + 2)
+    counted = {len(ctx.target_names), len(f.current_targets)} - {0, 1}
+    for k in range(len(doc) - 1):  # "three separate circles", "break into three grids"
+        t, nxt = doc.toks[k], doc.toks[k + 1]
+        if doc.claimed[k] or t.num is None or as_int(t.num) not in counted:
+            continue
+        j = k + 2 if nxt.text in ("separate", "own", "different", "individual") else k + 1
+        w = doc.text(j)
+        named = {n for m in f.mentions for n in m.names}
+        fewer = any(not m.collective for m in f.mentions) and len(named) != as_int(t.num)
+        if w is not None and w in SHAPE_WORDS and w.endswith("s") and not doc.claimed[j]:
+            if not fewer:  # not "three squares on car 1"
+                f.individually = True
+                doc.claim(k, k + 1)
+    for k in range(1, len(doc) - 1):  # "merge those two", "the three of them": the tracked
+        t = doc.toks[k]
+        if doc.claimed[k] or t.num is None or as_int(t.num) not in counted:
+            continue
+        if doc.toks[k - 1].text in ("those", "these", "the", "all", "both") and (
+            doc.text(k + 1) in ("groups", "of") or doc.toks[k - 1].text in ("those", "these")
+        ):
+            doc.claim(k, k + 1)
     for k in range(1, len(doc)):  # "the three vehicles ... that each be tracked": each one
         if doc.text(k) == "each" and doc.token(k + 1) in ("be", "is", "gets", "get", "with"):
             if any(m.collective and m.b <= k for m in f.mentions):
