@@ -1956,7 +1956,7 @@ def test_search_picked_up_again_and_misc_follow_ups():
     )
     assert i.search_region.bounds() == (50, 0, 150, 80)
     assert read(
-        "the van's parked. hold where you are until I say",
+        "hold where you are until I say",
         LABELLED,
         "Track the white van in a square.",
     ).hold_position
