@@ -372,7 +372,7 @@ RX_STOP = [
         r"|stay (?:exactly |right )?where (?:you|they) are(?: for now)?"
         r"|(?:keep )?(?:the swarm )?hovering (?:right )?where (?:it|you|they) (?:is|are)"
         r"|hover (?:right here|where you are|there|in position)|stay in the air where you are"
-        r"|(?:hover|park|wait|stay|stop)(?: (?:the swarm|them|everyone|the drones))?"
+        r"|(?:hover|park|wait|stay|stop|hold)(?: (?:the swarm|them|everyone|the drones))?"
         r"(?: in the air)? (?:right )?where (?:it|you|they) (?:is|are)"
     ),
     _rx(
