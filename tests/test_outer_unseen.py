@@ -1960,3 +1960,64 @@ def test_search_picked_up_again_and_misc_follow_ups():
         LABELLED,
         "Track the white van in a square.",
     ).hold_position
+
+
+def test_probe_5f_findings():
+    """Silent readings of the second regression probe over this session's rules."""
+    held = ("track the red car in a circle 5 m apart at 20 m", "hold position")
+    for text in (
+        "we lost the red car",
+        "red car caught",
+        "negative on the red car",
+        "the red car, keep holding",
+        "red car moving",
+        "back away from the red car",
+    ):
+        with pytest.raises(IntentError):
+            read(text, LABELLED, *held)
+    assert groups(read("now the van", LABELLED, *held)) == {(("car3",), "circle")}
+    circle = "track all cars in a circle"
+    for text in (
+        "everyone in a line but the van",
+        "all but the van in a line",
+        "everyone in a line, not the van",
+        "everyone in a line except the van",
+    ):
+        i = read(text, LABELLED, circle)
+        assert groups(i) == {(("car1",), "line"), (("car2",), "line"), (("car3",), "circle")}
+    two = "track the red car in a circle and the blue car in a square"
+    for text in (
+        "everyone on the van, the red car stays",
+        "every drone onto the van except the red car group",
+    ):
+        refused(text, LABELLED, two)
+    i = read("stop following the red car, the van in a line", LABELLED, held[0])
+    assert groups(i) == {(("car3",), "line")}
+    assert groups(read("Circle the red car, the blue car and the van")) == {
+        (("car1",), "circle"),
+        (("car2",), "circle"),
+        (("car3",), "circle"),
+    }
+    i = read("follow the van, same as car 1", LABELLED, held[0])
+    assert groups(i) == {(("car3",), "circle")}
+    for text in (
+        "the van is being tracked",
+        "the van has been followed",
+        "should I track the van",
+        "track the van at 10 m minimum",
+        "keep within 30 m altitude, follow the van",
+    ):
+        refused(text)
+    refused(
+        "the van doesn't need following anymore",
+        LABELLED,
+        "track the red car in a circle and the van in a square",
+    )
+    assert read("Go up to 25 m.", LABELLED, "Follow car 2 in a cross.").altitude == 25.0
+    for text in ("search the forest to the north", "search the forest, northern edge"):
+        refused(text, SAR)
+    assert groups(read("follow the first one in a circle, the second in a line")) == {
+        (("car1",), "circle"),
+        (("car2",), "line"),
+    }
+    refused("the rest on the van")

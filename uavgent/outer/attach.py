@@ -295,9 +295,22 @@ def _outside_local_shape(sp: Spans, mentions: list[TargetMention]) -> set[int]:
             for i, m in enumerate(mentions)
             if i not in inside
             and not set(m.names) & local
-            and not (m.a > sh.k and _word_before(sp, m.a) == "and")
+            and not (m.a > sh.k and _word_before(sp, m.a) in ("and", ",") and _listed(sp, m))
         }
     return set()
+
+
+def _listed(sp: Spans, m: TargetMention) -> bool:
+    """``m`` is in a list of bare targets ("..., the blue car and the van"): its clause holds
+    nothing but it and list words."""
+    c = sp.clause[m.a]
+    free = set(sp.unclaimed)
+    words = {
+        sp.tokens[k].text
+        for k, x in enumerate(sp.clause)
+        if x == c and not m.a <= k < m.b and (k in free or sp.tokens[k].text in (",", "and"))
+    }
+    return words <= {"and", ",", "with", *ARTICLES}  # "... and the blue car with the other half"
 
 
 def _word_before(sp: Spans, k: int) -> str | None:
@@ -462,8 +475,11 @@ def track_groups(
     """Groups of a fresh command; ``cur`` only serves 'track them' (no target named)."""
     enum = enumeration(sp, ctx)
     if enum is not None:
-        listed = enumerated_targets(sp)
-        return enum_groups(sp, ctx, enum, listed or live_groups(ctx, None), None)
+        live = enumerated_targets(sp) or live_groups(ctx, None)
+        ordinals = all(sp.tokens[k].ordinal is not None for k in sp.enum_markers)
+        if ordinals and len(enum) < len(live):  # "the first one in a circle, the second in a
+            live = live[: len(enum)]  # line": the first two targets
+        return enum_groups(sp, ctx, enum, live, None)
     if sp.group_refs:
         return ref_groups(sp, ctx, live_groups(ctx, cur), None, mentions, edit=False)
     if mentions:

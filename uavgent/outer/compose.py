@@ -260,6 +260,9 @@ def _refuse_questions(sp: Spans) -> None:
     ("Is the search of the forest still going?") is refused: a question is not an order."""
     sid = sentence_ids(sp)
     toks = [t.text for t in sp.tokens]
+    if len(toks) > 2 and toks[0] in ("should", "shall", "do", "must") and toks[1] in ("i", "we"):
+        w = " ".join(sp.raw.split())[:80]  # "should I track the van", "shall we go higher?"
+        raise IntentError(f"{w!r} is a question, not an order; say what the swarm should do", [w])
     order_sents = {sid[k] for k in (*sp.track_k, *sp.search_k)} | {sid[r.k] for r in sp.regions}
     order_sents |= {sid[sh.k] for sh in sp.shapes}
     if not order_sents:
@@ -292,6 +295,7 @@ _BOUND_WORDS = frozenset(
         "exceeding",
         "than",
         "upwards",
+        "within",
     }
 )
 #: Words that may stand between a bound word and its number ("a minimum altitude of 12 m").
@@ -329,7 +333,7 @@ def _refuse_bounds(sp: Spans) -> None:
         if v is None:
             continue
         after = [t.text for t in sp.tokens[v + 1 : v + 5] if t.text not in ("m", "ft", ",")]
-        if after[:2] in (
+        if after[:1] in (["minimum"], ["maximum"], ["max"], ["min"]) or after[:2] in (
             ["at", "least"],
             ["at", "most"],
             ["or", "more"],
@@ -392,8 +396,22 @@ def _refuse_negated_passive(sp: Spans) -> None:
     tracked", "should the van be tracked?") is not an order to track: refused, naming it."""
     toks = [t.text for t in sp.tokens]
     for k in sp.track_k:
+        j = k - 1
+        while j >= 0 and toks[j] in ("need", "needs", "to", "be", "any", "longer", "even"):
+            j -= 1
+        if j >= 0 and toks[j] in _NEGATIONS and sp.stop is None:  # "doesn't need following"
+            w = " ".join(toks[j : k + 1])
+            raise IntentError(
+                f"{w!r} is not an order to track; to stop tracking a target, say 'drop ...'", [w]
+            )
         if not toks[k].endswith("ed"):
             continue
+        j = k - 1
+        while j >= 0 and toks[j] in ("also", "still", "already", "just", "now"):
+            j -= 1
+        if j >= 0 and toks[j] in ("being", "been", "was", "is", "are"):  # not "if ... were"
+            w = " ".join(toks[max(0, j - 1) : k + 1])  # "the van is being tracked": a report
+            raise IntentError(f"{w!r} reports, it does not order: say 'track ...'", [w])
         before = toks[max(0, k - 6) : k]
         if "be" not in before and "been" not in before:
             continue
@@ -430,8 +448,9 @@ def _refuse_region_words(sp: Spans, ctx: InterpretContext) -> None:
     if bad is None and ctx.regions:
         names = "|".join(re.escape(n.replace("_", " ")) for n in ctx.regions)
         bad = re.search(rf"\b{_COMPASS} (?:{names})\b", text) or re.search(
-            rf"\b(?:{names})(?: ?'s)? {_COMPASS}\b(?! (?:of|half|part|side|third|quarter|edge"
-            r"|end|corner|strip|sector|portion|bit|area|zone))",
+            rf"\b(?:{names})(?: ?'s)?(?: ?,)?(?: (?:to|in|on) the)? {_COMPASS}"
+            r"(?: (?:edge|side|end|corner|strip|part|bit)\b|\b(?! (?:of|half|part|side|third"
+            r"|quarter|edge|end|corner|strip|sector|portion|bit|area|zone)))",
             text,
         )
     if bad is None and sp.shift is not None:
@@ -455,7 +474,7 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     sp = _without_background(sp)
     _refuse_bounds(sp)
     fresh = "search" if sp.search_k else ("track" if sp.track_k else None)
-    whole_swarm = _RX_WHOLE_SWARM_ONTO.search(sp.prepared) is not None
+    whole_swarm = _RX_WHOLE_SWARM_ONTO.search(sp.prepared) is not None and _new_order(sp)
     if fresh is None and sp.mentions and _new_order(sp):
         fresh = "track"  # "new job: the white van, square, 25 m up": not an edit
     finds = all(sp.tokens[k].text in ("find", "locate", "spot") for k in sp.search_k)
@@ -562,7 +581,14 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
             intent = _resumed(sp, ctx, cur)
     elif fresh is not None:  # "every drone onto the blue car": the settings stay
         held = _unheld(cur) if fresh == "track" else cur
+        model = _copied_from(sp) if fresh == "track" and held is not None else None
+        if model is not None:  # "follow the van, same as car 1": car 1's formation, not car 1
+            sp = replace(sp, mentions=tuple(m for m in sp.mentions if m is not model))
         intent = _fresh(sp, ctx, held, fresh, keep=whole_swarm and held is not None)
+        if model is not None and not sp.shapes:
+            form = inherit(ctx, held, tuple(model.names))[0]
+            groups = [{**g.model_dump(), "formation": form} for g in intent.groups]
+            intent = _make(sp, ctx, **{**intent.model_dump(), "groups": groups, "formation": form})
     elif cur is not None and _retracks(sp) and _unheld(cur) is not cur:
         if sp.mentions and not sp.add and not sp.group_refs:  # "now the van, in a V": those
             intent = _fresh(sp, ctx, _unheld(cur), "track", keep=True)
@@ -1083,7 +1109,7 @@ def _fresh(
 
 #: Nouns after "new" that announce an order replacing the one in force ("new job: ...").
 _ORDER_NOUNS = frozenset(
-    {"job", "task", "tasking", "mission", "order", "orders", "plan", "assignment", "target"}
+    {"job", "task", "tasking", "mission", "order", "orders", "plan", "assignment"}
 )
 
 
@@ -1116,6 +1142,8 @@ def _new_order(sp: Spans) -> bool:
     order ("new job: ...", "change of plan: ...") or sends the whole swarm onto the targets
     it names ("every drone onto it")."""
     toks = [t.text for t in sp.tokens]
+    if len(sp.mentions) != 1 or sp.dropped or sp.kept or {"keep", "stays", "except"} & set(toks):
+        return False  # "everyone on the van, the red car stays": not the whole swarm
     return _RX_WHOLE_SWARM_ONTO.search(sp.prepared) is not None or any(
         (w == "new" and nxt in _ORDER_NOUNS) or (w == "change" and nxt == "of")
         for w, nxt in itertools.pairwise(toks)
@@ -1136,6 +1164,12 @@ def _unheld(cur: Intent | None) -> Intent | None:
 
 #: Words after "back" that take targets up again ("back on them", "back onto the van").
 _BACK_ON = frozenset({"on", "onto", "after", "with"})
+#: Words that keep a hold or report rather than take targets up again ("we lost the red
+#: car", "red car caught", "negative on the red car", "wait for the red car").
+_NOT_RETRACK = frozenset(
+    """lost lose caught arrested custody finished complete clear negative wait waiting later
+    keep holding hold away moving spotted found sight escaped standby done stays""".split()
+)
 #: Words after a target that report on it rather than order ("the red car has stopped").
 _REPORT_VERBS = frozenset(
     {
@@ -1164,10 +1198,12 @@ def _retracks(sp: Spans) -> bool:
     "back on them" / "on it again" -- not "back off", "back down to 10 m", "hold again",
     "the red car has stopped", "red car still there?"."""
     toks = [t.text for t in sp.tokens]
-    if "?" in toks or sp.stop is not None:
+    if "?" in toks or sp.stop is not None or set(toks) & _NOT_RETRACK:
         return False
     if any(m.b < len(toks) and toks[m.b] in _REPORT_VERBS for m in sp.mentions):
         return False
+    if sp.mentions and not (sp.shapes or set(toks) & {"now", "instead", "again", "take", "back"}):
+        return False  # "red car moving", "the red car, wait": no order to take it up
     back = any(
         w == "back"
         and k + 1 < len(toks)
@@ -1876,6 +1912,7 @@ def _edit(sp: Spans, ctx: InterpretContext, cur: Intent, *, resumed: bool = Fals
 _TAKE_WORDS = frozenset(
     {
         "take",
+        "now",
         "pick",
         "grab",
         "get",
@@ -1915,7 +1952,7 @@ def _after_stop(
         shaped = any(sp.clause[sh.k] == c for sh in sp.shapes)
         if words & _NOT_NOW_WORDS:
             last = None
-        elif words & _TAKE_WORDS or (sid[m.a] != sid[a] and shaped):
+        elif words & _TAKE_WORDS or shaped:  # "..., the van in a line": that one instead
             taken.append(m)
             last = taken
         elif sid[m.a] != sid[a] and words <= _LIST_WORDS:

@@ -652,6 +652,8 @@ def find_ordinal_enumeration(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         doc.claim(k, end)
 
 
+#: Words for every target ("everyone in a line but the van").
+_EVERYONE = frozenset({"all", "everyone", "everybody", "everything"})
 #: Exclusion words that drop a target when no wider mention precedes them.
 _DROP_LIKE_EXCEPT = frozenset(
     {"without", "minus", "skip", "skipping", "omit", "omitting", "excluding", "out"}
@@ -839,14 +841,18 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                     nxt.append(more[0])
                     continue
             break
-        k0 = a - 1  # "all but car 1", "everyone except the van": every target but those
-        if (
-            k0 >= 0
-            and not doc.claimed[k0]
-            and doc.toks[k0].text in ("all", "everyone", "everybody", "everything")
-            and not any(m.b <= a for m in f.mentions)
-        ):
-            read_mention(doc, ctx, f, k0, a, ctx.target_names, False)
+        # "all but car 1", "everyone except the van", "everyone in a line but the van": every
+        # target (tracked now, in a follow-up) but those
+        k0 = None
+        for j in range(a - 1, max(-1, a - 7), -1):
+            if doc.toks[j].text in (".", "!", "?", ";"):
+                break
+            if not doc.claimed[j] and doc.toks[j].text in _EVERYONE:
+                k0 = j
+                break
+        if k0 is not None and not any(m.b <= a for m in f.mentions):
+            everyone = f.current_targets or ctx.target_names
+            read_mention(doc, ctx, f, k0, k0 + 1, list(everyone), False)
         # a mention of several targets before it ("every car", "all three") loses them
         wider = [m for m in f.mentions if m.b <= a and (m.collective or len(m.names) > 1)]
         said = m_.group(0)
@@ -1022,7 +1028,8 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         }
         rest = [n for n in ctx.target_names if n not in named]
         words = doc.words(a, b)
-        if f.drones and words.split()[-1] in ("rest", "remaining", "others", "other"):
+        onto = doc.text(b) in ("on", "onto", "to", "for", "go")  # "the rest on the van"
+        if (f.drones or onto) and words.split()[-1] in ("rest", "remaining", "others", "other"):
             raise IntentError(
                 f"{words!r}: the rest of the drones or of the targets? give each group's "
                 "drone count",
