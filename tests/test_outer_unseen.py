@@ -2021,3 +2021,73 @@ def test_probe_5f_findings():
         (("car2",), "line"),
     }
     refused("the rest on the van")
+
+
+@pytest.mark.parametrize(
+    "text, check",
+    [
+        (
+            "Follow the second car and the third car, both with V formation, 3 meters distance, "
+            "height 22 meters.",
+            lambda i: (i.spacing, i.altitude) == (3.0, 22.0),
+        ),
+        (
+            "Accompany the red car and the blue car, each one with a cross, "
+            "in the altitude of 25 m.",
+            lambda i: len(i.groups) == 2 and i.altitude == 25.0,
+        ),
+        (
+            "Follow all the three cars, but every car his own group, formation grid, equal "
+            "distribution of drones.",
+            lambda i: len(i.groups) == 3 and i.even_split,
+        ),
+        (
+            "I hope I'm not being a nuisance. I'd like the red one followed in a cross.",
+            lambda i: groups(i) == {(("car1",), "cross")},
+        ),
+        ("Follow the red car in lines, balanced evenly. Thanks a million.", lambda i: i.even_split),
+        (
+            "Is it possible to have the swarm follow the red car in a spiral? "
+            "If so, please go ahead.",
+            lambda i: groups(i) == {(("car1",), "spiral")},
+        ),
+        (
+            "Follow the van with a square of 15 meters of side.",
+            lambda i: i.formation_size.value_m == 15.0,
+        ),
+        (
+            "If it isn't too much to ask, squares on the red car and the van, and could you keep "
+            "them spread five metres apart?",
+            lambda i: i.spacing == 5.0,
+        ),
+    ],
+)
+def test_dev16_register_phrasings(text, check):
+    assert check(read(text))
+
+
+def test_dev16_register_phrasings_in_sar_and_follow_ups():
+    i = read("search from x equals 250 to x equals 300 on the lake", SAR)
+    assert i.search_region.bounds() == (250, 0, 300, 80)
+    i = read(
+        "search the polygon with corners (0, 0), (150, 0), (150, 100) and (40, 140). It "
+        "follows the ridge line. Circle the person once found.",
+        SAR,
+    )
+    assert i.search_region.kind == "polygon" and i.on_detect == "circle"
+    assert (
+        read(
+            "Search in the lake, and if you find the man make the cube on him, high of 10 meter.",
+            SAR,
+        ).altitude
+        == 10.0
+    )
+    grid = "Follow the group of cars in a grid formation."
+    assert read("Now go down of 5 meters.", LABELLED, grid).altitude == 5.0
+    assert (
+        read(
+            "Now change the formation in circle and the distance in 5 meters.", LABELLED, grid
+        ).spacing
+        == 5.0
+    )
+    refused("follow the car")

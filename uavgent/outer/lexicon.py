@@ -121,7 +121,8 @@ _TYPO_EXCLUDE = frozenset(
 TRACK_VERBS = frozenset(
     """track tracks tracking tracked follow follows following followed chase chases chasing
     chased pursue pursues pursuing pursued pursuit escort escorts escorting escorted shadow
-    shadows shadowing shadowed dragnet tail tails tailing tailed""".split()
+    shadows shadowing shadowed dragnet tail tails tailing tailed accompany accompanies
+    accompanying""".split()
 )
 #: Words that make a command a fresh ``search`` command (search wins over track).
 #: Verbs that search when their object is an area, not a target ("cover a square ...").
@@ -456,7 +457,7 @@ RX_ALT_ABS = [
         r"|aloft|above|overhead|in the air)"
         r"(?: (?:the )?(?:ground|water|surface|sea level|terrain|trees|road|street))?"
     ),
-    _rx(rf"(?:high|hight|heigh)(?: is| be| =| :)? {_APPROX}(?P<v>{_N})(?: (?P<u>{_U}))?"),
+    _rx(rf"(?:high|hight|heigh)(?: is| be| =| :| of)? {_APPROX}(?P<v>{_N})(?: (?P<u>{_U}))?"),
     _rx(
         rf"(?P<v>{_N}) (?P<u>{_U}) (?:over|above)(?: (?:the )?(?:ground|water|surface|sea level"
         r"|terrain|trees|road|street)|(?= \x00))"
@@ -563,7 +564,7 @@ RX_ALT_REL = [
     ),
     _rx(
         rf"(?P<dir>climb|ascend|descend|rise|drop|gain|lose|go up|go down|move up|move down"
-        rf"|fly higher|fly lower|higher|lower|{_NOT_AFTER_SPACING_VERB}(?:up|down))(?: by)?"
+        rf"|fly higher|fly lower|higher|lower|{_NOT_AFTER_SPACING_VERB}(?:up|down))(?: by| of)?"
         rf" (?P<v>{_N}) (?P<u>{_U})(?! (?:apart|spacing|between)(?!\S))"
     ),
     _rx(rf"(?P<v>{_N}) (?P<u>{_U}) (?P<dir>higher|lower|up|down)"),
@@ -664,6 +665,8 @@ RX_SPACING = [
         r"|from each other|away from each other"
         r"|(?:of )?(?:distance|space|room) (?:between|from) (?:each other|them|the drones|drones))"
     ),
+    _rx(rf"(?P<v>{_N}) (?P<u>{_U})(?: of)? distance(?! (?:from|to|behind|ahead))"),
+    _rx(rf"(?:the )?distance (?:in|to|of|at|=|:) ?(?P<v>{_N}) (?P<u>{_U})(?! (?:from|to|behind))"),
     _rx(
         rf"(?P<v>{_N}) (?P<u>{_U}) of (?:distance|space|spacing|separation)"
         r"(?: between(?: them| each other| drones)?)?"
@@ -695,7 +698,7 @@ RX_SIZES: dict[str, list[re.Pattern[str]]] = {
     "side": [
         _rx(rf"(?:with )?(?:a |an )?side (?:length )?(?:of )?{_SZ}"),
         _rx(rf"(?:whose|with|its) sides? (?:length )?(?:is|are|of|=|measures?) {_SZ}(?: long)?"),
-        _rx(rf"(?:of |with )?(?:a |an )?{_SZ} (?:on a side|on each side|per side|sides?)"),
+        _rx(rf"(?:of |with )?(?:a |an )?{_SZ} (?:on a side|on each side|per side|sides?|of side)"),
     ],
     "width": [
         _rx(rf"(?:with )?(?:a |an )?width (?:of )?{_SZ}"),
@@ -758,7 +761,8 @@ RX_TOGETHER_WITH = _rx(
 RX_INDIVIDUALLY = _rx(
     r"(?:don't|dont|do not|no longer|not)(?: (?:follow|track)(?: them)?)? (?:as|in) (?:one|1|a"
     r" single) (?:block|group|formation|unit|blob)(?: anymore| any more| now)?"
-    r"|individually|separately|(?:each )?(?:in |with )?(?:its|their) own(?: (?:group|formation))?"
+    r"|individually|separately"
+    r"|(?:each )?(?:in |with )?(?:its|their|his|her) own(?: (?:group|formation))?"
     r"|(?:each )?with own"
     r"|(?:one|1) (?:group )?each"
     r"|(?:one|1|a) (?:group|formation) (?:per|for each|for every) (?:car|target|vehicle|suspect)"
@@ -931,6 +935,9 @@ RX_COURTESY = _rx(
     r"|if (?:it|that|this)(?: is| would be)? (?:not too much|no|not any|not a|not much)"
     r" (?:trouble|problem|bother)(?: for you)?"
     r"|if (?:it|that)(?: is)? not too much to ask|(?:there is )?no (?:rush|hurry)"
+    r"|(?:if )?(?:it is|that is|it's|that's) not too much (?:trouble|bother)"
+    r"|i (?:hope )?(?:i am|i'm) not (?:being )?(?:a nuisance|a bother|too much trouble)"
+    r"|(?:please )?go ahead|(?:thanks|thank you) (?:a million|1000000(?:\.0)?)"
     r"|(?:it|that)(?: is)? (?:no|not a) (?:trouble|problem)|no problem|not a problem"
     r"|on (?:a )?(?:second|ord2) thoughts?|thinking about it again"
     # "altitude: no change", "spacing unchanged": a field kept as it is

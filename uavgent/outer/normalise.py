@@ -77,6 +77,8 @@ class Normalised:
 #: Three or more dots between two numbers.
 _RX_DOTS = re.compile(r"(?<=\d)\.{3,}(?=\d)")
 #: An ASCII arrow ("->", "=>", "-->") written between words.
+#: "x equals 250": an axis set equal to a number in words.
+_RX_EQUALS = re.compile(r"\b[xy] (?P<w>equals|is equal to|equal to|equal)(?= -?[0-9])")
 _RX_ARROW = re.compile(r"(?<![<>=-])(?:-+>|=>)(?![>=])")
 #: Superscript digits and sign (an exponent).
 _SUPERSCRIPTS = dict(zip("⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺", "0123456789-+", strict=True))
@@ -134,6 +136,10 @@ def normalise(original: str) -> Normalised:
     for m in reversed(list(_RX_ARROW.finditer(out))):
         a, b = m.span()
         out = out[:a] + " :" + " " * (b - a - 2) + out[b:]
+    # "x equals 250", "y is equal to 40": the region language's "="
+    for m in reversed(list(_RX_EQUALS.finditer(out))):
+        a, b = m.span("w")
+        out = out[:a] + "=" + " " * (b - a - 1) + out[b:]
     # "2 x 10^1", "3·10^-2": scientific notation as the literal the number reader knows
     for m in reversed(list(_RX_TIMES_TEN.finditer(out))):
         lit = f"{m.group('a') or 1}e{m.group('e')}"

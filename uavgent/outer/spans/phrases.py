@@ -521,6 +521,9 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             if prev == "=" and k > 1 and doc.claimed[k - 2]:
                 doc.claim(k - 1, k)  # "car1=line": the target's formation
             continue
+        if w in ("polygon", "rectangle") and f.regions:
+            doc.claim(k, k + 1)  # "search the polygon with corners ...": the region's word
+            continue
         if w in UNSUPPORTED_SHAPES:
             _unsupported(w)
         if len(w) >= 5 and w not in KNOWN_WORDS:
@@ -536,7 +539,8 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
 #: Words before "line(s)" that make a thing of it ("power lines", "the tree line").
 _LINE_COMPOUNDS = frozenset(
     "power phone telephone electric electricity overhead tree finish fence police shore "
-    "coast center centre dotted yellow white".split()
+    "coast center centre dotted yellow white ridge tree property fire front start water bus rail"
+    " railway pipe pipeline".split()
 )
 #: Everyday nouns after "in a" that are not formations ("in a hurry", "in a moment").
 _NOT_SHAPES = frozenset(

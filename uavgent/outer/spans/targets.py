@@ -537,6 +537,13 @@ def find_targets(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                 read_mention(doc, ctx, f, a, k + 1, members, lenient)
             elif members and _in_a_vehicle(doc, k):
                 doc.claim(a, k + 1)  # "the suspect in the red car": the red car names it
+            elif (
+                members
+                and doc.toks[a].text in ("the", "that", "this")
+                and (len(set(f.current_targets) & set(members)) == 1)
+            ):  # "the car has stopped" while one car is tracked: that car
+                only = next(n for n in f.current_targets if n in members)
+                read_mention(doc, ctx, f, a, k + 1, [only], lenient)
             elif members:
                 words = doc.words(a, k + 1)
                 doc.claim(a, k + 1)
@@ -827,7 +834,7 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         f.swap = f.swap or doc.words(a, b)
         doc.claim(a, b)
     for m_, a, b in doc.find(RX_EXCEPT):
-        nxt = [m for m in f.mentions if m.a in (b, b + 1)]
+        nxt = [m for m in f.mentions if m.a in (b, b + 1) and not (m.collective or m.each)]
         if not nxt and b < len(doc) and doc.toks[b].src == "one" and m_.group(0) != "not":
             w = doc.words(a, b + 1)  # "all cars bar one": which one?
             raise IntentError(f"{w!r}: which one? name the target to leave out", [w])
