@@ -2091,3 +2091,32 @@ def test_dev16_register_phrasings_in_sar_and_follow_ups():
         == 5.0
     )
     refused("follow the car")
+
+
+def test_dev15_dev16_silent_readings_fixed():
+    i = read(
+        "Would you follow only the blue car and the van, each in a triangle, and keep the "
+        "red car out of it? Four metres between the drones."
+    )
+    assert groups(i) == {(("car2",), "triangle"), (("car3",), "triangle")}
+    i = read("Follow the van with a formation at square, the drones at 6 metri one from the other.")
+    assert (i.spacing, i.altitude) == (6.0, None)
+    i = read(
+        "The van let go, only the red car continue.", LABELLED, "Track car 1 and car 3 in circles."
+    )
+    assert groups(i) == {(("car1",), "circle")}
+    refused(
+        "the driver got out and is running - follow him",
+        LABELLED,
+        "Track the white van in a square.",
+    )
+    refused(
+        "the other one gets a square",
+        LABELLED,
+        "Track the red car in a circle and the blue car in a line.",
+    )
+    refused("stop and keep following the red car", LABELLED, "Track the red car in a circle.")
+    assert read(
+        "If it's not too much trouble, could the drones kindly hover where they are for "
+        "now? We'll continue after the break."
+    ).hold_position

@@ -569,6 +569,18 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
         if not (fresh == "search" and cur.mode != "search"):
             held = _unheld(cur) if _retracks(sp) else cur
             return require_valid(_edit(sp, ctx, held, resumed=held is not cur), ctx)
+    other = re.search(r"\bthe other (?:one|1)\b", sp.prepared)
+    if other is not None and not sp.mentions and enumeration(sp, ctx) is None:
+        w = other.group(0)  # "the other one gets a square" with nothing named: which one?
+        raise IntentError(f"{w!r}: which target? name it", [w])
+    if (
+        sp.stop is not None
+        and sp.resume is not None
+        and 0 <= sp.resume[0] - sp.stop[1] <= 1
+        and sp.tokens[sp.stop[1]].text in ("and", ",")
+    ):
+        w = sp.words(sp.stop[0], sp.resume[1])  # "stop and keep following the red car"
+        raise IntentError(f"{w!r}: stop, or keep going? give one order", [w])
     if sp.stop is not None and fresh is None:
         intent = _stopped(sp, ctx, cur)
     elif sp.resume is not None and fresh is None:

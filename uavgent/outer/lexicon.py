@@ -662,7 +662,8 @@ RX_SPACING = [
         r"|between (?:neighbouring |neighboring |adjacent )?(?:each|the|drones|them|neighbours"
         r"|neighbors|uavs|agents|nodes|units"
         r"|members|aircraft|copters)"
-        r"|from each other|away from each other"
+        r"|from each other|away from each other|(?:one|1) from (?:the other|another)"
+        r"|from (?:one|1) another"
         r"|(?:of )?(?:distance|space|room) (?:between|from) (?:each other|them|the drones|drones))"
     ),
     _rx(rf"(?P<v>{_N}) (?P<u>{_U})(?: of)? distance(?! (?:from|to|behind|ahead))"),
@@ -813,7 +814,8 @@ RX_INSTEAD_OF = _rx(r"instead of|rather than|in place of")
 #: A target released by words after it: "the van is off the hook", "the van can go".
 RX_DROP_AFTER = _rx(
     r"(?:is|are) (?:off the hook|free to go|released|dismissed)|can go"
-    r"|(?:is |are )?(?:left out|out|done|gone)(?= *[.,;!]| *$)"
+    r"|(?:is |are )?(?:left out|out|done|gone|let go)(?= *[.,;!]| *$)"
+    r"|out of (?:it|this|that)(?= *[.,;!?]| *$)"
     r"|(?:we |you |i )(?:can |could |may )?(?:leave|skip|ignore|drop|forget)(?: (?:it|them))?"
     r"(?: alone| out| \x00+)?(?: for now)?(?= *[-.,;!]| *$)"
     r"|(?:, )?(?:no|not)(?= *[.;!]| *$| , (?!(?:and )?(?:no|not)\b))"  # "the van, no."
@@ -1040,6 +1042,7 @@ RX_UNSUPPORTED_PHRASE = re.compile(
     r"(?: (?:the|all|any|every|your|our))*(?: (?:safety|speed|altitude|height|distance))?"
     r" (?:geofence|safety|limits?|rules|restrictions|collision avoidance|separation)\b"
     r"|\b(?:at|to|on) (?:the )?ground level\b|\bback (?:on|to|onto) the ground\b"
+    r"|\b(?:got|gets|jumped|jumps|climbed|climbs|bailed) out\b"
     r"|\b(?:land|put (?:it|them|the drones)|set (?:it|them) down|come down)"
     r" (?:on|to|onto) the ground\b"
     r"|\bwait (?:for|until) (?:my|the|a|our|your) (?:signal|go|command|order|mark)\b"
