@@ -74,7 +74,16 @@ def live_groups(ctx: InterpretContext, cur: Intent | None) -> list[tuple[str, ..
 
 
 def enumeration(sp: Spans, ctx: InterpretContext) -> list[ShapeMention] | None:
-    """'one group forms a circle, one a square, and one a cross' -> shapes in order."""
+    """'one group forms a circle, one a square, and one a cross' -> shapes in order; also
+    'for the three groups: circle, square and cross, in that order' (no target named)."""
+    if (
+        sp.respectively
+        and len(sp.shapes) >= 2
+        and not sp.group_refs
+        and all(m.collective for m in sp.mentions)
+        and (sp.group_count is not None or any(t.text == "groups" for t in sp.tokens))
+    ):
+        return list(sp.shapes)
     if len(sp.shapes) < 2 or not sp.enum_markers or sp.group_refs:
         return None
     first = sp.enum_markers[0]

@@ -19,7 +19,8 @@ __all__ = ["apply_corrections"]
 
 #: A self-correction marker ("no wait, make that", "correction,", "no, sorry,").
 RX_CORRECTION = re.compile(
-    r"(?:(?<=[\s,.;:-])|^)(?:no wait|no,? sorry|sorry,? no|correction|actually,? no|i mean"
+    r"(?:(?<=[\s,.;:-])|^)(?:no wait|no,? sorry|sorry,? no|correction|actually,? no"
+    r"|(?:no,? )?i mean"
     r"|(?:no,? )?(?:i meant|i want to say|i wanted to say|i want say|i wanted say|i mean to say)"
     r"|scratch that|no,? make (?:that|it)"
     r"|no,? not (?:a |an |the )?(?!(?:car|van|group|target|vehicle|truck|team|unit|number"

@@ -366,7 +366,10 @@ RX_STOP = [
     ),
     _rx(rf"(?:pause|suspend|call off|break off|no more|enough)(?: the| all)? (?P<v>{_STOP_VERBS})"),
     _rx(rf"stand down(?: (?:on|from|with) (?:the )?(?P<v>{_STOP_VERBS}))?"),
-    _rx(r"(?P<v>tracking|following|pursuit|chase|search|searching) (?:off|over)(?= *[.!;,]| *$)"),
+    _rx(
+        r"(?P<v>tracking|following|pursuit|chase|search|searching) (?:off|over)"
+        r"(?= *[.!;,]| *$| for\b)"
+    ),
     _rx(
         r"hang in the air(?: where you are)?|hold what you've got|hold what you have"
         r"|(?:don't|do not|dont) (?:move|go anywhere)|(?:just|everyone|everybody|all) hover"
@@ -378,7 +381,7 @@ RX_STOP = [
     ),
     _rx(
         r"(?:hold|keep|maintain)(?: (?:your|the|current|our|this|their|present))*"
-        r" (?:position|positions|station|place)|hold still|hold here|hold (?:it )?there"
+        r" (?:position|positions|station|place|spot)|hold still|hold here|hold (?:it )?there"
         r"|wait (?:right )?(?:here|there)|hover(?:ing)? in place"
         r"|hover(?:ing)? here|hang (?:there|here|tight)(?: for now)?"
         r"|stay (?:here|put|in place|where you are|where they are|still)|remain in place"
@@ -568,6 +571,12 @@ RX_ALT_REL = [
         rf" (?P<v>{_N}) (?P<u>{_U})(?! (?:apart|spacing|between)(?!\S))"
     ),
     _rx(rf"(?P<v>{_N}) (?P<u>{_U}) (?P<dir>higher|lower|up|down)"),
+    # "come down 10", "go 5 lower": a climb or descent said with its verb, in metres
+    _rx(
+        rf"(?P<dir>come down|go down|come up|go up|climb|descend|drop)(?: by)? (?P<v>{_N})"
+        r"(?= *[.,;!]| *$| (?:please|now|more)\b)"
+    ),
+    _rx(rf"(?:go|fly|come) (?P<v>{_N}) (?P<dir>higher|lower)(?= *[.,;!]| *$| (?:please|now)\b)"),
     # "raise them by another ten metres", "bring them down by 5 m"
     _rx(
         rf"(?P<dir>raise|lift|lower|(?:take|bring|move|get) (?:them|it|the drones|the swarm"
@@ -590,6 +599,7 @@ RX_ALT_REL = [
 RX_ALT_FACTOR = _rx(
     r"(?P<f>halve|double|triple)(?: the| our| your)? (?:altitude|height|elevation|flying height)"
     r"|(?:the )?(?:altitude|height) (?:could |should |can |must )?be (?P<g>halved|doubled|tripled)"
+    r"|(?:fly |go |make it |make them )?(?P<h>twice|three times|half) as high"
 )
 #: Relative altitude changes without a value (one ``altitude_step``): "fly higher".
 RX_ALT_REL_STEP = [
@@ -619,7 +629,8 @@ RX_SPACING_FACTOR = [
     ),
     _rx(r"(?P<f>double|halve|triple)(?: the)? (?:spacing|separation|distance|gap)"),
     _rx(
-        r"make (?:the )?(?:spacing|separation|gaps?|distances?) (?P<f>twice|three times|half)"
+        r"make (?:the )?(?:spacing|separation|gaps?|distances?)(?: between (?:the )?drones)?"
+        r" (?P<f>twice|three times|half)"
         r" as (?:big|wide|large|much|long)"
     ),
     # "half the spacing (you have now)", "twice the gap"

@@ -60,7 +60,12 @@ from uavgent.outer.spans.phrases import (
     find_stop_resume,
 )
 from uavgent.outer.spans.quantities import find_drone_counts, find_lengths, find_numbers, find_sizes
-from uavgent.outer.spans.targets import find_ordinal_enumeration, find_structure, find_targets
+from uavgent.outer.spans.targets import (
+    find_ordinal_enumeration,
+    find_structure,
+    find_swarm_address,
+    find_targets,
+)
 from uavgent.outer.tokens import Doc
 
 __all__ = [
@@ -91,6 +96,7 @@ _FINDERS = (
     find_drone_counts,
     find_sizes,
     find_numbers,
+    find_swarm_address,
     find_ordinal_enumeration,
     find_targets,
     find_structure,

@@ -509,6 +509,10 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         if w in ("line", "lines") and prev in _LINE_COMPOUNDS:
             doc.claim(k - 1, k + 1)  # "under some power lines": a thing, not a formation
             continue
+        boxed_in = k + 2 < n and doc.toks[k + 2].text == "in"
+        if w == "box" and nxt in ("it", "them", "him", "her") and boxed_in:
+            doc.claim(k, k + 3)  # "box it in with a square": surround, not a cube
+            continue
         searching = f.regions or f.search_k or f.current_region is not None
         if w == "box" and searching and not _formation_slot(doc, k):
             doc.claim(k, k + 1)  # "search that box": the region, not a cube on detection
@@ -516,6 +520,13 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         if w in _REGION_SHAPE_WORDS and f.regions and _names_the_region(doc, k):
             doc.claim(k, k + 1)  # "search a square of 50 by 50 centred at ...": the region
             continue
+        if w in ("box", "boxes") and not searching and nxt not in ("formation", "shape"):
+            if any(doc.toks[j].text == "in" for j in range(k + 1, min(n, k + 5))):
+                doc.claim(k, k + 1)  # "box the convoy in": surround (the shape is said apart)
+                continue
+            raise IntentError(  # "a ring, a box and a plus sign": a square or a cube?
+                f"{w!r}: a square or a cube? name the formation", [w]
+            )
         if w in SHAPE_WORDS:
             _add_shape(doc, f, k, SHAPE_WORDS[w], w)
             if prev == "=" and k > 1 and doc.claimed[k - 2]:

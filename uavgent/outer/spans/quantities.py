@@ -235,8 +235,14 @@ def find_numbers(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             f.spacing_factor.append(Factor(factor, doc.words(a, b)))
             doc.claim(a, b)
     for m, a, b in doc.find(RX_ALT_FACTOR):
-        verb = m.group("f") or m.group("g")
-        factor = 0.5 if verb.startswith("halve") else 3.0 if verb.startswith("trip") else 2.0
+        verb = m.group("f") or m.group("g") or m.group("h")
+        factor = (
+            0.5
+            if verb.startswith(("halve", "half"))
+            else 3.0
+            if verb.startswith(("trip", "three"))
+            else 2.0
+        )
         f.alt_factor.append(Factor(factor, doc.words(a, b)))
         doc.claim(a, b)
     for m, a, b in doc.find(RX_SPACING_ADD):

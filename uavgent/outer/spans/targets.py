@@ -603,6 +603,16 @@ _ENUMERATION_FILLER = frozenset(
 )
 
 
+def find_swarm_address(doc: Doc, ctx: InterpretContext, f: Found) -> None:
+    """ "hold station, all eight of you": the swarm addressed by its size, not a count."""
+    for k in range(len(doc) - 2):
+        t = doc.toks[k]
+        if doc.claimed[k] or t.num is None or doc.text(k + 1) != "of":
+            continue
+        if doc.text(k + 2) == "you" and as_int(t.num) == ctx.n_drones:
+            doc.claim(k - 1 if k and doc.text(k - 1) == "all" else k, k + 3)
+
+
 def find_ordinal_enumeration(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     """'the first one a circle, the next one a square, and the last one a cross': ordinals
     and "next"/"other"/"last" that count groups in order, each directly before its shape,
@@ -751,6 +761,18 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             if not fewer:  # not "three squares on car 1"
                 f.individually = True
                 doc.claim(k, k + 1)
+    for k in range(len(doc) - 2):  # "three of them": the targets
+        t = doc.toks[k]
+        if doc.claimed[k] or t.num is None or doc.text(k + 1) != "of":
+            continue
+        if doc.text(k + 2) == "them" and as_int(t.num) in counted | {len(ctx.target_names)}:
+            doc.claim(k, k + 3)
+    for k in range(1, len(doc)):  # "every one of the three", "track the three": the targets
+        t = doc.toks[k]
+        if doc.claimed[k] or t.num is None or as_int(t.num) != len(ctx.target_names):
+            continue
+        if doc.toks[k - 1].text == "the" and k >= 3 and doc.words(k - 3, k - 1) == "one of":
+            doc.claim(k - 3, k + 1)
     for k in range(1, len(doc) - 1):  # "merge those two", "the three of them": the tracked
         t = doc.toks[k]
         if doc.claimed[k] or t.num is None or as_int(t.num) not in counted:
@@ -798,7 +820,7 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     for _m, a, b in doc.find(RX_MERGE):
         f.merge = f.merge or doc.words(a, b)
         doc.claim(a, b)
-    if f.mentions:
+    if f.mentions or RX_OTHERS.search(doc.view):  # "and the other two as well"
         for _m, a, b in doc.find(RX_ADD):
             f.add = f.add or doc.words(a, b)
             doc.claim(a, b)
@@ -1033,6 +1055,8 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             if not getattr(x, "collective", False)
             for n in getattr(x, "names", ())
         }
+        if not named and f.current_targets:  # "and the other two as well" after "car 1"
+            named = set(f.current_targets)
         rest = [n for n in ctx.target_names if n not in named]
         words = doc.words(a, b)
         onto = doc.text(b) in ("on", "onto", "to", "for", "go")  # "the rest on the van"
