@@ -1906,7 +1906,7 @@ def test_a_correction_of_the_previous_command(text, want_groups, want_alt):
 
 def test_a_correction_of_a_relative_change_is_refused():
     e = refused("sorry, 10 m", LABELLED, "Track the red car in a circle at 20 m.", "climb 5 m")
-    assert "corrects a change" in str(e)
+    assert "10 m" in e.words  # applying "climb 5 m" again would double it: not redone
     refused("Make that 6 m.", LABELLED, "Track car 1 and car 3 in circles 4 m apart.")
 
 
@@ -2120,3 +2120,31 @@ def test_dev15_dev16_silent_readings_fixed():
         "If it's not too much trouble, could the drones kindly hover where they are for "
         "now? We'll continue after the break."
     ).hold_position
+
+
+def test_probe_5g_corrections_are_only_plain_and_of_fresh_orders():
+    """A correction redoes the previous order only when that order was fresh (or set an
+    absolute value) and the correction names only a target, a formation or a valued role
+    (probe 5g: stops, group edits and relative words were silently misapplied)."""
+    two = "track the red car in a circle and the blue car in a square"
+    refused("no, I meant the blue car", LABELLED, two, "stop following the red car")
+    refused("no, I meant the blue car", LABELLED, two, "make the red car's group a line")
+    red = "track the red car in a circle at 20 m"
+    for text in (
+        "no, 10 m higher",
+        "sorry, the van has stopped",
+        "no, the van is the suspect",
+        "sorry, I meant a bigger circle",
+        "no, I meant a 10 m circle",
+    ):
+        refused(text, LABELLED, red)
+    refused("sorry, 8 m", LABELLED, "track the red car in a circle 5 m apart at 20 m")
+    i = read(
+        "sorry, I meant 40 feet",
+        LABELLED,
+        "Follow the group of cars in a grid formation.",
+        "Set the altitude to 40 m.",
+    )
+    assert i.altitude == pytest.approx(12.19, abs=0.01)
+    i = read("The car number two, please follow with formation V, no, sorry, formation line.")
+    assert groups(i) == {(("car2",), "line")}

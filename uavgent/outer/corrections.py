@@ -128,9 +128,14 @@ def _replace_number(before: str, new: str) -> tuple[str, str] | None:
     # the number of the role the correction names ("..., correction, 4 m apart": the spacing)
     role = _role(new[: q.start], new[q.end :])
     if role is None:
-        old = olds[-1]
-        if _role(before[: old.start], before[old.end :]) is None and len(olds) > 1:
-            return None  # which one? (a bare correction of a bare number is fine)
+        lengths = [  # numbers with a unit or a role (not "car 3", not a call sign)
+            o for o in olds if o.unit or _role(before[: o.start], before[o.end :]) is not None
+        ]
+        old = lengths[-1] if lengths else olds[-1]
+        if len(lengths) > 1:
+            return None  # "at 20 m, 5 m apart, sorry, 8 m": which one? (a bare one is fine)
+        if _shape_words(new[q.end :], frozenset(_SHAPE_NOUNS)):
+            return None  # "..., no, a 10 m circle": a size, not the number before
     else:
         same = [o for o in olds if _role(before[: o.start], before[o.end :]) == role]
         if not same:
@@ -184,6 +189,14 @@ def _role(before: str, after: str) -> str | None:
     return None
 
 
+#: Words that may stand before the corrected formation ("no, I meant in a square").
+_SHAPE_LEAD = frozenset(
+    "a an the in into with as to make it that i meant mean one formation shape pattern of".split()
+)
+#: Shape nouns after a corrected number that make it something else ("a 10 m circle").
+_SHAPE_NOUNS = frozenset(
+    "circle circles square squares line lines grid cross triangle cube sphere spiral ring".split()
+)
 #: "v" is a formation only after a formation slot ("with v", "a v", "formation v").
 _RX_V_SLOT = re.compile(r"(?:\ba|\ban|\bwith|\bin|\bformation|\bmake(?: it)?)\s+$")
 
@@ -207,5 +220,8 @@ def _replace_shape(before: str, new: str, shape_words: frozenset[str]) -> tuple[
     olds = _shape_words(before, shape_words)
     if not olds:
         return None
+    lead = new[: new_shapes[0].start()]
+    if find_quantities(lead) or set(re.findall(r"[a-z]+", lead)) - _SHAPE_LEAD:
+        return None  # "..., no, a 10 m circle", "..., a bigger circle": not just the shape
     o, n = olds[-1], new_shapes[0]
     return before[: o.start()] + n.group() + before[o.end() :], new[n.end() :]

@@ -97,7 +97,7 @@ from uavgent.intent import Intent, IntentError, InterpretContext
 from uavgent.outer.accounting import account
 from uavgent.outer.base import Interpreter
 from uavgent.outer.compose import compose
-from uavgent.outer.lexicon import EVEN_SPLIT_WORDS, SHAPE_WORDS, UNSUPPORTED_SHAPES
+from uavgent.outer.lexicon import COLORS, EVEN_SPLIT_WORDS, SHAPE_WORDS, UNSUPPORTED_SHAPES
 from uavgent.outer.spans import Spans, find_spans
 from uavgent.outer.tokens import label_colours, tokenise
 
@@ -151,29 +151,57 @@ _RX_LEADING_CORRECTION = re.compile(
 )
 
 
+#: Words a correction of the previous command may hold besides targets, formations and
+#: numbers with units ("no, I meant the blue car", "correction, altitude three zero").
+_CORRECTION_WORDS = frozenset(
+    """no wait sorry correction actually scratch that i meant mean in at a an the to with
+    altitude height spacing apart high up formation one car van vehicle target please ok oh
+    oops er erm uh um , . ! :""".split()
+)
+
+
+def _plain_correction(text: str, context: InterpretContext) -> bool:
+    """``text`` holds nothing but a correction marker and the corrected target, formation
+    or value (not "no, 10 m higher", "sorry, the van has stopped", "actually, follow ...")."""
+    try:
+        doc = tokenise(text, context)
+    except IntentError:
+        return False
+    names = {
+        w
+        for n in (*context.target_names, *context.target_labels.values())
+        for w in n.replace("_", " ").split()
+    }
+    for t in doc.toks:
+        w = t.text
+        if t.num is not None or w in ("m", "ft", "km", "cm") or w in SHAPE_WORDS:
+            continue
+        if w in _CORRECTION_WORDS or w in names or w in COLORS:
+            continue
+        return False
+    return True
+
+
 def corrected_previous(
     text: str, context: InterpretContext, current: Intent | None
 ) -> Intent | None:
-    """The intent of the previous command corrected by ``text`` when ``text`` opens by
-    correcting it ("no, I meant the blue car" after "Track the red car in a circle"):
-    the previous command's words (``current.raw_text``) with the correction applied in
-    place, read as an order against ``current``. None when ``text`` is not such a
-    correction (the caller's error stands).
-
-    Raises
-    ------
-    IntentError
-        The previous command was a relative or list edit ("climb 5 m", "add car 2"):
-        applying it again would double it, so a correction of it must give the value.
+    """The previous order corrected by ``text`` when ``text`` opens by correcting it ("no, I
+    meant the blue car" after "Track the red car in a circle"): the previous command's words
+    (``current.raw_text``) with the correction applied in place, read afresh. Only a fresh
+    order (a tracking or search verb, no edit, stop or relative change) can be corrected
+    so, and only by a plain correction (a target, a formation or a value with its role);
+    None otherwise (the caller's error stands).
     """
     if current is None or not current.raw_text or not _RX_LEADING_CORRECTION.match(text):
         return None
+    if not _plain_correction(text, context):
+        return None
     previous = current.raw_text.strip()
     try:
-        before = read_spans(previous, context, current)
+        before = read_spans(previous, context, None)
     except IntentError:
         return None
-    relative = (
+    edits = (
         before.alt_rel
         or before.spacing_rel
         or before.alt_factor
@@ -182,16 +210,26 @@ def corrected_previous(
         or before.expand
         or before.half
         or before.side_bound
+        or before.add
+        or before.dropped
+        or before.swap
+        or before.merge
+        or before.same
+        or before.stop
+        or before.resume
+        or before.dropped_shapes
+        or before.reshaped
     )
-    if relative or before.add or before.dropped or before.swap or before.merge or before.same:
-        raise IntentError(
-            f"{text.strip()[:60]!r} corrects a change of the current order "
-            f"({previous[:60]!r}); say the whole corrected order or the new value",
-            [text.strip()[:60]],
-        )
+    if edits:
+        return None  # the intent before that command is not known: it cannot be redone
+    fresh = bool(before.track_k or before.search_k)
+    settings = before.alt_abs or before.spacing_abs  # "Set the altitude to 40 m": idempotent
+    if not fresh and not (settings and not (before.mentions or before.shapes or before.regions)):
+        return None
     joined = previous if previous.endswith((".", "!", "?", ",")) else previous + ","
+    base = None if fresh else current
     try:
-        fixed = compose(read_spans(f"{joined} {text}", context, current), context, current)
+        fixed = compose(read_spans(f"{joined} {text}", context, base), context, base)
     except IntentError:
         return None
     return fixed.model_copy(update={"raw_text": text})
