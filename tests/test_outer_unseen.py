@@ -2148,3 +2148,25 @@ def test_probe_5g_corrections_are_only_plain_and_of_fresh_orders():
     assert i.altitude == pytest.approx(12.19, abs=0.01)
     i = read("The car number two, please follow with formation V, no, sorry, formation line.")
     assert groups(i) == {(("car2",), "line")}
+
+
+def test_probe_5g_other_findings():
+    sar = "search the forest for the missing person"
+    for text in ("carry on with the search later", "the other team will carry on with the search"):
+        refused(text, SAR, sar, "stop")
+    assert read("carry on with the search", SAR, sar, "stop").mode == "search"
+    two = "track the red car in a circle and the blue car in a square"
+    for text in (
+        "we might lose the blue car",
+        "we lose the blue car at the tunnel",
+        "drop the square and make the circle a line",
+    ):
+        refused(text, LABELLED, two)
+    assert groups(read("lose the blue car", LABELLED, two)) == {(("car1",), "circle")}
+    assert read("keep following until I say stop", LABELLED, "track the red car").mode == "track"
+    refused("track the red car, stay 20 m from the ground station")
+    refused("search the lake, rectangle formation", SAR)
+    pair = "track the red car and the blue car"
+    refused("follow those two and the van", LABELLED, pair)
+    refused("the three of them in a circle", LABELLED, pair)
+    assert len(read("merge those two", LABELLED, pair).groups) == 1

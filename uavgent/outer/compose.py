@@ -488,7 +488,8 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     if fresh == "search" and not sp.regions and cur is not None and cur.mode == "search":
         fresh = None  # "fly the search at 15 m": an edit of the search in force
     held_search = cur is not None and cur.mode == "stationary" and cur.search_region is not None
-    if fresh == "search" and not sp.regions and held_search and sp.stop is None:
+    later = {t.text for t in sp.tokens} & _LATER_WORDS
+    if fresh == "search" and not sp.regions and held_search and sp.stop is None and not later:
         fresh = None  # "carry on with the search" after "stop and hover": that search again
         k = sp.search_k[0]
         sp = replace(sp, resume=Phrase(k, k + 1, "search"))
@@ -1614,6 +1615,9 @@ def _drop_and_swap(sp: Spans, ctx: InterpretContext, data: dict, cur: Intent) ->
         {"targets": list(g.target_names(alln)), "formation": g.formation, "drones": g.drones}
         for g in cur.groups
     ]
+    if sp.dropped_shapes and (sp.reshaped or sp.replaced or sp.shapes):
+        w = sp.dropped_shapes[0].words  # "drop the square and make the circle a line"
+        raise IntentError(f"{w!r}: one change at a time (drop, then reshape)", [w])
     for sh in sp.dropped_shapes:  # "drop the square": the one group flying it
         flying = [g for g in groups if g["formation"] == sh.shape]
         if len(flying) != 1:
@@ -1985,10 +1989,20 @@ def _after_stop(
     return listed, taken
 
 
+#: Words that put an order off or give it to someone else ("carry on with the search later",
+#: "the other team will ...").
+_LATER_WORDS = frozenset(
+    """later tomorrow someone team ready will 'll ll another unit units soon tonight""".split()
+)
 #: Words of a clause after a stop that speak of later or of someone else.
 _NOT_NOW_WORDS = frozenset(
     {
         "later",
+        "tomorrow",
+        "after",
+        "someone",
+        "team",
+        "ready",
         "will",
         "'ll",
         "ll",

@@ -465,7 +465,10 @@ RX_ALT_ABS = [
         rf"(?P<v>{_N}) (?P<u>{_U}) (?:over|above)(?: (?:the )?(?:ground|water|surface|sea level"
         r"|terrain|trees|road|street)|(?= \x00))"
     ),
-    _rx(rf"(?P<v>{_N}) (?P<u>{_U}) from the (?:ground|water|surface)"),  # "4 meter from the ground"
+    _rx(  # "4 meter from the ground" (not "20 m from the ground station")
+        rf"(?P<v>{_N}) (?P<u>{_U}) from the (?:ground|water|surface)"
+        r"(?! (?:station|crew|team|control|unit|units|staff|base|forces|party))"
+    ),
 ]
 #: "back to the default altitude": the scenario's default altitude.
 RX_ALT_DEFAULT = _rx(
@@ -834,7 +837,8 @@ RX_DROP_AFTER = _rx(
 )
 RX_DROP = _rx(
     r"drop|forget(?: about)?|leave|remove|release|let go(?: of)?|take away|take off"
-    r"|lose(?= \S)(?! (?:[0-9]|a |an |some |height|altitude|sight|track|contact|visual))"
+    r"|(?:(?<=^)|(?<=, )|(?<=\. )|(?<=; )|(?<=and )|(?<=now )|(?<=then )|(?<=please ))"
+    r"lose(?= \S)(?! (?:[0-9]|a |an |some |height|altitude|sight|track|contact|visual))"
     r"|never mind|(?:don't|do not|dont) bother with|no more|exclude|abandon"
     r"|take the drones off"
     r"|break off(?: from)?|disengage(?: from)?|stop (?:following|tracking|chasing)"
@@ -912,7 +916,7 @@ RX_RADIO_END = _rx(
 )
 #: Courtesy and waiting words that change nothing ("until I say otherwise", "no rush").
 RX_NO_ORDER = _rx(
-    r"until (?:i say(?: (?:otherwise|so|more|go))?|further notice|told otherwise"
+    r"until (?:i say(?: (?:otherwise|so|more|go|stop))?|further notice|told otherwise"
     r"|i tell you(?: otherwise)?)"
     r"|(?:and )?wait for (?:orders|instructions|further orders)|no rush"
 )

@@ -532,7 +532,7 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             if prev == "=" and k > 1 and doc.claimed[k - 2]:
                 doc.claim(k - 1, k)  # "car1=line": the target's formation
             continue
-        if w in ("polygon", "rectangle") and f.regions:
+        if w in ("polygon", "rectangle") and f.regions and nxt not in ("formation", "pattern"):
             doc.claim(k, k + 1)  # "search the polygon with corners ...": the region's word
             continue
         if w in UNSUPPORTED_SHAPES:

@@ -765,7 +765,9 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         t = doc.toks[k]
         if doc.claimed[k] or t.num is None or doc.text(k + 1) != "of":
             continue
-        if doc.text(k + 2) == "them" and as_int(t.num) in counted | {len(ctx.target_names)}:
+        tracked = len(f.current_targets) or len(ctx.target_names)
+        named = any(not m.collective for m in f.mentions)
+        if doc.text(k + 2) == "them" and as_int(t.num) == tracked and not named:
             doc.claim(k, k + 3)
     for k in range(1, len(doc)):  # "every one of the three", "track the three": the targets
         t = doc.toks[k]
@@ -773,10 +775,13 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             continue
         if doc.toks[k - 1].text == "the" and k >= 3 and doc.words(k - 3, k - 1) == "one of":
             doc.claim(k - 3, k + 1)
-    for k in range(1, len(doc) - 1):  # "merge those two", "the three of them": the tracked
+    flown = len(f.current_targets) or len(ctx.target_names)
+    for k in range(1, len(doc)):  # "merge those two", "the three of them": the tracked
         t = doc.toks[k]
-        if doc.claimed[k] or t.num is None or as_int(t.num) not in counted:
+        if doc.claimed[k] or t.num is None or as_int(t.num) != flown:
             continue
+        if any(not (m.collective or m.b == k or m.a == k - 1) for m in f.mentions):
+            continue  # "follow those two and the van": which two? (left to be refused)
         if doc.toks[k - 1].text in ("those", "these", "the", "all", "both") and (
             doc.text(k + 1) in ("groups", "of") or doc.toks[k - 1].text in ("those", "these")
         ):
