@@ -2170,3 +2170,38 @@ def test_probe_5g_other_findings():
     refused("follow those two and the van", LABELLED, pair)
     refused("the three of them in a circle", LABELLED, pair)
     assert len(read("merge those two", LABELLED, pair).groups) == 1
+
+
+@pytest.mark.parametrize(
+    "text, want",
+    [
+        (
+            "Blue: square. Everything else: circle.",
+            {(("car2",), "square"), (("car1",), "circle"), (("car3",), "circle")},
+        ),
+        (
+            "Red gets the spiral, blue the cube, the van the cross.",
+            {(("car1",), "spiral"), (("car2",), "cube"), (("car3",), "cross")},
+        ),
+        ("Red Two: follow the van", {(("car3",), "grid")}),
+    ],
+)
+def test_bare_colour_names_and_call_signs(text, want):
+    assert groups(read(text)) == want
+
+
+def test_dev17_counts_and_sizes():
+    i = read("Car 1 gets eighteen drones, car 3 gets six, both in grids.")
+    assert drones(i) == {("car1",): 18, ("car3",): 6}
+    i = read("Red car in a V with nine drones and the van in a line with fifteen; spacing .75 m.")
+    assert drones(i) == {("car1",): 9, ("car3",): 15}
+    i = read("Twelve drones on the red car in a circle, a dozen on the blue in a square.")
+    assert drones(i) == {("car1",): 12, ("car2",): 12}
+    assert read("Triangle on each car, sides of 9 m.").formation_size.value_m == 9.0
+    refused("follow car 1 with 12")
+    i = read(
+        "Also the red car, in a sphere, same spacing.",
+        LABELLED,
+        "Track car 2 with a V, spacing 3 m.",
+    )
+    assert i.spacing == 3.0 and len(i.groups) == 2

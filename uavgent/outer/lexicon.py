@@ -711,13 +711,13 @@ RX_SIZES: dict[str, list[re.Pattern[str]]] = {
         _rx(rf"(?:of |with )?(?:a |an )?{_SZ} (?:in )?(?:diameter|across)"),
     ],
     "side": [
-        _rx(rf"(?:with )?(?:a |an )?side (?:length )?(?:of )?{_SZ}"),
+        _rx(rf"(?:with )?(?:a |an )?sides? (?:length )?(?:of )?{_SZ}"),
         _rx(rf"(?:whose|with|its) sides? (?:length )?(?:is|are|of|=|measures?) {_SZ}(?: long)?"),
         _rx(rf"(?:of |with )?(?:a |an )?{_SZ} (?:on a side|on each side|per side|sides?|of side)"),
     ],
     "width": [
         _rx(rf"(?:with )?(?:a |an )?width (?:of )?{_SZ}"),
-        _rx(rf"(?:of |with )?(?:a |an )?{_SZ} (?:wide|in width|long|in length)"),
+        _rx(rf"(?:of |with )?(?:a |an )?{_SZ} (?:wide|in width|width|long|in length)"),
     ],
 }
 #: Drone counts: "4 drones", "all 8 drones".
@@ -727,8 +727,12 @@ RX_EACH_COUNT = _rx(r"each|apiece|a piece|per (?:car|target|group|vehicle)")
 #: other 8 on car 1"): only after a count with it.
 RX_ELLIPTIC_COUNT = _rx(
     rf"(?:the other |the remaining |the last |another )?(?P<v>{_N})"
-    r"(?= (?:around|on|for|to|over|with) (?:the )?(?:[a-z]+ )?(?:car|cars|van|vehicle|truck"
-    r"|target|one)\b)"
+    r"(?= (?:around|on|onto|for|to|over|with) (?:the )?(?:[a-z]+ )?(?:car|cars|van|vehicle"
+    r"|truck|target|one)\b| (?:on|onto|for) (?:the )?(?:red|blue|white|green|black|silver"
+    r"|grey|gray|yellow)\b)"
+    # "car 3 gets six", "the van in a line with fifteen" (after a count with "drones")
+    rf"|(?<=gets )(?P<v2>{_N})(?= *[.,;:!]| *$| (?:in|as|both)\b)"
+    rf"|(?<=with )(?P<v3>{_N})(?= *[.,;:!]| *$)"
 )
 #: "8 per car", "6 each" (a count for every group, without the word "drones").
 RX_PER_TARGET_COUNT = _rx(
@@ -960,6 +964,8 @@ RX_COURTESY = _rx(
     # "altitude: no change", "spacing unchanged": a field kept as it is
     r"|(?:the )?(?:altitude|height|spacing|separation|formation|shape|region|area)"
     r"(?: :| -| ,)? (?:no change|unchanged|as is|as it is|same as before|stays the same)"
+    r"|(?:the )?same (?:spacing|separation|altitude|height)(?: as before)?"
+    r"(?! ?(?:for|:|of|at|=|is|to|[0-9]))"
     r"|keep(?:ing)? the (?:same )?(?:altitude|height|spacing|separation)(?: as (?:it is|before))?"
     r"(?! (?:at|to|of|on|=|:|is|around|about)\b)(?! [0-9])"  # "keep the spacing at 3 m" sets
     # "target: car2", "targets: ..." (a field label before the targets)

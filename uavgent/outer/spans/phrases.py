@@ -235,7 +235,10 @@ def find_radio(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     if m:
         ks = [k for k, t in enumerate(doc.toks) if t.end <= m.end()]
         named = {doc.toks[k].text for k in ks if doc.toks[k].text.isalpha()}
-        if named - {"and", "or", "the", "a", "an", "with", "to"}:  # "12 and 12:" is no name
+        labels = {w for lab in ctx.target_labels.values() for w in lab.lower().split()}
+        words = [doc.toks[k].text for k in ks if doc.toks[k].text not in CLAUSE_PUNCT]
+        lone_label = len(words) == 1 and named <= labels  # "Blue: square." (not "Red Two:")
+        if named - {"and", "or", "the", "a", "an", "with", "to"} and not lone_label:
             claim_if_no_order(ks)
     for rx in (RX_CALL_SIGN_NAMED, RX_CALL_SIGN_ANY):
         for _m, a, b in doc.find(rx):

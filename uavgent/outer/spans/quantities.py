@@ -77,14 +77,14 @@ def find_drone_counts(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     elliptic = [
         (m, a, b, n)
         for m, a, b in doc.find(RX_ELLIPTIC_COUNT)
-        if (n := as_int(float(m.group("v")))) is not None and 1 <= n <= ctx.n_drones
+        if (n := as_int(float(m.group("v" + _suffix(m))))) is not None and 1 <= n <= ctx.n_drones
     ]
     rest = list(doc.find(RX_REST_COUNT))
     # "twelve drones on the red car and twelve around the van", "the other 8 on"; without
     # the word "drones" only as a list ("Sixteen on the van, eight on car 2") or before "the rest"
     if f.drones or len(elliptic) >= 2 or (elliptic and rest):
         for m, a, b, n in elliptic:
-            ka = doc.span(m, "v")[0]
+            ka = doc.span(m, "v" + _suffix(m))[0]
             f.drones.append(DroneCount(n, doc.words(a, b), ka, False, False))
             doc.claim(a, b)
     for m, a, b in doc.find(RX_PER_TARGET_COUNT):  # "8 per car", "the two cars get 6 each"

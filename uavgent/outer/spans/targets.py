@@ -174,6 +174,8 @@ def _bare_colour(doc: Doc, k: int) -> bool:
     nxt = doc.token(k + 1)
     if nxt is None or nxt in _AFTER_BARE_COLOUR or nxt in SHAPE_WORDS:
         return True
+    if nxt in ("the", "a", "an") and doc.token(k + 2) in SHAPE_WORDS:
+        return True  # "red gets the spiral, blue the cube"
     if nxt == "and":
         j = k + 2 + (doc.token(k + 2) in ARTICLES)
         return doc.token(j) in COLORS and doc.token(j + 1) in (None, *_AFTER_BARE_COLOUR)
