@@ -2205,3 +2205,36 @@ def test_dev17_counts_and_sizes():
         "Track car 2 with a V, spacing 3 m.",
     )
     assert i.spacing == 3.0 and len(i.groups) == 2
+
+
+def test_probe_5h_regressions_of_the_newest_rules():
+    refused("drop 2", LABELLED, "track car 1, car 2 and car 3")
+    red = "track the red car at 20 m"
+    for text in (
+        "twice as high as the bridge",
+        "about twice as high",
+        "twice as high?",
+        "correction, the van at 25 m",
+        "sorry, 2",
+    ):
+        refused(text, LABELLED, red)
+    assert read("twice as high", LABELLED, red).altitude == 40.0
+    for text in (
+        "three of them in a circle",
+        "go ahead of the van",
+        "track the red car from a 30 m distance",
+        "track the red car, keep 20 m distance",
+        "track the red car in a box in the air",
+    ):
+        refused(text)
+    i = read("every one of the three in a circle", LABELLED, "track car 1 and car 2")
+    assert {n for g in i.groups for n in g.target_names(CARS)} == set(CARS)
+    refused("for the three groups: circle and square, in that order", CARS_LIVE)
+    assert (
+        read("keep your current spot in the circle", LABELLED, "track the red car in a circle").mode
+        == "track"
+    )
+    refused("sorry, the van", LABELLED, "track the red car and the blue car in a circle")
+    refused("drop the car", LABELLED, "track the van")
+    refused("search the forest and form a rectangle when found", SAR)
+    refused("follow the van, same as car 2", LABELLED, "track the red car in a circle")

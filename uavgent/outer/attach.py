@@ -485,7 +485,9 @@ def track_groups(
     enum = enumeration(sp, ctx)
     if enum is not None:
         live = enumerated_targets(sp) or live_groups(ctx, None)
-        ordinals = all(sp.tokens[k].ordinal is not None for k in sp.enum_markers)
+        ordinals = bool(sp.enum_markers) and all(
+            sp.tokens[k].ordinal is not None for k in sp.enum_markers
+        )
         if ordinals and len(enum) < len(live):  # "the first one in a circle, the second in a
             live = live[: len(enum)]  # line": the first two targets
         return enum_groups(sp, ctx, enum, live, None)

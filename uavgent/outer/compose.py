@@ -596,6 +596,10 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
         held = _unheld(cur) if fresh == "track" else cur
         model = _copied_from(sp) if fresh == "track" and held is not None else None
         if model is not None:  # "follow the van, same as car 1": car 1's formation, not car 1
+            flown = {n for g in held.groups for n in g.target_names(ctx.target_names)}
+            if not set(model.names) <= flown:
+                w = model.words
+                raise IntentError(f"{w!r} is not being tracked (same as what?)", [w])
             sp = replace(sp, mentions=tuple(m for m in sp.mentions if m is not model))
         intent = _fresh(sp, ctx, held, fresh, keep=whole_swarm and held is not None)
         if model is not None and not sp.shapes:

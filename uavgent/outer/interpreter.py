@@ -153,6 +153,8 @@ _RX_LEADING_CORRECTION = re.compile(
 
 #: Words a correction of the previous command may hold besides targets, formations and
 #: numbers with units ("no, I meant the blue car", "correction, altitude three zero").
+#: Words that give a corrected number its role ("correction, altitude three zero").
+_ROLE_WORDS = frozenset({"altitude", "height", "spacing", "apart", "high", "up"})
 _CORRECTION_WORDS = frozenset(
     """no wait sorry correction actually scratch that i meant mean in at a an the to with
     altitude height spacing apart high up formation one car van vehicle target please ok oh
@@ -172,14 +174,34 @@ def _plain_correction(text: str, context: InterpretContext) -> bool:
         for n in (*context.target_names, *context.target_labels.values())
         for w in n.replace("_", " ").split()
     }
-    for t in doc.toks:
+    kinds: set[str] = set()
+    toks = doc.toks
+    every = {x.text for x in toks}
+    for k, t in enumerate(toks):
         w = t.text
-        if t.num is not None or w in ("m", "ft", "km", "cm") or w in SHAPE_WORDS:
-            continue
-        if w in _CORRECTION_WORDS or w in names or w in COLORS:
-            continue
-        return False
-    return True
+        unit_after = k + 1 < len(toks) and toks[k + 1].text in ("m", "ft", "km", "cm")
+        if t.num is not None and not (k and toks[k - 1].text in names):
+            if not (unit_after or every & _ROLE_WORDS):
+                return False  # "sorry, 2": a bare number (a car? an altitude?)
+            kinds.add("value")
+        elif t.num is not None or w in names or w in COLORS:
+            kinds.add("target")
+        elif w in SHAPE_WORDS:
+            kinds.add("shape")
+        elif w not in _CORRECTION_WORDS and w not in ("m", "ft", "km", "cm"):
+            return False
+    return len(kinds) == 1  # one thing corrected ("the van at 25 m" is a new order)
+
+
+def _names_a_target(text: str, context: InterpretContext) -> bool:
+    """``text`` names a target by a word of its name or label, or a colour."""
+    words = set(text.lower().replace(",", " ").split())
+    names = {
+        w
+        for n in (*context.target_names, *context.target_labels.values())
+        for w in n.replace("_", " ").split()
+    }
+    return bool(words & (names | COLORS))
 
 
 def corrected_previous(
@@ -222,6 +244,8 @@ def corrected_previous(
     )
     if edits:
         return None  # the intent before that command is not known: it cannot be redone
+    if sum(not m.collective for m in before.mentions) > 1 and _names_a_target(text, context):
+        return None  # "sorry, the van" after two cars: which one does it replace?
     fresh = bool(before.track_k or before.search_k)
     settings = before.alt_abs or before.spacing_abs  # "Set the altitude to 40 m": idempotent
     if not fresh and not (settings and not (before.mentions or before.shapes or before.regions)):

@@ -381,7 +381,8 @@ RX_STOP = [
     ),
     _rx(
         r"(?:hold|keep|maintain)(?: (?:your|the|current|our|this|their|present))*"
-        r" (?:position|positions|station|place|spot)|hold still|hold here|hold (?:it )?there"
+        r" (?:position|positions|station|place|spot(?= *[.,;!]| *$| (?:all|everyone|now|please)\b))"
+        r"|hold still|hold here|hold (?:it )?there"
         r"|wait (?:right )?(?:here|there)|hover(?:ing)? in place"
         r"|hover(?:ing)? here|hang (?:there|here|tight)(?: for now)?"
         r"|stay (?:here|put|in place|where you are|where they are|still)|remain in place"
@@ -576,7 +577,7 @@ RX_ALT_REL = [
     _rx(rf"(?P<v>{_N}) (?P<u>{_U}) (?P<dir>higher|lower|up|down)"),
     # "come down 10", "go 5 lower": a climb or descent said with its verb, in metres
     _rx(
-        rf"(?P<dir>come down|go down|come up|go up|climb|descend|drop)(?: by)? (?P<v>{_N})"
+        rf"(?P<dir>come down|go down|come up|go up|climb|descend)(?: by)? (?P<v>{_N})"
         r"(?= *[.,;!]| *$| (?:please|now|more)\b)"
     ),
     _rx(rf"(?:go|fly|come) (?P<v>{_N}) (?P<dir>higher|lower)(?= *[.,;!]| *$| (?:please|now)\b)"),
@@ -602,7 +603,8 @@ RX_ALT_REL = [
 RX_ALT_FACTOR = _rx(
     r"(?P<f>halve|double|triple)(?: the| our| your)? (?:altitude|height|elevation|flying height)"
     r"|(?:the )?(?:altitude|height) (?:could |should |can |must )?be (?P<g>halved|doubled|tripled)"
-    r"|(?:fly |go |make it |make them )?(?P<h>twice|three times|half) as high"
+    r"|(?<!about )(?<!almost )(?<!maybe )(?<!roughly )(?<!least )(?<!nearly )(?<!around )"
+    r"(?:fly |go |make it |make them )?(?P<h>twice|three times|half) as high(?! as)(?! ?\?)"
 )
 #: Relative altitude changes without a value (one ``altitude_step``): "fly higher".
 RX_ALT_REL_STEP = [
@@ -680,7 +682,10 @@ RX_SPACING = [
         r"|from (?:one|1) another"
         r"|(?:of )?(?:distance|space|room) (?:between|from) (?:each other|them|the drones|drones))"
     ),
-    _rx(rf"(?P<v>{_N}) (?P<u>{_U})(?: of)? distance(?! (?:from|to|behind|ahead))"),
+    _rx(  # "3 meters distance" (not "from a 30 m distance", "keep 20 m distance")
+        r"(?<!from )(?<!from a )(?<!keep )(?<!keep a )(?<!at a )(?<!at )"
+        rf"(?P<v>{_N}) (?P<u>{_U})(?: of)? distance(?! (?:from|to|behind|ahead))"
+    ),
     _rx(rf"(?:the )?distance (?:in|to|of|at|=|:) ?(?P<v>{_N}) (?P<u>{_U})(?! (?:from|to|behind))"),
     _rx(
         rf"(?P<v>{_N}) (?P<u>{_U}) of (?:distance|space|spacing|separation)"
@@ -958,7 +963,7 @@ RX_COURTESY = _rx(
     r"|if (?:it|that)(?: is)? not too much to ask|(?:there is )?no (?:rush|hurry)"
     r"|(?:if )?(?:it is|that is|it's|that's) not too much (?:trouble|bother)"
     r"|i (?:hope )?(?:i am|i'm) not (?:being )?(?:a nuisance|a bother|too much trouble)"
-    r"|(?:please )?go ahead|(?:thanks|thank you) (?:a million|1000000(?:\.0)?)"
+    r"|(?:please )?go ahead(?! of)|(?:thanks|thank you) (?:a million|1000000(?:\.0)?)"
     r"|(?:it|that)(?: is)? (?:no|not a) (?:trouble|problem)|no problem|not a problem"
     r"|on (?:a )?(?:second|ord2) thoughts?|thinking about it again"
     # "altitude: no change", "spacing unchanged": a field kept as it is

@@ -524,8 +524,11 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             doc.claim(k, k + 1)  # "search a square of 50 by 50 centred at ...": the region
             continue
         if w in ("box", "boxes") and not searching and nxt not in ("formation", "shape"):
-            if any(doc.toks[j].text == "in" for j in range(k + 1, min(n, k + 5))):
-                doc.claim(k, k + 1)  # "box the convoy in": surround (the shape is said apart)
+            verb = prev not in ("a", "an", "the", "in", "into", "one")
+            other_shape = any(x.text in SHAPE_WORDS and x.text != w for x in doc.toks)
+            in_after = any(doc.toks[j].text == "in" for j in range(k + 1, min(n, k + 5)))
+            if verb and in_after and other_shape:
+                doc.claim(k, k + 1)  # "box the convoy in, cube": surround (shape said apart)
                 continue
             raise IntentError(  # "a ring, a box and a plus sign": a square or a cube?
                 f"{w!r}: a square or a cube? name the formation", [w]
@@ -535,7 +538,12 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             if prev == "=" and k > 1 and doc.claimed[k - 2]:
                 doc.claim(k - 1, k)  # "car1=line": the target's formation
             continue
-        if w in ("polygon", "rectangle") and f.regions and nxt not in ("formation", "pattern"):
+        region_word = nxt in ("with", "of", "(", ":", "from", "between", "whose", "defined")
+        if (
+            w in ("polygon", "rectangle")
+            and f.regions
+            and (region_word or _names_the_region(doc, k))
+        ):
             doc.claim(k, k + 1)  # "search the polygon with corners ...": the region's word
             continue
         if w in UNSUPPORTED_SHAPES:

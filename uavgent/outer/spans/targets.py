@@ -543,7 +543,11 @@ def find_targets(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                 members
                 and doc.toks[a].text in ("the", "that", "this")
                 and (len(set(f.current_targets) & set(members)) == 1)
-            ):  # "the car has stopped" while one car is tracked: that car
+                and w
+                in ctx.target_labels.get(
+                    next(n for n in f.current_targets if n in members), w
+                ).split()
+            ):  # "the car has stopped" while one car is tracked (not "the car" for the van)
                 only = next(n for n in f.current_targets if n in members)
                 read_mention(doc, ctx, f, a, k + 1, [only], lenient)
             elif members:
@@ -769,14 +773,19 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             continue
         tracked = len(f.current_targets) or len(ctx.target_names)
         named = any(not m.collective for m in f.mentions)
-        if doc.text(k + 2) == "them" and as_int(t.num) == tracked and not named:
-            doc.claim(k, k + 3)
+        said = f.current_targets or any(m.collective for m in f.mentions)
+        if doc.text(k + 2) == "them" and as_int(t.num) == tracked and not named and said:
+            doc.claim(k, k + 3)  # "suspects escaping, three of them", "the three of them"
     for k in range(1, len(doc)):  # "every one of the three", "track the three": the targets
         t = doc.toks[k]
         if doc.claimed[k] or t.num is None or as_int(t.num) != len(ctx.target_names):
             continue
         if doc.toks[k - 1].text == "the" and k >= 3 and doc.words(k - 3, k - 1) == "one of":
-            doc.claim(k - 3, k + 1)
+            a = k - 4 if k >= 4 and doc.text(k - 4) == "every" else k - 3
+            if doc.text(a) == "every":  # "track every one of the three": all the targets
+                read_mention(doc, ctx, f, a, k + 1, list(ctx.target_names), False, collective=True)
+            elif any(m.collective for m in f.mentions):
+                doc.claim(k - 3, k + 1)
     flown = len(f.current_targets) or len(ctx.target_names)
     for k in range(1, len(doc)):  # "merge those two", "the three of them": the tracked
         t = doc.toks[k]
