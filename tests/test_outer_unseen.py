@@ -2238,3 +2238,15 @@ def test_probe_5h_regressions_of_the_newest_rules():
     refused("drop the car", LABELLED, "track the van")
     refused("search the forest and form a rectangle when found", SAR)
     refused("follow the van, same as car 2", LABELLED, "track the red car in a circle")
+
+
+def test_joins_a_formation_and_splits_the_tracked():
+    both = "Track car 1 and car 2 together in one circle."
+    assert groups(read("the van joins that circle now", LABELLED, both)) == {
+        (("car1", "car2", "car3"), "circle")
+    }
+    assert groups(read("split them up, each car its own circle", LABELLED, both)) == {
+        (("car1",), "circle"),
+        (("car2",), "circle"),
+    }
+    refused("Set down on the roof of the white van.")

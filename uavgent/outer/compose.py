@@ -533,6 +533,9 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
         and cur.mode == "track"
         and len(cur.groups) > 1
     )
+    joined = _joins_shape(sp, ctx, cur)
+    if joined is not None:  # "the van joins that circle now"
+        return require_valid(joined, ctx)
     if (sp.merge or all_in_one) and sp.stop is None:
         if all_in_one and not sp.merge:
             sp = replace(sp, merge=sp.words(0, len(sp.tokens)))
@@ -743,6 +746,14 @@ def _make(sp: Spans, ctx: InterpretContext, **data) -> Intent:
             f"{', '.join(map(repr, words))}: {sum(counts)} of the {ctx.n_drones} drones "
             + (f"placed, {left} without a group" if left > 0 else "is more than the swarm")
             + "; give every group its count so they add up",
+            words,
+        )
+    full = [c for c in counts if c is not None and c >= ctx.n_drones]
+    if full and len(counts) > 1 and sp.drones:  # "all 24 drones on car 1 and a square on car 2"
+        words = [d.words for d in sp.drones]
+        raise IntentError(
+            f"{', '.join(map(repr, words))}: the whole swarm on one group leaves none for "
+            "the others; give every group its count",
             words,
         )
     try:
@@ -1135,6 +1146,38 @@ _RX_WHOLE_SWARM_ONTO = re.compile(
     r"\b(?:(?:every|each) (?:drone|unit)|all (?:the )?(?:drones|units)|(?:the )?whole swarm"
     r"|everyone|everybody|all of you) (?:on|onto|after)\b"
 )
+
+
+_RX_JOINS = re.compile(r"\bjoins? (?:in )?(?:that|the|this|their|its) (?P<s>[a-z]+)\b")
+
+
+def _joins_shape(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent | None:
+    """ "the van joins that circle": the named targets go into the one group flying that
+    formation (None when the command is not such a join)."""
+    m = _RX_JOINS.search(sp.prepared)
+    if m is None or cur is None or cur.mode != "track" or not sp.mentions:
+        return None
+    shape = SHAPE_WORDS.get(m.group("s"))
+    if shape is None:
+        return None
+    alln = ctx.target_names
+    flying = [g for g in cur.groups if g.formation == shape]
+    if len(flying) != 1:
+        w = m.group(0)
+        raise IntentError(f"{w!r}: {len(flying)} groups fly a {shape}; name the target", [w])
+    new = [n for x in sp.mentions for n in x.names if n not in flying[0].target_names(alln)]
+    groups = []
+    for g in cur.groups:
+        names = [n for n in g.target_names(alln) if n not in new]
+        if g is flying[0]:
+            names += new
+        if names:
+            keep = g.drones if g is not flying[0] else None
+            groups.append({"targets": names, "formation": g.formation, "drones": keep})
+    data = _base(sp, ctx, cur)
+    data["groups"] = groups
+    _apply_params(sp, ctx, data, cur)
+    return _make(sp, ctx, **data)
 
 
 def _one_shape_word(sp: Spans) -> bool:

@@ -1069,6 +1069,7 @@ RX_UNSUPPORTED_PHRASE = re.compile(
     r" (?:geofence|safety|limits?|rules|restrictions|collision avoidance|separation)\b"
     r"|\b(?:at|to|on) (?:the )?ground level\b|\bback (?:on|to|onto) the ground\b"
     r"|\b(?:got|gets|jumped|jumps|climbed|climbs|bailed) out\b"
+    r"|\b(?:set|touch|put (?:them|it)) down\b|\bon (?:the |its )?roof\b"
     r"|\b(?:land|put (?:it|them|the drones)|set (?:it|them) down|come down)"
     r" (?:on|to|onto) the ground\b"
     r"|\bwait (?:for|until) (?:my|the|a|our|your) (?:signal|go|command|order|mark)\b"

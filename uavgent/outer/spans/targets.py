@@ -1059,6 +1059,13 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             f.dropped += subjects
             f.mentions = [m for m in f.mentions if m not in subjects]
     _narrow_wider_mentions(f)
+    if f.current_targets and "them" in {t.text for t in doc.toks}:  # "split them up, each
+        f.mentions = [  # car its own circle": each of the cars tracked
+            replace(m, names=tuple(n for n in m.names if n in f.current_targets))
+            if m.each and set(m.names) > set(f.current_targets)
+            else m
+            for m in f.mentions
+        ]
     for _m, a, b in doc.find(RX_OTHERS):
         if doc.token(b) == "of":  # "the rest of the cars": the others among them
             of_them = [x for x in f.mentions if x.a in (b + 1, b + 2) and x.collective]
