@@ -2250,3 +2250,32 @@ def test_joins_a_formation_and_splits_the_tracked():
         (("car2",), "circle"),
     }
     refused("Set down on the roof of the white van.")
+
+
+def test_dev10_dev14_polite_and_nonnative_phrasings():
+    i = read(
+        "Apologies for the delay, the briefing ran forty minutes over. Please track the white "
+        "van in a cross formation, two metres apart."
+    )
+    assert groups(i) == {(("car3",), "cross")}
+    i = read(
+        "The white van's driver keeps changing lanes, so a line might be easier than a "
+        "circle. Would you follow the van in a line, please?"
+    )
+    assert groups(i) == {(("car3",), "line")}
+    assert read("Stay where you are now, all drones, don't go nowhere until I say.").hold_position
+    assert read("Make a square and hold it there, don't chase nothing.").formation == "square"
+    i = read(
+        "Would it be possible to search the western half of the lake? The eastern half has "
+        "already been checked by the boat crew. A circle when you find him, please.",
+        SAR,
+    )
+    assert i.search_region.bounds() == (250, 0, 300, 80)
+    i = read("Could you stick with the van in a tight line, one and a half metres spacing?")
+    assert i.spacing == 1.5
+    i = read(
+        "Go more high with ten meter, please.",
+        LABELLED,
+        "Track the white van in a line at 20 m altitude.",
+    )
+    assert i.altitude == 30.0

@@ -372,7 +372,8 @@ RX_STOP = [
     ),
     _rx(
         r"hang in the air(?: where you are)?|hold what you've got|hold what you have"
-        r"|(?:don't|do not|dont) (?:move|go anywhere)|(?:just|everyone|everybody|all) hover"
+        r"|(?:don't|do not|dont) (?:move|go (?:anywhere|nowhere))"
+        r"|(?:just|everyone|everybody|all) hover"
         r"|stay (?:exactly |right )?where (?:you|they) are(?: for now)?"
         r"|(?:keep )?(?:the swarm )?hovering (?:right )?where (?:it|you|they) (?:is|are)"
         r"|hover (?:right here|where you are|there|in position)|stay in the air where you are"
@@ -571,7 +572,8 @@ RX_ALT_REL = [
     ),
     _rx(
         rf"(?P<dir>climb|ascend|descend|rise|drop|gain|lose|go up|go down|move up|move down"
-        rf"|fly higher|fly lower|higher|lower|{_NOT_AFTER_SPACING_VERB}(?:up|down))(?: by| of)?"
+        rf"|fly higher|fly lower|higher|lower|more high|more low"
+        rf"|{_NOT_AFTER_SPACING_VERB}(?:up|down))(?: by| of| with)?"
         rf" (?P<v>{_N}) (?P<u>{_U})(?! (?:apart|spacing|between)(?!\S))"
     ),
     _rx(rf"(?P<v>{_N}) (?P<u>{_U}) (?P<dir>higher|lower|up|down)"),
@@ -930,7 +932,9 @@ RX_NO_ORDER = _rx(
     r"|(?:and )?wait for (?:orders|instructions|further orders)|no rush"
 )
 #: "instead of a cube", "rather than a circle": the shape that is replaced (not a new one).
-RX_REPLACED_SHAPE = _rx(r"(?:instead of|rather than|not)(?: a| an| the)?")
+RX_REPLACED_SHAPE = _rx(
+    r"(?:instead of|rather than|not|(?:easier|better|safer|simpler|nicer) than)(?: a| an| the)?"
+)
 #: Search edits on the current region: "shift the search area 100 m east".
 RX_SHIFT = _rx(
     rf"(?:shift|move|slide)(?: it| them)?(?: the)?(?: whole| entire)?(?: search)?"
@@ -981,6 +985,10 @@ RX_COURTESY = _rx(
     r"|nothing fancy"
     r"|^(?:roger|copy(?: that)?|wilco|understood|affirmative|got it|will do)(?: ,| \.)?"
     r"|(?:an?|[0-9]+|a few|few|several) (?:hours?|minutes?|mins?|days?|weeks?) ago"
+    # "the briefing ran forty minutes over", "gusts of up to 40 km/h are expected"
+    r"|(?:ran|running|took|was|were|been|is|are) (?:about |nearly |almost )?(?:[0-9]+|a few)"
+    r" (?:minutes?|mins?|hours?)(?: (?:over|late|behind(?: schedule)?|long))?"
+    r"|(?:don't|do not|dont) chase (?:nothing|anything)"
     r"|(?:one |a )?(?:small|quick|little|tiny) (?:change|thing|favour|favor|request|question)"
     r"(?: ,)?(?: if i may)?"
     r"|(?:i hope |if )you (?:don't|do not|dont) mind"

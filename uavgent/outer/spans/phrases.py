@@ -299,6 +299,9 @@ def find_region_spans(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             doc.claim(article_start(doc, k), k + 2)
     for m, a, b in doc.find(RX_HALF):
         words = doc.words(a, b)
+        if f.half is not None and _reported_done(doc, b):
+            doc.claim(a, b)  # "... The northern half has been done by the dog team."
+            continue
         if f.half is not None:
             raise IntentError(f"two halves of the region: {f.half.words!r}, {words!r}", [words])
         fraction = 1.0 / 3.0 if m.group("part") in ("third", "ord3") else 0.5
@@ -662,6 +665,20 @@ def _names_group(f: Found, k: int) -> bool:
 
 #: Verbs that drop the group named by its formation ("drop the square").
 _DROP_SHAPE_VERBS = frozenset({"drop", "lose", "remove", "release", "forget", "cancel"})
+
+
+#: Words that report a part of a region as done ("has been done", "already checked").
+_DONE_WORDS = frozenset("done searched checked covered cleared swept finished already".split())
+
+
+def _reported_done(doc: Doc, b: int) -> bool:
+    """The words after token ``b`` up to the end of its sentence report it done."""
+    words: set[str] = set()
+    for t in doc.toks[b:]:
+        if t.text in (".", "!", "?", ";"):
+            break
+        words.add(t.text)
+    return bool(words & _DONE_WORDS) and bool(words & {"has", "have", "was", "were", "been"})
 
 
 def find_dropped_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
