@@ -2279,3 +2279,24 @@ def test_dev10_dev14_polite_and_nonnative_phrasings():
         "Track the white van in a line at 20 m altitude.",
     )
     assert i.altitude == 30.0
+
+
+def test_probe_5i_regressions():
+    assert groups(read("Red: follow the van")) == {(("car3",), "grid")}
+    assert groups(read("Blue: track the red car")) == {(("car1",), "grid")}
+    refused("track the red car with all 24 drones and the blue car with 10")
+    i = read("follow the van, same spacing", LABELLED, "track the red car at 20 m, 5 m apart")
+    assert (i.spacing, i.altitude) == (5.0, 20.0)
+    for text in ("the other two", "the other two as well"):
+        refused(text, LABELLED, "track the red car and the van")
+    t = "track the red car in a circle and the van in a line"
+    for text in (
+        "drop the van, the blue car joins the circle",
+        "if the blue car shows up, it joins the circle",
+    ):
+        refused(text, LABELLED, t)
+    i = read("track them all, each car its own circle", LABELLED, "track the red car")
+    assert len(i.groups) == 3
+    for text in ("continue the search later", "resume the search after refuelling"):
+        refused(text, SAR, "search the forest", "stop")
+    assert read("the van is parked on the roof of the garage, follow it").groups

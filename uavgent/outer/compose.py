@@ -588,6 +588,10 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     if sp.stop is not None and fresh is None:
         intent = _stopped(sp, ctx, cur)
     elif sp.resume is not None and fresh is None:
+        later = {t.text for t in sp.tokens} & (_LATER_WORDS | {"after"})
+        if later:  # "continue the search later", "resume the search after refuelling"
+            w = sorted(later)[0]
+            raise IntentError(f"{w!r}: give the order when it is to happen", [w])
         if cur is None:
             if sp.resume[2] is None:
                 w = sp.words(sp.resume[0], sp.resume[1])
@@ -748,6 +752,9 @@ def _make(sp: Spans, ctx: InterpretContext, **data) -> Intent:
             + "; give every group its count so they add up",
             words,
         )
+    if any(d.all_drones for d in sp.drones) and any(not d.all_drones for d in sp.drones):
+        words = [d.words for d in sp.drones]  # "with all 24 drones and the blue car with 10"
+        raise IntentError(f"{', '.join(map(repr, words))}: the counts contradict", words)
     full = [c for c in counts if c is not None and c >= ctx.n_drones]
     if full and len(counts) > 1 and sp.drones:  # "all 24 drones on car 1 and a square on car 2"
         words = [d.words for d in sp.drones]
@@ -1157,6 +1164,24 @@ def _joins_shape(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent
     m = _RX_JOINS.search(sp.prepared)
     if m is None or cur is None or cur.mode != "track" or not sp.mentions:
         return None
+    words = {t.text for t in sp.tokens}
+    other = (
+        len(sp.mentions) != 1
+        or len(sp.shapes) != 1
+        or sp.dropped
+        or sp.drones
+        or sp.reshaped
+        or sp.replaced
+        or sp.alt_abs
+        or sp.alt_rel
+        or sp.spacing_abs
+        or sp.spacing_rel
+        or sp.stop
+        or sp.sizes
+    )
+    if other or words & (_LATER_WORDS | {"if", "when", "might", "may", "could", "stays"}):
+        w = m.group(0)  # "drop the van, the blue car joins the circle", "if it joins ..."
+        raise IntentError(f"{w!r} with another change or condition: one change at a time", [w])
     shape = SHAPE_WORDS.get(m.group("s"))
     if shape is None:
         return None
@@ -1293,7 +1318,7 @@ def _refers_back(sp: Spans, cur: Intent | None, mode: str) -> bool:
         relative
         or sp.same
         or sp.stop is not None  # "stop following car 1 and follow car 2": car 1's settings
-        or words & {"it", "them", "instead", "still", "now", "again", "back"}
+        or words & {"it", "them", "instead", "still", "now", "again", "back", "same"}
     )
 
 

@@ -237,7 +237,10 @@ def find_radio(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         named = {doc.toks[k].text for k in ks if doc.toks[k].text.isalpha()}
         labels = {w for lab in ctx.target_labels.values() for w in lab.lower().split()}
         words = [doc.toks[k].text for k in ks if doc.toks[k].text not in CLAUSE_PUNCT]
-        lone_label = len(words) == 1 and named <= labels  # "Blue: square." (not "Red Two:")
+        j = ks[-1] + 1 if ks else 0  # "Blue: square." (not "Red Two:", not "Red: follow ...")
+        j += doc.token(j) in ("a", "an", "the")
+        shaped_next = doc.token(j) in SHAPE_WORDS or doc.token(j) in ("v", "x")
+        lone_label = len(words) == 1 and named <= labels and shaped_next
         if named - {"and", "or", "the", "a", "an", "with", "to"} and not lone_label:
             claim_if_no_order(ks)
     for rx in (RX_CALL_SIGN_NAMED, RX_CALL_SIGN_ANY):

@@ -1059,8 +1059,9 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             f.dropped += subjects
             f.mentions = [m for m in f.mentions if m not in subjects]
     _narrow_wider_mentions(f)
-    if f.current_targets and "them" in {t.text for t in doc.toks}:  # "split them up, each
-        f.mentions = [  # car its own circle": each of the cars tracked
+    said = {t.text for t in doc.toks}
+    if f.current_targets and "them" in said and not f.track_k and "all" not in said:  # "split
+        f.mentions = [  # them up, each car its own circle": each of the cars tracked
             replace(m, names=tuple(n for n in m.names if n in f.current_targets))
             if m.each and set(m.names) > set(f.current_targets)
             else m
@@ -1082,6 +1083,10 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             named = set(f.current_targets)
         rest = [n for n in ctx.target_names if n not in named]
         words = doc.words(a, b)
+        counted = [as_int(doc.toks[j].num) for j in range(a, b) if doc.toks[j].num is not None]
+        if counted and rest and counted[0] != len(rest):  # "the other two" with one car left
+            left = f"{len(rest)} other target" + ("s" if len(rest) != 1 else "")
+            raise IntentError(f"{words!r}: there is no such group; {left} left", [words])
         onto = doc.text(b) in ("on", "onto", "to", "for", "go")  # "the rest on the van"
         if (f.drones or onto) and words.split()[-1] in ("rest", "remaining", "others", "other"):
             raise IntentError(
