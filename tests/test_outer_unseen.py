@@ -2300,3 +2300,17 @@ def test_probe_5i_regressions():
     for text in ("continue the search later", "resume the search after refuelling"):
         refused(text, SAR, "search the forest", "stop")
     assert read("the van is parked on the roof of the garage, follow it").groups
+
+
+def test_no_tracking_no_searching_and_what_i_meant():
+    assert read("No tracking, no searching: just make a square and stay there.").formation == (
+        "square"
+    )
+    i = read("What I actually meant was: a spiral on the blue car, 3 m spacing.")
+    assert groups(i) == {(("car2",), "spiral")} and i.spacing == 3.0
+    i = read(
+        "Make more big the distance, 4 meter.",
+        LABELLED,
+        "Follow the group of cars in a grid formation.",
+    )
+    assert i.spacing == 4.0

@@ -89,7 +89,8 @@ def account(sp: Spans, colours: frozenset[str] = frozenset()) -> None:
                 "as it is (grid, circle, square, line, v, cross, spiral, triangle, cube, sphere)",
                 [f"{w} {after}"],
             )
-        if t.text in ("spread", "tight") and (sp.spacing_abs or sp.spacing_rel):
+        spacing_words = ("spread", "tight", "big", "bigger", "wider", "larger")
+        if t.text in spacing_words and (sp.spacing_abs or sp.spacing_rel):
             continue  # "keep them spread five metres apart": the number says how far
         if t.text == "tight" and k and sp.tokens[k - 1].text in ("sit", "hold", "stay"):
             continue  # "sit tight": hold (an idiom, not a spacing)

@@ -398,7 +398,7 @@ RX_STOP = [
         r"|(?:stay|remain)(?: ,)? not moving|(?:, )?not move|(?:and )?(?:don't|do not|dont)"
         r" (?:drift|wander|move around)"
         r"|(?:nobody|no one) (?:follows|tracks|chases)(?: anything| anyone| anybody)?"
-        r"|no (?:move|moving|movement|following|tracking)"
+        r"|no (?:move|moving|movement|following|tracking)(?: ?, no (?:searching|search))?"
         r"|(?:not|don't|do not|dont) (?:follow|following|track|tracking|chase|chasing)"
         r"(?: anything| anyone| anybody| nothing| nobody| no one)"
     ),
@@ -968,6 +968,7 @@ RX_COURTESY = _rx(
     r"|(?:if )?(?:it is|that is|it's|that's) not too much (?:trouble|bother)"
     r"|i (?:hope )?(?:i am|i'm) not (?:being )?(?:a nuisance|a bother|too much trouble)"
     r"|(?:please )?go ahead(?! of)|(?:thanks|thank you) (?:a million|1000000(?:\.0)?)"
+    r"|what i (?:actually |really )?(?:meant|mean|want|wanted) (?:was|is)(?: ?:)?"
     r"|(?:it|that)(?: is)? (?:no|not a) (?:trouble|problem)|no problem|not a problem"
     r"|on (?:a )?(?:second|ord2) thoughts?|thinking about it again"
     # "altitude: no change", "spacing unchanged": a field kept as it is
