@@ -82,7 +82,8 @@ Each stage is a pure function in its own module, with its own tests:
    regions (:mod:`uavgent.outer.regions`), mode and edit verbs, structure words;
 4. accounting (:mod:`uavgent.outer.accounting`): every meaningful word placed, or refused;
 5. attachment (:mod:`uavgent.outer.attach`): which formation / count / targets go together;
-6. composition (:mod:`uavgent.outer.compose`) against the current intent, then
+6. composition (:mod:`uavgent.outer.compose`; whole-command checks first,
+   :mod:`uavgent.outer.checks`) against the current intent, then
    :func:`~uavgent.intent.require_valid` (``check_intent`` in the context).
 
 Deterministic and pure; typically 0.1-0.5 ms per command.
