@@ -2297,7 +2297,7 @@ def test_probe_5i_regressions():
         refused(text, LABELLED, t)
     i = read("track them all, each car its own circle", LABELLED, "track the red car")
     assert len(i.groups) == 3
-    for text in ("continue the search later", "resume the search after refuelling"):
+    for text in ("continue the search later", "resume the search tomorrow"):
         refused(text, SAR, "search the forest", "stop")
     assert read("the van is parked on the roof of the garage, follow it").groups
 
@@ -2314,3 +2314,25 @@ def test_no_tracking_no_searching_and_what_i_meant():
         "Follow the group of cars in a grid formation.",
     )
     assert i.spacing == 4.0
+
+
+def test_probe_5j_regressions():
+    pair = "track the red car and the van"
+    for text in (
+        "track them both, each car its own circle",
+        "split them all up, each car its own circle",
+    ):
+        assert groups(read(text, LABELLED, pair)) == {(("car1",), "circle"), (("car3",), "circle")}
+    assert groups(read("Red: circle the van")) == {(("car3",), "circle")}
+    assert groups(read("Red: circle.")) == {(("car1",), "circle")}
+    red = "track the red car in a circle at 20 m, 5 m apart"
+    i = read("follow the van at the same time", LABELLED, red)
+    assert {n for g in i.groups for n in g.targets} == {"car1", "car3"}
+    refused("the other two in the same circle", LABELLED, "track the red car in a circle")
+    assert groups(
+        read("the van is on the roof of the car park, follow it", LABELLED, "track the red car")
+    ) == {(("car3",), "grid")}
+    t = "track the red car in a circle and the van in a line"
+    i = read("the blue car joins the circle, 5 m apart", LABELLED, t)
+    assert i.spacing == 5.0 and (("car1", "car2"), "circle") in groups(i)
+    assert read("resume the search after all", SAR, "search the forest", "stop").mode == "search"

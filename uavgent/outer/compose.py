@@ -219,7 +219,7 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     if sp.stop is not None and fresh is None:
         intent = _stopped(sp, ctx, cur)
     elif sp.resume is not None and fresh is None:
-        later = {t.text for t in sp.tokens} & (_LATER_WORDS | {"after"})
+        later = {t.text for t in sp.tokens} & _LATER_WORDS
         if later:  # "continue the search later", "resume the search after refuelling"
             w = sorted(later)[0]
             raise IntentError(f"{w!r}: give the order when it is to happen", [w])
@@ -796,17 +796,14 @@ def _joins_shape(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent
     if m is None or cur is None or cur.mode != "track" or not sp.mentions:
         return None
     words = {t.text for t in sp.tokens}
+    several = len(sp.mentions) > 1 and not words & {"too", "also", "well"}
     other = (
-        len(sp.mentions) != 1
+        several
         or len(sp.shapes) != 1
         or sp.dropped
         or sp.drones
         or sp.reshaped
         or sp.replaced
-        or sp.alt_abs
-        or sp.alt_rel
-        or sp.spacing_abs
-        or sp.spacing_rel
         or sp.stop
         or sp.sizes
     )
@@ -934,6 +931,12 @@ def _retracks(sp: Spans) -> bool:
     return bool(sp.mentions) or back or again
 
 
+#: Words after "same" that keep the current settings ("same spacing", "same height").
+_SAME_SETTINGS = frozenset(
+    {"spacing", "separation", "altitude", "height", "settings", "formation", "shape", "as"}
+)
+
+
 def _refers_back(sp: Spans, cur: Intent | None, mode: str) -> bool:
     """A fresh order that refers to the one in force ("follow it 5 m higher", "the van
     instead", "search the lake instead"): it keeps what it does not change."""
@@ -949,7 +952,10 @@ def _refers_back(sp: Spans, cur: Intent | None, mode: str) -> bool:
         relative
         or sp.same
         or sp.stop is not None  # "stop following car 1 and follow car 2": car 1's settings
-        or words & {"it", "them", "instead", "still", "now", "again", "back", "same"}
+        or words & {"it", "them", "instead", "still", "now", "again", "back"}
+        or any(  # "follow the van, same spacing" (not "at the same time", "same colour")
+            a.text == "same" and b.text in _SAME_SETTINGS for a, b in itertools.pairwise(sp.tokens)
+        )
     )
 
 
@@ -1695,7 +1701,7 @@ def _after_stop(
 #: Words that put an order off or give it to someone else ("carry on with the search later",
 #: "the other team will ...").
 _LATER_WORDS = frozenset(
-    """later tomorrow someone team ready will 'll ll another unit units soon tonight""".split()
+    """later tomorrow someone ready will 'll ll another unit units soon tonight""".split()
 )
 #: Words of a clause after a stop that speak of later or of someone else.
 _NOT_NOW_WORDS = frozenset(

@@ -806,7 +806,10 @@ RX_MERGE = _rx(
     r"(?: big| single)?"
 )
 #: "add the blue car too", "also follow the van": new targets join the current groups.
-RX_ADD = _rx(r"add|also|too|as well|in addition|additionally|include|(?:and )?(?:the )?same for")
+RX_ADD = _rx(
+    r"add|also|too|as well|in addition|additionally|include|(?:and )?(?:the )?same for"
+    r"|at the same time"
+)
 #: "on its own": the target before it is a group of its own (the default).
 RX_ON_ITS_OWN = _rx(r"on (?:its|their) own|by itself|alone")
 #: The targets no other mention names ("squares on the other two").

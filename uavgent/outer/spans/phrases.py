@@ -240,7 +240,14 @@ def find_radio(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         j = ks[-1] + 1 if ks else 0  # "Blue: square." (not "Red Two:", not "Red: follow ...")
         j += doc.token(j) in ("a", "an", "the")
         shaped_next = doc.token(j) in SHAPE_WORDS or doc.token(j) in ("v", "x")
-        lone_label = len(words) == 1 and named <= labels and shaped_next
+        names = labels | {w for n in ctx.target_names for w in n.replace("_", " ").split()}
+        later: list[str] = []  # the rest of its sentence ("Red: circle the van": a call sign)
+        for t in doc.toks[j:]:
+            if t.text in (".", ";", "!", "?"):
+                break
+            later.append(t.text)
+        targets_after = bool(set(later) & (names | TARGET_NOUNS))
+        lone_label = len(words) == 1 and named <= labels and shaped_next and not targets_after
         if named - {"and", "or", "the", "a", "an", "with", "to"} and not lone_label:
             claim_if_no_order(ks)
     for rx in (RX_CALL_SIGN_NAMED, RX_CALL_SIGN_ANY):

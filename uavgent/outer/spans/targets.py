@@ -162,6 +162,10 @@ def _names_a_part(doc: Doc, x) -> bool:
 
 #: Words before "three groups" that announce how many groups there will be.
 _BEFORE_GROUP_COUNT = frozenset(", ; : - . ! ? in into make form split use with".split())
+#: Nouns after a vehicle word that make a place or a thing ("car park", "car wash").
+_VEHICLE_COMPOUNDS = frozenset(
+    "park parks wash dealer dealership showroom lot seat seats keys alarm chase".split()
+)
 #: Words after a colour that make it the name of a target ("red gets the line").
 _AFTER_BARE_COLOUR = frozenset(
     ", ; : - = . ! ? ( gets get takes take in with as on goes go makes make forms form".split()
@@ -527,6 +531,11 @@ def find_targets(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             f.individually = True
             doc.claim(k - 1, k + 1)
             k += 1
+            continue
+        # -- compound nouns that are places or things ("the car park", "a car wash")
+        if w in VEHICLE_NOUNS and nxt in _VEHICLE_COMPOUNDS:
+            doc.claim(article_start(doc, k), k + 2)
+            k += 2
             continue
         # -- bare nouns
         if members is not None:
@@ -1060,7 +1069,8 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             f.mentions = [m for m in f.mentions if m not in subjects]
     _narrow_wider_mentions(f)
     said = {t.text for t in doc.toks}
-    if f.current_targets and "them" in said and not f.track_k and "all" not in said:  # "split
+    lone_all = "all" in said and len(f.current_targets) == 1  # "track them all" beside one car
+    if f.current_targets and "them" in said and not lone_all:  # "split
         f.mentions = [  # them up, each car its own circle": each of the cars tracked
             replace(m, names=tuple(n for n in m.names if n in f.current_targets))
             if m.each and set(m.names) > set(f.current_targets)
@@ -1079,7 +1089,8 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             if not getattr(x, "collective", False)
             for n in getattr(x, "names", ())
         }
-        if not named and f.current_targets:  # "and the other two as well" after "car 1"
+        adds = {t.text for t in doc.toks} & {"too", "also", "well", "add", "plus", "and"}
+        if not named and f.current_targets and adds:  # "and the other two as well" after car 1
             named = set(f.current_targets)
         rest = [n for n in ctx.target_names if n not in named]
         words = doc.words(a, b)
