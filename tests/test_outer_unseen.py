@@ -2336,3 +2336,15 @@ def test_probe_5j_regressions():
     i = read("the blue car joins the circle, 5 m apart", LABELLED, t)
     assert i.spacing == 5.0 and (("car1", "car2"), "circle") in groups(i)
     assert read("resume the search after all", SAR, "search the forest", "stop").mode == "search"
+
+
+def test_all_of_them_keep_the_spacing_and_a_comma_before_let_go():
+    t = "track the red car in a circle and the van in a line"
+    i = read("all of them higher", LABELLED, t)
+    assert groups(i) == {(("car1",), "circle"), (("car3",), "line")} and i.altitude == 15.0
+    i = read(
+        "follow the van and keep the spacing", LABELLED, "track the red car at 20 m, 5 m apart"
+    )
+    assert (i.spacing, i.altitude) == (5.0, 20.0)
+    i = read("the van, let go", LABELLED, "track all three cars in circles")
+    assert groups(i) == {(("car1",), "circle"), (("car2",), "circle")}

@@ -953,8 +953,11 @@ def _refers_back(sp: Spans, cur: Intent | None, mode: str) -> bool:
         or sp.same
         or sp.stop is not None  # "stop following car 1 and follow car 2": car 1's settings
         or words & {"it", "them", "instead", "still", "now", "again", "back"}
-        or any(  # "follow the van, same spacing" (not "at the same time", "same colour")
-            a.text == "same" and b.text in _SAME_SETTINGS for a, b in itertools.pairwise(sp.tokens)
+        or any(  # "follow the van, same spacing", "... and keep the spacing" (not "at the
+            a.text in ("same", "keep", "keeping")  # same time", "same colour")
+            and _SAME_SETTINGS & {t.text for t in sp.tokens[i + 1 : i + 3]}
+            and not (a.text != "same" and "as" in {t.text for t in sp.tokens[i + 1 : i + 3]})
+            for i, a in enumerate(sp.tokens)
         )
     )
 

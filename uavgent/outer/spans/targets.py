@@ -1056,8 +1056,9 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             doc.claim(a, b)
             f.kept += [n for x in subjects for n in x.names]
             f.mentions = [m for m in f.mentions if m not in subjects]
-    for m_, a, b in doc.find(RX_DROP_AFTER):  # "the van is off the hook"
-        subjects = [x for x in f.mentions if x.b == a]
+    for m_, a, b in doc.find(RX_DROP_AFTER):  # "the van is off the hook", "the van, let go"
+        comma = a > 0 and doc.toks[a - 1].text == ","
+        subjects = [x for x in f.mentions if x.b == a or (comma and x.b == a - 1)]
         short = m_.group().split()[-1] in ("out", "done", "gone", "no", "not")
         if short:  # "car 2 out", "the van, no": only a clause of its own, not "fan car 2 out"
             subjects = [
@@ -1261,6 +1262,8 @@ def _quantifier(doc: Doc, ctx: InterpretContext, f: Found, k: int, lenient: bool
             count = 2
         prior = tuple(dict.fromkeys(n for m in f.mentions if not m.collective for n in m.names))
         them = prior if nw == "them" and len(prior) > 1 else ctx.target_names  # "each of them"
+        if nw == "them" and not prior and len(f.current_targets) > 1:
+            them = f.current_targets  # "all of them higher" in a follow-up: the tracked ones
         read_mention(
             doc,
             ctx,
