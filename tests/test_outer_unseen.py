@@ -2348,3 +2348,16 @@ def test_all_of_them_keep_the_spacing_and_a_comma_before_let_go():
     assert (i.spacing, i.altitude) == (5.0, 20.0)
     i = read("the van, let go", LABELLED, "track all three cars in circles")
     assert groups(i) == {(("car1",), "circle"), (("car2",), "circle")}
+
+
+def test_join_a_target_to_a_formation():
+    t = "track the red car in a circle and the van in a line"
+    for text in ("join the blue car to the circle", "put the blue car into the circle"):
+        assert groups(read(text, LABELLED, t)) == {
+            (("car1", "car2"), "circle"),
+            (("car3",), "line"),
+        }
+    assert groups(read("move the circle to the blue car", LABELLED, t)) == {
+        (("car2",), "circle"),
+        (("car3",), "line"),
+    }

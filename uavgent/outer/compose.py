@@ -786,13 +786,20 @@ _RX_WHOLE_SWARM_ONTO = re.compile(
 )
 
 
-_RX_JOINS = re.compile(r"\bjoins? (?:in )?(?:that|the|this|their|its) (?P<s>[a-z]+)\b")
+_RX_JOINS = (
+    re.compile(r"\bjoins? (?:in )?(?:that|the|this|their|its) (?P<s>[a-z]+)\b"),
+    re.compile(
+        r"\b(?:join|put|move|add) (?:the |car )?[a-z0-9 ]{1,20}? (?:to|into)"
+        r" (?:that|the|this) (?P<s>[a-z]+)\b"
+    ),
+)
 
 
 def _joins_shape(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent | None:
     """ "the van joins that circle": the named targets go into the one group flying that
     formation (None when the command is not such a join)."""
-    m = _RX_JOINS.search(sp.prepared)
+    found = (x for rx in _RX_JOINS for x in rx.finditer(sp.prepared))
+    m = next((x for x in found if x.group("s") in SHAPE_WORDS), None)
     if m is None or cur is None or cur.mode != "track" or not sp.mentions:
         return None
     words = {t.text for t in sp.tokens}
