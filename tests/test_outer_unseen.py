@@ -2361,3 +2361,21 @@ def test_join_a_target_to_a_formation():
         (("car2",), "circle"),
         (("car3",), "line"),
     }
+
+
+def test_probe_5k_regressions():
+    two = "follow the red car in a circle and the blue car in a square"
+    assert groups(read("follow both of them", LABELLED, two)) == {
+        (("car1",), "circle"),
+        (("car2",), "square"),
+    }
+    assert (
+        len(read("follow both of them", LABELLED, "follow the red car and the blue car").groups)
+        == 2
+    )
+    rbv = "follow the red car, the blue car and the van"
+    refused("the van, out, and the red car, out", LABELLED, rbv)
+    assert groups(read("follow the van, let go", LABELLED, rbv)) == {(("car3",), "grid")}
+    refused("the van, let's go", LABELLED, rbv)
+    refused("the van, let go. the red car higher", LABELLED, rbv)
+    assert groups(read("let's follow the van", LABELLED, rbv)) == {(("car3",), "grid")}

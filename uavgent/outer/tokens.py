@@ -443,6 +443,7 @@ def prepare_command(text: str, ctx: InterpretContext) -> str:
     circle, no, a square" -> "a square") and misspelt words corrected (regions too)."""
     correct = corrector(ctx)
     prepared = apply_corrections(normalise(text).text, frozenset(SHAPE_WORDS))
+    prepared = re.sub(r"\blet's\b", "let us", prepared)  # "let's go" (not "let go": a drop)
     prepared = _RX_POSSESSIVE.sub("", prepared)  # "the blue car's group" -> "the blue car group"
     prepared = _RX_AXIS_BY.sub(_axis_sizes, prepared)  # "80 m east-west by 40 m north-south"
     prepared = _RX_REPEATED.sub(r"\1", prepared)  # "hold, hold, hold!" -> "hold!"

@@ -1057,7 +1057,15 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             f.kept += [n for x in subjects for n in x.names]
             f.mentions = [m for m in f.mentions if m not in subjects]
     for m_, a, b in doc.find(RX_DROP_AFTER):  # "the van is off the hook", "the van, let go"
-        comma = a > 0 and doc.toks[a - 1].text == ","
+        # "the van, let go": a comma before the drop words only when they are the whole
+        # order (one target named, no tracking verb, not the short "out"/"no")
+        comma = (
+            a > 0
+            and doc.toks[a - 1].text == ","
+            and len(f.mentions) == 1
+            and not f.track_k
+            and m_.group().split()[-1] in ("go", "done", "gone", "excluded")
+        )
         subjects = [x for x in f.mentions if x.b == a or (comma and x.b == a - 1)]
         short = m_.group().split()[-1] in ("out", "done", "gone", "no", "not")
         if short:  # "car 2 out", "the van, no": only a clause of its own, not "fan car 2 out"
@@ -1262,8 +1270,10 @@ def _quantifier(doc: Doc, ctx: InterpretContext, f: Found, k: int, lenient: bool
             count = 2
         prior = tuple(dict.fromkeys(n for m in f.mentions if not m.collective for n in m.names))
         them = prior if nw == "them" and len(prior) > 1 else ctx.target_names  # "each of them"
-        if nw == "them" and not prior and len(f.current_targets) > 1:
-            them = f.current_targets  # "all of them higher" in a follow-up: the tracked ones
+        tracked_them = nw == "them" and not prior and len(f.current_targets) > 1
+        if tracked_them:  # "all of them higher", "follow both of them": the tracked groups
+            read_mention(doc, ctx, f, k, j + 1, f.current_targets, lenient, each=each)
+            return True
         read_mention(
             doc,
             ctx,
