@@ -141,28 +141,22 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     if sp.reshaped is not None and (cur is None or cur.mode == "stationary" or fresh is not None):
         w = sp.reshaped.words
         raise IntentError(f"{w!r}: no {sp.reshaped.shape} is being flown to change", [w])
-    all_in_one = (  # "all in one circle" over several groups: merged
-        sp.together
-        and not {t.text for t in sp.tokens} & {"each", "per", "apiece"}
-        and not sp.mentions
+    said = {t.text for t in sp.tokens}
+    several_flown = (  # an order over every group flown, naming none
+        not sp.mentions
         and not sp.group_refs
         and fresh is None
         and cur is not None
         and cur.mode == "track"
         and len(cur.groups) > 1
-        and (
-            any(t.text in ("all", "everyone", "everybody") for t in sp.tokens)
-            or _one_shape_word(sp)  # "together in one circle"
-            or not sp.edit_words  # "together in a circle"
+    )
+    all_in_one = several_flown and (  # merged: "one big circle", "a single circle",
+        _one_shape_word(sp)  # "all in one circle", "together in a circle" (not "... each")
+        or (
+            sp.together
+            and not said & {"each", "per", "apiece"}
+            and (bool(said & {"all", "everyone", "everybody"}) or not sp.edit_words)
         )
-    ) or (  # "one big circle", "a single circle" over several groups
-        _one_shape_word(sp)
-        and not sp.mentions
-        and not sp.group_refs
-        and fresh is None
-        and cur is not None
-        and cur.mode == "track"
-        and len(cur.groups) > 1
     )
     joined = _joins_shape(sp, ctx, cur)
     if joined is not None:  # "the van joins that circle now"

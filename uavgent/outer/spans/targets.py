@@ -6,6 +6,7 @@ appositions, previews of a list, and the structure words that say how targets ar
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import replace
 
 from uavgent.intent import IntentError, InterpretContext
@@ -692,6 +693,17 @@ _DROP_LIKE_EXCEPT = frozenset(
 )
 
 
+def _without(m: TargetMention, names: Iterable[str]) -> TargetMention:
+    """``m`` less the targets ``names`` (an exception: the others, one group each)."""
+    gone = set(names)
+    return replace(
+        m,
+        names=tuple(n for n in m.names if n not in gone),
+        all_targets=False,
+        collective=False,
+    )
+
+
 def _narrow_wider_mentions(f: Found) -> None:
     """A target dropped after a mention of several ("track all three cars, the red car left
     out") leaves that mention: the others, one group each."""
@@ -699,12 +711,7 @@ def _narrow_wider_mentions(f: Found) -> None:
         if not isinstance(x, TargetMention) or x.collective:
             continue
         f.mentions = [
-            replace(
-                m,
-                names=tuple(n for n in m.names if n not in x.names),
-                all_targets=False,
-                collective=False,
-            )
+            _without(m, x.names)
             if m.b <= x.a and (m.collective or len(m.names) > 1) and set(m.names) & set(x.names)
             else m
             for m in f.mentions
@@ -927,17 +934,7 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         doc.claim(a, b)
         out = {n for m in nxt for n in m.names}
         f.mentions = [m for m in f.mentions if m not in nxt]
-        f.mentions = [
-            replace(
-                m,
-                names=tuple(n for n in m.names if n not in out),
-                all_targets=False,
-                collective=False,
-            )
-            if m in wider
-            else m
-            for m in f.mentions
-        ]
+        f.mentions = [_without(m, out) if m in wider else m for m in f.mentions]
     for _m, a, b in doc.find(RX_EXCEPT_AFTER):  # "track all cars, the van excluded"
         before = [m for m in f.mentions if m.b in (a, a - 1) and not m.collective]
         if not before or (b < len(doc) and doc.toks[b].text not in CLAUSE_PUNCT):
@@ -951,18 +948,7 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         ):
             continue
         doc.claim(a, b)
-        f.mentions = [
-            replace(
-                m,
-                names=tuple(n for n in m.names if n not in x.names),
-                all_targets=False,
-                collective=False,
-            )
-            if m in wider
-            else m
-            for m in f.mentions
-            if m is not x
-        ]
+        f.mentions = [_without(m, x.names) if m in wider else m for m in f.mentions if m is not x]
     for k in range(len(doc)):  # "leave car 1 alone": car 1 keeps what it has (no change)
         if doc.text(k) not in ("leave", "keep"):
             continue
