@@ -2379,3 +2379,26 @@ def test_probe_5k_regressions():
     refused("the van, let's go", LABELLED, rbv)
     refused("the van, let go. the red car higher", LABELLED, rbv)
     assert groups(read("let's follow the van", LABELLED, rbv)) == {(("car3",), "grid")}
+
+
+def test_session6_left_findings():
+    three = "follow all three cars, each in a circle"
+    assert groups(read(three, LABELLED)) == {
+        (("car1",), "circle"),
+        (("car2",), "circle"),
+        (("car3",), "circle"),
+    }
+    assert len(read("follow all of the cars each in a circle", LABELLED).groups) == 3
+    # a list of tracked targets before a comma and drop words that end the command
+    for text in ("the red car, the van, gone", "the red car and the van, done."):
+        assert groups(read(text, LABELLED, three)) == {(("car2",), "circle")}
+    # "..., out" after a target: dropped, or the radio sign-off? refused
+    refused("the van, out", LABELLED, three)
+    refused("the red car, the van, out", LABELLED, three)
+    # some of several targets, unnamed
+    for text in ("follow one of the three cars", "two of the cars in a line"):
+        refused(text, LABELLED)
+    assert len(read("follow each one of the cars in a circle", LABELLED).groups) == 3
+    # the whole swarm given to one of several groups
+    refused("Circle on car 1 with all 24 drones and a square on car 2", LABELLED)
+    assert len(read("use all 24 drones: circle on car 1, a square on car 2", LABELLED).groups) == 2

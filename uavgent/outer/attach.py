@@ -188,6 +188,7 @@ def drone_attach(
     """Attach 'N drones' counts to the groups whose source tokens share its clause."""
     for n, words, pos, is_all, each in sp.drones:
         if is_all:
+            _refuse_whole_swarm_on_one(sp, groups, sources, pos, words)
             continue
         if each:  # "8 drones each on all three cars": every group
             for g in groups:
@@ -218,6 +219,23 @@ def drone_attach(
             _refuse_listed_count(sp, sources[hits[0]], words)
         for i in hits:
             groups[i]["drones"] = n
+
+
+def _refuse_whole_swarm_on_one(
+    sp: Spans, groups: list[dict], sources: list[list[int]], pos: int, words: str
+) -> None:
+    """ "Circle on car 1 with all 24 drones and a square on car 2": the whole swarm given to
+    one of several groups leaves none for the others."""
+    if len(groups) < 2:
+        return
+    c = sp.clause[pos]
+    hits = [i for i, src in enumerate(sources) if any(sp.clause[s] == c for s in src)]
+    if 0 < len(hits) < len(groups):
+        raise IntentError(
+            f"{words!r}: the whole swarm on one group leaves none for the others; "
+            "give every group its count",
+            [words],
+        )
 
 
 def sentence_ids(sp: Spans, marks: tuple[str, ...] = (".", "!", "?")) -> list[int]:

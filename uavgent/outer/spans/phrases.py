@@ -254,8 +254,20 @@ def find_radio(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         for _m, a, b in doc.find(rx):
             claim_if_no_order(list(range(a, b)))
     for rx in (RX_RADIO_END, RX_NO_ORDER):
-        for _m, a, b in doc.find(rx):
+        for m_, a, b in doc.find(rx):
+            if rx is RX_RADIO_END and _target_then_out(doc, ctx, m_.group(), a):
+                continue  # "the van, out": dropped, or a sign-off? (not claimed: refused)
             doc.claim(a, b)
+
+
+def _target_then_out(doc: Doc, ctx: InterpretContext, said: str, a: int) -> bool:
+    """A radio "out" right after a comma and a target's name ("the red car, the van, out"):
+    it may drop the targets as well as end the message."""
+    if not said.startswith(",") or said.rstrip(" .").split()[-1] != "out":
+        return False
+    before = doc.token(a - 1)
+    labels = {w for lab in ctx.target_labels.values() for w in lab.lower().split()}
+    return before in TARGET_NOUNS or before in labels or before.isdigit()
 
 
 def find_region_spans(doc: Doc, ctx: InterpretContext, f: Found) -> None:

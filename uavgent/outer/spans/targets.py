@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import replace
+from itertools import pairwise
 
 from uavgent.intent import IntentError, InterpretContext
 from uavgent.outer.lexicon import (
@@ -257,6 +258,12 @@ def _introduces(doc: Doc, b: int) -> bool:
         k += 1
     return k > b and k < len(doc) and doc.toks[k].text == ":"
 
+
+#: Words after "each" that give every one of the targets before it its own group ("all
+#: three cars, each in a circle", "the three vehicles ... that each be tracked").
+_EACH_OWN_NEXT = frozenset(
+    "be is gets get with in its their forming making flying taking a an".split()
+)
 
 #: Words between a mention and the ":" of its list ("each car gets its own shape: ...").
 _OWN_SHAPE_WORDS = frozenset(
@@ -704,6 +711,43 @@ def _without(m: TargetMention, names: Iterable[str]) -> TargetMention:
     )
 
 
+def _listed_before_comma(doc: Doc, f: Found, a: int, b: int) -> list[TargetMention]:
+    """ "the red car, the van, out." / "car 1 and car 3, done": tracked targets listed (by
+    commas or "and") right before a comma and drop words that end the command, with no
+    tracking verb: the whole order drops them."""
+    if f.track_k or a < 1 or doc.toks[a - 1].text != ",":
+        return []
+    if any(t.text not in (".", "!", ";") for t in doc.toks[b:]):
+        return []
+    ms = sorted(f.mentions, key=lambda x: x.a)
+    if doc.words(a, b).split()[-1] not in ("go", "done", "gone", "excluded"):
+        return []
+    if len(ms) < 2 or ms[0].a > (doc.token(0) == "the") or ms[-1].b != a - 1:
+        return []
+    for x, y in pairwise(ms):
+        if doc.words(x.b, y.a) not in (",", "and", ", and"):
+            return []
+    if any(not set(x.names) <= set(f.current_targets) for x in ms):
+        return []
+    return ms
+
+
+def _refuse_some_of(doc: Doc, f: Found) -> None:
+    """ "follow one of the three cars", "two of the cars in a line": which ones? (not "each
+    one of the cars", "every one of them", "all three of the cars")."""
+    for k in range(len(doc) - 2):
+        t = doc.toks[k]
+        if t.num is None or doc.claimed[k] or doc.text(k + 1) != "of":
+            continue
+        if k > 0 and doc.text(k - 1) in ("each", "every", "all"):
+            continue
+        j = k + 2 + (doc.text(k + 2) == "the")
+        of = [m for m in f.mentions if m.a in (k + 2, j) and m.collective]
+        if of and as_int(t.num) is not None and as_int(t.num) < len(of[0].names):
+            words = doc.words(k, of[0].b)
+            raise IntentError(f"{words!r}: which of them? name the target(s)", [words])
+
+
 def _narrow_wider_mentions(f: Found) -> None:
     """A target dropped after a mention of several ("track all three cars, the red car left
     out") leaves that mention: the others, one group each."""
@@ -792,6 +836,7 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         said = f.current_targets or any(m.collective for m in f.mentions)
         if doc.text(k + 2) == "them" and as_int(t.num) == tracked and not named and said:
             doc.claim(k, k + 3)  # "suspects escaping, three of them", "the three of them"
+    _refuse_some_of(doc, f)
     for k in range(1, len(doc)):  # "every one of the three", "track the three": the targets
         t = doc.toks[k]
         if doc.claimed[k] or t.num is None or as_int(t.num) != len(ctx.target_names):
@@ -814,7 +859,7 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         ):
             doc.claim(k, k + 1)
     for k in range(1, len(doc)):  # "the three vehicles ... that each be tracked": each one
-        if doc.text(k) == "each" and doc.token(k + 1) in ("be", "is", "gets", "get", "with"):
+        if doc.text(k) == "each" and doc.token(k + 1) in _EACH_OWN_NEXT:
             if any(m.collective and m.b <= k for m in f.mentions):
                 f.individually = True
                 doc.claim(k, k + 1)
@@ -1058,6 +1103,9 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             subjects = [
                 x for x in subjects if x.a == 0 or doc.toks[x.a - 1].text in (",", ".", ";", "and")
             ]
+        listed = _listed_before_comma(doc, f, a, b)
+        if listed:  # "the red car, the van, gone.": the whole order drops the list
+            subjects = listed
         if subjects:
             doc.claim(a, b)
             f.dropped += subjects
