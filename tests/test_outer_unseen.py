@@ -1194,7 +1194,9 @@ def test_second_probe_reports_corrections_drops_and_parts():
         assert groups(read(t)) == {(("car2",), "grid")}
     two = "follow car 1 and car 2"
     assert groups(read("car 2 out", LABELLED, two)) == {(("car1",), "grid")}
-    assert refused("skip the northern half", SAR, "search the forest at 20 m")
+    # (a half left out is the other half, exactly: session 6; a quarter left out is refused)
+    i = read("skip the northern half", SAR, "search the forest at 20 m")
+    assert i.search_region.bounds() == (0.0, 0.0, 200.0, 75.0)
     assert refused("the northern half was searched", SAR, "search the forest at 20 m")
     assert refused("follow car 1, wait for my signal")
     i = read("split them up 4 m apart", LABELLED, "follow car 1 and car 2 together in a circle")
@@ -2402,3 +2404,31 @@ def test_session6_left_findings():
     # the whole swarm given to one of several groups
     refused("Circle on car 1 with all 24 drones and a square on car 2", LABELLED)
     assert len(read("use all 24 drones: circle on car 1, a square on car 2", LABELLED).groups) == 2
+
+
+def test_session6_silent_readings_of_the_new_sets():
+    box = "Search x from 0 to 100 and y from 0 to 80 for the missing person."
+    i = read("Cut off the eastern half.", SAR, box)
+    assert i.search_region.bounds() == (0.0, 0.0, 50.0, 80.0)
+    i = read("skip the western third", SAR, box)
+    assert i.search_region.bounds()[0] == pytest.approx(100 / 3)
+    for text in ("skip the north-east quarter", "exclude the NE quarter"):
+        refused(text, SAR, box)  # it read the quarter itself
+    refused("Search the forest for the missing dog.", SAR)
+    assert read("search the forest for the boy", SAR).mode == "search"
+    refused("Excuse me, is the missing person still inside the forest, do you think?", SAR)
+    refused(
+        "Would you please follow the white van in a circle - actually a square would be "
+        "lovely too, whichever you prefer.",
+        LABELLED,
+    )
+    for text in (
+        "Track car 1 and car 2, one V between them.",  # car 2 in the default grid
+        "Track the first and second cars with one V between them.",
+        "track car 1 and car 2 with one square",
+    ):
+        assert len(read(text, LABELLED).groups) == 1, text
+    assert len(read("track car 1 and car 2 with one circle each", LABELLED).groups) == 2
+    assert len(read("Three cars, drones divide equal, each car one grid.", LABELLED).groups) == 3
+    i = read("three suspects; a circle dragnet tracking every one of them", LABELLED)
+    assert i.groups[0].all_targets

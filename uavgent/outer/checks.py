@@ -39,6 +39,11 @@ _QUESTION_OPENERS = frozenset(
     """is are was were has have how what where when why which who did does do should shall
     must""".split()
 )
+#: Words before a question's first word that do not change what it asks ("sorry, um, is
+#: ...").
+_INTERJECTIONS = frozenset(
+    "excuse me sorry pardon hey hi hello ok okay so um uh er erm well quick question".split()
+)
 #: Verbs right after a target that report on it ("the red car pulled over").
 _REPORT_AFTER = frozenset(
     """is are was were has have had pulled stopped parked crashed turned went left seems
@@ -211,7 +216,9 @@ def refuse_questions(sp: Spans) -> None:
         return
     for s in order_sents:
         ks = [k for k, x in enumerate(sid) if x == s]
-        first = next((toks[k] for k in ks if toks[k].isalpha()), "")
+        first = next(  # "Excuse me, is the person still in the forest?": "is"
+            (toks[k] for k in ks if toks[k].isalpha() and toks[k] not in _INTERJECTIONS), ""
+        )
         asks = toks[ks[-1]] == "?" and first in _QUESTION_OPENERS
         requests = bool({toks[k] for k in ks} & _ASKS_FOR)  # "is it possible to", "could"
         if not asks or requests:

@@ -79,6 +79,7 @@ from uavgent.outer.lexicon import (
     ARTICLES,
     CLAUSE_PUNCT,
     KNOWN_WORDS,
+    NOT_SEARCH_TARGETS,
     SEARCH_TARGET_STOP,
     SHAPE_WORDS,
     TRACK_VERBS,
@@ -640,6 +641,16 @@ def half_of(region: SearchRegion, side: str, fraction: float = 0.5) -> SearchReg
     return SearchRegion.polygon(np.asarray(part.exterior.coords)[:-1])
 
 
+def _refuse_not_a_person(words: list[str]) -> None:
+    """ "search the forest for the missing dog": the detector finds the person, not that."""
+    bad = [w for w in words if w in NOT_SEARCH_TARGETS]
+    if bad:
+        said = " ".join(words)
+        raise IntentError(
+            f"{said!r}: the swarm searches for the missing person, not a {bad[0]}", [said]
+        )
+
+
 def _search_target(sp: Spans, ctx: InterpretContext) -> str | None:
     if not sp.search_k:
         return None
@@ -669,6 +680,7 @@ def _search_target(sp: Spans, ctx: InterpretContext) -> str | None:
                 out.append(t)
                 j += 1
             if out:
+                _refuse_not_a_person(out)
                 return " ".join(out)
             if w == "for":
                 break

@@ -262,6 +262,15 @@ SEARCH_TARGET_STOP = frozenset(
     from to until while across throughout over under through""".split()
 )
 
+#: Things a search may name that are not the person the swarm's detector looks for ("the
+#: missing dog", "a lost backpack"): refused, never searched for as if they were.
+NOT_SEARCH_TARGETS = frozenset(
+    """dog dogs puppy cat cats kitten horse horses pony cow cows sheep goat pig bird parrot
+    animal animals pet pets deer wolf bear livestock cattle backpack rucksack bag bags phone
+    wallet keys key drone drones plane aircraft helicopter wreck wreckage debris equipment
+    gear tent""".split()
+)
+
 # ------------------------------------------------------------------------- tokens
 
 #: Typographic characters -> ASCII (quotes, dashes, minus, multiplication sign).
@@ -777,6 +786,13 @@ RX_TOGETHER = _rx(
     rf"|(?:a |one |1 )?joint(?= (?:{'|'.join(sorted(SHAPE_WORDS))}|group|formation)\b)|in with"
 )
 _SHAPES_RX = "|".join(sorted(SHAPE_WORDS))
+#: One shape for the targets named before it: "car 1 and car 2, one V between them", "with
+#: one V", "a single circle for both" (groups ``one`` and ``tail`` are claimed, not the shape).
+RX_ONE_SHAPE_SHARED = _rx(
+    rf"(?:(?P<w>with|using) )?(?P<one>one|1|a single) (?:{_SHAPES_RX}|v|vee)(?: formation)?"
+    r"(?: (?P<tail>(?:between|for|over|around|covering|on) (?:them|both of them|them both|both"
+    r"|the two(?: of them)?|the pair)))?(?= *[.,;!?]| *$)"
+)
 #: "car 1 goes in the circle with car 2", "a ring with car 1 and car 3 in it": the targets
 #: share the shape (only the words in groups ``w`` are claimed; the shape is a shape's).
 RX_TOGETHER_WITH = _rx(
@@ -950,6 +966,14 @@ RX_HALF = _rx(
     r"|lower|top|bottom|left|right) (?P<part>half|third|ord3)(?: of)?"
     r"(?: it| the search(?: area| region)?)?"
 )
+#: Words before a half or third of :data:`RX_HALF` that remove it ("cut off the eastern
+#: half", "skip the western third"): the rest of the region is searched.
+RX_LESS_PART = _rx(
+    r"(?:cut off|cut|drop|remove|ignore|forget(?: about)?|skip|exclude|leave out|lose|scrap)"
+    r"(?= (?:the )?(?:north|south|east|west|upper|lower|left|right|top|bottom|(?:ne|nw|se|sw)\b))"
+)
+#: Compass side -> the opposite side.
+OPPOSITE_SIDE: dict[str, str] = {"north": "south", "south": "north", "east": "west", "west": "east"}
 #: Direction word of :data:`RX_HALF` -> the half it keeps.
 HALF_SIDES: dict[str, str] = {
     **{d: d for d in ("north", "south", "east", "west")},
@@ -1098,9 +1122,11 @@ RX_UNSUPPORTED_PHRASE = re.compile(
     r"|\bat a (?:safe )?distance\b"
     r"|\bdistance (?:of )?[0-9.]+ ?(?:m|ft|km)? (?:from|to|behind) (?:the |it|them|him|her)"
     # a region minus a part, or a report that a part is done: not one box
-    r"|\b(?:skip|skipping|exclude|excluding|leave out|leaving out|avoid|except|but not)(?: the)?"
+    # (less a half or a third is the rest: :data:`RX_LESS_PART`, read in the half stage)
+    r"|\b(?:skip|skipping|exclude|excluding|leave out|leaving out|avoid|except|but not|cut off"
+    r"|cut|drop|remove|ignore|forget)(?: the)?"
     r" (?:north|south|east|west|upper|lower|left|right|top|bottom)(?:ern)?(?: -)?"
-    r"(?: ?(?:east|west)(?:ern)?)? (?:half|part|third|quarter|side|end|corner)\b"
+    r"(?: ?(?:east|west)(?:ern)?)? (?:part|quarter|side|end|corner)\b"
     r"|\b(?:half|part|third|quarter|side)(?: of (?:the )?[a-z]+)? (?:was|were|is|has been|have"
     r" been|'s been|already) (?:already )?(?:searched|done|covered|checked|cleared|swept)\b"
     r"|\bstop (?:climbing|descending|rising|ascending|going (?:up|down)|dropping)\b"
@@ -1128,6 +1154,8 @@ RX_VAGUE_PHRASE = re.compile(
     r"\b(?:that|this) one\b(?! (?:group|of|drone|unit)\b)|\bthe one (?:over )?there\b"
     r"|\b(?:search|searching|scan|scanning|look|looking|sweep|explore|comb|patrol)(?: [a-z]+){0,2}"
     r" (?:near|nearby|close to|next to|beside|in the vicinity of)\b"
+    # a choice left to the swarm: "a circle, or a square, whichever you prefer"
+    r"|\bwhichever\b|\b(?:doesn't|does not|don't|dont) matter which\b"
 )
 #: Words that change what the swarm does when they are read: if the parser left one
 #: unplaced, it did not understand the command (edits, negations, parameters, targets).

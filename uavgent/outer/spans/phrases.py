@@ -24,6 +24,7 @@ from uavgent.outer.lexicon import (
     HALF_SIDES,
     KNOWN_WORDS,
     MEANINGFUL_WORDS,
+    OPPOSITE_SIDE,
     OTHER_SEARCH_PATTERNS,
     QUARTER_ABBREVIATIONS,
     REGION_SYNONYMS,
@@ -37,6 +38,7 @@ from uavgent.outer.lexicon import (
     RX_EXTEND_TO,
     RX_HALF,
     RX_INDIVIDUALLY,
+    RX_LESS_PART,
     RX_LOOKFOR,
     RX_MARGIN,
     RX_MARGIN_OUT,
@@ -327,10 +329,24 @@ def find_region_spans(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         if f.half is not None:
             raise IntentError(f"two halves of the region: {f.half.words!r}, {words!r}", [words])
         fraction = 1.0 / 3.0 if m.group("part") in ("third", "ord3") else 0.5
-        f.half = Half((HALF_SIDES[m.group("dir")],), words, fraction)
+        side = HALF_SIDES[m.group("dir")]
+        less = [(a0, b0) for _m, a0, b0 in doc.find(RX_LESS_PART) if b0 == a]
+        if less:  # "cut off the eastern half": the western half
+            a = less[0][0]
+            words = doc.words(a, b)
+            side, fraction = OPPOSITE_SIDE[side], 1.0 - fraction
+        f.half = Half((side,), words, fraction)
         doc.claim(a, b)
     for m, a, b in doc.find(RX_QUARTER):
         words = doc.words(a, b)
+        less = [a0 for _m, a0, b0 in doc.find(RX_LESS_PART) if b0 == a]
+        if less:  # "skip the NE quarter": the rest is no box
+            words = doc.words(less[0], b)
+            raise IntentError(
+                f"{words!r}: the region less a quarter is not a box; give the part to search "
+                "('the western half', or its coordinates)",
+                [words],
+            )
         if f.half is not None:
             raise IntentError(f"two parts of the region: {f.half.words!r}, {words!r}", [words])
         if m.group("abbr"):

@@ -30,6 +30,7 @@ from uavgent.outer.lexicon import (
     RX_KEPT_AS_IS,
     RX_MERGE,
     RX_ON_ITS_OWN,
+    RX_ONE_SHAPE_SHARED,
     RX_OTHERS,
     RX_OTHERS_UNCHANGED,
     RX_RESPECTIVELY,
@@ -732,6 +733,36 @@ def _listed_before_comma(doc: Doc, f: Found, a: int, b: int) -> list[TargetMenti
     return ms
 
 
+def _sentence_of(doc: Doc) -> list[int]:
+    """The sentence (split at . ; ! ?) of each token, from 0."""
+    out, s = [], 0
+    for t in doc.toks:
+        out.append(s)
+        s += t.text in (".", ";", "!", "?")
+    return out
+
+
+def _one_shape_shared(doc: Doc, f: Found) -> None:
+    """ "track car 1 and car 2, one V between them", "... with one V": one group over the
+    targets named before the shape in its sentence."""
+    for m in list(RX_ONE_SHAPE_SHARED.finditer(doc.view)):
+        if not (m.group("tail") or m.group("w")):
+            continue
+        a = doc.starts.get(m.start())
+        oa, ob = doc.span(m, "one")
+        if a is None or not doc.free(oa, ob):
+            continue
+        sid = _sentence_of(doc)
+        before = [x for x in f.mentions if x.b <= a and sid[x.a] == sid[a]]
+        if len({n for x in before for n in x.names}) < 2:
+            continue
+        f.together |= {doc.clause[a]} | {doc.clause[x.a] for x in before}
+        doc.claim(*doc.span(m, "w")) if m.group("w") else None
+        doc.claim(oa, ob)
+        if m.group("tail"):
+            doc.claim(*doc.span(m, "tail"))
+
+
 def _refuse_some_of(doc: Doc, f: Found) -> None:
     """ "follow one of the three cars", "two of the cars in a line": which ones? (not "each
     one of the cars", "every one of them", "all three of the cars")."""
@@ -911,6 +942,7 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         if a > 1 and doc.toks[a - 1].text == "," and (b >= len(doc) or doc.text(b) in (".", "!")):
             f.together.add(doc.clause[a - 2])  # "..., keep the grid on the other two, together."
         doc.claim(a, b)
+    _one_shape_shared(doc, f)
     for m in list(RX_TOGETHER_WITH.finditer(doc.view)):  # the targets between are claimed
         after = doc.span(m, "w")[1] if m.group("w") else 0
         if m.group("w") and not any(x.a in (after, after + 1) for x in f.mentions):
@@ -1111,6 +1143,13 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             f.dropped += subjects
             f.mentions = [m for m in f.mentions if m not in subjects]
     _narrow_wider_mentions(f)
+    each = [m for m in f.mentions if m.each and m.words.startswith("each")]  # "three cars,
+    # ..., each car one grid" (not "every one of them": the paper's collective)
+    f.mentions = [
+        m
+        for m in f.mentions
+        if not (m.collective and any(set(m.names) <= set(e.names) for e in each))
+    ]
     said = {t.text for t in doc.toks}
     lone_all = "all" in said and len(f.current_targets) == 1  # "track them all" beside one car
     if f.current_targets and "them" in said and not lone_all:  # "split
@@ -1161,6 +1200,9 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
 
 #: Words after "car 1 and 2" that make the 2 a count ("2 of the drones", "2 on car 3").
 _NOT_A_LIST_AFTER = frozenset("of on for around over with to at".split())
+#: Words after a number that make it a count, not one more numbered target ("car 1 and car
+#: 2, one V between them", "car 2, 8 drones").
+_COUNTED_AFTER = frozenset("v vee drone drones uav uavs units birds".split())
 
 
 def _in_a_vehicle(doc: Doc, k: int) -> bool:
@@ -1192,6 +1234,7 @@ def _numbered_list(doc: Doc, ctx: InterpretContext, f: Found, k: int, lenient: b
         name = f.tg.seqs.get((noun, t.text)) if t.num is not None else None
         after = doc.token(k + 2)
         stop = after in UNIT_FACTOR or after in TARGET_NOUNS or after in _NOT_A_LIST_AFTER
+        stop = stop or after in SHAPE_WORDS or after in _COUNTED_AFTER  # "car 2, one V ..."
         if name is None or stop:
             break
         read_mention(doc, ctx, f, k + 1, k + 2, [name], lenient)
