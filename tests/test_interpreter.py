@@ -774,7 +774,7 @@ class TestErrors:
         assert "3 formations" in str(e) and "1 groups" in str(e)
 
     def test_edit_without_current(self):
-        assert err("now make group 2 a square").words == ["make"]
+        assert err("now make group 2 a square").words == ["now", "make"]
         assert err("change the spacing to 3 m").words == ["change"]
         assert err("fly higher").words == ["fly higher"]
         assert "no current intent to resume" in str(err("resume"))

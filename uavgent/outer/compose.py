@@ -256,7 +256,7 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
         )
         # "make the drones form a line and hover": with nothing flying, "make" creates
         made = [w for w in sp.edit_words if not (w == "make" and sp.shapes)]
-        if sp.group_refs or enumeration(sp, ctx) is not None:  # "now, one group a circle,
+        if len(sp.group_refs) > 1 or enumeration(sp, ctx) is not None:  # "now, one group a circle,
             made = [w for w in made if w != "now"]  # ...": with nothing flying, only a time
         edit = made or sp.expand or changes
         # "circle for the first group, square for the second, ...": with no groups flying,
