@@ -2432,3 +2432,43 @@ def test_session6_silent_readings_of_the_new_sets():
     assert len(read("Three cars, drones divide equal, each car one grid.", LABELLED).groups) == 3
     i = read("three suspects; a circle dragnet tracking every one of them", LABELLED)
     assert i.groups[0].all_targets
+
+
+@pytest.mark.parametrize(
+    ("text", "bounds"),
+    [
+        ("search 150 x 100 from origin pls", (0, 0, 150, 100)),
+        ("Search a 0.2 km x 0.2 km square centred on (150, 100).", (50, 0, 250, 200)),
+        (
+            "Search a 1000 ft by 500 ft rectangle whose south-west corner sits on the origin.",
+            (0, 0, 304.8, 152.4),
+        ),
+        ("search a square 80 metres on each side, centred on (150, 100)", (110, 60, 190, 140)),
+        ("Search the diamond (100,0), (200,75), (100,150), (0,75).", (0, 0, 200, 150)),
+        ("just the northern quarter of the lake, search it", (250, 60, 350, 80)),
+        ("Search the forest's north-west quadrant.", (0, 75, 100, 150)),
+    ],
+)
+def test_session6_region_notations(text, bounds):
+    assert read(text, SAR).search_region.bounds() == pytest.approx(bounds)
+
+
+@pytest.mark.parametrize(
+    ("text", "centre", "radius"),
+    [
+        ("Search a circle 80 m across centred on (150, 120).", (150, 120), 40),
+        ("Search 40 yd around (100, 100).", (100, 100), 36.576),
+        ("Search around the point (100, 50) out to 50 metres.", (100, 50), 50),
+        ("Search a circle of radius 25 m around (320, 50).", (320, 50), 25),
+    ],
+)
+def test_session6_circles(text, centre, radius):
+    x0, y0, x1, y1 = read(text, SAR).search_region.bounds()
+    assert ((x0 + x1) / 2, (y0 + y1) / 2) == pytest.approx(centre)
+    assert (x1 - x0) / 2 == pytest.approx(radius, rel=0.01)
+
+
+def test_session6_regions_refused():
+    refused("Search the pentagon (0, 0), (100, 0), (120, 80).", SAR)
+    refused("Search the forest minus the clearing in the middle, the 30 m around (100, 75).", SAR)
+    refused("search a 100 by 80 box 40 around (100, 50)", SAR)

@@ -381,9 +381,11 @@ _RX_REGION_MINUS = re.compile(
     r"|\b[xy] ?(?:<|>|<=|>=|=|from|between)[^.;]{0,30}\b(?:already (?:searched|done|covered"
     r"|cleared|checked)|(?:is|are|was|has been|have been)"
     r" (?:done|searched|covered|cleared|checked))"
+    # "the forest minus the clearing", "except the car park": a hole in the region
+    r"|\b(?:excluding|except(?: for)?|minus|apart from|other than|leaving out)\b"
 )
 #: A compass word beside a named region ("the northern forest", "the forest north").
-_COMPASS = r"(?:north|south|east|west)(?:ern)?(?:[- ]?(?:east|west)(?:ern)?)?"
+_COMPASS = r"(?:north|south|east|west)(?:ern)?(?:(?: - |[- ])?(?:east|west)(?:ern)?)?"
 
 
 def refuse_region_words(sp: Spans, ctx: InterpretContext) -> None:
@@ -397,9 +399,9 @@ def refuse_region_words(sp: Spans, ctx: InterpretContext) -> None:
     if bad is None and ctx.regions:
         names = "|".join(re.escape(n.replace("_", " ")) for n in ctx.regions)
         bad = re.search(rf"\b{_COMPASS} (?:{names})\b", text) or re.search(
-            rf"\b(?:{names})(?: ?'s)?(?: ?,)?(?: (?:to|in|on) the)? {_COMPASS}"
+            rf"\b(?:{names})(?: ?'s)?(?: ?,)?(?: (?:to|in|on) the)? {_COMPASS}(?![-a-z])"
             r"(?: (?:edge|side|end|corner|strip|part|bit)\b|\b(?! (?:of|half|part|side|third"
-            r"|quarter|edge|end|corner|strip|sector|portion|bit|area|zone)))",
+            r"|quadrant|quarter|edge|end|corner|strip|sector|portion|bit|area|zone)))",
             text,
         )
     if bad is None and sp.shift is not None:

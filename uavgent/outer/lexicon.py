@@ -963,7 +963,7 @@ RX_SHIFT = _rx(
 #: Half of the search region: "the northern half (of the forest)", "only the east half".
 RX_HALF = _rx(
     r"(?:only )?(?:the )?(?P<dir>north|south|east|west|northern|southern|eastern|western|upper"
-    r"|lower|top|bottom|left|right) (?P<part>half|third|ord3)(?: of)?"
+    r"|lower|top|bottom|left|right) (?P<part>half|third|ord3|quarter|quadrant)(?: of)?"
     r"(?: it| the search(?: area| region)?)?"
 )
 #: Words before a half or third of :data:`RX_HALF` that remove it ("cut off the eastern
@@ -1039,7 +1039,7 @@ OTHER_SEARCH_PATTERNS = frozenset(
 #: A quarter of the search region: "the north-east quarter (of the forest)", "the NW quarter".
 RX_QUARTER = _rx(
     r"(?:only )?(?:the )?(?:(?P<ns>north|south|upper|lower|top|bottom)(?: - | )?"
-    r"(?P<ew>east|west|left|right)(?:ern)?|(?P<abbr>ne|nw|se|sw)) quarter"
+    r"(?P<ew>east|west|left|right)(?:ern)?|(?P<abbr>ne|nw|se|sw)) (?:quarter|quadrant)"
     r"(?: of)?(?: it| the search(?: area| region)?)?"
 )
 #: Abbreviated compass quarters of :data:`RX_QUARTER`.

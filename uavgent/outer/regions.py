@@ -147,6 +147,13 @@ _KEYWORDS: dict[str, str] = {
     "disk": "CIRCLE",
     "radius": "RADIUS",
     "diameter": "DIAMETER",
+    "across": "DIAMETER",
+    "out": "OUT",
+    "sits": "IS",
+    "lies": "IS",
+    "located": "IS",
+    "placed": "IS",
+    "each": "ART",
     "distance": "DISTANCE",
     "polygon": "POLYGON",
     "vertices": "VERTICES",
@@ -283,6 +290,26 @@ def _tokens(text: str) -> list[_Tok]:
             continue
         out.append(t if t.text != "+" else _Tok("OTHER", "+", t.start, t.end))
         i += 1
+    return _radius_around(out)
+
+
+#: Tokens before "N around (x, y)" that make N no radius of its own ("100 by 80 around",
+#: "radius 25 m around").
+_NOT_RADIUS_AFTER = frozenset(
+    {"BY", "X", "NUMBER", "UNIT", "RADIUS", "DIAMETER", "OF", "WITHIN", "DISTANCE", "TO", "OUT"}
+)
+
+
+def _radius_around(toks: list[_Tok]) -> list[_Tok]:
+    """ "40 yd around (100, 100)": a radius, read as "within 40 yd of (100, 100)" (a
+    zero-width WITHIN before the number; not after "by"/"x", where it ends a size)."""
+    out: list[_Tok] = []
+    for k, t in enumerate(toks):
+        if t.type == "NUMBER" and not (out and out[-1].type in _NOT_RADIUS_AFTER):
+            j = k + 1 + (k + 1 < len(toks) and toks[k + 1].type == "UNIT")
+            if j + 1 < len(toks) and toks[j].type == "AROUND" and toks[j + 1].type == "LPAR":
+                out.append(_Tok("WITHIN", "", t.start, t.start))
+        out.append(t)
     return out
 
 

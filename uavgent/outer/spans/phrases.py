@@ -321,22 +321,6 @@ def find_region_spans(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         n = len(after[0].region.vertices_array()) if after else None
         if n is not None and as_int(t.num) == n:
             doc.claim(article_start(doc, k), k + 2)
-    for m, a, b in doc.find(RX_HALF):
-        words = doc.words(a, b)
-        if f.half is not None and _reported_done(doc, b):
-            doc.claim(a, b)  # "... The northern half has been done by the dog team."
-            continue
-        if f.half is not None:
-            raise IntentError(f"two halves of the region: {f.half.words!r}, {words!r}", [words])
-        fraction = 1.0 / 3.0 if m.group("part") in ("third", "ord3") else 0.5
-        side = HALF_SIDES[m.group("dir")]
-        less = [(a0, b0) for _m, a0, b0 in doc.find(RX_LESS_PART) if b0 == a]
-        if less:  # "cut off the eastern half": the western half
-            a = less[0][0]
-            words = doc.words(a, b)
-            side, fraction = OPPOSITE_SIDE[side], 1.0 - fraction
-        f.half = Half((side,), words, fraction)
-        doc.claim(a, b)
     for m, a, b in doc.find(RX_QUARTER):
         words = doc.words(a, b)
         less = [a0 for _m, a0, b0 in doc.find(RX_LESS_PART) if b0 == a]
@@ -354,6 +338,22 @@ def find_region_spans(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         else:
             sides = (HALF_SIDES[m.group("ns")], HALF_SIDES[m.group("ew")])
         f.half = Half(sides, words)
+        doc.claim(a, b)
+    for m, a, b in doc.find(RX_HALF):
+        words = doc.words(a, b)
+        if f.half is not None and _reported_done(doc, b):
+            doc.claim(a, b)  # "... The northern half has been done by the dog team."
+            continue
+        if f.half is not None:
+            raise IntentError(f"two halves of the region: {f.half.words!r}, {words!r}", [words])
+        fraction = _PART_FRACTIONS.get(m.group("part"), 0.5)
+        side = HALF_SIDES[m.group("dir")]
+        less = [(a0, b0) for _m, a0, b0 in doc.find(RX_LESS_PART) if b0 == a]
+        if less:  # "cut off the eastern half": the western half
+            a = less[0][0]
+            words = doc.words(a, b)
+            side, fraction = OPPOSITE_SIDE[side], 1.0 - fraction
+        f.half = Half((side,), words, fraction)
         doc.claim(a, b)
     for _, a, b in doc.find(RX_REGION_PART):
         words = doc.words(a, b)
@@ -580,11 +580,9 @@ def find_shapes(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                 doc.claim(k - 1, k)  # "car1=line": the target's formation
             continue
         region_word = nxt in ("with", "of", "(", ":", "from", "between", "whose", "defined")
-        if (
-            w in ("polygon", "rectangle")
-            and f.regions
-            and (region_word or _names_the_region(doc, k))
-        ):
+        region_word = region_word or nxt in ("search", "area", "region", "zone")
+        if w in _REGION_SHAPE_NOUNS and f.regions and (region_word or _names_the_region(doc, k)):
+            _refuse_vertex_count(w, f)
             doc.claim(k, k + 1)  # "search the polygon with corners ...": the region's word
             continue
         if w in UNSUPPORTED_SHAPES:
@@ -774,6 +772,39 @@ def _add_shape(doc: Doc, f: Found, k: int, shape: str, words: str) -> None:
     if prev is not None and prev.num is not None and not doc.claimed[k - 1] and named:
         if doc.toks[k].text != singular(doc.toks[k].text) and as_int(prev.num) == len(named):
             doc.claim(k - 1, k)
+
+
+#: The part of a region a strip along one side is ("the northern quarter of the lake").
+_PART_FRACTIONS = {"third": 1.0 / 3.0, "ord3": 1.0 / 3.0, "quarter": 0.25, "quadrant": 0.25}
+#: Shape nouns that name a search region given by its vertices ("the pentagon (0, 0), ...").
+_REGION_SHAPE_NOUNS = frozenset(
+    """polygon rectangle pentagon hexagon octagon heptagon quadrilateral diamond rhombus
+    trapezoid kite parallelogram""".split()
+)
+
+
+#: Vertices of the region shape nouns that say how many.
+_VERTEX_COUNTS = {
+    **dict.fromkeys(("pentagon",), 5),
+    **dict.fromkeys(("hexagon",), 6),
+    **dict.fromkeys(("heptagon",), 7),
+    **dict.fromkeys(("octagon",), 8),
+    **dict.fromkeys(
+        ("rectangle", "quadrilateral", "diamond", "rhombus", "trapezoid", "kite", "parallelogram"),
+        4,
+    ),
+}
+
+
+def _refuse_vertex_count(w: str, f: Found) -> None:
+    """ "the pentagon (0, 0), (100, 0), (120, 80)": three vertices are no pentagon."""
+    want = _VERTEX_COUNTS.get(w)
+    polys = [r for r in f.regions if r.explicit and r.region.kind == "polygon"]
+    if want is None or len(polys) != 1:
+        return
+    n = len(polys[0].region.vertices_array())
+    if n != want:
+        raise IntentError(f"{w!r} with {n} vertices: a {w} has {want}", [w])
 
 
 def _unsupported(w: str) -> None:
