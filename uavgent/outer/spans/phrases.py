@@ -347,6 +347,10 @@ def find_region_spans(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         if f.half is not None:
             raise IntentError(f"two halves of the region: {f.half.words!r}, {words!r}", [words])
         fraction = _PART_FRACTIONS.get(m.group("part"), 0.5)
+        if m.group("part") in ("quarter", "quadrant") and not m.group("dir").startswith(
+            ("north", "south", "east", "west")
+        ):  # "the upper quarter": a strip, or the upper-left/right quarter?
+            raise IntentError(f"{words!r}: which quarter? say 'the northern quarter'", [words])
         side = HALF_SIDES[m.group("dir")]
         less = [(a0, b0) for _m, a0, b0 in doc.find(RX_LESS_PART) if b0 == a]
         if less:  # "cut off the eastern half": the western half
