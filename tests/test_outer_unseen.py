@@ -2472,3 +2472,20 @@ def test_session6_regions_refused():
     refused("Search the pentagon (0, 0), (100, 0), (120, 80).", SAR)
     refused("Search the forest minus the clearing in the middle, the 30 m around (100, 75).", SAR)
     refused("search a 100 by 80 box 40 around (100, 50)", SAR)
+
+
+def test_session6_region_edits():
+    box = "Search x from 0 to 100 and y from 0 to 80 for the missing person."
+    forest = "Search the forest for the missing person, then encircle the person when found."
+    for text, bounds in [
+        ("Extend it north to y = 150.", (0, 0, 100, 150)),
+        ("Extend east by 50.", (0, 0, 150, 80)),
+        ("extend it 50 m east", (0, 0, 150, 80)),
+    ]:
+        assert read(text, SAR, box).search_region.bounds() == pytest.approx(bounds), text
+    for text, bounds in [
+        ("Push the box out 50 m on every side.", (-50, -50, 250, 200)),
+        ("Shrink the box by 25 m on each side.", (25, 25, 175, 125)),
+    ]:
+        assert read(text, SAR, forest).search_region.bounds() == pytest.approx(bounds), text
+    refused("Shrink the box by 80 m on each side.", SAR, forest)

@@ -584,8 +584,10 @@ def grown(region: SearchRegion, e: Expansion) -> SearchRegion:
     """
     if not e.margin:
         return region.expanded(e.factor)
+    x0, y0, x1, y1 = region.bounds()
+    if e.margin < 0 and -2 * e.margin >= min(x1 - x0, y1 - y0):
+        raise IntentError(f"{e.words!r}: that leaves no region to search", [e.words])
     if region.kind == "box":
-        x0, y0, x1, y1 = region.bounds()
         d = e.margin
         return SearchRegion.box(x0 - d, y0 - d, x1 + d, y1 + d)
     out = shapely.buffer(region.geometry(), e.margin, join_style="mitre")
@@ -602,6 +604,8 @@ def moved_side(region: SearchRegion | None, b: SideBound) -> SearchRegion:
         raise IntentError(f"{b.words!r}: only a box region can be extended to a line", [b.words])
     x0, y0, x1, y1 = region.bounds()
     lo, hi = (x0, x1) if b.axis == "x" else (y0, y1)
+    if b.by:  # "extend it east by 50": the line that far out
+        b = b._replace(value=hi + b.value if b.side == "upper" else lo - b.value, by=False)
     if (b.side == "upper" and b.value <= hi) or (b.side == "lower" and b.value >= lo):
         edge = hi if b.side == "upper" else lo
         raise IntentError(

@@ -313,11 +313,30 @@ RX_EXPAND = _rx(
     rf"(?: its size| the size)?))?"
 )
 _GROW = r"(?:expand|enlarge|widen|grow|extend|increase|broaden|pad|stretch|push)"
-_AREA = r"(?: the)?(?: size of the)?(?: search)?(?: area| region| zone| box)?"
+_AREA = r"(?: it| them|(?: the)?(?: size of the)?(?: search)?(?: area| region| zone| box)?)"
 #: A margin on every side: "expand the search region by 50 m on every side".
 RX_MARGIN = _rx(
     rf"{_GROW}{_AREA} by (?P<v>{_N}) (?P<u>{_U})(?: (?:on|at|to) (?:every|each|all|both)"
     r" sides?| in (?:every|each|all) directions?| all (?:a)?round| on all 4 sides)?"
+)
+#: "push the box out 50 m on every side": a margin without "by".
+RX_MARGIN_SIDES = _rx(
+    rf"{_GROW}{_AREA}(?: out(?:wards)?)? (?P<v>{_N}) (?P<u>{_U})(?: out(?:wards)?)?"
+    r" (?:on|at|to) (?:every|each|all|both) sides?"
+)
+#: "shrink the box by 25 m on each side": a margin taken in.
+RX_MARGIN_IN = _rx(
+    rf"(?:shrink|reduce|tighten|contract|narrow|pull in){_AREA}(?: in)? (?:by )?(?P<v>{_N})"
+    rf" (?P<u>{_U})(?: in(?:wards)?)? (?:on|at|from) (?:every|each|all|both) sides?"
+)
+#: One side moved out by an amount: "extend it east by 50", "push the box 30 m north".
+RX_EXTEND_BY = _rx(
+    rf"{_GROW}{_AREA}(?: out)? (?P<dir>east|west|north|south)(?:wards?)? by (?P<v>{_N})"
+    rf"(?: (?P<u>{_U}))?"
+)
+RX_EXTEND_BY_AFTER = _rx(
+    rf"{_GROW}{_AREA}(?: out)? (?:by )?(?P<v>{_N}) (?P<u>{_U})(?: further| more| out)?"
+    r"(?: to the)? (?P<dir>east|west|north|south)(?:wards?)?"
 )
 #: "go 20 m further out on every side": a margin too.
 RX_MARGIN_OUT = _rx(

@@ -199,7 +199,8 @@ class Shift(NamedTuple):
 
 class Expansion(NamedTuple):
     """Scale the search region by ``factor`` ("expand the search by 50%"), or grow it by
-    ``margin`` metres on every side ("by 50 m on every side"; ``factor`` is then 1)."""
+    ``margin`` metres on every side ("by 50 m on every side"; ``factor`` is then 1; a
+    negative margin takes the sides in: "shrink the box by 25 m on each side")."""
 
     factor: float
     words: str
@@ -214,6 +215,8 @@ class SideBound(NamedTuple):
     side: str
     value: float
     words: str
+    by: bool = False
+    """``value`` is how far the side moves out ("extend it east by 50"), not the line."""
 
 
 class Half(NamedTuple):

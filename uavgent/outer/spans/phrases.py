@@ -35,13 +35,17 @@ from uavgent.outer.lexicon import (
     RX_DETECT,
     RX_EVEN_PHRASE,
     RX_EXPAND,
+    RX_EXTEND_BY,
+    RX_EXTEND_BY_AFTER,
     RX_EXTEND_TO,
     RX_HALF,
     RX_INDIVIDUALLY,
     RX_LESS_PART,
     RX_LOOKFOR,
     RX_MARGIN,
+    RX_MARGIN_IN,
     RX_MARGIN_OUT,
+    RX_MARGIN_SIDES,
     RX_NO_ORDER,
     RX_QUARTER,
     RX_RADIO_END,
@@ -373,13 +377,26 @@ def find_region_spans(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         ]
         f.shift = Shift(dx, dy, doc.words(a, b))
         doc.claim(a, b)
-    for m, a, b in [*doc.find(RX_MARGIN), *doc.find(RX_MARGIN_OUT)]:
-        margin = float(m.group("v")) * unit_metres(m)
-        if not (math.isfinite(margin) and margin > 0.0):
-            w = doc.words(a, b)
-            raise IntentError(f"{w!r}: the margin must be a positive length", [w])
-        f.expand = Expansion(1.0, doc.words(a, b), margin)
-        doc.claim(a, b)
+    for rx in (RX_EXTEND_BY, RX_EXTEND_BY_AFTER):  # "extend it east by 50"
+        for m, a, b in doc.find(rx):
+            d = m.group("dir")
+            by = float(m.group("v")) * unit_metres(m)
+            if not (math.isfinite(by) and by > 0.0):
+                w = doc.words(a, b)
+                raise IntentError(f"{w!r}: the side must move out by a positive length", [w])
+            side = "upper" if d in ("east", "north") else "lower"
+            axis = "x" if d in ("east", "west") else "y"
+            f.side_bound = SideBound(axis, side, by, doc.words(a, b), by=True)
+            doc.claim(a, b)
+    margins = [*doc.find(RX_MARGIN_SIDES), *doc.find(RX_MARGIN), *doc.find(RX_MARGIN_OUT)]
+    for rx, sign in ((None, 1.0), (RX_MARGIN_IN, -1.0)):
+        for m, a, b in margins if rx is None else doc.find(rx):
+            margin = float(m.group("v")) * unit_metres(m)
+            if not (math.isfinite(margin) and margin > 0.0):
+                w = doc.words(a, b)
+                raise IntentError(f"{w!r}: the margin must be a positive length", [w])
+            f.expand = Expansion(1.0, doc.words(a, b), sign * margin)
+            doc.claim(a, b)
     for m, a, b in doc.find(RX_EXPAND):
         verb = m.group("verb")
         if f.regions and m.group("v") is None and m.group("t") is None:
