@@ -2489,3 +2489,26 @@ def test_session6_region_edits():
     ]:
         assert read(text, SAR, forest).search_region.bounds() == pytest.approx(bounds), text
     refused("Shrink the box by 80 m on each side.", SAR, forest)
+
+
+def test_session6_a_region_alone_and_the_person_found():
+    i = read("Between x = 60 and x = 110 in the forest, please, with the drones 4 m apart.", SAR)
+    assert i.mode == "search" and i.search_region.bounds() == (60, 0, 110, 150)
+    i = read("Northings 40 to 120, eastings 20 to 180 - that's your box, go.", SAR)
+    assert i.mode == "search" and i.search_region.bounds() == (20, 40, 180, 120)
+    i = read(
+        "the north-east quarter of the forest, please, and a triangle around them if found", SAR
+    )
+    assert i.on_detect == "triangle"
+    for text in ("hover over the lake", "form a line over the forest", "go to the lake"):
+        refused(text, SAR)
+    assert read("could the drones look over the lake for my dad?", SAR).mode == "search"
+    forest = "Search the forest for the missing person, then encircle the person when found."
+    for text in ("Got him. Circle him now.", "found him, circle the person now"):
+        i = read(text, SAR, forest)
+        assert i.mode == "track" and i.groups[0].formation == "circle", text
+    for text in ("a square around her", "circle him when found"):
+        assert read(text, SAR, forest).mode == "search", text
+    cube = "Search the forest for the missing person and form a cube around them once found."
+    i = read("Actually ring him instead of the cube.", SAR, cube)
+    assert (i.mode, i.on_detect) == ("search", "circle")

@@ -244,6 +244,8 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
             intent = _fresh(sp, ctx, _unheld(cur), "track", keep=True)
         else:
             intent = _edit(sp, ctx, _unheld(cur), resumed=True)  # "back on them" after a stop
+    elif cur is not None and (shaped := _shaped_the_found(sp, ctx, cur)) is not None:
+        intent = _fresh(shaped, ctx, cur, "track", keep=True)  # "got him, circle him now"
     elif cur is not None:
         intent = _edit(sp, ctx, cur)
     else:
@@ -274,6 +276,8 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
         elif sp.mentions or enumeration(sp, ctx) is not None:
             _refuse_unknown_verb(sp)
             intent = _fresh(sp, ctx, cur, "track")
+        elif _region_alone(sp):  # "between x = 60 and x = 110 in the forest, please"
+            intent = _fresh(sp, ctx, cur, "search")
         elif sp.shapes or sp.alt_abs or sp.spacing_abs or sp.even or sp.regions or sp.drones:
             intent = _fresh(sp, ctx, cur, "stationary")
         else:
@@ -287,6 +291,62 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
             [w],
         )
     return require_valid(intent, ctx)
+
+
+#: Words that make a shape during a search the one taken on detection ("circle him when
+#: found"), not an order to take it now.
+_LATER_LINKS = frozenset("when once if after until upon whenever on".split())
+_PRONOUNS = frozenset(("him", "her", "them"))
+#: Words that say the person is found, or the formation is for now ("got him", "now").
+_FOUND_NOW = frozenset("now got found spotted located sighted have there here".split())
+
+
+def _shaped_the_found(sp: Spans, ctx: InterpretContext, cur: Intent) -> Spans | None:
+    """During a search, a formation put around the person now ("Got him. Circle him now.",
+    "found her, a square around her"): track the person in it (the spans with the pronoun
+    as the person's mention); None for anything else."""
+    if cur.mode != "search" or len(ctx.target_names) != 1 or not sp.shapes:
+        return None
+    if sp.regions or sp.track_k or sp.search_k or len(sp.shapes) != 1:
+        return None
+    words = [t.text for t in sp.tokens]
+    if set(words) & _LATER_LINKS or not set(words) & _FOUND_NOW or sp.replaced is not None:
+        return None  # "ring him instead of the cube", "a square around her": on detection
+    if sp.mentions:
+        return sp if all(m.names == ctx.target_names for m in sp.mentions) else None
+    k = sp.shapes[0].k
+    for j in (k + 1, k + 2):  # "circle him", "a circle around her"
+        if j < len(words) and words[j] in _PRONOUNS and (j == k + 1 or words[k + 1] == "around"):
+            him = TargetMention(j, j + 1, words[j], ctx.target_names)
+            return replace(sp, mentions=(him,))
+    return None
+
+
+#: Words that keep the swarm where it is ("hover over the lake", "form a line on the
+#: forest"): a region beside them is no search.
+_STAY_WORDS = frozenset(
+    """hold hover hovering stay remain form forming make keep station park loiter wait sit
+    land position""".split()
+)
+#: Verbs that send the swarm to a place when "to"/"over"/... follows ("go to the lake").
+_SEND_VERBS = frozenset("go fly move head send take bring".split())
+
+
+def _region_alone(sp: Spans) -> bool:
+    """A region with no verb for it and nothing else to do ("Northings 40 to 120, eastings
+    20 to 180 - that's your box, go."): a search of it, the only thing a region is for."""
+    if not sp.regions or sp.track_k or sp.mentions or sp.stop is not None:
+        return False
+    if {t.text for t in sp.tokens} & _STAY_WORDS:
+        return False
+    words = [t.text for t in sp.tokens]
+    if any(
+        w in _SEND_VERBS and nxt in ("to", "towards", "over", "into", "above")
+        for w, nxt in itertools.pairwise(words)
+    ):
+        return False
+    detects = bool(set(words) & {"found", "located", "detected", "spotted", "detection"})
+    return detects or all(sp.structural[sh.k] for sh in sp.shapes)
 
 
 #: Words an edit that names only targets may hold ("now car 2", "switch to the van, please").

@@ -459,8 +459,8 @@ RX_TRACK_PHRASE = _rx(
 )
 #: "look for" / "hunt for" (a search verb of two words).
 RX_LOOKFOR = _rx(
-    r"(?:look|looking|looks|hunt|hunting) (?:for|through|in|around)|check (?:the|around)"
-    r"|go through|comb through|fly over and search"
+    r"(?:look|looking|looks|hunt|hunting) (?:for|through|in|around|over|all over|across)"
+    r"|check (?:the|around)|go through|comb through|fly over and search|scour|sweep over"
 )
 
 _ALT_KW = r"(?:altitude|height|elevation|alt|agl|the high)"
