@@ -2512,3 +2512,15 @@ def test_session6_a_region_alone_and_the_person_found():
     cube = "Search the forest for the missing person and form a cube around them once found."
     i = read("Actually ring him instead of the cube.", SAR, cube)
     assert (i.mode, i.on_detect) == ("search", "circle")
+
+
+def test_session6_more_region_notations_and_detection_words():
+    for text, bounds in [
+        ("Search 400 by 200 m, bottom-left corner at (-100, -100).", (-100, -100, 300, 100)),
+        ("Set search region: centre (60, 40), width 40, height 30.", (40, 25, 80, 55)),
+    ]:
+        assert read(text, SAR).search_region.bounds() == pytest.approx(bounds), text
+    i = read("Explore the forest until someone spots the missing person, then a cube.", SAR)
+    assert (i.mode, i.on_detect) == ("search", "cube")
+    forest = "Search the forest for the missing person, then encircle the person when found."
+    assert read("Spread them to 6 m apart.", SAR, forest).spacing == 6.0

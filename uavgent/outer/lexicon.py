@@ -367,7 +367,7 @@ _DET_VERB = (
 )
 #: Detection clauses ("when found", "once the person is spotted").
 RX_DETECT = _rx(
-    rf"(?:as soon as|when|once|if|after|upon|on|whenever){_DET_SUBJ}"
+    rf"(?:as soon as|when|once|if|after|upon|on|whenever|until|till){_DET_SUBJ}"
     rf"(?: (?:is|are|has been|have been|gets|get|is being))? {_DET_VERB}"
     r"(?: (?:it|them|him|her))?"
 )
@@ -562,7 +562,7 @@ RX_SPACING_VERB_TO = _rx(
     r"|separate|set the gaps|gaps set|gap set|set the gap)(?: (?:them|it|the drones|the gaps?"
     r"|out|in|down|up))*"
     r"|(?:lower|raise|reduce|increase|cut|bring) the (?:spacing|gaps?|separation))"
-    rf" to {_APPROX}(?P<v>{_N})(?: (?P<u>{_U}))?"
+    rf" to {_APPROX}(?P<v>{_N})(?: (?P<u>{_U}))?(?: apart| from each other)?"
 )
 #: "shrink the circle to 3 m": the size (radius? diameter?) or the spacing? (refused)
 RX_SHAPE_RESIZE_TO = _rx(

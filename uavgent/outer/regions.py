@@ -148,6 +148,8 @@ _KEYWORDS: dict[str, str] = {
     "radius": "RADIUS",
     "diameter": "DIAMETER",
     "across": "DIAMETER",
+    "width": "WIDTHW",
+    "height": "HEIGHTW",
     "out": "OUT",
     "sits": "IS",
     "lies": "IS",
@@ -779,6 +781,14 @@ class _Reader:
 
     def r_centred(self, node: Tree) -> SearchRegion:
         w, h = self._size(node)
+        ((cx, cy),) = self._points(node)
+        return self.box(cx - w / 2, cx + w / 2, cy - h / 2, cy + h / 2)
+
+    def r_centred_wh(self, node: Tree) -> SearchRegion:
+        """ "centre (60, 40), width 40, height 30": width along x, height along y."""
+        w, h = (self.num(c) for c in node.children if _is_tree(c, "num"))
+        if not (w > 0 and h > 0):
+            raise self.err("a box's width and height must be > 0")
         ((cx, cy),) = self._points(node)
         return self.box(cx - w / 2, cx + w / 2, cy - h / 2, cy + h / 2)
 
