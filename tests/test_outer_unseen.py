@@ -2524,3 +2524,26 @@ def test_session6_more_region_notations_and_detection_words():
     assert (i.mode, i.on_detect) == ("search", "cube")
     forest = "Search the forest for the missing person, then encircle the person when found."
     assert read("Spread them to 6 m apart.", SAR, forest).spacing == 6.0
+
+
+def test_session6_chatter_and_polite_formulas():
+    i = read(
+        "We've been walking the path since six this morning and we're exhausted. Please "
+        "could the drones scan the woods for him? He's 74 and has a bad hip.",
+        SAR,
+    )
+    assert i.mode == "search"
+    for text in (
+        "Follow the van. I want 20.",
+        "Follow the van. It's 20.",
+        "Could you follow the red car in a square please? I was thinking 6, but whatever.",
+    ):
+        refused(text, LABELLED)
+    i = read(
+        "Sorry, first week here. Could the drones follow the blue car? A square would be "
+        "good I think. Sorry if that's not how you say it.",
+        LABELLED,
+    )
+    assert groups(i) == {(("car2",), "square")}  # "first week" is no car 1
+    i = read("I would be most grateful if you could follow the van in a spiral.", LABELLED)
+    assert groups(i) == {(("car3",), "spiral")}

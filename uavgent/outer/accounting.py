@@ -55,6 +55,58 @@ _FIRE_SERVICE = frozenset(
 )
 
 
+#: First words of a sentence that tells, not orders ("He's 74 and has a bad hip.", "We've
+#: been walking since six this morning.").
+_TELLERS = frozenset(
+    """he she we i they it there he's she's we've we're we'd i've i'm they're they've it's
+    there's""".split()
+)
+#: Words that make a telling sentence a request or a value after all ("I want 20.").
+_NOT_CHATTER = frozenset(
+    """want wants need needs like prefer would could can should must please make keep set use
+    go fly put give let try stay hold hover move follow track search expect expected mean
+    meant said say think thinking thought guess suggest suggested maybe perhaps whatever
+    about around roughly approximately""".split()
+)
+
+
+def chatter(sp: Spans) -> set[int]:
+    """Tokens of sentences that only tell the operator's story in a command of several
+    sentences: a sentence that starts with a teller ("he", "we've", "it") and that no span
+    read anything from (no target, shape, value, region, verb), with no unit, no request
+    and no negation, of at least four words. Their numbers are no parameters ("He's 74",
+    "since six this morning", "blowing 20 knots")."""
+    sid, s = [], 0
+    for t in sp.tokens:
+        sid.append(s)
+        s += t.text in (".", "!", "?", ";")
+    if len(set(sid)) < 2:
+        return set()
+    read = {
+        *sp.track_k,
+        *sp.search_k,
+        *(m.a for m in sp.mentions),
+        *(g.a for g in sp.group_refs),
+        *(sh.k for sh in sp.shapes),
+        *(r.k for r in sp.regions),
+        *(v.k for v in (*sp.alt_abs, *sp.alt_rel, *sp.spacing_abs, *sp.spacing_rel)),
+    }
+    out: set[int] = set()
+    for n in set(sid):
+        ks = [k for k, x in enumerate(sid) if x == n]
+        words = [sp.tokens[k].text for k in ks]
+        if words[0] not in _TELLERS or read & set(ks) or set(words) & _NOT_CHATTER:
+            continue
+        if any(sp.structural[k] for k in ks) or "?" in words:
+            continue
+        if sum(w.isalpha() for w in words) < 4:  # "It's 20.": a value, said short
+            continue
+        if set(words) & (MEANINGFUL_WORDS | set(UNIT_FACTOR) | set(SHAPE_WORDS)):
+            continue
+        out |= set(ks)
+    return out
+
+
 def account(sp: Spans, colours: frozenset[str] = frozenset()) -> None:
     """Refuse a command whose meaningful words were not all placed.
 
@@ -67,6 +119,7 @@ def account(sp: Spans, colours: frozenset[str] = frozenset()) -> None:
         Naming the unsupported action, the vague amount or the words no span placed.
     """
     used = set(sp.enum_markers) | set(range(len(sp.tokens))).difference(sp.unclaimed)
+    used |= chatter(sp)
     vague, unsupported, unplaced = [], [], []
     m = RX_UNSUPPORTED_PHRASE.search(sp.prepared)
     if m:

@@ -1030,6 +1030,12 @@ RX_COURTESY = _rx(
     r"|(?:ord1|first)(?= *[.;!?]| *$| , (?!(?:and )?(?:then|after|next)\b))"
     r"|(?<!the )(?<!a )(?:ord1|first)(?= and (?!then\b)(?!the\b)(?!ord)(?!\w+ (?:car|van)))"
     r"|nothing fancy"
+    # polite and apologetic formulas: "I would be most grateful", "sorry if that's not how
+    # you say it", "that's quite enough chasing for now" (before a stop)
+    r"|(?:i(?: would|'d) be )?most (?:grateful|kind|obliged|appreciative)"
+    r"|(?:sorry )?if (?:that's|that is|that|this is|it's|it is|it) not (?:how you say it|the right"
+    r" (?:word|way to say it)|how it's said)"
+    r"|(?:that's |that is )?quite enough (?:chasing|searching|of that)(?: for (?:now|today))?"
     r"|^(?:roger|copy(?: that)?|wilco|understood|affirmative|got it|will do)(?: ,| \.)?"
     r"|(?:an?|[0-9]+|a few|few|several) (?:hours?|minutes?|mins?|days?|weeks?) ago"
     # "the briefing ran forty minutes over", "gusts of up to 40 km/h are expected"

@@ -793,6 +793,14 @@ def _narrow_wider_mentions(f: Found) -> None:
         ]
 
 
+#: Nouns after an ordinal that make it a time or a count of something else ("first week
+#: here", "the second time").
+_TIME_NOUNS = frozenset(
+    """week weeks day days time times shift shifts month year night try attempt job thing
+    priority step thought""".split()
+)
+
+
 def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     """Words that shape the groups: together, individually, the others, except, drop,
     swap, same, respectively (each claimed where it is read)."""
@@ -812,6 +820,9 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             continue
         if k > 0 and doc.toks[k - 1].text not in ("the", "and", ",", ";", "."):
             continue  # "for a second", "first of all": not a reference
+        if doc.token(k + 1) in _TIME_NOUNS:
+            doc.claim(k, k + 2)  # "first week here", "second time today": not a reference
+            continue
         end = k + 2 if one else k + 1
         groups_named = f.group_refs or any(
             x.text in GROUP_NOUNS | GROUP_PLURALS
