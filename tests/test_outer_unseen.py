@@ -2547,3 +2547,47 @@ def test_session6_chatter_and_polite_formulas():
     assert groups(i) == {(("car2",), "square")}  # "first week" is no car 1
     i = read("I would be most grateful if you could follow the van in a spiral.", LABELLED)
     assert groups(i) == {(("car3",), "spiral")}
+
+
+def test_session6_probe_findings():
+    for text in (
+        "the lake is off limits",
+        "the lake is clear",
+        "to the lake",
+        "take the drones over to the lake",
+        "above the forest at 40 m",
+        "circle 40 m around (100, 50)",
+        "um, where is the person?",
+    ):
+        refused(text, SAR)
+    refused("where is the red car?", LABELLED)
+    forest = "Search the forest for the missing person, then encircle the person when found."
+    for text in ("Got him? circle him.", "have you found him? circle him"):
+        assert read(text, SAR, forest).mode == "search", text
+    try:  # "push" may move the box; it must not move one side out
+        i = read("push the box 30 m north", SAR, forest)
+        assert i.search_region.bounds() != (0, 0, 200, 180)
+    except IntentError:
+        pass
+    i = read("track car 1 and car 2 in a circle and car 3 with one V", LABELLED)
+    assert groups(i) == {(("car1",), "circle"), (("car2",), "circle"), (("car3",), "v")}
+    assert len(read("track car 1 and car 2, one circle, 5 m radius", LABELLED).groups) == 1
+    n = len(read("track car 2 and car 3, one circle between the two of them", LABELLED).groups)
+    assert n == 1
+    i = read("track car 1 and car 2, each car in a circle", LABELLED)
+    assert groups(i) == {(("car1",), "circle"), (("car2",), "circle")}
+    assert len(read("track all three cars in a line, and each car at 20 m", LABELLED).groups) == 1
+    i = read("Put a square on each of the two cars and a circle on the van.", LABELLED)
+    assert len(i.groups) == 3
+    for text in (
+        "search within 60 m of (100, 50), the western half",  # crashed (not simple)
+        "search 40 m around (100, 50), drop the southern half",
+    ):
+        assert read(text, SAR).search_region.kind == "polygon"
+    for text in (
+        "search the forest for the person walking a dog",
+        "the dog walker, search the forest",
+    ):
+        assert read(text, SAR).mode == "search"
+    assert read("search the forest; other than that, 10 m spacing", SAR).spacing == 10.0
+    assert read("look all over the forest", SAR).search_target is None

@@ -212,6 +212,8 @@ def refuse_questions(sp: Spans) -> None:
         raise IntentError(f"{w!r} is a question, not an order; say what the swarm should do", [w])
     order_sents = {sid[k] for k in (*sp.track_k, *sp.search_k)} | {sid[r.k] for r in sp.regions}
     order_sents |= {sid[sh.k] for sh in sp.shapes}
+    if not order_sents:  # "where is the red car?": a target named only in a question
+        order_sents = {sid[m.a] for m in sp.mentions}
     if not order_sents:
         return
     for s in order_sents:
@@ -382,7 +384,7 @@ _RX_REGION_MINUS = re.compile(
     r"|cleared|checked)|(?:is|are|was|has been|have been)"
     r" (?:done|searched|covered|cleared|checked))"
     # "the forest minus the clearing", "except the car park": a hole in the region
-    r"|\b(?:excluding|except(?: for)?|minus|apart from|other than|leaving out)\b"
+    r"|\b(?:excluding|except(?: for)?|minus|apart from|other than(?! that)|leaving out)\b"
 )
 #: A compass word beside a named region ("the northern forest", "the forest north").
 _COMPASS = r"(?:north|south|east|west)(?:ern)?(?:(?: - |[- ])?(?:east|west)(?:ern)?)?"

@@ -80,6 +80,8 @@ from uavgent.outer.lexicon import (
     CLAUSE_PUNCT,
     KNOWN_WORDS,
     NOT_SEARCH_TARGETS,
+    PERSON_NOUNS,
+    SEARCH_PEOPLE,
     SEARCH_TARGET_STOP,
     SHAPE_WORDS,
     TRACK_VERBS,
@@ -312,6 +314,8 @@ def _shaped_the_found(sp: Spans, ctx: InterpretContext, cur: Intent) -> Spans | 
     words = [t.text for t in sp.tokens]
     if set(words) & _LATER_LINKS or not set(words) & _FOUND_NOW or sp.replaced is not None:
         return None  # "ring him instead of the cube", "a square around her": on detection
+    if "?" in words:  # "Got him? circle him.": is he found?
+        return None
     if sp.mentions:
         return sp if all(m.names == ctx.target_names for m in sp.mentions) else None
     k = sp.shapes[0].k
@@ -328,6 +332,13 @@ _STAY_WORDS = frozenset(
     """hold hover hovering stay remain form forming make keep station park loiter wait sit
     land position""".split()
 )
+#: Words beside a region that make it no order to search it: a report or a warning ("the
+#: lake is off limits", "the forest has been searched"), a place to go ("to the lake",
+#: "above the forest").
+_NOT_A_SEARCH = frozenset(
+    """is are was were has have had been be to towards toward above over back get off
+    limits dangerous clear avoid not no never don't stay away unsafe closed""".split()
+)
 #: Verbs that send the swarm to a place when "to"/"over"/... follows ("go to the lake").
 _SEND_VERBS = frozenset("go fly move head send take bring".split())
 
@@ -337,8 +348,14 @@ def _region_alone(sp: Spans) -> bool:
     20 to 180 - that's your box, go."): a search of it, the only thing a region is for."""
     if not sp.regions or sp.track_k or sp.mentions or sp.stop is not None:
         return False
-    if {t.text for t in sp.tokens} & _STAY_WORDS:
-        return False
+    toks = [t.text for t in sp.tokens]  # ("that's your box": "is" after "that" reports not)
+    said = {  # (outside the region's own words: "x 40 to 120")
+        w
+        for j, w in enumerate(toks)
+        if not sp.structural[j] and not (w == "is" and j and toks[j - 1] == "that")
+    }
+    if said & _STAY_WORDS or said & _NOT_A_SEARCH or sp.tokens[0].text in SHAPE_WORDS:
+        return False  # "the lake is off limits", "to the lake", "circle 40 m around (x, y)"
     words = [t.text for t in sp.tokens]
     if any(
         w in _SEND_VERBS and nxt in ("to", "towards", "over", "into", "above")
@@ -635,6 +652,17 @@ def _region(sp: Spans, ctx: InterpretContext, base: SearchRegion | None) -> Sear
     return region
 
 
+def _as_polygon(geom: shapely.Polygon, words: str) -> SearchRegion:
+    """The search polygon of a shapely result (a cut or grown region), its near-repeated
+    vertices merged (1 mm); an IntentError naming ``words`` when it is no simple polygon."""
+    geom = shapely.remove_repeated_points(geom, 1e-3).simplify(1e-6)
+    try:
+        return SearchRegion.polygon(np.asarray(geom.exterior.coords)[:-1])
+    except (ValueError, ValidationError):
+        msg = f"{words!r}: the region this leaves is not one simple area"
+        raise IntentError(msg, [words]) from None
+
+
 def grown(region: SearchRegion, e: Expansion) -> SearchRegion:
     """``region`` scaled by ``e.factor``, or with ``e.margin`` metres added on every side
     (a box stays a box; a polygon's sides move out in parallel, mitred corners).
@@ -651,7 +679,7 @@ def grown(region: SearchRegion, e: Expansion) -> SearchRegion:
         d = e.margin
         return SearchRegion.box(x0 - d, y0 - d, x1 + d, y1 + d)
     out = shapely.buffer(region.geometry(), e.margin, join_style="mitre")
-    return SearchRegion.polygon(np.asarray(out.exterior.coords)[:-1])
+    return _as_polygon(out, e.words)
 
 
 def moved_side(region: SearchRegion | None, b: SideBound) -> SearchRegion:
@@ -702,13 +730,14 @@ def half_of(region: SearchRegion, side: str, fraction: float = 0.5) -> SearchReg
     part = shapely.intersection(region.geometry(), shapely.box(*keep))
     if not isinstance(part, shapely.Polygon) or part.is_empty:
         return None
-    return SearchRegion.polygon(np.asarray(part.exterior.coords)[:-1])
+    return _as_polygon(part, side)
 
 
 def _refuse_not_a_person(words: list[str]) -> None:
     """ "search the forest for the missing dog": the detector finds the person, not that."""
     bad = [w for w in words if w in NOT_SEARCH_TARGETS]
-    if bad:
+    people = set(words) & (PERSON_NOUNS | SEARCH_PEOPLE)
+    if bad and not people:  # (not "the person walking a dog", "the dog walker")
         said = " ".join(words)
         raise IntentError(
             f"{said!r}: the swarm searches for the missing person, not a {bad[0]}", [said]

@@ -259,9 +259,18 @@ GUARD_WORDS = frozenset(
 #: Words that end the description of what is sought ("search for a man in ...").
 SEARCH_TARGET_STOP = frozenset(
     """and when once in within inside at on near around then if with using before after by
-    from to until while across throughout over under through""".split()
+    from to until while across throughout over under through all anyone anybody someone
+    somebody everyone everybody""".split()
 )
 
+#: Words for people in a search's description ("the dog walker", "the pilot of the plane"):
+#: with one, the description is of a person.
+SEARCH_PEOPLE = frozenset(
+    """pilot driver rider walker owner hunter fisherman swimmer skier climber hiker boy girl
+    lady gentleman dad mum mom father mother brother sister son daughter grandfather
+    grandmother grandma grandpa husband wife friend tourist student patient kid teenager
+    toddler baby""".split()
+)
 #: Things a search may name that are not the person the swarm's detector looks for ("the
 #: missing dog", "a lost backpack"): refused, never searched for as if they were.
 NOT_SEARCH_TARGETS = frozenset(
@@ -313,7 +322,11 @@ RX_EXPAND = _rx(
     rf"(?: its size| the size)?))?"
 )
 _GROW = r"(?:expand|enlarge|widen|grow|extend|increase|broaden|pad|stretch|push)"
-_AREA = r"(?: it| them|(?: the)?(?: size of the)?(?: search)?(?: area| region| zone| box)?)"
+_AREA = r"(?: the)?(?: size of the)?(?: search)?(?: area| region| zone| box)?"
+#: The region, or "it": "extend it north to y = 150" (one side moved, not a margin).
+_AREA_IT = rf"(?: it|{_AREA})"
+#: Verbs that move one side out (not "push", which may move the whole box).
+_EXTEND = r"(?:extend|expand|widen|grow|enlarge|stretch|broaden)"
 #: A margin on every side: "expand the search region by 50 m on every side".
 RX_MARGIN = _rx(
     rf"{_GROW}{_AREA} by (?P<v>{_N}) (?P<u>{_U})(?: (?:on|at|to) (?:every|each|all|both)"
@@ -327,15 +340,15 @@ RX_MARGIN_SIDES = _rx(
 #: "shrink the box by 25 m on each side": a margin taken in.
 RX_MARGIN_IN = _rx(
     rf"(?:shrink|reduce|tighten|contract|narrow|pull in){_AREA}(?: in)? (?:by )?(?P<v>{_N})"
-    rf" (?P<u>{_U})(?: in(?:wards)?)? (?:on|at|from) (?:every|each|all|both) sides?"
+    rf" (?P<u>{_U})(?: in(?:wards)?)? (?:on|at|from) (?:every|each|all) sides?"
 )
 #: One side moved out by an amount: "extend it east by 50", "push the box 30 m north".
 RX_EXTEND_BY = _rx(
-    rf"{_GROW}{_AREA}(?: out)? (?P<dir>east|west|north|south)(?:wards?)? by (?P<v>{_N})"
+    rf"{_EXTEND}{_AREA_IT}(?: out)? (?P<dir>east|west|north|south)(?:wards?)? by (?P<v>{_N})"
     rf"(?: (?P<u>{_U}))?"
 )
 RX_EXTEND_BY_AFTER = _rx(
-    rf"{_GROW}{_AREA}(?: out)? (?:by )?(?P<v>{_N}) (?P<u>{_U})(?: further| more| out)?"
+    rf"{_EXTEND}{_AREA_IT}(?: out)? (?:by )?(?P<v>{_N}) (?P<u>{_U})(?: further| more| out)?"
     r"(?: to the)? (?P<dir>east|west|north|south)(?:wards?)?"
 )
 #: "go 20 m further out on every side": a margin too.
@@ -345,7 +358,7 @@ RX_MARGIN_OUT = _rx(
 )
 #: One side moved out to a line: "extend the search east as far as x = 320".
 RX_EXTEND_TO = _rx(
-    rf"{_GROW}{_AREA} (?P<dir>east|west|north|south)(?:wards?)? (?:as far as|up to|out to|to"
+    rf"{_GROW}{_AREA_IT} (?P<dir>east|west|north|south)(?:wards?)? (?:as far as|up to|out to|to"
     rf"|until|till)(?: the line)? (?P<ax>x|y) (?:=|is) (?P<v>{_N})(?: (?P<u>{_U}))?"
 )
 #: "search area" and similar nouns (not a search verb).
@@ -810,7 +823,7 @@ _SHAPES_RX = "|".join(sorted(SHAPE_WORDS))
 RX_ONE_SHAPE_SHARED = _rx(
     rf"(?:(?P<w>with|using) )?(?P<one>one|1|a single) (?:{_SHAPES_RX}|v|vee)(?: formation)?"
     r"(?: (?P<tail>(?:between|for|over|around|covering|on) (?:them|both of them|them both|both"
-    r"|the two(?: of them)?|the pair)))?(?= *[.,;!?]| *$)"
+    r"|the (?:two|2)(?: of them)?|the pair)))?(?= *[.,;!?]| *$)"
 )
 #: "car 1 goes in the circle with car 2", "a ring with car 1 and car 3 in it": the targets
 #: share the shape (only the words in groups ``w`` are claimed; the shape is a shape's).

@@ -262,6 +262,8 @@ def _introduces(doc: Doc, b: int) -> bool:
 
 #: Words after "each" that give every one of the targets before it its own group ("all
 #: three cars, each in a circle", "the three vehicles ... that each be tracked").
+#: ("each in turn", "each in sequence": one after another, not one group each)
+_EACH_IN_ORDER = frozenset("turn sequence order succession".split())
 _EACH_OWN_NEXT = frozenset(
     "be is gets get with in its their forming making flying taking a an".split()
 )
@@ -742,18 +744,48 @@ def _sentence_of(doc: Doc) -> list[int]:
     return out
 
 
+def _each_over_the_named(doc: Doc, f: Found) -> None:
+    """ "Three cars, ..., each car one grid": "each car" with a formation right after it
+    gives every car its own group, over a collective mention of the same cars; beside
+    named targets ("car 1 and car 2, each car in a circle") it is those targets, each in
+    its own group (not "every one of them", the paper's collective)."""
+    each = [
+        m
+        for m in f.mentions
+        if m.each
+        and m.words.startswith("each")
+        and any(doc.text(j) in SHAPE_WORDS for j in range(m.b, min(m.b + 4, len(doc))))
+    ]
+    if not each or any(m.a > each[0].b for m in f.mentions):
+        return  # ("a square on each of the two cars and a circle on the van": as said)
+    named = [m for m in f.mentions if not (m.each or m.collective)]
+    if named:
+        f.mentions = [m for m in f.mentions if m not in each]
+        f.individually = True
+        return
+    f.mentions = [
+        m
+        for m in f.mentions
+        if not (m.collective and any(set(m.names) <= set(e.names) for e in each))
+    ]
+
+
 def _one_shape_shared(doc: Doc, f: Found) -> None:
     """ "track car 1 and car 2, one V between them", "... with one V": one group over the
     targets named before the shape in its sentence."""
     for m in list(RX_ONE_SHAPE_SHARED.finditer(doc.view)):
-        if not (m.group("tail") or m.group("w")):
-            continue
         a = doc.starts.get(m.start())
+        if a is None or not (m.group("tail") or m.group("w") or doc.token(a - 1) == ","):
+            continue  # (", one circle, 5 m radius": the list before shares it)
         oa, ob = doc.span(m, "one")
-        if a is None or not doc.free(oa, ob):
+        if not doc.free(oa, ob):
             continue
         sid = _sentence_of(doc)
-        before = [x for x in f.mentions if x.b <= a and sid[x.a] == sid[a]]
+        shaped = [k for k in range(a) if doc.text(k) in SHAPE_WORDS or doc.text(k) in ("v", "vee")]
+        start = shaped[-1] if shaped else -1  # "car 1 and car 2 in a circle and car 3 with
+        before = [  # one V": only car 3 is before the V
+            x for x in f.mentions if start < x.a and x.b <= a and sid[x.a] == sid[a]
+        ]
         if len({n for x in before for n in x.names}) < 2:
             continue
         f.together |= {doc.clause[a]} | {doc.clause[x.a] for x in before}
@@ -901,6 +933,8 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         ):
             doc.claim(k, k + 1)
     for k in range(1, len(doc)):  # "the three vehicles ... that each be tracked": each one
+        if doc.token(k + 2) in _EACH_IN_ORDER:
+            continue
         if doc.text(k) == "each" and doc.token(k + 1) in _EACH_OWN_NEXT:
             if any(m.collective and m.b <= k for m in f.mentions):
                 f.individually = True
@@ -1154,13 +1188,7 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             f.dropped += subjects
             f.mentions = [m for m in f.mentions if m not in subjects]
     _narrow_wider_mentions(f)
-    each = [m for m in f.mentions if m.each and m.words.startswith("each")]  # "three cars,
-    # ..., each car one grid" (not "every one of them": the paper's collective)
-    f.mentions = [
-        m
-        for m in f.mentions
-        if not (m.collective and any(set(m.names) <= set(e.names) for e in each))
-    ]
+    _each_over_the_named(doc, f)
     said = {t.text for t in doc.toks}
     lone_all = "all" in said and len(f.current_targets) == 1  # "track them all" beside one car
     if f.current_targets and "them" in said and not lone_all:  # "split
