@@ -2591,3 +2591,25 @@ def test_session6_probe_findings():
         assert read(text, SAR).mode == "search"
     assert read("search the forest; other than that, 10 m spacing", SAR).spacing == 10.0
     assert read("look all over the forest", SAR).search_target is None
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "circle for one group, square for another, cross for the third",
+        "circle for one group, square for another, cross for the third, in that order.",
+        "a circle, a square and a cross, one per group",
+        "I want three different shapes now, a circle, a square and a cross, one per group.",
+        "each group its own shape - circle, then square, then cross",
+        "each group its own shape: circle, square, cross",
+    ],
+)
+def test_session6_shape_lists_over_the_live_groups(text):
+    i = read(text, CARS_LIVE, "Follow the group of cars in a grid formation.")
+    assert groups(i) == {(("car1",), "circle"), (("car2",), "square"), (("car3",), "cross")}
+
+
+def test_session6_shape_lists_must_match_the_groups():
+    after = "Follow the group of cars in a grid formation."
+    refused("each group its own shape: circle, square", CARS_LIVE, after)
+    refused("a circle and a square, one per group", CARS_LIVE, after)

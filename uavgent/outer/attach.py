@@ -73,15 +73,21 @@ def live_groups(ctx: InterpretContext, cur: Intent | None) -> list[tuple[str, ..
     return [(n,) for n in ctx.target_names]
 
 
+_EVERY = frozenset(("each", "every"))
+
+
 def enumeration(sp: Spans, ctx: InterpretContext) -> list[ShapeMention] | None:
     """'one group forms a circle, one a square, and one a cross' -> shapes in order; also
     'for the three groups: circle, square and cross, in that order' (no target named)."""
+    refs = sp.group_refs  # "each group its own shape: circle, square, cross": all groups
+    every = len(refs) == 1 and refs[0].index is None and refs[0].words.split()[0] in _EVERY
+    own = every and any(t.text == "own" for t in sp.tokens)
     if (
-        sp.respectively
+        (sp.respectively or own)
         and len(sp.shapes) >= 2
-        and not sp.group_refs
+        and (not refs or every)
         and all(m.collective for m in sp.mentions)
-        and (sp.group_count is not None or any(t.text == "groups" for t in sp.tokens))
+        and (sp.group_count is not None or any(t.text in ("groups", "group") for t in sp.tokens))
     ):
         return list(sp.shapes)
     if len(sp.shapes) < 2 or not sp.enum_markers or sp.group_refs:

@@ -925,7 +925,12 @@ RX_SAME = _rx(
     r"|as before"
 )
 #: Shapes listed in the order of the targets.
-RX_RESPECTIVELY = _rx(r"respectively|in (?:that|this|the same) order|in order")
+RX_RESPECTIVELY = _rx(
+    r"respectively|in (?:that|this|the same) order|in order"
+    # "a circle, a square and a cross, one per group", "each group its own shape: ..."
+    r"|(?:one|1) (?:per|for each|for every|to each|to every|each) group"
+    r"|(?:each|every) group (?:gets |takes |with |in )?its own(?: shape| formation)?"
+)
 #: A correction of a target: "follow the van, no, (not the van,) the red car" -> the red car.
 #: (Claimed target words show as NUL characters in the finders' view.)
 RX_TARGET_CORRECTION = re.compile(

@@ -832,6 +832,10 @@ def _unsupported(w: str) -> None:
     raise IntentError(f"unsupported formation {w!r}; valid shapes: {', '.join(FORMATIONS)}", [w])
 
 
+#: "three different shapes", "two formations": a count of the formations named.
+_RX_N_SHAPES = re.compile(
+    r"(?<!\S)(?P<n>[0-9]+) (?:different |distinct |separate )?(?:shapes|formations)(?!\S)"
+)
 #: "among the three", "between the two": the targets just named.
 _RX_AMONG_THE_N = re.compile(
     r"(?<!\S)(?:among|amongst|between|across|over) (?:all )?the (?P<n>[0-9])(?!\S)"
@@ -846,6 +850,9 @@ def find_misc_words(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             if inside and (t.text in ("equal", "same", "even", "out") or t.num == 50):
                 doc.claim(k, k + 1)  # "50/50", "even the groups out"
     named = {n for x in f.mentions if not x.collective for n in x.names}
+    for m, a, b in doc.find(_RX_N_SHAPES):  # "three different shapes: ...": those named
+        if as_int(float(m.group("n"))) == len(f.shapes) > 1:
+            doc.claim(a, b)
     for m, a, b in doc.find(_RX_AMONG_THE_N):  # "share the drones equally among the three"
         if int(m.group("n")) == len(named) > 1:
             doc.claim(a, b)

@@ -16,6 +16,7 @@ from uavgent.outer.lexicon import (
     CLAUSE_PUNCT,
     COLORS,
     DRONE_WORDS,
+    ENUM_MARKERS,
     GENERIC_NOUNS,
     GROUP_NOUNS,
     GROUP_PLURALS,
@@ -856,6 +857,11 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             doc.claim(k, k + 2)  # "first week here", "second time today": not a reference
             continue
         end = k + 2 if one else k + 1
+        marks = [j for j in range(k) if doc.toks[j].src == "one" or doc.text(j) in ENUM_MARKERS]
+        if enumerating and ordinal == len(marks) + 1 and len(marks) >= 2:
+            f.enum_markers.append(k)  # "circle for one group, square for another, cross for
+            doc.claim(k, end)  # the third": the last of the enumeration
+            continue
         groups_named = f.group_refs or any(
             x.text in GROUP_NOUNS | GROUP_PLURALS
             and not (j == 0 and doc.token(1) in _AFTER_GROUP_VERB)  # "Group the first two ..."
