@@ -2613,3 +2613,20 @@ def test_session6_shape_lists_must_match_the_groups():
     after = "Follow the group of cars in a grid formation."
     refused("each group its own shape: circle, square", CARS_LIVE, after)
     refused("a circle and a square, one per group", CARS_LIVE, after)
+
+
+def test_session6_colour_pairs_middle_car_swarm_split_and_leave_alone():
+    for text in (
+        "red: triangle / blue: spiral / white: cross",
+        "red: triangle, blue: spiral, white: cross",
+    ):
+        i = read(text, LABELLED)
+        assert groups(i) == {(("car1",), "triangle"), (("car2",), "spiral"), (("car3",), "cross")}
+    assert groups(read("Red: circle the van", LABELLED)) == {(("car3",), "circle")}
+    i = read("Track them like this: the middle car in a cross, the last car in a circle.", LABELLED)
+    assert groups(i) == {(("car2",), "cross"), (("car3",), "circle")}
+    i = read("Split 24 drones equally over the red and blue cars, squares for both.", LABELLED)
+    assert i.even_split and [g.drones for g in i.groups] == [None, None]
+    refused("Split 20 drones equally over the red and blue cars", LABELLED)
+    i = read("Track both cars but leave the van alone.", LABELLED)
+    assert {n for g in i.groups for n in g.targets} == {"car1", "car2"}

@@ -252,7 +252,9 @@ def find_radio(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             if t.text in (".", ";", "!", "?"):
                 break
             later.append(t.text)
-        targets_after = bool(set(later) & (names | TARGET_NOUNS))
+        # (not a colour of its own pair: "red: triangle, blue: spiral, white: cross")
+        said = [w for j, w in enumerate(later) if later[j + 1 : j + 2] != [":"]]
+        targets_after = bool(set(said) & (names | TARGET_NOUNS))
         lone_label = len(words) == 1 and named <= labels and shaped_next and not targets_after
         if named - {"and", "or", "the", "a", "an", "with", "to"} and not lone_label:
             claim_if_no_order(ks)

@@ -436,11 +436,16 @@ def find_targets(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                 k += 3
                 continue
         # -- ordinal + noun: "the first car", "the last target"
-        if (w.startswith("ord") or w == "last") and nxt is not None and nxt.isalpha():
+        middle = w == "middle" and k > 0 and doc.toks[k - 1].text == "the"
+        if (w.startswith("ord") or w == "last" or middle) and nxt is not None and nxt.isalpha():
             nm = tg.members(singular(nxt))
             if nm is not None:
                 ordered = tg.ordered(singular(nxt), nm)
-                i = (doc.toks[k].ordinal or 0) - 1 if w != "last" else len(ordered) - 1
+                i = (doc.toks[k].ordinal or 0) - 1
+                if w == "last":
+                    i = len(ordered) - 1
+                elif middle:  # "the middle car" of three (none of an even number)
+                    i = len(ordered) // 2 if len(ordered) % 2 else -1
                 a = article_start(doc, k)
                 name = ordered[i] if 0 <= i < len(ordered) else None
                 read_mention(doc, ctx, f, a, k + 2, [name] if name else [], lenient)
@@ -1060,6 +1065,8 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                 [w],
             )
         doc.claim(a, b)
+        if doc.text(b) in ("leave", "leaving") and nxt[0].a == b + 1:
+            doc.claim(b, b + 1)  # "both cars but leave the van alone"
         out = {n for m in nxt for n in m.names}
         f.mentions = [m for m in f.mentions if m not in nxt]
         f.mentions = [_without(m, out) if m in wider else m for m in f.mentions]
