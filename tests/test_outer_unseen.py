@@ -2630,3 +2630,44 @@ def test_session6_colour_pairs_middle_car_swarm_split_and_leave_alone():
     refused("Split 20 drones equally over the red and blue cars", LABELLED)
     i = read("Track both cars but leave the van alone.", LABELLED)
     assert {n for g in i.groups for n in g.targets} == {"car1", "car2"}
+
+
+def test_session6_polite_and_non_native_registers():
+    live = "Follow the group of cars in a grid formation."
+    i = read(
+        "Now, if you'd be so kind, one group could do a spiral, one a grid and the last a sphere.",
+        CARS_LIVE,
+    )
+    assert groups(i) == {(("car1",), "spiral"), (("car2",), "grid"), (("car3",), "sphere")}
+    i = read(
+        "could one of the groups form a circle, one a square, and the last one a cross?",
+        CARS_LIVE,
+        live,
+    )
+    assert groups(i) == {(("car1",), "circle"), (("car2",), "square"), (("car3",), "cross")}
+    i = read(
+        "the red car and the white van, the former in a triangle and the latter in a line", LABELLED
+    )
+    assert groups(i) == {(("car1",), "triangle"), (("car3",), "line")}
+    refused("the former in a line", LABELLED)
+    i = read(
+        "Let us consider two targets, the blue car and the red car. Track them in a line.", LABELLED
+    )
+    assert {n for g in i.groups for n in g.targets} == {"car1", "car2"}
+    assert groups(read("follow the van in a quadrate formation", LABELLED)) == {
+        (("car3",), "square")
+    }
+    assert groups(read("follow the white camionette in a triangle", LABELLED)) == {
+        (("car3",), "triangle")
+    }
+    assert read(
+        "put a square round each of the three cars, would you? Spread them equally.", LABELLED
+    ).even_split
+    i = read(
+        "Three suspect try to escape. Make a circle like a police dragnet and follow all "
+        "three target.",
+        LABELLED,
+    )
+    assert i.groups[0].all_targets
+    assert read("the eight drones search the lake", SAR).mode == "search"
+    refused("the five drones search the lake", SAR)

@@ -844,11 +844,9 @@ def _fresh(
         kept = cur.on_detect if keep and cur.on_detect else "circle"
         data["on_detect"] = only_shape(sp.shapes, SEVERAL_ON_DETECT) or kept
         data["search_target"] = _search_target(sp, ctx)
-        if sp.drones:
-            for d in sp.drones:
-                words, is_all = d.words, d.all_drones
-                if not is_all:
-                    raise IntentError(f"{words!r}: drone counts need a target group", [words])
+        for d in sp.drones:  # ("the eight drones search the lake": the whole swarm)
+            if not d.all_drones and d.n != ctx.n_drones:
+                raise IntentError(f"{d.words!r}: drone counts need a target group", [d.words])
         return _make(sp, ctx, **data)
     data["search_region"] = _region(sp, ctx, None)
     if mode == "track" or mentions or sp.group_refs:

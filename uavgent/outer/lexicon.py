@@ -33,6 +33,7 @@ SHAPE_WORDS: dict[str, str] = {
     **{a: c for a, c in FORMATION_ALIASES.items() if a.isalpha() and a != "plus"},
     "grids": "grid",
     "matrix": "grid",
+    "quadrate": "square",  # non-native (German "Quadrat", Latin "quadratum")
     "orbit": "circle",
     "orbits": "circle",
     "orbiting": "circle",
@@ -91,6 +92,7 @@ RX_EVEN_PHRASE = re.compile(
     r" (?:equal|equally|evenly)\b"
     r"|\b(?:same|equal|even)[- ]sized? groups\b|\bgroups of (?:the )?(?:same|equal) size\b"
     r"|\bbalance (?:the |out the )?(?:groups|drones|numbers|swarm)\b"
+    r"|\bspread (?:them|the drones|the swarm|it) (?:out )?(?:equally|evenly)\b"
     r"|\b(?:the )?same number of (?:drones|uavs)(?: (?:on|in|for|per) (?:each|every))\b"
 )
 
@@ -192,7 +194,7 @@ ORDINALS = {
 VEHICLE_NOUNS = frozenset(
     """car truck van bus vehicle suv sedan motorcycle motorbike bike bicycle lorry jeep
     taxi boat ship hatchback pickup coupe wagon minivan convertible limousine limo scooter
-    tractor trailer ambulance""".split()
+    tractor trailer ambulance motor camionette camioneta""".split()
 )
 #: Nouns for person targets ("the hiker").
 PERSON_NOUNS = frozenset(

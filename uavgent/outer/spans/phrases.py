@@ -849,7 +849,7 @@ def find_misc_words(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         f.even = True
         for k, t in enumerate(doc.toks):  # "equal" is placed (an edit verb stays an edit verb)
             inside = t.start >= m.start() and t.end <= m.end()
-            if inside and (t.text in ("equal", "same", "even", "out") or t.num == 50):
+            if inside and (t.text in ("equal", "same", "even", "out", "spread") or t.num == 50):
                 doc.claim(k, k + 1)  # "50/50", "even the groups out"
     named = {n for x in f.mentions if not x.collective for n in x.names}
     for m, a, b in doc.find(_RX_N_SHAPES):  # "three different shapes: ...": those named

@@ -129,7 +129,9 @@ def read_mention(
             if apart:  # "both to 30 m": the groups flown, each as it is
                 each, collective = True, False
     if count is not None and count != len(names):
-        if collective and _introduces(doc, b):  # "two targets to follow: ..." names them next
+        listed = doc.text(b) == "," and (doc.token(b + 1) == "the" or doc.token(b + 1) in COLORS)
+        if collective and (_introduces(doc, b) or listed):  # "two targets to follow: ...",
+            # "two targets, the blue car and the red car": named next
             f.previews.append(Preview(a, b, words, count))
             return
         fail(
@@ -535,8 +537,9 @@ def find_targets(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                     j, noun = k + 2, after
             cnt = as_int(doc.toks[k].num)
             nm = tg.members(singular(noun)) if is_plural(noun) else None
-            if nm is None and not is_plural(noun) and doc.text(k - 1) == "the":
-                sing = tg.members(noun)  # non-native "the three car": all of them
+            lead = doc.text(k - 1) if k > 0 else None  # (not "stay 3 car lengths behind")
+            if nm is None and not is_plural(noun) and lead in (None, "the", ".", ",", ";"):
+                sing = tg.members(noun)  # non-native "(the) three car": all of them
                 nm = sing if sing is not None and cnt is not None and cnt == len(sing) > 1 else None
             if nm is not None and cnt is not None:
                 nm = tg.ordered(singular(noun), nm)
@@ -839,10 +842,26 @@ _TIME_NOUNS = frozenset(
 )
 
 
+def _former_and_latter(doc: Doc, ctx: InterpretContext, f: Found) -> None:
+    """ "the red car and the white van, the former in a triangle and the latter in a line":
+    the first and the second of exactly two targets named one by one before."""
+    for k in range(1, len(doc)):
+        w = doc.text(k)
+        if w not in ("former", "latter") or doc.toks[k - 1].text != "the" or doc.claimed[k]:
+            continue
+        before = [m for m in f.mentions if m.b <= k - 1 and not (m.collective or m.each)]
+        names = list(dict.fromkeys(n for m in before for n in m.names))
+        if len(names) != 2:
+            words = doc.words(k - 1, k + 1)
+            raise IntentError(f"{words!r}: of which two targets? name it", [words])
+        read_mention(doc, ctx, f, k - 1, k + 1, [names[0] if w == "former" else names[1]], False)
+
+
 def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     """Words that shape the groups: together, individually, the others, except, drop,
     swap, same, respectively (each claimed where it is read)."""
     n = len(ctx.target_names)
+    _former_and_latter(doc, ctx, f)
     for k, t in enumerate(doc.toks):  # bare ordinals: "..., second a square, third a cross"
         if doc.claimed[k]:
             continue
@@ -863,7 +882,11 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             continue
         end = k + 2 if one else k + 1
         marks = [j for j in range(k) if doc.toks[j].src == "one" or doc.text(j) in ENUM_MARKERS]
-        if enumerating and ordinal == len(marks) + 1 and len(marks) >= 2:
+        if (
+            ordinal == len(marks) + 1
+            and len(marks) >= 2
+            and any(x.text in GROUP_NOUNS | GROUP_PLURALS for x in doc.toks)
+        ):
             f.enum_markers.append(k)  # "circle for one group, square for another, cross for
             doc.claim(k, end)  # the third": the last of the enumeration
             continue
