@@ -2671,3 +2671,20 @@ def test_session6_polite_and_non_native_registers():
     assert i.groups[0].all_targets
     assert read("the eight drones search the lake", SAR).mode == "search"
     refused("the five drones search the lake", SAR)
+
+
+def test_session6_collective_nouns_reform_and_its_car():
+    for text in (
+        "grid pattern over the vehicle group, follow them.",
+        "put the drones on the lot of them in a grid and keep following.",
+    ):
+        assert read(text, LABELLED).groups[0].all_targets, text
+    i = read("Reform. Group one a ring, group two a square, group three a cross.", LABELLED)
+    assert groups(i) == {(("car1",), "circle"), (("car2",), "square"), (("car3",), "cross")}
+    refused("reform group 2 into a square", LABELLED)
+    assert groups(read("Group 3 follows its car in a V.", CARS_LIVE)) == {(("car3",), "v")}
+    refused(
+        "16 drones on the red car and the other 8 on the blue one, both groups in a grid, "
+        "each following its car.",
+        LABELLED,
+    )  # (it tracked the van too)

@@ -261,7 +261,8 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
         # "make the drones form a line and hover": with nothing flying, "make" creates
         made = [w for w in sp.edit_words if not (w == "make" and sp.shapes)]
         if len(sp.group_refs) > 1 or enumeration(sp, ctx) is not None:  # "now, one group a circle,
-            made = [w for w in made if w != "now"]  # ...": with nothing flying, only a time
+            made = [w for w in made if w not in ("now", "reform")]  # ...": with nothing
+            # flying, only a time ("reform. group one a ring, ...": form up)
         edit = made or sp.expand or changes
         # "circle for the first group, square for the second, ...": with no groups flying,
         # group N is the N-th target's group (one group per target, the paper's default)

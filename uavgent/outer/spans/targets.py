@@ -251,6 +251,29 @@ def _joined_colours(doc: Doc, ctx: InterpretContext, k: int) -> tuple[int, tuple
     return j + 1, tuple(dict.fromkeys(picked))
 
 
+def _its_own_target(doc: Doc, f: Found, k: int) -> bool:
+    """ "group 3 follows its car", "each group stays with its target": the noun at token ``k``
+    after "its"/"their" is the target a named group already follows."""
+    if doc.token(k - 1) not in ("its", "their") or f.mentions:
+        return False  # (beside named targets, "its car" may be any of them)
+    return bool(f.group_refs) or any(
+        doc.toks[j].text in GROUP_NOUNS | GROUP_PLURALS for j in range(k - 1)
+    )
+
+
+def _collective_noun_end(doc: Doc, k: int) -> int | None:
+    """The end of a noun for all the targets at token ``k``: "convoy", "(the) vehicle group",
+    "the car group", "the lot (of them)"; None when there is none."""
+    w, nxt = doc.text(k), doc.token(k + 1)
+    if w == "convoy":
+        return k + 1
+    if w in ("vehicle", "car", "target") and nxt == "group" and doc.token(k - 1) == "the":
+        return k + 2
+    if w == "lot" and doc.token(k - 1) == "the":
+        return k + 3 if doc.words(k + 1, k + 3) == "of them" else k + 1
+    return None
+
+
 def _introduces(doc: Doc, b: int) -> bool:
     """The words after token ``b`` introduce a list: ":" or "-" within two words
     ("two targets to follow: ...", "all three - the van ...")."""
@@ -514,18 +537,12 @@ def find_targets(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             if _quantifier(doc, ctx, f, k, lenient):
                 k += 1
                 continue
-        if w == "convoy":  # "everyone" means the drones, not the targets
-            read_mention(
-                doc,
-                ctx,
-                f,
-                article_start(doc, k),
-                k + 1,
-                ctx.target_names,
-                lenient,
-                collective=True,
-            )
-            k += 1
+        # "the convoy", "the vehicle group", "the lot of them": every target, as one
+        end = _collective_noun_end(doc, k)
+        if end is not None:
+            a = article_start(doc, k)
+            read_mention(doc, ctx, f, a, end, ctx.target_names, lenient, collective=True)
+            k = end
             continue
         # -- number (+ one adjective) + plural noun: "three suspects", "three escaping cars"
         if doc.toks[k].num is not None and nxt is not None and nxt.isalpha():
@@ -568,6 +585,8 @@ def find_targets(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                 read_mention(doc, ctx, f, a, k + 1, members, lenient)
             elif members and _in_a_vehicle(doc, k):
                 doc.claim(a, k + 1)  # "the suspect in the red car": the red car names it
+            elif members and _its_own_target(doc, f, k):
+                doc.claim(k - 1, k + 1)  # "group 3 follows its car": the group's own target
             elif (
                 members
                 and doc.toks[a].text in ("the", "that", "this")
