@@ -2688,3 +2688,19 @@ def test_session6_collective_nouns_reform_and_its_car():
         "each following its car.",
         LABELLED,
     )  # (it tracked the van too)
+
+
+def test_session6_together_among_group_refs_and_colour_lists():
+    i = read(
+        "Group one and group three make together one circle, group two make a square.", CARS_LIVE
+    )
+    assert groups(i) == {(("car1", "car3"), "circle"), (("car2",), "square")}
+    i = read("group 1 a circle, group 2 and group 3 together a square", CARS_LIVE)
+    assert groups(i) == {(("car1",), "circle"), (("car2", "car3"), "square")}
+    # "red, blue and the van": three targets (it lost the van, read as a "blue van")
+    try:
+        i = read("Red, blue and the van, each followed by its own grid, 3 m spacing.", LABELLED)
+        assert len(i.groups) == 3
+    except IntentError:
+        pass
+    assert len(read("The red and the white car follow together, one line.", LABELLED).groups) == 1

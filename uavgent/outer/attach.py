@@ -663,11 +663,19 @@ def ref_groups(sp: Spans, ctx: InterpretContext, live, cur, mentions, *, edit: b
             srcs[j].append(s.a)
     order = sorted(slots)
     joined = [j for j in order if srcs[j]] if sp.together and len(distinct) <= 1 else []
+    if sp.together and len(distinct) > 1:  # "group one and group three make together one
+        part = sentence_ids(sp, (".", "!", "?", ";", ","))
+        with_together = {part[k] for k in range(len(part)) if sp.clause[k] in sp.together}
+        joined = [  # circle, group two a square": the groups in the part that says it
+            j for j in order if any(part[a] in with_together for a in srcs[j])
+        ]
+        if len({slots[j]["formation"] for j in joined}) != 1:
+            joined = []
     if len(joined) > 1:  # "groups 1 and 3 together in a circle": one group over both
         first = slots[joined[0]]
         first["targets"] = [n for j in joined for n in slots[j]["targets"]]
         first["drones"] = None
-        if sp.shapes:
+        if sp.shapes and len(distinct) <= 1:
             first["formation"] = sp.shapes[0].shape
         srcs[joined[0]] = [a for j in joined for a in srcs[j]]
         order = [j for j in order if j not in joined[1:]]

@@ -248,6 +248,9 @@ def _joined_colours(doc: Doc, ctx: InterpretContext, k: int) -> tuple[int, tuple
         )
     ):
         return None
+    owners = [n for n, lab in ctx.target_labels.items() if singular(noun) in lab.lower().split()]
+    if repeated and len(owners) == 1 and owners[0] not in picked:
+        return None  # "red, blue and the van": the van is its own target, not a blue van
     return j + 1, tuple(dict.fromkeys(picked))
 
 
