@@ -8,7 +8,7 @@ the commands of one corpus and scores each against its expected intent:
   ``benchmarks/language_corpus.jsonl`` (``expected.reject`` for must-refuse commands,
   ``current`` names a preset intent built by the rules);
 * ``--corpus dev`` / ``test``: the halves of the measurement corpus of issue 12;
-  ``dev2`` .. ``dev23``: the later, independently written development sets
+  ``dev2`` .. ``dev24``: the later, independently written development sets
   (``benchmarks/language/``, format in its README: ``expected`` is ``"error"`` for
   must-refuse commands, ``after`` lists previous commands replayed through the same
   backend, each result the current intent of the next). ``test`` is scored only at the
@@ -33,7 +33,7 @@ miss rate) to evaluate :func:`uavgent.theory.bounds.long_run_bound` and
 
 Usage::
 
-    python benchmarks/language.py [--corpus regression|dev|dev2..dev23|test|PATH]
+    python benchmarks/language.py [--corpus regression|dev|dev2..dev24|test|PATH]
         [--backends rules,embedded,openai] [--limit N] [--errors N]
         [--base-url URL --model NAME] [--timeout S] [--threads N] [--states N]
         [--skip-verifier] [--json]
@@ -104,6 +104,7 @@ CORPORA: dict[str, Path] = {
     "dev21": HERE / "language" / "dev21.jsonl",
     "dev22": HERE / "language" / "dev22.jsonl",
     "dev23": HERE / "language" / "dev23.jsonl",
+    "dev24": HERE / "language" / "dev24.jsonl",
     "test": HERE / "language" / "test.jsonl",
 }
 TEST_BANNER = "\n".join(

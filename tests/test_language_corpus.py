@@ -212,14 +212,14 @@ def test_dev2_rejects_a_repeated_text_and_a_wrong_prefix(halves, dev2) -> None:
 #: The later development sets and the id prefix of each (dev10 onwards: ``d10-``).
 LATER_PREFIX = {
     **{f"dev{n}": f"dev{n}-" for n in range(3, 10)},
-    **{f"dev{n}": f"d{n}-" for n in range(10, 24)},
+    **{f"dev{n}": f"d{n}-" for n in range(10, 25)},
 }
 LATER_SETS = list(LATER_PREFIX)
 
 
 @pytest.mark.parametrize("name", LATER_SETS)
 def test_later_development_sets_are_valid_and_independent(name: str) -> None:
-    """dev3..dev23: every item valid with its prefix, unique ids and texts, and no text that
+    """dev3..dev24: every item valid with its prefix, unique ids and texts, and no text that
     repeats the regression set, dev, test or another development set."""
     items = cc.load(cc.HERE / f"{name}.jsonl")
     prefix = LATER_PREFIX[name]
