@@ -2704,3 +2704,19 @@ def test_session6_together_among_group_refs_and_colour_lists():
     except IntentError:
         pass
     assert len(read("The red and the white car follow together, one line.", LABELLED).groups) == 1
+
+
+def test_session6_dev24_silent_readings():
+    grid = "Follow the group of cars in a grid formation."
+    assert groups(read("Only the blue car now, and as a circle.", LABELLED, grid)) == {
+        (("car2",), "circle")
+    }  # (it split the convoy and kept the others in grids)
+    i = read("only car 3 now, in a square", LABELLED, "Track car 1 and car 3 in circles, 6 m apart")
+    assert groups(i) == {(("car3",), "square")} and i.spacing == 6.0
+    for text in ("Fold the blue car into that same circle.", "bring the blue car into the circle"):
+        assert groups(read(text, LABELLED, "Track car 1 in a circle.")) == {
+            (("car1", "car2"), "circle")
+        }, text
+    circles = "Track car 1 and car 3 in circles, 6 m apart."
+    refused("Loosen the circles a little.", LABELLED, circles)  # (it changed nothing)
+    assert read("loosen the spacing to 8 m", LABELLED, circles).spacing == 8.0

@@ -142,7 +142,7 @@ def account(sp: Spans, colours: frozenset[str] = frozenset()) -> None:
                 "as it is (grid, circle, square, line, v, cross, spiral, triangle, cube, sphere)",
                 [f"{w} {after}"],
             )
-        spacing_words = ("spread", "tight", "big", "bigger", "wider", "larger")
+        spacing_words = ("spread", "tight", "big", "bigger", "wider", "larger", "loosen")
         if t.text in spacing_words and (sp.spacing_abs or sp.spacing_rel):
             continue  # "keep them spread five metres apart": the number says how far
         if t.text == "tight" and k and sp.tokens[k - 1].text in ("sit", "hold", "stay"):

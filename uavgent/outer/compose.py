@@ -111,6 +111,9 @@ def compose(sp: Spans, ctx: InterpretContext, cur: Intent | None) -> Intent:
     whole_swarm = _RX_WHOLE_SWARM_ONTO.search(sp.prepared) is not None and _new_order(sp)
     if fresh is None and sp.mentions and _new_order(sp):
         fresh = "track"  # "new job: the white van, square, 25 m up": not an edit
+    only = cur is not None and cur.mode == "track" and fresh is None and _only_these(sp)
+    if only:  # "only the blue car now, and as a circle": those targets, the settings kept
+        fresh, whole_swarm = "track", True
     finds = all(sp.tokens[k].text in ("find", "locate", "spot") for k in sp.search_k)
     if fresh == "search" and sp.track_k and finds and not sp.regions and sp.mentions:
         fresh = "track"  # "find the red car and follow it": a tracking order
@@ -889,8 +892,8 @@ _RX_WHOLE_SWARM_ONTO = re.compile(
 _RX_JOINS = (
     re.compile(r"\bjoins? (?:in )?(?:that|the|this|their|its) (?P<s>[a-z]+)\b"),
     re.compile(
-        r"\b(?:join|put|move|add) (?:the |car )?[a-z0-9 ]{1,20}? (?:to|into)"
-        r" (?:that|the|this) (?P<s>[a-z]+)\b"
+        r"\b(?:join|put|move|add|fold|bring|slot|merge) (?:the |car )?[a-z0-9 ]{1,20}?"
+        r" (?:to|into|in with) (?:that|the|this)(?: same)? (?P<s>[a-z]+)\b"
     ),
 )
 
@@ -955,6 +958,17 @@ def _one_shape_word(sp: Spans) -> bool:
         if k >= 0 and (toks[k].src == "one" or toks[k].text == "single"):
             return True
     return False
+
+
+def _only_these(sp: Spans) -> bool:
+    """The command opens with "only"/"just" (after "now") and the one target it names:
+    "only the blue car now, in a circle" tracks that target alone (not an edit of its group's
+    formation among the others)."""
+    toks = [t.text for t in sp.tokens]
+    k = 1 if toks[:1] == ["now"] else 0
+    if len(sp.mentions) != 1 or toks[k : k + 1] not in (["only"], ["just"]):
+        return False
+    return sp.mentions[0].a in (k + 1, k + 2) and not (sp.dropped or sp.kept or sp.add)
 
 
 def _new_order(sp: Spans) -> bool:

@@ -1123,7 +1123,7 @@ VAGUE_WORDS: frozenset[str] = frozenset(
     overtaking
     maximum max highest lowest rooftop rooftops treetop treetops cruising lead
     leading front rear tallest safe comfortable decent reasonable fairly quite pretty
-    high low tight loose wide compact dense sparse most majority bulk""".split()
+    high low tight loose wide compact dense sparse most majority bulk loosen""".split()
 )
 #: Words that make a formation another shape than the one named ("a double line", "a
 #: filled circle", "a vertical line"): refused right before a shape word.
