@@ -2720,3 +2720,65 @@ def test_session6_dev24_silent_readings():
     circles = "Track car 1 and car 3 in circles, 6 m apart."
     refused("Loosen the circles a little.", LABELLED, circles)  # (it changed nothing)
     assert read("loosen the spacing to 8 m", LABELLED, circles).spacing == 8.0
+
+
+def test_session6_probe_7_findings():
+    for text in ("follow the lot", "park the drones in the lot"):  # (an IndexError)
+        try:
+            read(text, LABELLED)
+        except IntentError:
+            pass
+    assert groups(read("follow the red car, the lot of them in a circle", LABELLED)) == {
+        (("car1",), "circle")
+    }
+    for text in (
+        "Search the forest at 30 m. It's too high, twenty is better.",
+        "Search the forest. He is wearing a white shirt. It's easy to see from thirty up.",
+    ):
+        refused(text, SAR)  # a story sentence with a value in it is no story
+    for text in (
+        "24 drones equally on the red car and 8 on the van",
+        "follow both cars but leave the van in a line",
+    ):
+        refused(text, LABELLED)
+    for text in (
+        "search the forest for the hiker's backpack",
+        "search the forest for the car of the missing hiker",
+        "search the lake for the missing boat",
+        "the forest, missing dog",
+    ):
+        refused(text, SAR)
+    for text in (
+        "search the forest for the dog walker",
+        "search the forest for a man in a red jacket",
+    ):
+        assert read(text, SAR).mode == "search", text
+    refused("group 3 follows its car", CARS_LIVE, "follow the red car")
+    assert read("follow the motor of the red car", LABELLED).groups[0].targets == ["car1"]
+    i = read(
+        "Pull them two metres closer together.",
+        LABELLED,
+        "Track car 1 and car 3 in circles, 6 m apart.",
+    )
+    assert i.spacing == 4.0
+    refused("bring them 2 m closer", LABELLED, "Track car 1 and car 3 in circles, 6 m apart.")
+    i = read("Flip the two shapes.", LABELLED, "Track car 1 in a circle and car 2 in a square.")
+    assert groups(i) == {(("car1",), "square"), (("car2",), "circle")}
+    i = read(
+        "Share the drones out equally between the three.",
+        LABELLED,
+        "Track car 1, car 2 and car 3 in grids.",
+    )
+    assert i.even_split
+    forest = "Search the forest for the missing person, then encircle the person when found."
+    assert read("Push the east edge out to x = 320.", SAR, forest).search_region.bounds() == (
+        0,
+        0,
+        320,
+        150,
+    )
+    assert read("Folow the convoi in a V", LABELLED).groups[0].all_targets
+    assert (
+        read("duble the spaceing", LABELLED, "Track car 1 and car 2 in circles, 4 m apart.").spacing
+        == 8.0
+    )

@@ -66,7 +66,8 @@ _NOT_CHATTER = frozenset(
     """want wants need needs like prefer would could can should must please make keep set use
     go fly put give let try stay hold hover move follow track search expect expected mean
     meant said say think thinking thought guess suggest suggested maybe perhaps whatever
-    about around roughly approximately""".split()
+    about around roughly approximately better best safer safe plenty too enough rather instead
+    easier good fine ok okay up down high low see seen seeing visible spot""".split()
 )
 
 

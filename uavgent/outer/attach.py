@@ -196,7 +196,8 @@ def drone_attach(
         if is_all:
             _refuse_whole_swarm_on_one(sp, groups, sources, pos, words)
             continue
-        if n == ctx.n_drones and ((sp.even and len(groups) > 1) or not groups) and not each:
+        whole = n == ctx.n_drones and len(sp.drones) == 1 and not each
+        if whole and ((sp.even and len(groups) > 1) or not groups):
             continue  # "split 24 drones equally over the red and blue cars", "the eight
             # drones search the lake": the whole swarm
         if each:  # "8 drones each on all three cars": every group

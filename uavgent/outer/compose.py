@@ -78,6 +78,7 @@ from uavgent.outer.lexicon import (
     AREA_VERBS,
     ARTICLES,
     CLAUSE_PUNCT,
+    DRONE_WORDS,
     KNOWN_WORDS,
     NOT_SEARCH_TARGETS,
     PERSON_NOUNS,
@@ -85,6 +86,7 @@ from uavgent.outer.lexicon import (
     SEARCH_TARGET_STOP,
     SHAPE_WORDS,
     TRACK_VERBS,
+    VEHICLE_NOUNS,
 )
 from uavgent.outer.spans import (
     SEVERAL_NAMED,
@@ -353,6 +355,8 @@ def _region_alone(sp: Spans) -> bool:
     if not sp.regions or sp.track_k or sp.mentions or sp.stop is not None:
         return False
     toks = [t.text for t in sp.tokens]  # ("that's your box": "is" after "that" reports not)
+    if any(sp.tokens[k].text in NOT_SEARCH_TARGETS - DRONE_WORDS for k in sp.unclaimed):
+        return False  # "the forest, missing dog": not the person the swarm looks for
     said = {  # (outside the region's own words: "x 40 to 120")
         w
         for j, w in enumerate(toks)
@@ -737,14 +741,23 @@ def half_of(region: SearchRegion, side: str, fraction: float = 0.5) -> SearchReg
     return _as_polygon(part, side)
 
 
-def _refuse_not_a_person(words: list[str]) -> None:
-    """ "search the forest for the missing dog": the detector finds the person, not that."""
-    bad = [w for w in words if w in NOT_SEARCH_TARGETS]
-    people = set(words) & (PERSON_NOUNS | SEARCH_PEOPLE)
-    if bad and not people:  # (not "the person walking a dog", "the dog walker")
+#: Words after the head noun of a search's description ("the person walking a dog").
+_DESCRIPTION_TAIL = frozenset("of with walking carrying wearing in who that near on".split())
+
+
+def _refuse_not_a_person(words: list[str], ctx: InterpretContext) -> None:
+    """ "search the forest for the missing dog", "... for the hiker's backpack": the detector
+    finds the person, not that (the head noun decides: "the dog walker", "the person walking
+    a dog", "the pilot of the plane" are people)."""
+    cut = next((j for j, w in enumerate(words) if w in _DESCRIPTION_TAIL and j), len(words))
+    head = words[cut - 1]
+    nouns = {n for lab in ctx.target_labels.values() for n in lab.split()}
+    people_only = not nouns & VEHICLE_NOUNS  # ("the missing boat" where the target is a person)
+    things = NOT_SEARCH_TARGETS | (VEHICLE_NOUNS | {"boat"} if people_only else frozenset())
+    if head in things and head not in PERSON_NOUNS | SEARCH_PEOPLE:
         said = " ".join(words)
         raise IntentError(
-            f"{said!r}: the swarm searches for the missing person, not a {bad[0]}", [said]
+            f"{said!r}: the swarm searches for the missing person, not a {head}", [said]
         )
 
 
@@ -777,7 +790,7 @@ def _search_target(sp: Spans, ctx: InterpretContext) -> str | None:
                 out.append(t)
                 j += 1
             if out:
-                _refuse_not_a_person(out)
+                _refuse_not_a_person(out, ctx)
                 return " ".join(out)
             if w == "for":
                 break

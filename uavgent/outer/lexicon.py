@@ -194,7 +194,7 @@ ORDINALS = {
 VEHICLE_NOUNS = frozenset(
     """car truck van bus vehicle suv sedan motorcycle motorbike bike bicycle lorry jeep
     taxi boat ship hatchback pickup coupe wagon minivan convertible limousine limo scooter
-    tractor trailer ambulance motor camionette camioneta""".split()
+    tractor trailer ambulance camionette camioneta""".split()
 )
 #: Nouns for person targets ("the hiker").
 PERSON_NOUNS = frozenset(
@@ -362,6 +362,13 @@ RX_MARGIN_OUT = _rx(
 RX_EXTEND_TO = _rx(
     rf"{_GROW}{_AREA_IT} (?P<dir>east|west|north|south)(?:wards?)? (?:as far as|up to|out to|to"
     rf"|until|till)(?: the line)? (?P<ax>x|y) (?:=|is) (?P<v>{_N})(?: (?P<u>{_U}))?"
+)
+#: One edge moved out to a line: "push the east edge out to x = 320".
+RX_EDGE_TO = _rx(
+    r"(?:push|move|extend|shift|take) the (?P<dir>east|west|north|south)(?:ern)?"
+    r" (?:edge|side|boundary|border|limit)(?: of (?:the )?(?:box|area|region|search))?(?: out)?"
+    rf" (?:to|as far as|up to|out to)(?: the line)? (?P<ax>x|y) (?:=|is) (?P<v>{_N})"
+    rf"(?: (?P<u>{_U}))?"
 )
 #: "search area" and similar nouns (not a search verb).
 RX_SEARCH_NOUN = _rx(r"search (?:area|region|zone|pattern|grid|box|polygon)")
@@ -704,6 +711,12 @@ RX_SPACING_UP_BY = _rx(
     rf"(?P<dir>close up|tighten up|bunch up|squeeze up|open up|loosen up|spread out) by"
     rf" (?P<v>{_N})(?: (?P<u>{_U}))?"
 )
+#: "pull them two metres closer together", "2 m further apart": a spacing change.
+RX_SPACING_CLOSER = _rx(
+    r"(?:(?:pull|bring|move|draw|get|push|spread|space) (?:them|the drones|it|everyone) )?"
+    rf"(?:by )?(?P<v>{_N}) (?P<u>{_U}) (?P<dir>closer (?:together|to each other)"
+    r"|(?:further|farther|wider|more) apart)"
+)
 #: "add a metre to the spacing", "take 50 cm off the gap".
 RX_SPACING_ADD = _rx(
     rf"(?P<dir>add|take) (?P<v>{_N})(?: (?P<u>{_U}))? (?:to|off|from)(?: the)?"
@@ -912,7 +925,7 @@ RX_DROP = _rx(
 RX_FROM_TRACKING = _rx(r"from (?:tracking|following|the pursuit|the chase)")
 #: Exchange the formations of two groups.
 RX_SWAP = _rx(
-    r"(?:swap|switch|exchange|trade)(?: around)?(?: the| those| these| their)?(?: 2)?"
+    r"(?:swap|switch|exchange|trade|flip|reverse)(?: around)?(?: the| those| these| their)?(?: 2)?"
     r" (?:formations|shapes)"
     r"(?: of| between| for)?(?: (?:the 2|both|them)(?= [.!?,]|$))?"
     r"|(?:swap|exchange)"

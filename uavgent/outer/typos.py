@@ -32,7 +32,7 @@ COMMAND_WORDS: frozenset[str] = frozenset(
     cubes spiral spirals line lines grid grids wedge column lattice dragnet encircle ring
     when found detection around apart between drones higher lower climb descend swap drop
     forget instead same again please the and with move moves everything everyone right
-    here up down place wide long across radius diameter
+    here up down place wide long across radius diameter convoy double triple halve
     """.split()
 )
 #: Real words near a command word that are never corrected ("across" is not "cross").

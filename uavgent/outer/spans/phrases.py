@@ -33,6 +33,7 @@ from uavgent.outer.lexicon import (
     RX_CALL_SIGN_PREFIX,
     RX_COURTESY,
     RX_DETECT,
+    RX_EDGE_TO,
     RX_EVEN_PHRASE,
     RX_EXPAND,
     RX_EXTEND_BY,
@@ -288,7 +289,8 @@ def find_region_spans(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             for w in words:
                 named.setdefault(w, named[key])
     text = doc.s
-    for m, a, b in doc.find(RX_EXTEND_TO):  # read before the grammar sees "x = 320"
+    for m, a, b in [*doc.find(RX_EXTEND_TO), *doc.find(RX_EDGE_TO)]:  # read before the
+        # grammar sees "x = 320"
         side = "upper" if m.group("dir") in ("east", "north") else "lower"
         axis = "x" if m.group("dir") in ("east", "west") else "y"
         words = doc.words(a, b)
@@ -855,8 +857,9 @@ def find_misc_words(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     for m, a, b in doc.find(_RX_N_SHAPES):  # "three different shapes: ...": those named
         if as_int(float(m.group("n"))) == len(f.shapes) > 1:
             doc.claim(a, b)
+    flown = len(f.current_targets)  # (or among the targets tracked now)
     for m, a, b in doc.find(_RX_AMONG_THE_N):  # "share the drones equally among the three"
-        if int(m.group("n")) == len(named) > 1:
+        if int(m.group("n")) == len(named) > 1 or (not named and int(m.group("n")) == flown > 1):
             doc.claim(a, b)
     for k, t in enumerate(doc.toks):
         if doc.claimed[k]:

@@ -36,6 +36,7 @@ from uavgent.outer.lexicon import (
     RX_SPACING,
     RX_SPACING_ADD,
     RX_SPACING_CHANGE,
+    RX_SPACING_CLOSER,
     RX_SPACING_DEFAULT,
     RX_SPACING_FACTOR,
     RX_SPACING_REL,
@@ -249,9 +250,10 @@ def find_numbers(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         sign = -1.0 if m.group("dir") == "take" else 1.0
         f.spacing_rel.append(_value(doc, m, a, b, rel_sign=sign))
         doc.claim(a, b)
-    for rx in (RX_SPACING_REL, RX_SPACING_UP_BY):
+    for rx in (RX_SPACING_REL, RX_SPACING_UP_BY, RX_SPACING_CLOSER):
         for m, a, b in doc.find(rx):
             shrink = ("decrease", "reduce", "lower", "tighten", "shrink", "close", "bunch")
+            shrink += ("closer",)
             sign = -1.0 if m.group("dir").split()[0] in shrink + ("squeeze",) else 1.0
             f.spacing_rel.append(_value(doc, m, a, b, rel_sign=sign))
             doc.claim(a, b)

@@ -257,11 +257,15 @@ def _joined_colours(doc: Doc, ctx: InterpretContext, k: int) -> tuple[int, tuple
 def _its_own_target(doc: Doc, f: Found, k: int) -> bool:
     """ "group 3 follows its car", "each group stays with its target": the noun at token ``k``
     after "its"/"their" is the target a named group already follows."""
-    if doc.token(k - 1) not in ("its", "their") or f.mentions:
-        return False  # (beside named targets, "its car" may be any of them)
+    if doc.token(k - 1) not in ("its", "their") or f.mentions or f.current_targets:
+        return False  # (beside named or tracked targets, "its car" may be any of them)
     return bool(f.group_refs) or any(
         doc.toks[j].text in GROUP_NOUNS | GROUP_PLURALS for j in range(k - 1)
     )
+
+
+#: Words before "the lot of them" that make it what is followed ("on the lot of them").
+_ONTO = frozenset("on onto after follow track chase tail shadow".split())
 
 
 def _collective_noun_end(doc: Doc, k: int) -> int | None:
@@ -272,8 +276,10 @@ def _collective_noun_end(doc: Doc, k: int) -> int | None:
         return k + 1
     if w in ("vehicle", "car", "target") and nxt == "group" and doc.token(k - 1) == "the":
         return k + 2
-    if w == "lot" and doc.token(k - 1) == "the":
-        return k + 3 if doc.words(k + 1, k + 3) == "of them" else k + 1
+    if w == "lot" and doc.token(k - 1) == "the" and doc.token(k - 2) in _ONTO:
+        if k + 2 < len(doc) and doc.words(k + 1, k + 3) == "of them":
+            return k + 3  # "put the drones on the lot of them" (not "..., the lot of them in
+            # a circle": the drones)
     return None
 
 
@@ -1110,8 +1116,9 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                 [w],
             )
         doc.claim(a, b)
-        if doc.text(b) in ("leave", "leaving") and nxt[0].a == b + 1:
-            doc.claim(b, b + 1)  # "both cars but leave the van alone"
+        left_alone = doc.token(nxt[-1].b) in ("alone", "out", ".", ",", ";", "!", None)
+        if doc.text(b) in ("leave", "leaving") and nxt[0].a == b + 1 and left_alone:
+            doc.claim(b, b + 1)  # "both cars but leave the van alone" (not "... in a line")
         out = {n for m in nxt for n in m.names}
         f.mentions = [m for m in f.mentions if m not in nxt]
         f.mentions = [_without(m, out) if m in wider else m for m in f.mentions]
