@@ -2782,3 +2782,18 @@ def test_session6_probe_7_findings():
         read("duble the spaceing", LABELLED, "Track car 1 and car 2 in circles, 4 m apart.").spacing
         == 8.0
     )
+
+
+def test_session6_replace_with_and_no_no_i_meant():
+    two = "Track car 1 in a circle and car 2 in a square."
+    for text in ("Replace the red car with the van.", "swap the red car for the van"):
+        assert groups(read(text, LABELLED, two)) == {(("car2",), "square"), (("car3",), "circle")}
+    assert groups(read("swap the red car and the blue car", LABELLED, two)) == {
+        (("car1",), "square"),
+        (("car2",), "circle"),
+    }
+    refused("Replace the red car with the van.", LABELLED)  # nothing tracked
+    i = read(
+        "No no, I meant the blue car.", LABELLED, "Track the red car in a circle at 10 m altitude."
+    )
+    assert groups(i) == {(("car2",), "circle")} and i.altitude == 10.0

@@ -21,7 +21,8 @@ __all__ = ["apply_corrections"]
 RX_CORRECTION = re.compile(
     r"(?:(?<=[\s,.;:-])|^)(?:no wait|no,? sorry|sorry,? no|correction|actually,? no"
     r"|(?:no,? )?i mean"
-    r"|(?:no,? )?(?:i meant|i want to say|i wanted to say|i want say|i wanted say|i mean to say)"
+    r"|(?:no,? (?:no,? )?)?(?:i meant|i want to say|i wanted to say|i want say|i wanted say"
+    r"|i mean to say)"
     r"|scratch that|no,? make (?:that|it)"
     r"|no,? not (?:a |an |the )?(?!(?:car|van|group|target|vehicle|truck|team|unit|number"
     r"|drone)s?\b)[a-z]+,?(?: make(?: it| that)?)?)"

@@ -899,6 +899,12 @@ RX_OTHERS_UNCHANGED = _rx(
     r"|their formations?))?"
     r"| (?:exactly |just )?(?:as (?:they are|it is|is|before)|unchanged|the same))"
 )
+#: "replace the red car with the van", "swap the red car for the van": the target after
+#: the verb leaves, the one after "with"/"by"/"for" takes its place.
+RX_REPLACE_WITH = _rx(
+    r"(?P<v>replace|swap|switch|exchange|trade|substitute)(?= (?:the |car |target )?\x00)"
+)
+REPLACE_LINKS = {"replace": ("with", "by"), "substitute": ("with", "by", "for")}
 #: Verbs that drop the targets or groups after them from the current intent.
 #: A target replaced by the one named before: "the red car instead of the blue one".
 RX_INSTEAD_OF = _rx(r"instead of|rather than|in place of")

@@ -20,6 +20,7 @@ from uavgent.outer.lexicon import (
     GENERIC_NOUNS,
     GROUP_NOUNS,
     GROUP_PLURALS,
+    REPLACE_LINKS,
     RX_ADD,
     RX_DROP,
     RX_DROP_AFTER,
@@ -34,6 +35,7 @@ from uavgent.outer.lexicon import (
     RX_ONE_SHAPE_SHARED,
     RX_OTHERS,
     RX_OTHERS_UNCHANGED,
+    RX_REPLACE_WITH,
     RX_RESPECTIVELY,
     RX_SAME,
     RX_SWAP,
@@ -870,6 +872,24 @@ _TIME_NOUNS = frozenset(
 )
 
 
+def _replaced_with(doc: Doc, f: Found) -> None:
+    """ "replace the red car with the van", "swap the red car for the van": the tracked target
+    after the verb is dropped, the one after "with"/"by"/"for" takes its place (as "the van
+    instead of the red car")."""
+    for m_, a, b in doc.find(RX_REPLACE_WITH):
+        links = REPLACE_LINKS.get(m_.group("v"), ("for",))
+        old = [x for x in f.mentions if x.a in (b, b + 1)]
+        if not old or not set(old[0].names) <= set(f.current_targets):
+            continue
+        j = old[0].b
+        if doc.text(j) not in links or not any(x.a in (j + 1, j + 2) for x in f.mentions):
+            continue
+        doc.claim(a, b)
+        doc.claim(j, j + 1)
+        f.dropped.append(old[0])
+        f.mentions = [x for x in f.mentions if x is not old[0]]
+
+
 def _former_and_latter(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     """ "the red car and the white van, the former in a triangle and the latter in a line":
     the first and the second of exactly two targets named one by one before."""
@@ -1068,6 +1088,7 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     for _m, a, b in doc.find(RX_SAME):
         f.same = f.same or doc.words(a, b)
         doc.claim(a, b)
+    _replaced_with(doc, f)
     for _m, a, b in doc.find(RX_SWAP):
         f.swap = f.swap or doc.words(a, b)
         doc.claim(a, b)
