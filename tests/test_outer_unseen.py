@@ -2797,3 +2797,30 @@ def test_session6_replace_with_and_no_no_i_meant():
         "No no, I meant the blue car.", LABELLED, "Track the red car in a circle at 10 m altitude."
     )
     assert groups(i) == {(("car2",), "circle")} and i.altitude == 10.0
+
+
+def test_session6_probe_8_findings():
+    two = "Track the red car in a circle and the blue car in a square."
+    for text, want in [
+        ("just the red car changes to a line", {(("car1",), "line"), (("car2",), "square")}),
+        ("only the blue car gets a circle", {(("car1",), "circle"), (("car2",), "circle")}),
+        (
+            "only the red car's formation changes to a line",
+            {(("car1",), "line"), (("car2",), "square")},
+        ),
+    ]:
+        assert groups(read(text, LABELLED, two)) == want, text  # (it dropped the other car)
+    refused("only the red car gets 5 m spacing", LABELLED, two)
+    c3 = "Track the red car in a circle, 3 m apart."
+    refused("stay 2 m further apart from the car", LABELLED, c3)
+    for text in (
+        "flip the shapes upside down",
+        "reverse the formations so they point the other way",
+    ):
+        refused(text, LABELLED, two)
+    i = read(
+        "share the drones equally between the three",
+        LABELLED,
+        "track the three cars in circles, 12 drones on the red car",
+    )
+    assert i.even_split and all(g.drones is None for g in i.groups)

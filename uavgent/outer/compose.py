@@ -973,6 +973,12 @@ def _one_shape_word(sp: Spans) -> bool:
     return False
 
 
+#: The only other words of "only the blue car now, and as a circle".
+_ONLY_REST = frozenset(
+    "only just the now and as a an in ! . , please formation shape then this time".split()
+)
+
+
 def _only_these(sp: Spans) -> bool:
     """The command opens with "only"/"just" (after "now") and the one target it names:
     "only the blue car now, in a circle" tracks that target alone (not an edit of its group's
@@ -981,7 +987,12 @@ def _only_these(sp: Spans) -> bool:
     k = 1 if toks[:1] == ["now"] else 0
     if len(sp.mentions) != 1 or toks[k : k + 1] not in (["only"], ["just"]):
         return False
-    return sp.mentions[0].a in (k + 1, k + 2) and not (sp.dropped or sp.kept or sp.add)
+    m = sp.mentions[0]
+    if m.a not in (k + 1, k + 2) or sp.dropped or sp.kept or sp.add:
+        return False
+    rest = [w for j, w in enumerate(toks) if not m.a <= j < m.b and j > k]
+    shapes = {sh.k for sh in sp.shapes}  # "only the blue car gets a circle": its group's edit
+    return all(w in _ONLY_REST or j in shapes for j, w in enumerate(toks) if j > k and w in rest)
 
 
 def _new_order(sp: Spans) -> bool:
@@ -1111,6 +1122,10 @@ def _apply_params(sp: Spans, ctx: InterpretContext, data: dict, cur: Intent | No
         data["altitude"] = _altitude(sp, ctx, data.get("altitude"))
         changed = True
     changed |= _apply_size(sp, ctx, data)
+    if sp.even and not sp.drones:  # "share the drones equally": the pinned counts go
+        groups = data.get("groups") or []
+        if any(isinstance(g, dict) and g.get("drones") for g in groups):
+            data["groups"] = [{**g, "drones": None} if isinstance(g, dict) else g for g in groups]
     if sp.even and not data.get("even_split"):
         data["even_split"] = True
         changed = True

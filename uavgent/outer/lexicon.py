@@ -715,7 +715,7 @@ RX_SPACING_UP_BY = _rx(
 RX_SPACING_CLOSER = _rx(
     r"(?:(?:pull|bring|move|draw|get|push|spread|space) (?:them|the drones|it|everyone) )?"
     rf"(?:by )?(?P<v>{_N}) (?P<u>{_U}) (?P<dir>closer (?:together|to each other)"
-    r"|(?:further|farther|wider|more) apart)"
+    r"|(?:further|farther|wider|more) apart)(?! (?:from|of|to)\b)"  # (not "... from the car")
 )
 #: "add a metre to the spacing", "take 50 cm off the gap".
 RX_SPACING_ADD = _rx(
@@ -931,9 +931,11 @@ RX_DROP = _rx(
 RX_FROM_TRACKING = _rx(r"from (?:tracking|following|the pursuit|the chase)")
 #: Exchange the formations of two groups.
 RX_SWAP = _rx(
-    r"(?:swap|switch|exchange|trade|flip|reverse)(?: around)?(?: the| those| these| their)?(?: 2)?"
+    r"(?:swap|switch|exchange|trade)(?: around)?(?: the| those| these| their)?(?: 2)?"
     r" (?:formations|shapes)"
     r"(?: of| between| for)?(?: (?:the 2|both|them)(?= [.!?,]|$))?"
+    # (not "flip the shapes upside down", "reverse the formations so they face backwards")
+    r"|(?:flip|reverse)(?: the| those| their)?(?: 2)? (?:formations|shapes)(?= *[.!?]| *$)"
     r"|(?:swap|exchange)"
     r"|(?:(?:no|sorry|no sorry|actually) ,? )?the other way (?:a)?round"
 )
