@@ -2824,3 +2824,16 @@ def test_session6_probe_8_findings():
         "track the three cars in circles, 12 drones on the red car",
     )
     assert i.even_split and all(g.drones is None for g in i.groups)
+
+
+def test_session6_group_announcements_and_modal_requests():
+    i = read(
+        "I'd like two separate groups: one on the red car and one on the white van. "
+        "Squares for both.",
+        LABELLED,
+    )
+    assert groups(i) == {(("car1",), "square"), (("car3",), "square")}
+    assert all(g.drones is None for g in i.groups)  # ("one on the red car" is no drone count)
+    i = read("Could the van have the spiral, please, and the two cars a cross each?", LABELLED)
+    assert groups(i) == {(("car3",), "spiral"), (("car1",), "cross"), (("car2",), "cross")}
+    refused("Attend the blue car", LABELLED)

@@ -325,6 +325,9 @@ def _refuse_unread_predicate(sp: Spans) -> None:
         )
 
 
+_MODALS = frozenset("could can would may might".split())
+
+
 def _refuse_unknown_verb(sp: Spans) -> None:
     """A first command with no known verb whose first word is an unknown word right before
     the target ("Attend the blue car", "Observe car 2"): never a tracking order by default."""
@@ -337,6 +340,9 @@ def _refuse_unknown_verb(sp: Spans) -> None:
         return
     w = sp.tokens[k].text
     first = all(j not in sp.unclaimed or sp.tokens[j].text in _OPENERS for j in range(k))
+    b = sp.mentions[0].b  # "could the van have the spiral": a request for its formation
+    if w in _MODALS and b < len(sp.tokens) and sp.tokens[b].text in ("have", "get", "take"):
+        return
     if first and w.isalpha() and w not in KNOWN_WORDS and w not in _OPENERS:
         raise IntentError(
             f"{w!r} is not an order this swarm knows; say 'follow', 'track', 'search' or 'hover'",

@@ -169,7 +169,9 @@ def _names_a_part(doc: Doc, x) -> bool:
 
 
 #: Words before "three groups" that announce how many groups there will be.
-_BEFORE_GROUP_COUNT = frozenset(", ; : - . ! ? in into make form split use with".split())
+_BEFORE_GROUP_COUNT = frozenset(
+    ", ; : - . ! ? in into make form split use with like want need get".split()
+)
 #: Nouns after a vehicle word that make a place or a thing ("car park", "car wash").
 _VEHICLE_COMPOUNDS = frozenset(
     "park parks wash dealer dealership showroom lot seat seats keys alarm chase".split()
@@ -967,9 +969,10 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             n_groups = as_int(doc.toks[k].num)
             prev = doc.token(k - 1) if k else None
             announced = prev is None or prev in _BEFORE_GROUP_COUNT
-            if announced and n_groups is not None and doc.text(k + 1) in GROUP_PLURALS:
-                f.group_count = (n_groups, doc.words(k, k + 2))
-                doc.claim(k, k + 2)
+            j = k + 1 + (doc.text(k + 1) in ("separate", "different", "distinct"))
+            if announced and n_groups is not None and doc.text(j) in GROUP_PLURALS:
+                f.group_count = (n_groups, doc.words(k, j + 1))  # "two separate groups: ..."
+                doc.claim(k, j + 1)
     counted = {len(ctx.target_names), len(f.current_targets)} - {0, 1}
     for k in range(len(doc) - 1):  # "three separate circles", "break into three grids"
         t, nxt = doc.toks[k], doc.toks[k + 1]
