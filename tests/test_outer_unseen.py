@@ -2837,3 +2837,13 @@ def test_session6_group_announcements_and_modal_requests():
     i = read("Could the van have the spiral, please, and the two cars a cross each?", LABELLED)
     assert groups(i) == {(("car3",), "spiral"), (("car1",), "cross"), (("car2",), "cross")}
     refused("Attend the blue car", LABELLED)
+
+
+def test_session6_margins_and_side_strips():
+    for text, bounds in [
+        ("Search the lake plus a 20 m margin on every side of it.", (230, -20, 370, 100)),
+        ("Just the eastern 40 m of the forest, search it thoroughly.", (160, 0, 200, 150)),
+        ("search the northern 30 m of the lake", (250, 50, 350, 80)),
+    ]:
+        assert read(text, SAR).search_region.bounds() == pytest.approx(bounds), text
+    refused("search the eastern 400 m of the forest", SAR)

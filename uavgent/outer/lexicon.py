@@ -334,6 +334,12 @@ RX_MARGIN = _rx(
     rf"{_GROW}{_AREA} by (?P<v>{_N}) (?P<u>{_U})(?: (?:on|at|to) (?:every|each|all|both)"
     r" sides?| in (?:every|each|all) directions?| all (?:a)?round| on all 4 sides)?"
 )
+#: "the lake plus a 20 m margin on every side": the region given, grown by a margin.
+RX_MARGIN_PLUS = _rx(
+    rf"(?:plus|with|and) (?:a )?(?P<v>{_N}) (?P<u>{_U})(?: wide)? (?:margin|buffer|border)"
+    r"(?: (?:on|around|at) (?:every|each|all) sides?(?: of it)?| all (?:a)?round"
+    r"| around(?: it)?)?"
+)
 #: "push the box out 50 m on every side": a margin without "by".
 RX_MARGIN_SIDES = _rx(
     rf"{_GROW}{_AREA}(?: out(?:wards)?)? (?P<v>{_N}) (?P<u>{_U})(?: out(?:wards)?)?"
@@ -1034,6 +1040,11 @@ RX_LESS_PART = _rx(
 )
 #: Compass side -> the opposite side.
 OPPOSITE_SIDE: dict[str, str] = {"north": "south", "south": "north", "east": "west", "west": "east"}
+#: A strip along one side of a region: "the eastern 40 m of the forest".
+RX_SIDE_STRIP = _rx(
+    r"(?:only )?(?:the )?(?P<dir>north|south|east|west)(?:ern)?(?:most)?"
+    rf" (?P<v>{_N}) (?P<u>{_U}) of(?: it| the search(?: area| region)?)?"
+)
 #: Direction word of :data:`RX_HALF` -> the half it keeps.
 HALF_SIDES: dict[str, str] = {
     **{d: d for d in ("north", "south", "east", "west")},

@@ -188,7 +188,16 @@ def composed_region(
             raise IntentError(f"{w!r}: half of which search region?", [w])
         words = sp.half.words
         for side in sp.half.sides:  # a quarter: two halvings
-            region = half_of(region, side, sp.half.fraction)
+            fraction = sp.half.fraction
+            if sp.half.metres is not None:  # "the eastern 40 m": that share of its extent
+                x0, y0, x1, y1 = region.bounds()
+                extent = x1 - x0 if side in ("east", "west") else y1 - y0
+                if not 0 < sp.half.metres < extent:
+                    raise IntentError(
+                        f"{words!r}: the region is {extent:g} m across that way", [words]
+                    )
+                fraction = sp.half.metres / extent
+            region = half_of(region, side, fraction)
             if region is None:
                 raise IntentError(f"{words!r}: that part of the region is not one piece", [words])
     if sp.expand is not None:

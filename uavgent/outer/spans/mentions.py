@@ -228,6 +228,8 @@ class Half(NamedTuple):
     words: str
     fraction: float = 0.5
     """The share kept along each side's axis: 1/2 (a half, a quarter), 1/3 (a third)."""
+    metres: float | None = None
+    """A strip of this width instead of a share ("the eastern 40 m of the forest")."""
 
 
 class Preview(NamedTuple):

@@ -46,6 +46,7 @@ from uavgent.outer.lexicon import (
     RX_MARGIN,
     RX_MARGIN_IN,
     RX_MARGIN_OUT,
+    RX_MARGIN_PLUS,
     RX_MARGIN_SIDES,
     RX_NO_ORDER,
     RX_QUARTER,
@@ -55,6 +56,7 @@ from uavgent.outer.lexicon import (
     RX_RESUME,
     RX_SEARCH_NOUN,
     RX_SHIFT,
+    RX_SIDE_STRIP,
     RX_STOP,
     RX_TRACK_PHRASE,
     RX_UNKNOWN_REGION,
@@ -367,6 +369,13 @@ def find_region_spans(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             side, fraction = OPPOSITE_SIDE[side], 1.0 - fraction
         f.half = Half((side,), words, fraction)
         doc.claim(a, b)
+    for m, a, b in doc.find(RX_SIDE_STRIP):  # "the eastern 40 m of the forest"
+        words = doc.words(a, b)
+        if f.half is not None:
+            raise IntentError(f"two parts of the region: {f.half.words!r}, {words!r}", [words])
+        width = float(m.group("v")) * unit_metres(m)
+        f.half = Half((HALF_SIDES[m.group("dir")],), words, metres=width)
+        doc.claim(a, b)
     for _, a, b in doc.find(RX_REGION_PART):
         words = doc.words(a, b)
         raise IntentError(
@@ -393,6 +402,7 @@ def find_region_spans(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             f.side_bound = SideBound(axis, side, by, doc.words(a, b), by=True)
             doc.claim(a, b)
     margins = [*doc.find(RX_MARGIN_SIDES), *doc.find(RX_MARGIN), *doc.find(RX_MARGIN_OUT)]
+    margins += [*doc.find(RX_MARGIN_PLUS)]
     for rx, sign in ((None, 1.0), (RX_MARGIN_IN, -1.0)):
         for m, a, b in margins if rx is None else doc.find(rx):
             margin = float(m.group("v")) * unit_metres(m)
