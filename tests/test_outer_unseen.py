@@ -2847,3 +2847,22 @@ def test_session6_margins_and_side_strips():
     ]:
         assert read(text, SAR).search_region.bounds() == pytest.approx(bounds), text
     refused("search the eastern 400 m of the forest", SAR)
+
+
+def test_session6_edges_moved_in_or_out():
+    lake = "Search the lake for the missing person."
+    box = "Search the region from (0, 0) to (100, 80) for the missing person."
+    assert read("cut the north edge down to y = 40", SAR, lake).search_region.bounds() == (
+        250,
+        0,
+        350,
+        40,
+    )
+    for text, bounds in [
+        ("Move the east edge to x = 150.", (0, 0, 150, 80)),
+        ("move the east edge to x = 50", (0, 0, 50, 80)),
+        ("also push the north edge to 100", (0, 0, 100, 100)),
+    ]:
+        assert read(text, SAR, box).search_region.bounds() == bounds, text
+    refused("move the east edge to x = -10", SAR, box)
+    refused("push the north edge out to y = 50", SAR, box)  # "out" cannot shrink it

@@ -371,11 +371,16 @@ RX_EXTEND_TO = _rx(
 )
 #: One edge moved out to a line: "push the east edge out to x = 320".
 RX_EDGE_TO = _rx(
-    r"(?:push|move|extend|shift|take) the (?P<dir>east|west|north|south)(?:ern)?"
-    r" (?:edge|side|boundary|border|limit)(?: of (?:the )?(?:box|area|region|search))?(?: out)?"
-    rf" (?:to|as far as|up to|out to)(?: the line)? (?P<ax>x|y) (?:=|is) (?P<v>{_N})"
+    r"(?P<verb>push|move|extend|shift|take|cut|trim|pull|bring|set)"
+    r" the (?P<dir>east|west|north|south)(?:ern)?"
+    r" (?:edge|side|boundary|border|limit)(?: of (?:the )?(?:box|area|region|search))?"
+    r"(?: out| down| in| back| up)?"
+    rf" (?:to|as far as|up to|out to)(?: the line)?(?: (?P<ax>x|y) (?:=|is))? (?P<v>{_N})"
     rf"(?: (?P<u>{_U}))?"
 )
+#: Verbs of :data:`RX_EDGE_TO` that may also move the edge in ("cut the north edge down to
+#: y = 40", "move the east edge to x = 150").
+EDGE_IN_VERBS = frozenset("move shift cut trim pull bring set".split())
 #: "search area" and similar nouns (not a search verb).
 RX_SEARCH_NOUN = _rx(r"search (?:area|region|zone|pattern|grid|box|polygon)")
 #: A search verb with an object that is not a known region (for the error).

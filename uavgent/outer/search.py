@@ -258,6 +258,16 @@ def moved_side(region: SearchRegion | None, b: SideBound) -> SearchRegion:
     lo, hi = (x0, x1) if b.axis == "x" else (y0, y1)
     if b.by:  # "extend it east by 50": the line that far out
         b = b._replace(value=hi + b.value if b.side == "upper" else lo - b.value, by=False)
+    if b.inward and lo < b.value < hi:  # "cut the north edge down to y = 40"
+        lo, hi = (lo, b.value) if b.side == "upper" else (b.value, hi)
+        if b.axis == "x":
+            return SearchRegion.box(lo, y0, hi, y1)
+        return SearchRegion.box(x0, lo, x1, hi)
+    if b.inward and not (b.value > hi if b.side == "upper" else b.value < lo):
+        raise IntentError(
+            f"{b.words!r}: {b.axis} = {b.value:g} leaves no region (from {lo:g} to {hi:g})",
+            [b.words],
+        )
     if (b.side == "upper" and b.value <= hi) or (b.side == "lower" and b.value >= lo):
         edge = hi if b.side == "upper" else lo
         raise IntentError(

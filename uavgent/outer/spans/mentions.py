@@ -217,6 +217,8 @@ class SideBound(NamedTuple):
     words: str
     by: bool = False
     """``value`` is how far the side moves out ("extend it east by 50"), not the line."""
+    inward: bool = False
+    """The line may also lie inside the region ("cut the north edge down to y = 40")."""
 
 
 class Half(NamedTuple):

@@ -16,6 +16,7 @@ from uavgent.intent import IntentError, InterpretContext
 from uavgent.outer.lexicon import (
     CLAUSE_PUNCT,
     COVERAGE_PATTERNS,
+    EDGE_IN_VERBS,
     EDIT_WORDS,
     ENUM_MARKERS,
     EVEN_SPLIT_WORDS,
@@ -296,12 +297,13 @@ def find_region_spans(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         side = "upper" if m.group("dir") in ("east", "north") else "lower"
         axis = "x" if m.group("dir") in ("east", "west") else "y"
         words = doc.words(a, b)
-        if m.group("ax") != axis:
+        if m.group("ax") not in (axis, None if m.re is RX_EDGE_TO else axis):
             raise IntentError(
                 f"{words!r}: {m.group('dir')} is along {axis}, not {m.group('ax')}", [words]
             )
         value = float(m.group("v")) * (unit_metres(m) if m.group("u") else 1.0)
-        f.side_bound = SideBound(axis, side, value, words)
+        inward = m.re is RX_EDGE_TO and m.group("verb") in EDGE_IN_VERBS
+        f.side_bound = SideBound(axis, side, value, words, inward=inward)
         doc.claim(a, b)
         s0, s1 = doc.toks[a].start, doc.toks[b - 1].end
         text = text[:s0] + " " * (s1 - s0) + text[s1:]
