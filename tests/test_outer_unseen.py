@@ -2866,3 +2866,25 @@ def test_session6_edges_moved_in_or_out():
         assert read(text, SAR, box).search_region.bounds() == bounds, text
     refused("move the east edge to x = -10", SAR, box)
     refused("push the north edge out to y = 50", SAR, box)  # "out" cannot shrink it
+
+
+def test_session6_probe_9_findings():
+    t2 = "track the red car in a circle and the blue car in a line"
+    i = read("flip the shapes and go 5 m higher", LABELLED, t2)  # (the flip was lost)
+    assert groups(i) == {(("car1",), "line"), (("car2",), "circle")} and i.altitude == 15.0
+    assert len(read("flip the shapes please", LABELLED, t2).groups) == 2
+    refused("flip the shapes upside down", LABELLED, t2)
+    for text in ("can the van get away", "could the van get lost", "can the van take off"):
+        refused(text, LABELLED)
+    refused("replace the red car with the van's shape", LABELLED, t2)
+    refused("replace the red car with the van and the blue car with the red car", LABELLED, t2)
+    i = read("twenty three on the red car and one on the van", LABELLED)
+    assert sorted(g.drones for g in i.groups) == [1, 23]
+    assert (
+        read(
+            "5 m further apart from each other", LABELLED, "follow the red car in a circle"
+        ).spacing
+        == 7.0
+    )
+    t3 = "follow the red car in a circle, the blue car in a line and the van in a triangle"
+    assert groups(read("only the blue car, thanks", LABELLED, t3)) == {(("car2",), "line")}

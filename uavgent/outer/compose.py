@@ -341,8 +341,10 @@ def _refuse_unknown_verb(sp: Spans) -> None:
     w = sp.tokens[k].text
     first = all(j not in sp.unclaimed or sp.tokens[j].text in _OPENERS for j in range(k))
     b = sp.mentions[0].b  # "could the van have the spiral": a request for its formation
+    shaped = any(b < sh.k <= b + 3 for sh in sp.shapes)  # (not "can the van get away")
     if w in _MODALS and b < len(sp.tokens) and sp.tokens[b].text in ("have", "get", "take"):
-        return
+        if shaped:
+            return
     if first and w.isalpha() and w not in KNOWN_WORDS and w not in _OPENERS:
         raise IntentError(
             f"{w!r} is not an order this swarm knows; say 'follow', 'track', 'search' or 'hover'",
@@ -694,7 +696,8 @@ def _one_shape_word(sp: Spans) -> bool:
 
 #: The only other words of "only the blue car now, and as a circle".
 _ONLY_REST = frozenset(
-    "only just the now and as a an in ! . , please formation shape then this time".split()
+    """only just the now and as a an in ! . , please formation shape then this time thanks
+    thank you from on cheers""".split()
 )
 
 

@@ -726,7 +726,8 @@ RX_SPACING_UP_BY = _rx(
 RX_SPACING_CLOSER = _rx(
     r"(?:(?:pull|bring|move|draw|get|push|spread|space) (?:them|the drones|it|everyone) )?"
     rf"(?:by )?(?P<v>{_N}) (?P<u>{_U}) (?P<dir>closer (?:together|to each other)"
-    r"|(?:further|farther|wider|more) apart)(?! (?:from|of|to)\b)"  # (not "... from the car")
+    r"|(?:further|farther|wider|more) apart)"
+    r"(?! (?:from|to) (?:the|a|an|it|him|her|them|car|van|target|person|vehicle)\b)"
 )
 #: "add a metre to the spacing", "take 50 cm off the gap".
 RX_SPACING_ADD = _rx(
@@ -912,10 +913,8 @@ RX_OTHERS_UNCHANGED = _rx(
 )
 #: "replace the red car with the van", "swap the red car for the van": the target after
 #: the verb leaves, the one after "with"/"by"/"for" takes its place.
-RX_REPLACE_WITH = _rx(
-    r"(?P<v>replace|swap|switch|exchange|trade|substitute)(?= (?:the |car |target )?\x00)"
-)
-REPLACE_LINKS = {"replace": ("with", "by"), "substitute": ("with", "by", "for")}
+RX_REPLACE_WITH = _rx(r"(?P<v>replace|swap|switch|exchange|trade)(?= (?:the |car |target )?\x00)")
+REPLACE_LINKS = {"replace": ("with", "by")}
 #: Verbs that drop the targets or groups after them from the current intent.
 #: A target replaced by the one named before: "the red car instead of the blue one".
 RX_INSTEAD_OF = _rx(r"instead of|rather than|in place of")
@@ -946,7 +945,8 @@ RX_SWAP = _rx(
     r" (?:formations|shapes)"
     r"(?: of| between| for)?(?: (?:the 2|both|them)(?= [.!?,]|$))?"
     # (not "flip the shapes upside down", "reverse the formations so they face backwards")
-    r"|(?:flip|reverse)(?: the| those| their)?(?: 2)? (?:formations|shapes)(?= *[.!?]| *$)"
+    r"|(?:flip|reverse)(?: the| those| their)?(?: 2)? (?:formations|shapes)"
+    r"(?! (?:upside|so|to face|backwards|direction|the other way|inside|over)\b)"
     r"|(?:swap|exchange)"
     r"|(?:(?:no|sorry|no sorry|actually) ,? )?the other way (?:a)?round"
 )
@@ -1242,7 +1242,8 @@ RX_VAGUE_PHRASE = re.compile(
 #: Words that change what the swarm does when they are read: if the parser left one
 #: unplaced, it did not understand the command (edits, negations, parameters, targets).
 MEANINGFUL_WORDS: frozenset[str] = frozenset(
-    """not no nothing none never without don't except swap swapped exchange trade merge
+    """not no nothing none never without don't except swap swapped exchange trade merge flip
+    reverse
     merged combine combined regroup together separately individually own alone drop
     forget leave remove release instead same apart spacing spaced distance separation gap
     altitude height elevation higher lower radius diameter half x y z = < > ∈ percent

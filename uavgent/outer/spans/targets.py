@@ -878,14 +878,22 @@ def _replaced_with(doc: Doc, f: Found) -> None:
     """ "replace the red car with the van", "swap the red car for the van": the tracked target
     after the verb is dropped, the one after "with"/"by"/"for" takes its place (as "the van
     instead of the red car")."""
-    for m_, a, b in doc.find(RX_REPLACE_WITH):
+    found = list(doc.find(RX_REPLACE_WITH))
+    for m_, a, b in found if len(found) == 1 else ():  # (one replacement at a time)
         links = REPLACE_LINKS.get(m_.group("v"), ("for",))
         old = [x for x in f.mentions if x.a in (b, b + 1)]
         if not old or not set(old[0].names) <= set(f.current_targets):
             continue
         j = old[0].b
-        if doc.text(j) not in links or not any(x.a in (j + 1, j + 2) for x in f.mentions):
+        new = [x for x in f.mentions if x.a in (j + 1, j + 2)]
+        if doc.text(j) not in links or len(new) != 1 or len(f.mentions) != 2:
             continue
+        if set(new[0].names) & set(f.current_targets) or doc.token(new[0].b) in (
+            "shape",
+            "formation",
+            "'s",
+        ):
+            continue  # the van already flies, or "with the van's shape"
         doc.claim(a, b)
         doc.claim(j, j + 1)
         f.dropped.append(old[0])
