@@ -2888,3 +2888,17 @@ def test_session6_probe_9_findings():
     )
     t3 = "follow the red car in a circle, the blue car in a line and the van in a triangle"
     assert groups(read("only the blue car, thanks", LABELLED, t3)) == {(("car2",), "line")}
+
+
+def test_session6_enumeration_markers_and_spacing_tails():
+    g = "Follow the group of cars in a grid formation."
+    for text in (
+        "Change of shapes: circle for one group, square for another, and a cross for the last one.",
+        "I'd like one group in a circle, one in a square and the remaining group in a cross.",
+    ):
+        i = read(text, CARS_LIVE, g)
+        assert groups(i) == {(("car1",), "circle"), (("car2",), "square"), (("car3",), "cross")}
+    assert read("tighten it up to 1 m spacing", LABELLED, g).spacing == 1.0
+    i = read("Search inside the four-sided area (10,0), (160,0), (160,90), (10,130).", SAR)
+    assert i.search_region.kind == "polygon"
+    refused("Search inside the five-sided area (10,0), (160,0), (160,90), (10,130).", SAR)

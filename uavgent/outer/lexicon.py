@@ -595,7 +595,8 @@ RX_SPACING_VERB_TO = _rx(
     r"|separate|set the gaps|gaps set|gap set|set the gap)(?: (?:them|it|the drones|the gaps?"
     r"|out|in|down|up))*"
     r"|(?:lower|raise|reduce|increase|cut|bring) the (?:spacing|gaps?|separation))"
-    rf" to {_APPROX}(?P<v>{_N})(?: (?P<u>{_U}))?(?: apart| from each other)?"
+    rf" to {_APPROX}(?P<v>{_N})(?: (?P<u>{_U}))?"
+    r"(?: apart| from each other| spacing| separation| gaps?| between (?:the )?drones)?"
 )
 #: "shrink the circle to 3 m": the size (radius? diameter?) or the spacing? (refused)
 RX_SHAPE_RESIZE_TO = _rx(

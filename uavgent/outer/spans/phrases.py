@@ -326,13 +326,17 @@ def find_region_spans(doc: Doc, ctx: InterpretContext, f: Found) -> None:
     _drop_replaced_regions(doc, f)
     _refuse_relative_places(doc, f)
     for k in range(len(doc) - 2):  # "inside the four points (210, 0), ...": their count
-        t = doc.toks[k]
-        if doc.claimed[k] or t.num is None or doc.toks[k + 1].text not in ("points", "corners"):
+        t = doc.toks[k]  # (and "the four-sided area (10, 0), ...")
+        sided = k + 2 < len(doc) and doc.words(k + 1, k + 3).replace(" ", "") == "-sided"
+        if doc.claimed[k] or t.num is None:
             continue
-        after = [r for r in f.regions if r.k in (k + 1, k + 2)]
+        if not (sided or doc.toks[k + 1].text in ("points", "corners")):
+            continue
+        end = k + 3 if sided else k + 2
+        after = [r for r in f.regions if r.k in (end - 1, end, end + 1)]
         n = len(after[0].region.vertices_array()) if after else None
         if n is not None and as_int(t.num) == n:
-            doc.claim(article_start(doc, k), k + 2)
+            doc.claim(article_start(doc, k), end)
     for m, a, b in doc.find(RX_QUARTER):
         words = doc.words(a, b)
         less = [a0 for _m, a0, b0 in doc.find(RX_LESS_PART) if b0 == a]
@@ -887,6 +891,11 @@ def find_misc_words(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             f.edit_words.append(w)  # "set up a grid" creates, "set the spacing" edits
         if w == "make" and k + 1 < len(doc) and doc.toks[k + 1].text not in ("a", "an"):
             f.edit_words.append(w)
-        if (t.num == 1 and t.src == "one") or w in ENUM_MARKERS:
+        one_after = k > 0 and (
+            doc.toks[k - 1].text in ENUM_MARKERS or doc.toks[k - 1].ordinal is not None
+        )  # "the last one", "another one": one marker
+        if t.num == 1 and t.src == "one" and one_after:
+            doc.claim(k, k + 1)  # (part of the marker before it)
+        elif (t.num == 1 and t.src == "one") or w in ENUM_MARKERS:
             f.enum_markers.append(k)
     f.enum_markers.sort()  # with those of an ordinal enumeration (targets.find_structure)

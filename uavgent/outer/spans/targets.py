@@ -1296,6 +1296,11 @@ def find_structure(doc: Doc, ctx: InterpretContext, f: Found) -> None:
             for m in f.mentions
         ]
     for _m, a, b in doc.find(RX_OTHERS):
+        marks = [j for j in range(a) if doc.toks[j].src == "one" or doc.text(j) in ENUM_MARKERS]
+        if not f.mentions and len(marks) >= 2 and doc.token(b) in GROUP_NOUNS:
+            f.enum_markers.append(a)  # "one group in a circle, one in a square and the
+            doc.claim(a, b + 1)  # remaining group in a cross": the last of the enumeration
+            continue
         if doc.token(b) == "of":  # "the rest of the cars": the others among them
             of_them = [x for x in f.mentions if x.a in (b + 1, b + 2) and x.collective]
             if of_them:
