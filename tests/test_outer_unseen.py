@@ -2902,3 +2902,10 @@ def test_session6_enumeration_markers_and_spacing_tails():
     i = read("Search inside the four-sided area (10,0), (160,0), (160,90), (10,130).", SAR)
     assert i.search_region.kind == "polygon"
     refused("Search inside the five-sided area (10,0), (160,0), (160,90), (10,130).", SAR)
+
+
+def test_session6_the_whole_swarm_by_its_count():
+    i = read("All eight drones onto the missing person, ring formation, 15 m up.", SAR)
+    assert (i.mode, i.altitude) == ("track", 15.0)
+    assert groups(read("All 24 on the blue car, in a circle.", LABELLED)) == {(("car2",), "circle")}
+    refused("all 24 on the red car and a square on the van", LABELLED)

@@ -618,7 +618,8 @@ _ORDER_NOUNS = frozenset(
 
 #: The whole swarm sent onto a target ("every drone onto it", "all units on the van").
 _RX_WHOLE_SWARM_ONTO = re.compile(
-    r"\b(?:(?:every|each) (?:drone|unit)|all (?:the )?(?:drones|units)|(?:the )?whole swarm"
+    r"\b(?:(?:every|each) (?:drone|unit)|all (?:the )?(?:[a-z0-9]+ )?(?:drones|units)"
+    r"|(?:the )?whole swarm"
     r"|everyone|everybody|all of you) (?:on|onto|after)\b"
 )
 

@@ -51,6 +51,7 @@ from uavgent.outer.lexicon import (
     VEHICLE_NOUNS,
 )
 from uavgent.outer.spans.mentions import (
+    DroneCount,
     Found,
     GroupMention,
     Preview,
@@ -1456,6 +1457,11 @@ def _quantifier(doc: Doc, ctx: InterpretContext, f: Found, k: int, lenient: bool
         count = as_int(doc.toks[j].num)
         j += 1
     nw = doc.text(j)
+    swarm = count == ctx.n_drones != len(ctx.target_names)
+    if q == "all" and swarm and (nw is None or f.tg.members(singular(nw)) is None):
+        f.drones.append(DroneCount(count, doc.words(k, j), k + 1, True))  # "all 24 on the
+        doc.claim(k, j)  # blue car": the whole swarm, not 24 targets
+        return True
     each = q in ("each", "every")
     after = doc.text(j + 1)
     if (  # "all three suspect vehicles": an adjective noun before the plural noun
