@@ -2909,3 +2909,28 @@ def test_session6_the_whole_swarm_by_its_count():
     assert (i.mode, i.altitude) == ("track", 15.0)
     assert groups(read("All 24 on the blue car, in a circle.", LABELLED)) == {(("car2",), "circle")}
     refused("all 24 on the red car and a square on the van", LABELLED)
+
+
+def test_session6_probe_10_findings():
+    forest = "search the forest"
+    for text in (
+        "cut the north edge down to y = 200",  # (it grew the region)
+        "bring the north edge in to y = 200",
+        "pull the east edge back to x = 300",
+        "move the north edge out to y = 100",  # (it shrank it)
+    ):
+        refused(text, SAR, forest)
+    for text in (
+        "search the lake with a 20 m margin on the east side",
+        "search the lake with a 2 m margin of error",
+        "search north 40 m of the lake",
+    ):
+        refused(text, SAR)
+    refused(
+        "flip the shapes vertically", LABELLED, "circle the red car and a square around the van"
+    )
+    i = read("one drone on the red car, one on the van and the rest on the blue car", LABELLED)
+    assert sorted(g.drones for g in i.groups) == [1, 1, 22]
+    refused("one drone on the red car and one on the van", LABELLED)
+    i = read("one on the red car and the rest on the van", LABELLED)
+    assert sorted(g.drones for g in i.groups) == [1, 23]

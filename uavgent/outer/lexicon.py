@@ -339,6 +339,7 @@ RX_MARGIN_PLUS = _rx(
     rf"(?:plus|with|and) (?:a )?(?P<v>{_N}) (?P<u>{_U})(?: wide)? (?:margin|buffer|border)"
     r"(?: (?:on|around|at) (?:every|each|all) sides?(?: of it)?| all (?:a)?round"
     r"| around(?: it)?)?"
+    r"(?! (?:(?:on|at|along) (?:the|its|one) |of error))"  # (not "... on the east side")
 )
 #: "push the box out 50 m on every side": a margin without "by".
 RX_MARGIN_SIDES = _rx(
@@ -374,13 +375,16 @@ RX_EDGE_TO = _rx(
     r"(?P<verb>push|move|extend|shift|take|cut|trim|pull|bring|set)"
     r" the (?P<dir>east|west|north|south)(?:ern)?"
     r" (?:edge|side|boundary|border|limit)(?: of (?:the )?(?:box|area|region|search))?"
-    r"(?: out| down| in| back| up)?"
+    r"(?: (?P<mod>out|down|in|back|up))?"
     rf" (?:to|as far as|up to|out to)(?: the line)?(?: (?P<ax>x|y) (?:=|is))? (?P<v>{_N})"
     rf"(?: (?P<u>{_U}))?"
 )
 #: Verbs of :data:`RX_EDGE_TO` that may also move the edge in ("cut the north edge down to
 #: y = 40", "move the east edge to x = 150").
 EDGE_IN_VERBS = frozenset("move shift cut trim pull bring set".split())
+#: Verbs and words of :data:`RX_EDGE_TO` that only move the edge in ("cut ... down to",
+#: "bring ... in to").
+EDGE_IN_ONLY = frozenset("cut trim pull in back".split())
 #: "search area" and similar nouns (not a search verb).
 RX_SEARCH_NOUN = _rx(r"search (?:area|region|zone|pattern|grid|box|polygon)")
 #: A search verb with an object that is not a known region (for the error).
@@ -947,7 +951,8 @@ RX_SWAP = _rx(
     r"(?: of| between| for)?(?: (?:the 2|both|them)(?= [.!?,]|$))?"
     # (not "flip the shapes upside down", "reverse the formations so they face backwards")
     r"|(?:flip|reverse)(?: the| those| their)?(?: 2)? (?:formations|shapes)"
-    r"(?! (?:upside|so|to face|backwards|direction|the other way|inside|over)\b)"
+    r"(?! (?:upside|so|to face|backwards|direction|the other way|inside|over|vertically"
+    r"|horizontally|around|round|sideways)\b)"
     r"|(?:swap|exchange)"
     r"|(?:(?:no|sorry|no sorry|actually) ,? )?the other way (?:a)?round"
 )
@@ -1048,7 +1053,7 @@ RX_LESS_PART = _rx(
 OPPOSITE_SIDE: dict[str, str] = {"north": "south", "south": "north", "east": "west", "west": "east"}
 #: A strip along one side of a region: "the eastern 40 m of the forest".
 RX_SIDE_STRIP = _rx(
-    r"(?:only )?(?:the )?(?P<dir>north|south|east|west)(?:ern)?(?:most)?"
+    r"(?:only )?the (?P<dir>north|south|east|west)(?:ern)?(?:most)?"
     rf" (?P<v>{_N}) (?P<u>{_U}) of(?: it| the search(?: area| region)?)?"
 )
 #: Direction word of :data:`RX_HALF` -> the half it keeps.

@@ -263,6 +263,12 @@ def moved_side(region: SearchRegion | None, b: SideBound) -> SearchRegion:
         if b.axis == "x":
             return SearchRegion.box(lo, y0, hi, y1)
         return SearchRegion.box(x0, lo, x1, hi)
+    if not b.outward:  # "cut the north edge down to y = 200": it cannot grow
+        raise IntentError(
+            f"{b.words!r}: {b.axis} = {b.value:g} is outside the region ({lo:g} to {hi:g}); "
+            "cutting cannot grow it",
+            [b.words],
+        )
     if b.inward and not (b.value > hi if b.side == "upper" else b.value < lo):
         raise IntentError(
             f"{b.words!r}: {b.axis} = {b.value:g} leaves no region (from {lo:g} to {hi:g})",

@@ -219,6 +219,8 @@ class SideBound(NamedTuple):
     """``value`` is how far the side moves out ("extend it east by 50"), not the line."""
     inward: bool = False
     """The line may also lie inside the region ("cut the north edge down to y = 40")."""
+    outward: bool = True
+    """The line may lie outside the region (not for "cut ... down to", "bring ... in to")."""
 
 
 class Half(NamedTuple):

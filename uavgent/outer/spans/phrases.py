@@ -16,6 +16,7 @@ from uavgent.intent import IntentError, InterpretContext
 from uavgent.outer.lexicon import (
     CLAUSE_PUNCT,
     COVERAGE_PATTERNS,
+    EDGE_IN_ONLY,
     EDGE_IN_VERBS,
     EDIT_WORDS,
     ENUM_MARKERS,
@@ -302,8 +303,12 @@ def find_region_spans(doc: Doc, ctx: InterpretContext, f: Found) -> None:
                 f"{words!r}: {m.group('dir')} is along {axis}, not {m.group('ax')}", [words]
             )
         value = float(m.group("v")) * (unit_metres(m) if m.group("u") else 1.0)
-        inward = m.re is RX_EDGE_TO and m.group("verb") in EDGE_IN_VERBS
-        f.side_bound = SideBound(axis, side, value, words, inward=inward)
+        edge = m.re is RX_EDGE_TO
+        mod = m.group("mod") if edge else None
+        inward = edge and m.group("verb") in EDGE_IN_VERBS and mod not in ("out", "up", "down")
+        only_in = edge and bool({m.group("verb"), mod} & EDGE_IN_ONLY)
+        f.side_bound = SideBound(axis, side, value, words, inward=inward or only_in)
+        f.side_bound = f.side_bound._replace(outward=not only_in)
         doc.claim(a, b)
         s0, s1 = doc.toks[a].start, doc.toks[b - 1].end
         text = text[:s0] + " " * (s1 - s0) + text[s1:]

@@ -80,10 +80,10 @@ def find_drone_counts(doc: Doc, ctx: InterpretContext, f: Found) -> None:
         for m, a, b in doc.find(RX_ELLIPTIC_COUNT)
         if (n := as_int(float(m.group("v" + _suffix(m))))) is not None and 1 <= n <= ctx.n_drones
     ]
-    ones = [doc.toks[doc.span(m, "v" + _suffix(m))[0]].src == "one" for m, *_ in elliptic]
-    if ones and all(ones):  # "one on the red car and one on the van": a group each
-        elliptic = []
     rest = list(doc.find(RX_REST_COUNT))
+    ones = [doc.toks[doc.span(m, "v" + _suffix(m))[0]].src == "one" for m, *_ in elliptic]
+    if ones and all(ones) and not (f.drones or rest):  # "one on the red car and one on the
+        elliptic = []  # van": a group each (not "one drone on the red car, one on the van")
     # "twelve drones on the red car and twelve around the van", "the other 8 on"; without
     # the word "drones" only as a list ("Sixteen on the van, eight on car 2") or before "the rest"
     if f.drones or len(elliptic) >= 2 or (elliptic and rest):
