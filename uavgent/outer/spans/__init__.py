@@ -60,9 +60,9 @@ from uavgent.outer.spans.phrases import (
     find_stop_resume,
 )
 from uavgent.outer.spans.quantities import find_drone_counts, find_lengths, find_numbers, find_sizes
+from uavgent.outer.spans.structure import find_structure
 from uavgent.outer.spans.targets import (
     find_ordinal_enumeration,
-    find_structure,
     find_swarm_address,
     find_targets,
 )
