@@ -98,7 +98,14 @@ from uavgent.intent import Intent, IntentError, InterpretContext
 from uavgent.outer.accounting import account
 from uavgent.outer.base import Interpreter
 from uavgent.outer.compose import compose
-from uavgent.outer.lexicon import COLORS, EVEN_SPLIT_WORDS, SHAPE_WORDS, UNSUPPORTED_SHAPES
+from uavgent.outer.lexicon import (
+    COLORS,
+    EVEN_SPLIT_WORDS,
+    RX_UNDO,
+    SHAPE_WORDS,
+    UNSUPPORTED_SHAPES,
+)
+from uavgent.outer.normalise import normalise
 from uavgent.outer.spans import Spans, find_spans
 from uavgent.outer.tokens import label_colours, tokenise
 
@@ -111,10 +118,21 @@ __all__ = [
     "RuleInterpreter",
     "corrected_previous",
     "interpret",
+    "is_undo",
     "read_spans",
 ]
 
 MAX_COMMAND_CHARS = 2000
+
+
+def is_undo(text: str) -> bool:
+    """The command takes back the last applied order ("undo that", "take that last change
+    back", "back to the previous order"); the run that keeps the history restores it.
+
+    >>> [is_undo(t) for t in ("Undo that.", "ok, back to the previous one", "undo the van")]
+    [True, True, False]
+    """
+    return RX_UNDO.match(normalise(text).text.strip()) is not None
 
 
 def read_spans(text: str, context: InterpretContext, current: Intent | None = None) -> Spans:

@@ -920,6 +920,18 @@ RX_OTHERS_UNCHANGED = _rx(
 #: the verb leaves, the one after "with"/"by"/"for" takes its place.
 RX_REPLACE_WITH = _rx(r"(?P<v>replace|swap|switch|exchange|trade)(?= (?:the |car |target )?\x00)")
 REPLACE_LINKS = {"replace": ("with", "by")}
+#: A command that takes back the operator's last applied order ("undo that", "take that
+#: last change back", "back to the previous order"); the run restores the intent before it
+#: (:meth:`uavgent.run.mission.Mission.command`).
+RX_UNDO = re.compile(
+    r"^(?:(?:ok|okay|no|sorry|please|actually|wait)[ ,]+)*"
+    r"(?:undo(?: (?:that|it|this))?(?: (?:last|latest) (?:one|change|command|order|edit))?"
+    r"|undo the (?:last|latest|previous) (?:one|change|command|order|edit)"
+    r"|take (?:that|the) (?:last |latest )?(?:change|command|order|edit) back"
+    r"|(?:go )?back to the (?:previous|last|earlier) (?:one|order|command|setup|intent|setting)"
+    r"|revert(?: (?:that|it|the (?:last|latest) (?:change|command|order|edit)))?)"
+    r"(?:[ ,]+please)?[ .!]*$"
+)
 #: Verbs that drop the targets or groups after them from the current intent.
 #: A target replaced by the one named before: "the red car instead of the blue one".
 RX_INSTEAD_OF = _rx(r"instead of|rather than|in place of")

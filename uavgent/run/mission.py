@@ -30,12 +30,12 @@ from uavgent.inner.world import (
     largest_stable_gain,
     sense,
 )
-from uavgent.intent import IntentError, InterpretContext
+from uavgent.intent import Intent, IntentError, InterpretContext
 from uavgent.middle.plans import OffsetsFn
 from uavgent.middle.supervisor import CheckRequest, PlanError, Supervisor
 from uavgent.middle.verifier import Decision, DecisionKind, RuleVerifier, Verifier
 from uavgent.outer.base import Interpretation, Interpreter, read
-from uavgent.outer.interpreter import RuleInterpreter
+from uavgent.outer.interpreter import RuleInterpreter, is_undo
 from uavgent.run.calls import Call, CallScheduler, Clock, EventSink, Outcome
 from uavgent.run.events import EventLog
 from uavgent.run.report import run_metrics
@@ -108,6 +108,8 @@ class Mission:
         self.verifier = verifier or RuleVerifier(sc.supervisor)
         self._rule_verifier = _numeric_verifier(self.verifier, sc.supervisor)
         self.events = events if events is not None else EventLog()
+        #: Each applied command and the intent it replaced, oldest first ("undo that").
+        self._history: list[tuple[str, Intent | None]] = []
         self.sink = sink if sink is not None else EventSink()
         self.loop = InnerLoop(sc.inner, sc.targets, sc.disturbance)
         self.names = sc.targets.names
@@ -188,6 +190,8 @@ class Mission:
         """
         t = state.t
         self.events.record(t, "command", text=text)
+        if is_undo(text):
+            return self._undo(state, text)
         args = (self.interpreter, text, self.context(), self.supervisor.intent)
         if self.calls.in_background(self.interpreter):
             self._submit("interpret", t, read, *args, text=text)
@@ -216,6 +220,7 @@ class Mission:
             readback=interp.intent.describe(),
             intent=interp.intent.model_dump(mode="json"),
         )
+        before = self.supervisor.intent
         try:
             self.supervisor.apply_intent(state, interp.intent, reason=f"command: {text}")
             self.check_stiffness(state, f"the plan of: {text}")
@@ -237,6 +242,34 @@ class Mission:
                 t, "command_rejected", text=text, reason=f"cannot plan this intent: {err}", words=[]
             )
             return False
+        self._history.append((text, before))
+        return True
+
+    def _undo(self, state: WorldState, text: str) -> bool:
+        """ "undo that": the intent in force before the last applied command comes back (the
+        history is this run's: each applied command and the intent it replaced)."""
+        t = state.t
+        if not self._history or self._history[-1][1] is None:
+            why = "nothing to undo" if not self._history else "no order came before it"
+            self.events.record(t, "command_rejected", text=text, reason=why, words=[text])
+            return False
+        last, before = self._history[-1]
+        try:
+            self.supervisor.apply_intent(state, before, reason=f"undo: {last}")
+        except PlanError as err:
+            reason = f"cannot plan the intent before {last!r}: {err}"
+            self.events.record(t, "command_rejected", text=text, reason=reason, words=[])
+            return False
+        self._history.pop()
+        self.events.record(
+            t,
+            "interpretation",
+            source="undo",
+            single_source=False,
+            note=f"undo of {last!r}",
+            readback=before.describe(),
+            intent=before.model_dump(mode="json"),
+        )
         return True
 
     # -- middle layer --------------------------------------------------------------------
