@@ -2934,3 +2934,28 @@ def test_session6_probe_10_findings():
     refused("one drone on the red car and one on the van", LABELLED)
     i = read("one on the red car and the rest on the van", LABELLED)
     assert sorted(g.drones for g in i.groups) == [1, 23]
+
+
+@pytest.mark.parametrize(
+    ("text", "want", "spacing", "altitude"),
+    [
+        ("target=car2 formation=line spacing=1.5m alt=8m", {(("car2",), "line")}, 1.5, 8.0),
+        (
+            "mode=track targets=car2,car3 formation=sphere spacing=2.5 alt=18",
+            {(("car2",), "sphere"), (("car3",), "sphere")},
+            2.5,
+            18.0,
+        ),
+        ("track tgt=car3 fmt=cube spc=2.5 alt=15", {(("car3",), "cube")}, 2.5, 15.0),
+        ("follow car 3 w/ cube @ 18 m", {(("car3",), "cube")}, 2.0, 18.0),
+    ],
+)
+def test_session6_engineer_key_value_notation(text, want, spacing, altitude):
+    i = read(text, LABELLED)
+    assert groups(i) == want and (i.spacing, i.altitude) == (spacing, altitude)
+
+
+def test_session6_key_value_values_are_checked_like_words():
+    refused("alt=500 m, follow car 1", LABELLED)  # out of the band
+    refused("target=car9", LABELLED)
+    assert read("search x = 0 to 100, y = 0 to 50", SAR).search_region.bounds() == (0, 0, 100, 50)

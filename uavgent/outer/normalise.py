@@ -80,6 +80,21 @@ _RX_DOTS = re.compile(r"(?<=\d)\.{3,}(?=\d)")
 #: "x equals 250": an axis set equal to a number in words.
 _RX_EQUALS = re.compile(r"\b[xy] (?P<w>equals|is equal to|equal to|equal)(?= -?[0-9])")
 _RX_ARROW = re.compile(r"(?<![<>=-])(?:-+>|=>)(?![>=])")
+#: Engineer notation "key=value" ("target=car2 formation=line spacing=1.5m alt=8m"): the
+#: key's word (or nothing, for the target and the mode) before the value.
+_RX_KEY_VALUE = re.compile(
+    r"(?<![a-z0-9_])(?P<k>alt|altitude|height|elev|elevation|agl|spacing|spc|sep|separation"
+    r"|formation|fmt|shape|radius|diameter|targets?|tgts?|mode) ?(?::=|=) ?(?=[a-z0-9.(\[-])"
+)
+_KEY_WORDS = {
+    **dict.fromkeys(("alt", "altitude", "height", "elev", "elevation", "agl"), "altitude "),
+    **dict.fromkeys(("spacing", "spc", "sep", "separation"), "spacing "),
+    **dict.fromkeys(("formation", "fmt", "shape"), "formation "),
+    "radius": "radius ",
+    "diameter": "diameter ",
+}
+#: "follow c3 w/ cube": "w/" is "with".
+_RX_WITH = re.compile(r"(?<![a-z0-9/])w/(?= )")
 #: Superscript digits and sign (an exponent).
 _SUPERSCRIPTS = dict(zip("⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺", "0123456789-+", strict=True))
 #: "a x 10^b" (x, ×, ·, *, with or without spaces) after the symbols are unified.
@@ -146,4 +161,10 @@ def normalise(original: str) -> Normalised:
         a, b = m.span()
         out = out[:a] + lit + out[b:]
         kept[a:b] = [kept[a]] * (len(lit) - 1) + [kept[b - 1]]
+    for rx in (_RX_KEY_VALUE, _RX_WITH):  # engineer notation: the words it stands for
+        for m in reversed(list(rx.finditer(out))):
+            a, b = m.span()
+            lit = _KEY_WORDS.get(m.group("k"), "") if rx is _RX_KEY_VALUE else "with"
+            out = out[:a] + lit + out[b:]
+            kept[a:b] = [kept[a]] * len(lit)
     return Normalised(out, original, tuple(kept))
