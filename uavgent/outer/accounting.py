@@ -38,6 +38,7 @@ from uavgent.outer.lexicon import (
     VAGUE_WORDS,
 )
 from uavgent.outer.spans import Spans
+from uavgent.outer.tokens import sentence_numbers
 
 __all__ = ["account"]
 
@@ -77,10 +78,7 @@ def chatter(sp: Spans) -> set[int]:
     read anything from (no target, shape, value, region, verb), with no unit, no request
     and no negation, of at least four words. Their numbers are no parameters ("He's 74",
     "since six this morning", "blowing 20 knots")."""
-    sid, s = [], 0
-    for t in sp.tokens:
-        sid.append(s)
-        s += t.text in (".", "!", "?", ";")
+    sid = sentence_numbers(sp.tokens, (".", "!", "?", ";"))
     if len(set(sid)) < 2:
         return set()
     read = {

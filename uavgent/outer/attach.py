@@ -45,7 +45,7 @@ from uavgent.outer.spans import (
     distinct_shapes,
     only_shape,
 )
-from uavgent.outer.tokens import singular
+from uavgent.outer.tokens import sentence_numbers, singular
 
 __all__ = [
     "clause_assign",
@@ -193,8 +193,10 @@ def drone_attach(
 ) -> None:
     """Attach 'N drones' counts to the groups whose source tokens share its clause."""
     for n, words, pos, is_all, each in sp.drones:
-        if is_all:
-            _refuse_whole_swarm_on_one(sp, groups, sources, pos, words)
+        if is_all:  # "circle on car 1 with all 24 drones and a square on car 2": on that
+            hits = _clause_hits(sp, sources, pos)  # group (refused by the count check)
+            for i in hits if 0 < len(hits) < len(groups) else ():
+                groups[i]["drones"] = n
             continue
         whole = n == ctx.n_drones and len(sp.drones) == 1 and not each
         if whole and ((sp.even and len(groups) > 1) or not groups):
@@ -211,8 +213,7 @@ def drone_attach(
                     [words],
                 )
             continue
-        c = sp.clause[pos]
-        hits = [i for i, src in enumerate(sources) if any(sp.clause[s] == c for s in src)]
+        hits = _clause_hits(sp, sources, pos)
         if not hits:  # "car2: cube (8 drones).": the one group named in its sentence
             hits = _sentence_group(sp, sources, pos)
         if not hits:
@@ -231,30 +232,15 @@ def drone_attach(
             groups[i]["drones"] = n
 
 
-def _refuse_whole_swarm_on_one(
-    sp: Spans, groups: list[dict], sources: list[list[int]], pos: int, words: str
-) -> None:
-    """ "Circle on car 1 with all 24 drones and a square on car 2": the whole swarm given to
-    one of several groups leaves none for the others."""
-    if len(groups) < 2:
-        return
+def _clause_hits(sp: Spans, sources: list[list[int]], pos: int) -> list[int]:
+    """The groups whose source tokens share the clause of token ``pos``."""
     c = sp.clause[pos]
-    hits = [i for i, src in enumerate(sources) if any(sp.clause[s] == c for s in src)]
-    if 0 < len(hits) < len(groups):
-        raise IntentError(
-            f"{words!r}: the whole swarm on one group leaves none for the others; "
-            "give every group its count",
-            [words],
-        )
+    return [i for i, src in enumerate(sources) if any(sp.clause[s] == c for s in src)]
 
 
 def sentence_ids(sp: Spans, marks: tuple[str, ...] = (".", "!", "?")) -> list[int]:
     """The sentence (or part, split at ``marks``) of each token of ``sp``, from 0."""
-    ids, s = [], 0
-    for t in sp.tokens:
-        ids.append(s)
-        s += t.text in marks
-    return ids
+    return sentence_numbers(sp.tokens, marks)
 
 
 def _sentence_group(sp: Spans, sources: list[list[int]], pos: int) -> list[int]:

@@ -21,7 +21,7 @@ import functools
 import math
 import re
 import unicodedata
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, replace
 
 from rapidfuzz.distance import OSA
@@ -464,3 +464,12 @@ def tokenise(text: str, ctx: InterpretContext) -> Doc:
         A number that cannot be read exactly (non-finite, out of range, ambiguous range).
     """
     return Doc(prepare_command(text, ctx), corrector(ctx))
+
+
+def sentence_numbers(tokens: Sequence, marks: tuple[str, ...] = (".", "!", "?")) -> list[int]:
+    """The sentence (or part, split at the ``marks``) of each of ``tokens``, from 0."""
+    ids, s = [], 0
+    for t in tokens:
+        ids.append(s)
+        s += t.text in marks
+    return ids

@@ -54,7 +54,7 @@ from uavgent.outer.spans.mentions import (
     TargetMention,
 )
 from uavgent.outer.spans.targets import read_mention
-from uavgent.outer.tokens import Doc, as_int
+from uavgent.outer.tokens import Doc, as_int, sentence_numbers
 
 __all__ = ["find_structure"]
 
@@ -162,15 +162,6 @@ def _listed_before_comma(doc: Doc, f: Found, a: int, b: int) -> list[TargetMenti
     return ms
 
 
-def _sentence_of(doc: Doc) -> list[int]:
-    """The sentence (split at . ; ! ?) of each token, from 0."""
-    out, s = [], 0
-    for t in doc.toks:
-        out.append(s)
-        s += t.text in (".", ";", "!", "?")
-    return out
-
-
 def _each_over_the_named(doc: Doc, f: Found) -> None:
     """ "Three cars, ..., each car one grid": "each car" with a formation right after it
     gives every car its own group, over a collective mention of the same cars; beside
@@ -207,7 +198,7 @@ def _one_shape_shared(doc: Doc, f: Found) -> None:
         oa, ob = doc.span(m, "one")
         if not doc.free(oa, ob):
             continue
-        sid = _sentence_of(doc)
+        sid = sentence_numbers(doc.toks, (".", ";", "!", "?"))
         shaped = [k for k in range(a) if doc.text(k) in SHAPE_WORDS or doc.text(k) in ("v", "vee")]
         start = shaped[-1] if shaped else -1  # "car 1 and car 2 in a circle and car 3 with
         before = [  # one V": only car 3 is before the V
